@@ -1,0 +1,22 @@
+//! Pure geometry of the 2.5D model: no ECS, no rendering, tested without a GPU.
+//!
+//! Data flows through these modules in this order:
+//! [`contour_path`] (SVG path data → cubic Béziers) → [`contour_sampling`]
+//! (uniform arc-length samples with outward normals) → [`correspondence`]
+//! (same N, same winding, best start offset) → [`anchor`] (least-squares 3D
+//! anchor per shape) → [`orientation_space`] (key and derived views on the
+//! pitch/yaw plane, triangulated by [`triangulation`]) → [`pose`]
+//! (barycentric blend + depth order at one orientation).
+
+pub mod anchor;
+pub mod contour_path;
+pub mod contour_sampling;
+pub mod correspondence;
+pub mod index_map;
+pub mod orientation;
+pub mod orientation_space;
+pub mod polygon;
+pub mod pose;
+pub mod triangulation;
+
+pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

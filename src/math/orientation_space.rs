@@ -1,0 +1,529 @@
+//! The orientation space: key views and derived views on the (yaw, pitch)
+//! plane, triangulated, with every shape's drawing at every node.
+//!
+//! Following Rivers et al. §5.3, the artist's key views are completed by
+//! derived views, built in this order (a derived view never replaces a view
+//! already at its position):
+//!
+//! 1. **Mirrors** (only when some shape is `symmetric`): a key view at
+//!    (θ, ψ) gives (θ, −ψ). A symmetric shape's drawing there is its drawing
+//!    flipped horizontally; other shapes are interpolated there (step 4).
+//! 2. **Reverses**: every node at (θ, ψ) gives (−θ, ψ + 180°), which sees the
+//!    model from the opposite side: its image is exactly the horizontal mirror
+//!    (see [`super::orientation`]).
+//! 3. **Pole rows**: a node at pitch ±90° is rotated in the image plane to a
+//!    row of yaws every [`POLE_ROW_STEP_DEGREES`], so that turning around the
+//!    pole interpolates rotations instead of unrelated drawings. The samples
+//!    are re-indexed by the rotation (shift −α·N/2π) so that sample i stays
+//!    at about the same screen angle — a circle stays the same circle.
+//! 4. **Fill**: where a shape has no drawing (absent from a key view, or not
+//!    symmetric at a mirror), its geometry is interpolated from its *own*
+//!    drawings at the other nodes — never from another shape.
+//! 5. **Seam copies**: every node is repeated at yaw ± 360°, so that
+//!    interpolation is continuous across yaw ±180°.
+//!
+//! Mirrored drawings are read backwards to stay counter-clockwise, from the
+//! start offset that best matches the shape's reference contour
+//! ([`super::correspondence`]).
+//!
+//! **Visibility.** Each node carries a visibility per shape: 1 where the shape
+//! is drawn and shown, 0 where it is hidden or absent from the drawing (and
+//! in the views derived from it); at mirror nodes, a non-symmetric shape gets
+//! the blended visibility of its own nodes. At any orientation the visibility
+//! is blended with the same weights as the geometry, and the shape is shown
+//! when it is at least [`VISIBILITY_THRESHOLD`] — so it is shown exactly in
+//! the key views that show it, and switches over halfway between a view that
+//! shows it and one that hides it.
+//!
+//! **Placement.** A shape's drawing at a node is stored relative to its
+//! bounding-box centre c, with the residual ρ = c − P(anchor) of that centre
+//! from the projected 3D anchor. At orientation o the shape is placed at
+//! P(o)·anchor + Σ wᵢ ρᵢ, so key views reproduce the drawing exactly while
+//! the anchor supplies the depth and the motion in between.
+
+use super::anchor::{Anchor, solve_anchor};
+use super::correspondence::{best_index_map, remap};
+use super::index_map::IndexMap;
+use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
+use super::polygon::bounding_box_center;
+use super::triangulation::{Blend, OrientationTriangulation};
+use super::{DMat2, DVec2};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::fmt;
+
+/// Spacing of the rotated copies of a pole view, in degrees.
+pub const POLE_ROW_STEP_DEGREES: f64 = 10.0;
+
+/// A blended visibility at or above this shows the shape.
+pub const VISIBILITY_THRESHOLD: f64 = 0.5;
+
+/// Two nodes closer than this (radians) are the same orientation.
+pub const SAME_NODE_TOLERANCE: f64 = 1e-9;
+
+/// One key drawing of a shape: its sampled contour in one key view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KeyDrawing {
+    /// The contour's samples, already in correspondence with the shape's other views.
+    pub points: Vec<DVec2>,
+    /// Drawn but hidden in this view: it shapes the interpolation, but is not shown here.
+    pub hidden: bool,
+}
+
+/// Everything the orientation space needs to know about one shape.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShapeViews {
+    /// One entry per key view; `None` where the shape is not drawn in that view.
+    pub drawings: Vec<Option<KeyDrawing>>,
+    /// Left/right symmetric: mirrored views may be derived from it.
+    pub symmetric: bool,
+    /// Closed contour (cyclic correspondence) or open stroke.
+    pub closed: bool,
+}
+
+/// How a node came to be (for display and tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NodeKind {
+    /// The artist's key view with this index.
+    Key(usize),
+    /// Horizontal mirror (θ, −ψ) of a key view, for symmetric shapes.
+    Mirror,
+    /// The reverse view (−θ, ψ + 180°) of another node.
+    Reverse,
+    /// A pole view rotated to another yaw.
+    PoleRotation,
+}
+
+/// A point of the orientation plane with a drawing of every shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Node {
+    /// Where it sits; yaw may lie outside [−π, π) for seam copies.
+    pub orientation: Orientation,
+    /// How it was made.
+    pub kind: NodeKind,
+    /// True for the copies at yaw ± 360°.
+    pub seam_copy: bool,
+}
+
+/// Why an orientation space cannot be built.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SpaceError {
+    /// No key view at all.
+    NoViews,
+    /// Two key views at the same orientation.
+    CoincidentViews(usize, usize),
+    /// A shape drawn in no view.
+    ShapeNotDrawn(usize),
+    /// A shape's drawings have different sample counts.
+    SampleCountMismatch(usize),
+    /// The drawing list of a shape does not have one entry per view.
+    WrongDrawingCount(usize),
+}
+
+impl fmt::Display for SpaceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NoViews => write!(f, "the model has no view"),
+            Self::CoincidentViews(a, b) => write!(f, "views {a} and {b} have the same orientation"),
+            Self::ShapeNotDrawn(s) => write!(f, "shape {s} is drawn in no view"),
+            Self::SampleCountMismatch(s) => write!(f, "shape {s} has contours with different sample counts"),
+            Self::WrongDrawingCount(s) => write!(f, "shape {s} does not list one drawing slot per view"),
+        }
+    }
+}
+
+impl std::error::Error for SpaceError {}
+
+/// A drawing of a shape, relative to its centre.
+#[derive(Clone, Debug, PartialEq)]
+struct Drawing {
+    /// Samples minus the bounding-box centre.
+    offsets: Vec<DVec2>,
+    /// Centre minus the projected anchor.
+    residual: DVec2,
+}
+
+/// How a node reads a shape's drawing: `linear · drawing[map(i)]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Slot {
+    drawing: usize,
+    linear: DMat2,
+    map: IndexMap,
+    visibility: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum State {
+    Own(Slot),
+    /// Not in the drawing this node shows (hidden there).
+    Absent,
+    /// Nothing known (a non-symmetric shape at a mirror node).
+    Unknown,
+}
+
+/// One shape's data across all nodes.
+#[derive(Clone, Debug)]
+struct ShapeSpace {
+    drawings: Vec<Drawing>,
+    /// One per node of the space.
+    slots: Vec<Slot>,
+    anchor: Anchor,
+    samples: usize,
+}
+
+/// A shape blended at one orientation, relative to its placement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlendedShape {
+    /// Contour samples relative to the shape's centre.
+    pub offsets: Vec<DVec2>,
+    /// Image-space centre: P(o)·anchor + blended residual.
+    pub center: DVec2,
+    /// b(o)·anchor; larger is nearer the viewer.
+    pub depth: f64,
+    /// Blended visibility in [0, 1].
+    pub visibility: f64,
+}
+
+/// Key and derived views, triangulated, with every shape's drawings.
+#[derive(Clone, Debug)]
+pub struct OrientationSpace {
+    nodes: Vec<Node>,
+    triangulation: OrientationTriangulation,
+    shapes: Vec<ShapeSpace>,
+}
+
+impl OrientationSpace {
+    /// Builds the space from the key views' orientations and every shape's drawings.
+    pub fn build(views: &[Orientation], shapes: &[ShapeViews]) -> Result<Self, SpaceError> {
+        if views.is_empty() {
+            return Err(SpaceError::NoViews);
+        }
+        let keys: Vec<Orientation> = views.iter().map(|v| v.normalized()).collect();
+        for i in 0..keys.len() {
+            for j in i + 1..keys.len() {
+                if same_position(keys[i], keys[j]) {
+                    return Err(SpaceError::CoincidentViews(i, j));
+                }
+            }
+        }
+        let mut builder = Builder { nodes: Vec::new(), states: vec![Vec::new(); shapes.len()], shapes: Vec::new() };
+        for (s, shape) in shapes.iter().enumerate() {
+            builder.shapes.push(ShapeBuild::new(s, shape, &keys)?);
+        }
+        builder.add_keys(&keys, shapes);
+        if shapes.iter().any(|s| s.symmetric) {
+            builder.add_mirrors(keys.len(), shapes);
+        }
+        builder.add_reverses();
+        builder.add_pole_rows();
+        builder.fill();
+        Ok(builder.finish())
+    }
+
+    /// All nodes, seam copies included, in triangulation order.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The Delaunay triangulation of the nodes' (yaw, pitch) positions.
+    pub fn triangulation(&self) -> &OrientationTriangulation {
+        &self.triangulation
+    }
+
+    /// Number of shapes.
+    pub fn shape_count(&self) -> usize {
+        self.shapes.len()
+    }
+
+    /// The 3D anchor of shape `shape`.
+    pub fn anchor(&self, shape: usize) -> Anchor {
+        self.shapes[shape].anchor
+    }
+
+    /// Node weights at an orientation (normalised first).
+    pub fn blend_at(&self, orientation: Orientation) -> Blend {
+        let o = orientation.normalized();
+        self.triangulation.blend(DVec2::new(o.yaw, o.pitch))
+    }
+
+    /// Shape `shape` blended with `blend` and placed for `orientation`.
+    pub fn blend_shape(&self, shape: usize, blend: &Blend, orientation: Orientation) -> BlendedShape {
+        let space = &self.shapes[shape];
+        let mut offsets = vec![DVec2::ZERO; space.samples];
+        let (residual, visibility) = accumulate(space, blend.entries(), &mut offsets);
+        let basis = orientation.normalized().basis();
+        let anchor = space.anchor.position;
+        BlendedShape { offsets, center: basis.project(anchor) + residual, depth: basis.depth(anchor), visibility }
+    }
+}
+
+/// Adds Σ w · slot's drawing into `offsets`; returns the blended (residual, visibility).
+fn accumulate(space: &ShapeSpace, entries: impl Iterator<Item = (usize, f64)>, offsets: &mut [DVec2]) -> (DVec2, f64) {
+    let mut residual = DVec2::ZERO;
+    let mut visibility = 0.0;
+    for (node, weight) in entries {
+        let slot = space.slots[node];
+        let drawing = &space.drawings[slot.drawing];
+        let linear = slot.linear * weight;
+        for (i, out) in offsets.iter_mut().enumerate() {
+            *out += linear * drawing.offsets[slot.map.map(i)];
+        }
+        residual += linear * drawing.residual;
+        visibility += weight * slot.visibility;
+    }
+    (residual, visibility)
+}
+
+fn same_position(a: Orientation, b: Orientation) -> bool {
+    (a.yaw - b.yaw).abs() < SAME_NODE_TOLERANCE && (a.pitch - b.pitch).abs() < SAME_NODE_TOLERANCE
+}
+
+fn position(o: Orientation) -> DVec2 {
+    DVec2::new(o.yaw, o.pitch)
+}
+
+struct ShapeBuild {
+    drawings: Vec<Drawing>,
+    anchor: Anchor,
+    samples: usize,
+    closed: bool,
+    /// Normalised points of the reference contour (the first drawn view).
+    reference: Vec<DVec2>,
+}
+
+impl ShapeBuild {
+    fn new(index: usize, shape: &ShapeViews, keys: &[Orientation]) -> Result<Self, SpaceError> {
+        if shape.drawings.len() != keys.len() {
+            return Err(SpaceError::WrongDrawingCount(index));
+        }
+        let drawn: Vec<(usize, &KeyDrawing)> =
+            shape.drawings.iter().enumerate().filter_map(|(k, d)| d.as_ref().map(|d| (k, d))).collect();
+        let Some(&(_, first)) = drawn.first() else { return Err(SpaceError::ShapeNotDrawn(index)) };
+        let samples = first.points.len();
+        if samples == 0 || drawn.iter().any(|(_, d)| d.points.len() != samples) {
+            return Err(SpaceError::SampleCountMismatch(index));
+        }
+        let centers: Vec<DVec2> = drawn.iter().map(|(_, d)| bounding_box_center(&d.points)).collect();
+        let observations: Vec<_> = drawn.iter().zip(&centers).map(|((k, _), c)| (keys[*k].basis(), *c)).collect();
+        let anchor = solve_anchor(&observations);
+        let drawings = drawn
+            .iter()
+            .zip(&centers)
+            .map(|((k, d), c)| Drawing {
+                offsets: d.points.iter().map(|p| *p - *c).collect(),
+                residual: *c - keys[*k].basis().project(anchor.position),
+            })
+            .collect();
+        Ok(Self { drawings, anchor, samples, closed: shape.closed, reference: first.points.clone() })
+    }
+
+    /// The points a slot reads (relative to the centre).
+    fn read(&self, slot: &Slot) -> Vec<DVec2> {
+        remap(&self.drawings[slot.drawing].offsets, slot.linear, slot.map)
+    }
+
+    /// The slot seen through a horizontal mirror, re-indexed to match the reference.
+    fn mirrored(&self, slot: Slot) -> Slot {
+        let current = self.read(&slot);
+        let map = best_index_map(&current, MIRROR_X, self.closed, &self.reference, self.closed);
+        Slot { drawing: slot.drawing, linear: MIRROR_X * slot.linear, map: slot.map.after(map), visibility: slot.visibility }
+    }
+
+    /// The slot rotated by `angle` in the image plane, re-indexed to keep screen angles.
+    fn rotated(&self, slot: Slot, angle: f64) -> Slot {
+        let map = if self.closed {
+            let shift = (-angle / TAU * self.samples as f64).round() as i64;
+            slot.map.after(IndexMap::shifted(shift, self.samples))
+        } else {
+            slot.map
+        };
+        Slot { drawing: slot.drawing, linear: rotation_matrix(angle) * slot.linear, map, visibility: slot.visibility }
+    }
+}
+
+struct Builder {
+    nodes: Vec<Node>,
+    /// states[shape][node] for the base nodes.
+    states: Vec<Vec<State>>,
+    shapes: Vec<ShapeBuild>,
+}
+
+impl Builder {
+    fn find(&self, o: Orientation) -> Option<usize> {
+        self.nodes.iter().position(|n| same_position(n.orientation, o))
+    }
+
+    fn push(&mut self, orientation: Orientation, kind: NodeKind, states: impl Fn(usize, &ShapeBuild) -> State) {
+        self.nodes.push(Node { orientation, kind, seam_copy: false });
+        for (s, shape) in self.shapes.iter().enumerate() {
+            let state = states(s, shape);
+            self.states[s].push(state);
+        }
+    }
+
+    fn add_keys(&mut self, keys: &[Orientation], shapes: &[ShapeViews]) {
+        for (k, &o) in keys.iter().enumerate() {
+            self.nodes.push(Node { orientation: o, kind: NodeKind::Key(k), seam_copy: false });
+            for (s, shape) in shapes.iter().enumerate() {
+                let state = match &shape.drawings[k] {
+                    Some(drawing) => {
+                        // Drawings are stored in view order, skipping views without one.
+                        let index = shape.drawings[..k].iter().filter(|d| d.is_some()).count();
+                        let len = self.shapes[s].samples;
+                        let visibility = if drawing.hidden { 0.0 } else { 1.0 };
+                        State::Own(Slot { drawing: index, linear: DMat2::IDENTITY, map: IndexMap::identity(len), visibility })
+                    }
+                    None => State::Absent,
+                };
+                self.states[s].push(state);
+            }
+        }
+    }
+
+    fn add_mirrors(&mut self, key_count: usize, shapes: &[ShapeViews]) {
+        for k in 0..key_count {
+            let o = self.nodes[k].orientation;
+            let target = Orientation { pitch: o.pitch, yaw: wrap_angle(-o.yaw) };
+            if self.find(target).is_some() {
+                continue;
+            }
+            let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][k]).collect();
+            self.push(target, NodeKind::Mirror, |s, shape| match (shapes[s].symmetric, sources[s]) {
+                (true, State::Own(slot)) => State::Own(shape.mirrored(slot)),
+                (true, other) => other,
+                (false, _) => State::Unknown,
+            });
+        }
+    }
+
+    fn add_reverses(&mut self) {
+        for n in 0..self.nodes.len() {
+            let target = self.nodes[n].orientation.reversed();
+            if self.find(target).is_some() {
+                continue;
+            }
+            let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][n]).collect();
+            self.push(target, NodeKind::Reverse, |s, shape| match sources[s] {
+                State::Own(slot) => State::Own(shape.mirrored(slot)),
+                other => other,
+            });
+        }
+    }
+
+    fn add_pole_rows(&mut self) {
+        let steps = (360.0 / POLE_ROW_STEP_DEGREES).round() as usize;
+        for pole in [FRAC_PI_2, -FRAC_PI_2] {
+            let sources: Vec<usize> =
+                (0..self.nodes.len()).filter(|&n| (self.nodes[n].orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE).collect();
+            if sources.is_empty() {
+                continue;
+            }
+            for j in 0..steps {
+                let yaw = wrap_angle(-PI + TAU * j as f64 / steps as f64);
+                let target = Orientation { pitch: pole, yaw };
+                if self.find(target).is_some() {
+                    continue;
+                }
+                let source = *sources
+                    .iter()
+                    .min_by(|&&a, &&b| {
+                        let da = wrap_angle(yaw - self.nodes[a].orientation.yaw).abs();
+                        let db = wrap_angle(yaw - self.nodes[b].orientation.yaw).abs();
+                        da.total_cmp(&db)
+                    })
+                    .unwrap_or(&sources[0]);
+                let from = self.nodes[source].orientation.yaw;
+                let angle = pole_image_rotation(pole, from, from + wrap_angle(yaw - from));
+                let states: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][source]).collect();
+                self.push(target, NodeKind::PoleRotation, |s, shape| match states[s] {
+                    State::Own(slot) => State::Own(shape.rotated(slot, angle)),
+                    other => other,
+                });
+            }
+        }
+    }
+
+    /// Interpolates every shape where it has no drawing of its own (see step 4).
+    fn fill(&mut self) {
+        for s in 0..self.shapes.len() {
+            let own: Vec<usize> = (0..self.nodes.len()).filter(|&n| matches!(self.states[s][n], State::Own(_))).collect();
+            if own.len() == self.nodes.len() {
+                continue;
+            }
+            // Own nodes plus their seam copies.
+            let mut positions = Vec::with_capacity(own.len() * 3);
+            let mut owners = Vec::with_capacity(own.len() * 3);
+            for &n in &own {
+                for shift in [0.0, -TAU, TAU] {
+                    let o = self.nodes[n].orientation;
+                    positions.push(DVec2::new(o.yaw + shift, o.pitch));
+                    owners.push(n);
+                }
+            }
+            let triangulation = OrientationTriangulation::new(positions);
+            let shape = &self.shapes[s];
+            let slots: Vec<Slot> = (0..self.nodes.len())
+                .map(|n| match self.states[s][n] {
+                    State::Own(slot) => slot,
+                    _ => Slot { drawing: 0, linear: DMat2::IDENTITY, map: IndexMap::identity(shape.samples), visibility: 0.0 },
+                })
+                .collect();
+            let temporary = ShapeSpace { drawings: shape.drawings.clone(), slots, anchor: shape.anchor, samples: shape.samples };
+            let mut new_drawings = Vec::new();
+            for n in 0..self.nodes.len() {
+                let state = self.states[s][n];
+                if matches!(state, State::Own(_)) {
+                    continue;
+                }
+                let blend = triangulation.blend(position(self.nodes[n].orientation));
+                let mut offsets = vec![DVec2::ZERO; shape.samples];
+                let (residual, blended_visibility) =
+                    accumulate(&temporary, blend.entries().map(|(i, w)| (owners[i], w)), &mut offsets);
+                let visibility = if state == State::Absent { 0.0 } else { blended_visibility };
+                new_drawings.push((n, Drawing { offsets, residual }, visibility));
+            }
+            let shape = &mut self.shapes[s];
+            for (n, drawing, visibility) in new_drawings {
+                shape.drawings.push(drawing);
+                let slot = Slot {
+                    drawing: shape.drawings.len() - 1,
+                    linear: DMat2::IDENTITY,
+                    map: IndexMap::identity(shape.samples),
+                    visibility,
+                };
+                self.states[s][n] = State::Own(slot);
+            }
+        }
+    }
+
+    fn finish(self) -> OrientationSpace {
+        let base = self.nodes.len();
+        let mut nodes = self.nodes.clone();
+        for shift in [-TAU, TAU] {
+            for n in 0..base {
+                let mut copy = self.nodes[n];
+                copy.orientation.yaw += shift;
+                copy.seam_copy = true;
+                nodes.push(copy);
+            }
+        }
+        let shapes = self
+            .shapes
+            .into_iter()
+            .zip(self.states)
+            .map(|(shape, states)| {
+                let base_slots: Vec<Slot> = states
+                    .into_iter()
+                    .map(|state| match state {
+                        State::Own(slot) => slot,
+                        // `fill` leaves every state Own.
+                        _ => Slot { drawing: 0, linear: DMat2::IDENTITY, map: IndexMap::identity(shape.samples), visibility: 0.0 },
+                    })
+                    .collect();
+                let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
+                ShapeSpace { drawings: shape.drawings, slots, anchor: shape.anchor, samples: shape.samples }
+            })
+            .collect();
+        let triangulation = OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
+        OrientationSpace { nodes, triangulation, shapes }
+    }
+}

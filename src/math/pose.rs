@@ -1,0 +1,263 @@
+//! The model at one orientation: every shape blended, placed, and sorted back to front.
+
+use super::orientation::Orientation;
+use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
+use super::DVec2;
+
+/// One shape of a posed model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PosedShape {
+    /// Index of the shape in the model (file order).
+    pub shape: usize,
+    /// Final contour in model units, y up.
+    pub points: Vec<DVec2>,
+    /// Image-space placement of the shape's centre.
+    pub center: DVec2,
+    /// Depth of the shape's anchor; larger is nearer the viewer.
+    pub depth: f64,
+    /// Blended visibility in [0, 1]; shown when ≥ the threshold.
+    pub visibility: f64,
+}
+
+impl PosedShape {
+    /// Whether the shape is drawn at this orientation.
+    pub fn visible(&self) -> bool {
+        self.visibility >= VISIBILITY_THRESHOLD
+    }
+}
+
+/// The whole model at one orientation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelPose {
+    /// The orientation, normalised (pitch clamped, yaw in [−π, π)).
+    pub orientation: Orientation,
+    /// Every shape, in file order.
+    pub shapes: Vec<PosedShape>,
+    /// Indices of the visible shapes, back (drawn first) to front.
+    pub draw_order: Vec<usize>,
+}
+
+/// Poses every shape of `space` at `orientation`.
+pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPose {
+    let orientation = orientation.normalized();
+    let blend = space.blend_at(orientation);
+    let shapes: Vec<PosedShape> = (0..space.shape_count())
+        .map(|s| {
+            let blended = space.blend_shape(s, &blend, orientation);
+            PosedShape {
+                shape: s,
+                points: blended.offsets.iter().map(|o| *o + blended.center).collect(),
+                center: blended.center,
+                depth: blended.depth,
+                visibility: blended.visibility,
+            }
+        })
+        .collect();
+    let draw_order = back_to_front(&shapes);
+    ModelPose { orientation, shapes, draw_order }
+}
+
+/// Visible shapes sorted by increasing depth; equal depths keep file order
+/// (earlier shapes behind), as in SVG's painter's order.
+pub fn back_to_front(shapes: &[PosedShape]) -> Vec<usize> {
+    let mut order: Vec<usize> = shapes.iter().filter(|s| s.visible()).map(|s| s.shape).collect();
+    order.sort_by(|&a, &b| shapes[a].depth.total_cmp(&shapes[b].depth).then(a.cmp(&b)));
+    order
+}
+
+/// Unit outward normals of a polyline by central differences: the right
+/// normal of pᵢ₊₁ − pᵢ₋₁ (one-sided at the ends of an open polyline). For a
+/// counter-clockwise closed contour they point outward.
+pub fn polyline_normals(points: &[DVec2], closed: bool) -> Vec<DVec2> {
+    let n = points.len();
+    (0..n)
+        .map(|i| {
+            let (prev, next) = if closed {
+                (points[(i + n - 1) % n], points[(i + 1) % n])
+            } else {
+                (points[i.saturating_sub(1)], points[(i + 1).min(n - 1)])
+            };
+            let d = next - prev;
+            DVec2::new(d.y, -d.x).try_normalize().unwrap_or(DVec2::ZERO)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::orientation_space::{KeyDrawing, NodeKind, ShapeViews};
+    use crate::math::polygon::signed_area;
+    use std::f64::consts::TAU;
+
+    /// Error allowed in model units (the test models are about 2 units wide).
+    const TOLERANCE: f64 = 1e-9;
+    const N: usize = 64;
+
+    fn ellipse(a: f64, b: f64, center: DVec2) -> Vec<DVec2> {
+        (0..N)
+            .map(|i| {
+                let t = TAU * i as f64 / N as f64;
+                center + DVec2::new(a * t.cos(), b * t.sin())
+            })
+            .collect()
+    }
+
+    /// An asymmetric blob: an ellipse with a bump on its right side.
+    fn blob(center: DVec2) -> Vec<DVec2> {
+        (0..N)
+            .map(|i| {
+                let t = TAU * i as f64 / N as f64;
+                let r = 1.0 + 0.4 * (-(t * t) * 4.0).exp();
+                center + DVec2::new(r * t.cos(), 0.6 * r * t.sin())
+            })
+            .collect()
+    }
+
+    fn drawn(points: Vec<DVec2>) -> Option<KeyDrawing> {
+        Some(KeyDrawing { points, hidden: false })
+    }
+
+    fn shape(drawings: Vec<Option<KeyDrawing>>) -> ShapeViews {
+        ShapeViews { drawings, symmetric: false, closed: true }
+    }
+
+    fn max_distance(a: &[DVec2], b: &[DVec2]) -> f64 {
+        a.iter().zip(b).map(|(p, q)| p.distance(*q)).fold(0.0, f64::max)
+    }
+
+    fn three_views() -> Vec<Orientation> {
+        vec![Orientation::from_degrees(0.0, 0.0), Orientation::from_degrees(0.0, 90.0), Orientation::from_degrees(90.0, 0.0)]
+    }
+
+    #[test]
+    fn key_views_reproduce_their_drawings() {
+        let views = three_views();
+        let body = shape(vec![drawn(blob(DVec2::ZERO)), drawn(ellipse(1.5, 0.6, DVec2::new(0.2, 0.0))), drawn(ellipse(1.0, 1.5, DVec2::new(0.0, -0.2)))]);
+        let eye = shape(vec![
+            drawn(ellipse(0.1, 0.1, DVec2::new(0.5, 0.2))),
+            drawn(ellipse(0.05, 0.1, DVec2::new(-1.0, 0.25))),
+            None,
+        ]);
+        let space = OrientationSpace::build(&views, &[body.clone(), eye.clone()]).unwrap();
+        for (k, view) in views.iter().enumerate() {
+            let pose = pose_model(&space, *view);
+            for (s, input) in [&body, &eye].iter().enumerate() {
+                if let Some(d) = &input.drawings[k] {
+                    assert!(max_distance(&pose.shapes[s].points, &d.points) < TOLERANCE, "shape {s} at view {k}");
+                    assert!(pose.shapes[s].visible());
+                }
+            }
+        }
+        // The eye is absent from the top view, so hidden there, shown at front.
+        assert!(!pose_model(&space, views[2]).shapes[1].visible());
+        assert_eq!(pose_model(&space, views[0]).draw_order, vec![0, 1]);
+    }
+
+    #[test]
+    fn a_front_view_alone_turned_halfway_round_is_its_mirror() {
+        let front = blob(DVec2::new(0.3, 0.1));
+        let space = OrientationSpace::build(&[Orientation::FRONT], &[shape(vec![drawn(front.clone())])]).unwrap();
+        let back = pose_model(&space, Orientation::from_degrees(0.0, 180.0));
+        let mirrored: Vec<DVec2> = front.iter().map(|p| DVec2::new(-p.x, p.y)).collect();
+        // Same point set (it is re-indexed to stay counter-clockwise).
+        for p in &mirrored {
+            let nearest = back.shapes[0].points.iter().map(|q| q.distance(*p)).fold(f64::INFINITY, f64::min);
+            assert!(nearest < TOLERANCE, "{p} missing from the back view");
+        }
+        assert!(signed_area(&back.shapes[0].points) > 0.0);
+        // −180° is the same orientation as +180°.
+        let other = pose_model(&space, Orientation::from_degrees(0.0, -180.0));
+        assert!(max_distance(&other.shapes[0].points, &back.shapes[0].points) < TOLERANCE);
+    }
+
+    #[test]
+    fn depth_order_flips_between_front_and_back() {
+        // Two discs; the side view puts disc 1 nearer the front (image x = −z).
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
+        let disc = |x: f64, side_x: f64| {
+            shape(vec![drawn(ellipse(0.5, 0.5, DVec2::new(x, 0.0))), drawn(ellipse(0.5, 0.5, DVec2::new(side_x, 0.0)))])
+        };
+        let space = OrientationSpace::build(&views, &[disc(0.0, 0.5), disc(0.3, -0.5)]).unwrap();
+        assert_eq!(pose_model(&space, Orientation::FRONT).draw_order, vec![0, 1]);
+        assert_eq!(pose_model(&space, Orientation::from_degrees(0.0, 180.0)).draw_order, vec![1, 0]);
+        assert!((space.anchor(1).position.z - 0.5).abs() < TOLERANCE);
+    }
+
+    #[test]
+    fn interpolation_is_continuous_across_the_yaw_seam() {
+        let views = three_views();
+        let s = shape(vec![drawn(blob(DVec2::ZERO)), drawn(ellipse(1.5, 0.6, DVec2::ZERO)), drawn(ellipse(1.0, 1.5, DVec2::ZERO))]);
+        let space = OrientationSpace::build(&views, &[s]).unwrap();
+        for pitch in [-60.0, 0.0, 30.0] {
+            let a = pose_model(&space, Orientation::from_degrees(pitch, 179.999));
+            let b = pose_model(&space, Orientation::from_degrees(pitch, -179.999));
+            assert!(max_distance(&a.shapes[0].points, &b.shapes[0].points) < 1e-3, "seam at pitch {pitch}");
+        }
+    }
+
+    #[test]
+    fn derived_views_are_generated() {
+        let space = OrientationSpace::build(&three_views(), &[shape(vec![drawn(blob(DVec2::ZERO)), None, None])]).unwrap();
+        let base: Vec<_> = space.nodes().iter().filter(|n| !n.seam_copy).collect();
+        let count = |kind: NodeKind| base.iter().filter(|n| n.kind == kind).count();
+        assert_eq!(count(NodeKind::Reverse), 3, "back, other side and bottom");
+        assert_eq!(count(NodeKind::PoleRotation), 70, "35 extra yaws at each pole");
+        assert_eq!(space.nodes().len(), 3 * base.len());
+    }
+
+    #[test]
+    fn a_circle_keeps_its_size_everywhere() {
+        // A circle drawn in three views must stay that circle at any orientation:
+        // any twist in the correspondence would shrink it.
+        let views = three_views();
+        let circle = || drawn(ellipse(1.0, 1.0, DVec2::ZERO));
+        let space = OrientationSpace::build(&views, &[shape(vec![circle(), circle(), circle()])]).unwrap();
+        let reference = signed_area(&ellipse(1.0, 1.0, DVec2::ZERO));
+        for pitch in (-90..=90).step_by(15) {
+            for yaw in (-180..180).step_by(20) {
+                let pose = pose_model(&space, Orientation::from_degrees(pitch as f64, yaw as f64));
+                let area = signed_area(&pose.shapes[0].points);
+                assert!(area > 0.97 * reference, "area {area} at ({pitch}, {yaw})");
+            }
+        }
+    }
+
+    #[test]
+    fn symmetric_shapes_gain_mirrored_views() {
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
+        let side = blob(DVec2::ZERO);
+        let s = ShapeViews { drawings: vec![drawn(ellipse(0.6, 0.6, DVec2::ZERO)), drawn(side.clone())], symmetric: true, closed: true };
+        let space = OrientationSpace::build(&views, &[s]).unwrap();
+        assert!(space.nodes().iter().any(|n| n.kind == NodeKind::Mirror));
+        let pose = pose_model(&space, Orientation::from_degrees(0.0, -90.0));
+        for p in side.iter().map(|p| DVec2::new(-p.x, p.y)) {
+            let nearest = pose.shapes[0].points.iter().map(|q| q.distance(p)).fold(f64::INFINITY, f64::min);
+            assert!(nearest < TOLERANCE);
+        }
+    }
+
+    #[test]
+    fn hidden_shapes_switch_halfway_and_keep_their_own_geometry() {
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
+        let shown = shape(vec![drawn(ellipse(1.0, 1.0, DVec2::ZERO)), drawn(ellipse(1.0, 1.0, DVec2::ZERO))]);
+        let partly = shape(vec![drawn(ellipse(0.2, 0.2, DVec2::new(0.5, 0.0))), None]);
+        let space = OrientationSpace::build(&views, &[shown, partly]).unwrap();
+        assert!(pose_model(&space, Orientation::from_degrees(0.0, 40.0)).shapes[1].visible());
+        assert!(!pose_model(&space, Orientation::from_degrees(0.0, 50.0)).shapes[1].visible());
+        // At the side view it is hidden, but its geometry is its own small disc.
+        let side = pose_model(&space, Orientation::from_degrees(0.0, 90.0));
+        let area = signed_area(&side.shapes[1].points);
+        let own = signed_area(&ellipse(0.2, 0.2, DVec2::ZERO));
+        assert!((area / own - 1.0).abs() < 0.05, "area {area} vs {own}");
+    }
+
+    #[test]
+    fn normals_of_a_ccw_square_point_outward() {
+        let square = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0)];
+        let normals = polyline_normals(&square, true);
+        for (p, n) in square.iter().zip(&normals) {
+            assert!(n.dot(*p - DVec2::splat(0.5)) > 0.0);
+        }
+    }
+}
