@@ -1,2 +1,22 @@
 //! Relief: interactive shading of 2.5D models.
+//!
+//! An artist draws a few key views of an object as filled cubic-spline
+//! shapes; Relief interpolates them into a 2.5D model that turns to any
+//! pitch/yaw with a plausible depth order. See the README's architecture
+//! section for how data flows through the modules.
+
+pub mod cli;
 pub mod math;
+pub mod model;
+pub mod scene;
+
+use bevy::prelude::*;
+
+/// Everything Relief adds to a Bevy app: scenes as assets and entities, and the model systems.
+pub struct ReliefPlugin;
+
+impl Plugin for ReliefPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_plugins((scene::ScenePlugin, model::ModelPlugin));
+    }
+}

@@ -94,10 +94,24 @@ impl ContourPath {
         }
         // Drop zero-length segments (e.g. the closing line of a path that already returned).
         segments.retain(|c| !is_point(c));
-        if segments.is_empty() {
+        let contour = Self { segments, closed };
+        contour.check_degenerate()?;
+        Ok(contour)
+    }
+
+    /// Rejects a contour of zero length, or a closed one of zero area
+    /// (|A| ≤ 10⁻⁹ L², with A = Σ ∮ x dy over the segments, exact for cubics).
+    pub fn check_degenerate(&self) -> Result<(), ContourPathError> {
+        use kurbo::{ParamCurveArclen, ParamCurveArea};
+        let length: f64 = self.segments.iter().map(|c| c.arclen(1e-9)).sum();
+        if self.segments.is_empty() || !(length > 0.0) {
             return Err(ContourPathError::ZeroLength);
         }
-        Ok(Self { segments, closed })
+        let area: f64 = self.segments.iter().map(|c| c.signed_area()).sum();
+        if self.closed && area.abs() <= 1e-9 * length * length {
+            return Err(ContourPathError::ZeroArea);
+        }
+        Ok(())
     }
 
     /// The path as SVG path data (cubic commands), for saving.
@@ -185,6 +199,7 @@ mod tests {
             ("M 0 0 L 1 0 Z M 2 2 L 3 3 Z", true, ContourPathError::SeveralSubpaths(2)),
             ("M 0 0 L 1 0 L 0 1 Z", false, ContourPathError::ClosedButShapeIsOpen),
             ("M 0 0 L 1e999 0 L 0 1 Z", true, ContourPathError::NotFinite),
+            ("M 0 0 L 1 1 L 2 2 Z", true, ContourPathError::ZeroArea),
             ("M 0 0 X 1 1", true, ContourPathError::Syntax("unknown command 'X'".into())),
         ];
         for (data, closed, expected) in cases {

@@ -343,7 +343,12 @@ mod tests {
 
     #[test]
     fn collinear_closed_contour_is_degenerate() {
-        let path = ContourPath::parse_svg("M 0 0 L 1 1 L 2 2 Z", true).unwrap();
+        // Built directly: parsing would already reject it.
+        let line = |a: (f64, f64), b: (f64, f64)| kurbo::PathSeg::Line(kurbo::Line::new(a, b)).to_cubic();
+        let path = ContourPath {
+            segments: vec![line((0.0, 0.0), (1.0, 1.0)), line((1.0, 1.0), (2.0, 2.0)), line((2.0, 2.0), (0.0, 0.0))],
+            closed: true,
+        };
         assert_eq!(sample_contour(&path, 50), Err(ContourPathError::ZeroArea));
     }
 

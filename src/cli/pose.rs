@@ -1,0 +1,81 @@
+//! `relief pose SCENE --pitch P --yaw Y [--json]`.
+
+use crate::math::orientation::Orientation;
+use crate::model::Model;
+use crate::scene::load_scene_file;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct PoseArgs {
+    /// The scene file (*.scene.ron).
+    scene: PathBuf,
+    /// Pitch in degrees, in [-90, 90]; positive looks from above.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pitch: f64,
+    /// Yaw in degrees; 0 is the front, 90 looks from +x.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    yaw: f64,
+    /// Print one JSON object instead of a table:
+    /// {"pitch":P,"yaw":Y,"shapes":[{"name","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: &PoseArgs) -> ExitCode {
+    if !args.pitch.is_finite() || !(-90.0..=90.0).contains(&args.pitch) {
+        eprintln!("relief pose: --pitch {} is outside [-90, 90]", args.pitch);
+        return ExitCode::from(2);
+    }
+    if !args.yaw.is_finite() {
+        eprintln!("relief pose: --yaw {} is not a finite number", args.yaw);
+        return ExitCode::from(2);
+    }
+    let model = match load_scene_file(&args.scene).and_then(|loaded| Model::build(&loaded)) {
+        Ok(model) => model,
+        Err(errors) => return super::report_scene_errors(&errors),
+    };
+    let pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
+    let hidden: Vec<&str> =
+        pose.shapes.iter().filter(|s| !s.visible()).map(|s| model.names[s.shape].as_str()).collect();
+    if args.json {
+        let shapes: Vec<serde_json::Value> = pose
+            .draw_order
+            .iter()
+            .map(|&s| {
+                let shape = &pose.shapes[s];
+                serde_json::json!({
+                    "name": model.names[s],
+                    "depth": shape.depth,
+                    "center": [shape.center.x, shape.center.y],
+                    "points": shape.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        let out = serde_json::json!({ "pitch": args.pitch, "yaw": args.yaw, "shapes": shapes, "hidden": hidden });
+        println!("{out}");
+    } else {
+        println!(
+            "pitch {}°, yaw {}°: {} shapes drawn back to front{}",
+            args.pitch,
+            args.yaw,
+            pose.draw_order.len(),
+            if hidden.is_empty() { String::new() } else { format!(" ({} hidden: {})", hidden.len(), hidden.join(", ")) }
+        );
+        let width = pose.draw_order.iter().map(|&s| model.names[s].len()).max().unwrap_or(4);
+        for (rank, &s) in pose.draw_order.iter().enumerate() {
+            let shape = &pose.shapes[s];
+            println!(
+                "{:>3}. {:<width$}  depth {:>8.4}  center ({:>8.4}, {:>8.4})  {} points",
+                rank + 1,
+                model.names[s],
+                shape.depth,
+                shape.center.x,
+                shape.center.y,
+                shape.points.len(),
+            );
+        }
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,129 @@
+//! The model's entities and what they carry.
+//!
+//! A scene spawns one root entity ([`crate::scene::ReliefScene`]) whose
+//! children are its [`KeyView`]s, [`ShadingMaterial`]s and [`Shape`]s; each
+//! shape's children are its [`ShapeContour`]s (one per view it is drawn in)
+//! and its [`ShadingConstraint`]s. Components below the line "computed" are
+//! written by the model systems, never by hand.
+
+use crate::math::contour_path::ContourPath;
+use crate::math::contour_sampling::SampledContour;
+use crate::math::orientation::Orientation;
+use crate::math::orientation_space::OrientationSpace;
+use crate::math::DVec2;
+use crate::scene::color::Color;
+use crate::scene::format::{ConstraintKind, Effect};
+use bevy::prelude::*;
+
+/// A key view: the artist drew the model as seen from this orientation.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct KeyView {
+    /// Position in the scene's view list; contours refer to views by it.
+    pub index: usize,
+    /// The orientation, radians.
+    pub orientation: Orientation,
+}
+
+/// A material that shapes are filled with.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct ShadingMaterial {
+    /// The base colour.
+    pub base_color: Color,
+    /// The shading effect.
+    pub effect: Effect,
+}
+
+/// One shape of the model.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Shape {
+    /// Position in the scene's shape list (the tie-break of the depth order).
+    pub index: usize,
+    /// Filled region (true) or open stroke.
+    pub closed: bool,
+    /// Left/right symmetric (gains mirrored views).
+    pub symmetric: bool,
+    /// Samples per contour.
+    pub samples: usize,
+}
+
+/// The material entity a shape is filled with.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct ShapeMaterial(pub Entity);
+
+/// An outline stroke around a shape.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct Outline {
+    /// Width in pixels.
+    pub width: f32,
+    /// Stroke colour.
+    pub color: Color,
+}
+
+/// A shape's contour in one key view (a child of the shape).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct ShapeContour {
+    /// Index of the key view it is drawn in.
+    pub view: usize,
+    /// The drawn cubic Bézier path.
+    pub path: ContourPath,
+    /// Drawn but not shown in that view.
+    pub hidden: bool,
+}
+
+/// A shading-constraint curve inside a shape (a child of the shape).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct ShadingConstraint {
+    /// Index of the key view it is drawn in.
+    pub view: usize,
+    /// Ridge, valley, bump or dent.
+    pub kind: ConstraintKind,
+    /// The curve.
+    pub path: ContourPath,
+    /// Strength of the effect.
+    pub strength: f64,
+}
+
+/// The orientation the model is shown at (on the scene root). Default: front.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct ModelOrientation(pub Orientation);
+
+impl Default for ModelOrientation {
+    fn default() -> Self {
+        Self(Orientation::FRONT)
+    }
+}
+
+// ---- computed ----
+
+/// A shape's contours sampled and in correspondence, one slot per key view.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct SampledContours(pub Vec<Option<SampledContour>>);
+
+/// The orientation space of a scene (on the scene root), with the shape
+/// entities in the order the space indexes them.
+#[derive(Component, Clone, Debug)]
+pub struct ModelSpace {
+    /// Key and derived views, triangulated.
+    pub space: OrientationSpace,
+    /// Shape entity of each space shape index.
+    pub shapes: Vec<Entity>,
+}
+
+/// A shape at the current orientation.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct ShapePose {
+    /// The final contour, model units, y up.
+    pub points: Vec<DVec2>,
+    /// Unit outward normals of `points`.
+    pub normals: Vec<DVec2>,
+    /// Image-space centre.
+    pub center: DVec2,
+    /// Depth of the anchor; larger is nearer.
+    pub depth: f64,
+    /// Shown at this orientation.
+    pub visible: bool,
+}
+
+/// The visible shapes of a scene, back (drawn first) to front (on the scene root).
+#[derive(Component, Clone, Debug, Default, PartialEq)]
+pub struct DrawOrder(pub Vec<Entity>);

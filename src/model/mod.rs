@@ -1,0 +1,30 @@
+//! The 2.5D model in the ECS: components, and the systems that run the pure
+//! stages of [`crate::math`] when their inputs change.
+
+pub mod build;
+pub mod components;
+pub mod systems;
+
+pub use build::Model;
+pub use components::*;
+pub use systems::{ModelRoot, ModelSystems};
+
+use bevy::prelude::*;
+
+/// Samples contours, builds orientation spaces and poses shapes.
+pub struct ModelPlugin;
+
+impl Plugin for ModelPlugin {
+    fn build(&self, app: &mut App) {
+        app.configure_sets(Update, (ModelSystems::Sample, ModelSystems::BuildSpace, ModelSystems::Pose).chain())
+            .add_systems(
+                Update,
+                (
+                    // The chain's sync points apply each stage's commands before the next reads them.
+                    systems::sample_changed_shapes.in_set(ModelSystems::Sample),
+                    systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
+                    systems::pose_shapes.in_set(ModelSystems::Pose),
+                ),
+            );
+    }
+}

@@ -1,0 +1,146 @@
+//! Thin systems around the pure stages; each reruns only when its inputs changed.
+
+use super::build::{sample_shape, shape_views};
+use super::components::*;
+use crate::math::orientation::Orientation;
+use crate::math::orientation_space::OrientationSpace;
+use crate::math::pose::{pose_model, polyline_normals};
+use bevy::prelude::*;
+
+/// Marks the root entity of one model; its children are the model's views,
+/// materials and shapes.
+#[derive(Component, Clone, Copy, Debug, Default)]
+#[require(ModelOrientation, DrawOrder)]
+pub struct ModelRoot;
+
+/// The model's systems, in the order they run in `Update`.
+#[derive(SystemSet, Debug, Clone, PartialEq, Eq, Hash)]
+pub enum ModelSystems {
+    /// Samples and corresponds the contours of shapes whose contours changed.
+    Sample,
+    /// Rebuilds a model's orientation space when its views or samples changed.
+    BuildSpace,
+    /// Poses every shape when the orientation or the space changed.
+    Pose,
+}
+
+/// Samples the shapes whose [`ShapeContour`]s were added or changed.
+pub fn sample_changed_shapes(
+    mut commands: Commands,
+    changed: Query<&ChildOf, Changed<ShapeContour>>,
+    shapes: Query<(&Shape, Option<&Name>, &Children, &ChildOf)>,
+    contours: Query<&ShapeContour>,
+    roots: Query<&Children, With<ModelRoot>>,
+    views: Query<&KeyView>,
+) {
+    let mut dirty: Vec<Entity> = changed.iter().map(ChildOf::parent).collect();
+    dirty.sort_unstable();
+    dirty.dedup();
+    for entity in dirty {
+        let Ok((shape, name, children, parent)) = shapes.get(entity) else { continue };
+        let view_count = roots.get(parent.parent()).map_or(0, |c| c.into_iter().filter(|e| views.contains(**e)).count());
+        let mut paths = vec![None; view_count];
+        for &child in children {
+            if let Ok(contour) = contours.get(child) {
+                if let Some(slot) = paths.get_mut(contour.view) {
+                    *slot = Some(&contour.path);
+                }
+            }
+        }
+        match sample_shape(&paths, shape.samples) {
+            Ok(sampled) => {
+                commands.entity(entity).insert(SampledContours(sampled));
+            }
+            Err((view, e)) => {
+                let name = name.map_or("?", |n| n.as_str());
+                error!("shape {name:?}, view {view}: {e}; the shape is left out of the model");
+                commands.entity(entity).remove::<SampledContours>();
+            }
+        }
+    }
+}
+
+/// Rebuilds the [`ModelSpace`] of every root whose views or shape samples changed.
+pub fn rebuild_orientation_spaces(
+    mut commands: Commands,
+    roots: Query<(Entity, &Children, Option<&Name>), With<ModelRoot>>,
+    views: Query<Ref<KeyView>>,
+    shapes: Query<(Entity, &Shape, Ref<SampledContours>, &Children)>,
+    contours: Query<&ShapeContour>,
+    mut removed_samples: RemovedComponents<SampledContours>,
+) {
+    let removed: Vec<Entity> = removed_samples.read().collect();
+    for (root, children, name) in &roots {
+        let mut key_views: Vec<&KeyView> = Vec::new();
+        let mut members = Vec::new();
+        let mut changed = false;
+        for &child in children {
+            if let Ok(view) = views.get(child) {
+                changed |= view.is_changed();
+                key_views.push(view.into_inner());
+            }
+            if let Ok(shape) = shapes.get(child) {
+                changed |= shape.2.is_changed();
+                members.push(shape);
+            }
+            changed |= removed.contains(&child);
+        }
+        if !changed {
+            continue;
+        }
+        key_views.sort_by_key(|v| v.index);
+        members.sort_by_key(|(_, shape, _, _)| shape.index);
+        let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
+        let inputs: Vec<_> = members
+            .iter()
+            .map(|(_, shape, sampled, shape_children)| {
+                let mut hidden = vec![false; orientations.len()];
+                for &c in *shape_children {
+                    if let Ok(contour) = contours.get(c) {
+                        if let Some(h) = hidden.get_mut(contour.view) {
+                            *h = contour.hidden;
+                        }
+                    }
+                }
+                shape_views(&sampled.0, &hidden, shape.symmetric, shape.closed)
+            })
+            .collect();
+        match OrientationSpace::build(&orientations, &inputs) {
+            Ok(space) => {
+                let shapes = members.iter().map(|m| m.0).collect();
+                commands.entity(root).insert(ModelSpace { space, shapes });
+            }
+            Err(e) => {
+                let name = name.map_or("model", |n| n.as_str());
+                error!("{name}: cannot build the orientation space: {e}");
+                commands.entity(root).remove::<ModelSpace>();
+            }
+        }
+    }
+}
+
+/// Poses the shapes of every root whose orientation or space changed.
+pub fn pose_shapes(
+    mut commands: Commands,
+    mut roots: Query<(Ref<ModelOrientation>, Ref<ModelSpace>, &mut DrawOrder), With<ModelRoot>>,
+    shapes: Query<&Shape>,
+) {
+    for (orientation, model, mut draw_order) in &mut roots {
+        if !orientation.is_changed() && !model.is_changed() {
+            continue;
+        }
+        let pose = pose_model(&model.space, orientation.0);
+        for posed in &pose.shapes {
+            let entity = model.shapes[posed.shape];
+            let closed = shapes.get(entity).is_ok_and(|s| s.closed);
+            commands.entity(entity).insert(ShapePose {
+                normals: polyline_normals(&posed.points, closed),
+                points: posed.points.clone(),
+                center: posed.center,
+                depth: posed.depth,
+                visible: posed.visible(),
+            });
+        }
+        draw_order.0 = pose.draw_order.iter().map(|&s| model.shapes[s]).collect();
+    }
+}

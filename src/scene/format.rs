@@ -1,0 +1,264 @@
+//! The scene file format, version 1 (`*.scene.ron`), as typed values.
+//!
+//! Documented for users in `docs/scene-format.md`. Angles are degrees;
+//! drawings are SVG path data in model units, y up. Optional fields have the
+//! defaults stated on each; the saver omits fields that hold their default.
+
+use super::color::Color;
+use super::ordered_map::OrderedMap;
+use serde::{Deserialize, Serialize};
+
+/// The format version this build reads and writes.
+pub const SCENE_FORMAT_VERSION: u32 = 1;
+
+/// Samples per contour when a scene does not say (the paper's choice).
+pub const DEFAULT_SAMPLES: usize = 500;
+
+/// A whole scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDef {
+    /// Format version; must be [`SCENE_FORMAT_VERSION`].
+    pub version: u32,
+    /// Display name of the model. Default: empty.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub name: String,
+    /// Samples per contour for every shape that does not set its own. Default: 500.
+    #[serde(default = "default_samples", skip_serializing_if = "is_default_samples")]
+    pub samples: usize,
+    /// The key views, at least one.
+    pub views: Vec<ViewDef>,
+    /// Named materials that shapes refer to.
+    #[serde(default)]
+    pub materials: Vec<MaterialDef>,
+    /// The shapes, in painter's order for equal depths (earlier is behind).
+    #[serde(default)]
+    pub shapes: Vec<ShapeDef>,
+    /// The light. Default: see [`LightDef`].
+    #[serde(default)]
+    pub light: LightDef,
+    /// Animation keys. Default: none.
+    #[serde(default, skip_serializing_if = "TimelineDef::is_empty")]
+    pub timeline: TimelineDef,
+}
+
+/// A key view: a drawing of the model seen from one orientation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViewDef {
+    /// Unique name, used by shapes' `contours`.
+    pub name: String,
+    /// Degrees in [−90, 90]; positive looks from above.
+    pub pitch: f64,
+    /// Degrees; 0 is the front, 90 looks from +x. Any value (wrapped to [−180, 180)).
+    pub yaw: f64,
+}
+
+/// A material: how the inside of a shape is shaded.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialDef {
+    /// Unique name, used by shapes' `material`.
+    pub name: String,
+    /// The base colour every effect starts from.
+    pub base_color: Color,
+    /// The shading effect. Default: `Solid`.
+    #[serde(default, skip_serializing_if = "Effect::is_solid")]
+    pub effect: Effect,
+}
+
+/// The shading effect of a material. Version 1 has flat colour only; the
+/// shading effects of the paper join this enum as new variants.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Effect {
+    /// Flat fill with the base colour.
+    #[default]
+    Solid,
+}
+
+impl Effect {
+    fn is_solid(&self) -> bool {
+        *self == Effect::Solid
+    }
+}
+
+/// One shape of the model: a filled region (or an open stroke) drawn in some views.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShapeDef {
+    /// Unique name.
+    pub name: String,
+    /// Name of one of the scene's materials.
+    pub material: String,
+    /// A closed, filled region (true) or an open stroke (false). Default: true.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub closed: bool,
+    /// Left/right symmetric: its drawing at yaw −ψ is the mirror of yaw ψ. Default: false.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub symmetric: bool,
+    /// Samples per contour, overriding the scene's. Default: the scene's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub samples: Option<usize>,
+    /// Outline stroke. Default: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outline: Option<OutlineDef>,
+    /// View name → SVG path data of the contour in that view (one subpath).
+    /// A view not listed does not show the shape.
+    pub contours: OrderedMap<String>,
+    /// Views whose contour is kept for interpolation but not shown. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub hidden: Vec<String>,
+    /// Shading-constraint curves inside the shape. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub constraints: Vec<ConstraintDef>,
+}
+
+/// An outline stroke around a shape.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutlineDef {
+    /// Width in pixels, > 0.
+    pub width: f64,
+    /// Stroke colour.
+    pub color: Color,
+}
+
+/// A curve inside a shape that adds its own normals to the normal field (paper Fig. 9).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintDef {
+    /// The view the curve is drawn in.
+    pub view: String,
+    /// What the curve does to the relief.
+    pub kind: ConstraintKind,
+    /// SVG path data, in the same units as the contours.
+    pub path: String,
+    /// How strongly it bends the normals; finite. Default: 1.
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub strength: f64,
+}
+
+/// The kinds of shading constraints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ConstraintKind {
+    /// A raised crest along an open curve.
+    Ridge,
+    /// A crease along an open curve.
+    Valley,
+    /// A closed curve whose inside bulges out.
+    Bump,
+    /// A closed curve whose inside sinks in.
+    Dent,
+}
+
+/// A directional light.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightDef {
+    /// Direction towards the light in model space (x right, y up, z towards
+    /// the front view's camera); need not be unit length, must not be zero.
+    /// Default: (−0.4, 0.6, 1.0), from the upper left and in front.
+    pub direction: (f64, f64, f64),
+    /// Intensity, ≥ 0. Default: 1.
+    #[serde(default = "one")]
+    pub intensity: f64,
+}
+
+impl Default for LightDef {
+    fn default() -> Self {
+        Self { direction: (-0.4, 0.6, 1.0), intensity: 1.0 }
+    }
+}
+
+/// Keys of the model's orientation over time.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimelineDef {
+    /// Frames per second, > 0. Default: 24.
+    #[serde(default = "default_fps")]
+    pub fps: f64,
+    /// Length in seconds, ≥ 0. Default: 0.
+    #[serde(default)]
+    pub duration: f64,
+    /// Pitch keys, degrees, in increasing time.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pitch: Vec<KeyDef>,
+    /// Yaw keys, degrees, unwrapped (0 → 360 is one full turn), in increasing time.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub yaw: Vec<KeyDef>,
+}
+
+impl Default for TimelineDef {
+    fn default() -> Self {
+        Self { fps: default_fps(), duration: 0.0, pitch: Vec::new(), yaw: Vec::new() }
+    }
+}
+
+impl TimelineDef {
+    fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+/// One key of a timeline track.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KeyDef {
+    /// Seconds from the start.
+    pub time: f64,
+    /// The value at that time.
+    pub value: f64,
+    /// How the value moves on to the next key. Default: `Linear`.
+    #[serde(default, skip_serializing_if = "Interpolation::is_linear")]
+    pub interpolation: Interpolation,
+}
+
+/// Interpolation from a key to the next.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interpolation {
+    /// Straight line.
+    #[default]
+    Linear,
+    /// Smooth curve through the keys.
+    Smooth,
+    /// Hold the value until the next key.
+    Step,
+}
+
+impl Interpolation {
+    fn is_linear(&self) -> bool {
+        *self == Interpolation::Linear
+    }
+}
+
+impl ShapeDef {
+    /// The number of samples per contour for this shape in `scene`.
+    pub fn sample_count(&self, scene: &SceneDef) -> usize {
+        self.samples.unwrap_or(scene.samples)
+    }
+}
+
+fn default_samples() -> usize {
+    DEFAULT_SAMPLES
+}
+fn is_default_samples(n: &usize) -> bool {
+    *n == DEFAULT_SAMPLES
+}
+fn default_fps() -> f64 {
+    24.0
+}
+fn yes() -> bool {
+    true
+}
+fn is_true(b: &bool) -> bool {
+    *b
+}
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+fn one() -> f64 {
+    1.0
+}
+fn is_one(x: &f64) -> bool {
+    *x == 1.0
+}

@@ -1,0 +1,18 @@
+//! Scene files: the versioned RON format, its validation, the Bevy asset
+//! loader, the atomic saver, and spawning a scene as entities.
+
+pub mod color;
+pub mod diagnostic;
+pub mod file;
+pub mod format;
+pub mod loader;
+pub mod ordered_map;
+pub mod source_map;
+pub mod spawn;
+pub mod validate;
+
+pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
+pub use file::{LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron};
+pub use format::SceneDef;
+pub use loader::{SceneAsset, SceneAssetLoader};
+pub use spawn::{ReliefScene, ScenePlugin};

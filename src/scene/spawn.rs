@@ -1,0 +1,119 @@
+//! Spawning a loaded scene as entities, and respawning it when the asset changes.
+//!
+//! A [`ReliefScene`] entity holding a handle becomes the model's root: when the
+//! asset finishes loading (or is modified, e.g. hot-reloaded), the root's
+//! children are despawned and the views, materials and shapes spawned again,
+//! so a reload never leaks entities.
+
+use super::format::{LightDef, TimelineDef};
+use super::loader::{SceneAsset, SceneAssetLoader};
+use crate::math::orientation::Orientation;
+use crate::model::{KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour, ShapeMaterial};
+use bevy::prelude::*;
+
+/// The root of a model spawned from a scene asset.
+#[derive(Component, Clone, Debug)]
+#[require(ModelRoot)]
+pub struct ReliefScene(pub Handle<SceneAsset>);
+
+/// The scene's light (on the root).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct SceneLight(pub LightDef);
+
+/// The scene's animation keys (on the root).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct SceneTimeline(pub TimelineDef);
+
+/// Registers the scene asset and spawns scenes as entities.
+pub struct ScenePlugin;
+
+impl Plugin for ScenePlugin {
+    fn build(&self, app: &mut App) {
+        app.init_asset::<SceneAsset>()
+            .init_asset_loader::<SceneAssetLoader>()
+            .add_systems(PreUpdate, spawn_loaded_scenes);
+    }
+}
+
+/// Respawns the children of every [`ReliefScene`] whose asset was loaded or
+/// modified, and spawns newly added roots whose asset is already there.
+pub fn spawn_loaded_scenes(
+    mut commands: Commands,
+    mut events: MessageReader<AssetEvent<SceneAsset>>,
+    roots: Query<(Entity, Ref<ReliefScene>)>,
+    assets: Res<Assets<SceneAsset>>,
+) {
+    let updated: Vec<AssetId<SceneAsset>> = events
+        .read()
+        .filter_map(|e| match e {
+            AssetEvent::LoadedWithDependencies { id } | AssetEvent::Modified { id } => Some(*id),
+            _ => None,
+        })
+        .collect();
+    for (root, scene) in &roots {
+        let id = scene.0.id();
+        if !(updated.contains(&id) || scene.is_added()) {
+            continue;
+        }
+        let Some(asset) = assets.get(id) else { continue };
+        commands.entity(root).despawn_related::<Children>();
+        spawn_scene_children(&mut commands, root, asset);
+    }
+}
+
+/// Spawns the views, materials and shapes of `asset` as children of `root`.
+pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &SceneAsset) {
+    let def = &asset.scene.def;
+    let parsed = &asset.scene.parsed;
+    let name = if def.name.is_empty() { asset.scene.file.clone() } else { def.name.clone() };
+    commands.entity(root).insert((Name::new(name), SceneLight(def.light.clone()), SceneTimeline(def.timeline.clone())));
+    for (index, view) in def.views.iter().enumerate() {
+        commands.spawn((
+            Name::new(view.name.clone()),
+            KeyView { index, orientation: Orientation::from_degrees(view.pitch, view.yaw) },
+            ChildOf(root),
+        ));
+    }
+    let materials: Vec<Entity> = def
+        .materials
+        .iter()
+        .map(|m| {
+            commands
+                .spawn((Name::new(m.name.clone()), ShadingMaterial { base_color: m.base_color, effect: m.effect }, ChildOf(root)))
+                .id()
+        })
+        .collect();
+    for (index, (shape, parsed)) in def.shapes.iter().zip(&parsed.shapes).enumerate() {
+        let mut entity = commands.spawn((
+            Name::new(shape.name.clone()),
+            Shape { index, closed: shape.closed, symmetric: shape.symmetric, samples: parsed.samples },
+            ChildOf(root),
+        ));
+        if let Some(&material) = materials.get(parsed.material) {
+            entity.insert(ShapeMaterial(material));
+        }
+        if let Some(outline) = &shape.outline {
+            entity.insert(Outline { width: outline.width as f32, color: outline.color });
+        }
+        let shape_entity = entity.id();
+        for (view, contour) in parsed.contours.iter().enumerate() {
+            if let Some(contour) = contour {
+                commands.spawn((
+                    ShapeContour { view, path: contour.path.clone(), hidden: contour.hidden },
+                    ChildOf(shape_entity),
+                ));
+            }
+        }
+        for constraint in &parsed.constraints {
+            commands.spawn((
+                ShadingConstraint {
+                    view: constraint.view,
+                    kind: constraint.kind,
+                    path: constraint.path.clone(),
+                    strength: constraint.strength,
+                },
+                ChildOf(shape_entity),
+            ));
+        }
+    }
+}
