@@ -28,7 +28,12 @@ pub fn run(args: &CheckArgs) -> ExitCode {
         (Some(lo), Some(hi)) => format!("{lo}–{hi} samples per contour"),
         _ => format!("{} samples per contour", def.samples),
     };
-    let contours: usize = loaded.parsed.shapes.iter().map(|s| s.contours.iter().flatten().count()).sum();
+    let contours: usize = loaded
+        .parsed
+        .shapes
+        .iter()
+        .map(|s| s.contours.iter().flatten().count())
+        .sum();
     let nodes = model.space.nodes().iter().filter(|n| !n.seam_copy).count();
     println!(
         "{}: ok: {} views, {} shapes, {samples} ({contours} contours, {} materials, {nodes} orientation nodes with derived views)",

@@ -37,8 +37,12 @@ pub fn run(args: &PoseArgs) -> ExitCode {
         Err(errors) => return super::report_scene_errors(&errors),
     };
     let pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
-    let hidden: Vec<&str> =
-        pose.shapes.iter().filter(|s| !s.visible()).map(|s| model.names[s.shape].as_str()).collect();
+    let hidden: Vec<&str> = pose
+        .shapes
+        .iter()
+        .filter(|s| !s.visible())
+        .map(|s| model.names[s.shape].as_str())
+        .collect();
     if args.json {
         let shapes: Vec<serde_json::Value> = pose
             .draw_order
@@ -61,9 +65,18 @@ pub fn run(args: &PoseArgs) -> ExitCode {
             args.pitch,
             args.yaw,
             pose.draw_order.len(),
-            if hidden.is_empty() { String::new() } else { format!(" ({} hidden: {})", hidden.len(), hidden.join(", ")) }
+            if hidden.is_empty() {
+                String::new()
+            } else {
+                format!(" ({} hidden: {})", hidden.len(), hidden.join(", "))
+            }
         );
-        let width = pose.draw_order.iter().map(|&s| model.names[s].len()).max().unwrap_or(4);
+        let width = pose
+            .draw_order
+            .iter()
+            .map(|&s| model.names[s].len())
+            .max()
+            .unwrap_or(4);
         for (rank, &s) in pose.draw_order.iter().enumerate() {
             let shape = &pose.shapes[s];
             println!(

@@ -51,13 +51,22 @@ pub fn solve_anchor(observations: &[(ViewBasis, DVec2)]) -> Anchor {
         normal += projector;
         rhs += basis.right * center.x + basis.up * center.y;
     }
-    let depth_seen = observations
-        .iter()
-        .any(|(a, _)| observations.iter().any(|(b, _)| a.back.cross(b.back).length() > PARALLEL_TOLERANCE));
+    let depth_seen = observations.iter().any(|(a, _)| {
+        observations
+            .iter()
+            .any(|(b, _)| a.back.cross(b.back).length() > PARALLEL_TOLERANCE)
+    });
     let epsilon = REGULARISATION * observations.len().max(1) as f64;
     let regularised = normal + DMat3::IDENTITY * epsilon;
-    let position = if regularised.determinant().abs() > 0.0 { regularised.inverse() * rhs } else { DVec3::ZERO };
-    Anchor { position, depth_seen }
+    let position = if regularised.determinant().abs() > 0.0 {
+        regularised.inverse() * rhs
+    } else {
+        DVec3::ZERO
+    };
+    Anchor {
+        position,
+        depth_seen,
+    }
 }
 
 #[cfg(test)]
@@ -84,7 +93,11 @@ mod tests {
         for views in cases {
             let obs: Vec<_> = views.iter().map(|&(p, y)| observe(point, p, y)).collect();
             let anchor = solve_anchor(&obs);
-            assert!((anchor.position - point).length() < TOLERANCE, "{views:?}: {:?}", anchor.position);
+            assert!(
+                (anchor.position - point).length() < TOLERANCE,
+                "{views:?}: {:?}",
+                anchor.position
+            );
             assert!(anchor.depth_seen);
         }
     }
@@ -97,13 +110,20 @@ mod tests {
         // Side view: screen right is −z, so image x = −z.
         let side = (side_basis, DVec2::new(-2.0, 3.0));
         let anchor = solve_anchor(&[front, side]);
-        assert!((anchor.position - DVec3::new(0.5, 2.0, 2.0)).length() < TOLERANCE, "{:?}", anchor.position);
+        assert!(
+            (anchor.position - DVec3::new(0.5, 2.0, 2.0)).length() < TOLERANCE,
+            "{:?}",
+            anchor.position
+        );
     }
 
     #[test]
     fn a_front_view_alone_puts_the_anchor_on_the_mid_plane() {
         let front = (Orientation::FRONT.basis(), DVec2::new(0.7, -0.2));
-        let back = (Orientation::from_degrees(0.0, 180.0).basis(), DVec2::new(-0.7, -0.2));
+        let back = (
+            Orientation::from_degrees(0.0, 180.0).basis(),
+            DVec2::new(-0.7, -0.2),
+        );
         for obs in [vec![front], vec![front, back]] {
             let anchor = solve_anchor(&obs);
             assert!((anchor.position - DVec3::new(0.7, -0.2, 0.0)).length() < TOLERANCE);

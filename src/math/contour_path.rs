@@ -45,7 +45,10 @@ impl fmt::Display for ContourPathError {
             ),
             Self::NotFinite => write!(f, "the path data has a coordinate that is NaN or infinite"),
             Self::ClosedButShapeIsOpen => {
-                write!(f, "the path closes with Z but the shape is open (closed: false)")
+                write!(
+                    f,
+                    "the path closes with Z but the shape is open (closed: false)"
+                )
             }
             Self::ZeroLength => write!(f, "degenerate contour: its length is zero"),
             Self::ZeroArea => write!(f, "degenerate contour: it is closed but encloses no area"),
@@ -60,14 +63,18 @@ impl ContourPath {
     /// (`closed = true`) is closed with a straight segment when the data does
     /// not return to its start; an open shape must not end with `Z`.
     pub fn parse_svg(data: &str, closed: bool) -> Result<Self, ContourPathError> {
-        let path = BezPath::from_svg(data).map_err(|e| ContourPathError::Syntax(describe_svg_error(&e)))?;
+        let path = BezPath::from_svg(data)
+            .map_err(|e| ContourPathError::Syntax(describe_svg_error(&e)))?;
         Self::from_bez_path(&path, closed)
     }
 
     /// Builds the contour from a parsed kurbo path (see [`Self::parse_svg`]).
     pub fn from_bez_path(path: &BezPath, closed: bool) -> Result<Self, ContourPathError> {
         let elements = path.elements();
-        let subpaths = elements.iter().filter(|e| matches!(e, PathEl::MoveTo(_))).count();
+        let subpaths = elements
+            .iter()
+            .filter(|e| matches!(e, PathEl::MoveTo(_)))
+            .count();
         if subpaths > 1 {
             // A trailing lone MoveTo (e.g. "M … Z M 0 0") is still a second subpath.
             return Err(ContourPathError::SeveralSubpaths(subpaths));
@@ -77,7 +84,11 @@ impl ContourPath {
             return Err(ContourPathError::ClosedButShapeIsOpen);
         }
         let mut segments: Vec<CubicBez> = path.segments().map(|s| s.to_cubic()).collect();
-        let all_finite = elements.iter().all(|e| element_points(e).iter().all(|p| p.x.is_finite() && p.y.is_finite()));
+        let all_finite = elements.iter().all(|e| {
+            element_points(e)
+                .iter()
+                .all(|p| p.x.is_finite() && p.y.is_finite())
+        });
         if !all_finite {
             return Err(ContourPathError::NotFinite);
         }
@@ -104,7 +115,7 @@ impl ContourPath {
     pub fn check_degenerate(&self) -> Result<(), ContourPathError> {
         use kurbo::{ParamCurveArclen, ParamCurveArea};
         let length: f64 = self.segments.iter().map(|c| c.arclen(1e-9)).sum();
-        if self.segments.is_empty() || !(length > 0.0) {
+        if self.segments.is_empty() || length.is_nan() || length <= 0.0 {
             return Err(ContourPathError::ZeroLength);
         }
         let area: f64 = self.segments.iter().map(|c| c.signed_area()).sum();
@@ -165,9 +176,13 @@ fn element_points(e: &PathEl) -> Vec<Point> {
 fn describe_svg_error(e: &kurbo::SvgParseError) -> String {
     match e {
         kurbo::SvgParseError::Wrong => "a number was expected".to_string(),
-        kurbo::SvgParseError::UnexpectedEof => "the data ends in the middle of a command".to_string(),
+        kurbo::SvgParseError::UnexpectedEof => {
+            "the data ends in the middle of a command".to_string()
+        }
         kurbo::SvgParseError::UnknownCommand(c) => format!("unknown command '{c}'"),
-        kurbo::SvgParseError::UninitializedPath => "the data must start with a moveto (M)".to_string(),
+        kurbo::SvgParseError::UninitializedPath => {
+            "the data must start with a moveto (M)".to_string()
+        }
         other => format!("{other:?}"),
     }
 }
@@ -196,14 +211,30 @@ mod tests {
             ("", true, ContourPathError::Empty),
             ("M 0 0", true, ContourPathError::Empty),
             ("M 1 1 L 1 1 Z", true, ContourPathError::ZeroLength),
-            ("M 0 0 L 1 0 Z M 2 2 L 3 3 Z", true, ContourPathError::SeveralSubpaths(2)),
-            ("M 0 0 L 1 0 L 0 1 Z", false, ContourPathError::ClosedButShapeIsOpen),
+            (
+                "M 0 0 L 1 0 Z M 2 2 L 3 3 Z",
+                true,
+                ContourPathError::SeveralSubpaths(2),
+            ),
+            (
+                "M 0 0 L 1 0 L 0 1 Z",
+                false,
+                ContourPathError::ClosedButShapeIsOpen,
+            ),
             ("M 0 0 L 1e999 0 L 0 1 Z", true, ContourPathError::NotFinite),
             ("M 0 0 L 1 1 L 2 2 Z", true, ContourPathError::ZeroArea),
-            ("M 0 0 X 1 1", true, ContourPathError::Syntax("unknown command 'X'".into())),
+            (
+                "M 0 0 X 1 1",
+                true,
+                ContourPathError::Syntax("unknown command 'X'".into()),
+            ),
         ];
         for (data, closed, expected) in cases {
-            assert_eq!(ContourPath::parse_svg(data, closed), Err(expected), "{data:?}");
+            assert_eq!(
+                ContourPath::parse_svg(data, closed),
+                Err(expected),
+                "{data:?}"
+            );
         }
     }
 

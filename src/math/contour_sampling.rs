@@ -12,9 +12,9 @@
 //! corner (a joint where the tangent jumps) it is the bisector of the two
 //! one-sided normals, so it stays a unit vector.
 
+use super::DVec2;
 use super::contour_path::{ContourPath, ContourPathError};
 use super::polygon::signed_area;
-use super::DVec2;
 use kurbo::{CubicBez, ParamCurve, ParamCurveDeriv};
 
 /// Parameter intervals per cubic segment in the arc-length table.
@@ -38,21 +38,34 @@ pub struct SampledContour {
 }
 
 /// Samples `contour` at `count` points uniformly spaced by arc length (see the module docs).
-pub fn sample_contour(contour: &ContourPath, count: usize) -> Result<SampledContour, ContourPathError> {
+pub fn sample_contour(
+    contour: &ContourPath,
+    count: usize,
+) -> Result<SampledContour, ContourPathError> {
     let count = count.max(MIN_SAMPLES);
     let table = ArcLengthTable::new(&contour.segments);
     let length = table.total();
-    if !(length > 0.0) || !length.is_finite() {
+    if !length.is_finite() || length <= 0.0 {
         return Err(ContourPathError::ZeroLength);
     }
-    let spacing = if contour.closed { length / count as f64 } else { length / (count - 1) as f64 };
+    let spacing = if contour.closed {
+        length / count as f64
+    } else {
+        length / (count - 1) as f64
+    };
     let mut points = Vec::with_capacity(count);
     let mut tangents = Vec::with_capacity(count);
     let joint_tolerance = 1e-9 * length;
     let mut cursor = 0;
     for j in 0..count {
         let s = (j as f64 * spacing).min(length);
-        let (point, tangent) = table.sample(&contour.segments, s, &mut cursor, joint_tolerance, contour.closed);
+        let (point, tangent) = table.sample(
+            &contour.segments,
+            s,
+            &mut cursor,
+            joint_tolerance,
+            contour.closed,
+        );
         points.push(point);
         tangents.push(tangent);
     }
@@ -69,7 +82,11 @@ pub fn sample_contour(contour: &ContourPath, count: usize) -> Result<SampledCont
         }
     }
     let normals = tangents.iter().map(|t| DVec2::new(t.y, -t.x)).collect();
-    Ok(SampledContour { points, normals, closed: contour.closed })
+    Ok(SampledContour {
+        points,
+        normals,
+        closed: contour.closed,
+    })
 }
 
 /// Cumulative arc length at the ends of every parameter interval of every segment.
@@ -94,7 +111,10 @@ impl ArcLengthTable {
                 cumulative.push(total);
             }
         }
-        Self { cumulative, segments: segments.len() }
+        Self {
+            cumulative,
+            segments: segments.len(),
+        }
     }
 
     fn total(&self) -> f64 {
@@ -184,7 +204,11 @@ impl ArcLengthTable {
             }
             let speed = to_dvec(d.eval(t)).length();
             let newton = t - error / speed;
-            t = if speed > 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            t = if speed > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
         }
         t
     }
@@ -192,13 +216,24 @@ impl ArcLengthTable {
 
 /// ∫ |B′(τ)| dτ over [a, b] by 8-point Gauss–Legendre quadrature.
 fn speed_integral(d: &kurbo::QuadBez, a: f64, b: f64) -> f64 {
-    const NODES: [f64; 4] = [0.183_434_642_495_649_8, 0.525_532_409_916_329, 0.796_666_477_413_626_7, 0.960_289_856_497_536_3];
-    const WEIGHTS: [f64; 4] = [0.362_683_783_378_362, 0.313_706_645_877_887_3, 0.222_381_034_453_374_5, 0.101_228_536_290_376_3];
+    const NODES: [f64; 4] = [
+        0.183_434_642_495_649_8,
+        0.525_532_409_916_329,
+        0.796_666_477_413_626_7,
+        0.960_289_856_497_536_3,
+    ];
+    const WEIGHTS: [f64; 4] = [
+        0.362_683_783_378_362,
+        0.313_706_645_877_887_3,
+        0.222_381_034_453_374_5,
+        0.101_228_536_290_376_3,
+    ];
     let half = 0.5 * (b - a);
     let mid = 0.5 * (a + b);
     let mut sum = 0.0;
     for (x, w) in NODES.iter().zip(WEIGHTS) {
-        sum += w * (to_dvec(d.eval(mid - half * x)).length() + to_dvec(d.eval(mid + half * x)).length());
+        sum += w
+            * (to_dvec(d.eval(mid - half * x)).length() + to_dvec(d.eval(mid + half * x)).length());
     }
     sum * half
 }
@@ -208,13 +243,20 @@ fn speed_integral(d: &kurbo::QuadBez, a: f64, b: f64) -> f64 {
 /// direction is that of the first distinct control point; inside, a secant.
 fn tangent(c: &CubicBez, t: f64) -> DVec2 {
     let [p0, p1, p2, p3] = [c.p0, c.p1, c.p2, c.p3].map(to_dvec);
-    let scale = [p0, p1, p2, p3].iter().map(|p| p.length()).fold(1.0, f64::max);
+    let scale = [p0, p1, p2, p3]
+        .iter()
+        .map(|p| p.length())
+        .fold(1.0, f64::max);
     let tiny = 1e-12 * scale;
     let d = to_dvec(c.deriv().eval(t));
     if d.length() > tiny {
         return d.normalize();
     }
-    let candidates = if t <= 0.5 { [p1 - p0, p2 - p0, p3 - p0] } else { [p3 - p2, p3 - p1, p3 - p0] };
+    let candidates = if t <= 0.5 {
+        [p1 - p0, p2 - p0, p3 - p0]
+    } else {
+        [p3 - p2, p3 - p1, p3 - p0]
+    };
     let at_end = t <= 1e-9 || t >= 1.0 - 1e-9;
     if !at_end {
         let h = 1e-4;
@@ -223,7 +265,10 @@ fn tangent(c: &CubicBez, t: f64) -> DVec2 {
             return secant.normalize();
         }
     }
-    candidates.into_iter().find(|v| v.length() > tiny).map_or(DVec2::X, |v| v.normalize())
+    candidates
+        .into_iter()
+        .find(|v| v.length() > tiny)
+        .map_or(DVec2::X, |v| v.normalize())
 }
 
 /// The tangent whose right normal bisects the normals on both sides of a corner.
@@ -259,14 +304,19 @@ mod tests {
     fn spacings(s: &SampledContour) -> Vec<f64> {
         let n = s.points.len();
         let pairs = if s.closed { n } else { n - 1 };
-        (0..pairs).map(|i| s.points[i].distance(s.points[(i + 1) % n])).collect()
+        (0..pairs)
+            .map(|i| s.points[i].distance(s.points[(i + 1) % n]))
+            .collect()
     }
 
     fn assert_uniform(s: &SampledContour) {
         let gaps = spacings(s);
         let mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
         for (i, g) in gaps.iter().enumerate() {
-            assert!((g / mean - 1.0).abs() < SPACING_TOLERANCE, "spacing {i} is {g}, mean {mean}");
+            assert!(
+                (g / mean - 1.0).abs() < SPACING_TOLERANCE,
+                "spacing {i} is {g}, mean {mean}"
+            );
         }
     }
 
@@ -286,7 +336,10 @@ mod tests {
             }
             // Closed-form length 2πr, up to the cubic approximation's error.
             let perimeter = super::super::polygon::polyline_length(&s.points, true);
-            assert!((perimeter / (4.0 * PI) - 1.0).abs() < 1e-3, "perimeter {perimeter}");
+            assert!(
+                (perimeter / (4.0 * PI) - 1.0).abs() < 1e-3,
+                "perimeter {perimeter}"
+            );
         }
     }
 
@@ -325,8 +378,16 @@ mod tests {
             (DVec2::new(0.0, 0.5), DVec2::new(-1.0, 0.0)),
         ];
         for (i, (p, n)) in expected.iter().enumerate() {
-            assert!((s.points[i] - *p).length() < 1e-9, "point {i}: {}", s.points[i]);
-            assert!((s.normals[i] - *n).length() < 1e-9, "normal {i}: {}", s.normals[i]);
+            assert!(
+                (s.points[i] - *p).length() < 1e-9,
+                "point {i}: {}",
+                s.points[i]
+            );
+            assert!(
+                (s.normals[i] - *n).length() < 1e-9,
+                "normal {i}: {}",
+                s.normals[i]
+            );
         }
         assert_uniform(&s);
     }
@@ -338,15 +399,24 @@ mod tests {
         for (p, x) in s.points.iter().zip([0.0, 1.0, 2.0, 3.0]) {
             assert!((*p - DVec2::new(x, 0.0)).length() < 1e-12, "{p}");
         }
-        assert!(s.normals.iter().all(|n| (*n - DVec2::new(0.0, -1.0)).length() < 1e-12));
+        assert!(
+            s.normals
+                .iter()
+                .all(|n| (*n - DVec2::new(0.0, -1.0)).length() < 1e-12)
+        );
     }
 
     #[test]
     fn collinear_closed_contour_is_degenerate() {
         // Built directly: parsing would already reject it.
-        let line = |a: (f64, f64), b: (f64, f64)| kurbo::PathSeg::Line(kurbo::Line::new(a, b)).to_cubic();
+        let line =
+            |a: (f64, f64), b: (f64, f64)| kurbo::PathSeg::Line(kurbo::Line::new(a, b)).to_cubic();
         let path = ContourPath {
-            segments: vec![line((0.0, 0.0), (1.0, 1.0)), line((1.0, 1.0), (2.0, 2.0)), line((2.0, 2.0), (0.0, 0.0))],
+            segments: vec![
+                line((0.0, 0.0), (1.0, 1.0)),
+                line((1.0, 1.0), (2.0, 2.0)),
+                line((2.0, 2.0), (0.0, 0.0)),
+            ],
             closed: true,
         };
         assert_eq!(sample_contour(&path, 50), Err(ContourPathError::ZeroArea));
@@ -355,8 +425,13 @@ mod tests {
     #[test]
     fn cusp_handles_do_not_produce_nan_normals() {
         // Control points on the end points: B′ vanishes at both ends.
-        let path = ContourPath::parse_svg("M 0 0 C 0 0 1 1 1 1 C 1 1 2 0 2 0 L 1 -1 Z", true).unwrap();
+        let path =
+            ContourPath::parse_svg("M 0 0 C 0 0 1 1 1 1 C 1 1 2 0 2 0 L 1 -1 Z", true).unwrap();
         let s = sample_contour(&path, 60).unwrap();
-        assert!(s.normals.iter().all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-9));
+        assert!(
+            s.normals
+                .iter()
+                .all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-9)
+        );
     }
 }

@@ -36,15 +36,30 @@ pub fn normalized(points: &[DVec2]) -> Vec<DVec2> {
 /// it matches `reference`. Closed contours search every cyclic shift, read
 /// forwards, or backwards when `reversed` (needed after a mirror); open
 /// contours only choose between forwards and backwards.
-pub fn best_index_map(candidate: &[DVec2], linear: DMat2, reversed: bool, reference: &[DVec2], closed: bool) -> IndexMap {
+pub fn best_index_map(
+    candidate: &[DVec2],
+    linear: DMat2,
+    reversed: bool,
+    reference: &[DVec2],
+    closed: bool,
+) -> IndexMap {
     let n = candidate.len();
     debug_assert_eq!(n, reference.len());
-    let c: Vec<DVec2> = normalized(candidate).into_iter().map(|p| linear * p).collect();
+    let c: Vec<DVec2> = normalized(candidate)
+        .into_iter()
+        .map(|p| linear * p)
+        .collect();
     let r = normalized(reference);
     let correlation = |map: IndexMap| -> f64 { (0..n).map(|i| c[map.map(i)].dot(r[i])).sum() };
     let candidates: Vec<IndexMap> = if closed {
         (0..n as i64)
-            .map(|s| if reversed { IndexMap::reversed(s, n) } else { IndexMap::shifted(s, n) })
+            .map(|s| {
+                if reversed {
+                    IndexMap::reversed(s, n)
+                } else {
+                    IndexMap::shifted(s, n)
+                }
+            })
             .collect()
     } else {
         vec![IndexMap::identity(n), IndexMap::reversed(n as i64 - 1, n)]
@@ -64,7 +79,9 @@ pub fn best_index_map(candidate: &[DVec2], linear: DMat2, reversed: bool, refere
 
 /// Reads `points` through `map` and `linear`: output i is `linear · points[map(i)]`.
 pub fn remap(points: &[DVec2], linear: DMat2, map: IndexMap) -> Vec<DVec2> {
-    (0..points.len()).map(|i| linear * points[map.map(i)]).collect()
+    (0..points.len())
+        .map(|i| linear * points[map.map(i)])
+        .collect()
 }
 
 #[cfg(test)]
@@ -116,10 +133,18 @@ mod tests {
 
     #[test]
     fn an_open_stroke_drawn_backwards_is_reversed() {
-        let forward: Vec<DVec2> = (0..10).map(|i| DVec2::new(i as f64, (i as f64 * 0.3).sin())).collect();
+        let forward: Vec<DVec2> = (0..10)
+            .map(|i| DVec2::new(i as f64, (i as f64 * 0.3).sin()))
+            .collect();
         let mut backward = forward.clone();
         backward.reverse();
-        assert_eq!(best_index_map(&forward, DMat2::IDENTITY, false, &forward, false), IndexMap::identity(10));
-        assert_eq!(best_index_map(&backward, DMat2::IDENTITY, false, &forward, false), IndexMap::reversed(9, 10));
+        assert_eq!(
+            best_index_map(&forward, DMat2::IDENTITY, false, &forward, false),
+            IndexMap::identity(10)
+        );
+        assert_eq!(
+            best_index_map(&backward, DMat2::IDENTITY, false, &forward, false),
+            IndexMap::reversed(9, 10)
+        );
     }
 }

@@ -19,17 +19,29 @@ pub struct IndexMap {
 impl IndexMap {
     /// m(i) = i.
     pub fn identity(len: usize) -> Self {
-        Self { reversed: false, shift: 0, len }
+        Self {
+            reversed: false,
+            shift: 0,
+            len,
+        }
     }
 
     /// m(i) = (i + shift) mod len, with `shift` taken modulo len.
     pub fn shifted(shift: i64, len: usize) -> Self {
-        Self { reversed: false, shift: modulo(shift, len), len }
+        Self {
+            reversed: false,
+            shift: modulo(shift, len),
+            len,
+        }
     }
 
     /// m(i) = (shift − i) mod len.
     pub fn reversed(shift: i64, len: usize) -> Self {
-        Self { reversed: true, shift: modulo(shift, len), len }
+        Self {
+            reversed: true,
+            shift: modulo(shift, len),
+            len,
+        }
     }
 
     /// The source index of sample `i`.
@@ -55,7 +67,11 @@ impl IndexMap {
 }
 
 fn modulo(value: i64, len: usize) -> usize {
-    if len == 0 { 0 } else { value.rem_euclid(len as i64) as usize }
+    if len == 0 {
+        0
+    } else {
+        value.rem_euclid(len as i64) as usize
+    }
 }
 
 #[cfg(test)]
@@ -85,6 +101,9 @@ mod tests {
     #[test]
     fn reversed_open_map_runs_from_the_last_sample() {
         let m = IndexMap::reversed(4, 5);
-        assert_eq!((0..5).map(|i| m.map(i)).collect::<Vec<_>>(), vec![4, 3, 2, 1, 0]);
+        assert_eq!(
+            (0..5).map(|i| m.map(i)).collect::<Vec<_>>(),
+            vec![4, 3, 2, 1, 0]
+        );
     }
 }

@@ -26,22 +26,34 @@ pub struct Orientation {
 
 impl Orientation {
     /// The front view, (0, 0).
-    pub const FRONT: Self = Self { pitch: 0.0, yaw: 0.0 };
+    pub const FRONT: Self = Self {
+        pitch: 0.0,
+        yaw: 0.0,
+    };
 
     /// An orientation from angles in degrees (the unit of files and the UI).
     pub fn from_degrees(pitch: f64, yaw: f64) -> Self {
-        Self { pitch: pitch.to_radians(), yaw: yaw.to_radians() }
+        Self {
+            pitch: pitch.to_radians(),
+            yaw: yaw.to_radians(),
+        }
     }
 
     /// Pitch clamped to [−π/2, π/2] and yaw wrapped into [−π, π).
     pub fn normalized(self) -> Self {
-        Self { pitch: self.pitch.clamp(-PI / 2.0, PI / 2.0), yaw: wrap_angle(self.yaw) }
+        Self {
+            pitch: self.pitch.clamp(-PI / 2.0, PI / 2.0),
+            yaw: wrap_angle(self.yaw),
+        }
     }
 
     /// The reverse view (−θ, ψ + π): it sees the model from the opposite side,
     /// and its image is the horizontal mirror of this one (see [`ViewBasis`]).
     pub fn reversed(self) -> Self {
-        Self { pitch: -self.pitch, yaw: wrap_angle(self.yaw + PI) }
+        Self {
+            pitch: -self.pitch,
+            yaw: wrap_angle(self.yaw + PI),
+        }
     }
 
     /// The camera basis of this orientation.
@@ -54,7 +66,11 @@ impl Orientation {
 pub fn wrap_angle(angle: f64) -> f64 {
     let wrapped = (angle + PI).rem_euclid(2.0 * PI) - PI;
     // rem_euclid can round up to exactly 2π for tiny negative inputs.
-    if wrapped >= PI { wrapped - 2.0 * PI } else { wrapped }
+    if wrapped >= PI {
+        wrapped - 2.0 * PI
+    } else {
+        wrapped
+    }
 }
 
 /// The orthonormal camera frame (right, up, back) of an [`Orientation`].
@@ -134,9 +150,21 @@ mod tests {
         ];
         for (pitch, yaw, right, up, back) in cases {
             let basis = Orientation::from_degrees(pitch, yaw).basis();
-            assert!(close(basis.right, right), "right at ({pitch}, {yaw}): {:?}", basis.right);
-            assert!(close(basis.up, up), "up at ({pitch}, {yaw}): {:?}", basis.up);
-            assert!(close(basis.back, back), "back at ({pitch}, {yaw}): {:?}", basis.back);
+            assert!(
+                close(basis.right, right),
+                "right at ({pitch}, {yaw}): {:?}",
+                basis.right
+            );
+            assert!(
+                close(basis.up, up),
+                "up at ({pitch}, {yaw}): {:?}",
+                basis.up
+            );
+            assert!(
+                close(basis.back, back),
+                "back at ({pitch}, {yaw}): {:?}",
+                basis.back
+            );
         }
     }
 
@@ -179,9 +207,19 @@ mod tests {
 
     #[test]
     fn wrap_angle_maps_into_half_open_range() {
-        let cases = [(PI, -PI), (-PI, -PI), (3.0 * PI, -PI), (0.5, 0.5), (-7.0 * PI / 2.0, PI / 2.0)];
+        let cases = [
+            (PI, -PI),
+            (-PI, -PI),
+            (3.0 * PI, -PI),
+            (0.5, 0.5),
+            (-7.0 * PI / 2.0, PI / 2.0),
+        ];
         for (input, expected) in cases {
-            assert!((wrap_angle(input) - expected).abs() < 1e-12, "{input} → {}", wrap_angle(input));
+            assert!(
+                (wrap_angle(input) - expected).abs() < 1e-12,
+                "{input} → {}",
+                wrap_angle(input)
+            );
         }
     }
 }

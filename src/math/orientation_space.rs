@@ -5,12 +5,14 @@
 //! derived views, built in this order (a derived view never replaces a view
 //! already at its position):
 //!
-//! 1. **Mirrors** (only when some shape is `symmetric`): a key view at
-//!    (θ, ψ) gives (θ, −ψ). A symmetric shape's drawing there is its drawing
-//!    flipped horizontally; other shapes are interpolated there (step 4).
-//! 2. **Reverses**: every node at (θ, ψ) gives (−θ, ψ + 180°), which sees the
-//!    model from the opposite side: its image is exactly the horizontal mirror
-//!    (see [`super::orientation`]).
+//! 1. **Reverses**: every key view at (θ, ψ) gives (−θ, ψ + 180°), which
+//!    sees the model from the opposite side: its image is exactly the
+//!    horizontal mirror (see [`super::orientation`]), for every shape.
+//! 2. **Mirrors** (only when some shape is `symmetric`): a key view at
+//!    (θ, ψ) gives (θ, −ψ) where no node is yet, and that mirror its reverse.
+//!    A symmetric shape's drawing there is its drawing flipped horizontally;
+//!    other shapes are interpolated there (step 4). (At pitch 0 the mirror of
+//!    a side view is its reverse, which is exact for all shapes and so wins.)
 //! 3. **Pole rows**: a node at pitch ±90° is rotated in the image plane to a
 //!    row of yaws every [`POLE_ROW_STEP_DEGREES`], so that turning around the
 //!    pole interpolates rotations instead of unrelated drawings. The samples
@@ -27,9 +29,14 @@
 //! ([`super::correspondence`]).
 //!
 //! **Visibility.** Each node carries a visibility per shape: 1 where the shape
-//! is drawn and shown, 0 where it is hidden or absent from the drawing (and
-//! in the views derived from it); at mirror nodes, a non-symmetric shape gets
-//! the blended visibility of its own nodes. At any orientation the visibility
+//! is drawn and shown, 0 where it is hidden or absent from the drawing; pole
+//! rotations and symmetric mirrors keep the visibility of their source view,
+//! and at mirror nodes a non-symmetric shape gets the blended visibility of
+//! its own nodes. Reverse views show every shape (visibility 1): a drawing
+//! leaves out what is occluded from its side, and on the opposite side the
+//! depth order decides what covers what — the tail hidden behind the shell
+//! in the front view shows in the back view, the eyes there fall behind the
+//! head. At any orientation the visibility
 //! is blended with the same weights as the geometry, and the shape is shown
 //! when it is at least [`VISIBILITY_THRESHOLD`] — so it is shown exactly in
 //! the key views that show it, and switches over halfway between a view that
@@ -125,8 +132,12 @@ impl fmt::Display for SpaceError {
             Self::NoViews => write!(f, "the model has no view"),
             Self::CoincidentViews(a, b) => write!(f, "views {a} and {b} have the same orientation"),
             Self::ShapeNotDrawn(s) => write!(f, "shape {s} is drawn in no view"),
-            Self::SampleCountMismatch(s) => write!(f, "shape {s} has contours with different sample counts"),
-            Self::WrongDrawingCount(s) => write!(f, "shape {s} does not list one drawing slot per view"),
+            Self::SampleCountMismatch(s) => {
+                write!(f, "shape {s} has contours with different sample counts")
+            }
+            Self::WrongDrawingCount(s) => {
+                write!(f, "shape {s} does not list one drawing slot per view")
+            }
         }
     }
 }
@@ -153,12 +164,15 @@ struct Slot {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum State {
+    /// A drawing of the shape's own, read through a slot.
     Own(Slot),
-    /// Not in the drawing this node shows (hidden there).
-    Absent,
-    /// Nothing known (a non-symmetric shape at a mirror node).
-    Unknown,
+    /// No drawing here: the geometry is filled in (step 4), with this
+    /// visibility, or the blended one when `None`.
+    Missing(Option<f64>),
 }
+
+/// Absent from the drawing this node shows: hidden there.
+const ABSENT: State = State::Missing(Some(0.0));
 
 /// One shape's data across all nodes.
 #[derive(Clone, Debug)]
@@ -205,15 +219,21 @@ impl OrientationSpace {
                 }
             }
         }
-        let mut builder = Builder { nodes: Vec::new(), states: vec![Vec::new(); shapes.len()], shapes: Vec::new() };
+        let mut builder = Builder {
+            nodes: Vec::new(),
+            states: vec![Vec::new(); shapes.len()],
+            shapes: Vec::new(),
+        };
         for (s, shape) in shapes.iter().enumerate() {
             builder.shapes.push(ShapeBuild::new(s, shape, &keys)?);
         }
         builder.add_keys(&keys, shapes);
+        builder.add_reverses(0);
         if shapes.iter().any(|s| s.symmetric) {
+            let first_mirror = builder.nodes.len();
             builder.add_mirrors(keys.len(), shapes);
+            builder.add_reverses(first_mirror);
         }
-        builder.add_reverses();
         builder.add_pole_rows();
         builder.fill();
         Ok(builder.finish())
@@ -246,18 +266,32 @@ impl OrientationSpace {
     }
 
     /// Shape `shape` blended with `blend` and placed for `orientation`.
-    pub fn blend_shape(&self, shape: usize, blend: &Blend, orientation: Orientation) -> BlendedShape {
+    pub fn blend_shape(
+        &self,
+        shape: usize,
+        blend: &Blend,
+        orientation: Orientation,
+    ) -> BlendedShape {
         let space = &self.shapes[shape];
         let mut offsets = vec![DVec2::ZERO; space.samples];
         let (residual, visibility) = accumulate(space, blend.entries(), &mut offsets);
         let basis = orientation.normalized().basis();
         let anchor = space.anchor.position;
-        BlendedShape { offsets, center: basis.project(anchor) + residual, depth: basis.depth(anchor), visibility }
+        BlendedShape {
+            offsets,
+            center: basis.project(anchor) + residual,
+            depth: basis.depth(anchor),
+            visibility,
+        }
     }
 }
 
 /// Adds Σ w · slot's drawing into `offsets`; returns the blended (residual, visibility).
-fn accumulate(space: &ShapeSpace, entries: impl Iterator<Item = (usize, f64)>, offsets: &mut [DVec2]) -> (DVec2, f64) {
+fn accumulate(
+    space: &ShapeSpace,
+    entries: impl Iterator<Item = (usize, f64)>,
+    offsets: &mut [DVec2],
+) -> (DVec2, f64) {
     let mut residual = DVec2::ZERO;
     let mut visibility = 0.0;
     for (node, weight) in entries {
@@ -295,15 +329,28 @@ impl ShapeBuild {
         if shape.drawings.len() != keys.len() {
             return Err(SpaceError::WrongDrawingCount(index));
         }
-        let drawn: Vec<(usize, &KeyDrawing)> =
-            shape.drawings.iter().enumerate().filter_map(|(k, d)| d.as_ref().map(|d| (k, d))).collect();
-        let Some(&(_, first)) = drawn.first() else { return Err(SpaceError::ShapeNotDrawn(index)) };
+        let drawn: Vec<(usize, &KeyDrawing)> = shape
+            .drawings
+            .iter()
+            .enumerate()
+            .filter_map(|(k, d)| d.as_ref().map(|d| (k, d)))
+            .collect();
+        let Some(&(_, first)) = drawn.first() else {
+            return Err(SpaceError::ShapeNotDrawn(index));
+        };
         let samples = first.points.len();
         if samples == 0 || drawn.iter().any(|(_, d)| d.points.len() != samples) {
             return Err(SpaceError::SampleCountMismatch(index));
         }
-        let centers: Vec<DVec2> = drawn.iter().map(|(_, d)| bounding_box_center(&d.points)).collect();
-        let observations: Vec<_> = drawn.iter().zip(&centers).map(|((k, _), c)| (keys[*k].basis(), *c)).collect();
+        let centers: Vec<DVec2> = drawn
+            .iter()
+            .map(|(_, d)| bounding_box_center(&d.points))
+            .collect();
+        let observations: Vec<_> = drawn
+            .iter()
+            .zip(&centers)
+            .map(|((k, _), c)| (keys[*k].basis(), *c))
+            .collect();
         let anchor = solve_anchor(&observations);
         let drawings = drawn
             .iter()
@@ -313,7 +360,13 @@ impl ShapeBuild {
                 residual: *c - keys[*k].basis().project(anchor.position),
             })
             .collect();
-        Ok(Self { drawings, anchor, samples, closed: shape.closed, reference: first.points.clone() })
+        Ok(Self {
+            drawings,
+            anchor,
+            samples,
+            closed: shape.closed,
+            reference: first.points.clone(),
+        })
     }
 
     /// The points a slot reads (relative to the centre).
@@ -324,8 +377,19 @@ impl ShapeBuild {
     /// The slot seen through a horizontal mirror, re-indexed to match the reference.
     fn mirrored(&self, slot: Slot) -> Slot {
         let current = self.read(&slot);
-        let map = best_index_map(&current, MIRROR_X, self.closed, &self.reference, self.closed);
-        Slot { drawing: slot.drawing, linear: MIRROR_X * slot.linear, map: slot.map.after(map), visibility: slot.visibility }
+        let map = best_index_map(
+            &current,
+            MIRROR_X,
+            self.closed,
+            &self.reference,
+            self.closed,
+        );
+        Slot {
+            drawing: slot.drawing,
+            linear: MIRROR_X * slot.linear,
+            map: slot.map.after(map),
+            visibility: slot.visibility,
+        }
     }
 
     /// The slot rotated by `angle` in the image plane, re-indexed to keep screen angles.
@@ -336,7 +400,12 @@ impl ShapeBuild {
         } else {
             slot.map
         };
-        Slot { drawing: slot.drawing, linear: rotation_matrix(angle) * slot.linear, map, visibility: slot.visibility }
+        Slot {
+            drawing: slot.drawing,
+            linear: rotation_matrix(angle) * slot.linear,
+            map,
+            visibility: slot.visibility,
+        }
     }
 }
 
@@ -349,11 +418,22 @@ struct Builder {
 
 impl Builder {
     fn find(&self, o: Orientation) -> Option<usize> {
-        self.nodes.iter().position(|n| same_position(n.orientation, o))
+        self.nodes
+            .iter()
+            .position(|n| same_position(n.orientation, o))
     }
 
-    fn push(&mut self, orientation: Orientation, kind: NodeKind, states: impl Fn(usize, &ShapeBuild) -> State) {
-        self.nodes.push(Node { orientation, kind, seam_copy: false });
+    fn push(
+        &mut self,
+        orientation: Orientation,
+        kind: NodeKind,
+        states: impl Fn(usize, &ShapeBuild) -> State,
+    ) {
+        self.nodes.push(Node {
+            orientation,
+            kind,
+            seam_copy: false,
+        });
         for (s, shape) in self.shapes.iter().enumerate() {
             let state = states(s, shape);
             self.states[s].push(state);
@@ -362,7 +442,11 @@ impl Builder {
 
     fn add_keys(&mut self, keys: &[Orientation], shapes: &[ShapeViews]) {
         for (k, &o) in keys.iter().enumerate() {
-            self.nodes.push(Node { orientation: o, kind: NodeKind::Key(k), seam_copy: false });
+            self.nodes.push(Node {
+                orientation: o,
+                kind: NodeKind::Key(k),
+                seam_copy: false,
+            });
             for (s, shape) in shapes.iter().enumerate() {
                 let state = match &shape.drawings[k] {
                     Some(drawing) => {
@@ -370,9 +454,14 @@ impl Builder {
                         let index = shape.drawings[..k].iter().filter(|d| d.is_some()).count();
                         let len = self.shapes[s].samples;
                         let visibility = if drawing.hidden { 0.0 } else { 1.0 };
-                        State::Own(Slot { drawing: index, linear: DMat2::IDENTITY, map: IndexMap::identity(len), visibility })
+                        State::Own(Slot {
+                            drawing: index,
+                            linear: DMat2::IDENTITY,
+                            map: IndexMap::identity(len),
+                            visibility,
+                        })
                     }
-                    None => State::Absent,
+                    None => ABSENT,
                 };
                 self.states[s].push(state);
             }
@@ -382,29 +471,40 @@ impl Builder {
     fn add_mirrors(&mut self, key_count: usize, shapes: &[ShapeViews]) {
         for k in 0..key_count {
             let o = self.nodes[k].orientation;
-            let target = Orientation { pitch: o.pitch, yaw: wrap_angle(-o.yaw) };
+            let target = Orientation {
+                pitch: o.pitch,
+                yaw: wrap_angle(-o.yaw),
+            };
             if self.find(target).is_some() {
                 continue;
             }
             let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][k]).collect();
-            self.push(target, NodeKind::Mirror, |s, shape| match (shapes[s].symmetric, sources[s]) {
-                (true, State::Own(slot)) => State::Own(shape.mirrored(slot)),
-                (true, other) => other,
-                (false, _) => State::Unknown,
+            self.push(target, NodeKind::Mirror, |s, shape| {
+                match (shapes[s].symmetric, sources[s]) {
+                    (true, State::Own(slot)) => State::Own(shape.mirrored(slot)),
+                    (true, other) => other,
+                    (false, _) => State::Missing(None),
+                }
             });
         }
     }
 
-    fn add_reverses(&mut self) {
-        for n in 0..self.nodes.len() {
+    /// Adds the reverse of every node from index `first` on.
+    fn add_reverses(&mut self, first: usize) {
+        for n in first..self.nodes.len() {
             let target = self.nodes[n].orientation.reversed();
             if self.find(target).is_some() {
                 continue;
             }
             let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][n]).collect();
+            // Shown from the other side: what the source view hid behind
+            // other shapes, the depth order now decides.
             self.push(target, NodeKind::Reverse, |s, shape| match sources[s] {
-                State::Own(slot) => State::Own(shape.mirrored(slot)),
-                other => other,
+                State::Own(slot) => State::Own(Slot {
+                    visibility: 1.0,
+                    ..shape.mirrored(slot)
+                }),
+                State::Missing(_) => State::Missing(Some(1.0)),
             });
         }
     }
@@ -412,8 +512,9 @@ impl Builder {
     fn add_pole_rows(&mut self) {
         let steps = (360.0 / POLE_ROW_STEP_DEGREES).round() as usize;
         for pole in [FRAC_PI_2, -FRAC_PI_2] {
-            let sources: Vec<usize> =
-                (0..self.nodes.len()).filter(|&n| (self.nodes[n].orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE).collect();
+            let sources: Vec<usize> = (0..self.nodes.len())
+                .filter(|&n| (self.nodes[n].orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE)
+                .collect();
             if sources.is_empty() {
                 continue;
             }
@@ -433,7 +534,9 @@ impl Builder {
                     .unwrap_or(&sources[0]);
                 let from = self.nodes[source].orientation.yaw;
                 let angle = pole_image_rotation(pole, from, from + wrap_angle(yaw - from));
-                let states: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][source]).collect();
+                let states: Vec<State> = (0..self.shapes.len())
+                    .map(|s| self.states[s][source])
+                    .collect();
                 self.push(target, NodeKind::PoleRotation, |s, shape| match states[s] {
                     State::Own(slot) => State::Own(shape.rotated(slot, angle)),
                     other => other,
@@ -445,7 +548,9 @@ impl Builder {
     /// Interpolates every shape where it has no drawing of its own (see step 4).
     fn fill(&mut self) {
         for s in 0..self.shapes.len() {
-            let own: Vec<usize> = (0..self.nodes.len()).filter(|&n| matches!(self.states[s][n], State::Own(_))).collect();
+            let own: Vec<usize> = (0..self.nodes.len())
+                .filter(|&n| matches!(self.states[s][n], State::Own(_)))
+                .collect();
             if own.len() == self.nodes.len() {
                 continue;
             }
@@ -464,10 +569,20 @@ impl Builder {
             let slots: Vec<Slot> = (0..self.nodes.len())
                 .map(|n| match self.states[s][n] {
                     State::Own(slot) => slot,
-                    _ => Slot { drawing: 0, linear: DMat2::IDENTITY, map: IndexMap::identity(shape.samples), visibility: 0.0 },
+                    _ => Slot {
+                        drawing: 0,
+                        linear: DMat2::IDENTITY,
+                        map: IndexMap::identity(shape.samples),
+                        visibility: 0.0,
+                    },
                 })
                 .collect();
-            let temporary = ShapeSpace { drawings: shape.drawings.clone(), slots, anchor: shape.anchor, samples: shape.samples };
+            let temporary = ShapeSpace {
+                drawings: shape.drawings.clone(),
+                slots,
+                anchor: shape.anchor,
+                samples: shape.samples,
+            };
             let mut new_drawings = Vec::new();
             for n in 0..self.nodes.len() {
                 let state = self.states[s][n];
@@ -476,9 +591,15 @@ impl Builder {
                 }
                 let blend = triangulation.blend(position(self.nodes[n].orientation));
                 let mut offsets = vec![DVec2::ZERO; shape.samples];
-                let (residual, blended_visibility) =
-                    accumulate(&temporary, blend.entries().map(|(i, w)| (owners[i], w)), &mut offsets);
-                let visibility = if state == State::Absent { 0.0 } else { blended_visibility };
+                let (residual, blended_visibility) = accumulate(
+                    &temporary,
+                    blend.entries().map(|(i, w)| (owners[i], w)),
+                    &mut offsets,
+                );
+                let visibility = match state {
+                    State::Missing(Some(fixed)) => fixed,
+                    _ => blended_visibility,
+                };
                 new_drawings.push((n, Drawing { offsets, residual }, visibility));
             }
             let shape = &mut self.shapes[s];
@@ -516,14 +637,29 @@ impl Builder {
                     .map(|state| match state {
                         State::Own(slot) => slot,
                         // `fill` leaves every state Own.
-                        _ => Slot { drawing: 0, linear: DMat2::IDENTITY, map: IndexMap::identity(shape.samples), visibility: 0.0 },
+                        _ => Slot {
+                            drawing: 0,
+                            linear: DMat2::IDENTITY,
+                            map: IndexMap::identity(shape.samples),
+                            visibility: 0.0,
+                        },
                     })
                     .collect();
                 let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
-                ShapeSpace { drawings: shape.drawings, slots, anchor: shape.anchor, samples: shape.samples }
+                ShapeSpace {
+                    drawings: shape.drawings,
+                    slots,
+                    anchor: shape.anchor,
+                    samples: shape.samples,
+                }
             })
             .collect();
-        let triangulation = OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
-        OrientationSpace { nodes, triangulation, shapes }
+        let triangulation =
+            OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
+        OrientationSpace {
+            nodes,
+            triangulation,
+            shapes,
+        }
     }
 }

@@ -21,7 +21,11 @@ pub fn signed_area(points: &[DVec2]) -> f64 {
 /// Axis-aligned bounding box of a point set, as (min, max); `None` when empty.
 pub fn bounding_box(points: &[DVec2]) -> Option<(DVec2, DVec2)> {
     let first = *points.first()?;
-    Some(points.iter().fold((first, first), |(lo, hi), &p| (lo.min(p), hi.max(p))))
+    Some(
+        points
+            .iter()
+            .fold((first, first), |(lo, hi), &p| (lo.min(p), hi.max(p))),
+    )
 }
 
 /// Centre of the bounding box (the paper's reference position of a shape);
@@ -55,7 +59,12 @@ mod tests {
 
     #[test]
     fn unit_square_has_area_one_and_sign_follows_winding() {
-        let ccw = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0)];
+        let ccw = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 1.0),
+        ];
         assert_eq!(signed_area(&ccw), 1.0);
         let mut cw = ccw;
         cw.reverse();
@@ -64,14 +73,26 @@ mod tests {
 
     #[test]
     fn bounding_box_center_of_an_offset_triangle() {
-        let tri = [DVec2::new(1.0, 2.0), DVec2::new(5.0, 2.0), DVec2::new(2.0, 8.0)];
+        let tri = [
+            DVec2::new(1.0, 2.0),
+            DVec2::new(5.0, 2.0),
+            DVec2::new(2.0, 8.0),
+        ];
         assert_eq!(bounding_box_center(&tri), DVec2::new(3.0, 5.0));
-        assert_eq!(bounding_box(&tri), Some((DVec2::new(1.0, 2.0), DVec2::new(5.0, 8.0))));
+        assert_eq!(
+            bounding_box(&tri),
+            Some((DVec2::new(1.0, 2.0), DVec2::new(5.0, 8.0)))
+        );
     }
 
     #[test]
     fn rms_radius_of_square_corners_is_half_diagonal() {
-        let square = [DVec2::new(-1.0, -1.0), DVec2::new(1.0, -1.0), DVec2::new(1.0, 1.0), DVec2::new(-1.0, 1.0)];
+        let square = [
+            DVec2::new(-1.0, -1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(-1.0, 1.0),
+        ];
         assert!((rms_radius(&square, DVec2::ZERO) - 2f64.sqrt()).abs() < 1e-15);
         assert_eq!(polyline_length(&square, true), 8.0);
         assert_eq!(polyline_length(&square, false), 6.0);

@@ -1,8 +1,8 @@
 //! The model at one orientation: every shape blended, placed, and sorted back to front.
 
+use super::DVec2;
 use super::orientation::Orientation;
 use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
-use super::DVec2;
 
 /// One shape of a posed model.
 #[derive(Clone, Debug, PartialEq)]
@@ -46,7 +46,11 @@ pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPo
             let blended = space.blend_shape(s, &blend, orientation);
             PosedShape {
                 shape: s,
-                points: blended.offsets.iter().map(|o| *o + blended.center).collect(),
+                points: blended
+                    .offsets
+                    .iter()
+                    .map(|o| *o + blended.center)
+                    .collect(),
                 center: blended.center,
                 depth: blended.depth,
                 visibility: blended.visibility,
@@ -54,13 +58,21 @@ pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPo
         })
         .collect();
     let draw_order = back_to_front(&shapes);
-    ModelPose { orientation, shapes, draw_order }
+    ModelPose {
+        orientation,
+        shapes,
+        draw_order,
+    }
 }
 
 /// Visible shapes sorted by increasing depth; equal depths keep file order
 /// (earlier shapes behind), as in SVG's painter's order.
 pub fn back_to_front(shapes: &[PosedShape]) -> Vec<usize> {
-    let mut order: Vec<usize> = shapes.iter().filter(|s| s.visible()).map(|s| s.shape).collect();
+    let mut order: Vec<usize> = shapes
+        .iter()
+        .filter(|s| s.visible())
+        .map(|s| s.shape)
+        .collect();
     order.sort_by(|&a, &b| shapes[a].depth.total_cmp(&shapes[b].depth).then(a.cmp(&b)));
     order
 }
@@ -115,25 +127,43 @@ mod tests {
     }
 
     fn drawn(points: Vec<DVec2>) -> Option<KeyDrawing> {
-        Some(KeyDrawing { points, hidden: false })
+        Some(KeyDrawing {
+            points,
+            hidden: false,
+        })
     }
 
     fn shape(drawings: Vec<Option<KeyDrawing>>) -> ShapeViews {
-        ShapeViews { drawings, symmetric: false, closed: true }
+        ShapeViews {
+            drawings,
+            symmetric: false,
+            closed: true,
+        }
     }
 
     fn max_distance(a: &[DVec2], b: &[DVec2]) -> f64 {
-        a.iter().zip(b).map(|(p, q)| p.distance(*q)).fold(0.0, f64::max)
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| p.distance(*q))
+            .fold(0.0, f64::max)
     }
 
     fn three_views() -> Vec<Orientation> {
-        vec![Orientation::from_degrees(0.0, 0.0), Orientation::from_degrees(0.0, 90.0), Orientation::from_degrees(90.0, 0.0)]
+        vec![
+            Orientation::from_degrees(0.0, 0.0),
+            Orientation::from_degrees(0.0, 90.0),
+            Orientation::from_degrees(90.0, 0.0),
+        ]
     }
 
     #[test]
     fn key_views_reproduce_their_drawings() {
         let views = three_views();
-        let body = shape(vec![drawn(blob(DVec2::ZERO)), drawn(ellipse(1.5, 0.6, DVec2::new(0.2, 0.0))), drawn(ellipse(1.0, 1.5, DVec2::new(0.0, -0.2)))]);
+        let body = shape(vec![
+            drawn(blob(DVec2::ZERO)),
+            drawn(ellipse(1.5, 0.6, DVec2::new(0.2, 0.0))),
+            drawn(ellipse(1.0, 1.5, DVec2::new(0.0, -0.2))),
+        ]);
         let eye = shape(vec![
             drawn(ellipse(0.1, 0.1, DVec2::new(0.5, 0.2))),
             drawn(ellipse(0.05, 0.1, DVec2::new(-1.0, 0.25))),
@@ -144,7 +174,10 @@ mod tests {
             let pose = pose_model(&space, *view);
             for (s, input) in [&body, &eye].iter().enumerate() {
                 if let Some(d) = &input.drawings[k] {
-                    assert!(max_distance(&pose.shapes[s].points, &d.points) < TOLERANCE, "shape {s} at view {k}");
+                    assert!(
+                        max_distance(&pose.shapes[s].points, &d.points) < TOLERANCE,
+                        "shape {s} at view {k}"
+                    );
                     assert!(pose.shapes[s].visible());
                 }
             }
@@ -157,12 +190,18 @@ mod tests {
     #[test]
     fn a_front_view_alone_turned_halfway_round_is_its_mirror() {
         let front = blob(DVec2::new(0.3, 0.1));
-        let space = OrientationSpace::build(&[Orientation::FRONT], &[shape(vec![drawn(front.clone())])]).unwrap();
+        let space =
+            OrientationSpace::build(&[Orientation::FRONT], &[shape(vec![drawn(front.clone())])])
+                .unwrap();
         let back = pose_model(&space, Orientation::from_degrees(0.0, 180.0));
         let mirrored: Vec<DVec2> = front.iter().map(|p| DVec2::new(-p.x, p.y)).collect();
         // Same point set (it is re-indexed to stay counter-clockwise).
         for p in &mirrored {
-            let nearest = back.shapes[0].points.iter().map(|q| q.distance(*p)).fold(f64::INFINITY, f64::min);
+            let nearest = back.shapes[0]
+                .points
+                .iter()
+                .map(|q| q.distance(*p))
+                .fold(f64::INFINITY, f64::min);
             assert!(nearest < TOLERANCE, "{p} missing from the back view");
         }
         assert!(signed_area(&back.shapes[0].points) > 0.0);
@@ -176,33 +215,57 @@ mod tests {
         // Two discs; the side view puts disc 1 nearer the front (image x = −z).
         let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
         let disc = |x: f64, side_x: f64| {
-            shape(vec![drawn(ellipse(0.5, 0.5, DVec2::new(x, 0.0))), drawn(ellipse(0.5, 0.5, DVec2::new(side_x, 0.0)))])
+            shape(vec![
+                drawn(ellipse(0.5, 0.5, DVec2::new(x, 0.0))),
+                drawn(ellipse(0.5, 0.5, DVec2::new(side_x, 0.0))),
+            ])
         };
         let space = OrientationSpace::build(&views, &[disc(0.0, 0.5), disc(0.3, -0.5)]).unwrap();
-        assert_eq!(pose_model(&space, Orientation::FRONT).draw_order, vec![0, 1]);
-        assert_eq!(pose_model(&space, Orientation::from_degrees(0.0, 180.0)).draw_order, vec![1, 0]);
+        assert_eq!(
+            pose_model(&space, Orientation::FRONT).draw_order,
+            vec![0, 1]
+        );
+        assert_eq!(
+            pose_model(&space, Orientation::from_degrees(0.0, 180.0)).draw_order,
+            vec![1, 0]
+        );
         assert!((space.anchor(1).position.z - 0.5).abs() < TOLERANCE);
     }
 
     #[test]
     fn interpolation_is_continuous_across_the_yaw_seam() {
         let views = three_views();
-        let s = shape(vec![drawn(blob(DVec2::ZERO)), drawn(ellipse(1.5, 0.6, DVec2::ZERO)), drawn(ellipse(1.0, 1.5, DVec2::ZERO))]);
+        let s = shape(vec![
+            drawn(blob(DVec2::ZERO)),
+            drawn(ellipse(1.5, 0.6, DVec2::ZERO)),
+            drawn(ellipse(1.0, 1.5, DVec2::ZERO)),
+        ]);
         let space = OrientationSpace::build(&views, &[s]).unwrap();
         for pitch in [-60.0, 0.0, 30.0] {
             let a = pose_model(&space, Orientation::from_degrees(pitch, 179.999));
             let b = pose_model(&space, Orientation::from_degrees(pitch, -179.999));
-            assert!(max_distance(&a.shapes[0].points, &b.shapes[0].points) < 1e-3, "seam at pitch {pitch}");
+            assert!(
+                max_distance(&a.shapes[0].points, &b.shapes[0].points) < 1e-3,
+                "seam at pitch {pitch}"
+            );
         }
     }
 
     #[test]
     fn derived_views_are_generated() {
-        let space = OrientationSpace::build(&three_views(), &[shape(vec![drawn(blob(DVec2::ZERO)), None, None])]).unwrap();
+        let space = OrientationSpace::build(
+            &three_views(),
+            &[shape(vec![drawn(blob(DVec2::ZERO)), None, None])],
+        )
+        .unwrap();
         let base: Vec<_> = space.nodes().iter().filter(|n| !n.seam_copy).collect();
         let count = |kind: NodeKind| base.iter().filter(|n| n.kind == kind).count();
         assert_eq!(count(NodeKind::Reverse), 3, "back, other side and bottom");
-        assert_eq!(count(NodeKind::PoleRotation), 70, "35 extra yaws at each pole");
+        assert_eq!(
+            count(NodeKind::PoleRotation),
+            70,
+            "35 extra yaws at each pole"
+        );
         assert_eq!(space.nodes().len(), 3 * base.len());
     }
 
@@ -212,7 +275,8 @@ mod tests {
         // any twist in the correspondence would shrink it.
         let views = three_views();
         let circle = || drawn(ellipse(1.0, 1.0, DVec2::ZERO));
-        let space = OrientationSpace::build(&views, &[shape(vec![circle(), circle(), circle()])]).unwrap();
+        let space =
+            OrientationSpace::build(&views, &[shape(vec![circle(), circle(), circle()])]).unwrap();
         let reference = signed_area(&ellipse(1.0, 1.0, DVec2::ZERO));
         for pitch in (-90..=90).step_by(15) {
             for yaw in (-180..180).step_by(20) {
@@ -224,15 +288,40 @@ mod tests {
     }
 
     #[test]
-    fn symmetric_shapes_gain_mirrored_views() {
+    fn a_side_view_is_reversed_rather_than_mirrored() {
+        // At pitch 0 the reverse of yaw 90 is yaw −90, where the mirror would go:
+        // the exact reverse wins, for symmetric and other shapes alike.
         let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
+        let s = ShapeViews {
+            drawings: vec![
+                drawn(ellipse(0.6, 0.6, DVec2::ZERO)),
+                drawn(blob(DVec2::ZERO)),
+            ],
+            symmetric: true,
+            closed: true,
+        };
+        let space = OrientationSpace::build(&views, &[s]).unwrap();
+        assert!(!space.nodes().iter().any(|n| n.kind == NodeKind::Mirror));
+    }
+
+    #[test]
+    fn symmetric_shapes_gain_mirrored_views() {
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 60.0)];
         let side = blob(DVec2::ZERO);
-        let s = ShapeViews { drawings: vec![drawn(ellipse(0.6, 0.6, DVec2::ZERO)), drawn(side.clone())], symmetric: true, closed: true };
+        let s = ShapeViews {
+            drawings: vec![drawn(ellipse(0.6, 0.6, DVec2::ZERO)), drawn(side.clone())],
+            symmetric: true,
+            closed: true,
+        };
         let space = OrientationSpace::build(&views, &[s]).unwrap();
         assert!(space.nodes().iter().any(|n| n.kind == NodeKind::Mirror));
-        let pose = pose_model(&space, Orientation::from_degrees(0.0, -90.0));
+        let pose = pose_model(&space, Orientation::from_degrees(0.0, -60.0));
         for p in side.iter().map(|p| DVec2::new(-p.x, p.y)) {
-            let nearest = pose.shapes[0].points.iter().map(|q| q.distance(p)).fold(f64::INFINITY, f64::min);
+            let nearest = pose.shapes[0]
+                .points
+                .iter()
+                .map(|q| q.distance(p))
+                .fold(f64::INFINITY, f64::min);
             assert!(nearest < TOLERANCE);
         }
     }
@@ -240,7 +329,10 @@ mod tests {
     #[test]
     fn hidden_shapes_switch_halfway_and_keep_their_own_geometry() {
         let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
-        let shown = shape(vec![drawn(ellipse(1.0, 1.0, DVec2::ZERO)), drawn(ellipse(1.0, 1.0, DVec2::ZERO))]);
+        let shown = shape(vec![
+            drawn(ellipse(1.0, 1.0, DVec2::ZERO)),
+            drawn(ellipse(1.0, 1.0, DVec2::ZERO)),
+        ]);
         let partly = shape(vec![drawn(ellipse(0.2, 0.2, DVec2::new(0.5, 0.0))), None]);
         let space = OrientationSpace::build(&views, &[shown, partly]).unwrap();
         assert!(pose_model(&space, Orientation::from_degrees(0.0, 40.0)).shapes[1].visible());
@@ -254,7 +346,12 @@ mod tests {
 
     #[test]
     fn normals_of_a_ccw_square_point_outward() {
-        let square = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0)];
+        let square = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 1.0),
+        ];
         let normals = polyline_normals(&square, true);
         for (p, n) in square.iter().zip(&normals) {
             assert!(n.dot(*p - DVec2::splat(0.5)) > 0.0);

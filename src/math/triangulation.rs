@@ -53,16 +53,28 @@ impl OrientationTriangulation {
         let mut delaunay: DelaunayTriangulation<Vertex> = DelaunayTriangulation::new();
         for (index, p) in positions.iter().enumerate() {
             // Positions are finite and distinct, so insertion cannot fail.
-            let _ = delaunay.insert(Vertex { position: Point2::new(p.x, p.y), index });
+            let _ = delaunay.insert(Vertex {
+                position: Point2::new(p.x, p.y),
+                index,
+            });
         }
-        let triangles: Vec<[usize; 3]> =
-            delaunay.inner_faces().map(|f| f.vertices().map(|v| v.data().index)).collect();
+        let triangles: Vec<[usize; 3]> = delaunay
+            .inner_faces()
+            .map(|f| f.vertices().map(|v| v.data().index))
+            .collect();
         let boundary = if triangles.is_empty() {
             collinear_segments(&positions)
         } else {
-            delaunay.convex_hull().map(|e| [e.from().data().index, e.to().data().index]).collect()
+            delaunay
+                .convex_hull()
+                .map(|e| [e.from().data().index, e.to().data().index])
+                .collect()
         };
-        Self { positions, triangles, boundary }
+        Self {
+            positions,
+            triangles,
+            boundary,
+        }
     }
 
     /// The node positions, in insertion order.
@@ -83,7 +95,12 @@ impl OrientationTriangulation {
             _ => {}
         }
         for &[a, b, c] in &self.triangles {
-            if let Some(weights) = barycentric(query, self.positions[a], self.positions[b], self.positions[c]) {
+            if let Some(weights) = barycentric(
+                query,
+                self.positions[a],
+                self.positions[b],
+                self.positions[c],
+            ) {
                 return Blend([(a, weights[0]), (b, weights[1]), (c, weights[2])]);
             }
         }
@@ -95,7 +112,11 @@ impl OrientationTriangulation {
         for &[a, b] in &self.boundary {
             let (pa, pb) = (self.positions[a], self.positions[b]);
             let edge = pb - pa;
-            let t = if edge.length_squared() > 0.0 { ((query - pa).dot(edge) / edge.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+            let t = if edge.length_squared() > 0.0 {
+                ((query - pa).dot(edge) / edge.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let distance = query.distance_squared(pa + edge * t);
             if distance < best.0 {
                 best = (distance, Blend([(a, 1.0 - t), (b, t), (a, 0.0)]));
@@ -126,14 +147,20 @@ pub fn barycentric(q: DVec2, a: DVec2, b: DVec2, c: DVec2) -> Option<[f64; 3]> {
 
 /// Consecutive segments of points that lie on one line, sorted along it.
 fn collinear_segments(positions: &[DVec2]) -> Vec<[usize; 2]> {
-    let Some(&origin) = positions.first() else { return Vec::new() };
+    let Some(&origin) = positions.first() else {
+        return Vec::new();
+    };
     let direction = positions
         .iter()
         .map(|p| *p - origin)
         .max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
         .unwrap_or(DVec2::X);
     let mut order: Vec<usize> = (0..positions.len()).collect();
-    order.sort_by(|&i, &j| (positions[i] - origin).dot(direction).total_cmp(&(positions[j] - origin).dot(direction)));
+    order.sort_by(|&i, &j| {
+        (positions[i] - origin)
+            .dot(direction)
+            .total_cmp(&(positions[j] - origin).dot(direction))
+    });
     order.windows(2).map(|w| [w[0], w[1]]).collect()
 }
 
@@ -157,7 +184,12 @@ mod tests {
             DVec2::new(1.0, 3.0),
         ]);
         assert!(!tri.triangles().is_empty());
-        for q in [DVec2::new(0.5, 0.5), DVec2::new(1.9, 1.0), DVec2::new(1.0, 2.5), DVec2::new(1.0, 1.0)] {
+        for q in [
+            DVec2::new(0.5, 0.5),
+            DVec2::new(1.9, 1.0),
+            DVec2::new(1.0, 2.5),
+            DVec2::new(1.0, 1.0),
+        ] {
             let blend = tri.blend(q);
             let sum: f64 = blend.entries().map(|(_, w)| w).sum();
             assert!((sum - 1.0).abs() < TOLERANCE);
@@ -168,17 +200,30 @@ mod tests {
 
     #[test]
     fn a_node_gets_all_the_weight_at_its_own_position() {
-        let points = vec![DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)];
+        let points = vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 1.0),
+        ];
         let tri = OrientationTriangulation::new(points.clone());
         for (i, p) in points.iter().enumerate() {
-            let weight: f64 = tri.blend(*p).entries().filter(|(n, _)| *n == i).map(|(_, w)| w).sum();
+            let weight: f64 = tri
+                .blend(*p)
+                .entries()
+                .filter(|(n, _)| *n == i)
+                .map(|(_, w)| w)
+                .sum();
             assert!((weight - 1.0).abs() < TOLERANCE);
         }
     }
 
     #[test]
     fn outside_the_hull_blends_the_nearest_edge() {
-        let tri = OrientationTriangulation::new(vec![DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(0.0, 2.0)]);
+        let tri = OrientationTriangulation::new(vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(0.0, 2.0),
+        ]);
         // Below the edge (0,0)–(2,0), at a quarter of its length.
         let blend = tri.blend(DVec2::new(0.5, -1.0));
         let mut entries: Vec<_> = blend.entries().collect();
@@ -190,7 +235,11 @@ mod tests {
 
     #[test]
     fn collinear_nodes_interpolate_along_their_line() {
-        let tri = OrientationTriangulation::new(vec![DVec2::new(3.0, 0.0), DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0)]);
+        let tri = OrientationTriangulation::new(vec![
+            DVec2::new(3.0, 0.0),
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+        ]);
         assert!(tri.triangles().is_empty());
         let blend = tri.blend(DVec2::new(2.0, 0.5));
         assert!((reproduce(&tri, &blend) - DVec2::new(2.0, 0.0)).length() < TOLERANCE);

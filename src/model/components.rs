@@ -6,11 +6,11 @@
 //! and its [`ShadingConstraint`]s. Components below the line "computed" are
 //! written by the model systems, never by hand.
 
+use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use crate::math::contour_sampling::SampledContour;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
-use crate::math::DVec2;
 use crate::scene::color::Color;
 use crate::scene::format::{ConstraintKind, Effect};
 use bevy::prelude::*;

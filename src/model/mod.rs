@@ -16,15 +16,23 @@ pub struct ModelPlugin;
 
 impl Plugin for ModelPlugin {
     fn build(&self, app: &mut App) {
-        app.configure_sets(Update, (ModelSystems::Sample, ModelSystems::BuildSpace, ModelSystems::Pose).chain())
-            .add_systems(
-                Update,
-                (
-                    // The chain's sync points apply each stage's commands before the next reads them.
-                    systems::sample_changed_shapes.in_set(ModelSystems::Sample),
-                    systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
-                    systems::pose_shapes.in_set(ModelSystems::Pose),
-                ),
-            );
+        app.configure_sets(
+            Update,
+            (
+                ModelSystems::Sample,
+                ModelSystems::BuildSpace,
+                ModelSystems::Pose,
+            )
+                .chain(),
+        )
+        .add_systems(
+            Update,
+            (
+                // The chain's sync points apply each stage's commands before the next reads them.
+                systems::sample_changed_shapes.in_set(ModelSystems::Sample),
+                systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
+                systems::pose_shapes.in_set(ModelSystems::Pose),
+            ),
+        );
     }
 }

@@ -4,7 +4,7 @@ use super::build::{sample_shape, shape_views};
 use super::components::*;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
-use crate::math::pose::{pose_model, polyline_normals};
+use crate::math::pose::{polyline_normals, pose_model};
 use bevy::prelude::*;
 
 /// Marks the root entity of one model; its children are the model's views,
@@ -37,14 +37,18 @@ pub fn sample_changed_shapes(
     dirty.sort_unstable();
     dirty.dedup();
     for entity in dirty {
-        let Ok((shape, name, children, parent)) = shapes.get(entity) else { continue };
-        let view_count = roots.get(parent.parent()).map_or(0, |c| c.into_iter().filter(|e| views.contains(**e)).count());
+        let Ok((shape, name, children, parent)) = shapes.get(entity) else {
+            continue;
+        };
+        let view_count = roots
+            .get(parent.parent())
+            .map_or(0, |c| c.into_iter().filter(|e| views.contains(**e)).count());
         let mut paths = vec![None; view_count];
         for &child in children {
-            if let Ok(contour) = contours.get(child) {
-                if let Some(slot) = paths.get_mut(contour.view) {
-                    *slot = Some(&contour.path);
-                }
+            if let Ok(contour) = contours.get(child)
+                && let Some(slot) = paths.get_mut(contour.view)
+            {
+                *slot = Some(&contour.path);
             }
         }
         match sample_shape(&paths, shape.samples) {
@@ -96,10 +100,10 @@ pub fn rebuild_orientation_spaces(
             .map(|(_, shape, sampled, shape_children)| {
                 let mut hidden = vec![false; orientations.len()];
                 for &c in *shape_children {
-                    if let Ok(contour) = contours.get(c) {
-                        if let Some(h) = hidden.get_mut(contour.view) {
-                            *h = contour.hidden;
-                        }
+                    if let Ok(contour) = contours.get(c)
+                        && let Some(h) = hidden.get_mut(contour.view)
+                    {
+                        *h = contour.hidden;
                     }
                 }
                 shape_views(&sampled.0, &hidden, shape.symmetric, shape.closed)

@@ -48,14 +48,20 @@ impl FromStr for Color {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, String> {
-        let bad = || format!("bad colour {text:?}: expected \"#RRGGBB\" or \"#RRGGBBAA\" in hexadecimal");
+        let bad =
+            || format!("bad colour {text:?}: expected \"#RRGGBB\" or \"#RRGGBBAA\" in hexadecimal");
         let hex = text.strip_prefix('#').ok_or_else(bad)?;
         if !(hex.len() == 6 || hex.len() == 8) || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
             return Err(bad());
         }
         let channel = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).map_err(|_| bad());
         let a = if hex.len() == 8 { channel(6)? } else { 255 };
-        Ok(Self { r: channel(0)?, g: channel(2)?, b: channel(4)?, a })
+        Ok(Self {
+            r: channel(0)?,
+            g: channel(2)?,
+            b: channel(4)?,
+            a,
+        })
     }
 }
 

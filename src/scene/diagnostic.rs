@@ -16,7 +16,10 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// A diagnostic at `path`.
     pub fn new(path: SourcePath, message: impl Into<String>) -> Self {
-        Self { path, message: message.into() }
+        Self {
+            path,
+            message: message.into(),
+        }
     }
 }
 
@@ -47,7 +50,11 @@ pub struct SceneErrors(pub Vec<SceneError>);
 impl SceneErrors {
     /// A single error without a position.
     pub fn single(file: &str, message: impl Into<String>) -> Self {
-        Self(vec![SceneError { file: file.to_string(), position: None, message: message.into() }])
+        Self(vec![SceneError {
+            file: file.to_string(),
+            position: None,
+            message: message.into(),
+        }])
     }
 
     /// Locates `diagnostics` in the document through `map`.
@@ -57,7 +64,11 @@ impl SceneErrors {
                 .into_iter()
                 .map(|d| SceneError {
                     file: file.to_string(),
-                    position: if d.path.is_empty() { None } else { map.position(&d.path) },
+                    position: if d.path.is_empty() {
+                        None
+                    } else {
+                        map.position(&d.path)
+                    },
                     message: if d.path.is_empty() {
                         d.message
                     } else {

@@ -3,7 +3,7 @@
 
 use super::diagnostic::{SceneError, SceneErrors};
 use super::format::SceneDef;
-use super::source_map::SourceMap;
+use super::source_map::{SourceMap, describe_path};
 use super::validate::{ParsedScene, validate};
 use ron::extensions::Extensions;
 use std::io::Write;
@@ -26,24 +26,43 @@ pub struct LoadedScene {
 /// Parses and validates scene text; `file` names it in messages.
 pub fn parse_scene(text: &str, file: &str) -> Result<LoadedScene, SceneErrors> {
     let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
+    let source = SourceMap::new(text);
     let def: SceneDef = options.from_str(text).map_err(|e| {
+        let (line, col) = (e.span.start.line, e.span.start.col);
+        let at = describe_path(&source.path_at(line, col));
+        let message = if at.is_empty() {
+            e.code.to_string()
+        } else {
+            format!("{} (at {at})", e.code)
+        };
         SceneErrors(vec![SceneError {
             file: file.to_string(),
-            position: Some((e.span.start.line, e.span.start.col)),
-            message: e.code.to_string(),
+            position: Some((line, col)),
+            message,
         }])
     })?;
-    let source = SourceMap::new(text);
     let parsed = validate(&def).map_err(|problems| SceneErrors::locate(file, &source, problems))?;
-    Ok(LoadedScene { file: file.to_string(), def, parsed, source })
+    Ok(LoadedScene {
+        file: file.to_string(),
+        def,
+        parsed,
+        source,
+    })
 }
 
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene_file(path: &Path) -> Result<LoadedScene, SceneErrors> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| SceneErrors::single(&file, format!("cannot read the file: {e}")))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| SceneErrors::single(&file, format!("cannot read the file: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|e| {
-        SceneErrors::single(&file, format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+        SceneErrors::single(
+            &file,
+            format!(
+                "not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
     })?;
     parse_scene(&text, &file)
 }
@@ -63,15 +82,25 @@ pub fn scene_to_ron(def: &SceneDef) -> Result<String, ron::Error> {
 /// same folder, is flushed to disk, and then renamed over `path`, so a crash or
 /// a full disk never leaves a half-written scene behind.
 pub fn save_scene_file(path: &Path, def: &SceneDef) -> std::io::Result<()> {
-    let text = scene_to_ron(def).map_err(|e| std::io::Error::other(format!("cannot serialise the scene: {e}")))?;
+    let text = scene_to_ron(def)
+        .map_err(|e| std::io::Error::other(format!("cannot serialise the scene: {e}")))?;
     write_atomically(path, text.as_bytes())
 }
 
 /// Writes `bytes` to `path` through a temporary sibling and a rename.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| std::io::Error::other("the path names no file"))?;
-    let temporary = folder.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+    let folder = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .ok_or_else(|| std::io::Error::other("the path names no file"))?;
+    let temporary = folder.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = (|| {
         let mut file = std::fs::File::create(&temporary)?;
         file.write_all(bytes)?;

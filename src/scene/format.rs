@@ -24,7 +24,10 @@ pub struct SceneDef {
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
     /// Samples per contour for every shape that does not set its own. Default: 500.
-    #[serde(default = "default_samples", skip_serializing_if = "is_default_samples")]
+    #[serde(
+        default = "default_samples",
+        skip_serializing_if = "is_default_samples"
+    )]
     pub samples: usize,
     /// The key views, at least one.
     pub views: Vec<ViewDef>,
@@ -166,7 +169,10 @@ pub struct LightDef {
 
 impl Default for LightDef {
     fn default() -> Self {
-        Self { direction: (-0.4, 0.6, 1.0), intensity: 1.0 }
+        Self {
+            direction: (-0.4, 0.6, 1.0),
+            intensity: 1.0,
+        }
     }
 }
 
@@ -190,7 +196,12 @@ pub struct TimelineDef {
 
 impl Default for TimelineDef {
     fn default() -> Self {
-        Self { fps: default_fps(), duration: 0.0, pitch: Vec::new(), yaw: Vec::new() }
+        Self {
+            fps: default_fps(),
+            duration: 0.0,
+            pitch: Vec::new(),
+            yaw: Vec::new(),
+        }
     }
 }
 

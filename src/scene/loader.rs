@@ -35,7 +35,8 @@ impl AssetLoader for SceneAssetLoader {
             .read_to_end(&mut bytes)
             .await
             .map_err(|e| SceneErrors::single(&file, format!("cannot read the file: {e}")))?;
-        let text = String::from_utf8(bytes).map_err(|_| SceneErrors::single(&file, "not UTF-8 text"))?;
+        let text =
+            String::from_utf8(bytes).map_err(|_| SceneErrors::single(&file, "not UTF-8 text"))?;
         let scene = parse_scene(&text, &file)?;
         Ok(SceneAsset { scene })
     }

@@ -54,7 +54,9 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
                 let mut entries: Vec<(String, V)> = Vec::new();
                 while let Some((key, value)) = access.next_entry::<String, V>()? {
                     if entries.iter().any(|(k, _)| *k == key) {
-                        return Err(serde::de::Error::custom(format!("the key {key:?} appears twice")));
+                        return Err(serde::de::Error::custom(format!(
+                            "the key {key:?} appears twice"
+                        )));
                     }
                     entries.push((key, value));
                 }

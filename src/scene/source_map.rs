@@ -45,6 +45,7 @@ enum Slot {
 #[derive(Clone, Debug)]
 struct Node {
     start: usize,
+    end: usize,
     children: Vec<(Slot, Node)>,
 }
 
@@ -54,6 +55,8 @@ pub struct SourceMap {
     root: Option<Node>,
     line_starts: Vec<usize>,
     text_len: usize,
+    /// Offsets of whitespace bytes are moved to the next value's start.
+    whitespace: Vec<bool>,
 }
 
 impl SourceMap {
@@ -61,10 +64,19 @@ impl SourceMap {
     pub fn new(text: &str) -> Self {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        let mut scanner = Scanner { bytes: text.as_bytes(), pos: 0 };
+        let mut scanner = Scanner {
+            bytes: text.as_bytes(),
+            pos: 0,
+        };
         scanner.skip_attributes();
         let root = scanner.value();
-        Self { root, line_starts, text_len: text.len() }
+        let whitespace = text.bytes().map(|b| b.is_ascii_whitespace()).collect();
+        Self {
+            root,
+            line_starts,
+            text_len: text.len(),
+            whitespace,
+        }
     }
 
     /// The 1-based (line, column) where the value at `path` starts; for a
@@ -80,12 +92,84 @@ impl SourceMap {
         Some(self.line_col(node.start))
     }
 
+    /// The path of the innermost value that contains the 1-based (line, column).
+    pub fn path_at(&self, line: usize, col: usize) -> SourcePath {
+        let Some(line_start) = line.checked_sub(1).and_then(|l| self.line_starts.get(l)) else {
+            return Vec::new();
+        };
+        let mut offset = line_start + col.saturating_sub(1);
+        while self.whitespace.get(offset).copied().unwrap_or(false) {
+            offset += 1;
+        }
+        let mut path = Vec::new();
+        let mut node = self.root.as_ref();
+        while let Some(current) = node {
+            node = None;
+            for (slot, child) in &current.children {
+                if child.start <= offset && offset < child.end.max(child.start + 1) {
+                    path.push(match slot {
+                        Slot::Field(name) => PathKey::Field(leak_field(name)),
+                        Slot::Index(i) => PathKey::Index(*i),
+                        Slot::Key(k) => PathKey::Key(k.clone()),
+                    });
+                    node = Some(child);
+                    break;
+                }
+            }
+        }
+        path
+    }
+
     /// The 1-based (line, column) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text_len);
         let line = self.line_starts.partition_point(|&s| s <= offset);
         (line, offset - self.line_starts[line - 1] + 1)
     }
+}
+
+/// Field names of the scene format, as `&'static str` for [`PathKey::Field`];
+/// other names (only in documents that fail to deserialise anyway) are leaked once.
+fn leak_field(name: &str) -> &'static str {
+    const KNOWN: &[&str] = &[
+        "version",
+        "name",
+        "samples",
+        "views",
+        "materials",
+        "shapes",
+        "light",
+        "timeline",
+        "pitch",
+        "yaw",
+        "base_color",
+        "effect",
+        "material",
+        "closed",
+        "symmetric",
+        "outline",
+        "contours",
+        "hidden",
+        "constraints",
+        "width",
+        "color",
+        "view",
+        "kind",
+        "path",
+        "strength",
+        "direction",
+        "intensity",
+        "fps",
+        "duration",
+        "time",
+        "value",
+        "interpolation",
+    ];
+    KNOWN
+        .iter()
+        .find(|k| **k == name)
+        .copied()
+        .unwrap_or_else(|| Box::leak(name.to_string().into_boxed_str()))
 }
 
 fn find_child<'a>(node: &'a Node, key: &PathKey) -> Option<&'a Node> {
@@ -172,10 +256,14 @@ impl Scanner<'_> {
 
     fn identifier(&mut self) -> Option<String> {
         let start = self.pos;
-        while self.peek().is_some_and(|b| b.is_ascii_alphanumeric() || b == b'_') {
+        while self
+            .peek()
+            .is_some_and(|b| b.is_ascii_alphanumeric() || b == b'_')
+        {
             self.pos += 1;
         }
-        (self.pos > start).then(|| String::from_utf8_lossy(&self.bytes[start..self.pos]).into_owned())
+        (self.pos > start)
+            .then(|| String::from_utf8_lossy(&self.bytes[start..self.pos]).into_owned())
     }
 
     /// A string literal's contents (the scanner is at its opening quote or `r`).
@@ -230,25 +318,45 @@ impl Scanner<'_> {
             b'(' => {
                 self.pos += 1;
                 let children = self.parenthesised()?;
-                Some(Node { start, children })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children,
+                })
             }
             b'[' => {
                 self.pos += 1;
                 let children = self.sequence(b']')?;
-                Some(Node { start, children })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children,
+                })
             }
             b'{' => {
                 self.pos += 1;
                 let children = self.map()?;
-                Some(Node { start, children })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children,
+                })
             }
             b'"' => {
                 self.string()?;
-                Some(Node { start, children: Vec::new() })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children: Vec::new(),
+                })
             }
             b'r' if matches!(self.bytes.get(self.pos + 1), Some(b'"' | b'#')) => {
                 self.string()?;
-                Some(Node { start, children: Vec::new() })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children: Vec::new(),
+                })
             }
             b'\'' => {
                 self.pos += 1;
@@ -259,7 +367,11 @@ impl Scanner<'_> {
                     self.pos += 1;
                 }
                 self.pos += 1;
-                Some(Node { start, children: Vec::new() })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children: Vec::new(),
+                })
             }
             b if b.is_ascii_alphabetic() || b == b'_' => {
                 self.identifier();
@@ -267,16 +379,31 @@ impl Scanner<'_> {
                 if self.peek() == Some(b'(') {
                     self.pos += 1;
                     let children = self.parenthesised()?;
-                    return Some(Node { start, children });
+                    return Some(Node {
+                        start,
+                        end: self.pos,
+                        children,
+                    });
                 }
-                Some(Node { start, children: Vec::new() })
+                Some(Node {
+                    start,
+                    end: self.pos,
+                    children: Vec::new(),
+                })
             }
             _ => {
                 // A number: everything up to a delimiter.
-                while self.peek().is_some_and(|b| !b",)]}:".contains(&b) && !b.is_ascii_whitespace()) {
+                while self
+                    .peek()
+                    .is_some_and(|b| !b",)]}:".contains(&b) && !b.is_ascii_whitespace())
+                {
                     self.pos += 1;
                 }
-                (self.pos > start).then_some(Node { start, children: Vec::new() })
+                (self.pos > start).then_some(Node {
+                    start,
+                    end: self.pos,
+                    children: Vec::new(),
+                })
             }
         }
     }
@@ -337,7 +464,9 @@ impl Scanner<'_> {
                 self.string()?
             } else {
                 self.value()?;
-                String::from_utf8_lossy(&self.bytes[key_start..self.pos]).trim().to_string()
+                String::from_utf8_lossy(&self.bytes[key_start..self.pos])
+                    .trim()
+                    .to_string()
             };
             if !self.eat(b':') {
                 return None;
@@ -372,23 +501,73 @@ mod tests {
         let map = SourceMap::new(DOC);
         let cases: [(SourcePath, (usize, usize)); 5] = [
             (vec![PathKey::Field("version")], (4, 14)),
-            (vec![PathKey::Field("views"), PathKey::Index(1), PathKey::Field("pitch")], (6, 36)),
-            (vec![PathKey::Field("shapes"), PathKey::Index(0), PathKey::Field("outline"), PathKey::Field("width")], (8, 43)),
             (
-                vec![PathKey::Field("shapes"), PathKey::Index(0), PathKey::Field("contours"), PathKey::Key("side".into())],
+                vec![
+                    PathKey::Field("views"),
+                    PathKey::Index(1),
+                    PathKey::Field("pitch"),
+                ],
+                (6, 36),
+            ),
+            (
+                vec![
+                    PathKey::Field("shapes"),
+                    PathKey::Index(0),
+                    PathKey::Field("outline"),
+                    PathKey::Field("width"),
+                ],
+                (8, 43),
+            ),
+            (
+                vec![
+                    PathKey::Field("shapes"),
+                    PathKey::Index(0),
+                    PathKey::Field("contours"),
+                    PathKey::Key("side".into()),
+                ],
                 (9, 56),
             ),
             // Deeper than the document: the deepest value found.
-            (vec![PathKey::Field("views"), PathKey::Index(0), PathKey::Field("nothing")], (5, 14)),
+            (
+                vec![
+                    PathKey::Field("views"),
+                    PathKey::Index(0),
+                    PathKey::Field("nothing"),
+                ],
+                (5, 14),
+            ),
         ];
         for (path, expected) in cases {
-            assert_eq!(map.position(&path), Some(expected), "{}", describe_path(&path));
+            assert_eq!(
+                map.position(&path),
+                Some(expected),
+                "{}",
+                describe_path(&path)
+            );
         }
     }
 
     #[test]
+    fn the_innermost_value_at_a_position_is_found() {
+        let map = SourceMap::new(DOC);
+        // Column 35 is the space before the value, as RON reports some errors.
+        let path = map.path_at(6, 35);
+        assert_eq!(describe_path(&path), "views[1].pitch");
+        assert_eq!(
+            describe_path(&map.path_at(9, 60)),
+            "shapes[0].contours[\"side\"]"
+        );
+        assert!(map.path_at(1, 1).is_empty());
+    }
+
+    #[test]
     fn describe_path_reads_like_an_accessor() {
-        let path = vec![PathKey::Field("shapes"), PathKey::Index(3), PathKey::Field("contours"), PathKey::Key("top".into())];
+        let path = vec![
+            PathKey::Field("shapes"),
+            PathKey::Index(3),
+            PathKey::Field("contours"),
+            PathKey::Key("top".into()),
+        ];
         assert_eq!(describe_path(&path), "shapes[3].contours[\"top\"]");
     }
 }

@@ -8,7 +8,10 @@
 use super::format::{LightDef, TimelineDef};
 use super::loader::{SceneAsset, SceneAssetLoader};
 use crate::math::orientation::Orientation;
-use crate::model::{KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour, ShapeMaterial};
+use crate::model::{
+    KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour,
+    ShapeMaterial,
+};
 use bevy::prelude::*;
 
 /// The root of a model spawned from a scene asset.
@@ -55,7 +58,9 @@ pub fn spawn_loaded_scenes(
         if !(updated.contains(&id) || scene.is_added()) {
             continue;
         }
-        let Some(asset) = assets.get(id) else { continue };
+        let Some(asset) = assets.get(id) else {
+            continue;
+        };
         commands.entity(root).despawn_related::<Children>();
         spawn_scene_children(&mut commands, root, asset);
     }
@@ -65,12 +70,23 @@ pub fn spawn_loaded_scenes(
 pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &SceneAsset) {
     let def = &asset.scene.def;
     let parsed = &asset.scene.parsed;
-    let name = if def.name.is_empty() { asset.scene.file.clone() } else { def.name.clone() };
-    commands.entity(root).insert((Name::new(name), SceneLight(def.light.clone()), SceneTimeline(def.timeline.clone())));
+    let name = if def.name.is_empty() {
+        asset.scene.file.clone()
+    } else {
+        def.name.clone()
+    };
+    commands.entity(root).insert((
+        Name::new(name),
+        SceneLight(def.light.clone()),
+        SceneTimeline(def.timeline.clone()),
+    ));
     for (index, view) in def.views.iter().enumerate() {
         commands.spawn((
             Name::new(view.name.clone()),
-            KeyView { index, orientation: Orientation::from_degrees(view.pitch, view.yaw) },
+            KeyView {
+                index,
+                orientation: Orientation::from_degrees(view.pitch, view.yaw),
+            },
             ChildOf(root),
         ));
     }
@@ -79,27 +95,46 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         .iter()
         .map(|m| {
             commands
-                .spawn((Name::new(m.name.clone()), ShadingMaterial { base_color: m.base_color, effect: m.effect }, ChildOf(root)))
+                .spawn((
+                    Name::new(m.name.clone()),
+                    ShadingMaterial {
+                        base_color: m.base_color,
+                        effect: m.effect,
+                    },
+                    ChildOf(root),
+                ))
                 .id()
         })
         .collect();
     for (index, (shape, parsed)) in def.shapes.iter().zip(&parsed.shapes).enumerate() {
         let mut entity = commands.spawn((
             Name::new(shape.name.clone()),
-            Shape { index, closed: shape.closed, symmetric: shape.symmetric, samples: parsed.samples },
+            Shape {
+                index,
+                closed: shape.closed,
+                symmetric: shape.symmetric,
+                samples: parsed.samples,
+            },
             ChildOf(root),
         ));
         if let Some(&material) = materials.get(parsed.material) {
             entity.insert(ShapeMaterial(material));
         }
         if let Some(outline) = &shape.outline {
-            entity.insert(Outline { width: outline.width as f32, color: outline.color });
+            entity.insert(Outline {
+                width: outline.width as f32,
+                color: outline.color,
+            });
         }
         let shape_entity = entity.id();
         for (view, contour) in parsed.contours.iter().enumerate() {
             if let Some(contour) = contour {
                 commands.spawn((
-                    ShapeContour { view, path: contour.path.clone(), hidden: contour.hidden },
+                    ShapeContour {
+                        view,
+                        path: contour.path.clone(),
+                        hidden: contour.hidden,
+                    },
                     ChildOf(shape_entity),
                 ));
             }

@@ -58,47 +58,78 @@ pub struct ParsedScene {
 /// Checks `scene`; returns its parsed contours, or every problem found.
 pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     let mut problems = Vec::new();
-    let mut report = |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
+    let mut report =
+        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
 
     if scene.version != SCENE_FORMAT_VERSION {
         report(
             vec![Field("version")],
-            format!("unsupported scene format version {}; this Relief reads version {SCENE_FORMAT_VERSION}", scene.version),
+            format!(
+                "unsupported scene format version {}; this Relief reads version {SCENE_FORMAT_VERSION}",
+                scene.version
+            ),
         );
     }
     if !SAMPLE_RANGE.contains(&scene.samples) {
-        report(vec![Field("samples")], format!("samples must be between 3 and 100000, got {}", scene.samples));
+        report(
+            vec![Field("samples")],
+            format!(
+                "samples must be between 3 and 100000, got {}",
+                scene.samples
+            ),
+        );
     }
 
     // Views.
     if scene.views.is_empty() {
-        report(vec![Field("views")], "the scene has no views; add one, e.g. (name: \"front\", pitch: 0.0, yaw: 0.0)".into());
+        report(
+            vec![Field("views")],
+            "the scene has no views; add one, e.g. (name: \"front\", pitch: 0.0, yaw: 0.0)".into(),
+        );
     }
     for (i, view) in scene.views.iter().enumerate() {
         let at = |field| vec![Field("views"), Index(i), Field(field)];
         if view.name.trim().is_empty() {
             report(at("name"), format!("view {i} has an empty name"));
         } else if scene.views[..i].iter().any(|v| v.name == view.name) {
-            report(at("name"), format!("view name {:?} is used twice", view.name));
+            report(
+                at("name"),
+                format!("view name {:?} is used twice", view.name),
+            );
         }
         if let Some(problem) = not_finite(view.pitch) {
-            report(at("pitch"), format!("view {:?}: pitch is {problem}", view.name));
+            report(
+                at("pitch"),
+                format!("view {:?}: pitch is {problem}", view.name),
+            );
         } else if !(-90.0..=90.0).contains(&view.pitch) {
-            report(at("pitch"), format!("view {:?}: pitch {} is outside [-90, 90]", view.name, view.pitch));
+            report(
+                at("pitch"),
+                format!(
+                    "view {:?}: pitch {} is outside [-90, 90]",
+                    view.name, view.pitch
+                ),
+            );
         }
         if let Some(problem) = not_finite(view.yaw) {
             report(at("yaw"), format!("view {:?}: yaw is {problem}", view.name));
         }
     }
-    let orientations: Vec<Orientation> =
-        scene.views.iter().map(|v| Orientation::from_degrees(v.pitch, v.yaw).normalized()).collect();
+    let orientations: Vec<Orientation> = scene
+        .views
+        .iter()
+        .map(|v| Orientation::from_degrees(v.pitch, v.yaw).normalized())
+        .collect();
     for i in 0..orientations.len() {
         for j in 0..i {
             let (a, b) = (orientations[i], orientations[j]);
             if (a.pitch - b.pitch).abs() < 1e-9 && (a.yaw - b.yaw).abs() < 1e-9 {
                 report(
                     vec![Field("views"), Index(i)],
-                    format!("views {:?} and {:?} have the same orientation", scene.views[j].name, scene.views[i].name),
+                    format!(
+                        "views {:?} and {:?} have the same orientation",
+                        scene.views[j].name, scene.views[i].name
+                    ),
                 );
             }
         }
@@ -110,13 +141,21 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         if material.name.trim().is_empty() {
             report(at, format!("material {i} has an empty name"));
         } else if scene.materials[..i].iter().any(|m| m.name == material.name) {
-            report(at, format!("material name {:?} is used twice", material.name));
+            report(
+                at,
+                format!("material name {:?} is used twice", material.name),
+            );
         }
     }
 
     // Shapes.
     let view_index = |name: &str| scene.views.iter().position(|v| v.name == name);
-    let view_names = scene.views.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", ");
+    let view_names = scene
+        .views
+        .iter()
+        .map(|v| v.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
     let mut shapes = Vec::with_capacity(scene.shapes.len());
     for (s, shape) in scene.shapes.iter().enumerate() {
         let at = |rest: &[PathKey]| {
@@ -128,35 +167,78 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         if shape.name.trim().is_empty() {
             report(at(&[Field("name")]), format!("shape {s} has an empty name"));
         } else if scene.shapes[..s].iter().any(|o| o.name == shape.name) {
-            report(at(&[Field("name")]), format!("shape name {:?} is used twice", shape.name));
+            report(
+                at(&[Field("name")]),
+                format!("shape name {:?} is used twice", shape.name),
+            );
         }
-        let material = scene.materials.iter().position(|m| m.name == shape.material);
+        let material = scene
+            .materials
+            .iter()
+            .position(|m| m.name == shape.material);
         if material.is_none() {
-            let known = scene.materials.iter().map(|m| m.name.as_str()).collect::<Vec<_>>().join(", ");
-            let known = if known.is_empty() { "none".to_string() } else { known };
-            report(at(&[Field("material")]), format!("{label}: unknown material {:?} (the scene's materials: {known})", shape.material));
+            let known = scene
+                .materials
+                .iter()
+                .map(|m| m.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
+            let known = if known.is_empty() {
+                "none".to_string()
+            } else {
+                known
+            };
+            report(
+                at(&[Field("material")]),
+                format!(
+                    "{label}: unknown material {:?} (the scene's materials: {known})",
+                    shape.material
+                ),
+            );
         }
         let samples = shape.sample_count(scene);
         if let Some(n) = shape.samples.filter(|n| !SAMPLE_RANGE.contains(n)) {
-            report(at(&[Field("samples")]), format!("{label}: samples must be between 3 and 100000, got {n}"));
+            report(
+                at(&[Field("samples")]),
+                format!("{label}: samples must be between 3 and 100000, got {n}"),
+            );
         }
-        if let Some(outline) = &shape.outline {
-            if not_finite(outline.width).is_some() || outline.width <= 0.0 {
-                report(at(&[Field("outline"), Field("width")]), format!("{label}: outline width must be a positive number, got {}", outline.width));
-            }
+        if let Some(outline) = &shape.outline
+            && (not_finite(outline.width).is_some() || outline.width <= 0.0)
+        {
+            report(
+                at(&[Field("outline"), Field("width")]),
+                format!(
+                    "{label}: outline width must be a positive number, got {}",
+                    outline.width
+                ),
+            );
         }
         if shape.contours.is_empty() {
-            report(at(&[Field("contours")]), format!("{label} has no contour in any view"));
+            report(
+                at(&[Field("contours")]),
+                format!("{label} has no contour in any view"),
+            );
         }
         let mut contours: Vec<Option<ViewContour>> = vec![None; scene.views.len()];
         for (view_name, data) in shape.contours.iter() {
             let here = at(&[Field("contours"), Key(view_name.to_string())]);
             let Some(v) = view_index(view_name) else {
-                report(here, format!("{label}: unknown view {view_name:?} (the scene's views: {view_names})"));
+                report(
+                    here,
+                    format!(
+                        "{label}: unknown view {view_name:?} (the scene's views: {view_names})"
+                    ),
+                );
                 continue;
             };
             match ContourPath::parse_svg(data, shape.closed) {
-                Ok(path) => contours[v] = Some(ViewContour { path, hidden: false }),
+                Ok(path) => {
+                    contours[v] = Some(ViewContour {
+                        path,
+                        hidden: false,
+                    })
+                }
                 Err(e) => report(here, format!("{label}, view {view_name:?}: {e}")),
             }
         }
@@ -169,7 +251,9 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
                 }
                 None => report(
                     at(&[Field("hidden"), Index(h)]),
-                    format!("{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"),
+                    format!(
+                        "{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"
+                    ),
                 ),
             }
         }
@@ -178,46 +262,92 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             let here = |field| at(&[Field("constraints"), Index(c), Field(field)]);
             let view = view_index(&constraint.view);
             if view.is_none() {
-                report(here("view"), format!("{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})", constraint.view));
+                report(
+                    here("view"),
+                    format!(
+                        "{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})",
+                        constraint.view
+                    ),
+                );
             }
             if let Some(problem) = not_finite(constraint.strength) {
-                report(here("strength"), format!("{label}: constraint {c} strength is {problem}"));
+                report(
+                    here("strength"),
+                    format!("{label}: constraint {c} strength is {problem}"),
+                );
             }
             let closed = matches!(constraint.kind, ConstraintKind::Bump | ConstraintKind::Dent);
             match ContourPath::parse_svg(&constraint.path, closed) {
                 Ok(path) => {
                     if let Some(view) = view {
-                        constraints.push(ParsedConstraint { view, kind: constraint.kind, path, strength: constraint.strength });
+                        constraints.push(ParsedConstraint {
+                            view,
+                            kind: constraint.kind,
+                            path,
+                            strength: constraint.strength,
+                        });
                     }
                 }
                 Err(ContourPathError::ClosedButShapeIsOpen) => report(
                     here("path"),
-                    format!("{label}: constraint {c} is a {:?}, an open curve, but its path closes with Z", constraint.kind),
+                    format!(
+                        "{label}: constraint {c} is a {:?}, an open curve, but its path closes with Z",
+                        constraint.kind
+                    ),
                 ),
                 Err(e) => report(here("path"), format!("{label}: constraint {c}: {e}")),
             }
         }
-        shapes.push(ParsedShape { material: material.unwrap_or(0), contours, constraints, samples });
+        shapes.push(ParsedShape {
+            material: material.unwrap_or(0),
+            contours,
+            constraints,
+            samples,
+        });
     }
 
     // Light.
     let (x, y, z) = scene.light.direction;
     if [x, y, z].iter().any(|c| not_finite(*c).is_some()) {
-        report(vec![Field("light"), Field("direction")], format!("light direction ({x}, {y}, {z}) has a NaN or infinite component"));
+        report(
+            vec![Field("light"), Field("direction")],
+            format!("light direction ({x}, {y}, {z}) has a NaN or infinite component"),
+        );
     } else if x == 0.0 && y == 0.0 && z == 0.0 {
-        report(vec![Field("light"), Field("direction")], "light direction must not be (0, 0, 0)".into());
+        report(
+            vec![Field("light"), Field("direction")],
+            "light direction must not be (0, 0, 0)".into(),
+        );
     }
     if not_finite(scene.light.intensity).is_some() || scene.light.intensity < 0.0 {
-        report(vec![Field("light"), Field("intensity")], format!("light intensity must be a number ≥ 0, got {}", scene.light.intensity));
+        report(
+            vec![Field("light"), Field("intensity")],
+            format!(
+                "light intensity must be a number ≥ 0, got {}",
+                scene.light.intensity
+            ),
+        );
     }
 
     // Timeline.
     let timeline = &scene.timeline;
     if not_finite(timeline.fps).is_some() || timeline.fps <= 0.0 {
-        report(vec![Field("timeline"), Field("fps")], format!("timeline fps must be a positive number, got {}", timeline.fps));
+        report(
+            vec![Field("timeline"), Field("fps")],
+            format!(
+                "timeline fps must be a positive number, got {}",
+                timeline.fps
+            ),
+        );
     }
     if not_finite(timeline.duration).is_some() || timeline.duration < 0.0 {
-        report(vec![Field("timeline"), Field("duration")], format!("timeline duration must be a number ≥ 0, got {}", timeline.duration));
+        report(
+            vec![Field("timeline"), Field("duration")],
+            format!(
+                "timeline duration must be a number ≥ 0, got {}",
+                timeline.duration
+            ),
+        );
     }
     for (track, keys) in [("pitch", &timeline.pitch), ("yaw", &timeline.yaw)] {
         for (k, key) in keys.iter().enumerate() {
@@ -225,17 +355,34 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             if let Some(problem) = not_finite(key.time) {
                 report(here("time"), format!("{track} key {k}: time is {problem}"));
             } else if k > 0 && key.time <= keys[k - 1].time {
-                report(here("time"), format!("{track} key {k}: time {} is not after the previous key's {}", key.time, keys[k - 1].time));
+                report(
+                    here("time"),
+                    format!(
+                        "{track} key {k}: time {} is not after the previous key's {}",
+                        key.time,
+                        keys[k - 1].time
+                    ),
+                );
             }
             if let Some(problem) = not_finite(key.value) {
-                report(here("value"), format!("{track} key {k}: value is {problem}"));
+                report(
+                    here("value"),
+                    format!("{track} key {k}: value is {problem}"),
+                );
             } else if track == "pitch" && !(-90.0..=90.0).contains(&key.value) {
-                report(here("value"), format!("pitch key {k}: pitch {} is outside [-90, 90]", key.value));
+                report(
+                    here("value"),
+                    format!("pitch key {k}: pitch {} is outside [-90, 90]", key.value),
+                );
             }
         }
     }
 
-    if problems.is_empty() { Ok(ParsedScene { shapes }) } else { Err(problems) }
+    if problems.is_empty() {
+        Ok(ParsedScene { shapes })
+    } else {
+        Err(problems)
+    }
 }
 
 /// "NaN" or "infinite" for a non-finite number.

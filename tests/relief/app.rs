@@ -1,0 +1,120 @@
+//! The model systems in a headless Bevy app, loading through the AssetServer.
+
+use bevy::asset::AssetPlugin;
+use bevy::prelude::*;
+use relief::ReliefPlugin;
+use relief::math::orientation::Orientation;
+use relief::model::{
+    DrawOrder, KeyView, ModelOrientation, ModelSpace, ShadingMaterial, Shape, ShapeContour,
+    ShapePose,
+};
+use relief::scene::{ReliefScene, SceneAsset};
+
+/// Frames to wait for a load before giving up.
+const MAX_FRAMES: usize = 2000;
+
+fn headless_app() -> App {
+    let mut app = App::new();
+    app.add_plugins((
+        TaskPoolPlugin::default(),
+        AssetPlugin {
+            file_path: concat!(env!("CARGO_MANIFEST_DIR"), "/assets").to_string(),
+            watch_for_changes_override: Some(false),
+            ..Default::default()
+        },
+        ReliefPlugin,
+    ));
+    app
+}
+
+fn spawn_scene(app: &mut App, path: &str) -> Entity {
+    let handle = app
+        .world()
+        .resource::<AssetServer>()
+        .load::<SceneAsset>(path.to_string());
+    app.world_mut().spawn(ReliefScene(handle)).id()
+}
+
+/// Updates until the root has a posed model.
+fn run_until_posed(app: &mut App, root: Entity) {
+    for _ in 0..MAX_FRAMES {
+        app.update();
+        let world = app.world();
+        if world.get::<ModelSpace>(root).is_some()
+            && !world.get::<DrawOrder>(root).unwrap().0.is_empty()
+        {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    panic!("the scene never got posed");
+}
+
+fn count<C: Component>(app: &mut App) -> usize {
+    app.world_mut().query::<&C>().iter(app.world()).count()
+}
+
+fn names_in_draw_order(app: &App, root: Entity) -> Vec<String> {
+    let order = &app.world().get::<DrawOrder>(root).unwrap().0;
+    order
+        .iter()
+        .map(|e| app.world().get::<Name>(*e).unwrap().as_str().to_string())
+        .collect()
+}
+
+#[test]
+fn the_turtle_loads_spawns_and_poses() {
+    let mut app = headless_app();
+    let root = spawn_scene(&mut app, "scenes/turtle.scene.ron");
+    run_until_posed(&mut app, root);
+    assert_eq!(count::<KeyView>(&mut app), 3);
+    assert_eq!(count::<ShadingMaterial>(&mut app), 5);
+    assert_eq!(count::<Shape>(&mut app), 15);
+    assert_eq!(count::<ShapeContour>(&mut app), 38);
+    assert_eq!(count::<ShapePose>(&mut app), 15);
+
+    let front = names_in_draw_order(&app, root);
+    let rank = |list: &[String], name: &str| {
+        list.iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("{name}: {list:?}"))
+    };
+    assert!(rank(&front, "shell") < rank(&front, "head"));
+    assert!(rank(&front, "head") < rank(&front, "eye_left"));
+    assert!(!front.contains(&"tail".to_string()));
+
+    // Turning the model re-poses it: from behind, the head is under the shell.
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
+        Orientation::from_degrees(0.0, 180.0);
+    app.update();
+    let back = names_in_draw_order(&app, root);
+    assert!(rank(&back, "head") < rank(&back, "shell"), "{back:?}");
+    assert!(back.contains(&"tail".to_string()));
+}
+
+#[test]
+fn a_modified_scene_respawns_without_leaking_entities() {
+    let mut app = headless_app();
+    let root = spawn_scene(&mut app, "scenes/chair.scene.ron");
+    run_until_posed(&mut app, root);
+    let entities_before = app.world().entities().count_spawned();
+    let handle = app.world().get::<ReliefScene>(root).unwrap().0.clone();
+
+    // Edit the asset in place (as a hot reload would): drop one shape.
+    {
+        let mut assets = app.world_mut().resource_mut::<Assets<SceneAsset>>();
+        let mut asset = assets.get_mut(&handle).unwrap();
+        asset.scene.def.shapes.pop();
+        asset.scene.parsed.shapes.pop();
+    }
+    for _ in 0..3 {
+        app.update();
+    }
+    assert_eq!(count::<Shape>(&mut app), 7);
+    let removed = 1 + 3; // the armrest and its three contours
+    assert_eq!(
+        app.world().entities().count_spawned(),
+        entities_before - removed
+    );
+    assert_eq!(app.world().get::<ModelSpace>(root).unwrap().shapes.len(), 7);
+}

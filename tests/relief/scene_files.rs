@@ -1,0 +1,54 @@
+//! Scene files: round trips and atomic saves.
+
+use super::{BUNDLED_SCENES, bundled_scene};
+use relief::scene::{load_scene_file, parse_scene, save_scene_file, scene_to_ron};
+
+#[test]
+fn load_save_load_is_value_identical() {
+    for stem in BUNDLED_SCENES {
+        let first = load_scene_file(&bundled_scene(stem)).unwrap();
+        let text = scene_to_ron(&first.def).unwrap();
+        let second = parse_scene(&text, "saved").unwrap_or_else(|e| panic!("{stem}: {e}\n{text}"));
+        assert_eq!(first.def, second.def, "{stem}");
+        assert_eq!(first.parsed, second.parsed, "{stem}");
+        // Saving the reloaded scene gives the same text: the format is stable.
+        assert_eq!(scene_to_ron(&second.def).unwrap(), text);
+    }
+}
+
+#[test]
+fn saving_is_atomic_and_leaves_no_temporary_file() {
+    let folder = std::env::temp_dir().join(format!("relief-save-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join("model.scene.ron");
+    std::fs::write(&path, "previous contents").unwrap();
+    let scene = load_scene_file(&bundled_scene("chair")).unwrap();
+    save_scene_file(&path, &scene.def).unwrap();
+    let entries: Vec<_> = std::fs::read_dir(&folder)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        entries,
+        vec![std::ffi::OsString::from("model.scene.ron")],
+        "only the scene remains"
+    );
+    assert_eq!(load_scene_file(&path).unwrap().def, scene.def);
+
+    // A save into a folder that does not exist fails and leaves the old file alone.
+    let missing = folder.join("missing/model.scene.ron");
+    assert!(save_scene_file(&missing, &scene.def).is_err());
+    std::fs::remove_dir_all(&folder).unwrap();
+}
+
+#[test]
+fn defaults_are_omitted_when_saving() {
+    let scene = load_scene_file(&bundled_scene("chair")).unwrap();
+    let text = scene_to_ron(&scene.def).unwrap();
+    assert!(text.starts_with("#![enable(implicit_some)]"));
+    assert!(
+        !text.contains("closed: true"),
+        "default fields are left out"
+    );
+    assert!(!text.contains("Some("), "options are written implicitly");
+}
