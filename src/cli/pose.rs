@@ -2,7 +2,9 @@
 
 use crate::math::orientation::Orientation;
 use crate::model::Model;
+use crate::scene::file::write_atomically;
 use crate::scene::load_scene_file;
+use crate::scene::svg_export::pose_to_svg;
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -21,6 +23,12 @@ pub struct PoseArgs {
     /// {"pitch":P,"yaw":Y,"shapes":[{"name","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
     #[arg(long)]
     json: bool,
+    /// Also write the pose as an SVG picture (shapes in their base colours, back to front).
+    #[arg(long, value_name = "FILE.svg")]
+    svg: Option<PathBuf>,
+    /// Width of the SVG picture in pixels.
+    #[arg(long, default_value_t = 400, value_name = "PIXELS")]
+    svg_width: u32,
 }
 
 pub fn run(args: &PoseArgs) -> ExitCode {
@@ -32,11 +40,20 @@ pub fn run(args: &PoseArgs) -> ExitCode {
         eprintln!("relief pose: --yaw {} is not a finite number", args.yaw);
         return ExitCode::from(2);
     }
-    let model = match load_scene_file(&args.scene).and_then(|loaded| Model::build(&loaded)) {
-        Ok(model) => model,
+    let (loaded, model) = match load_scene_file(&args.scene)
+        .and_then(|loaded| Model::build(&loaded).map(|m| (loaded, m)))
+    {
+        Ok(both) => both,
         Err(errors) => return super::report_scene_errors(&errors),
     };
     let pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
+    if let Some(path) = &args.svg {
+        let svg = pose_to_svg(&loaded.def, &pose, args.svg_width.max(1), None);
+        if let Err(e) = write_atomically(path, svg.as_bytes()) {
+            eprintln!("{}: cannot write the picture: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+    }
     let hidden: Vec<&str> = pose
         .shapes
         .iter()

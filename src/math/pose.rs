@@ -65,15 +65,21 @@ pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPo
     }
 }
 
-/// Visible shapes sorted by increasing depth; equal depths keep file order
-/// (earlier shapes behind), as in SVG's painter's order.
+/// Depths closer than this (model units) count as equal, so that rounding
+/// noise in anchors (1e-17 against 0) cannot flip an intended tie.
+pub const DEPTH_TIE_TOLERANCE: f64 = 1e-9;
+
+/// Visible shapes sorted by increasing depth, depth rounded to multiples of
+/// [`DEPTH_TIE_TOLERANCE`]; equal depths keep file order (earlier shapes
+/// behind), as in SVG's painter's order.
 pub fn back_to_front(shapes: &[PosedShape]) -> Vec<usize> {
+    let key = |s: usize| (shapes[s].depth / DEPTH_TIE_TOLERANCE).round() as i64;
     let mut order: Vec<usize> = shapes
         .iter()
         .filter(|s| s.visible())
         .map(|s| s.shape)
         .collect();
-    order.sort_by(|&a, &b| shapes[a].depth.total_cmp(&shapes[b].depth).then(a.cmp(&b)));
+    order.sort_by_key(|&s| (key(s), s));
     order
 }
 
@@ -342,6 +348,25 @@ mod tests {
         let area = signed_area(&side.shapes[1].points);
         let own = signed_area(&ellipse(0.2, 0.2, DVec2::ZERO));
         assert!((area / own - 1.0).abs() < 0.05, "area {area} vs {own}");
+    }
+
+    #[test]
+    fn near_equal_depths_keep_file_order() {
+        let posed = |shape: usize, depth: f64, visibility: f64| PosedShape {
+            shape,
+            points: vec![],
+            center: DVec2::ZERO,
+            depth,
+            visibility,
+        };
+        let shapes = [
+            posed(0, 1e-17, 1.0),
+            posed(1, 0.0, 1.0),
+            posed(2, -0.5, 1.0),
+            posed(3, -1.0, 0.2),
+        ];
+        // Shape 3 is hidden; 0 and 1 tie despite the noise, so file order holds.
+        assert_eq!(back_to_front(&shapes), vec![2, 0, 1]);
     }
 
     #[test]

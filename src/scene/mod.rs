@@ -9,6 +9,7 @@ pub mod loader;
 pub mod ordered_map;
 pub mod source_map;
 pub mod spawn;
+pub mod svg_export;
 pub mod validate;
 
 pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
