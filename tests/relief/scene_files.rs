@@ -58,7 +58,8 @@ fn the_documented_example_is_a_valid_scene() {
     let doc = std::fs::read_to_string(super::crate_root().join("docs/scene-format.md")).unwrap();
     let start = doc.find("```ron\n").expect("an example") + "```ron\n".len();
     let end = start + doc[start..].find("```").unwrap();
-    let loaded = parse_scene(&doc[start..end], "docs/scene-format.md").unwrap_or_else(|e| panic!("{e}"));
+    let loaded =
+        parse_scene(&doc[start..end], "docs/scene-format.md").unwrap_or_else(|e| panic!("{e}"));
     let model = relief::model::Model::build(&loaded).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(model.names, vec!["body", "eye"]);
     assert_eq!(loaded.parsed.shapes[0].samples, 800);
