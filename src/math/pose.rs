@@ -351,6 +351,54 @@ mod tests {
     }
 
     #[test]
+    fn any_number_of_views_at_any_orientation_reproduce_their_drawings() {
+        let views = vec![
+            Orientation::from_degrees(-20.0, 10.0),
+            Orientation::from_degrees(35.0, 120.0),
+            Orientation::from_degrees(-70.0, -100.0),
+            Orientation::from_degrees(10.0, 200.0), // wraps to −160°
+        ];
+        let drawings: Vec<_> = (0..views.len())
+            .map(|k| {
+                drawn(ellipse(
+                    1.0 + 0.2 * k as f64,
+                    0.7,
+                    DVec2::new(0.1 * k as f64, 0.0),
+                ))
+            })
+            .collect();
+        let space = OrientationSpace::build(&views, &[shape(drawings.clone())]).unwrap();
+        for (view, drawing) in views.iter().zip(&drawings) {
+            let pose = pose_model(&space, *view);
+            let expected = &drawing.as_ref().unwrap().points;
+            assert!(
+                max_distance(&pose.shapes[0].points, expected) < TOLERANCE,
+                "{view:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn outside_the_views_the_nearest_edge_is_used() {
+        // Views at pitch 0 and 30 only: pitch 80 lies above the hull.
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(30.0, 90.0)];
+        let front = ellipse(1.0, 0.5, DVec2::ZERO);
+        let space = OrientationSpace::build(
+            &views,
+            &[shape(vec![
+                drawn(front.clone()),
+                drawn(ellipse(0.5, 1.0, DVec2::ZERO)),
+            ])],
+        )
+        .unwrap();
+        let high = pose_model(&space, Orientation::from_degrees(80.0, 90.0));
+        let at_edge = pose_model(&space, Orientation::from_degrees(30.0, 90.0));
+        assert!(high.shapes[0].points.iter().all(|p| p.is_finite()));
+        // Straight above the side view, the nearest hull point is the side view itself.
+        assert!(max_distance(&high.shapes[0].points, &at_edge.shapes[0].points) < TOLERANCE);
+    }
+
+    #[test]
     fn near_equal_depths_keep_file_order() {
         let posed = |shape: usize, depth: f64, visibility: f64| PosedShape {
             shape,

@@ -5,8 +5,8 @@ use bevy::prelude::*;
 use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
 use relief::model::{
-    DrawOrder, KeyView, ModelOrientation, ModelSpace, ShadingMaterial, Shape, ShapeContour,
-    ShapePose,
+    DrawOrder, KeyView, ModelOrientation, ModelSpace, SampledContours, ShadingMaterial, Shape,
+    ShapeContour, ShapePose,
 };
 use relief::scene::{ReliefScene, SceneAsset};
 
@@ -117,4 +117,64 @@ fn a_modified_scene_respawns_without_leaking_entities() {
         entities_before - removed
     );
     assert_eq!(app.world().get::<ModelSpace>(root).unwrap().shapes.len(), 7);
+}
+
+#[test]
+fn editing_a_contour_resamples_and_reposes_only_that_shape() {
+    use relief::math::contour_path::ContourPath;
+    let mut app = headless_app();
+    let root = spawn_scene(&mut app, "scenes/chair.scene.ron");
+    run_until_posed(&mut app, root);
+    let shape_named = |app: &mut App, name: &str| {
+        let mut query = app.world_mut().query::<(Entity, &Name, &Shape)>();
+        query
+            .iter(app.world())
+            .find(|(_, n, _)| n.as_str() == name)
+            .map(|(e, _, _)| e)
+            .unwrap()
+    };
+    let seat = shape_named(&mut app, "seat");
+    let backrest = shape_named(&mut app, "backrest");
+    let before = app.world().get::<ShapePose>(seat).unwrap().clone();
+    let backrest_before = app.world().get::<ShapePose>(backrest).unwrap().clone();
+    let sampled_at = |app: &App, e: Entity| {
+        app.world()
+            .entity(e)
+            .get_ref::<SampledContours>()
+            .unwrap()
+            .last_changed()
+    };
+    let (seat_sampled, backrest_sampled) = (sampled_at(&app, seat), sampled_at(&app, backrest));
+
+    // Move the seat's front-view contour up by 0.2, as an editor would.
+    let contour = {
+        let mut query = app.world_mut().query::<(Entity, &ShapeContour, &ChildOf)>();
+        query
+            .iter(app.world())
+            .find(|(_, c, parent)| parent.parent() == seat && c.view == 0)
+            .map(|(e, _, _)| e)
+            .unwrap()
+    };
+    let moved =
+        ContourPath::parse_svg("M -0.52 0.2 L 0.52 0.2 L 0.52 0.3 L -0.52 0.3 Z", true).unwrap();
+    app.world_mut()
+        .get_mut::<ShapeContour>(contour)
+        .unwrap()
+        .path = moved;
+    app.update();
+
+    let after = app.world().get::<ShapePose>(seat).unwrap();
+    assert!(
+        (after.center.y - before.center.y - 0.2).abs() < 1e-9,
+        "{} → {}",
+        before.center.y,
+        after.center.y
+    );
+    // Only the seat was sampled again; the other shapes pose exactly as before.
+    assert_ne!(sampled_at(&app, seat), seat_sampled);
+    assert_eq!(sampled_at(&app, backrest), backrest_sampled);
+    assert_eq!(
+        app.world().get::<ShapePose>(backrest).unwrap(),
+        &backrest_before
+    );
 }
