@@ -239,6 +239,30 @@ mod tests {
     }
 
     #[test]
+    fn relative_and_shorthand_commands_are_understood() {
+        // A 2×1 rectangle with h/v, a smooth s, a quadratic t and an arc.
+        let c = ContourPath::parse_svg(
+            "m 0 0 h 2 v 1 s -0.5 0.5 -1 0 t -0.5 0 a 0.5 0.5 0 0 1 -0.5 -0.5 z",
+            true,
+        )
+        .unwrap();
+        let end = c.segments.last().unwrap().p3;
+        assert_eq!(end, Point::new(0.0, 0.0), "z returns to the start");
+        let points: Vec<Point> = c.segments.iter().map(|s| s.p3).collect();
+        for expected in [
+            Point::new(2.0, 0.0),
+            Point::new(2.0, 1.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.5, 1.0),
+        ] {
+            assert!(
+                points.iter().any(|p| p.distance(expected) < 1e-9),
+                "{expected:?} in {points:?}"
+            );
+        }
+    }
+
+    #[test]
     fn svg_round_trip_keeps_the_geometry() {
         let c = ContourPath::parse_svg("M 0 0 C 1 0 1 1 0 1 Z", true).unwrap();
         let again = ContourPath::parse_svg(&c.to_svg(), true).unwrap();
