@@ -6,6 +6,10 @@
 //! [`SUBDIVISIONS`] equal parameter intervals per segment and inverted by a
 //! safeguarded Newton iteration (ds/dt = |B′(t)|).
 //!
+//! kurbo's `inv_arclen` re-integrates from the segment start on every call;
+//! this one-pass table with Newton steps samples a contour in O(N + segments)
+//! and agrees with kurbo's `arclen` to 2·10⁻¹⁰ (tested).
+//!
 //! Closed contours are returned counter-clockwise (y up), starting at the
 //! path's first point. The normal at a sample is the tangent turned right,
 //! (tᵧ, −tₓ), which points outward for a counter-clockwise contour; at a

@@ -158,3 +158,67 @@ impl Model {
         pose_model(&self.space, orientation)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::polygon::signed_area;
+
+    /// A circle of radius 1 as `n` line segments, starting at angle `start`
+    /// (radians), clockwise when `clockwise`.
+    fn polygon_circle(n: usize, start: f64, clockwise: bool) -> ContourPath {
+        let sign = if clockwise { -1.0 } else { 1.0 };
+        let mut data = String::new();
+        for i in 0..n {
+            let t = start + sign * std::f64::consts::TAU * i as f64 / n as f64;
+            data.push_str(&format!(
+                "{} {} {} ",
+                if i == 0 { "M" } else { "L" },
+                t.cos(),
+                t.sin()
+            ));
+        }
+        data.push('Z');
+        ContourPath::parse_svg(&data, true).unwrap()
+    }
+
+    #[test]
+    fn drawings_with_different_nodes_starts_and_directions_do_not_twist() {
+        // Three drawings of the same circle: 7 nodes CCW from 0°, 12 nodes CW
+        // from 100°, 40 nodes CCW from 250°.
+        let a = polygon_circle(7, 0.0, false);
+        let b = polygon_circle(12, 100f64.to_radians(), true);
+        let c = polygon_circle(40, 250f64.to_radians(), false);
+        let sampled = sample_shape(&[Some(&a), Some(&b), Some(&c)], 120).unwrap();
+        let contours: Vec<_> = sampled.iter().flatten().collect();
+        for contour in &contours {
+            assert_eq!(contour.points.len(), 120);
+            assert!(signed_area(&contour.points) > 0.0, "all counter-clockwise");
+        }
+        // Corresponding samples sit at the same angle (within the polygons' own
+        // deviation from a circle), so every 50/50 blend keeps the area.
+        for pair in [(0, 1), (0, 2), (1, 2)] {
+            let (p, q) = (&contours[pair.0].points, &contours[pair.1].points);
+            let blend: Vec<_> = p
+                .iter()
+                .zip(q.iter())
+                .map(|(a, b)| (*a + *b) * 0.5)
+                .collect();
+            let ratio = signed_area(&blend) / signed_area(p).min(signed_area(q));
+            assert!(ratio > 0.97, "pair {pair:?}: blended area ratio {ratio}");
+        }
+    }
+
+    #[test]
+    fn an_open_stroke_drawn_backwards_is_turned_around_with_its_normals() {
+        let forward = ContourPath::parse_svg("M 0 0 C 1 1 2 1 3 0", false).unwrap();
+        let backward = ContourPath::parse_svg("M 3 0 C 2 1 1 1 0 0", false).unwrap();
+        let sampled = sample_shape(&[Some(&forward), None, Some(&backward)], 50).unwrap();
+        let (f, b) = (sampled[0].as_ref().unwrap(), sampled[2].as_ref().unwrap());
+        assert!(sampled[1].is_none());
+        for i in 0..50 {
+            assert!(f.points[i].distance(b.points[i]) < 1e-9, "sample {i}");
+            assert!(f.normals[i].distance(b.normals[i]) < 1e-9, "normal {i}");
+        }
+    }
+}
