@@ -3,6 +3,7 @@
 //! Exit codes: 0 success, 2 bad input (the scene or an argument), 1 anything else.
 
 mod check;
+mod import_svg;
 mod pose;
 
 use clap::{CommandFactory, Parser, Subcommand};
@@ -23,6 +24,8 @@ enum Command {
     Check(check::CheckArgs),
     /// Print the interpolated model at one orientation, shapes back to front.
     Pose(pose::PoseArgs),
+    /// Build a scene from key views drawn as SVG files (Inkscape, Illustrator, …).
+    ImportSvg(import_svg::ImportSvgArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
@@ -48,6 +51,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     match cli.command {
         Command::Check(args) => check::run(&args),
         Command::Pose(args) => pose::run(&args),
+        Command::ImportSvg(args) => import_svg::run(&args),
     }
 }
 

@@ -12,7 +12,7 @@ use crate::math::contour_sampling::SampledContour;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
 use crate::scene::color::Color;
-use crate::scene::format::{ConstraintKind, Effect};
+use crate::scene::format::{ConstraintKind, Effect, FillRule};
 use bevy::prelude::*;
 
 /// A key view: the artist drew the model as seen from this orientation.
@@ -40,6 +40,10 @@ pub struct Shape {
     pub index: usize,
     /// Filled region (true) or open stroke.
     pub closed: bool,
+    /// A closed shape's inside is painted (false: only its outline).
+    pub filled: bool,
+    /// Which points of a self-intersecting contour are inside.
+    pub fill_rule: FillRule,
     /// Left/right symmetric (gains mirrored views).
     pub symmetric: bool,
     /// Samples per contour.

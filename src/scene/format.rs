@@ -96,6 +96,13 @@ pub struct ShapeDef {
     /// A closed, filled region (true) or an open stroke (false). Default: true.
     #[serde(default = "yes", skip_serializing_if = "is_true")]
     pub closed: bool,
+    /// A closed shape's inside is painted (true) or only its outline (false,
+    /// which needs an `outline`). Default: true.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub filled: bool,
+    /// Which points a self-intersecting closed contour fills. Default: `NonZero`.
+    #[serde(default, skip_serializing_if = "FillRule::is_non_zero")]
+    pub fill_rule: FillRule,
     /// Left/right symmetric: its drawing at yaw −ψ is the mirror of yaw ψ. Default: false.
     #[serde(default, skip_serializing_if = "is_false")]
     pub symmetric: bool,
@@ -114,6 +121,26 @@ pub struct ShapeDef {
     /// Shading-constraint curves inside the shape. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub constraints: Vec<ConstraintDef>,
+    /// The groups the shape belongs to, outermost first (e.g. from SVG `<g>`
+    /// elements); recorded for organising, no effect on the model. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub groups: Vec<String>,
+}
+
+/// The fill rule of a closed contour (as in SVG's `fill-rule`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FillRule {
+    /// Inside where the contour winds around the point a non-zero number of times.
+    #[default]
+    NonZero,
+    /// Inside where a ray from the point crosses the contour an odd number of times.
+    EvenOdd,
+}
+
+impl FillRule {
+    fn is_non_zero(&self) -> bool {
+        *self == FillRule::NonZero
+    }
 }
 
 /// An outline stroke around a shape.

@@ -10,6 +10,7 @@ pub mod ordered_map;
 pub mod source_map;
 pub mod spawn;
 pub mod svg_export;
+pub mod svg_import;
 pub mod validate;
 
 pub use diagnostic::{Diagnostic, SceneError, SceneErrors};

@@ -164,6 +164,9 @@ fn leak_field(name: &str) -> &'static str {
         "time",
         "value",
         "interpolation",
+        "filled",
+        "fill_rule",
+        "groups",
     ];
     KNOWN
         .iter()

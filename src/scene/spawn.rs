@@ -112,6 +112,8 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
             Shape {
                 index,
                 closed: shape.closed,
+                filled: shape.filled,
+                fill_rule: shape.fill_rule,
                 symmetric: shape.symmetric,
                 samples: parsed.samples,
             },

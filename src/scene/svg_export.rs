@@ -2,7 +2,7 @@
 //! strokes as lines) in its material's base colour, back to front, with its
 //! outline. Model units, y up, mapped to a `width`-pixel-wide image.
 
-use super::format::SceneDef;
+use super::format::{FillRule, SceneDef};
 use crate::math::DVec2;
 use crate::math::polygon::bounding_box;
 use crate::math::pose::ModelPose;
@@ -70,7 +70,12 @@ pub fn pose_to_svg(
         }
         let (fill, mut stroke) = if shape.closed {
             d.push('Z');
-            (color.clone(), String::new())
+            let fill = if shape.filled {
+                color.clone()
+            } else {
+                "none".to_string()
+            };
+            (fill, String::new())
         } else {
             (
                 "none".to_string(),
@@ -86,6 +91,9 @@ pub fn pose_to_svg(
                 outline.color,
                 fmt(outline.width * units_per_pixel)
             );
+        }
+        if shape.fill_rule == FillRule::EvenOdd {
+            stroke.push_str(r#" fill-rule="evenodd""#);
         }
         let _ = writeln!(
             svg,

@@ -214,6 +214,12 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
                 ),
             );
         }
+        if shape.closed && !shape.filled && shape.outline.is_none() {
+            report(
+                at(&[Field("filled")]),
+                format!("{label} is not filled and has no outline: it would be invisible"),
+            );
+        }
         if shape.contours.is_empty() {
             report(
                 at(&[Field("contours")]),

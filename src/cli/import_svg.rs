@@ -1,0 +1,113 @@
+//! `relief import-svg --view NAME=PITCH,YAW:FILE … -o OUT.scene.ron`.
+
+use crate::model::Model;
+use crate::scene::format::DEFAULT_SAMPLES;
+use crate::scene::svg_import::{
+    ImportOptions, Origin, Scale, SvgView, import_svg_views, parse_view_spec,
+};
+use crate::scene::{parse_scene, save_scene_file, scene_to_ron};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct ImportSvgArgs {
+    /// A key view: its name, orientation in degrees and SVG file, as NAME=PITCH,YAW:FILE
+    /// (e.g. front=0,0:front.svg side=0,90:side.svg top=90,0:top.svg). Repeat for each view.
+    #[arg(long = "view", value_name = "NAME=PITCH,YAW:FILE", required = true)]
+    views: Vec<String>,
+    /// Samples per contour.
+    #[arg(long, default_value_t = DEFAULT_SAMPLES)]
+    samples: usize,
+    /// Where the model's origin sits on each page.
+    #[arg(long, value_enum, default_value_t = OriginArg::Bbox)]
+    origin: OriginArg,
+    /// Model units per SVG pixel; by default the largest drawing becomes 2 units across.
+    #[arg(long, value_name = "FACTOR", allow_negative_numbers = true)]
+    scale: Option<f64>,
+    /// The scene file to write (atomically).
+    #[arg(short = 'o', long = "output", value_name = "OUT.scene.ron")]
+    output: PathBuf,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum OriginArg {
+    /// The centre of each view's drawing.
+    Bbox,
+    /// The centre of each page.
+    PageCenter,
+    /// Each page's own origin, its top-left corner.
+    Page,
+}
+
+pub fn run(args: &ImportSvgArgs) -> ExitCode {
+    let fail = |message: String| {
+        eprintln!("{message}");
+        ExitCode::from(2)
+    };
+    let mut views = Vec::with_capacity(args.views.len());
+    for spec in &args.views {
+        let (name, pitch, yaw, file) = match parse_view_spec(spec) {
+            Ok(parts) => parts,
+            Err(message) => return fail(format!("relief import-svg: {message}")),
+        };
+        let text = match std::fs::read(&file) {
+            Ok(bytes) => match String::from_utf8(bytes) {
+                Ok(text) => text,
+                Err(_) => return fail(format!("{file}: not an SVG file: it is not UTF-8 text")),
+            },
+            Err(e) => return fail(format!("{file}: cannot read the file: {e}")),
+        };
+        views.push(SvgView {
+            name,
+            pitch,
+            yaw,
+            file,
+            text,
+        });
+    }
+    if let Some(scale) = args.scale.filter(|s| !s.is_finite() || *s <= 0.0) {
+        return fail(format!(
+            "relief import-svg: --scale {scale} must be a positive number"
+        ));
+    }
+    let options = ImportOptions {
+        samples: args.samples,
+        origin: match args.origin {
+            OriginArg::Bbox => Origin::BoundingBox,
+            OriginArg::PageCenter => Origin::PageCenter,
+            OriginArg::Page => Origin::Page,
+        },
+        scale: args.scale.map_or(Scale::Unit, Scale::Factor),
+    };
+    let imported = match import_svg_views(&views, &options) {
+        Ok(imported) => imported,
+        Err(e) => return fail(e.to_string()),
+    };
+    for warning in &imported.warnings {
+        eprintln!("warning: {warning}");
+    }
+    // The result must pass `relief check`: validate it as the loader would.
+    let output = args.output.display().to_string();
+    let checked = scene_to_ron(&imported.scene)
+        .map_err(|e| e.to_string())
+        .and_then(|text| parse_scene(&text, &output).map_err(|e| e.to_string()))
+        .and_then(|loaded| Model::build(&loaded).map_err(|e| e.to_string()));
+    if let Err(e) = checked {
+        return fail(format!(
+            "relief import-svg: the imported scene is not valid:\n{e}"
+        ));
+    }
+    if let Err(e) = save_scene_file(&args.output, &imported.scene) {
+        eprintln!("{output}: cannot write the scene: {e}");
+        return ExitCode::FAILURE;
+    }
+    let scene = &imported.scene;
+    println!(
+        "{output}: imported {} views, {} shapes, {} materials",
+        scene.views.len(),
+        scene.shapes.len(),
+        scene.materials.len()
+    );
+    ExitCode::SUCCESS
+}

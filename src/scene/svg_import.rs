@@ -1,0 +1,944 @@
+//! SVG import: key views drawn in a vector editor become a scene.
+//!
+//! Each view is one SVG file. `usvg` parses it and normalises it: transforms
+//! are resolved, units converted to pixels, and `rect`, `circle`, `ellipse`,
+//! `polygon`, `polyline` and `line` become paths. What usvg drops is read from
+//! the XML itself (`roxmltree`): Inkscape's `inkscape:label` and the `<g>`
+//! hierarchy.
+//!
+//! **Matching.** Elements of different views are the same shape when they
+//! share an `id`; where the ids differ (editors number them), a shared
+//! `inkscape:label` matches them. The shape is named by its label, else its
+//! id. A shape missing from a view is simply not drawn there (hidden).
+//!
+//! **Subpaths.** A path with several subpaths becomes several shapes, one per
+//! subpath, named `name`, `name#2`, … and matched across views by position.
+//! Holes are not cut: an inner subpath is a shape of its own (version 1 of
+//! the format has one contour per shape and view).
+//!
+//! **Style.** A fill becomes the shape's material, one material per distinct
+//! colour (gradients: their first stop), named after the nearest basic colour
+//! (`green`, `dark_red`, … with `_2`, `_3` for further shades). `fill-rule`
+//! is kept. A stroke becomes the shape's outline, its width in pixels of the
+//! SVG page. An element with a stroke and no fill becomes an outline-only
+//! shape when closed, an open stroke otherwise.
+//!
+//! **Placement.** A view's page is mapped into model space, y up: the origin
+//! is the centre of the bounding box of the view's drawing
+//! ([`Origin::BoundingBox`]; only the shapes it shares with other views
+//! count, so a detail drawn in one view does not shift it), the page's
+//! centre, or the page's own origin (its top-left corner); one scale for all
+//! views, by default the one that makes the largest drawing 2 units across.
+
+use super::color::Color;
+use super::format::{
+    DEFAULT_SAMPLES, FillRule, LightDef, MaterialDef, OutlineDef, SCENE_FORMAT_VERSION, SceneDef,
+    ShapeDef, TimelineDef, ViewDef,
+};
+use super::ordered_map::OrderedMap;
+use crate::math::DVec2;
+use crate::math::contour_path::ContourPath;
+use std::collections::HashMap;
+use std::fmt;
+use std::fmt::Write;
+
+/// The Inkscape namespace, for `inkscape:label`.
+const INKSCAPE: &str = "http://www.inkscape.org/namespaces/inkscape";
+
+/// Where the model-space origin sits on each view's page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Origin {
+    /// The centre of the bounding box of the view's drawing.
+    #[default]
+    BoundingBox,
+    /// The centre of the page.
+    PageCenter,
+    /// The page's own origin (its top-left corner).
+    Page,
+}
+
+/// How page units become model units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Scale {
+    /// The largest drawing of all views is 2 model units across.
+    Unit,
+    /// Model units per SVG pixel.
+    Factor(f64),
+}
+
+/// One view to import: its name, orientation (degrees) and SVG text.
+#[derive(Clone, Debug)]
+pub struct SvgView {
+    /// View name in the scene.
+    pub name: String,
+    /// Degrees in [−90, 90].
+    pub pitch: f64,
+    /// Degrees.
+    pub yaw: f64,
+    /// The file, as named in messages.
+    pub file: String,
+    /// The SVG document.
+    pub text: String,
+}
+
+/// Import settings.
+#[derive(Clone, Copy, Debug)]
+pub struct ImportOptions {
+    /// Samples per contour.
+    pub samples: usize,
+    /// Placement of each page's origin.
+    pub origin: Origin,
+    /// Page to model scale.
+    pub scale: Scale,
+}
+
+impl Default for ImportOptions {
+    fn default() -> Self {
+        Self {
+            samples: DEFAULT_SAMPLES,
+            origin: Origin::default(),
+            scale: Scale::Unit,
+        }
+    }
+}
+
+/// Why an import failed: the file (when one is at fault) and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ImportError {
+    /// The file at fault, if any.
+    pub file: Option<String>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ImportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.file {
+            Some(file) => write!(f, "{file}: {}", self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for ImportError {}
+
+/// A scene built from SVG views, with what was skipped on the way.
+#[derive(Clone, Debug)]
+pub struct Imported {
+    /// The scene.
+    pub scene: SceneDef,
+    /// Elements left out, each naming its file and why.
+    pub warnings: Vec<String>,
+}
+
+/// One subpath, in page pixels (y down).
+#[derive(Clone, Debug)]
+struct Subpath {
+    start: DVec2,
+    /// Each segment's control points after the start: 1 (line), 2 (quadratic) or 3 (cubic).
+    segments: Vec<Vec<DVec2>>,
+    closed: bool,
+}
+
+impl Subpath {
+    /// Whether the subpath is drawn as a region: closed with `Z`, or filled
+    /// and enclosing an area. A filled subpath that encloses none (a `<line>`,
+    /// which SVG fills black by default but paints only by its stroke) is a
+    /// stroke.
+    fn is_region(&self, style: &Style) -> bool {
+        if self.closed {
+            return true;
+        }
+        if style.fill.is_none() {
+            return false;
+        }
+        let mut points = vec![self.start];
+        points.extend(self.segments.iter().flatten().copied());
+        let area = crate::math::polygon::signed_area(&points).abs();
+        let length = crate::math::polygon::polyline_length(&points, true);
+        style.stroke.is_none() || area > 1e-6 * length * length
+    }
+}
+
+/// The style of an element as the scene needs it.
+#[derive(Clone, Debug)]
+struct Style {
+    fill: Option<Color>,
+    fill_rule: FillRule,
+    stroke: Option<(Color, f64)>,
+}
+
+/// One drawable element of one view.
+#[derive(Clone, Debug)]
+struct Element {
+    id: String,
+    label: Option<String>,
+    groups: Vec<String>,
+    style: Style,
+    subpaths: Vec<Subpath>,
+}
+
+impl Element {
+    /// The name an editor shows: the label, else the id.
+    fn display_name(&self) -> Option<&str> {
+        self.label
+            .as_deref()
+            .filter(|l| !l.trim().is_empty())
+            .or((!self.id.is_empty()).then_some(self.id.as_str()))
+    }
+}
+
+/// Groups the elements of all views into shapes: two elements of different
+/// views are one shape when they have the same id, or the same name shown by
+/// an editor (label, else id). A group never takes two elements of one view.
+/// Returns a shape key per element, per view.
+fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
+    let all: Vec<(usize, &Element)> = views
+        .iter()
+        .enumerate()
+        .flat_map(|(v, els)| els.iter().map(move |e| (v, e)))
+        .collect();
+    let mut parent: Vec<usize> = (0..all.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for a in 0..all.len() {
+        for b in a + 1..all.len() {
+            let ((va, ea), (vb, eb)) = (all[a], all[b]);
+            let same_id = !ea.id.is_empty() && ea.id == eb.id;
+            let same_name = ea.display_name().is_some() && ea.display_name() == eb.display_name();
+            if va == vb || !(same_id || same_name) {
+                continue;
+            }
+            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+            if ra == rb {
+                continue;
+            }
+            let views_of = |r: usize, parent: &mut [usize]| -> Vec<usize> {
+                (0..all.len())
+                    .filter(|&i| root(parent, i) == r)
+                    .map(|i| all[i].0)
+                    .collect()
+            };
+            let (in_a, in_b) = (views_of(ra, &mut parent), views_of(rb, &mut parent));
+            if in_a.iter().any(|v| in_b.contains(v)) {
+                continue;
+            }
+            parent[rb] = ra;
+        }
+    }
+    let mut keys = Vec::with_capacity(views.len());
+    let mut i = 0;
+    for els in views {
+        keys.push(
+            (0..els.len())
+                .map(|_| {
+                    let k = root(&mut parent, i);
+                    i += 1;
+                    k
+                })
+                .collect(),
+        );
+    }
+    keys
+}
+
+/// What the XML says about an element that usvg does not keep.
+#[derive(Clone, Debug, Default)]
+struct XmlInfo {
+    label: Option<String>,
+    groups: Vec<String>,
+}
+
+/// Imports the views into one scene (see the module docs).
+pub fn import_svg_views(
+    views: &[SvgView],
+    options: &ImportOptions,
+) -> Result<Imported, ImportError> {
+    if views.is_empty() {
+        return Err(ImportError {
+            file: None,
+            message: "no view to import: give at least one --view".into(),
+        });
+    }
+    let mut warnings = Vec::new();
+    let mut parsed: Vec<(Vec<Element>, DVec2)> = Vec::with_capacity(views.len());
+    for view in views {
+        parsed.push(read_view(view, &mut warnings)?);
+    }
+
+    let keys = match_elements(
+        &parsed
+            .iter()
+            .map(|(els, _)| els.as_slice())
+            .collect::<Vec<_>>(),
+    );
+    if views.len() > 1 {
+        let mut views_of_key: HashMap<usize, Vec<usize>> = HashMap::new();
+        for (v, view_keys) in keys.iter().enumerate() {
+            for &k in view_keys {
+                views_of_key.entry(k).or_default().push(v);
+            }
+        }
+        let shared = views_of_key
+            .values()
+            .any(|vs| vs.iter().any(|&v| v != vs[0]));
+        if !shared {
+            let files = views
+                .iter()
+                .map(|v| v.file.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
+            return Err(ImportError {
+                file: None,
+                message: format!(
+                    "no element is shared between the views ({files}): give the drawings of one shape the same id \
+                     (or inkscape:label) in every view, e.g. id=\"head\" in each file"
+                ),
+            });
+        }
+    }
+
+    // Page → model mapping, one scale for all views.
+    let extents: Vec<(DVec2, DVec2)> = parsed
+        .iter()
+        .map(|(els, _)| drawing_bounds(els.iter()))
+        .collect();
+    // Centring uses the shapes a view shares with other views, so that a
+    // detail drawn in one view only (an arm, a shadow) does not shift it.
+    let shared_key = |k: usize| {
+        keys.iter()
+            .filter(|view_keys| view_keys.contains(&k))
+            .count()
+            > 1
+    };
+    let centres: Vec<DVec2> = parsed
+        .iter()
+        .zip(&keys)
+        .zip(&extents)
+        .map(|(((els, _), view_keys), (lo, hi))| {
+            let shared: Vec<&Element> = els
+                .iter()
+                .zip(view_keys)
+                .filter(|(_, k)| shared_key(**k))
+                .map(|(e, _)| e)
+                .collect();
+            let (lo, hi) = if shared.is_empty() {
+                (*lo, *hi)
+            } else {
+                drawing_bounds(shared.into_iter())
+            };
+            0.5 * (lo + hi)
+        })
+        .collect();
+    let scale = match options.scale {
+        Scale::Factor(f) => f,
+        Scale::Unit => {
+            let largest = extents
+                .iter()
+                .map(|(lo, hi)| (*hi - *lo).max_element())
+                .fold(0.0, f64::max);
+            if largest > 0.0 { 2.0 / largest } else { 1.0 }
+        }
+    };
+    let origins: Vec<DVec2> = parsed
+        .iter()
+        .zip(&centres)
+        .map(|((_, page), centre)| match options.origin {
+            Origin::BoundingBox => *centre,
+            Origin::PageCenter => 0.5 * *page,
+            Origin::Page => DVec2::ZERO,
+        })
+        .collect();
+    let to_model = |v: usize, p: DVec2| DVec2::new(p.x - origins[v].x, origins[v].y - p.y) * scale;
+
+    // Shapes in order of first appearance: first view's document order, then the others'.
+    let mut shapes: Vec<ShapeDef> = Vec::new();
+    let mut shape_index: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut materials: Vec<MaterialDef> = Vec::new();
+    let mut used_names: Vec<String> = Vec::new();
+    for (v, (elements, _)) in parsed.iter().enumerate() {
+        for (e, element) in elements.iter().enumerate() {
+            let base_name = element
+                .label
+                .clone()
+                .filter(|l| !l.trim().is_empty())
+                .unwrap_or_else(|| {
+                    if element.id.is_empty() {
+                        format!("shape_{}", shapes.len() + 1)
+                    } else {
+                        element.id.clone()
+                    }
+                });
+            for (k, subpath) in element.subpaths.iter().enumerate() {
+                let key = (keys[v][e], k);
+                let closed_here = subpath.is_region(&element.style);
+                let index = match shape_index.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        let name = unique_name(
+                            if k == 0 {
+                                base_name.clone()
+                            } else {
+                                format!("{base_name}#{}", k + 1)
+                            },
+                            &mut used_names,
+                        );
+                        let shape = new_shape(name, element, closed_here, &mut materials);
+                        shapes.push(shape);
+                        shape_index.insert(key, shapes.len() - 1);
+                        shapes.len() - 1
+                    }
+                };
+                let shape = &mut shapes[index];
+                let data = path_data(subpath, shape.closed, |p| to_model(v, p));
+                if let Err(e) = ContourPath::parse_svg(&data, shape.closed) {
+                    warnings.push(format!(
+                        "{}: skipped {} (shape {:?}): {e}",
+                        views[v].file,
+                        describe(element),
+                        shape.name
+                    ));
+                    continue;
+                }
+                if shape.contours.get(&views[v].name).is_none() {
+                    shape.contours.0.push((views[v].name.clone(), data));
+                }
+            }
+        }
+    }
+    shapes.retain(|s| !s.contours.is_empty());
+    let used: Vec<&str> = shapes.iter().map(|s| s.material.as_str()).collect();
+    materials.retain(|m| used.contains(&m.name.as_str()));
+
+    let scene = SceneDef {
+        version: SCENE_FORMAT_VERSION,
+        name: String::new(),
+        samples: options.samples,
+        views: views
+            .iter()
+            .map(|v| ViewDef {
+                name: v.name.clone(),
+                pitch: v.pitch,
+                yaw: v.yaw,
+            })
+            .collect(),
+        materials,
+        shapes,
+        light: LightDef::default(),
+        timeline: TimelineDef::default(),
+    };
+    Ok(Imported { scene, warnings })
+}
+
+/// Parses one view into its drawable elements and its page size.
+fn read_view(
+    view: &SvgView,
+    warnings: &mut Vec<String>,
+) -> Result<(Vec<Element>, DVec2), ImportError> {
+    let error = |message: String| ImportError {
+        file: Some(view.file.clone()),
+        message,
+    };
+    let document = roxmltree::Document::parse_with_options(
+        &view.text,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| error(format!("not an SVG file: {e}")))?;
+    if document.root_element().tag_name().name() != "svg" {
+        return Err(error(format!(
+            "not an SVG file: the document's root element is <{}>, not <svg>",
+            document.root_element().tag_name().name()
+        )));
+    }
+    let info = xml_info(&document);
+    let tree = usvg::Tree::from_str(&view.text, &usvg::Options::default())
+        .map_err(|e| error(format!("not a usable SVG file: {e}")))?;
+    let page = DVec2::new(tree.size().width() as f64, tree.size().height() as f64);
+    let mut elements = Vec::new();
+    collect_paths(tree.root(), &info, view, &mut elements, warnings);
+    if elements.is_empty() {
+        return Err(error(
+            "no drawable elements: the file has no path or basic shape (rect, circle, ellipse, polygon, \
+             polyline, line) with a fill or a stroke"
+                .into(),
+        ));
+    }
+    Ok((elements, page))
+}
+
+/// Labels and group chains of every element with an id.
+fn xml_info(document: &roxmltree::Document) -> HashMap<String, XmlInfo> {
+    let mut info = HashMap::new();
+    for node in document.descendants().filter(|n| n.is_element()) {
+        let Some(id) = node.attribute("id") else {
+            continue;
+        };
+        let label = node.attribute((INKSCAPE, "label")).map(str::to_string);
+        let mut groups: Vec<String> = node
+            .ancestors()
+            .skip(1)
+            .filter(|a| a.is_element() && a.tag_name().name() == "g")
+            .filter_map(|g| {
+                g.attribute((INKSCAPE, "label"))
+                    .or(g.attribute("id"))
+                    .map(str::to_string)
+            })
+            .collect();
+        groups.reverse();
+        info.insert(id.to_string(), XmlInfo { label, groups });
+    }
+    info
+}
+
+fn collect_paths(
+    group: &usvg::Group,
+    info: &HashMap<String, XmlInfo>,
+    view: &SvgView,
+    out: &mut Vec<Element>,
+    warnings: &mut Vec<String>,
+) {
+    for node in group.children() {
+        match node {
+            usvg::Node::Group(g) => collect_paths(g, info, view, out, warnings),
+            usvg::Node::Path(path) => {
+                if !path.is_visible() || (path.fill().is_none() && path.stroke().is_none()) {
+                    continue;
+                }
+                let Some(data) = path.data().clone().transform(path.abs_transform()) else {
+                    continue;
+                };
+                let ts = path.abs_transform();
+                let pixel_scale = ((ts.sx * ts.sy - ts.kx * ts.ky).abs() as f64).sqrt();
+                let style = Style {
+                    fill: path
+                        .fill()
+                        .map(|f| paint_color(f.paint(), f.opacity().get(), view, warnings)),
+                    fill_rule: match path.fill().map(|f| f.rule()) {
+                        Some(usvg::FillRule::EvenOdd) => FillRule::EvenOdd,
+                        _ => FillRule::NonZero,
+                    },
+                    stroke: path.stroke().map(|s| {
+                        (
+                            paint_color(s.paint(), s.opacity().get(), view, warnings),
+                            s.width().get() as f64 * pixel_scale,
+                        )
+                    }),
+                };
+                let extra = info.get(path.id()).cloned().unwrap_or_default();
+                out.push(Element {
+                    id: path.id().to_string(),
+                    label: extra.label,
+                    groups: extra.groups,
+                    style,
+                    subpaths: split_subpaths(&data),
+                });
+            }
+            usvg::Node::Image(_) => warnings.push(format!(
+                "{}: skipped an image (only vector shapes are imported)",
+                view.file
+            )),
+            usvg::Node::Text(_) => warnings.push(format!(
+                "{}: skipped a text (convert text to paths to import it)",
+                view.file
+            )),
+        }
+    }
+}
+
+fn paint_color(
+    paint: &usvg::Paint,
+    opacity: f32,
+    view: &SvgView,
+    warnings: &mut Vec<String>,
+) -> Color {
+    let (color, stop_opacity) = match paint {
+        usvg::Paint::Color(c) => (*c, 1.0),
+        usvg::Paint::LinearGradient(g) => gradient_color(g.stops()),
+        usvg::Paint::RadialGradient(g) => gradient_color(g.stops()),
+        usvg::Paint::Pattern(_) => {
+            warnings.push(format!(
+                "{}: a pattern fill was imported as grey",
+                view.file
+            ));
+            (usvg::Color::new_rgb(128, 128, 128), 1.0)
+        }
+    };
+    let alpha = (opacity * stop_opacity * 255.0).round().clamp(0.0, 255.0) as u8;
+    Color {
+        r: color.red,
+        g: color.green,
+        b: color.blue,
+        a: alpha,
+    }
+}
+
+fn gradient_color(stops: &[usvg::Stop]) -> (usvg::Color, f32) {
+    stops
+        .first()
+        .map_or((usvg::Color::new_rgb(128, 128, 128), 1.0), |s| {
+            (s.color(), s.opacity().get())
+        })
+}
+
+fn split_subpaths(path: &usvg::tiny_skia_path::Path) -> Vec<Subpath> {
+    use usvg::tiny_skia_path::PathSegment;
+    let point = |p: usvg::tiny_skia_path::Point| DVec2::new(p.x as f64, p.y as f64);
+    let mut out: Vec<Subpath> = Vec::new();
+    for segment in path.segments() {
+        match segment {
+            PathSegment::MoveTo(p) => out.push(Subpath {
+                start: point(p),
+                segments: Vec::new(),
+                closed: false,
+            }),
+            PathSegment::LineTo(p) => push_segment(&mut out, vec![point(p)]),
+            PathSegment::QuadTo(a, b) => push_segment(&mut out, vec![point(a), point(b)]),
+            PathSegment::CubicTo(a, b, c) => {
+                push_segment(&mut out, vec![point(a), point(b), point(c)])
+            }
+            PathSegment::Close => {
+                if let Some(last) = out.last_mut() {
+                    last.closed = true;
+                }
+            }
+        }
+    }
+    out.retain(|s| !s.segments.is_empty());
+    out
+}
+
+fn push_segment(out: &mut Vec<Subpath>, points: Vec<DVec2>) {
+    if out.is_empty() {
+        out.push(Subpath {
+            start: DVec2::ZERO,
+            segments: Vec::new(),
+            closed: false,
+        });
+    }
+    if let Some(last) = out.last_mut() {
+        last.segments.push(points);
+    }
+}
+
+/// The bounding box of elements' control points, in page pixels.
+fn drawing_bounds<'a>(elements: impl Iterator<Item = &'a Element>) -> (DVec2, DVec2) {
+    let mut lo = DVec2::splat(f64::INFINITY);
+    let mut hi = DVec2::splat(f64::NEG_INFINITY);
+    for s in elements.flat_map(|e| &e.subpaths) {
+        for p in std::iter::once(&s.start).chain(s.segments.iter().flatten()) {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+    }
+    if lo.x > hi.x {
+        (DVec2::ZERO, DVec2::ZERO)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// SVG path data of a subpath in model units (4 decimals), closed with `Z` when the shape is closed.
+fn path_data(subpath: &Subpath, closed: bool, to_model: impl Fn(DVec2) -> DVec2) -> String {
+    let mut data = String::new();
+    let put = |p: DVec2, data: &mut String| {
+        let p = to_model(p);
+        let _ = write!(data, " {} {}", number(p.x), number(p.y));
+    };
+    data.push('M');
+    put(subpath.start, &mut data);
+    for segment in &subpath.segments {
+        data.push_str(match segment.len() {
+            1 => " L",
+            2 => " Q",
+            _ => " C",
+        });
+        for p in segment {
+            put(*p, &mut data);
+        }
+    }
+    if closed {
+        data.push_str(" Z");
+    }
+    data
+}
+
+fn number(x: f64) -> String {
+    let s = format!("{x:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" || s.is_empty() {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+fn new_shape(
+    name: String,
+    element: &Element,
+    closed: bool,
+    materials: &mut Vec<MaterialDef>,
+) -> ShapeDef {
+    let style = &element.style;
+    // Outline-only and open shapes take their stroke colour as material.
+    let stroke = style.stroke.map(|(c, _)| c);
+    let base = if closed && style.fill.is_some() {
+        style.fill
+    } else {
+        stroke.or(style.fill)
+    };
+    let base = base.unwrap_or(Color::BLACK);
+    let material = material_for(base, materials);
+    ShapeDef {
+        name,
+        material,
+        closed,
+        filled: style.fill.is_some() || !closed,
+        fill_rule: style.fill_rule,
+        symmetric: false,
+        samples: None,
+        outline: style.stroke.map(|(color, width)| OutlineDef {
+            width: if width > 0.0 { width } else { 1.0 },
+            color,
+        }),
+        contours: OrderedMap::default(),
+        hidden: Vec::new(),
+        constraints: Vec::new(),
+        groups: element.groups.clone(),
+    }
+}
+
+/// The material of `color`, added with a readable name if new.
+fn material_for(color: Color, materials: &mut Vec<MaterialDef>) -> String {
+    if let Some(m) = materials.iter().find(|m| m.base_color == color) {
+        return m.name.clone();
+    }
+    let base = nearest_color_name(color);
+    let mut names: Vec<String> = materials.iter().map(|m| m.name.clone()).collect();
+    let name = unique_name(base.to_string(), &mut names);
+    materials.push(MaterialDef {
+        name: name.clone(),
+        base_color: color,
+        effect: Default::default(),
+    });
+    name
+}
+
+/// `base`, or `base_2`, `base_3`, … so that it is not in `used`; records it.
+fn unique_name(base: String, used: &mut Vec<String>) -> String {
+    let mut name = base.clone();
+    let mut n = 1;
+    while used.contains(&name) {
+        n += 1;
+        name = if base.contains('#') {
+            format!("{base}.{n}")
+        } else {
+            format!("{base}_{n}")
+        };
+    }
+    used.push(name.clone());
+    name
+}
+
+/// The nearest of a few basic colour names (RGB distance).
+fn nearest_color_name(color: Color) -> &'static str {
+    const NAMES: &[(&str, [u8; 3])] = &[
+        ("black", [0, 0, 0]),
+        ("dark_gray", [64, 64, 64]),
+        ("gray", [128, 128, 128]),
+        ("light_gray", [192, 192, 192]),
+        ("white", [255, 255, 255]),
+        ("dark_red", [128, 0, 0]),
+        ("red", [220, 30, 30]),
+        ("pink", [255, 170, 190]),
+        ("brown", [130, 75, 35]),
+        ("orange", [250, 140, 20]),
+        ("tan", [210, 180, 140]),
+        ("beige", [240, 225, 190]),
+        ("yellow", [250, 220, 40]),
+        ("olive", [128, 128, 0]),
+        ("dark_green", [30, 90, 30]),
+        ("green", [60, 160, 60]),
+        ("light_green", [150, 220, 120]),
+        ("teal", [0, 128, 128]),
+        ("cyan", [40, 200, 220]),
+        ("light_blue", [150, 200, 240]),
+        ("blue", [40, 80, 220]),
+        ("navy", [20, 30, 110]),
+        ("purple", [120, 50, 160]),
+        ("magenta", [220, 50, 200]),
+    ];
+    let d = |c: [u8; 3]| {
+        let (r, g, b) = (
+            c[0] as i32 - color.r as i32,
+            c[1] as i32 - color.g as i32,
+            c[2] as i32 - color.b as i32,
+        );
+        r * r + g * g + b * b
+    };
+    NAMES
+        .iter()
+        .min_by_key(|(_, c)| d(*c))
+        .map_or("colour", |(n, _)| n)
+}
+
+fn describe(element: &Element) -> String {
+    match (&element.label, element.id.is_empty()) {
+        (Some(label), _) => format!("element {label:?}"),
+        (None, false) => format!("element id {:?}", element.id),
+        (None, true) => "an element without id".to_string(),
+    }
+}
+
+/// Parses a `--view` spec, `NAME=PITCH,YAW:FILE`.
+pub fn parse_view_spec(spec: &str) -> Result<(String, f64, f64, String), String> {
+    let bad = |why: &str| {
+        format!(
+            "bad --view {spec:?}: {why}; expected NAME=PITCH,YAW:FILE, e.g. front=0,0:front.svg"
+        )
+    };
+    let (name, rest) = spec.split_once('=').ok_or_else(|| bad("no '='"))?;
+    let (angles, file) = rest
+        .split_once(':')
+        .ok_or_else(|| bad("no ':' before the file"))?;
+    let (pitch, yaw) = angles
+        .split_once(',')
+        .ok_or_else(|| bad("no ',' between pitch and yaw"))?;
+    let pitch: f64 = pitch
+        .trim()
+        .parse()
+        .map_err(|_| bad("the pitch is not a number"))?;
+    let yaw: f64 = yaw
+        .trim()
+        .parse()
+        .map_err(|_| bad("the yaw is not a number"))?;
+    if name.trim().is_empty() {
+        return Err(bad("the name is empty"));
+    }
+    if file.is_empty() {
+        return Err(bad("the file is empty"));
+    }
+    if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
+        return Err(bad("the pitch must be within [-90, 90]"));
+    }
+    if !yaw.is_finite() {
+        return Err(bad("the yaw must be a finite number"));
+    }
+    Ok((name.trim().to_string(), pitch, yaw, file.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn view(name: &str, pitch: f64, yaw: f64, text: &str) -> SvgView {
+        SvgView {
+            name: name.into(),
+            pitch,
+            yaw,
+            file: format!("{name}.svg"),
+            text: text.into(),
+        }
+    }
+
+    const FRONT: &str = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+        <circle id="body" cx="50" cy="60" r="30" fill="#2080f0"/>
+        <rect id="hat" x="35" y="10" width="30" height="20" fill="#000000" stroke="#ff0000" stroke-width="2"/>
+    </svg>"##;
+    const SIDE: &str = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+        <ellipse id="body" cx="50" cy="60" rx="20" ry="30" fill="#2080f0"/>
+    </svg>"##;
+
+    #[test]
+    fn views_are_matched_by_id_and_placed_in_model_space() {
+        let imported = import_svg_views(
+            &[
+                view("front", 0.0, 0.0, FRONT),
+                view("side", 0.0, 90.0, SIDE),
+            ],
+            &ImportOptions::default(),
+        )
+        .unwrap();
+        let scene = &imported.scene;
+        assert_eq!(scene.shapes.len(), 2);
+        let body = &scene.shapes[0];
+        assert_eq!(body.name, "body");
+        assert_eq!(body.contours.len(), 2);
+        assert_eq!(
+            scene.shapes[1].contours.len(),
+            1,
+            "the hat is only in the front view"
+        );
+        // The front drawing spans x 20..80, y 10..90: 80 px tall, the largest
+        // extent → 2 units. It is centred on the shapes shared with the side
+        // view (the body, box y 30..90), not on the hat drawn only here.
+        let path = ContourPath::parse_svg(body.contours.get("front").unwrap(), true).unwrap();
+        let (lo, hi) = path.segments.iter().flat_map(|c| [c.p0, c.p3]).fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(DVec2::new(p.x, p.y)), hi.max(DVec2::new(p.x, p.y))),
+        );
+        // Centre (50, 60) maps to 0; y up; 30 px = 0.75 units.
+        assert!((lo - DVec2::new(-0.75, -0.75)).length() < 1e-3, "{lo}");
+        assert!((hi - DVec2::new(0.75, 0.75)).length() < 1e-3, "{hi}");
+        assert_eq!(scene.materials.len(), 2);
+        assert_eq!(
+            scene.shapes[1].outline,
+            Some(OutlineDef {
+                width: 2.0,
+                color: Color::rgb(255, 0, 0)
+            })
+        );
+    }
+
+    #[test]
+    fn colours_get_readable_distinct_names() {
+        let mut materials = Vec::new();
+        assert_eq!(
+            material_for(Color::rgb(30, 100, 30), &mut materials),
+            "dark_green"
+        );
+        assert_eq!(
+            material_for(Color::rgb(35, 95, 35), &mut materials),
+            "dark_green_2"
+        );
+        assert_eq!(
+            material_for(Color::rgb(30, 100, 30), &mut materials),
+            "dark_green"
+        );
+        assert_eq!(
+            material_for(Color::rgb(250, 250, 250), &mut materials),
+            "white"
+        );
+    }
+
+    #[test]
+    fn view_specs_parse_or_explain() {
+        assert_eq!(
+            parse_view_spec("front=0,0:a/front.svg"),
+            Ok(("front".into(), 0.0, 0.0, "a/front.svg".into()))
+        );
+        assert_eq!(
+            parse_view_spec("top=90,-30:c:/x.svg").unwrap().3,
+            "c:/x.svg"
+        );
+        for bad in [
+            "front",
+            "front=0,0",
+            "front=0:f.svg",
+            "front=a,0:f.svg",
+            "front=100,0:f.svg",
+            "=0,0:f.svg",
+            "front=0,0:",
+        ] {
+            let e = parse_view_spec(bad).unwrap_err();
+            assert!(e.starts_with(&format!("bad --view {bad:?}")), "{e}");
+        }
+    }
+}
