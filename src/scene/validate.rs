@@ -89,13 +89,9 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     }
     for (i, view) in scene.views.iter().enumerate() {
         let at = |field| vec![Field("views"), Index(i), Field(field)];
-        if view.name.trim().is_empty() {
-            report(at("name"), format!("view {i} has an empty name"));
-        } else if scene.views[..i].iter().any(|v| v.name == view.name) {
-            report(
-                at("name"),
-                format!("view name {:?} is used twice", view.name),
-            );
+        let earlier = scene.views[..i].iter().map(|v| v.name.as_str());
+        if let Some(problem) = name_problem("view", i, &view.name, earlier) {
+            report(at("name"), problem);
         }
         if let Some(problem) = not_finite(view.pitch) {
             report(
@@ -137,14 +133,9 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
 
     // Materials.
     for (i, material) in scene.materials.iter().enumerate() {
-        let at = vec![Field("materials"), Index(i), Field("name")];
-        if material.name.trim().is_empty() {
-            report(at, format!("material {i} has an empty name"));
-        } else if scene.materials[..i].iter().any(|m| m.name == material.name) {
-            report(
-                at,
-                format!("material name {:?} is used twice", material.name),
-            );
+        let earlier = scene.materials[..i].iter().map(|m| m.name.as_str());
+        if let Some(problem) = name_problem("material", i, &material.name, earlier) {
+            report(vec![Field("materials"), Index(i), Field("name")], problem);
         }
     }
 
@@ -164,13 +155,9 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             path
         };
         let label = format!("shape {:?}", shape.name);
-        if shape.name.trim().is_empty() {
-            report(at(&[Field("name")]), format!("shape {s} has an empty name"));
-        } else if scene.shapes[..s].iter().any(|o| o.name == shape.name) {
-            report(
-                at(&[Field("name")]),
-                format!("shape name {:?} is used twice", shape.name),
-            );
+        let earlier = scene.shapes[..s].iter().map(|o| o.name.as_str());
+        if let Some(problem) = name_problem("shape", s, &shape.name, earlier) {
+            report(at(&[Field("name")]), problem);
         }
         let material = scene
             .materials
@@ -388,6 +375,23 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         Ok(ParsedScene { shapes })
     } else {
         Err(problems)
+    }
+}
+
+/// What is wrong with the name of the `index`-th `kind` (empty, or among the
+/// `earlier` names of its list), if anything.
+fn name_problem<'a>(
+    kind: &str,
+    index: usize,
+    name: &str,
+    mut earlier: impl Iterator<Item = &'a str>,
+) -> Option<String> {
+    if name.trim().is_empty() {
+        Some(format!("{kind} {index} has an empty name"))
+    } else if earlier.any(|e| e == name) {
+        Some(format!("{kind} name {name:?} is used twice"))
+    } else {
+        None
     }
 }
 
