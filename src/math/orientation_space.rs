@@ -320,7 +320,7 @@ struct ShapeBuild {
     anchor: Anchor,
     samples: usize,
     closed: bool,
-    /// Normalised points of the reference contour (the first drawn view).
+    /// Points of the reference contour (the first drawn view), for re-indexing mirrors.
     reference: Vec<DVec2>,
 }
 

@@ -67,6 +67,7 @@ impl SourceMap {
         let mut scanner = Scanner {
             bytes: text.as_bytes(),
             pos: 0,
+            depth: 0,
         };
         scanner.skip_attributes();
         let root = scanner.value();
@@ -192,9 +193,14 @@ fn find_child<'a>(node: &'a Node, key: &PathKey) -> Option<&'a Node> {
     }
 }
 
+/// Deepest nesting the scanner follows; deeper documents get no positions
+/// (RON itself refuses them with an error).
+const MAX_DEPTH: usize = 200;
+
 struct Scanner<'a> {
     bytes: &'a [u8],
     pos: usize,
+    depth: usize,
 }
 
 impl Scanner<'_> {
@@ -315,6 +321,16 @@ impl Scanner<'_> {
     }
 
     fn value(&mut self) -> Option<Node> {
+        if self.depth >= MAX_DEPTH {
+            return None;
+        }
+        self.depth += 1;
+        let node = self.value_inner();
+        self.depth -= 1;
+        node
+    }
+
+    fn value_inner(&mut self) -> Option<Node> {
         self.skip_trivia();
         let start = self.pos;
         match self.peek()? {
@@ -561,6 +577,14 @@ mod tests {
             "shapes[0].contours[\"side\"]"
         );
         assert!(map.path_at(1, 1).is_empty());
+    }
+
+    #[test]
+    fn absurdly_deep_nesting_yields_no_positions_instead_of_overflowing() {
+        let deep = "[".repeat(100_000);
+        let map = SourceMap::new(&deep);
+        assert_eq!(map.position(&[PathKey::Index(0)]), None);
+        assert!(map.path_at(1, 5).is_empty());
     }
 
     #[test]

@@ -57,6 +57,8 @@ fn a_bad_scene_never_panics() {
         ("number", b"42"),
         ("unclosed", b"(version: 1, views: ["),
     ];
+    let deep = format!("(version: 1, views: {})", "[".repeat(100_000));
+    let cases = cases.into_iter().chain([("deep", deep.as_bytes())]);
     for (name, bytes) in cases {
         let path = folder.join(format!("{name}.scene.ron"));
         std::fs::write(&path, bytes).unwrap();
