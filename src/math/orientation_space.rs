@@ -174,16 +174,6 @@ enum State {
 /// Absent from the drawing this node shows: hidden there.
 const ABSENT: State = State::Missing(Some(0.0));
 
-/// One shape's data across all nodes.
-#[derive(Clone, Debug)]
-struct ShapeSpace {
-    drawings: Vec<Drawing>,
-    /// One per node of the space.
-    slots: Vec<Slot>,
-    anchor: Anchor,
-    samples: usize,
-}
-
 /// A shape blended at one orientation, relative to its placement.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlendedShape {
@@ -200,53 +190,55 @@ pub struct BlendedShape {
 /// Key and derived views, triangulated, with every shape's drawings.
 #[derive(Clone, Debug)]
 pub struct OrientationSpace {
-    nodes: Vec<Node>,
-    triangulation: OrientationTriangulation,
+    layout: NodeLayout,
     shapes: Vec<ShapeSpace>,
 }
 
 impl OrientationSpace {
     /// Builds the space from the key views' orientations and every shape's drawings.
     pub fn build(views: &[Orientation], shapes: &[ShapeViews]) -> Result<Self, SpaceError> {
-        if views.is_empty() {
-            return Err(SpaceError::NoViews);
+        let layout = NodeLayout::build(views, shapes.iter().any(|s| s.symmetric))?;
+        let shapes = shapes
+            .iter()
+            .enumerate()
+            .map(|(s, shape)| ShapeSpace::build(&layout, s, shape))
+            .collect::<Result<_, _>>()?;
+        Ok(Self { layout, shapes })
+    }
+
+    /// Brings the space up to date after the drawings of the shapes listed in
+    /// `changed` changed. When the views, the number of shapes and whether
+    /// any is symmetric are as before, only those shapes are rebuilt (the
+    /// nodes and their triangulation do not depend on the drawings);
+    /// otherwise everything is. The result equals [`Self::build`]'s.
+    pub fn update(
+        &mut self,
+        views: &[Orientation],
+        shapes: &[ShapeViews],
+        changed: &[usize],
+    ) -> Result<(), SpaceError> {
+        let same_layout = shapes.len() == self.shapes.len()
+            && self
+                .layout
+                .matches(views, shapes.iter().any(|s| s.symmetric));
+        if !same_layout {
+            *self = Self::build(views, shapes)?;
+            return Ok(());
         }
-        let keys: Vec<Orientation> = views.iter().map(|v| v.normalized()).collect();
-        for i in 0..keys.len() {
-            for j in i + 1..keys.len() {
-                if same_position(keys[i], keys[j]) {
-                    return Err(SpaceError::CoincidentViews(i, j));
-                }
-            }
+        for &s in changed {
+            self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s])?;
         }
-        let mut builder = Builder {
-            nodes: Vec::new(),
-            states: vec![Vec::new(); shapes.len()],
-            shapes: Vec::new(),
-        };
-        for (s, shape) in shapes.iter().enumerate() {
-            builder.shapes.push(ShapeBuild::new(s, shape, &keys)?);
-        }
-        builder.add_keys(&keys, shapes);
-        builder.add_reverses(0);
-        if shapes.iter().any(|s| s.symmetric) {
-            let first_mirror = builder.nodes.len();
-            builder.add_mirrors(keys.len(), shapes);
-            builder.add_reverses(first_mirror);
-        }
-        builder.add_pole_rows();
-        builder.fill();
-        Ok(builder.finish())
+        Ok(())
     }
 
     /// All nodes, seam copies included, in triangulation order.
     pub fn nodes(&self) -> &[Node] {
-        &self.nodes
+        &self.layout.nodes
     }
 
     /// The Delaunay triangulation of the nodes' (yaw, pitch) positions.
     pub fn triangulation(&self) -> &OrientationTriangulation {
-        &self.triangulation
+        &self.layout.triangulation
     }
 
     /// Number of shapes.
@@ -262,7 +254,7 @@ impl OrientationSpace {
     /// Node weights at an orientation (normalised first).
     pub fn blend_at(&self, orientation: Orientation) -> Blend {
         let o = orientation.normalized();
-        self.triangulation.blend(DVec2::new(o.yaw, o.pitch))
+        self.layout.triangulation.blend(DVec2::new(o.yaw, o.pitch))
     }
 
     /// Shape `shape` blended with `blend` and placed for `orientation`.
@@ -283,6 +275,219 @@ impl OrientationSpace {
             depth: basis.depth(anchor),
             visibility,
         }
+    }
+}
+
+/// How a base node was made, which says how each shape's drawing there is read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Provenance {
+    /// Key view k.
+    Key(usize),
+    /// The mirror of base node n.
+    Mirror(usize),
+    /// The reverse of base node n.
+    Reverse(usize),
+    /// Base node `source` rotated in the image plane by `angle`.
+    Pole { source: usize, angle: f64 },
+}
+
+/// The nodes of the space and their triangulation. They depend only on the
+/// key views and on whether any shape is symmetric, not on the drawings.
+#[derive(Clone, Debug)]
+struct NodeLayout {
+    keys: Vec<Orientation>,
+    mirrors: bool,
+    /// The base nodes (no seam copies), each with how it was made; a node's
+    /// source always comes before it.
+    base: Vec<(Node, Provenance)>,
+    /// All nodes: the base ones, then their copies at yaw −2π, then at +2π.
+    nodes: Vec<Node>,
+    triangulation: OrientationTriangulation,
+}
+
+impl NodeLayout {
+    fn build(views: &[Orientation], mirrors: bool) -> Result<Self, SpaceError> {
+        if views.is_empty() {
+            return Err(SpaceError::NoViews);
+        }
+        let keys: Vec<Orientation> = views.iter().map(|v| v.normalized()).collect();
+        for i in 0..keys.len() {
+            for j in i + 1..keys.len() {
+                if same_position(keys[i], keys[j]) {
+                    return Err(SpaceError::CoincidentViews(i, j));
+                }
+            }
+        }
+        let mut layout = Self {
+            keys: keys.clone(),
+            mirrors,
+            base: Vec::new(),
+            nodes: Vec::new(),
+            triangulation: OrientationTriangulation::new(Vec::new()),
+        };
+        for (k, &orientation) in keys.iter().enumerate() {
+            layout.push(orientation, NodeKind::Key(k), Provenance::Key(k));
+        }
+        layout.add_reverses(0);
+        if mirrors {
+            let first_mirror = layout.base.len();
+            for k in 0..keys.len() {
+                let target = Orientation {
+                    pitch: keys[k].pitch,
+                    yaw: wrap_angle(-keys[k].yaw),
+                };
+                if layout.find(target).is_none() {
+                    layout.push(target, NodeKind::Mirror, Provenance::Mirror(k));
+                }
+            }
+            layout.add_reverses(first_mirror);
+        }
+        layout.add_pole_rows();
+        let base: Vec<Node> = layout.base.iter().map(|(n, _)| *n).collect();
+        let mut nodes = base.clone();
+        for shift in [-TAU, TAU] {
+            nodes.extend(base.iter().map(|n| Node {
+                orientation: Orientation {
+                    yaw: n.orientation.yaw + shift,
+                    ..n.orientation
+                },
+                seam_copy: true,
+                ..*n
+            }));
+        }
+        layout.triangulation =
+            OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
+        layout.nodes = nodes;
+        Ok(layout)
+    }
+
+    /// Whether this layout is the one `build(views, mirrors)` would make.
+    fn matches(&self, views: &[Orientation], mirrors: bool) -> bool {
+        self.mirrors == mirrors
+            && self.keys.len() == views.len()
+            && self
+                .keys
+                .iter()
+                .zip(views)
+                .all(|(a, b)| same_position(*a, b.normalized()))
+    }
+
+    fn find(&self, o: Orientation) -> Option<usize> {
+        self.base
+            .iter()
+            .position(|(n, _)| same_position(n.orientation, o))
+    }
+
+    fn push(&mut self, orientation: Orientation, kind: NodeKind, provenance: Provenance) {
+        self.base.push((
+            Node {
+                orientation,
+                kind,
+                seam_copy: false,
+            },
+            provenance,
+        ));
+    }
+
+    /// Adds the reverse of every base node from index `first` on.
+    fn add_reverses(&mut self, first: usize) {
+        for n in first..self.base.len() {
+            let target = self.base[n].0.orientation.reversed();
+            if self.find(target).is_none() {
+                self.push(target, NodeKind::Reverse, Provenance::Reverse(n));
+            }
+        }
+    }
+
+    fn add_pole_rows(&mut self) {
+        let steps = (360.0 / POLE_ROW_STEP_DEGREES).round() as usize;
+        for pole in [FRAC_PI_2, -FRAC_PI_2] {
+            let sources: Vec<usize> = (0..self.base.len())
+                .filter(|&n| (self.base[n].0.orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE)
+                .collect();
+            if sources.is_empty() {
+                continue;
+            }
+            for j in 0..steps {
+                let yaw = wrap_angle(-PI + TAU * j as f64 / steps as f64);
+                let target = Orientation { pitch: pole, yaw };
+                if self.find(target).is_some() {
+                    continue;
+                }
+                let distance = |n: usize| wrap_angle(yaw - self.base[n].0.orientation.yaw).abs();
+                let source = sources
+                    .iter()
+                    .copied()
+                    .min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+                    .unwrap_or(sources[0]);
+                let from = self.base[source].0.orientation.yaw;
+                let angle = pole_image_rotation(pole, from, from + wrap_angle(yaw - from));
+                self.push(
+                    target,
+                    NodeKind::PoleRotation,
+                    Provenance::Pole { source, angle },
+                );
+            }
+        }
+    }
+}
+
+/// One shape's data across all nodes.
+#[derive(Clone, Debug)]
+struct ShapeSpace {
+    drawings: Vec<Drawing>,
+    /// One per node of the space.
+    slots: Vec<Slot>,
+    anchor: Anchor,
+    samples: usize,
+}
+
+impl ShapeSpace {
+    /// The shape's slot at every node of `layout` (steps 1–5 of the module docs).
+    fn build(layout: &NodeLayout, index: usize, shape: &ShapeViews) -> Result<Self, SpaceError> {
+        let mut build = ShapeBuild::new(index, shape, &layout.keys)?;
+        let mut states: Vec<State> = Vec::with_capacity(layout.base.len());
+        for &(_, provenance) in &layout.base {
+            let state = match provenance {
+                Provenance::Key(k) => match &shape.drawings[k] {
+                    Some(drawing) => State::Own(Slot {
+                        // Drawings are stored in view order, skipping views without one.
+                        drawing: shape.drawings[..k].iter().filter(|d| d.is_some()).count(),
+                        linear: DMat2::IDENTITY,
+                        map: IndexMap::identity(build.samples),
+                        visibility: if drawing.hidden { 0.0 } else { 1.0 },
+                    }),
+                    None => ABSENT,
+                },
+                Provenance::Mirror(source) => match (shape.symmetric, states[source]) {
+                    (true, State::Own(slot)) => State::Own(build.mirrored(slot)),
+                    (true, other) => other,
+                    (false, _) => State::Missing(None),
+                },
+                // Shown from the other side: what the source view hid behind
+                // other shapes, the depth order now decides.
+                Provenance::Reverse(source) => match states[source] {
+                    State::Own(slot) => State::Own(Slot {
+                        visibility: 1.0,
+                        ..build.mirrored(slot)
+                    }),
+                    State::Missing(_) => State::Missing(Some(1.0)),
+                },
+                Provenance::Pole { source, angle } => match states[source] {
+                    State::Own(slot) => State::Own(build.rotated(slot, angle)),
+                    other => other,
+                },
+            };
+            states.push(state);
+        }
+        let base_slots = build.fill(layout, &states);
+        let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
+        Ok(Self {
+            drawings: build.drawings,
+            slots,
+            anchor: build.anchor,
+            samples: build.samples,
+        })
     }
 }
 
@@ -407,259 +612,68 @@ impl ShapeBuild {
             visibility: slot.visibility,
         }
     }
-}
 
-struct Builder {
-    nodes: Vec<Node>,
-    /// states[shape][node] for the base nodes.
-    states: Vec<Vec<State>>,
-    shapes: Vec<ShapeBuild>,
-}
-
-impl Builder {
-    fn find(&self, o: Orientation) -> Option<usize> {
-        self.nodes
+    /// Interpolates the shape where it has no drawing of its own (step 4)
+    /// and returns its slot at every base node.
+    fn fill(&mut self, layout: &NodeLayout, states: &[State]) -> Vec<Slot> {
+        let placeholder = Slot {
+            drawing: 0,
+            linear: DMat2::IDENTITY,
+            map: IndexMap::identity(self.samples),
+            visibility: 0.0,
+        };
+        let mut slots: Vec<Slot> = states
             .iter()
-            .position(|n| same_position(n.orientation, o))
-    }
-
-    fn push(
-        &mut self,
-        orientation: Orientation,
-        kind: NodeKind,
-        states: impl Fn(usize, &ShapeBuild) -> State,
-    ) {
-        self.nodes.push(Node {
-            orientation,
-            kind,
-            seam_copy: false,
-        });
-        for (s, shape) in self.shapes.iter().enumerate() {
-            let state = states(s, shape);
-            self.states[s].push(state);
-        }
-    }
-
-    fn add_keys(&mut self, keys: &[Orientation], shapes: &[ShapeViews]) {
-        for (k, &o) in keys.iter().enumerate() {
-            self.nodes.push(Node {
-                orientation: o,
-                kind: NodeKind::Key(k),
-                seam_copy: false,
-            });
-            for (s, shape) in shapes.iter().enumerate() {
-                let state = match &shape.drawings[k] {
-                    Some(drawing) => {
-                        // Drawings are stored in view order, skipping views without one.
-                        let index = shape.drawings[..k].iter().filter(|d| d.is_some()).count();
-                        let len = self.shapes[s].samples;
-                        let visibility = if drawing.hidden { 0.0 } else { 1.0 };
-                        State::Own(Slot {
-                            drawing: index,
-                            linear: DMat2::IDENTITY,
-                            map: IndexMap::identity(len),
-                            visibility,
-                        })
-                    }
-                    None => ABSENT,
-                };
-                self.states[s].push(state);
-            }
-        }
-    }
-
-    fn add_mirrors(&mut self, key_count: usize, shapes: &[ShapeViews]) {
-        for k in 0..key_count {
-            let o = self.nodes[k].orientation;
-            let target = Orientation {
-                pitch: o.pitch,
-                yaw: wrap_angle(-o.yaw),
-            };
-            if self.find(target).is_some() {
-                continue;
-            }
-            let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][k]).collect();
-            self.push(target, NodeKind::Mirror, |s, shape| {
-                match (shapes[s].symmetric, sources[s]) {
-                    (true, State::Own(slot)) => State::Own(shape.mirrored(slot)),
-                    (true, other) => other,
-                    (false, _) => State::Missing(None),
-                }
-            });
-        }
-    }
-
-    /// Adds the reverse of every node from index `first` on.
-    fn add_reverses(&mut self, first: usize) {
-        for n in first..self.nodes.len() {
-            let target = self.nodes[n].orientation.reversed();
-            if self.find(target).is_some() {
-                continue;
-            }
-            let sources: Vec<State> = (0..self.shapes.len()).map(|s| self.states[s][n]).collect();
-            // Shown from the other side: what the source view hid behind
-            // other shapes, the depth order now decides.
-            self.push(target, NodeKind::Reverse, |s, shape| match sources[s] {
-                State::Own(slot) => State::Own(Slot {
-                    visibility: 1.0,
-                    ..shape.mirrored(slot)
-                }),
-                State::Missing(_) => State::Missing(Some(1.0)),
-            });
-        }
-    }
-
-    fn add_pole_rows(&mut self) {
-        let steps = (360.0 / POLE_ROW_STEP_DEGREES).round() as usize;
-        for pole in [FRAC_PI_2, -FRAC_PI_2] {
-            let sources: Vec<usize> = (0..self.nodes.len())
-                .filter(|&n| (self.nodes[n].orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE)
-                .collect();
-            if sources.is_empty() {
-                continue;
-            }
-            for j in 0..steps {
-                let yaw = wrap_angle(-PI + TAU * j as f64 / steps as f64);
-                let target = Orientation { pitch: pole, yaw };
-                if self.find(target).is_some() {
-                    continue;
-                }
-                let source = *sources
-                    .iter()
-                    .min_by(|&&a, &&b| {
-                        let da = wrap_angle(yaw - self.nodes[a].orientation.yaw).abs();
-                        let db = wrap_angle(yaw - self.nodes[b].orientation.yaw).abs();
-                        da.total_cmp(&db)
-                    })
-                    .unwrap_or(&sources[0]);
-                let from = self.nodes[source].orientation.yaw;
-                let angle = pole_image_rotation(pole, from, from + wrap_angle(yaw - from));
-                let states: Vec<State> = (0..self.shapes.len())
-                    .map(|s| self.states[s][source])
-                    .collect();
-                self.push(target, NodeKind::PoleRotation, |s, shape| match states[s] {
-                    State::Own(slot) => State::Own(shape.rotated(slot, angle)),
-                    other => other,
-                });
-            }
-        }
-    }
-
-    /// Interpolates every shape where it has no drawing of its own (see step 4).
-    fn fill(&mut self) {
-        for s in 0..self.shapes.len() {
-            let own: Vec<usize> = (0..self.nodes.len())
-                .filter(|&n| matches!(self.states[s][n], State::Own(_)))
-                .collect();
-            if own.len() == self.nodes.len() {
-                continue;
-            }
-            // Own nodes plus their seam copies.
-            let mut positions = Vec::with_capacity(own.len() * 3);
-            let mut owners = Vec::with_capacity(own.len() * 3);
-            for &n in &own {
-                for shift in [0.0, -TAU, TAU] {
-                    let o = self.nodes[n].orientation;
-                    positions.push(DVec2::new(o.yaw + shift, o.pitch));
-                    owners.push(n);
-                }
-            }
-            let triangulation = OrientationTriangulation::new(positions);
-            let shape = &self.shapes[s];
-            let slots: Vec<Slot> = (0..self.nodes.len())
-                .map(|n| match self.states[s][n] {
-                    State::Own(slot) => slot,
-                    _ => Slot {
-                        drawing: 0,
-                        linear: DMat2::IDENTITY,
-                        map: IndexMap::identity(shape.samples),
-                        visibility: 0.0,
-                    },
-                })
-                .collect();
-            let temporary = ShapeSpace {
-                drawings: shape.drawings.clone(),
-                slots,
-                anchor: shape.anchor,
-                samples: shape.samples,
-            };
-            let mut new_drawings = Vec::new();
-            for n in 0..self.nodes.len() {
-                let state = self.states[s][n];
-                if matches!(state, State::Own(_)) {
-                    continue;
-                }
-                let blend = triangulation.blend(position(self.nodes[n].orientation));
-                let mut offsets = vec![DVec2::ZERO; shape.samples];
-                let (residual, blended_visibility) = accumulate(
-                    &temporary,
-                    blend.entries().map(|(i, w)| (owners[i], w)),
-                    &mut offsets,
-                );
-                let visibility = match state {
-                    State::Missing(Some(fixed)) => fixed,
-                    _ => blended_visibility,
-                };
-                new_drawings.push((n, Drawing { offsets, residual }, visibility));
-            }
-            let shape = &mut self.shapes[s];
-            for (n, drawing, visibility) in new_drawings {
-                shape.drawings.push(drawing);
-                let slot = Slot {
-                    drawing: shape.drawings.len() - 1,
-                    linear: DMat2::IDENTITY,
-                    map: IndexMap::identity(shape.samples),
-                    visibility,
-                };
-                self.states[s][n] = State::Own(slot);
-            }
-        }
-    }
-
-    fn finish(self) -> OrientationSpace {
-        let base = self.nodes.len();
-        let mut nodes = self.nodes.clone();
-        for shift in [-TAU, TAU] {
-            for n in 0..base {
-                let mut copy = self.nodes[n];
-                copy.orientation.yaw += shift;
-                copy.seam_copy = true;
-                nodes.push(copy);
-            }
-        }
-        let shapes = self
-            .shapes
-            .into_iter()
-            .zip(self.states)
-            .map(|(shape, states)| {
-                let base_slots: Vec<Slot> = states
-                    .into_iter()
-                    .map(|state| match state {
-                        State::Own(slot) => slot,
-                        // `fill` leaves every state Own.
-                        _ => Slot {
-                            drawing: 0,
-                            linear: DMat2::IDENTITY,
-                            map: IndexMap::identity(shape.samples),
-                            visibility: 0.0,
-                        },
-                    })
-                    .collect();
-                let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
-                ShapeSpace {
-                    drawings: shape.drawings,
-                    slots,
-                    anchor: shape.anchor,
-                    samples: shape.samples,
+            .map(|s| {
+                if let State::Own(slot) = s {
+                    *slot
+                } else {
+                    placeholder
                 }
             })
             .collect();
-        let triangulation =
-            OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
-        OrientationSpace {
-            nodes,
-            triangulation,
-            shapes,
+        let own: Vec<usize> = (0..states.len())
+            .filter(|&n| matches!(states[n], State::Own(_)))
+            .collect();
+        if own.len() == states.len() {
+            return slots;
         }
+        // Own nodes plus their seam copies.
+        let mut positions = Vec::with_capacity(own.len() * 3);
+        let mut owners = Vec::with_capacity(own.len() * 3);
+        for &n in &own {
+            let o = layout.base[n].0.orientation;
+            for shift in [0.0, -TAU, TAU] {
+                positions.push(DVec2::new(o.yaw + shift, o.pitch));
+                owners.push(n);
+            }
+        }
+        let triangulation = OrientationTriangulation::new(positions);
+        let own_only = ShapeSpace {
+            drawings: self.drawings.clone(),
+            slots: slots.clone(),
+            anchor: self.anchor,
+            samples: self.samples,
+        };
+        for (n, state) in states.iter().enumerate() {
+            let State::Missing(fixed) = *state else {
+                continue;
+            };
+            let blend = triangulation.blend(position(layout.base[n].0.orientation));
+            let mut offsets = vec![DVec2::ZERO; self.samples];
+            let (residual, blended_visibility) = accumulate(
+                &own_only,
+                blend.entries().map(|(i, w)| (owners[i], w)),
+                &mut offsets,
+            );
+            self.drawings.push(Drawing { offsets, residual });
+            slots[n] = Slot {
+                drawing: self.drawings.len() - 1,
+                linear: DMat2::IDENTITY,
+                map: IndexMap::identity(self.samples),
+                visibility: fixed.unwrap_or(blended_visibility),
+            };
+        }
+        slots
     }
 }

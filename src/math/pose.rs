@@ -399,6 +399,53 @@ mod tests {
     }
 
     #[test]
+    fn updating_one_shape_equals_building_everything_again() {
+        let views = three_views();
+        let a = shape(vec![
+            drawn(blob(DVec2::ZERO)),
+            drawn(ellipse(1.5, 0.6, DVec2::ZERO)),
+            None,
+        ]);
+        let b = shape(vec![
+            drawn(ellipse(0.3, 0.3, DVec2::new(0.5, 0.2))),
+            None,
+            drawn(ellipse(0.3, 0.2, DVec2::ZERO)),
+        ]);
+        let mut space = OrientationSpace::build(&views, &[a.clone(), b.clone()]).unwrap();
+        let edited = shape(vec![
+            drawn(ellipse(0.4, 0.2, DVec2::new(0.6, 0.1))),
+            None,
+            drawn(ellipse(0.3, 0.3, DVec2::ZERO)),
+        ]);
+        space
+            .update(&views, &[a.clone(), edited.clone()], &[1])
+            .unwrap();
+        let fresh = OrientationSpace::build(&views, &[a.clone(), edited.clone()]).unwrap();
+        for pitch in [-60.0, 0.0, 45.0] {
+            for yaw in [-150.0, 10.0, 100.0] {
+                let o = Orientation::from_degrees(pitch, yaw);
+                assert_eq!(
+                    pose_model(&space, o),
+                    pose_model(&fresh, o),
+                    "({pitch}, {yaw})"
+                );
+            }
+        }
+        // A change of layout (a symmetric shape adds mirrored views) rebuilds it all.
+        let symmetric = ShapeViews {
+            symmetric: true,
+            ..edited
+        };
+        space
+            .update(&views, &[a.clone(), symmetric.clone()], &[1])
+            .unwrap();
+        let fresh = OrientationSpace::build(&views, &[a, symmetric]).unwrap();
+        assert_eq!(space.nodes().len(), fresh.nodes().len());
+        let o = Orientation::from_degrees(20.0, -45.0);
+        assert_eq!(pose_model(&space, o), pose_model(&fresh, o));
+    }
+
+    #[test]
     fn near_equal_depths_keep_file_order() {
         let posed = |shape: usize, depth: f64, visibility: f64| PosedShape {
             shape,

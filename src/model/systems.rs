@@ -64,36 +64,40 @@ pub fn sample_changed_shapes(
     }
 }
 
-/// Rebuilds the [`ModelSpace`] of every root whose views or shape samples changed.
+/// Brings the [`ModelSpace`] of every root up to date: only the shapes whose
+/// samples or settings changed are rebuilt, unless the views or the set of
+/// shapes changed, which rebuilds the whole space.
 pub fn rebuild_orientation_spaces(
     mut commands: Commands,
-    roots: Query<(Entity, &Children, Option<&Name>), With<ModelRoot>>,
+    mut roots: Query<(Entity, &Children, Option<&Name>, Option<&mut ModelSpace>), With<ModelRoot>>,
     views: Query<Ref<KeyView>>,
-    shapes: Query<(Entity, &Shape, Ref<SampledContours>, &Children)>,
+    shapes: Query<(Entity, Ref<Shape>, Ref<SampledContours>, &Children)>,
     contours: Query<&ShapeContour>,
     mut removed_samples: RemovedComponents<SampledContours>,
 ) {
     let removed: Vec<Entity> = removed_samples.read().collect();
-    for (root, children, name) in &roots {
-        let mut key_views: Vec<&KeyView> = Vec::new();
+    for (root, children, name, existing) in &mut roots {
+        let mut key_views: Vec<Ref<KeyView>> = Vec::new();
         let mut members = Vec::new();
-        let mut changed = false;
+        let mut structure_changed = false;
         for &child in children {
             if let Ok(view) = views.get(child) {
-                changed |= view.is_changed();
-                key_views.push(view.into_inner());
+                key_views.push(view);
             }
             if let Ok(shape) = shapes.get(child) {
-                changed |= shape.2.is_changed();
                 members.push(shape);
             }
-            changed |= removed.contains(&child);
-        }
-        if !changed {
-            continue;
+            structure_changed |= removed.contains(&child);
         }
         key_views.sort_by_key(|v| v.index);
         members.sort_by_key(|(_, shape, _, _)| shape.index);
+        let changed: Vec<usize> = (0..members.len())
+            .filter(|&i| members[i].1.is_changed() || members[i].2.is_changed())
+            .collect();
+        let views_changed = key_views.iter().any(|v| v.is_changed());
+        if changed.is_empty() && !views_changed && !structure_changed {
+            continue;
+        }
         let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
         let inputs: Vec<_> = members
             .iter()
@@ -109,16 +113,22 @@ pub fn rebuild_orientation_spaces(
                 shape_views(&sampled.0, &hidden, shape.symmetric, shape.closed)
             })
             .collect();
-        match OrientationSpace::build(&orientations, &inputs) {
-            Ok(space) => {
-                let shapes = members.iter().map(|m| m.0).collect();
-                commands.entity(root).insert(ModelSpace { space, shapes });
+        let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();
+        let result = match existing {
+            Some(mut model) if model.shapes == entities => {
+                model.space.update(&orientations, &inputs, &changed)
             }
-            Err(e) => {
-                let name = name.map_or("model", |n| n.as_str());
-                error!("{name}: cannot build the orientation space: {e}");
-                commands.entity(root).remove::<ModelSpace>();
-            }
+            _ => OrientationSpace::build(&orientations, &inputs).map(|space| {
+                commands.entity(root).insert(ModelSpace {
+                    space,
+                    shapes: entities,
+                });
+            }),
+        };
+        if let Err(e) = result {
+            let name = name.map_or("model", |n| n.as_str());
+            error!("{name}: cannot build the orientation space: {e}");
+            commands.entity(root).remove::<ModelSpace>();
         }
     }
 }
