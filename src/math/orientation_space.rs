@@ -331,10 +331,10 @@ impl NodeLayout {
         layout.add_reverses(0);
         if mirrors {
             let first_mirror = layout.base.len();
-            for k in 0..keys.len() {
+            for (k, key) in keys.iter().enumerate() {
                 let target = Orientation {
-                    pitch: keys[k].pitch,
-                    yaw: wrap_angle(-keys[k].yaw),
+                    pitch: key.pitch,
+                    yaw: wrap_angle(-key.yaw),
                 };
                 if layout.find(target).is_none() {
                     layout.push(target, NodeKind::Mirror, Provenance::Mirror(k));
