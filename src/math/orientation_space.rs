@@ -28,6 +28,11 @@
 //! start offset that best matches the shape's reference contour
 //! ([`super::correspondence`]).
 //!
+//! The nodes and their triangulation depend only on the key views (and on
+//! whether any shape is symmetric); each shape's drawings at the nodes are
+//! built on their own, so an edit of one shape rebuilds only that shape
+//! ([`OrientationSpace::update`]).
+//!
 //! **Visibility.** Each node carries a visibility per shape: 1 where the shape
 //! is drawn and shown, 0 where it is hidden or absent from the drawing; pole
 //! rotations and symmetric mirrors keep the visibility of their source view,
