@@ -396,6 +396,52 @@ mod tests {
         assert_uniform(&s);
     }
 
+    /// Arc-length position of a point on the polygon boundary through `corners` (closed).
+    fn perimeter_position(corners: &[DVec2], p: DVec2) -> f64 {
+        let mut walked = 0.0;
+        for i in 0..corners.len() {
+            let (a, b) = (corners[i], corners[(i + 1) % corners.len()]);
+            let t = (p - a).dot(b - a) / (b - a).length_squared();
+            if (0.0..=1.0).contains(&t) && (a + (b - a) * t).distance(p) < 1e-9 {
+                return walked + t * a.distance(b);
+            }
+            walked += a.distance(b);
+        }
+        panic!("{p} is not on the polygon");
+    }
+
+    #[test]
+    fn corners_between_samples_keep_arc_length_spacing_uniform() {
+        // A triangle sampled at 37 points: most corners fall between two samples,
+        // where the chord is shorter but the spacing along the contour is not.
+        let corners = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(3.0, 0.0),
+            DVec2::new(0.5, 2.0),
+        ];
+        let path = ContourPath::parse_svg("M 0 0 L 3 0 L 0.5 2 Z", true).unwrap();
+        let s = sample_contour(&path, 37).unwrap();
+        let perimeter = super::super::polygon::polyline_length(&corners, true);
+        let positions: Vec<f64> = s
+            .points
+            .iter()
+            .map(|p| perimeter_position(&corners, *p))
+            .collect();
+        let mean = perimeter / 37.0;
+        for i in 0..37 {
+            let next = if i + 1 < 37 {
+                positions[i + 1]
+            } else {
+                positions[0] + perimeter
+            };
+            let gap = next - positions[i];
+            assert!(
+                (gap / mean - 1.0).abs() < SPACING_TOLERANCE,
+                "arc spacing {i}: {gap} vs {mean}"
+            );
+        }
+    }
+
     #[test]
     fn open_line_includes_both_ends_and_normals_point_right_of_travel() {
         let path = ContourPath::parse_svg("M 0 0 L 3 0", false).unwrap();
