@@ -364,16 +364,8 @@ pub fn import_svg_views(
     for (v, (elements, _)) in parsed.iter().enumerate() {
         for (e, element) in elements.iter().enumerate() {
             let base_name = element
-                .label
-                .clone()
-                .filter(|l| !l.trim().is_empty())
-                .unwrap_or_else(|| {
-                    if element.id.is_empty() {
-                        format!("shape_{}", shapes.len() + 1)
-                    } else {
-                        element.id.clone()
-                    }
-                });
+                .display_name()
+                .map_or_else(|| format!("shape_{}", shapes.len() + 1), str::to_string);
             for (k, subpath) in element.subpaths.iter().enumerate() {
                 let key = (keys[v][e], k);
                 let closed_here = subpath.is_region(&element.style);
