@@ -890,6 +890,58 @@ mod tests {
     }
 
     #[test]
+    fn editor_styles_and_matrix_transforms_are_resolved() {
+        // Illustrator writes CSS classes, Inkscape style="…" attributes and matrix() transforms.
+        let illustrator = r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
+            <defs><style>.st0{fill:#00ff00;stroke:#0000ff;stroke-width:4}</style></defs>
+            <rect id="box" class="st0" x="0" y="0" width="10" height="10" transform="matrix(2 0 0 2 40 40)"/>
+        </svg>"##;
+        let inkscape = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+            <path id="box" style="fill:#ff0000;stroke:none" d="m 45,40 h 10 v 20 h -10 z"/>
+            <circle id="dot" style="fill:#00ff00;fill-opacity:0.5" cx="10" cy="10" r="5"/>
+        </svg>"##;
+        let options = ImportOptions {
+            origin: Origin::Page,
+            scale: Scale::Factor(1.0),
+            ..Default::default()
+        };
+        let imported = import_svg_views(
+            &[
+                view("front", 0.0, 0.0, illustrator),
+                view("side", 0.0, 90.0, inkscape),
+            ],
+            &options,
+        )
+        .unwrap();
+        let shape = &imported.scene.shapes[0];
+        assert_eq!(
+            shape.outline,
+            Some(OutlineDef {
+                width: 8.0,
+                color: Color::rgb(0, 0, 255)
+            }),
+            "width 4 scaled by 2"
+        );
+        let front = ContourPath::parse_svg(shape.contours.get("front").unwrap(), true).unwrap();
+        let corners: Vec<_> = front.segments.iter().map(|c| (c.p0.x, c.p0.y)).collect();
+        assert!(
+            corners.contains(&(40.0, -40.0)) && corners.contains(&(60.0, -60.0)),
+            "{corners:?}"
+        );
+        let colours: Vec<String> = imported
+            .scene
+            .materials
+            .iter()
+            .map(|m| m.base_color.to_string())
+            .collect();
+        assert_eq!(
+            colours,
+            ["#00ff00", "#00ff0080"],
+            "the box keeps the style of the first view it is in; the dot its opacity"
+        );
+    }
+
+    #[test]
     fn colours_get_readable_distinct_names() {
         let mut materials = Vec::new();
         assert_eq!(
