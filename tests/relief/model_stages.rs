@@ -76,3 +76,115 @@ fn every_orientation_poses_finite_contours() {
         }
     }
 }
+
+/// A small deterministic generator (64-bit LCG) for random scenes.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        items[((self.next() * items.len() as f64) as usize).min(items.len() - 1)]
+    }
+}
+
+/// A random scene: 1–5 views anywhere (poles and seams favoured), 1–6 shapes
+/// drawn as random star polygons in random directions, missing from some
+/// views, hidden in others, some symmetric.
+fn random_scene(rng: &mut Lcg) -> String {
+    let mut views = Vec::new();
+    let count = 1 + (rng.next() * 5.0) as usize;
+    while views.len() < count {
+        let any_pitch = rng.range(-90.0, 90.0);
+        let pitch = rng.pick(&[0.0, 0.0, 90.0, -90.0, any_pitch]);
+        let any_yaw = rng.range(-360.0, 360.0);
+        let yaw = rng.pick(&[0.0, 90.0, 180.0, -90.0, any_yaw]);
+        let wrapped = |y: f64| (y + 180.0).rem_euclid(360.0) - 180.0;
+        if !views
+            .iter()
+            .any(|&(p, y): &(f64, f64)| p == pitch && (wrapped(y) - wrapped(yaw)).abs() < 1e-6)
+        {
+            views.push((pitch, yaw));
+        }
+    }
+    let mut shapes = Vec::new();
+    for s in 0..1 + (rng.next() * 6.0) as usize {
+        let mut contours = Vec::new();
+        let mut hidden = Vec::new();
+        for v in 0..views.len() {
+            if v > 0 && rng.next() < 0.25 {
+                continue;
+            }
+            let nodes = 3 + (rng.next() * 7.0) as usize;
+            let (cx, cy) = (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let start = rng.range(0.0, std::f64::consts::TAU);
+            let direction = if rng.next() < 0.5 { 1.0 } else { -1.0 };
+            let points: Vec<String> = (0..nodes)
+                .map(|i| {
+                    let t = start + direction * std::f64::consts::TAU * i as f64 / nodes as f64;
+                    let r = rng.range(0.3, 1.0);
+                    format!("{:.3} {:.3}", cx + r * t.cos(), cy + r * t.sin())
+                })
+                .collect();
+            contours.push(format!("\"v{v}\": \"M {} Z\"", points.join(" L ")));
+            if rng.next() < 0.2 {
+                hidden.push(format!("\"v{v}\""));
+            }
+        }
+        shapes.push(format!(
+            "(name: \"s{s}\", material: \"m\", symmetric: {}, samples: {}, contours: {{{}}}, hidden: [{}])",
+            rng.next() < 0.3,
+            rng.pick(&[3, 17, 64]),
+            contours.join(", "),
+            hidden.join(", ")
+        ));
+    }
+    let views: Vec<String> = views
+        .iter()
+        .enumerate()
+        .map(|(i, (p, y))| format!("(name: \"v{i}\", pitch: {p}, yaw: {y})"))
+        .collect();
+    format!(
+        "(version: 1, views: [{}], materials: [(name: \"m\", base_color: \"#ffffff\")], shapes: [{}])",
+        views.join(", "),
+        shapes.join(", ")
+    )
+}
+
+#[test]
+fn random_scenes_build_and_pose_finite_contours_everywhere() {
+    let mut rng = Lcg(0x5eed);
+    let mut built = 0;
+    for case in 0..60 {
+        let text = random_scene(&mut rng);
+        // Random drawings may be degenerate; those must be clean errors.
+        let Ok(loaded) = relief::scene::parse_scene(&text, "random") else {
+            continue;
+        };
+        let model = match Model::build(&loaded) {
+            Ok(model) => model,
+            Err(e) => panic!("case {case}: a valid scene failed to build: {e}\n{text}"),
+        };
+        built += 1;
+        for _ in 0..6 {
+            let o = Orientation::from_degrees(rng.range(-90.0, 90.0), rng.range(-400.0, 400.0));
+            let pose = model.pose(o);
+            for shape in &pose.shapes {
+                assert!(
+                    shape.points.iter().all(|p| p.is_finite()),
+                    "case {case} at {o:?}\n{text}"
+                );
+                assert!(shape.depth.is_finite() && shape.visibility.is_finite());
+            }
+        }
+    }
+    assert!(built > 40, "only {built} of 60 random scenes were valid");
+}
