@@ -24,16 +24,22 @@ pub enum ModelSystems {
     Pose,
 }
 
-/// Samples the shapes whose [`ShapeContour`]s were added or changed.
+/// Samples the shapes whose [`ShapeContour`]s or [`Shape`] settings were added or changed.
 pub fn sample_changed_shapes(
     mut commands: Commands,
     changed: Query<&ChildOf, Changed<ShapeContour>>,
+    changed_settings: Query<Entity, Changed<Shape>>,
     shapes: Query<(&Shape, Option<&Name>, &Children, &ChildOf)>,
     contours: Query<&ShapeContour>,
     roots: Query<&Children, With<ModelRoot>>,
     views: Query<&KeyView>,
 ) {
-    let mut dirty: Vec<Entity> = changed.iter().map(ChildOf::parent).collect();
+    // A contour edit, or a change of the shape's settings (e.g. its sample count).
+    let mut dirty: Vec<Entity> = changed
+        .iter()
+        .map(ChildOf::parent)
+        .chain(&changed_settings)
+        .collect();
     dirty.sort_unstable();
     dirty.dedup();
     for entity in dirty {

@@ -178,3 +178,25 @@ fn editing_a_contour_resamples_and_reposes_only_that_shape() {
         &backrest_before
     );
 }
+
+#[test]
+fn changing_a_shapes_sample_count_resamples_it() {
+    let mut app = headless_app();
+    let root = spawn_scene(&mut app, "scenes/chair.scene.ron");
+    run_until_posed(&mut app, root);
+    let seat = {
+        let mut query = app.world_mut().query::<(Entity, &Name, &Shape)>();
+        query
+            .iter(app.world())
+            .find(|(_, n, _)| n.as_str() == "seat")
+            .map(|(e, _, _)| e)
+            .unwrap()
+    };
+    assert_eq!(
+        app.world().get::<ShapePose>(seat).unwrap().points.len(),
+        400
+    );
+    app.world_mut().get_mut::<Shape>(seat).unwrap().samples = 64;
+    app.update();
+    assert_eq!(app.world().get::<ShapePose>(seat).unwrap().points.len(), 64);
+}
