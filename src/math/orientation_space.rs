@@ -271,7 +271,8 @@ impl OrientationSpace {
     ) -> BlendedShape {
         let space = &self.shapes[shape];
         let mut offsets = vec![DVec2::ZERO; space.samples];
-        let (residual, visibility) = accumulate(space, blend.entries(), &mut offsets);
+        let (residual, visibility) =
+            accumulate(&space.drawings, &space.slots, blend.entries(), &mut offsets);
         let basis = orientation.normalized().basis();
         let anchor = space.anchor.position;
         BlendedShape {
@@ -498,15 +499,16 @@ impl ShapeSpace {
 
 /// Adds Σ w · slot's drawing into `offsets`; returns the blended (residual, visibility).
 fn accumulate(
-    space: &ShapeSpace,
+    drawings: &[Drawing],
+    slots: &[Slot],
     entries: impl Iterator<Item = (usize, f64)>,
     offsets: &mut [DVec2],
 ) -> (DVec2, f64) {
     let mut residual = DVec2::ZERO;
     let mut visibility = 0.0;
     for (node, weight) in entries {
-        let slot = space.slots[node];
-        let drawing = &space.drawings[slot.drawing];
+        let slot = slots[node];
+        let drawing = &drawings[slot.drawing];
         let linear = slot.linear * weight;
         for (i, out) in offsets.iter_mut().enumerate() {
             *out += linear * drawing.offsets[slot.map.map(i)];
@@ -654,20 +656,16 @@ impl ShapeBuild {
             }
         }
         let triangulation = OrientationTriangulation::new(positions);
-        let own_only = ShapeSpace {
-            drawings: self.drawings.clone(),
-            slots: slots.clone(),
-            anchor: self.anchor,
-            samples: self.samples,
-        };
         for (n, state) in states.iter().enumerate() {
             let State::Missing(fixed) = *state else {
                 continue;
             };
             let blend = triangulation.blend(position(layout.base[n].0.orientation));
             let mut offsets = vec![DVec2::ZERO; self.samples];
+            // Blends only own nodes, whose slots and drawings stay as they are here.
             let (residual, blended_visibility) = accumulate(
-                &own_only,
+                &self.drawings,
+                &slots,
                 blend.entries().map(|(i, w)| (owners[i], w)),
                 &mut offsets,
             );
