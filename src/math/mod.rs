@@ -6,17 +6,21 @@
 //! (same N, same winding, best start offset) → [`anchor`] (least-squares 3D
 //! anchor per shape) → [`orientation_space`] (key and derived views on the
 //! pitch/yaw plane, triangulated by [`triangulation`]) → [`pose`]
-//! (barycentric blend + depth order at one orientation).
+//! (barycentric blend + depth order at one orientation). For drawing,
+//! [`framing`] places the pose in an image, [`polygon::fan_triangles`] fills
+//! it through a stencil and [`stroke`] outlines it.
 
 pub mod anchor;
 pub mod contour_path;
 pub mod contour_sampling;
 pub mod correspondence;
+pub mod framing;
 pub mod index_map;
 pub mod orientation;
 pub mod orientation_space;
 pub mod polygon;
 pub mod pose;
+pub mod stroke;
 pub mod triangulation;
 
 pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

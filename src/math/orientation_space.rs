@@ -59,7 +59,7 @@ use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
-use super::{DMat2, DVec2};
+use super::{DMat2, DVec2, DVec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt;
 
@@ -192,6 +192,15 @@ pub struct BlendedShape {
     pub visibility: f64,
 }
 
+/// A sphere in model space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundingSphere {
+    /// Centre, model units.
+    pub center: DVec3,
+    /// Radius, model units.
+    pub radius: f64,
+}
+
 /// Key and derived views, triangulated, with every shape's drawings.
 #[derive(Clone, Debug)]
 pub struct OrientationSpace {
@@ -254,6 +263,44 @@ impl OrientationSpace {
     /// The 3D anchor of shape `shape`.
     pub fn anchor(&self, shape: usize) -> Anchor {
         self.shapes[shape].anchor
+    }
+
+    /// A sphere (model space) whose orthographic image holds shape `s`'s
+    /// posed contour at every orientation, for every shape.
+    ///
+    /// A posed point is `P·a + Σ wₖ Lₖ(rₖ + oₖ,ᵢ)` with `P` the orthographic
+    /// projection, `a` the anchor, weights `wₖ ≥ 0` summing to 1 and `Lₖ`
+    /// rotations or mirrors; so its distance from `P·c` is at most
+    /// `|a − c| + maxₖ(|rₖ| + maxᵢ|oₖ,ᵢ|)`. The centre `c` is the middle of
+    /// the anchors' bounding box; the radius is the largest such bound.
+    pub fn bounding_sphere(&self) -> BoundingSphere {
+        let anchors: Vec<DVec3> = self.shapes.iter().map(|s| s.anchor.position).collect();
+        let Some(first) = anchors.first() else {
+            return BoundingSphere {
+                center: DVec3::ZERO,
+                radius: 0.0,
+            };
+        };
+        let (low, high) = anchors
+            .iter()
+            .fold((*first, *first), |(lo, hi), a| (lo.min(*a), hi.max(*a)));
+        let center = (low + high) * 0.5;
+        let radius = self
+            .shapes
+            .iter()
+            .map(|shape| {
+                let reach = shape
+                    .drawings
+                    .iter()
+                    .map(|d| {
+                        let extent = d.offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
+                        d.residual.length() + extent
+                    })
+                    .fold(0.0, f64::max);
+                (shape.anchor.position - center).length() + reach
+            })
+            .fold(0.0, f64::max);
+        BoundingSphere { center, radius }
     }
 
     /// Node weights at an orientation (normalised first).

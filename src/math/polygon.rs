@@ -1,4 +1,5 @@
-//! Measures of closed polylines: signed area, bounding box, centre.
+//! Closed polylines: signed area, bounding box, centre, winding number, and
+//! the triangle fan that fills them through a stencil.
 
 use super::DVec2;
 
@@ -53,9 +54,105 @@ pub fn polyline_length(points: &[DVec2], closed: bool) -> f64 {
     }
 }
 
+/// Winding number of the closed polygon `points` about `p`: the signed
+/// number of times the boundary turns around `p` (counter-clockwise
+/// positive, y up), counted by signed upward/downward crossings of the ray
+/// from `p` towards +x. Non-zero rule: inside when ≠ 0; even-odd: when odd.
+pub fn winding_number(points: &[DVec2], p: DVec2) -> i32 {
+    let n = points.len();
+    let mut winding = 0;
+    for i in 0..n {
+        let a = points[i];
+        let b = points[(i + 1) % n];
+        let side = (b - a).perp_dot(p - a);
+        if a.y <= p.y {
+            if b.y > p.y && side > 0.0 {
+                winding += 1;
+            }
+        } else if b.y <= p.y && side < 0.0 {
+            winding -= 1;
+        }
+    }
+    winding
+}
+
+/// The fan (p₀, pᵢ, pᵢ₊₁), i = 1 … n−2, as a triangle list. Each triangle
+/// counts +1 where it winds counter-clockwise and −1 where clockwise; their
+/// sum at any point not on an edge is the polygon's winding number there,
+/// which is what a stencil buffer accumulates when the fan is drawn with
+/// increment on front faces and decrement on back faces.
+pub fn fan_triangles(points: &[DVec2]) -> Vec<DVec2> {
+    let Some(&first) = points.first() else {
+        return Vec::new();
+    };
+    points
+        .windows(2)
+        .skip(1)
+        .flat_map(|w| [first, w[0], w[1]])
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn star() -> Vec<DVec2> {
+        // A pentagram: the centre is wound twice, the points once.
+        (0..5)
+            .map(|k| {
+                let a = std::f64::consts::FRAC_PI_2 + k as f64 * 4.0 * std::f64::consts::PI / 5.0;
+                DVec2::new(a.cos(), a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn winding_numbers_of_a_pentagram() {
+        let s = star();
+        assert_eq!(winding_number(&s, DVec2::ZERO), 1 + 1);
+        assert_eq!(winding_number(&s, DVec2::new(0.0, 0.8)), 1);
+        assert_eq!(winding_number(&s, DVec2::new(2.0, 0.0)), 0);
+        let reversed: Vec<DVec2> = s.iter().rev().copied().collect();
+        assert_eq!(winding_number(&reversed, DVec2::ZERO), -2);
+    }
+
+    fn triangle_winding(t: &[DVec2], p: DVec2) -> i32 {
+        let area = (t[1] - t[0]).perp_dot(t[2] - t[0]);
+        let inside = (0..3).all(|i| {
+            let (a, b) = (t[i], t[(i + 1) % 3]);
+            (b - a).perp_dot(p - a) * area.signum() > 0.0
+        });
+        match (inside, area > 0.0) {
+            (false, _) => 0,
+            (true, true) => 1,
+            (true, false) => -1,
+        }
+    }
+
+    #[test]
+    fn the_signed_fan_counts_the_winding_number() {
+        let polygons = [
+            star(),
+            vec![
+                DVec2::new(0.0, 0.0),
+                DVec2::new(4.0, 0.0),
+                DVec2::new(4.0, 3.0),
+                DVec2::new(2.0, 1.0),
+                DVec2::new(0.0, 3.0),
+            ],
+        ];
+        for polygon in &polygons {
+            let fan = fan_triangles(polygon);
+            assert_eq!(fan.len(), 3 * (polygon.len() - 2));
+            for i in 0..40 {
+                for j in 0..40 {
+                    let p = DVec2::new(-1.13 + i as f64 * 0.131, -1.07 + j as f64 * 0.117);
+                    let sum: i32 = fan.chunks(3).map(|t| triangle_winding(t, p)).sum();
+                    assert_eq!(sum, winding_number(polygon, p), "at {p}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn unit_square_has_area_one_and_sign_follows_winding() {
