@@ -8,15 +8,19 @@
 pub mod cli;
 pub mod math;
 pub mod model;
+pub mod render;
 pub mod scene;
+pub mod view;
 
 use bevy::prelude::*;
 
-/// Everything Relief adds to a Bevy app: scenes as assets and entities, and the model systems.
+/// Everything Relief adds to a Bevy app's main world: scenes as assets and
+/// entities, the model systems and camera framing. Drawing is
+/// [`render::ShapeRenderPlugin`], added by apps that have a renderer.
 pub struct ReliefPlugin;
 
 impl Plugin for ReliefPlugin {
     fn build(&self, app: &mut App) {
-        app.add_plugins((scene::ScenePlugin, model::ModelPlugin));
+        app.add_plugins((scene::ScenePlugin, model::ModelPlugin, view::ViewPlugin));
     }
 }

@@ -5,6 +5,7 @@
 mod check;
 mod import_svg;
 mod pose;
+mod render;
 
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;
@@ -26,6 +27,8 @@ enum Command {
     Pose(pose::PoseArgs),
     /// Build a scene from key views drawn as SVG files (Inkscape, Illustrator, …).
     ImportSvg(import_svg::ImportSvgArgs),
+    /// Render frames to PNG without a window: one orientation, or an orbit.
+    Render(render::RenderArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
@@ -52,6 +55,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Check(args) => check::run(&args),
         Command::Pose(args) => pose::run(&args),
         Command::ImportSvg(args) => import_svg::run(&args),
+        Command::Render(args) => render::run(&args),
     }
 }
 

@@ -10,7 +10,7 @@ use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use crate::math::contour_sampling::SampledContour;
 use crate::math::orientation::Orientation;
-use crate::math::orientation_space::OrientationSpace;
+use crate::math::orientation_space::{BoundingSphere, OrientationSpace};
 use crate::scene::color::Color;
 use crate::scene::format::{ConstraintKind, Effect, FillRule};
 use bevy::prelude::*;
@@ -131,3 +131,8 @@ pub struct ShapePose {
 /// The visible shapes of a scene, back (drawn first) to front (on the scene root).
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct DrawOrder(pub Vec<Entity>);
+
+/// A sphere holding the model's image at every orientation (on the scene
+/// root): the framing of every camera that shows it.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct ModelBounds(pub BoundingSphere);

@@ -142,10 +142,18 @@ pub fn rebuild_orientation_spaces(
 /// Poses the shapes of every root whose orientation or space changed.
 pub fn pose_shapes(
     mut commands: Commands,
-    mut roots: Query<(Ref<ModelOrientation>, Ref<ModelSpace>, &mut DrawOrder), With<ModelRoot>>,
+    mut roots: Query<
+        (Entity, Ref<ModelOrientation>, Ref<ModelSpace>, &mut DrawOrder),
+        With<ModelRoot>,
+    >,
     shapes: Query<&Shape>,
 ) {
-    for (orientation, model, mut draw_order) in &mut roots {
+    for (root, orientation, model, mut draw_order) in &mut roots {
+        if model.is_changed() {
+            commands
+                .entity(root)
+                .insert(ModelBounds(model.space.bounding_sphere()));
+        }
         if !orientation.is_changed() && !model.is_changed() {
             continue;
         }

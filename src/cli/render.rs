@@ -1,0 +1,148 @@
+//! `relief render SCENE --out FILE.png | --out DIR --orbit N`: frames
+//! rendered without a window.
+
+use crate::math::orientation::Orientation;
+use crate::model::Model;
+use crate::render::adapter::probe_adapter;
+use crate::render::headless::{FrameJob, render_frames};
+use crate::scene::color::Color;
+use crate::scene::load_scene_file;
+use bevy::math::UVec2;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Largest image side accepted, in pixels.
+const MAX_SIDE: u32 = 8192;
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// The scene file (*.scene.ron).
+    scene: PathBuf,
+    /// The PNG file to write; with --orbit, the folder for frame_0000.png, frame_0001.png, ….
+    #[arg(long, value_name = "FILE.png|DIR")]
+    out: PathBuf,
+    /// Image size in pixels.
+    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = parse_size)]
+    size: UVec2,
+    /// Pitch in degrees, in [-90, 90]; positive looks from above.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pitch: f64,
+    /// Yaw in degrees (with --orbit, the yaw of the first frame).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    yaw: f64,
+    /// Background colour, #RRGGBB or #RRGGBBAA.
+    #[arg(long, default_value = "#FFFFFF", value_name = "#RRGGBB", value_parser = parse_color)]
+    background: Color,
+    /// Write N frames turning the yaw through 360° at the given pitch.
+    #[arg(long, value_name = "N")]
+    orbit: Option<u32>,
+}
+
+fn parse_size(text: &str) -> Result<UVec2, String> {
+    let (w, h) = text
+        .split_once(['x', 'X', '×'])
+        .ok_or_else(|| format!("`{text}` is not WIDTHxHEIGHT (e.g. 800x600)"))?;
+    let side = |s: &str| -> Result<u32, String> {
+        match s.trim().parse::<u32>() {
+            Ok(v) if (1..=MAX_SIDE).contains(&v) => Ok(v),
+            _ => Err(format!("`{s}` in `{text}` is not a side of 1 to {MAX_SIDE} pixels")),
+        }
+    };
+    Ok(UVec2::new(side(w)?, side(h)?))
+}
+
+fn parse_color(text: &str) -> Result<Color, String> {
+    text.parse()
+}
+
+pub fn run(args: &RenderArgs) -> ExitCode {
+    if !args.pitch.is_finite() || !(-90.0..=90.0).contains(&args.pitch) {
+        eprintln!("relief render: --pitch {} is outside [-90, 90]", args.pitch);
+        return ExitCode::from(2);
+    }
+    if !args.yaw.is_finite() {
+        eprintln!("relief render: --yaw {} is not a finite number", args.yaw);
+        return ExitCode::from(2);
+    }
+    let frames: Vec<(Orientation, PathBuf)> = match args.orbit {
+        Some(0) => {
+            eprintln!("relief render: --orbit needs at least 1 frame");
+            return ExitCode::from(2);
+        }
+        Some(n) => {
+            if let Err(e) = std::fs::create_dir_all(&args.out) {
+                eprintln!("{}: cannot create the folder: {e}", args.out.display());
+                return ExitCode::FAILURE;
+            }
+            (0..n)
+                .map(|k| {
+                    let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
+                    let file = args.out.join(format!("frame_{k:04}.png"));
+                    (Orientation::from_degrees(args.pitch, yaw), file)
+                })
+                .collect()
+        }
+        None => {
+            let is_png = args
+                .out
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+            if !is_png {
+                eprintln!(
+                    "relief render: --out {} must end in .png (or add --orbit N to write a folder of frames)",
+                    args.out.display()
+                );
+                return ExitCode::from(2);
+            }
+            vec![(Orientation::from_degrees(args.pitch, args.yaw), args.out.clone())]
+        }
+    };
+    let loaded = match load_scene_file(&args.scene) {
+        Ok(loaded) => loaded,
+        Err(errors) => return super::report_scene_errors(&errors),
+    };
+    if let Err(errors) = Model::build(&loaded) {
+        return super::report_scene_errors(&errors);
+    }
+    if let Err(message) = probe_adapter() {
+        eprintln!("relief render: {message}");
+        return ExitCode::FAILURE;
+    }
+    let count = frames.len();
+    let report = render_frames(
+        loaded,
+        FrameJob {
+            size: args.size,
+            background: args.background,
+            frames,
+        },
+    );
+    if let Some(error) = report.error {
+        eprintln!("relief render: {error}");
+        return ExitCode::FAILURE;
+    }
+    if report.written != count {
+        eprintln!(
+            "relief render: the renderer stopped after {} of {count} frames",
+            report.written
+        );
+        return ExitCode::FAILURE;
+    }
+    let seconds = report.frames_time.as_secs_f64();
+    let rate = if seconds > 0.0 {
+        format!(", {:.1} frames/s", count as f64 / seconds)
+    } else {
+        String::new()
+    };
+    println!(
+        "{}: wrote {count} frame{} of {}x{} to {} in {seconds:.2} s{rate} (start-up {:.2} s)",
+        args.scene.display(),
+        if count == 1 { "" } else { "s" },
+        args.size.x,
+        args.size.y,
+        args.out.display(),
+        report.startup_time.as_secs_f64(),
+    );
+    ExitCode::SUCCESS
+}

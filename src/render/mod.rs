@@ -1,0 +1,74 @@
+//! The GPU stage — the only module that imports `bevy::render`.
+//!
+//! Data flow, each frame: [`extract`] copies from the main world what
+//! changed (a shape's posed contour when its [`ShapePose`] changed, its style
+//! when a colour or width changed; per camera the framing and draw order) →
+//! [`prepare`] rebuilds the vertex buffer of each changed shape and the
+//! style buffer, and per view the transform, stencil and pipelines →
+//! [`shape_pass`] (a render system in the [`Core2d`] camera schedule, after
+//! the main pass) draws the shapes back to front, stencil-then-cover with
+//! MSAA (see [`pipelines`]). [`headless`] renders frames to PNG files
+//! without a window; [`adapter`] checks for a GPU before anything starts.
+//!
+//! [`ShapePose`]: crate::model::ShapePose
+
+pub mod adapter;
+pub mod extract;
+pub mod gpu;
+pub mod headless;
+pub mod pipelines;
+pub mod prepare;
+pub mod shape_pass;
+
+use bevy::core_pipeline::Core2dSystems;
+use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
+use bevy::core_pipeline::schedule::Core2d;
+use bevy::prelude::*;
+use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
+use std::sync::Arc;
+use std::sync::atomic::AtomicU64;
+
+/// The largest [`FrameTag`](crate::view::FrameTag) the shape pass has drawn
+/// completely (every pipeline compiled, every shape on the GPU); shared by
+/// the main and render worlds.
+#[derive(Resource, Clone, Default)]
+pub struct ShapePassProgress(pub Arc<AtomicU64>);
+
+/// Draws every [`ModelCamera`](crate::view::ModelCamera)'s model.
+pub struct ShapeRenderPlugin;
+
+impl Plugin for ShapeRenderPlugin {
+    fn build(&self, app: &mut App) {
+        let shader = app.world_mut().resource_mut::<Assets<Shader>>().add(Shader::from_wgsl(
+            include_str!("../../shaders/shape.wgsl"),
+            "relief/shaders/shape.wgsl",
+        ));
+        let progress = ShapePassProgress::default();
+        app.insert_resource(progress.clone());
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .insert_resource(progress)
+            .insert_resource(pipelines::ShapePipelines::new(shader))
+            .init_resource::<extract::ExtractedShapes>()
+            .init_resource::<prepare::GpuShapes>()
+            .add_systems(
+                ExtractSchedule,
+                (extract::extract_shapes, extract::extract_model_views),
+            )
+            .add_systems(
+                Render,
+                (
+                    prepare::prepare_shapes.in_set(RenderSystems::PrepareResources),
+                    prepare::prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
+                ),
+            )
+            .add_systems(
+                Core2d,
+                shape_pass::shape_pass
+                    .after(main_transparent_pass_2d)
+                    .in_set(Core2dSystems::MainPass),
+            );
+    }
+}

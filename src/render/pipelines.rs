@@ -1,0 +1,195 @@
+//! The five pipelines of the shape pass, one set per (target format, sample count).
+//!
+//! Fills are drawn stencil-then-cover: the contour's triangle fan is drawn
+//! into the stencil only, incrementing on counter-clockwise and decrementing
+//! on clockwise triangles (non-zero rule: the stencil ends as the winding
+//! number, mod 256) or inverting (even-odd rule: non-zero where the winding
+//! is odd); then the bounding box is drawn where the stencil is non-zero,
+//! painting the fill and zeroing the stencil for the next shape. Strokes are
+//! drawn where the stencil is zero and raise it, so every sample is painted
+//! once even where stroke triangles overlap; a quad over the stroke then
+//! zeroes the stencil again. With MSAA the stencil is per sample, so both
+//! fills and strokes come out antialiased.
+
+use super::gpu::{GpuShapeStyle, GpuViewTransform, vertex_layout};
+use bevy::platform::collections::HashMap;
+use bevy::prelude::*;
+use bevy::render::render_resource::binding_types::{storage_buffer_read_only, uniform_buffer};
+use bevy::render::render_resource::{
+    BindGroupLayoutDescriptor, BindGroupLayoutEntries, BlendState, CachedRenderPipelineId,
+    ColorTargetState, ColorWrites, CompareFunction, DepthStencilState, FragmentState,
+    MultisampleState, PipelineCache, PrimitiveState, RenderPipelineDescriptor, ShaderStages,
+    StencilFaceState, StencilOperation, StencilState, TextureFormat, VertexState,
+};
+
+/// The stencil buffer's format.
+pub const STENCIL_FORMAT: TextureFormat = TextureFormat::Stencil8;
+
+/// What the pipelines depend on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    /// The view's main texture format.
+    pub format: TextureFormat,
+    /// MSAA samples per pixel.
+    pub samples: u32,
+}
+
+/// The pipeline ids for one key.
+#[derive(Clone, Copy, Debug)]
+pub struct ShapePipelineIds {
+    /// Fan into the stencil, non-zero rule.
+    pub stencil_non_zero: CachedRenderPipelineId,
+    /// Fan into the stencil, even-odd rule.
+    pub stencil_even_odd: CachedRenderPipelineId,
+    /// Fill colour where the stencil is set; clears it.
+    pub cover: CachedRenderPipelineId,
+    /// Stroke colour where the stencil is clear; sets it.
+    pub stroke: CachedRenderPipelineId,
+    /// Clears the stencil under a stroke.
+    pub stroke_clear: CachedRenderPipelineId,
+}
+
+/// The shader, the bind group layout and the pipelines queued so far.
+#[derive(Resource)]
+pub struct ShapePipelines {
+    /// View transform (binding 0) and shape styles (binding 1).
+    pub layout: BindGroupLayoutDescriptor,
+    shader: Handle<Shader>,
+    ids: HashMap<PipelineKey, ShapePipelineIds>,
+}
+
+impl ShapePipelines {
+    /// Pipelines drawing with `shader`.
+    pub fn new(shader: Handle<Shader>) -> Self {
+        let layout = BindGroupLayoutDescriptor::new(
+            "relief_shape_layout",
+            &BindGroupLayoutEntries::sequential(
+                ShaderStages::VERTEX_FRAGMENT,
+                (
+                    uniform_buffer::<GpuViewTransform>(false),
+                    storage_buffer_read_only::<Vec<GpuShapeStyle>>(false),
+                ),
+            ),
+        );
+        Self {
+            layout,
+            shader,
+            ids: HashMap::default(),
+        }
+    }
+
+    /// The pipelines for `key`, queued on first use.
+    pub fn ids(&mut self, cache: &PipelineCache, key: PipelineKey) -> ShapePipelineIds {
+        if let Some(ids) = self.ids.get(&key) {
+            return *ids;
+        }
+        let face = |compare, pass_op| StencilFaceState {
+            compare,
+            fail_op: StencilOperation::Keep,
+            depth_fail_op: StencilOperation::Keep,
+            pass_op,
+        };
+        let always = CompareFunction::Always;
+        let set = CompareFunction::NotEqual;
+        let clear = CompareFunction::Equal;
+        let queue = |label: &'static str, vertex, front, back, paint: bool| {
+            cache.queue_render_pipeline(self.descriptor(key, label, vertex, front, back, paint))
+        };
+        let ids = ShapePipelineIds {
+            stencil_non_zero: queue(
+                "relief_stencil_non_zero",
+                "fill_vertex",
+                face(always, StencilOperation::IncrementWrap),
+                face(always, StencilOperation::DecrementWrap),
+                false,
+            ),
+            stencil_even_odd: queue(
+                "relief_stencil_even_odd",
+                "fill_vertex",
+                face(always, StencilOperation::Invert),
+                face(always, StencilOperation::Invert),
+                false,
+            ),
+            cover: queue(
+                "relief_cover",
+                "fill_vertex",
+                face(set, StencilOperation::Zero),
+                face(set, StencilOperation::Zero),
+                true,
+            ),
+            stroke: queue(
+                "relief_stroke",
+                "stroke_vertex",
+                face(clear, StencilOperation::IncrementClamp),
+                face(clear, StencilOperation::IncrementClamp),
+                true,
+            ),
+            stroke_clear: queue(
+                "relief_stroke_clear",
+                "stroke_vertex",
+                face(set, StencilOperation::Zero),
+                face(set, StencilOperation::Zero),
+                false,
+            ),
+        };
+        self.ids.insert(key, ids);
+        ids
+    }
+
+    /// A pipeline drawing triangles with stencil faces `front`/`back`
+    /// (reference 0), writing colour when `paint`.
+    fn descriptor(
+        &self,
+        key: PipelineKey,
+        label: &'static str,
+        vertex_entry: &'static str,
+        front: StencilFaceState,
+        back: StencilFaceState,
+        paint: bool,
+    ) -> RenderPipelineDescriptor {
+        RenderPipelineDescriptor {
+            label: Some(label.into()),
+            layout: vec![self.layout.clone()],
+            vertex: VertexState {
+                shader: self.shader.clone(),
+                shader_defs: Vec::new(),
+                entry_point: Some(vertex_entry.into()),
+                buffers: vec![vertex_layout()],
+            },
+            // No culling: clockwise fan triangles count too.
+            primitive: PrimitiveState::default(),
+            depth_stencil: Some(DepthStencilState {
+                format: STENCIL_FORMAT,
+                depth_write_enabled: None,
+                depth_compare: None,
+                stencil: StencilState {
+                    front,
+                    back,
+                    read_mask: 0xff,
+                    write_mask: 0xff,
+                },
+                bias: default(),
+            }),
+            multisample: MultisampleState {
+                count: key.samples,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+            fragment: Some(FragmentState {
+                shader: self.shader.clone(),
+                shader_defs: Vec::new(),
+                entry_point: Some("color_fragment".into()),
+                targets: vec![Some(ColorTargetState {
+                    format: key.format,
+                    blend: paint.then_some(BlendState::ALPHA_BLENDING),
+                    write_mask: if paint {
+                        ColorWrites::ALL
+                    } else {
+                        ColorWrites::empty()
+                    },
+                })],
+            }),
+            ..default()
+        }
+    }
+}

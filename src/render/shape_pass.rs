@@ -1,0 +1,109 @@
+//! The shape pass: a render system in the 2D camera schedule, after the main
+//! pass, drawing each view's shapes back to front (see [`super::pipelines`]
+//! for how fills and strokes use the stencil).
+
+use super::ShapePassProgress;
+use super::extract::ExtractedModelView;
+use super::pipelines::ShapePipelineIds;
+use super::prepare::{GpuShapes, ShapeViewResources};
+use crate::scene::format::FillRule;
+use bevy::prelude::*;
+use bevy::render::camera::ExtractedCamera;
+use bevy::render::render_resource::{
+    LoadOp, Operations, PipelineCache, RenderPassDepthStencilAttachment, RenderPassDescriptor,
+    RenderPipeline, StoreOp,
+};
+use bevy::render::renderer::{RenderContext, ViewQuery};
+use bevy::render::view::ViewTarget;
+use std::sync::atomic::Ordering;
+
+/// The five pipelines, once all are compiled.
+struct Pipelines<'a> {
+    stencil_non_zero: &'a RenderPipeline,
+    stencil_even_odd: &'a RenderPipeline,
+    cover: &'a RenderPipeline,
+    stroke: &'a RenderPipeline,
+    stroke_clear: &'a RenderPipeline,
+}
+
+impl<'a> Pipelines<'a> {
+    fn get(cache: &'a PipelineCache, ids: &ShapePipelineIds) -> Option<Self> {
+        Some(Self {
+            stencil_non_zero: cache.get_render_pipeline(ids.stencil_non_zero)?,
+            stencil_even_odd: cache.get_render_pipeline(ids.stencil_even_odd)?,
+            cover: cache.get_render_pipeline(ids.cover)?,
+            stroke: cache.get_render_pipeline(ids.stroke)?,
+            stroke_clear: cache.get_render_pipeline(ids.stroke_clear)?,
+        })
+    }
+}
+
+/// Draws the view's shapes into its main colour target.
+pub fn shape_pass(
+    view: ViewQuery<(
+        &ExtractedCamera,
+        &ViewTarget,
+        &ExtractedModelView,
+        &ShapeViewResources,
+    )>,
+    gpu: Res<GpuShapes>,
+    pipeline_cache: Res<PipelineCache>,
+    progress: Res<ShapePassProgress>,
+    mut ctx: RenderContext,
+) {
+    let (camera, target, model_view, resources) = view.into_inner();
+    let Some(pipelines) = Pipelines::get(&pipeline_cache, &resources.pipelines) else {
+        return;
+    };
+    let color = target.get_color_attachment();
+    let mut pass = ctx.begin_tracked_render_pass(RenderPassDescriptor {
+        label: Some("relief_shape_pass"),
+        color_attachments: &[Some(color)],
+        depth_stencil_attachment: Some(RenderPassDepthStencilAttachment {
+            view: &resources.stencil.default_view,
+            depth_ops: None,
+            stencil_ops: Some(Operations {
+                load: LoadOp::Clear(0),
+                store: StoreOp::Discard,
+            }),
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    if let Some(viewport) = camera.viewport.as_ref() {
+        pass.set_camera_viewport(viewport);
+    }
+    pass.set_bind_group(0, &resources.bind_group, &[]);
+    pass.set_stencil_reference(0);
+    let mut complete = true;
+    for entity in &model_view.draw_order {
+        let Some(shape) = gpu.shapes.get(entity) else {
+            complete = false;
+            continue;
+        };
+        let Some(buffer) = &shape.buffer else {
+            continue;
+        };
+        let instance = shape.slot..shape.slot + 1;
+        pass.set_vertex_buffer(0, buffer.slice(..));
+        if !shape.fan.is_empty() {
+            pass.set_render_pipeline(match shape.fill_rule {
+                FillRule::NonZero => pipelines.stencil_non_zero,
+                FillRule::EvenOdd => pipelines.stencil_even_odd,
+            });
+            pass.draw(shape.fan.clone(), instance.clone());
+            pass.set_render_pipeline(pipelines.cover);
+            pass.draw(shape.cover.clone(), instance.clone());
+        }
+        if !shape.stroke.is_empty() {
+            pass.set_render_pipeline(pipelines.stroke);
+            pass.draw(shape.stroke.clone(), instance.clone());
+            pass.set_render_pipeline(pipelines.stroke_clear);
+            pass.draw(shape.stroke_clear.clone(), instance);
+        }
+    }
+    if complete {
+        progress.0.fetch_max(model_view.tag, Ordering::SeqCst);
+    }
+}

@@ -1,0 +1,22 @@
+//! Cameras that show a model: which scene root they look at, the user's
+//! zoom and pan, and the [`Framing`](crate::math::framing::Framing) that the
+//! renderer draws with. Main world only; the render stage reads
+//! [`ModelFraming`] through extraction.
+
+pub mod camera;
+
+pub use camera::{FrameTag, ModelCamera, ModelFraming, frame_model_cameras};
+
+use bevy::prelude::*;
+
+/// Keeps every [`ModelCamera`]'s framing up to date.
+pub struct ViewPlugin;
+
+impl Plugin for ViewPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_systems(
+            PostUpdate,
+            frame_model_cameras.after(bevy::camera::CameraUpdateSystems),
+        );
+    }
+}
