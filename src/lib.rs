@@ -11,6 +11,7 @@ pub mod model;
 pub mod render;
 pub mod scene;
 pub mod view;
+pub mod viewer;
 
 use bevy::prelude::*;
 

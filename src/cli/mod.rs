@@ -6,6 +6,7 @@ mod check;
 mod import_svg;
 mod pose;
 mod render;
+mod view;
 
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;
@@ -29,16 +30,24 @@ enum Command {
     ImportSvg(import_svg::ImportSvgArgs),
     /// Render frames to PNG without a window: one orientation, or an orbit.
     Render(render::RenderArgs),
+    /// Open a window showing the scene: drag to turn, wheel to zoom, keys 1–6 for named views.
+    View(view::ViewArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
 pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
-    let args: Vec<OsString> = args.into_iter().collect();
+    let mut args: Vec<OsString> = args.into_iter().collect();
     if args.len() <= 1 {
-        // Until the editor lands, plain `relief` explains itself.
-        let _ = Cli::command().print_help();
-        println!();
-        return ExitCode::SUCCESS;
+        // Until the editor lands, plain `relief` opens the viewer on the turtle.
+        return view::run_bundled_turtle();
+    }
+    // `relief SCENE` is `relief view SCENE`.
+    let first = args[1].to_string_lossy();
+    let is_command = Cli::command()
+        .get_subcommands()
+        .any(|c| c.get_name() == first || c.get_all_aliases().any(|a| a == first));
+    if !first.starts_with('-') && first != "help" && !is_command {
+        args.insert(1, OsString::from("view"));
     }
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
@@ -56,6 +65,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Pose(args) => pose::run(&args),
         Command::ImportSvg(args) => import_svg::run(&args),
         Command::Render(args) => render::run(&args),
+        Command::View(args) => view::run(&args),
     }
 }
 

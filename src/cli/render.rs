@@ -39,7 +39,7 @@ pub struct RenderArgs {
     orbit: Option<u32>,
 }
 
-fn parse_size(text: &str) -> Result<UVec2, String> {
+pub(super) fn parse_size(text: &str) -> Result<UVec2, String> {
     let (w, h) = text
         .split_once(['x', 'X', '×'])
         .ok_or_else(|| format!("`{text}` is not WIDTHxHEIGHT (e.g. 800x600)"))?;

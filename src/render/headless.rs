@@ -35,7 +35,7 @@ const STALL_TIMEOUT: Duration = Duration::from_secs(120);
 
 /// Log filter of the command-line apps: warnings and errors, without the
 /// renderer's note that a software adapter is slow.
-pub const LOG_FILTER: &str = "warn,bevy_render::renderer=error,wgpu=error,naga=warn";
+pub const LOG_FILTER: &str = "warn,bevy_render::renderer=error,wgpu=error,naga=warn,winit=error";
 
 /// What to render.
 #[derive(Clone, Debug)]

@@ -1,0 +1,96 @@
+//! `relief view SCENE`: the interactive viewer (also `relief SCENE`, and
+//! plain `relief` on the bundled turtle).
+
+use crate::model::Model;
+use crate::render::adapter::probe_adapter;
+use crate::scene::{LoadedScene, load_scene_file, parse_scene};
+use crate::viewer::{ViewerOptions, run_viewer};
+use bevy::math::UVec2;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+/// The turtle, built into the binary so plain `relief` works from any folder.
+const BUNDLED_TURTLE: &str = include_str!("../../assets/scenes/turtle.scene.ron");
+
+#[derive(Args, Debug)]
+pub struct ViewArgs {
+    /// The scene file (*.scene.ron).
+    scene: PathBuf,
+    /// Window size in pixels.
+    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = super::render::parse_size)]
+    size: UVec2,
+    /// Spin the model for SECONDS without vsync, print the frame rate, quit.
+    #[arg(long, value_name = "SECONDS")]
+    benchmark: Option<f64>,
+}
+
+pub fn run(args: &ViewArgs) -> ExitCode {
+    let loaded = match load_scene_file(&args.scene) {
+        Ok(loaded) => loaded,
+        Err(errors) => return super::report_scene_errors(&errors),
+    };
+    let benchmark = match args.benchmark {
+        None => None,
+        Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
+        Some(s) => {
+            eprintln!("relief view: --benchmark {s} is not a positive number of seconds");
+            return ExitCode::from(2);
+        }
+    };
+    open(loaded, args.size, benchmark)
+}
+
+/// Plain `relief`: the viewer on the bundled turtle.
+pub fn run_bundled_turtle() -> ExitCode {
+    match parse_scene(BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
+        Ok(loaded) => open(loaded, UVec2::new(800, 600), None),
+        Err(errors) => super::report_scene_errors(&errors),
+    }
+}
+
+fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>) -> ExitCode {
+    if let Err(errors) = Model::build(&loaded) {
+        return super::report_scene_errors(&errors);
+    }
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()));
+    if !has_display {
+        eprintln!(
+            "relief view: no display (neither DISPLAY nor WAYLAND_DISPLAY is set). \
+             Run it in a desktop session or under `xvfb-run`, or render without a window: \
+             `relief render SCENE --out picture.png` (see `relief --help`)."
+        );
+        return ExitCode::FAILURE;
+    }
+    if let Err(message) = probe_adapter() {
+        eprintln!("relief view: {message}");
+        return ExitCode::FAILURE;
+    }
+    let name = if loaded.def.name.is_empty() {
+        loaded.file.clone()
+    } else {
+        loaded.def.name.clone()
+    };
+    let result = run_viewer(
+        loaded,
+        ViewerOptions {
+            name,
+            size,
+            benchmark,
+        },
+    );
+    if let Some(b) = result {
+        println!(
+            "viewer: {} frames in {:.2} s: {:.1} frames/s at {}x{}",
+            b.frames,
+            b.seconds,
+            b.frames as f64 / b.seconds.max(1e-9),
+            size.x,
+            size.y
+        );
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,196 @@
+//! Mouse and keyboard control of the viewer's orientation, zoom and pan.
+
+use super::ViewerBenchmark;
+use crate::math::DVec2;
+use crate::math::orientation::Orientation;
+use crate::model::{ModelOrientation, ModelSystems};
+use crate::view::ModelCamera;
+use bevy::app::AppExit;
+use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
+use bevy::prelude::*;
+use bevy::window::PrimaryWindow;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// Degrees turned per pixel dragged.
+pub const DEGREES_PER_PIXEL: f64 = 0.4;
+/// Zoom factor per wheel line.
+pub const ZOOM_PER_LINE: f64 = 1.1;
+/// Wheel pixels that count as one line (touchpads scroll in pixels).
+const PIXELS_PER_LINE: f64 = 40.0;
+/// Zoom limits.
+pub const ZOOM_RANGE: (f64, f64) = (0.1, 50.0);
+/// Benchmark spin, degrees of yaw per frame.
+const BENCHMARK_DEGREES_PER_FRAME: f64 = 3.0;
+/// Frames spun before the benchmark clock starts (pipelines compile meanwhile).
+const BENCHMARK_WARM_UP_FRAMES: u32 = 10;
+
+/// The named views on keys 1–6, (pitch, yaw) in degrees.
+pub const NAMED_VIEWS: [(KeyCode, &str, f64, f64); 6] = [
+    (KeyCode::Digit1, "front", 0.0, 0.0),
+    (KeyCode::Digit2, "back", 0.0, 180.0),
+    (KeyCode::Digit3, "left", 0.0, -90.0),
+    (KeyCode::Digit4, "right", 0.0, 90.0),
+    (KeyCode::Digit5, "top", 90.0, 0.0),
+    (KeyCode::Digit6, "bottom", -90.0, 0.0),
+];
+
+/// The scene name in the window title.
+#[derive(Resource, Clone, Debug)]
+pub struct ViewerTitle(pub String);
+
+/// A timed spin that counts frames (see [`super::ViewerOptions::benchmark`]).
+#[derive(Resource)]
+pub struct Benchmark {
+    duration: Duration,
+    warm_up: u32,
+    started: Option<Instant>,
+    frames: u64,
+    result: Arc<Mutex<Option<ViewerBenchmark>>>,
+}
+
+impl Benchmark {
+    /// Spins for `duration` once the model is on screen; writes the count to `result`.
+    pub fn new(duration: Duration, result: Arc<Mutex<Option<ViewerBenchmark>>>) -> Self {
+        Self {
+            duration,
+            warm_up: BENCHMARK_WARM_UP_FRAMES,
+            started: None,
+            frames: 0,
+            result,
+        }
+    }
+}
+
+/// Orbit, zoom, pan, named views, window title.
+pub struct ViewerControlsPlugin;
+
+impl Plugin for ViewerControlsPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_systems(
+            Update,
+            (
+                (turn_with_mouse_and_keys, spin_for_benchmark).before(ModelSystems::Pose),
+                show_orientation_in_title,
+            ),
+        );
+    }
+}
+
+/// Turns the model (left drag, keys 1–6), zooms (wheel) and pans (right drag).
+pub fn turn_with_mouse_and_keys(
+    buttons: Res<ButtonInput<MouseButton>>,
+    keys: Res<ButtonInput<KeyCode>>,
+    motion: Res<AccumulatedMouseMotion>,
+    scroll: Res<AccumulatedMouseScroll>,
+    mut cameras: Query<&mut ModelCamera>,
+    mut roots: Query<&mut ModelOrientation>,
+) {
+    for mut camera in &mut cameras {
+        let Ok(mut orientation) = roots.get_mut(camera.root) else {
+            continue;
+        };
+        let delta = DVec2::new(f64::from(motion.delta.x), f64::from(motion.delta.y));
+        if buttons.pressed(MouseButton::Left) && delta != DVec2::ZERO {
+            // Dragging right turns the model's front to the right (the eye
+            // moves left); dragging down tips its top towards the viewer.
+            let o = orientation.0;
+            let pitch = (o.pitch + (delta.y * DEGREES_PER_PIXEL).to_radians())
+                .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+            let yaw = o.yaw - (delta.x * DEGREES_PER_PIXEL).to_radians();
+            orientation.0 = Orientation { pitch, yaw }.normalized();
+        }
+        if buttons.pressed(MouseButton::Right) && delta != DVec2::ZERO {
+            camera.pan += DVec2::new(delta.x, -delta.y);
+        }
+        let lines = f64::from(scroll.delta.y)
+            / match scroll.unit {
+                MouseScrollUnit::Line => 1.0,
+                MouseScrollUnit::Pixel => PIXELS_PER_LINE,
+            };
+        if lines != 0.0 {
+            let zoom = (camera.zoom * ZOOM_PER_LINE.powf(lines)).clamp(ZOOM_RANGE.0, ZOOM_RANGE.1);
+            // Zoom about the image centre: the pan scales with the zoom.
+            let pan = camera.pan * (zoom / camera.zoom);
+            camera.zoom = zoom;
+            camera.pan = pan;
+        }
+        for (key, _, pitch, yaw) in NAMED_VIEWS {
+            if keys.just_pressed(key) {
+                orientation.0 = Orientation::from_degrees(pitch, yaw);
+            }
+        }
+        if keys.just_pressed(KeyCode::Digit0) {
+            camera.zoom = 1.0;
+            camera.pan = DVec2::ZERO;
+        }
+    }
+}
+
+/// The title: scene name, pitch, yaw and zoom.
+pub fn show_orientation_in_title(
+    title: Res<ViewerTitle>,
+    cameras: Query<&ModelCamera>,
+    roots: Query<Ref<ModelOrientation>>,
+    mut windows: Query<&mut Window, With<PrimaryWindow>>,
+) {
+    let (Some(camera), Ok(mut window)) = (cameras.iter().next(), windows.single_mut()) else {
+        return;
+    };
+    let Ok(orientation) = roots.get(camera.root) else {
+        return;
+    };
+    let o = orientation.0.normalized();
+    let text = format!(
+        "Relief — {} — pitch {:.0}°, yaw {:.0}°, zoom {:.2}×",
+        title.0,
+        o.pitch.to_degrees(),
+        o.yaw.to_degrees(),
+        camera.zoom
+    );
+    if window.title != text {
+        window.title = text;
+    }
+}
+
+/// Benchmark mode: a new yaw every frame; counts frames and quits when done.
+pub fn spin_for_benchmark(
+    benchmark: Option<ResMut<Benchmark>>,
+    cameras: Query<&ModelCamera>,
+    mut roots: Query<&mut ModelOrientation>,
+    framed: Query<(), With<crate::view::ModelFraming>>,
+    mut exit: MessageWriter<AppExit>,
+) {
+    let Some(mut benchmark) = benchmark else {
+        return;
+    };
+    if framed.is_empty() {
+        return;
+    }
+    for camera in &cameras {
+        if let Ok(mut orientation) = roots.get_mut(camera.root) {
+            let o = orientation.0;
+            orientation.0 = Orientation {
+                pitch: o.pitch,
+                yaw: o.yaw + BENCHMARK_DEGREES_PER_FRAME.to_radians(),
+            }
+            .normalized();
+        }
+    }
+    if benchmark.warm_up > 0 {
+        benchmark.warm_up -= 1;
+        return;
+    }
+    let started = *benchmark.started.get_or_insert_with(Instant::now);
+    benchmark.frames += 1;
+    let seconds = started.elapsed().as_secs_f64();
+    if seconds >= benchmark.duration.as_secs_f64() {
+        if let Ok(mut r) = benchmark.result.lock() {
+            *r = Some(ViewerBenchmark {
+                frames: benchmark.frames,
+                seconds,
+            });
+        }
+        exit.write(AppExit::Success);
+    }
+}
