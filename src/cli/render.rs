@@ -46,7 +46,9 @@ pub(super) fn parse_size(text: &str) -> Result<UVec2, String> {
     let side = |s: &str| -> Result<u32, String> {
         match s.trim().parse::<u32>() {
             Ok(v) if (1..=MAX_SIDE).contains(&v) => Ok(v),
-            _ => Err(format!("`{s}` in `{text}` is not a side of 1 to {MAX_SIDE} pixels")),
+            _ => Err(format!(
+                "`{s}` in `{text}` is not a side of 1 to {MAX_SIDE} pixels"
+            )),
         }
     };
     Ok(UVec2::new(side(w)?, side(h)?))
@@ -95,7 +97,10 @@ pub fn run(args: &RenderArgs) -> ExitCode {
                 );
                 return ExitCode::from(2);
             }
-            vec![(Orientation::from_degrees(args.pitch, args.yaw), args.out.clone())]
+            vec![(
+                Orientation::from_degrees(args.pitch, args.yaw),
+                args.out.clone(),
+            )]
         }
     };
     let loaded = match load_scene_file(&args.scene) {

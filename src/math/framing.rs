@@ -118,16 +118,26 @@ mod tests {
 
     #[test]
     fn pan_moves_the_image_by_that_many_pixels() {
-        let f = Framing::fit(sphere(DVec3::ZERO, 1.0), Orientation::FRONT, DVec2::splat(100.0));
+        let f = Framing::fit(
+            sphere(DVec3::ZERO, 1.0),
+            Orientation::FRONT,
+            DVec2::splat(100.0),
+        );
         let moved = f.zoomed_and_panned(2.0, DVec2::new(10.0, 4.0));
-        let before = f.zoomed_and_panned(2.0, DVec2::ZERO).to_pixel(DVec2::new(0.2, 0.1));
+        let before = f
+            .zoomed_and_panned(2.0, DVec2::ZERO)
+            .to_pixel(DVec2::new(0.2, 0.1));
         let after = moved.to_pixel(DVec2::new(0.2, 0.1));
         assert!((after - before - DVec2::new(10.0, -4.0)).length() < 1e-9);
     }
 
     #[test]
     fn a_degenerate_sphere_still_gives_a_finite_scale() {
-        let f = Framing::fit(sphere(DVec3::ZERO, 0.0), Orientation::FRONT, DVec2::splat(10.0));
+        let f = Framing::fit(
+            sphere(DVec3::ZERO, 0.0),
+            Orientation::FRONT,
+            DVec2::splat(10.0),
+        );
         assert!(f.pixels_per_unit.is_finite() && f.pixels_per_unit > 0.0);
     }
 }

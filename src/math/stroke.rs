@@ -40,7 +40,10 @@ pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<
     }
     let mut pts: Vec<DVec2> = Vec::with_capacity(points.len());
     for &p in points {
-        if pts.last().is_none_or(|q: &DVec2| q.distance(p) > SAME_POINT) {
+        if pts
+            .last()
+            .is_none_or(|q: &DVec2| q.distance(p) > SAME_POINT)
+        {
             pts.push(p);
         }
     }
@@ -66,7 +69,10 @@ pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<
     // None where it needs a round join (or is an open end).
     let miter = |v: usize| -> Option<DVec2> {
         let (before, after) = if closed {
-            (normals[(v + segments - 1) % segments], normals[v % segments])
+            (
+                normals[(v + segments - 1) % segments],
+                normals[v % segments],
+            )
         } else if v == 0 || v == n - 1 {
             return None;
         } else {
@@ -151,9 +157,9 @@ mod tests {
 
     fn check(points: &[DVec2], closed: bool, h: f64, outer: f64) {
         let tris = triangles(&stroke_triangles(points, closed, h));
-        let (lo, hi) = points
-            .iter()
-            .fold((points[0], points[0]), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        });
         let (lo, hi) = (lo - DVec2::splat(3.0 * h), hi + DVec2::splat(3.0 * h));
         let steps = 120;
         for i in 0..=steps {

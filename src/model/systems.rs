@@ -143,7 +143,12 @@ pub fn rebuild_orientation_spaces(
 pub fn pose_shapes(
     mut commands: Commands,
     mut roots: Query<
-        (Entity, Ref<ModelOrientation>, Ref<ModelSpace>, &mut DrawOrder),
+        (
+            Entity,
+            Ref<ModelOrientation>,
+            Ref<ModelSpace>,
+            &mut DrawOrder,
+        ),
         With<ModelRoot>,
     >,
     shapes: Query<&Shape>,

@@ -110,8 +110,7 @@ pub fn extract_shapes(
         seen += 1;
         match extracted.shapes.get_mut(&entity) {
             Some(current) => {
-                let width_changed =
-                    current.style.stroke.map(|s| s.0) != style.stroke.map(|s| s.0);
+                let width_changed = current.style.stroke.map(|s| s.0) != style.stroke.map(|s| s.0);
                 if pose.is_changed() || shape.is_changed() || width_changed {
                     current.points.clone_from(&pose.points);
                     current.closed = shape.closed;
@@ -145,14 +144,7 @@ pub fn extract_shapes(
 /// Copies each model camera's framing, draw order and tag to its render entity.
 pub fn extract_model_views(
     mut commands: Commands,
-    cameras: Extract<
-        Query<(
-            RenderEntity,
-            &ModelCamera,
-            &ModelFraming,
-            Option<&FrameTag>,
-        )>,
-    >,
+    cameras: Extract<Query<(RenderEntity, &ModelCamera, &ModelFraming, Option<&FrameTag>)>>,
     roots: Extract<Query<&DrawOrder>>,
 ) {
     for (render_entity, camera, framing, tag) in &cameras {

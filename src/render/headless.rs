@@ -94,10 +94,15 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         first_frame: None,
         captured: Arc::new(Mutex::new(None)),
     })
-    .add_systems(Update, drive.before(ModelSystems::Pose));
+    .add_systems(Startup, set_up_stage)
+    .add_systems(
+        Update,
+        drive
+            .run_if(resource_exists::<Stage>)
+            .before(ModelSystems::Pose),
+    );
     app.run();
-    let report = report.lock().map(|r| r.clone()).unwrap_or_default();
-    report
+    report.lock().map(|r| r.clone()).unwrap_or_default()
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,48 +136,54 @@ struct Stage {
     target: Handle<Image>,
 }
 
+/// Spawns the scene root and a camera drawing into a new target image.
+fn set_up_stage(
+    mut commands: Commands,
+    mut driver: ResMut<Driver>,
+    mut scenes: ResMut<Assets<SceneAsset>>,
+    mut images: ResMut<Assets<Image>>,
+) {
+    let Some(scene) = driver.scene.take() else {
+        return;
+    };
+    let root = commands
+        .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
+        .id();
+    let size = driver.job.size;
+    let mut image = Image::new_target_texture(size.x, size.y, TextureFormat::Rgba8UnormSrgb, None);
+    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+    let target = images.add(image);
+    let c = driver.job.background;
+    let camera = commands
+        .spawn((
+            ModelCamera::new(root),
+            Camera {
+                clear_color: ClearColorConfig::Custom(Color::srgba_u8(c.r, c.g, c.b, c.a)),
+                ..default()
+            },
+            RenderTarget::Image(target.clone().into()),
+            DebandDither::Disabled,
+            FrameTag(0),
+        ))
+        .id();
+    commands.insert_resource(Stage {
+        root,
+        camera,
+        target,
+    });
+}
+
+/// Steps through the frames (see the module docs).
 fn drive(
     mut commands: Commands,
     mut driver: ResMut<Driver>,
-    stage: Option<Res<Stage>>,
-    mut scenes: ResMut<Assets<SceneAsset>>,
-    mut images: ResMut<Assets<Image>>,
+    stage: Res<Stage>,
     progress: Res<ShapePassProgress>,
     mut roots: Query<(&mut ModelOrientation, Option<&ModelBounds>)>,
     mut cameras: Query<(&mut FrameTag, Option<&ModelFraming>)>,
     mut exit: MessageWriter<AppExit>,
 ) {
     let driver = &mut *driver;
-    let Some(stage) = stage else {
-        let Some(scene) = driver.scene.take() else {
-            return;
-        };
-        let handle = scenes.add(SceneAsset { scene });
-        let root = commands.spawn(ReliefScene(handle)).id();
-        let size = driver.job.size;
-        let mut image = Image::new_target_texture(size.x, size.y, TextureFormat::Rgba8UnormSrgb, None);
-        image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
-        let target = images.add(image);
-        let c = driver.job.background;
-        let camera = commands
-            .spawn((
-                ModelCamera::new(root),
-                Camera {
-                    clear_color: ClearColorConfig::Custom(Color::srgba_u8(c.r, c.g, c.b, c.a)),
-                    ..default()
-                },
-                RenderTarget::Image(target.clone().into()),
-                DebandDither::Disabled,
-                FrameTag(0),
-            ))
-            .id();
-        commands.insert_resource(Stage {
-            root,
-            camera,
-            target,
-        });
-        return;
-    };
     let fail = |driver: &mut Driver, exit: &mut MessageWriter<AppExit>, message: String| {
         if let Ok(mut r) = driver.report.lock() {
             r.error = Some(message);
@@ -269,8 +280,11 @@ fn write_png(image: &Image, path: &std::path::Path) -> Result<(), String> {
         .map_err(|e| format!("{}: cannot convert the frame: {e}", path.display()))?
         .to_rgb8();
     let mut bytes = Vec::new();
-    rgb.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .map_err(|e| format!("{}: cannot encode the PNG: {e}", path.display()))?;
+    rgb.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| format!("{}: cannot encode the PNG: {e}", path.display()))?;
     write_atomically(path, &bytes)
         .map_err(|e| format!("{}: cannot write the picture: {e}", path.display()))
 }

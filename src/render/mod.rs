@@ -39,10 +39,13 @@ pub struct ShapeRenderPlugin;
 
 impl Plugin for ShapeRenderPlugin {
     fn build(&self, app: &mut App) {
-        let shader = app.world_mut().resource_mut::<Assets<Shader>>().add(Shader::from_wgsl(
-            include_str!("../../shaders/shape.wgsl"),
-            "relief/shaders/shape.wgsl",
-        ));
+        let shader = app
+            .world_mut()
+            .resource_mut::<Assets<Shader>>()
+            .add(Shader::from_wgsl(
+                include_str!("../../shaders/shape.wgsl"),
+                "relief/shaders/shape.wgsl",
+            ));
         let progress = ShapePassProgress::default();
         app.insert_resource(progress.clone());
         let Some(render_app) = app.get_sub_app_mut(RenderApp) else {

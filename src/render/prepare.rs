@@ -119,11 +119,17 @@ fn build_shape(device: &RenderDevice, shape: &ExtractedShape, slot: u32) -> GpuS
     let mut stroke_clear = 0..0;
     let mut fill_rule = FillRule::NonZero;
     let bounds = bounding_box(&shape.points);
-    if let (Some((_, rule)), Some((lo, hi)), true) =
-        (shape.style.fill, bounds, shape.closed && shape.points.len() >= 3)
-    {
+    if let (Some((_, rule)), Some((lo, hi)), true) = (
+        shape.style.fill,
+        bounds,
+        shape.closed && shape.points.len() >= 3,
+    ) {
         fill_rule = rule;
-        fan = vertices.extend(fan_triangles(&shape.points).into_iter().map(|p| (p, DVec2::ZERO)));
+        fan = vertices.extend(
+            fan_triangles(&shape.points)
+                .into_iter()
+                .map(|p| (p, DVec2::ZERO)),
+        );
         cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
     }
     if let (Some((half_width, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
@@ -165,9 +171,11 @@ impl Vertices {
     /// Appends (position, pixel offset) pairs; returns their index range.
     fn extend(&mut self, items: impl IntoIterator<Item = (DVec2, DVec2)>) -> Range<u32> {
         let start = self.0.len() as u32;
-        self.0.extend(items.into_iter().map(|(p, o)| {
-            [p.x as f32, p.y as f32, o.x as f32, o.y as f32]
-        }));
+        self.0.extend(
+            items
+                .into_iter()
+                .map(|(p, o)| [p.x as f32, p.y as f32, o.x as f32, o.y as f32]),
+        );
         start..self.0.len() as u32
     }
 }

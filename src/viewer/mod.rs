@@ -62,7 +62,11 @@ pub fn run_viewer(scene: LoadedScene, options: ViewerOptions) -> Option<ViewerBe
                 ..default()
             }),
     )
-    .add_plugins((ReliefPlugin, ShapeRenderPlugin, controls::ViewerControlsPlugin))
+    .add_plugins((
+        ReliefPlugin,
+        ShapeRenderPlugin,
+        controls::ViewerControlsPlugin,
+    ))
     .insert_resource(controls::ViewerTitle(options.name.clone()))
     .insert_resource(PendingScene(Some(scene)));
     if let Some(duration) = options.benchmark {
@@ -85,7 +89,9 @@ fn spawn_scene_and_camera(
     let Some(scene) = pending.0.take() else {
         return;
     };
-    let root = commands.spawn(ReliefScene(scenes.add(SceneAsset { scene }))).id();
+    let root = commands
+        .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
+        .id();
     commands.spawn((
         ModelCamera::new(root),
         Camera {

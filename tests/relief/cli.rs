@@ -158,11 +158,23 @@ fn bad_arguments_exit_with_code_2() {
 }
 
 #[test]
-fn no_arguments_and_help_print_usage() {
-    let bare = relief(&[]);
-    assert_eq!(bare.status.code(), Some(0));
-    assert!(stdout(&bare).contains("Usage: relief"));
-    for command in ["check", "pose"] {
+fn help_prints_usage_and_a_bare_relief_without_display_says_so() {
+    let help = relief(&["--help"]);
+    assert_eq!(help.status.code(), Some(0));
+    assert!(stdout(&help).contains("Usage: relief"));
+    // Plain `relief` opens the viewer on the turtle, which needs a display.
+    let bare = Command::new(env!("CARGO_BIN_EXE_relief"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(bare.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&bare.stderr);
+    assert!(
+        stderr.contains("no display") && stderr.contains("relief render"),
+        "{stderr}"
+    );
+    for command in ["check", "pose", "render", "view"] {
         let help = relief(&[command, "--help"]);
         assert_eq!(help.status.code(), Some(0));
         assert!(stdout(&help).contains(&format!("Usage: relief {command}")));

@@ -4,6 +4,7 @@ mod app;
 mod bad_input;
 mod cli;
 mod model_stages;
+mod render;
 mod scene_files;
 mod svg_import;
 

@@ -1,0 +1,336 @@
+//! Headless rendering through `relief render`, on whatever adapter the
+//! machine has (Mesa's lavapipe on CI). Images are small and few.
+
+use super::cli::relief;
+use super::{bundled_scene, crate_root};
+use image::RgbImage;
+use relief::math::DVec2;
+use relief::math::framing::Framing;
+use relief::math::orientation::Orientation;
+use relief::math::polygon::winding_number;
+use relief::model::Model;
+use relief::scene::color::Color;
+use relief::scene::format::FillRule;
+use relief::scene::{load_scene_file, save_scene_file};
+use std::path::{Path, PathBuf};
+
+fn render_scene(name: &str) -> PathBuf {
+    crate_root()
+        .join("tests/render_scenes")
+        .join(format!("{name}.scene.ron"))
+}
+
+/// A fresh folder for one test's files.
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("relief-render-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `relief render SCENE --out OUT ARGS…`, which must succeed.
+fn render(scene: &Path, out: &Path, args: &[&str]) {
+    let mut all = vec![
+        "render",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    all.extend_from_slice(args);
+    let output = relief(&all);
+    assert!(
+        output.status.success(),
+        "relief {all:?} failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+fn render_one(scene: &Path, dir: &Path, size: &str, pitch: f64, yaw: f64) -> RgbImage {
+    let out = dir.join(format!("p{pitch}_y{yaw}.png"));
+    let (p, y) = (pitch.to_string(), yaw.to_string());
+    render(scene, &out, &["--size", size, "--pitch", &p, "--yaw", &y]);
+    image::open(&out).unwrap().to_rgb8()
+}
+
+/// The framing the renderer uses for `scene` at an orientation.
+fn framing(model: &Model, orientation: Orientation, image: &RgbImage) -> Framing {
+    let size = DVec2::new(f64::from(image.width()), f64::from(image.height()));
+    Framing::fit(model.space.bounding_sphere(), orientation, size)
+}
+
+fn model(scene: &Path) -> Model {
+    Model::build(&load_scene_file(scene).unwrap()).unwrap()
+}
+
+/// Centre of pixel (x, y) in image coordinates.
+fn centre(x: u32, y: u32) -> DVec2 {
+    DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5)
+}
+
+const WHITE: [u8; 3] = [255, 255, 255];
+
+#[test]
+fn a_circle_is_filled_inside_background_outside_and_antialiased_on_its_edge() {
+    let dir = scratch("circle");
+    let scene = render_scene("circle");
+    let image = render_one(&scene, &dir, "64x64", 0.0, 0.0);
+    let model = model(&scene);
+    let f = framing(&model, Orientation::FRONT, &image);
+    let centre_px = f.to_pixel(DVec2::ZERO);
+    let radius_px = f.pixels_per_unit;
+    let fill = [0x20, 0x50, 0xc0];
+    let (mut edge, mut edge_mixed) = (0, 0);
+    for (x, y, p) in image.enumerate_pixels() {
+        let d = centre(x, y).distance(centre_px) - radius_px;
+        let mixed = p.0 != fill && p.0 != WHITE;
+        if d < -1.5 {
+            assert_eq!(p.0, fill, "inside pixel ({x}, {y})");
+        } else if d > 1.5 {
+            assert_eq!(p.0, WHITE, "outside pixel ({x}, {y})");
+        } else if d.abs() < 0.3 {
+            edge += 1;
+            edge_mixed += usize::from(mixed);
+        }
+    }
+    // Pixels the edge passes through are partly covered: neither colour.
+    assert!(edge > 20, "{edge} edge pixels");
+    assert!(
+        edge_mixed * 10 >= edge * 8,
+        "only {edge_mixed} of {edge} edge pixels are blended"
+    );
+}
+
+#[test]
+fn the_nearer_of_two_overlapping_shapes_flips_between_front_and_back() {
+    let dir = scratch("overlap");
+    let scene = render_scene("overlap");
+    let red = [0xd0, 0x20, 0x20];
+    let blue = [0x20, 0x40, 0xd0];
+    let front = render_one(&scene, &dir, "96x72", 0.0, 0.0);
+    let back = render_one(&scene, &dir, "96x72", 0.0, 180.0);
+    let model = model(&scene);
+    for (image, yaw, on_top) in [(&front, 0.0, red), (&back, 180.0, blue)] {
+        let f = framing(&model, Orientation::from_degrees(0.0, yaw), image);
+        // The overlap is around the model's origin in both views.
+        let p = f.to_pixel(DVec2::ZERO);
+        assert_eq!(
+            image.get_pixel(p.x as u32, p.y as u32).0,
+            on_top,
+            "yaw {yaw}"
+        );
+    }
+    // Seen from the back the picture is mirrored: red is on the right.
+    let f = framing(&model, Orientation::from_degrees(0.0, 180.0), &back);
+    let right = f.to_pixel(DVec2::new(0.6, 0.0));
+    assert_eq!(back.get_pixel(right.x as u32, right.y as u32).0, red);
+}
+
+fn distance_to_segments(points: &[DVec2], p: DVec2) -> f64 {
+    let n = points.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            let ab = b - a;
+            let t = if ab.length_squared() > 0.0 {
+                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            p.distance(a + ab * t)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn at_a_key_view_the_coverage_matches_a_cpu_rasterisation_of_its_polygons() {
+    let dir = scratch("coverage");
+    // The turtle in black without outlines: each pixel's grey level is
+    // then its coverage by the union of the fills (sRGB compositing blends
+    // the encoded values linearly: half covered is 127 or 128).
+    let mut loaded = load_scene_file(&bundled_scene("turtle")).unwrap();
+    for shape in &mut loaded.def.shapes {
+        shape.outline = None;
+    }
+    for material in &mut loaded.def.materials {
+        material.base_color = Color::BLACK;
+    }
+    let scene = dir.join("turtle_fills.scene.ron");
+    save_scene_file(&scene, &loaded.def).unwrap();
+    let model = model(&scene);
+    let rules: Vec<FillRule> = loaded.def.shapes.iter().map(|s| s.fill_rule).collect();
+    for view in &loaded.def.views {
+        let orientation = Orientation::from_degrees(view.pitch, view.yaw);
+        let image = render_one(&scene, &dir, "160x120", view.pitch, view.yaw);
+        let f = framing(&model, orientation, &image);
+        let pose = model.pose(orientation);
+        let polygons: Vec<(Vec<DVec2>, FillRule)> = pose
+            .draw_order
+            .iter()
+            .map(|&s| {
+                let pixels = pose.shapes[s]
+                    .points
+                    .iter()
+                    .map(|&p| f.to_pixel(p))
+                    .collect();
+                (pixels, rules[s])
+            })
+            .collect();
+        let mut mismatched = 0;
+        for (x, y, p) in image.enumerate_pixels() {
+            let c = centre(x, y);
+            let inside = polygons.iter().any(|(poly, rule)| {
+                let w = winding_number(poly, c);
+                match rule {
+                    FillRule::NonZero => w != 0,
+                    FillRule::EvenOdd => w % 2 != 0,
+                }
+            });
+            if inside != (p.0[0] < 128) {
+                mismatched += 1;
+                let edge = polygons
+                    .iter()
+                    .map(|(poly, _)| distance_to_segments(poly, c))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    edge < 1.0,
+                    "view {}: pixel ({x}, {y}) is {} px from any edge but rendered {}",
+                    view.name,
+                    edge,
+                    if inside { "empty" } else { "covered" }
+                );
+            }
+        }
+        let total = (image.width() * image.height()) as usize;
+        assert!(
+            mismatched * 100 < total,
+            "view {}: {mismatched} of {total} pixels differ",
+            view.name
+        );
+    }
+}
+
+#[test]
+fn the_bundled_scenes_render_at_twelve_orientations_including_poles_and_seam() {
+    for stem in super::BUNDLED_SCENES {
+        let dir = scratch(&format!("twelve-{stem}"));
+        let scene = bundled_scene(stem);
+        // Six around the equator (yaw 180 is the seam), four at 45° up,
+        // and both poles.
+        let equator = dir.join("equator");
+        render(&scene, &equator, &["--size", "96x72", "--orbit", "6"]);
+        let raised = dir.join("raised");
+        render(
+            &scene,
+            &raised,
+            &[
+                "--size", "96x72", "--orbit", "4", "--pitch", "45", "--yaw", "45",
+            ],
+        );
+        let mut files: Vec<PathBuf> = (0..6)
+            .map(|k| equator.join(format!("frame_{k:04}.png")))
+            .chain((0..4).map(|k| raised.join(format!("frame_{k:04}.png"))))
+            .collect();
+        for pitch in ["90", "-90"] {
+            let out = dir.join(format!("pole{pitch}.png"));
+            render(&scene, &out, &["--size", "96x72", "--pitch", pitch]);
+            files.push(out);
+        }
+        assert_eq!(files.len(), 12);
+        for file in &files {
+            let image = image::open(file).unwrap().to_rgb8();
+            assert_eq!(image.dimensions(), (96, 72));
+            let drawn = image.pixels().filter(|p| p.0 != WHITE).count();
+            assert!(
+                drawn > 96 * 72 / 50,
+                "{}: only {drawn} pixels drawn",
+                file.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn an_outline_is_drawn_where_asked_and_nowhere_else() {
+    let dir = scratch("outline");
+    let scene = render_scene("outline");
+    let image = render_one(&scene, &dir, "192x96", 0.0, 0.0);
+    let model = model(&scene);
+    let f = framing(&model, Orientation::FRONT, &image);
+    let square = |x0: f64, x1: f64| -> Vec<DVec2> {
+        [(x0, -0.5), (x1, -0.5), (x1, 0.5), (x0, 0.5)]
+            .iter()
+            .map(|&(x, y)| f.to_pixel(DVec2::new(x, y)))
+            .collect()
+    };
+    let outlined = square(-1.1, -0.1);
+    let plain = square(0.1, 1.1);
+    let half_width = 2.0;
+    let mut on_line = 0;
+    for (x, y, p) in image.enumerate_pixels() {
+        let c = centre(x, y);
+        let dark = p.0.iter().all(|&v| v < 128);
+        let from_outlined = distance_to_segments(&outlined, c);
+        if dark {
+            assert!(
+                from_outlined < half_width + 1.0,
+                "dark pixel ({x}, {y}) {from_outlined} px from the outlined square"
+            );
+        }
+        if from_outlined < half_width - 1.0 {
+            assert!(dark, "pixel ({x}, {y}) on the outline is {:?}", p.0);
+            on_line += 1;
+        }
+        if distance_to_segments(&plain, c) < 3.0 {
+            assert!(
+                !dark,
+                "dark pixel ({x}, {y}) near the square without outline"
+            );
+        }
+    }
+    assert!(on_line > 100, "{on_line} pixels on the outline");
+}
+
+#[test]
+fn render_reports_bad_arguments_and_missing_adapters_without_a_panic() {
+    let dir = scratch("errors");
+    let scene = render_scene("circle");
+    let s = scene.to_str().unwrap();
+    let out = dir.join("x.png");
+    let o = out.to_str().unwrap();
+    for (args, message) in [
+        (
+            vec!["render", s, "--out", o, "--size", "0x10"],
+            "is not a side of 1 to 8192 pixels",
+        ),
+        (
+            vec!["render", s, "--out", o, "--pitch", "91"],
+            "--pitch 91 is outside [-90, 90]",
+        ),
+        (
+            vec!["render", s, "--out", o, "--background", "blue"],
+            "blue",
+        ),
+        (vec!["render", s, "--out", "x.jpg"], "must end in .png"),
+        (
+            vec!["render", s, "--out", o, "--orbit", "0"],
+            "--orbit needs at least 1 frame",
+        ),
+    ] {
+        let output = relief(&args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+    }
+    // No Vulkan driver at all: a sentence saying what to install.
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_relief"))
+        .args(["render", s, "--out", o])
+        .env("VK_ICD_FILENAMES", dir.join("no-driver.json"))
+        .env("VK_DRIVER_FILES", dir.join("no-driver.json"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.exists());
+}
