@@ -1,12 +1,14 @@
 //! Rendering frames to PNG files without a window.
 //!
 //! A Bevy app with no window and no event loop (the schedule runner) draws
-//! into an image. For each frame it sets the orientation and raises the
-//! camera's [`FrameTag`]; once the shape pass reports that tag drawn
-//! completely it asks for a [`Screenshot`] of the image, and when that comes
-//! back writes the PNG (atomically) and moves to the next frame. Nothing
-//! changes between the complete frame and the capture, so every file shows
-//! exactly its orientation, with all shapes.
+//! into an image. Every app frame that shows a new orientation raises the
+//! camera's [`FrameTag`] and asks for a [`Screenshot`] of that very frame;
+//! the shape pass reports which tags it drew completely (every pipeline
+//! compiled, every shape on the GPU), and a capture whose frame was not
+//! complete is rendered again. Until the first complete frame (pipelines
+//! compile asynchronously) only one orientation is in flight; after that up
+//! to [`MAX_IN_FLIGHT`] captures overlap, and a writer thread encodes the
+//! PNGs and writes them atomically while the next frames render.
 
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
@@ -26,9 +28,12 @@ use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
 use bevy::window::ExitCondition;
 use bevy::winit::WinitPlugin;
 use std::path::PathBuf;
-use std::sync::atomic::Ordering;
+use std::sync::mpsc::{Sender, channel};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
+
+/// Captures requested but not yet back, at most.
+pub const MAX_IN_FLIGHT: usize = 4;
 
 /// Give up when the renderer makes no progress for this long.
 const STALL_TIMEOUT: Duration = Duration::from_secs(120);
@@ -64,6 +69,22 @@ pub struct FrameReport {
 /// Renders `job` for `scene`; blocks until every file is written or an error.
 pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
     let report = Arc::new(Mutex::new(FrameReport::default()));
+    let (to_writer, from_driver) = channel::<(Image, PathBuf)>();
+    let writer_report = report.clone();
+    let writer = std::thread::spawn(move || {
+        for (image, path) in from_driver {
+            let result = write_png(&image, &path);
+            let Ok(mut r) = writer_report.lock() else {
+                return;
+            };
+            match result {
+                Ok(()) => r.written += 1,
+                Err(e) => {
+                    r.error.get_or_insert(e);
+                }
+            }
+        }
+    });
     let mut app = App::new();
     app.add_plugins(
         DefaultPlugins
@@ -84,15 +105,17 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         ShapeRenderPlugin,
     ))
     .insert_resource(Driver {
+        pending: (0..job.frames.len()).collect(),
         job,
         scene: Some(scene),
-        next: 0,
         state: State::Loading,
+        in_flight: 0,
         report: report.clone(),
         started: Instant::now(),
         last_progress: Instant::now(),
         first_frame: None,
-        captured: Arc::new(Mutex::new(None)),
+        captured: Arc::new(Mutex::new(Vec::new())),
+        writer: Some(to_writer),
     })
     .add_systems(Startup, set_up_stage)
     .add_systems(
@@ -102,30 +125,46 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
             .before(ModelSystems::Pose),
     );
     app.run();
-    report.lock().map(|r| r.clone()).unwrap_or_default()
+    // The app (and with it the channel's sender) is gone: the writer ends
+    // once it has written what it was sent.
+    drop(app);
+    let _ = writer.join();
+    let mut report = report.lock().map(|r| r.clone()).unwrap_or_default();
+    if report.written == 0 && report.error.is_none() {
+        report.error = Some("the renderer stopped before the first frame".to_string());
+    }
+    report
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum State {
     /// Waiting for the model to be built and framed.
     Loading,
-    /// Waiting for the shape pass to draw tag `.0` completely.
-    Drawing(u64),
-    /// Waiting for the screenshot.
-    Capturing,
+    /// The first orientation is set, as tag `.0`; waiting for a complete frame.
+    WarmingUp(u64),
+    /// One new orientation per app frame, each captured.
+    Streaming,
+    /// Every capture is back; waiting for the writer.
+    Finishing,
 }
+
+/// A capture that came back: frame index, tag, picture.
+type Capture = (usize, u64, Image);
 
 #[derive(Resource)]
 struct Driver {
     job: FrameJob,
     scene: Option<LoadedScene>,
-    next: usize,
     state: State,
+    /// Frames still to capture, in order.
+    pending: std::collections::VecDeque<usize>,
+    in_flight: usize,
     report: Arc<Mutex<FrameReport>>,
     started: Instant,
     last_progress: Instant,
     first_frame: Option<Instant>,
-    captured: Arc<Mutex<Option<Image>>>,
+    captured: Arc<Mutex<Vec<Capture>>>,
+    writer: Option<Sender<(Image, PathBuf)>>,
 }
 
 /// The headless app's objects: the scene root and the camera.
@@ -184,23 +223,28 @@ fn drive(
     mut exit: MessageWriter<AppExit>,
 ) {
     let driver = &mut *driver;
-    let fail = |driver: &mut Driver, exit: &mut MessageWriter<AppExit>, message: String| {
-        if let Ok(mut r) = driver.report.lock() {
-            r.error = Some(message);
-        }
+    let (written, error) = driver
+        .report
+        .lock()
+        .map(|r| (r.written, r.error.clone()))
+        .unwrap_or((0, Some("the frame report is poisoned".to_string())));
+    if error.is_some() {
         exit.write(AppExit::error());
-    };
+        return;
+    }
     if driver.last_progress.elapsed() > STALL_TIMEOUT {
         let what = match driver.state {
             State::Loading => "building the model",
-            State::Drawing(_) => "drawing (are the GPU pipelines failing to compile?)",
-            State::Capturing => "reading the image back",
+            State::WarmingUp(_) => "drawing (are the GPU pipelines failing to compile?)",
+            State::Streaming | State::Finishing => "reading the images back",
         };
-        let message = format!(
-            "the renderer made no progress for {} s while {what}",
-            STALL_TIMEOUT.as_secs()
-        );
-        fail(driver, &mut exit, message);
+        if let Ok(mut r) = driver.report.lock() {
+            r.error = Some(format!(
+                "the renderer made no progress for {} s while {what}",
+                STALL_TIMEOUT.as_secs()
+            ));
+        }
+        exit.write(AppExit::error());
         return;
     }
     let (Ok((mut orientation, bounds)), Ok((mut tag, framing))) =
@@ -213,63 +257,89 @@ fn drive(
             if bounds.is_none() || framing.is_none() {
                 return;
             }
-            let Some((o, _)) = driver.job.frames.get(driver.next) else {
+            let Some(&first) = driver.pending.front() else {
                 exit.write(AppExit::Success);
                 return;
             };
-            orientation.0 = *o;
+            orientation.0 = driver.job.frames[first].0;
             tag.0 += 1;
-            driver.state = State::Drawing(tag.0);
+            driver.state = State::WarmingUp(tag.0);
             driver.last_progress = Instant::now();
+            return;
         }
-        State::Drawing(t) => {
-            if progress.0.load(Ordering::SeqCst) < t {
+        State::WarmingUp(t) => {
+            if !progress.is_complete(t) {
                 return;
             }
-            if driver.first_frame.is_none() {
-                driver.first_frame = Some(Instant::now());
-                if let Ok(mut r) = driver.report.lock() {
-                    r.startup_time = driver.started.elapsed();
-                }
-            }
-            let slot = driver.captured.clone();
-            commands
-                .spawn(Screenshot::image(stage.target.clone()))
-                .observe(move |captured: On<ScreenshotCaptured>| {
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some(captured.image.clone());
-                    }
-                });
-            driver.state = State::Capturing;
-            driver.last_progress = Instant::now();
-        }
-        State::Capturing => {
-            let Some(image) = driver.captured.lock().ok().and_then(|mut s| s.take()) else {
-                return;
-            };
-            let path = driver.job.frames[driver.next].1.clone();
-            if let Err(message) = write_png(&image, &path) {
-                fail(driver, &mut exit, message);
-                return;
-            }
-            driver.next += 1;
+            driver.first_frame = Some(Instant::now());
             if let Ok(mut r) = driver.report.lock() {
-                r.written = driver.next;
-                r.frames_time = driver.first_frame.map_or(Duration::ZERO, |t| t.elapsed());
+                r.startup_time = driver.started.elapsed();
             }
-            driver.last_progress = Instant::now();
-            match driver.job.frames.get(driver.next) {
-                Some((o, _)) => {
-                    orientation.0 = *o;
-                    tag.0 += 1;
-                    driver.state = State::Drawing(tag.0);
-                }
-                None => {
-                    exit.write(AppExit::Success);
-                }
+            driver.state = State::Streaming;
+            // The first frame is current and complete: capture it below
+            // without changing anything.
+            let first = driver.pending.pop_front().unwrap_or(0);
+            request_capture(&mut commands, driver, &stage, first, t);
+            return;
+        }
+        State::Streaming | State::Finishing => {}
+    }
+    // Hand complete captures to the writer; render incomplete ones again.
+    let arrived: Vec<Capture> = driver
+        .captured
+        .lock()
+        .map(|mut c| std::mem::take(&mut *c))
+        .unwrap_or_default();
+    for (frame, t, image) in arrived {
+        driver.in_flight -= 1;
+        driver.last_progress = Instant::now();
+        let complete = progress.is_complete(t);
+        progress.forget_through(t);
+        if complete {
+            if let Some(writer) = &driver.writer {
+                let _ = writer.send((image, driver.job.frames[frame].1.clone()));
             }
+        } else {
+            driver.pending.push_front(frame);
         }
     }
+    if let Some(frame) = driver.pending.front().copied()
+        && driver.in_flight < MAX_IN_FLIGHT
+    {
+        driver.pending.pop_front();
+        orientation.0 = driver.job.frames[frame].0;
+        tag.0 += 1;
+        request_capture(&mut commands, driver, &stage, frame, tag.0);
+    }
+    if driver.pending.is_empty() && driver.in_flight == 0 {
+        driver.state = State::Finishing;
+        if let Ok(mut r) = driver.report.lock() {
+            r.frames_time = driver.first_frame.map_or(Duration::ZERO, |t| t.elapsed());
+        }
+        if written == driver.job.frames.len() {
+            exit.write(AppExit::Success);
+        }
+    }
+}
+
+/// Asks for a capture of this app frame (showing `frame` as tag `tag`).
+fn request_capture(
+    commands: &mut Commands,
+    driver: &mut Driver,
+    stage: &Stage,
+    frame: usize,
+    tag: u64,
+) {
+    let slot = driver.captured.clone();
+    commands
+        .spawn(Screenshot::image(stage.target.clone()))
+        .observe(move |captured: On<ScreenshotCaptured>| {
+            if let Ok(mut s) = slot.lock() {
+                s.push((frame, tag, captured.image.clone()));
+            }
+        });
+    driver.in_flight += 1;
+    driver.last_progress = Instant::now();
 }
 
 /// Writes `image` as an 8-bit RGB PNG, atomically.

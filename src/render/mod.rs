@@ -25,14 +25,36 @@ use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
 use bevy::core_pipeline::schedule::Core2d;
 use bevy::prelude::*;
 use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
-use std::sync::Arc;
-use std::sync::atomic::AtomicU64;
+use std::collections::HashSet;
+use std::sync::{Arc, Mutex};
 
-/// The largest [`FrameTag`](crate::view::FrameTag) the shape pass has drawn
-/// completely (every pipeline compiled, every shape on the GPU); shared by
-/// the main and render worlds.
+/// The [`FrameTag`](crate::view::FrameTag)s the shape pass drew completely
+/// (every pipeline compiled, every shape on the GPU) and nobody asked about
+/// yet; shared by the main and render worlds. A tag whose frame was skipped
+/// or drawn without some shape is never in it.
 #[derive(Resource, Clone, Default)]
-pub struct ShapePassProgress(pub Arc<AtomicU64>);
+pub struct ShapePassProgress(Arc<Mutex<HashSet<u64>>>);
+
+impl ShapePassProgress {
+    /// Records that the frame tagged `tag` was drawn completely.
+    pub fn record_complete(&self, tag: u64) {
+        if let Ok(mut tags) = self.0.lock() {
+            tags.insert(tag);
+        }
+    }
+
+    /// Whether the frame tagged `tag` was drawn completely.
+    pub fn is_complete(&self, tag: u64) -> bool {
+        self.0.lock().is_ok_and(|tags| tags.contains(&tag))
+    }
+
+    /// Forgets tags up to `tag` (they will not be asked about again).
+    pub fn forget_through(&self, tag: u64) {
+        if let Ok(mut tags) = self.0.lock() {
+            tags.retain(|&t| t > tag);
+        }
+    }
+}
 
 /// Draws every [`ModelCamera`](crate::view::ModelCamera)'s model.
 pub struct ShapeRenderPlugin;

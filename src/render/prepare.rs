@@ -50,6 +50,8 @@ pub struct GpuShapes {
     pub styles: StorageBuffer<Vec<GpuShapeStyle>>,
     /// Vertex buffers built so far (a measure of re-uploads).
     pub geometry_uploads: u64,
+    /// Times the style buffer was rewritten.
+    pub style_uploads: u64,
 }
 
 /// Per-view resources of the shape pass.
@@ -108,6 +110,7 @@ pub fn prepare_shapes(
     }
     gpu.styles.set(styles);
     gpu.styles.write_buffer(&device, &queue);
+    gpu.style_uploads += 1;
 }
 
 /// The vertices of one shape: fan, cover box, stroke, stroke box.

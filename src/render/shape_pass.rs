@@ -15,7 +15,6 @@ use bevy::render::render_resource::{
 };
 use bevy::render::renderer::{RenderContext, ViewQuery};
 use bevy::render::view::ViewTarget;
-use std::sync::atomic::Ordering;
 
 /// The five pipelines, once all are compiled.
 struct Pipelines<'a> {
@@ -104,6 +103,6 @@ pub fn shape_pass(
         }
     }
     if complete {
-        progress.0.fetch_max(model_view.tag, Ordering::SeqCst);
+        progress.record_complete(model_view.tag);
     }
 }

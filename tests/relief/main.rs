@@ -5,6 +5,7 @@ mod bad_input;
 mod cli;
 mod model_stages;
 mod render;
+mod render_app;
 mod scene_files;
 mod svg_import;
 

@@ -126,8 +126,12 @@ fn the_nearer_of_two_overlapping_shapes_flips_between_front_and_back() {
 }
 
 fn distance_to_segments(points: &[DVec2], p: DVec2) -> f64 {
+    distance_to_polyline(points, true, p)
+}
+
+fn distance_to_polyline(points: &[DVec2], closed: bool, p: DVec2) -> f64 {
     let n = points.len();
-    (0..n)
+    (0..if closed { n } else { n - 1 })
         .map(|i| {
             let (a, b) = (points[i], points[(i + 1) % n]);
             let ab = b - a;
@@ -333,4 +337,54 @@ fn render_reports_bad_arguments_and_missing_adapters_without_a_panic() {
     assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(!out.exists());
+}
+
+#[test]
+fn an_open_curve_is_stroked_not_filled() {
+    let dir = scratch("open");
+    let scene = render_scene("open_curve");
+    let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
+    let model = model(&scene);
+    let f = framing(&model, Orientation::FRONT, &image);
+    let curve: Vec<DVec2> = model.pose(Orientation::FRONT).shapes[0]
+        .points
+        .iter()
+        .map(|&p| f.to_pixel(p))
+        .collect();
+    let mut on_curve = 0;
+    for (x, y, p) in image.enumerate_pixels() {
+        let d = distance_to_polyline(&curve, false, centre(x, y));
+        if d > 2.0 {
+            // Under the arch too: an open curve has no inside.
+            assert_eq!(p.0, WHITE, "pixel ({x}, {y}) {d} px from the curve");
+        } else if d < 0.25 {
+            on_curve += 1;
+            assert!(
+                p.0[0] > 200 && p.0[1] < 170,
+                "pixel ({x}, {y}) on the curve is {:?}",
+                p.0
+            );
+        }
+    }
+    assert!(on_curve > 30, "{on_curve} pixels on the curve");
+}
+
+#[test]
+fn orbit_frames_are_the_single_frames_at_their_yaws() {
+    let dir = scratch("orbit");
+    let scene = render_scene("overlap");
+    let orbit = dir.join("orbit");
+    render(
+        &scene,
+        &orbit,
+        &["--size", "64x48", "--orbit", "4", "--pitch", "20"],
+    );
+    for k in 0..4 {
+        let streamed = image::open(orbit.join(format!("frame_{k:04}.png"))).unwrap();
+        let single = render_one(&scene, &dir, "64x48", 20.0, 90.0 * f64::from(k));
+        assert!(
+            streamed.to_rgb8() == single,
+            "frame {k} differs from its single render"
+        );
+    }
 }
