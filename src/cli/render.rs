@@ -4,6 +4,7 @@
 use crate::math::orientation::Orientation;
 use crate::model::Model;
 use crate::render::adapter::probe_adapter;
+use crate::render::MSAA_SAMPLES;
 use crate::render::headless::{FrameJob, render_frames};
 use crate::scene::color::Color;
 use crate::scene::load_scene_file;
@@ -37,6 +38,16 @@ pub struct RenderArgs {
     /// Write N frames turning the yaw through 360° at the given pitch.
     #[arg(long, value_name = "N")]
     orbit: Option<u32>,
+    /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
+    #[arg(long, default_value_t = 4, value_parser = parse_msaa)]
+    msaa: u32,
+}
+
+pub(super) fn parse_msaa(text: &str) -> Result<u32, String> {
+    match text.parse::<u32>() {
+        Ok(n) if MSAA_SAMPLES.contains(&n) => Ok(n),
+        _ => Err(format!("`{text}` is not a sample count Relief offers (1 or 4)")),
+    }
 }
 
 pub(super) fn parse_size(text: &str) -> Result<UVec2, String> {
@@ -121,6 +132,7 @@ pub fn run(args: &RenderArgs) -> ExitCode {
             size: args.size,
             background: args.background,
             frames,
+            msaa: args.msaa,
         },
     );
     if let Some(error) = report.error {

@@ -24,6 +24,9 @@ pub struct ViewArgs {
     /// Spin the model for SECONDS without vsync, print the frame rate, quit.
     #[arg(long, value_name = "SECONDS")]
     benchmark: Option<f64>,
+    /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
+    #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
+    msaa: u32,
 }
 
 pub fn run(args: &ViewArgs) -> ExitCode {
@@ -39,18 +42,18 @@ pub fn run(args: &ViewArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    open(loaded, args.size, benchmark)
+    open(loaded, args.size, benchmark, args.msaa)
 }
 
 /// Plain `relief`: the viewer on the bundled turtle.
 pub fn run_bundled_turtle() -> ExitCode {
     match parse_scene(BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
-        Ok(loaded) => open(loaded, UVec2::new(800, 600), None),
+        Ok(loaded) => open(loaded, UVec2::new(800, 600), None, 4),
         Err(errors) => super::report_scene_errors(&errors),
     }
 }
 
-fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>) -> ExitCode {
+fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32) -> ExitCode {
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);
     }
@@ -80,11 +83,12 @@ fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>) -> ExitCo
             name,
             size,
             benchmark,
+            msaa,
         },
     );
     if let Some(b) = result {
         println!(
-            "viewer: {} frames in {:.2} s: {:.1} frames/s at {}x{}",
+            "viewer: {} frames in {:.2} s: {:.1} frames/s at {}x{}, MSAA {msaa}",
             b.frames,
             b.seconds,
             b.frames as f64 / b.seconds.max(1e-9),

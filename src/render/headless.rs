@@ -51,6 +51,8 @@ pub struct FrameJob {
     pub background: SceneColor,
     /// One PNG per orientation.
     pub frames: Vec<(Orientation, PathBuf)>,
+    /// MSAA samples per pixel (see [`super::MSAA_SAMPLES`]).
+    pub msaa: u32,
 }
 
 /// How it went.
@@ -202,6 +204,7 @@ fn set_up_stage(
             },
             RenderTarget::Image(target.clone().into()),
             DebandDither::Disabled,
+            super::antialiasing(driver.job.msaa),
             FrameTag(0),
         ))
         .id();

@@ -7,7 +7,7 @@
 pub mod controls;
 
 use crate::ReliefPlugin;
-use crate::render::ShapeRenderPlugin;
+use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::render::headless::LOG_FILTER;
 use crate::scene::{LoadedScene, ReliefScene, SceneAsset};
 use crate::view::ModelCamera;
@@ -27,6 +27,8 @@ pub struct ViewerOptions {
     /// Instead of waiting for the user: spin the model for this long, without
     /// vsync, then print the frame rate and quit.
     pub benchmark: Option<Duration>,
+    /// MSAA samples per pixel (see [`crate::render::MSAA_SAMPLES`]).
+    pub msaa: u32,
 }
 
 /// Frames drawn and time taken by a benchmark run.
@@ -68,7 +70,7 @@ pub fn run_viewer(scene: LoadedScene, options: ViewerOptions) -> Option<ViewerBe
         controls::ViewerControlsPlugin,
     ))
     .insert_resource(controls::ViewerTitle(options.name.clone()))
-    .insert_resource(PendingScene(Some(scene)));
+    .insert_resource(PendingScene(Some((scene, options.msaa))));
     if let Some(duration) = options.benchmark {
         app.insert_resource(controls::Benchmark::new(duration, result.clone()));
     }
@@ -77,16 +79,16 @@ pub fn run_viewer(scene: LoadedScene, options: ViewerOptions) -> Option<ViewerBe
     result.lock().ok().and_then(|r| *r)
 }
 
-/// The scene to spawn at start-up.
+/// The scene to spawn at start-up, and the camera's MSAA samples.
 #[derive(Resource)]
-struct PendingScene(Option<LoadedScene>);
+struct PendingScene(Option<(LoadedScene, u32)>);
 
 fn spawn_scene_and_camera(
     mut commands: Commands,
     mut pending: ResMut<PendingScene>,
     mut scenes: ResMut<Assets<SceneAsset>>,
 ) {
-    let Some(scene) = pending.0.take() else {
+    let Some((scene, msaa)) = pending.0.take() else {
         return;
     };
     let root = commands
@@ -98,5 +100,6 @@ fn spawn_scene_and_camera(
             clear_color: ClearColorConfig::Custom(Color::WHITE),
             ..default()
         },
+        antialiasing(msaa),
     ));
 }
