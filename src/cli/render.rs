@@ -3,8 +3,8 @@
 
 use crate::math::orientation::Orientation;
 use crate::model::Model;
-use crate::render::adapter::probe_adapter;
 use crate::render::MSAA_SAMPLES;
+use crate::render::adapter::probe_adapter;
 use crate::render::headless::{FrameJob, render_frames};
 use crate::scene::color::Color;
 use crate::scene::load_scene_file;
@@ -46,7 +46,9 @@ pub struct RenderArgs {
 pub(super) fn parse_msaa(text: &str) -> Result<u32, String> {
     match text.parse::<u32>() {
         Ok(n) if MSAA_SAMPLES.contains(&n) => Ok(n),
-        _ => Err(format!("`{text}` is not a sample count Relief offers (1 or 4)")),
+        _ => Err(format!(
+            "`{text}` is not a sample count Relief offers (1 or 4)"
+        )),
     }
 }
 
@@ -108,6 +110,12 @@ pub fn run(args: &RenderArgs) -> ExitCode {
                 );
                 return ExitCode::from(2);
             }
+            if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty())
+                && let Err(e) = std::fs::create_dir_all(parent)
+            {
+                eprintln!("{}: cannot create the folder: {e}", parent.display());
+                return ExitCode::FAILURE;
+            }
             vec![(
                 Orientation::from_degrees(args.pitch, args.yaw),
                 args.out.clone(),
@@ -147,7 +155,7 @@ pub fn run(args: &RenderArgs) -> ExitCode {
         return ExitCode::FAILURE;
     }
     let seconds = report.frames_time.as_secs_f64();
-    let rate = if seconds > 0.0 {
+    let rate = if count > 1 && seconds > 0.0 {
         format!(", {:.1} frames/s", count as f64 / seconds)
     } else {
         String::new()

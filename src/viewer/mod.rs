@@ -7,8 +7,8 @@
 pub mod controls;
 
 use crate::ReliefPlugin;
-use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::render::headless::LOG_FILTER;
+use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::scene::{LoadedScene, ReliefScene, SceneAsset};
 use crate::view::ModelCamera;
 use bevy::log::LogPlugin;

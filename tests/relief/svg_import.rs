@@ -233,3 +233,48 @@ fn bad_imports_are_explained_with_exit_code_2() {
         );
     }
 }
+
+#[test]
+fn relief_render_draws_the_imported_snowman() {
+    let scene = import(&[], "snowman_render.scene.ron");
+    let png = output("snowman.png");
+    let result = relief(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--size",
+        "160x160",
+        "--pitch",
+        "15",
+        "--yaw",
+        "30",
+        "--background",
+        "#4080c0",
+    ]);
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let image = image::open(&png).unwrap().to_rgb8();
+    let count = |rgb: [u8; 3]| {
+        image
+            .pixels()
+            .filter(|p| p.0.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 6))
+            .count()
+    };
+    // Snow (body and head), the hat, the orange nose, the brown arm (a stroke).
+    for (what, rgb, at_least) in [
+        ("snow", [0xf4, 0xf7, 0xfb], 1000),
+        ("hat", [0x20, 0x20, 0x20], 30),
+        ("nose", [0xf0, 0x80, 0x20], 3),
+        ("arm", [0x6b, 0x35, 0x18], 5),
+    ] {
+        let n = count(rgb);
+        assert!(
+            n >= at_least,
+            "{what}: {n} pixels, expected at least {at_least}"
+        );
+    }
+}
