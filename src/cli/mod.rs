@@ -69,6 +69,19 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     }
 }
 
+/// `Err(2)` with a message when `--pitch`/`--yaw` of `command` are not an orientation.
+fn check_orientation(command: &str, pitch: f64, yaw: f64) -> Result<(), ExitCode> {
+    if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
+        eprintln!("relief {command}: --pitch {pitch} is outside [-90, 90]");
+        return Err(ExitCode::from(2));
+    }
+    if !yaw.is_finite() {
+        eprintln!("relief {command}: --yaw {yaw} is not a finite number");
+        return Err(ExitCode::from(2));
+    }
+    Ok(())
+}
+
 /// Prints a scene's errors and returns exit code 2.
 fn report_scene_errors(errors: &crate::scene::SceneErrors) -> ExitCode {
     eprintln!("{errors}");

@@ -32,13 +32,8 @@ pub struct PoseArgs {
 }
 
 pub fn run(args: &PoseArgs) -> ExitCode {
-    if !args.pitch.is_finite() || !(-90.0..=90.0).contains(&args.pitch) {
-        eprintln!("relief pose: --pitch {} is outside [-90, 90]", args.pitch);
-        return ExitCode::from(2);
-    }
-    if !args.yaw.is_finite() {
-        eprintln!("relief pose: --yaw {} is not a finite number", args.yaw);
-        return ExitCode::from(2);
+    if let Err(code) = super::check_orientation("pose", args.pitch, args.yaw) {
+        return code;
     }
     let (loaded, model) = match load_scene_file(&args.scene)
         .and_then(|loaded| Model::build(&loaded).map(|m| (loaded, m)))

@@ -72,13 +72,8 @@ fn parse_color(text: &str) -> Result<Color, String> {
 }
 
 pub fn run(args: &RenderArgs) -> ExitCode {
-    if !args.pitch.is_finite() || !(-90.0..=90.0).contains(&args.pitch) {
-        eprintln!("relief render: --pitch {} is outside [-90, 90]", args.pitch);
-        return ExitCode::from(2);
-    }
-    if !args.yaw.is_finite() {
-        eprintln!("relief render: --yaw {} is not a finite number", args.yaw);
-        return ExitCode::from(2);
+    if let Err(code) = super::check_orientation("render", args.pitch, args.yaw) {
+        return code;
     }
     let frames: Vec<(Orientation, PathBuf)> = match args.orbit {
         Some(0) => {

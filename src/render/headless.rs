@@ -68,6 +68,18 @@ pub struct FrameReport {
     pub error: Option<String>,
 }
 
+/// Bevy's default plugins without a window or an event loop: rendering to
+/// images only. Add a runner (e.g. `ScheduleRunnerPlugin`) or call `update`.
+pub fn windowless_plugins() -> bevy::app::PluginGroupBuilder {
+    DefaultPlugins
+        .set(WindowPlugin {
+            primary_window: None,
+            exit_condition: ExitCondition::DontExit,
+            ..default()
+        })
+        .disable::<WinitPlugin>()
+}
+
 /// Renders `job` for `scene`; blocks until every file is written or an error.
 pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
     let report = Arc::new(Mutex::new(FrameReport::default()));
@@ -88,19 +100,10 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         }
     });
     let mut app = App::new();
-    app.add_plugins(
-        DefaultPlugins
-            .set(WindowPlugin {
-                primary_window: None,
-                exit_condition: ExitCondition::DontExit,
-                ..default()
-            })
-            .set(LogPlugin {
-                filter: LOG_FILTER.to_string(),
-                ..default()
-            })
-            .disable::<WinitPlugin>(),
-    )
+    app.add_plugins(windowless_plugins().set(LogPlugin {
+        filter: LOG_FILTER.to_string(),
+        ..default()
+    }))
     .add_plugins((
         ScheduleRunnerPlugin::run_loop(Duration::ZERO),
         ReliefPlugin,

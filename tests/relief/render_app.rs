@@ -9,12 +9,11 @@ use bevy::prelude::*;
 use bevy::render::RenderApp;
 use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
-use bevy::window::ExitCondition;
-use bevy::winit::WinitPlugin;
 use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
 use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape};
 use relief::render::ShapeRenderPlugin;
+use relief::render::headless::windowless_plugins;
 use relief::render::prepare::GpuShapes;
 use relief::scene::{ReliefScene, SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
@@ -24,13 +23,7 @@ use relief::view::ModelCamera;
 fn turtle_app() -> (App, Entity) {
     let mut app = App::new();
     app.add_plugins(
-        DefaultPlugins
-            .set(WindowPlugin {
-                primary_window: None,
-                exit_condition: ExitCondition::DontExit,
-                ..default()
-            })
-            .disable::<WinitPlugin>()
+        windowless_plugins()
             .disable::<LogPlugin>()
             .disable::<PipelinedRenderingPlugin>(),
     )
