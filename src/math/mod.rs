@@ -16,6 +16,7 @@ pub mod contour_sampling;
 pub mod correspondence;
 pub mod framing;
 pub mod index_map;
+pub mod normal_field;
 pub mod orientation;
 pub mod orientation_space;
 pub mod polygon;
