@@ -5,6 +5,7 @@
 //! defaults stated on each; the saver omits fields that hold their default.
 
 use super::color::Color;
+pub use super::effect::{Effect, HatchSpace, Pattern};
 use super::ordered_map::OrderedMap;
 use serde::{Deserialize, Serialize};
 
@@ -68,21 +69,6 @@ pub struct MaterialDef {
     /// The shading effect. Default: `Solid`.
     #[serde(default, skip_serializing_if = "Effect::is_solid")]
     pub effect: Effect,
-}
-
-/// The shading effect of a material. Version 1 has flat colour only; the
-/// shading effects of the paper join this enum as new variants.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Effect {
-    /// Flat fill with the base colour.
-    #[default]
-    Solid,
-}
-
-impl Effect {
-    fn is_solid(&self) -> bool {
-        *self == Effect::Solid
-    }
 }
 
 /// One shape of the model: a filled region (or an open stroke) drawn in some views.

@@ -3,6 +3,7 @@
 
 pub mod color;
 pub mod diagnostic;
+pub mod effect;
 pub mod file;
 pub mod format;
 pub mod loader;

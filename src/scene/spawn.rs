@@ -99,7 +99,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
                     Name::new(m.name.clone()),
                     ShadingMaterial {
                         base_color: m.base_color,
-                        effect: m.effect,
+                        effect: m.effect.clone(),
                     },
                     ChildOf(root),
                 ))

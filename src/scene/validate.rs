@@ -137,6 +137,16 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         if let Some(problem) = name_problem("material", i, &material.name, earlier) {
             report(vec![Field("materials"), Index(i), Field("name")], problem);
         }
+        for (field, problem) in material.effect.problems() {
+            report(
+                vec![Field("materials"), Index(i), Field("effect"), Field(field)],
+                format!(
+                    "material {:?}: {} effect: {problem}",
+                    material.name,
+                    material.effect.name()
+                ),
+            );
+        }
     }
 
     // Shapes.
