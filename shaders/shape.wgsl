@@ -1,9 +1,11 @@
-// Relief's shape pass: fills drawn through a stencil (stencil-then-cover),
-// strokes as triangles whose corners are offset in pixels.
+// Relief's shape pass (appended to shading_common.wgsl): fills drawn through
+// a stencil (stencil-then-cover), shaded from the normal field and the
+// material's reference sphere; strokes as triangles whose corners are
+// offset in pixels.
 //
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
 // view maps the point to clip space, clip = (p − centre) · scale, and the
-// offset by 2 / viewport size. The instance index selects the shape's style.
+// offset by 2 / viewport size. The instance index selects the shape.
 
 struct ViewTransform {
     // Model point at the centre of the viewport.
@@ -18,14 +20,13 @@ struct ViewTransform {
     _padding: f32,
 }
 
-struct ShapeStyle {
-    // Linear RGBA, straight (not premultiplied) alpha.
-    fill: vec4<f32>,
-    stroke: vec4<f32>,
-}
-
 @group(0) @binding(0) var<uniform> view: ViewTransform;
-@group(0) @binding(1) var<storage, read> styles: array<ShapeStyle>;
+// Grid normals of every shape (xyz), see ShapeRecord.field_offset.
+@group(0) @binding(1) var<storage, read> fields: array<vec4<f32>>;
+// One reference sphere per material.
+@group(0) @binding(2) var spheres: texture_2d_array<f32>;
+@group(0) @binding(3) var smooth_sampler: sampler;
+@group(0) @binding(4) var nearest_sampler: sampler;
 
 struct Vertex {
     @location(0) position: vec2<f32>,
@@ -36,6 +37,8 @@ struct Vertex {
 struct Varyings {
     @builtin(position) clip: vec4<f32>,
     @location(0) @interpolate(flat) color: vec4<f32>,
+    @location(1) model: vec2<f32>,
+    @location(2) @interpolate(flat) shape: u32,
 }
 
 fn place(v: Vertex) -> vec4<f32> {
@@ -45,12 +48,12 @@ fn place(v: Vertex) -> vec4<f32> {
 
 @vertex
 fn fill_vertex(v: Vertex) -> Varyings {
-    return Varyings(place(v), styles[v.shape].fill);
+    return Varyings(place(v), shapes[v.shape].fill, v.position, v.shape);
 }
 
 @vertex
 fn stroke_vertex(v: Vertex) -> Varyings {
-    return Varyings(place(v), styles[v.shape].stroke);
+    return Varyings(place(v), shapes[v.shape].stroke, v.position, v.shape);
 }
 
 // The sRGB transfer function, linear → encoded.
@@ -60,10 +63,68 @@ fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
     return select(high, low, c <= vec3<f32>(0.0031308));
 }
 
+fn output(c: vec4<f32>) -> vec4<f32> {
+    if view.encode_srgb > 0.5 {
+        return vec4<f32>(encode_srgb(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), c.a);
+    }
+    return c;
+}
+
 @fragment
 fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
-    if view.encode_srgb > 0.5 {
-        return vec4<f32>(encode_srgb(in.color.rgb), in.color.a);
+    return output(in.color);
+}
+
+// The shape's normal at model point p: bilinear in its grid, or eq. 1-3 here.
+fn normal_at(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
+    if (shape.flags & FLAG_PER_PIXEL) != 0u {
+        return propagate(shape, p);
     }
-    return in.color;
+    let n = shape.field_cells;
+    let extent = max(shape.bounds.zw - shape.bounds.xy, vec2<f32>(1e-20));
+    let t = clamp((p - shape.bounds.xy) / extent * f32(n), vec2<f32>(0.0), vec2<f32>(f32(n)));
+    let ij = min(vec2<u32>(floor(t)), vec2<u32>(n - 1u));
+    let f = t - vec2<f32>(ij);
+    let row = n + 1u;
+    let base = shape.field_offset + ij.y * row + ij.x;
+    let bottom = mix(fields[base].xy, fields[base + 1u].xy, f.x);
+    let top = mix(fields[base + row].xy, fields[base + row + 1u].xy, f.x);
+    return lift(mix(bottom, top, f.y));
+}
+
+// Screen-space hatching: strokes fixed in the image, shifted by the
+// orientation, over a tone read from the sphere.
+fn screen_hatch(shape: ShapeRecord, frag: vec2<f32>, tone: f32) -> vec3<f32> {
+    let coord = (frag + shape.hatch.xy) / 250.0;
+    var ink = 0.0;
+    let angles = array<f32, 6>(0.785, -0.785, 0.0, 1.571, 0.393, -0.393);
+    for (var k = 0; k < 6; k++) {
+        let on = clamp(tone * 6.5 - f32(k), 0.0, 1.0);
+        if on <= 0.0 { break; }
+        let a = angles[k];
+        let t = dot(coord, vec2<f32>(cos(a), sin(a))) * shape.hatch.z;
+        let d = abs(fract(t) - 0.5);
+        ink = max(ink, (1.0 - smoothstep(0.10, 0.16, d)) * on);
+    }
+    return mix(shape.fill.rgb, shape.ink.rgb, ink);
+}
+
+@fragment
+fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
+    let shape = shapes[in.shape];
+    if shape.layer < 0 {
+        return output(shape.fill);
+    }
+    let n = normal_at(shape, in.model);
+    let uv = vec2<f32>(n.x * 0.5 + 0.5, 0.5 - n.y * 0.5);
+    var c: vec4<f32>;
+    if (shape.flags & FLAG_NEAREST) != 0u {
+        c = textureSampleLevel(spheres, nearest_sampler, uv, shape.layer, 0.0);
+    } else {
+        c = textureSampleLevel(spheres, smooth_sampler, uv, shape.layer, 0.0);
+    }
+    if (shape.flags & FLAG_SCREEN_HATCH) != 0u {
+        return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), shape.fill.a));
+    }
+    return output(vec4<f32>(c.rgb, shape.fill.a));
 }

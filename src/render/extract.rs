@@ -1,17 +1,21 @@
 //! Copying what the shape pass draws from the main world, only when it changed.
 //!
-//! Each frame the extract systems compare every shape's style (colours,
-//! stroke width, fill rule: a few bytes) with what the render world holds,
-//! and copy its posed contour only when [`ShapePose`] changed or the shape is
-//! new; per view they copy the framing and the draw order (one entity per
-//! visible shape).
+//! Each frame the extract systems copy every shape's style (colours, stroke
+//! width, fill rule: a few bytes) and its posed contour only when
+//! [`ShapePose`] changed or the shape is new; materials, roots and the scene
+//! time only when they differ; per view the framing and the draw order (one
+//! entity per visible shape).
 
 use crate::math::DVec2;
 use crate::math::framing::Framing;
-use crate::model::{DrawOrder, Outline, ShadingMaterial, Shape, ShapeMaterial, ShapePose};
+use crate::math::orientation::Orientation;
+use crate::model::{
+    DrawOrder, ModelOrientation, Outline, ShadingMaterial, Shape, ShapeMaterial, ShapePose,
+};
 use crate::scene::color::Color as SceneColor;
-use crate::scene::format::FillRule;
-use crate::view::{FrameTag, ModelCamera, ModelFraming};
+use crate::scene::format::{Effect, FillRule, LightDef, ShadingDef};
+use crate::scene::{SceneLight, SceneShading};
+use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec4;
 use bevy::prelude::*;
@@ -47,7 +51,7 @@ impl ShapeStyle {
 }
 
 /// Linear RGBA of a scene colour (sRGB bytes).
-fn linear(c: SceneColor) -> Vec4 {
+pub fn linear(c: SceneColor) -> Vec4 {
     let l = Color::srgba_u8(c.r, c.g, c.b, c.a).to_linear();
     Vec4::new(l.red, l.green, l.blue, l.alpha)
 }
@@ -61,10 +65,16 @@ pub struct ExtractedShape {
     pub closed: bool,
     /// The posed contour (model units, y up).
     pub points: Vec<DVec2>,
+    /// Its unit outward normals.
+    pub normals: Vec<DVec2>,
+    /// The material entity.
+    pub material: Entity,
+    /// The scene root it belongs to.
+    pub root: Entity,
     /// The contour or stroke width changed since the last upload.
     pub geometry_changed: bool,
-    /// The colours changed since the last upload.
-    pub style_changed: bool,
+    /// The contour itself changed (its normal field is stale).
+    pub contour_changed: bool,
 }
 
 /// Every shape of every model, keyed by main-world entity.
@@ -97,12 +107,13 @@ pub fn extract_shapes(
             Ref<ShapePose>,
             &ShapeMaterial,
             Option<&Outline>,
+            &ChildOf,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline) in &shapes {
+    for (entity, shape, pose, material, outline, parent) in &shapes {
         let base = materials
             .get(material.0)
             .map_or(SceneColor::BLACK, |m| m.base_color);
@@ -111,15 +122,15 @@ pub fn extract_shapes(
         match extracted.shapes.get_mut(&entity) {
             Some(current) => {
                 let width_changed = current.style.stroke.map(|s| s.0) != style.stroke.map(|s| s.0);
-                if pose.is_changed() || shape.is_changed() || width_changed {
+                if pose.is_changed() || shape.is_changed() {
                     current.points.clone_from(&pose.points);
+                    current.normals.clone_from(&pose.normals);
                     current.closed = shape.closed;
-                    current.geometry_changed = true;
+                    current.contour_changed = true;
                 }
-                if current.style != style {
-                    current.style = style;
-                    current.style_changed = true;
-                }
+                current.geometry_changed |= current.contour_changed || width_changed;
+                current.material = material.0;
+                current.style = style;
             }
             None => {
                 extracted.shapes.insert(
@@ -128,8 +139,11 @@ pub fn extract_shapes(
                         style,
                         closed: shape.closed,
                         points: pose.points.clone(),
+                        normals: pose.normals.clone(),
+                        material: material.0,
+                        root: parent.parent(),
                         geometry_changed: true,
-                        style_changed: true,
+                        contour_changed: true,
                     },
                 );
             }
@@ -154,5 +168,114 @@ pub fn extract_model_views(
             framing: framing.0,
             tag: tag.map_or(0, |t| t.0),
         });
+    }
+}
+
+/// A material as the render world holds it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExtractedMaterial {
+    /// Base colour.
+    pub base: SceneColor,
+    /// The effect and its parameters.
+    pub effect: Effect,
+    /// The scene root it belongs to.
+    pub root: Entity,
+}
+
+/// Every material, keyed by main-world entity.
+#[derive(Resource, Default)]
+pub struct ExtractedMaterials {
+    /// The materials.
+    pub materials: EntityHashMap<ExtractedMaterial>,
+    /// Something changed since the spheres were last drawn.
+    pub changed: bool,
+}
+
+/// What the shading passes need of a scene root.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExtractedRoot {
+    /// The model's orientation.
+    pub orientation: Orientation,
+    /// Its light.
+    pub light: LightDef,
+    /// Its shading settings.
+    pub shading: ShadingDef,
+}
+
+/// Every scene root, keyed by main-world entity.
+#[derive(Resource, Default)]
+pub struct ExtractedRoots {
+    /// The roots.
+    pub roots: EntityHashMap<ExtractedRoot>,
+    /// Something changed since the spheres were last drawn.
+    pub changed: bool,
+}
+
+/// The scene time (seconds) and whether it changed.
+#[derive(Resource, Default)]
+pub struct ExtractedTime {
+    /// Seconds.
+    pub seconds: f64,
+    /// Changed since the spheres were last drawn.
+    pub changed: bool,
+}
+
+/// Copies materials, roots and the scene time when they differ from what
+/// the render world holds (a comparison of a few dozen bytes each).
+pub fn extract_shading_inputs(
+    mut materials: ResMut<ExtractedMaterials>,
+    mut roots: ResMut<ExtractedRoots>,
+    mut time: ResMut<ExtractedTime>,
+    material_query: Extract<Query<(Entity, &ShadingMaterial, &ChildOf)>>,
+    root_query: Extract<
+        Query<(
+            Entity,
+            &ModelOrientation,
+            Option<&SceneLight>,
+            Option<&SceneShading>,
+        )>,
+    >,
+    scene_time: Extract<Option<Res<SceneTime>>>,
+) {
+    let mut seen = 0;
+    for (entity, material, parent) in &material_query {
+        seen += 1;
+        let next = ExtractedMaterial {
+            base: material.base_color,
+            effect: material.effect.clone(),
+            root: parent.parent(),
+        };
+        if materials.materials.get(&entity) != Some(&next) {
+            materials.materials.insert(entity, next);
+            materials.changed = true;
+        }
+    }
+    if seen != materials.materials.len() {
+        materials
+            .materials
+            .retain(|e, _| material_query.contains(*e));
+        materials.changed = true;
+    }
+    let mut seen = 0;
+    for (entity, orientation, light, shading) in &root_query {
+        seen += 1;
+        let next = ExtractedRoot {
+            orientation: orientation.0,
+            light: light.map_or_else(LightDef::default, |l| l.0.clone()),
+            shading: shading.map_or_else(ShadingDef::default, |s| s.0.clone()),
+        };
+        if roots.roots.get(&entity) != Some(&next) {
+            roots.roots.insert(entity, next);
+            roots.changed = true;
+        }
+    }
+    if seen != roots.roots.len() {
+        roots.roots.retain(|e, _| root_query.contains(*e));
+        roots.changed = true;
+    }
+    let seconds = scene_time.as_ref().map_or(0.0, |t| t.0);
+    if seconds != time.seconds {
+        time.seconds = seconds;
+        time.changed = true;
     }
 }

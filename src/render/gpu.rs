@@ -1,6 +1,6 @@
-//! GPU-side data layouts of the shape pass (mirrored in `shaders/shape.wgsl`).
+//! GPU-side data layouts (mirrored in `shaders/*.wgsl`).
 
-use bevy::math::Vec2;
+use bevy::math::{Vec2, Vec4};
 use bevy::render::mesh::VertexBufferLayout;
 use bevy::render::render_resource::{ShaderType, VertexFormat, VertexStepMode};
 
@@ -20,14 +20,116 @@ pub struct GpuViewTransform {
     pub padding: f32,
 }
 
-/// A shape's colours, linear RGBA with straight alpha.
+/// Flag of [`GpuShapeRecord::flags`]: evaluate eq. 1–3 per fragment.
+pub const FLAG_PER_PIXEL: u32 = 1;
+/// Flag: read the sphere with nearest sampling (cel bands stay exact).
+pub const FLAG_NEAREST: u32 = 2;
+/// Flag: screen-space hatching over the sphere's tone.
+pub const FLAG_SCREEN_HATCH: u32 = 4;
+
+/// One shape as the shading passes see it (`ShapeRecord` in
+/// `shaders/shading_common.wgsl`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
 #[repr(C)]
-pub struct GpuShapeStyle {
-    /// Fill colour.
-    pub fill: bevy::math::Vec4,
-    /// Stroke colour.
-    pub stroke: bevy::math::Vec4,
+pub struct GpuShapeRecord {
+    /// Fill colour, linear RGBA.
+    pub fill: Vec4,
+    /// Stroke colour, linear RGBA.
+    pub stroke: Vec4,
+    /// The normal-field grid's box: min.xy, max.xy (model units).
+    pub bounds: Vec4,
+    /// Screen-space hatching: pixel offset xy, density, unused.
+    pub hatch: Vec4,
+    /// Screen-space hatching ink, linear RGBA.
+    pub ink: Vec4,
+    /// First contour sample.
+    pub contour_offset: u32,
+    /// Contour samples.
+    pub contour_count: u32,
+    /// First constraint sample.
+    pub constraint_offset: u32,
+    /// Constraint samples.
+    pub constraint_count: u32,
+    /// First grid vertex in the field buffer.
+    pub field_offset: u32,
+    /// Grid cells per side.
+    pub field_cells: u32,
+    /// Reference-sphere layer; −1: flat colour.
+    pub layer: i32,
+    /// `FLAG_*` bits.
+    pub flags: u32,
+}
+
+/// Effect kinds as the sphere shader numbers them.
+pub mod effect_kind {
+    /// Flat colour.
+    pub const SOLID: u32 = 0;
+    /// Phong.
+    pub const PHONG: u32 = 1;
+    /// Gooch.
+    pub const GOOCH: u32 = 2;
+    /// Cel.
+    pub const CEL: u32 = 3;
+    /// Environment map.
+    pub const ENVIRONMENT: u32 = 4;
+    /// Static texture.
+    pub const TEXTURE: u32 = 5;
+    /// Lava.
+    pub const LAVA: u32 = 6;
+    /// Object-space hatching.
+    pub const HATCH_OBJECT: u32 = 7;
+    /// Screen-space hatching (the sphere holds the tone).
+    pub const HATCH_SCREEN: u32 = 8;
+}
+
+/// A material for the sphere shader. Parameters by kind:
+/// Phong a = (ambient, diffuse, specular, shininess); Gooch a = (α, β),
+/// b = cool, c = warm; cel `bands`, `colors`, `thresholds`; environment
+/// a.x = reflectivity; texture a.x = scale, b = second colour, `pattern`;
+/// lava a = (speed, scale); hatching a.x = density, b = ink.
+#[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
+#[repr(C)]
+pub struct GpuMaterial {
+    /// Base colour, linear RGBA.
+    pub base: Vec4,
+    /// Parameters.
+    pub a: Vec4,
+    /// Parameters.
+    pub b: Vec4,
+    /// Parameters.
+    pub c: Vec4,
+    /// One of [`effect_kind`].
+    pub kind: u32,
+    /// Cel bands.
+    pub bands: u32,
+    /// Texture pattern: 0 checker, 1 stripes, 2 dots.
+    pub pattern: u32,
+    /// Alignment.
+    pub padding: u32,
+    /// Cel tones, darkest first.
+    pub colors: [Vec4; 16],
+    /// Cel thresholds, four per vector.
+    pub thresholds: [Vec4; 4],
+}
+
+/// One sphere to draw: its model's view axes, light, time, material.
+#[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
+#[repr(C)]
+pub struct GpuSphereJob {
+    /// Screen right in model space.
+    pub right: Vec4,
+    /// Screen up in model space.
+    pub up: Vec4,
+    /// Towards the viewer in model space.
+    pub back: Vec4,
+    /// Towards the light (unit, model space) and intensity.
+    pub light: Vec4,
+    /// Scene time, seconds.
+    pub time: f32,
+    /// Index into the material buffer.
+    pub material: u32,
+    /// Alignment.
+    pub padding: bevy::math::UVec2,
 }
 
 /// One vertex: a model-space point and an offset from it in pixels.

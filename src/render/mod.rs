@@ -16,15 +16,20 @@ pub mod adapter;
 pub mod extract;
 pub mod gpu;
 pub mod headless;
+pub mod normal_field;
 pub mod pipelines;
 pub mod prepare;
+pub mod reference_sphere;
+pub mod shading;
 pub mod shape_pass;
 
 use bevy::core_pipeline::Core2dSystems;
 use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
 use bevy::core_pipeline::schedule::Core2d;
+use bevy::core_pipeline::schedule::camera_driver;
 use bevy::prelude::*;
-use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
+use bevy::render::renderer::RenderGraph;
+use bevy::render::{ExtractSchedule, Render, RenderApp, RenderStartup, RenderSystems};
 use std::collections::HashSet;
 use std::sync::{Arc, Mutex};
 
@@ -75,13 +80,20 @@ pub struct ShapeRenderPlugin;
 
 impl Plugin for ShapeRenderPlugin {
     fn build(&self, app: &mut App) {
-        let shader = app
-            .world_mut()
-            .resource_mut::<Assets<Shader>>()
-            .add(Shader::from_wgsl(
-                include_str!("../../shaders/shape.wgsl"),
-                "relief/shaders/shape.wgsl",
-            ));
+        let mut shaders = app.world_mut().resource_mut::<Assets<Shader>>();
+        let common = include_str!("../../shaders/shading_common.wgsl");
+        let shape = shaders.add(Shader::from_wgsl(
+            [common, include_str!("../../shaders/shape.wgsl")].concat(),
+            "relief/shaders/shape.wgsl",
+        ));
+        let field = shaders.add(Shader::from_wgsl(
+            [common, include_str!("../../shaders/normal_field.wgsl")].concat(),
+            "relief/shaders/normal_field.wgsl",
+        ));
+        let sphere = shaders.add(Shader::from_wgsl(
+            include_str!("../../shaders/reference_sphere.wgsl"),
+            "relief/shaders/reference_sphere.wgsl",
+        ));
         let progress = ShapePassProgress::default();
         app.insert_resource(progress.clone());
         let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
@@ -89,19 +101,43 @@ impl Plugin for ShapeRenderPlugin {
         };
         render_app
             .insert_resource(progress)
-            .insert_resource(pipelines::ShapePipelines::new(shader))
+            .insert_resource(pipelines::ShapePipelines::new(shape))
+            .insert_resource(ShadersToQueue { field, sphere })
             .init_resource::<extract::ExtractedShapes>()
+            .init_resource::<extract::ExtractedMaterials>()
+            .init_resource::<extract::ExtractedRoots>()
+            .init_resource::<extract::ExtractedTime>()
             .init_resource::<prepare::GpuShapes>()
+            .init_resource::<shading::ShadingBuffers>()
+            .add_systems(RenderStartup, queue_shading_pipelines)
             .add_systems(
                 ExtractSchedule,
-                (extract::extract_shapes, extract::extract_model_views),
+                (
+                    extract::extract_shapes,
+                    extract::extract_model_views,
+                    extract::extract_shading_inputs,
+                ),
             )
             .add_systems(
                 Render,
                 (
-                    prepare::prepare_shapes.in_set(RenderSystems::PrepareResources),
+                    (
+                        prepare::prepare_shapes,
+                        reference_sphere::prepare_reference_spheres,
+                        shading::prepare_shading,
+                    )
+                        .chain()
+                        .in_set(RenderSystems::PrepareResources),
                     prepare::prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
                 ),
+            )
+            .add_systems(
+                RenderGraph,
+                (
+                    reference_sphere::draw_reference_spheres,
+                    normal_field::evaluate_normal_fields,
+                )
+                    .before(camera_driver),
             )
             .add_systems(
                 Core2d,
@@ -110,4 +146,28 @@ impl Plugin for ShapeRenderPlugin {
                     .in_set(Core2dSystems::MainPass),
             );
     }
+}
+
+/// Shaders whose pipelines need the render device (queued at render start-up).
+#[derive(Resource)]
+struct ShadersToQueue {
+    field: Handle<Shader>,
+    sphere: Handle<Shader>,
+}
+
+fn queue_shading_pipelines(
+    mut commands: Commands,
+    shaders: Res<ShadersToQueue>,
+    device: Res<bevy::render::renderer::RenderDevice>,
+    cache: Res<bevy::render::render_resource::PipelineCache>,
+) {
+    commands.insert_resource(normal_field::NormalFieldPipeline::new(
+        &cache,
+        shaders.field.clone(),
+    ));
+    commands.insert_resource(reference_sphere::ReferenceSpheres::new(
+        &device,
+        &cache,
+        shaders.sphere.clone(),
+    ));
 }

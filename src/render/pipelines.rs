@@ -9,17 +9,22 @@
 //! drawn where the stencil is zero and raise it, so every sample is painted
 //! once even where stroke triangles overlap; a quad over the stroke then
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
-//! fills and strokes come out antialiased.
+//! fills and strokes come out antialiased. The cover's fragments are shaded
+//! (normal field → reference sphere, `shade_fragment`).
 
-use super::gpu::{GpuShapeStyle, GpuViewTransform, vertex_layout};
+use super::gpu::{GpuViewTransform, vertex_layout};
+use super::shading::shared_layout;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
-use bevy::render::render_resource::binding_types::{storage_buffer_read_only, uniform_buffer};
+use bevy::render::render_resource::binding_types::{
+    sampler, storage_buffer_read_only, texture_2d_array, uniform_buffer,
+};
 use bevy::render::render_resource::{
     BindGroupLayoutDescriptor, BindGroupLayoutEntries, BlendState, CachedRenderPipelineId,
     ColorTargetState, ColorWrites, CompareFunction, DepthStencilState, FragmentState,
-    MultisampleState, PipelineCache, PrimitiveState, RenderPipelineDescriptor, ShaderStages,
-    StencilFaceState, StencilOperation, StencilState, TextureFormat, VertexState,
+    MultisampleState, PipelineCache, PrimitiveState, RenderPipelineDescriptor, SamplerBindingType,
+    ShaderStages, StencilFaceState, StencilOperation, StencilState, TextureFormat,
+    TextureSampleType, VertexState,
 };
 
 /// The stencil buffer's format.
@@ -49,11 +54,11 @@ pub struct ShapePipelineIds {
     pub stroke_clear: CachedRenderPipelineId,
 }
 
-/// The shader, the bind group layout and the pipelines queued so far.
+/// The shader, the bind group layouts and the pipelines queued so far.
 #[derive(Resource)]
 pub struct ShapePipelines {
-    /// View transform (binding 0) and shape styles (binding 1).
-    pub layout: BindGroupLayoutDescriptor,
+    /// Group 0: view transform, normal fields, reference spheres, two samplers.
+    pub view_layout: BindGroupLayoutDescriptor,
     shader: Handle<Shader>,
     ids: HashMap<PipelineKey, ShapePipelineIds>,
 }
@@ -61,18 +66,21 @@ pub struct ShapePipelines {
 impl ShapePipelines {
     /// Pipelines drawing with `shader`.
     pub fn new(shader: Handle<Shader>) -> Self {
-        let layout = BindGroupLayoutDescriptor::new(
-            "relief_shape_layout",
+        let view_layout = BindGroupLayoutDescriptor::new(
+            "relief_shape_view_layout",
             &BindGroupLayoutEntries::sequential(
                 ShaderStages::VERTEX_FRAGMENT,
                 (
                     uniform_buffer::<GpuViewTransform>(false),
-                    storage_buffer_read_only::<Vec<GpuShapeStyle>>(false),
+                    storage_buffer_read_only::<Vec<bevy::math::Vec4>>(false),
+                    texture_2d_array(TextureSampleType::Float { filterable: true }),
+                    sampler(SamplerBindingType::Filtering),
+                    sampler(SamplerBindingType::Filtering),
                 ),
             ),
         );
         Self {
-            layout,
+            view_layout,
             shader,
             ids: HashMap::default(),
         }
@@ -92,8 +100,8 @@ impl ShapePipelines {
         let always = CompareFunction::Always;
         let set = CompareFunction::NotEqual;
         let clear = CompareFunction::Equal;
-        let queue = |label: &'static str, vertex, front, back, paint: bool| {
-            cache.queue_render_pipeline(self.descriptor(key, label, vertex, front, back, paint))
+        let queue = |label: &'static str, vertex, front, back, fragment: Option<&'static str>| {
+            cache.queue_render_pipeline(self.descriptor(key, label, vertex, front, back, fragment))
         };
         let ids = ShapePipelineIds {
             stencil_non_zero: queue(
@@ -101,35 +109,35 @@ impl ShapePipelines {
                 "fill_vertex",
                 face(always, StencilOperation::IncrementWrap),
                 face(always, StencilOperation::DecrementWrap),
-                false,
+                None,
             ),
             stencil_even_odd: queue(
                 "relief_stencil_even_odd",
                 "fill_vertex",
                 face(always, StencilOperation::Invert),
                 face(always, StencilOperation::Invert),
-                false,
+                None,
             ),
             cover: queue(
                 "relief_cover",
                 "fill_vertex",
                 face(set, StencilOperation::Zero),
                 face(set, StencilOperation::Zero),
-                true,
+                Some("shade_fragment"),
             ),
             stroke: queue(
                 "relief_stroke",
                 "stroke_vertex",
                 face(clear, StencilOperation::IncrementClamp),
                 face(clear, StencilOperation::IncrementClamp),
-                true,
+                Some("color_fragment"),
             ),
             stroke_clear: queue(
                 "relief_stroke_clear",
                 "stroke_vertex",
                 face(set, StencilOperation::Zero),
                 face(set, StencilOperation::Zero),
-                false,
+                None,
             ),
         };
         self.ids.insert(key, ids);
@@ -137,7 +145,8 @@ impl ShapePipelines {
     }
 
     /// A pipeline drawing triangles with stencil faces `front`/`back`
-    /// (reference 0), writing colour when `paint`.
+    /// (reference 0), painting with fragment entry point `paint` (none:
+    /// stencil only).
     fn descriptor(
         &self,
         key: PipelineKey,
@@ -145,11 +154,11 @@ impl ShapePipelines {
         vertex_entry: &'static str,
         front: StencilFaceState,
         back: StencilFaceState,
-        paint: bool,
+        paint: Option<&'static str>,
     ) -> RenderPipelineDescriptor {
         RenderPipelineDescriptor {
             label: Some(label.into()),
-            layout: vec![self.layout.clone()],
+            layout: vec![self.view_layout.clone(), shared_layout()],
             vertex: VertexState {
                 shader: self.shader.clone(),
                 shader_defs: Vec::new(),
@@ -178,11 +187,11 @@ impl ShapePipelines {
             fragment: Some(FragmentState {
                 shader: self.shader.clone(),
                 shader_defs: Vec::new(),
-                entry_point: Some("color_fragment".into()),
+                entry_point: Some(paint.unwrap_or("color_fragment").into()),
                 targets: vec![Some(ColorTargetState {
                     format: key.format,
-                    blend: paint.then_some(BlendState::ALPHA_BLENDING),
-                    write_mask: if paint {
+                    blend: paint.map(|_| BlendState::ALPHA_BLENDING),
+                    write_mask: if paint.is_some() {
                         ColorWrites::ALL
                     } else {
                         ColorWrites::empty()

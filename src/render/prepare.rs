@@ -1,22 +1,23 @@
 //! GPU resources of the shape pass: per-shape vertex buffers (rebuilt only
-//! when a shape's geometry changed), the style buffer (rewritten only when a
-//! colour changed or shapes came or went), and per view the transform, the
-//! bind group, the stencil texture and the pipelines.
+//! when a shape's geometry changed), and per view the transform, the bind
+//! group, the stencil texture and the pipelines. The shading data (records,
+//! contours, normal fields) is in [`super::shading`].
 
 use super::extract::{ExtractedModelView, ExtractedShape, ExtractedShapes};
-use super::gpu::{GpuShapeStyle, GpuVertex, GpuViewTransform};
+use super::gpu::{GpuVertex, GpuViewTransform};
 use super::pipelines::{PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
+use super::reference_sphere::ReferenceSpheres;
+use super::shading::ShadingBuffers;
 use crate::math::DVec2;
 use crate::math::polygon::{bounding_box, fan_triangles};
 use crate::math::stroke::{MITER_LIMIT, stroke_triangles};
 use crate::scene::format::FillRule;
 use bevy::ecs::entity::EntityHashMap;
-use bevy::math::{Vec2, Vec4};
+use bevy::math::Vec2;
 use bevy::prelude::*;
 use bevy::render::render_resource::{
     BindGroup, BindGroupEntries, Buffer, BufferInitDescriptor, BufferUsages, Extent3d,
-    PipelineCache, StorageBuffer, TextureDescriptor, TextureDimension, TextureUsages,
-    UniformBuffer,
+    PipelineCache, TextureDescriptor, TextureDimension, TextureUsages, UniformBuffer,
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
 use bevy::render::texture::{CachedTexture, TextureCache};
@@ -46,71 +47,72 @@ pub struct GpuShape {
 pub struct GpuShapes {
     /// Keyed by main-world entity.
     pub shapes: EntityHashMap<GpuShape>,
-    /// One style per shape, indexed by [`GpuShape::slot`].
-    pub styles: StorageBuffer<Vec<GpuShapeStyle>>,
+    /// The entity in each slot.
+    pub slots: Vec<Entity>,
+    /// Slots were reassigned this frame.
+    pub slots_changed: bool,
+    /// Shapes whose vertex buffer was rebuilt this frame.
+    pub changed_geometry: Vec<Entity>,
+    /// Shapes whose contour changed this frame (their fields are stale).
+    pub changed_contours: Vec<Entity>,
     /// Vertex buffers built so far (a measure of re-uploads).
     pub geometry_uploads: u64,
-    /// Times the style buffer was rewritten.
-    pub style_uploads: u64,
 }
 
 /// Per-view resources of the shape pass.
 #[derive(Component)]
 pub struct ShapeViewResources {
-    /// View transform and styles.
+    /// Group 0: view transform, normal fields, reference spheres, samplers.
     pub bind_group: BindGroup,
+    /// Group 1: the shapes' shading data.
+    pub shared: BindGroup,
     /// The stencil, as many samples as the colour target.
     pub stencil: CachedTexture,
     /// The pipelines for this view's target.
     pub pipelines: ShapePipelineIds,
 }
 
-/// Uploads the shapes whose geometry changed and the styles if any changed.
+/// Uploads the vertex buffers of the shapes whose geometry changed and
+/// gives every shape its slot (the instance index of its draws and its
+/// index in the shading records).
 pub fn prepare_shapes(
     mut extracted: ResMut<ExtractedShapes>,
     mut gpu: ResMut<GpuShapes>,
     device: Res<RenderDevice>,
-    queue: Res<RenderQueue>,
 ) {
     let extracted = &mut *extracted;
     let gpu = &mut *gpu;
     gpu.shapes.retain(|e, _| extracted.shapes.contains_key(e));
-    let mut restyle = std::mem::take(&mut extracted.removed);
+    gpu.changed_geometry.clear();
+    gpu.changed_contours.clear();
+    let mut reslot = extracted.removed;
+    extracted.removed = false;
     for (&entity, shape) in extracted.shapes.iter_mut() {
-        restyle |= std::mem::take(&mut shape.style_changed);
+        if std::mem::take(&mut shape.contour_changed) {
+            gpu.changed_contours.push(entity);
+        }
         if !shape.geometry_changed && gpu.shapes.contains_key(&entity) {
             continue;
         }
         shape.geometry_changed = false;
         let slot = gpu.shapes.get(&entity).map(|g| g.slot);
-        restyle |= slot.is_none();
+        reslot |= slot.is_none();
         let built = build_shape(&device, shape, slot.unwrap_or(0));
         gpu.shapes.insert(entity, built);
+        gpu.changed_geometry.push(entity);
         gpu.geometry_uploads += 1;
     }
-    if !restyle {
-        return;
-    }
-    let mut entities: Vec<Entity> = gpu.shapes.keys().copied().collect();
-    entities.sort();
-    let mut styles = Vec::with_capacity(entities.len());
-    for (slot, entity) in entities.iter().enumerate() {
-        let style = &extracted.shapes[entity].style;
-        styles.push(GpuShapeStyle {
-            fill: style.fill.map_or(Vec4::ZERO, |f| f.0),
-            stroke: style.stroke.map_or(Vec4::ZERO, |s| s.1),
-        });
-        if let Some(g) = gpu.shapes.get_mut(entity) {
-            g.slot = slot as u32;
+    if reslot {
+        let mut entities: Vec<Entity> = gpu.shapes.keys().copied().collect();
+        entities.sort();
+        for (slot, entity) in entities.iter().enumerate() {
+            if let Some(g) = gpu.shapes.get_mut(entity) {
+                g.slot = slot as u32;
+            }
         }
+        gpu.slots = entities;
+        gpu.slots_changed = true;
     }
-    if styles.is_empty() {
-        // A storage binding cannot be empty.
-        styles.push(GpuShapeStyle::default());
-    }
-    gpu.styles.set(styles);
-    gpu.styles.write_buffer(&device, &queue);
-    gpu.style_uploads += 1;
 }
 
 /// The vertices of one shape: fan, cover box, stroke, stroke box.
@@ -193,14 +195,19 @@ fn box_triangles(lo: DVec2, hi: DVec2) -> [DVec2; 6] {
 pub fn prepare_shape_views(
     mut commands: Commands,
     views: Query<(Entity, &ExtractedModelView, &ViewTarget, &Msaa)>,
-    gpu: Res<GpuShapes>,
+    shading: Res<ShadingBuffers>,
+    spheres: Res<ReferenceSpheres>,
     mut pipelines: ResMut<ShapePipelines>,
     pipeline_cache: Res<PipelineCache>,
     mut texture_cache: ResMut<TextureCache>,
     device: Res<RenderDevice>,
     queue: Res<RenderQueue>,
 ) {
-    let Some(styles) = gpu.styles.binding() else {
+    let (Some(fields), Some(sphere_view), Some(shared)) = (
+        shading.fields.as_ref(),
+        spheres.array_view.as_ref(),
+        shading.bind_group.as_ref(),
+    ) else {
         return;
     };
     for (entity, view, target, msaa) in &views {
@@ -219,11 +226,17 @@ pub fn prepare_shape_views(
         let Some(transform) = transform.binding() else {
             continue;
         };
-        let layout = pipeline_cache.get_bind_group_layout(&pipelines.layout);
+        let layout = pipeline_cache.get_bind_group_layout(&pipelines.view_layout);
         let bind_group = device.create_bind_group(
-            "relief_shape_bind_group",
+            "relief_shape_view_bind_group",
             &layout,
-            &BindGroupEntries::sequential((transform, styles.clone())),
+            &BindGroupEntries::sequential((
+                transform,
+                fields.as_entire_binding(),
+                sphere_view,
+                &spheres.smooth_sampler,
+                &spheres.nearest_sampler,
+            )),
         );
         let stencil = texture_cache.get(
             &device,
@@ -248,6 +261,7 @@ pub fn prepare_shape_views(
         };
         commands.entity(entity).insert(ShapeViewResources {
             bind_group,
+            shared: shared.clone(),
             stencil,
             pipelines: pipelines.ids(&pipeline_cache, key),
         });

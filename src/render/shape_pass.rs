@@ -6,6 +6,8 @@ use super::ShapePassProgress;
 use super::extract::ExtractedModelView;
 use super::pipelines::ShapePipelineIds;
 use super::prepare::{GpuShapes, ShapeViewResources};
+use super::reference_sphere::ReferenceSpheres;
+use super::shading::ShadingBuffers;
 use crate::scene::format::FillRule;
 use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
@@ -46,6 +48,8 @@ pub fn shape_pass(
         &ShapeViewResources,
     )>,
     gpu: Res<GpuShapes>,
+    shading: Res<ShadingBuffers>,
+    spheres: Res<ReferenceSpheres>,
     pipeline_cache: Res<PipelineCache>,
     progress: Res<ShapePassProgress>,
     mut ctx: RenderContext,
@@ -74,8 +78,10 @@ pub fn shape_pass(
         pass.set_camera_viewport(viewport);
     }
     pass.set_bind_group(0, &resources.bind_group, &[]);
+    pass.set_bind_group(1, &resources.shared, &[]);
     pass.set_stencil_reference(0);
-    let mut complete = true;
+    // Complete only when every grid and sphere this frame reads is up to date.
+    let mut complete = shading.pending.is_empty() && spheres.dirty.is_empty();
     for entity in &model_view.draw_order {
         let Some(shape) = gpu.shapes.get(entity) else {
             complete = false;

@@ -96,7 +96,7 @@ pub enum Effect {
         /// sphere giving only tone and highlights. Default Object.
         #[serde(default)]
         space: HatchSpace,
-        /// Stroke spacing: lines across the sphere (object) or per 100
+        /// Stroke density: lines around the sphere (object) or across 250
         /// pixels (screen), > 0. Default 24.
         #[serde(default = "defaults::hatch_density")]
         density: f64,

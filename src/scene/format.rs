@@ -44,6 +44,10 @@ pub struct SceneDef {
     /// Animation keys. Default: none.
     #[serde(default, skip_serializing_if = "TimelineDef::is_empty")]
     pub timeline: TimelineDef,
+    /// How shapes are shaded: the normal field and the reference spheres.
+    /// Default: a grid of 8 px cells, spheres of 256².
+    #[serde(default, skip_serializing_if = "ShadingDef::is_default")]
+    pub shading: ShadingDef,
 }
 
 /// A key view: a drawing of the model seen from one orientation.
@@ -285,4 +289,56 @@ fn one() -> f64 {
 }
 fn is_one(x: &f64) -> bool {
     *x == 1.0
+}
+
+/// Scene-wide shading settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadingDef {
+    /// Where eq. 1–3 is evaluated. Default: Grid.
+    #[serde(default)]
+    pub normal_field: NormalFieldMode,
+    /// Screen pixels per grid cell on a shape's longest side, 1 to 512;
+    /// grids have 4 to 64 cells per side. Default: 8 (64 cells for 512 px,
+    /// the paper's).
+    #[serde(default = "default_cell_pixels")]
+    pub grid_cell_pixels: f64,
+    /// Side of each material's reference-sphere texture in pixels, 16 to 2048.
+    /// Default: 256.
+    #[serde(default = "default_sphere_size")]
+    pub sphere_size: u32,
+}
+
+/// Where the normal field is evaluated.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NormalFieldMode {
+    /// At the vertices of a grid over each shape, interpolated per pixel (fast).
+    #[default]
+    Grid,
+    /// At every pixel (the paper's baseline).
+    PerPixel,
+}
+
+impl Default for ShadingDef {
+    fn default() -> Self {
+        Self {
+            normal_field: NormalFieldMode::Grid,
+            grid_cell_pixels: default_cell_pixels(),
+            sphere_size: default_sphere_size(),
+        }
+    }
+}
+
+impl ShadingDef {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+fn default_cell_pixels() -> f64 {
+    crate::math::normal_field::DEFAULT_CELL_PIXELS
+}
+
+fn default_sphere_size() -> u32 {
+    256
 }

@@ -5,7 +5,7 @@
 //! children are despawned and the views, materials and shapes spawned again,
 //! so a reload never leaks entities.
 
-use super::format::{LightDef, TimelineDef};
+use super::format::{LightDef, ShadingDef, TimelineDef};
 use super::loader::{SceneAsset, SceneAssetLoader};
 use crate::math::orientation::Orientation;
 use crate::model::{
@@ -22,6 +22,10 @@ pub struct ReliefScene(pub Handle<SceneAsset>);
 /// The scene's light (on the root).
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct SceneLight(pub LightDef);
+
+/// The scene's shading settings (on the root).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct SceneShading(pub ShadingDef);
 
 /// The scene's animation keys (on the root).
 #[derive(Component, Clone, Debug, PartialEq)]
@@ -78,6 +82,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
     commands.entity(root).insert((
         Name::new(name),
         SceneLight(def.light.clone()),
+        SceneShading(def.shading.clone()),
         SceneTimeline(def.timeline.clone()),
     ));
     for (index, view) in def.views.iter().enumerate() {

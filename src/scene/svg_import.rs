@@ -423,6 +423,7 @@ pub fn import_svg_views(
         shapes,
         light: LightDef::default(),
         timeline: TimelineDef::default(),
+        shading: Default::default(),
     };
     Ok(Imported { scene, warnings })
 }

@@ -131,6 +131,24 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         }
     }
 
+    // Shading.
+    let cell = scene.shading.grid_cell_pixels;
+    if !cell.is_finite() || !(1.0..=512.0).contains(&cell) {
+        report(
+            vec![Field("shading"), Field("grid_cell_pixels")],
+            format!("grid_cell_pixels {cell} is outside [1, 512]"),
+        );
+    }
+    if !(16..=2048).contains(&scene.shading.sphere_size) {
+        report(
+            vec![Field("shading"), Field("sphere_size")],
+            format!(
+                "sphere_size {} is outside [16, 2048]",
+                scene.shading.sphere_size
+            ),
+        );
+    }
+
     // Materials.
     for (i, material) in scene.materials.iter().enumerate() {
         let earlier = scene.materials[..i].iter().map(|m| m.name.as_str());

@@ -9,12 +9,17 @@ pub use camera::{FrameTag, ModelCamera, ModelFraming, frame_model_cameras};
 
 use bevy::prelude::*;
 
+/// The scene time in seconds that time-dependent effects (lava) read; set by
+/// the timeline or the command line, never taken from the wall clock.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
+pub struct SceneTime(pub f64);
+
 /// Keeps every [`ModelCamera`]'s framing up to date.
 pub struct ViewPlugin;
 
 impl Plugin for ViewPlugin {
     fn build(&self, app: &mut App) {
-        app.add_systems(
+        app.init_resource::<SceneTime>().add_systems(
             PostUpdate,
             frame_model_cameras.after(bevy::camera::CameraUpdateSystems),
         );

@@ -15,11 +15,15 @@ use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape};
 use relief::render::ShapeRenderPlugin;
 use relief::render::headless::windowless_plugins;
 use relief::render::prepare::GpuShapes;
+use relief::render::reference_sphere::ReferenceSpheres;
+use relief::render::shading::ShadingBuffers;
+use relief::scene::SceneLight;
+use relief::scene::format::Effect;
 use relief::scene::{ReliefScene, SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
 
-/// A windowless app drawing the turtle into a 64×48 image, the render world
-/// updated in step with the main world.
+/// A windowless app drawing the turtle, every material Phong, into a 64×48
+/// image, the render world updated in step with the main world.
 fn turtle_app() -> (App, Entity) {
     let mut app = App::new();
     app.add_plugins(
@@ -33,7 +37,15 @@ fn turtle_app() -> (App, Entity) {
     }
     app.finish();
     app.cleanup();
-    let scene = load_scene_file(&bundled_scene("turtle")).unwrap();
+    let mut scene = load_scene_file(&bundled_scene("turtle")).unwrap();
+    for material in &mut scene.def.materials {
+        material.effect = Effect::Phong {
+            ambient: 0.15,
+            diffuse: 0.85,
+            specular: 0.5,
+            shininess: 32.0,
+        };
+    }
     let world = app.world_mut();
     let handle = world
         .resource_mut::<Assets<SceneAsset>>()
@@ -46,9 +58,13 @@ fn turtle_app() -> (App, Entity) {
     (app, root)
 }
 
-fn uploads(app: &App) -> (usize, u64, u64) {
-    let gpu = app.sub_app(RenderApp).world().resource::<GpuShapes>();
-    (gpu.shapes.len(), gpu.geometry_uploads, gpu.style_uploads)
+/// (shapes on the GPU, vertex buffers built, grids evaluated, spheres drawn).
+fn uploads(app: &App) -> (usize, u64, u64, u64) {
+    let world = app.sub_app(RenderApp).world();
+    let gpu = world.resource::<GpuShapes>();
+    let fields = world.resource::<ShadingBuffers>().field_evaluations;
+    let spheres = world.resource::<ReferenceSpheres>().renders;
+    (gpu.shapes.len(), gpu.geometry_uploads, fields, spheres)
 }
 
 fn frames(app: &mut App, n: usize) {
@@ -62,36 +78,51 @@ fn shapes_go_to_the_gpu_only_when_they_change() {
     let (mut app, root) = turtle_app();
     for _ in 0..500 {
         app.update();
-        if uploads(&app).0 == 15 {
+        if uploads(&app).0 == 15 && uploads(&app).3 == 5 {
             break;
         }
     }
-    let (shapes, geometry, styles) = uploads(&app);
+    frames(&mut app, 3);
+    let (shapes, geometry, fields, spheres) = uploads(&app);
     assert_eq!(shapes, 15);
     assert_eq!(geometry, 15, "each shape uploaded once");
+    assert_eq!(fields, 15, "each shape's grid evaluated once");
+    assert_eq!(spheres, 5, "one sphere per material");
 
-    // Nothing changes: nothing is uploaded.
+    // Nothing changes: nothing is uploaded, evaluated or drawn again.
     frames(&mut app, 5);
-    assert_eq!(uploads(&app), (15, 15, styles));
+    assert_eq!(uploads(&app), (15, 15, 15, 5));
 
-    // A new colour rewrites the style buffer, not the geometry.
+    // A new colour redraws that material's sphere only.
     let mut materials = app.world_mut().query::<&mut ShadingMaterial>();
     let mut first = materials.iter_mut(app.world_mut()).next().unwrap();
     first.base_color.r = first.base_color.r.wrapping_add(40);
     frames(&mut app, 2);
-    assert_eq!(uploads(&app), (15, 15, styles + 1));
+    assert_eq!(uploads(&app), (15, 15, 15, 6));
 
-    // A wider outline rebuilds that shape's stroke only.
+    // A new light redraws every sphere but evaluates no grid.
+    app.world_mut()
+        .get_mut::<SceneLight>(root)
+        .unwrap()
+        .0
+        .direction = (1.0, 0.2, 0.5);
+    frames(&mut app, 2);
+    assert_eq!(uploads(&app), (15, 15, 15, 11));
+
+    // A wider outline rebuilds that shape's stroke, not its field.
     let mut outlines = app.world_mut().query::<&mut Outline>();
     outlines.iter_mut(app.world_mut()).next().unwrap().width += 2.0;
     frames(&mut app, 2);
-    assert_eq!(uploads(&app).1, 16);
+    assert_eq!(uploads(&app), (15, 16, 15, 11));
 
-    // Turning the model moves every contour: each shape once more.
+    // Turning the model moves every contour and turns every sphere.
     app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
         Orientation::from_degrees(20.0, 30.0);
     frames(&mut app, 2);
-    assert_eq!(uploads(&app).1, 16 + 15);
+    let (_, geometry, fields, spheres) = uploads(&app);
+    assert_eq!(geometry, 16 + 15);
+    assert!(fields >= 15 + 15, "{fields} grid evaluations");
+    assert_eq!(spheres, 11 + 5);
 
     // A despawned shape leaves the GPU.
     let mut shapes = app.world_mut().query_filtered::<Entity, With<Shape>>();

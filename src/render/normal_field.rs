@@ -1,0 +1,94 @@
+//! The normal-field pass: a compute shader evaluating eq. 1–3 at the grid
+//! vertices of the shapes listed in [`ShadingBuffers::pending`], before the
+//! cameras draw.
+
+use super::shading::{ShadingBuffers, shared_layout};
+use bevy::prelude::*;
+use bevy::render::render_resource::binding_types::{storage_buffer, storage_buffer_read_only};
+use bevy::render::render_resource::{
+    BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries, BufferInitDescriptor,
+    BufferUsages, CachedComputePipelineId, ComputePassDescriptor, ComputePipelineDescriptor,
+    PipelineCache, ShaderStages,
+};
+use bevy::render::renderer::{RenderContext, RenderDevice};
+
+/// Grid vertices per workgroup (the shader's `@workgroup_size`).
+const WORKGROUP: u32 = 64;
+
+/// The compute pipeline.
+#[derive(Resource)]
+pub struct NormalFieldPipeline {
+    layout: BindGroupLayoutDescriptor,
+    pipeline: CachedComputePipelineId,
+}
+
+impl NormalFieldPipeline {
+    /// Queues the pipeline with `shader`.
+    pub fn new(cache: &PipelineCache, shader: Handle<Shader>) -> Self {
+        let layout = BindGroupLayoutDescriptor::new(
+            "relief_normal_field_layout",
+            &BindGroupLayoutEntries::sequential(
+                ShaderStages::COMPUTE,
+                (
+                    storage_buffer::<Vec<bevy::math::Vec4>>(false),
+                    storage_buffer_read_only::<Vec<u32>>(false),
+                ),
+            ),
+        );
+        let pipeline = cache.queue_compute_pipeline(ComputePipelineDescriptor {
+            label: Some("relief_normal_field".into()),
+            layout: vec![layout.clone(), shared_layout()],
+            shader,
+            entry_point: Some("evaluate_grid".into()),
+            ..default()
+        });
+        Self { layout, pipeline }
+    }
+}
+
+/// Evaluates the pending grids, one workgroup row per shape.
+pub fn evaluate_normal_fields(
+    mut buffers: ResMut<ShadingBuffers>,
+    pipeline: Res<NormalFieldPipeline>,
+    pipeline_cache: Res<PipelineCache>,
+    device: Res<RenderDevice>,
+    mut ctx: RenderContext,
+) {
+    if buffers.pending.is_empty() {
+        return;
+    }
+    let (Some(compute), Some(fields), Some(shared)) = (
+        pipeline_cache.get_compute_pipeline(pipeline.pipeline),
+        buffers.fields.as_ref(),
+        buffers.bind_group.as_ref(),
+    ) else {
+        return;
+    };
+    let jobs = device.create_buffer_with_data(&BufferInitDescriptor {
+        label: Some("relief_normal_field_jobs"),
+        contents: bytemuck::cast_slice(&buffers.pending),
+        usage: BufferUsages::STORAGE,
+    });
+    let layout = pipeline_cache.get_bind_group_layout(&pipeline.layout);
+    let bind_group = device.create_bind_group(
+        "relief_normal_field",
+        &layout,
+        &BindGroupEntries::sequential((fields.as_entire_binding(), jobs.as_entire_binding())),
+    );
+    let most = crate::math::normal_field::MAX_GRID_CELLS + 1;
+    {
+        let mut pass = ctx
+            .command_encoder()
+            .begin_compute_pass(&ComputePassDescriptor::default());
+        pass.set_pipeline(compute);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.set_bind_group(1, shared, &[]);
+        pass.dispatch_workgroups(
+            (most * most).div_ceil(WORKGROUP),
+            buffers.pending.len() as u32,
+            1,
+        );
+    }
+    buffers.field_evaluations += buffers.pending.len() as u64;
+    buffers.pending.clear();
+}

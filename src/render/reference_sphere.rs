@@ -1,0 +1,393 @@
+//! Reference spheres (paper §4.4): every material's effect rendered on a unit
+//! sphere turned to its model's orientation and lit by its light, one layer
+//! of a texture array per material. A layer is drawn again only when its
+//! material, its model's orientation or light, or (for lava) the scene time
+//! changed.
+
+use super::extract::{
+    ExtractedMaterial, ExtractedMaterials, ExtractedRoots, ExtractedTime, linear,
+};
+use super::gpu::{GpuMaterial, GpuSphereJob, effect_kind};
+use crate::math::DVec3;
+use crate::scene::format::{Effect, HatchSpace, Pattern};
+use bevy::ecs::entity::EntityHashMap;
+use bevy::math::{UVec2, Vec4};
+use bevy::prelude::*;
+use bevy::render::render_resource::binding_types::storage_buffer_read_only;
+use bevy::render::render_resource::{
+    BindGroup, BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries,
+    CachedRenderPipelineId, ColorTargetState, ColorWrites, Extent3d, FilterMode, FragmentState,
+    LoadOp, Operations, PipelineCache, RenderPassColorAttachment, RenderPassDescriptor,
+    RenderPipelineDescriptor, Sampler, SamplerDescriptor, ShaderStages, StorageBuffer, StoreOp,
+    Texture, TextureDescriptor, TextureDimension, TextureFormat, TextureUsages, TextureView,
+    TextureViewDescriptor, TextureViewDimension, VertexState,
+};
+use bevy::render::renderer::{RenderContext, RenderDevice, RenderQueue};
+
+/// The sphere textures' format: linear, filterable, renderable.
+pub const SPHERE_FORMAT: TextureFormat = TextureFormat::Rgba16Float;
+
+/// The spheres of every material, and what it takes to draw them.
+#[derive(Resource)]
+pub struct ReferenceSpheres {
+    texture: Option<Texture>,
+    /// All layers, for sampling.
+    pub array_view: Option<TextureView>,
+    layer_views: Vec<TextureView>,
+    size: u32,
+    /// Bilinear sampling (smooth effects).
+    pub smooth_sampler: Sampler,
+    /// Nearest sampling (cel bands stay exact).
+    pub nearest_sampler: Sampler,
+    /// Layer of each material entity.
+    pub layer_of: EntityHashMap<u32>,
+    materials: StorageBuffer<Vec<GpuMaterial>>,
+    jobs: StorageBuffer<Vec<GpuSphereJob>>,
+    drawn_jobs: Vec<GpuSphereJob>,
+    drawn_materials: Vec<GpuMaterial>,
+    /// Layers to draw this frame.
+    pub dirty: Vec<u32>,
+    bind_group: Option<BindGroup>,
+    layout: BindGroupLayoutDescriptor,
+    pipeline: CachedRenderPipelineId,
+    /// Layers drawn so far (a measure of re-renders).
+    pub renders: u64,
+}
+
+impl ReferenceSpheres {
+    /// Samplers and the pipeline, queued with `shader`.
+    pub fn new(device: &RenderDevice, cache: &PipelineCache, shader: Handle<Shader>) -> Self {
+        let sampler = |filter| {
+            device.create_sampler(&SamplerDescriptor {
+                label: Some("relief_sphere_sampler"),
+                mag_filter: filter,
+                min_filter: filter,
+                ..default()
+            })
+        };
+        let layout = BindGroupLayoutDescriptor::new(
+            "relief_sphere_layout",
+            &BindGroupLayoutEntries::sequential(
+                ShaderStages::VERTEX_FRAGMENT,
+                (
+                    storage_buffer_read_only::<Vec<GpuSphereJob>>(false),
+                    storage_buffer_read_only::<Vec<GpuMaterial>>(false),
+                ),
+            ),
+        );
+        let pipeline = cache.queue_render_pipeline(RenderPipelineDescriptor {
+            label: Some("relief_reference_sphere".into()),
+            layout: vec![layout.clone()],
+            vertex: VertexState {
+                shader: shader.clone(),
+                shader_defs: Vec::new(),
+                entry_point: Some("sphere_vertex".into()),
+                buffers: Vec::new(),
+            },
+            fragment: Some(FragmentState {
+                shader,
+                shader_defs: Vec::new(),
+                entry_point: Some("sphere_fragment".into()),
+                targets: vec![Some(ColorTargetState {
+                    format: SPHERE_FORMAT,
+                    blend: None,
+                    write_mask: ColorWrites::ALL,
+                })],
+            }),
+            ..default()
+        });
+        Self {
+            texture: None,
+            array_view: None,
+            layer_views: Vec::new(),
+            size: 0,
+            smooth_sampler: sampler(FilterMode::Linear),
+            nearest_sampler: sampler(FilterMode::Nearest),
+            layer_of: EntityHashMap::default(),
+            materials: StorageBuffer::default(),
+            jobs: StorageBuffer::default(),
+            drawn_jobs: Vec::new(),
+            drawn_materials: Vec::new(),
+            dirty: Vec::new(),
+            bind_group: None,
+            layout,
+            pipeline,
+            renders: 0,
+        }
+    }
+}
+
+/// The sphere shader's record of a material.
+pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
+    let base = linear(m.base);
+    let rgb = |c| linear(c);
+    let mut g = GpuMaterial { base, ..default() };
+    match &m.effect {
+        Effect::Solid => g.kind = effect_kind::SOLID,
+        Effect::Phong {
+            ambient,
+            diffuse,
+            specular,
+            shininess,
+        } => {
+            g.kind = effect_kind::PHONG;
+            g.a = Vec4::new(
+                *ambient as f32,
+                *diffuse as f32,
+                *specular as f32,
+                *shininess as f32,
+            );
+        }
+        Effect::Gooch {
+            warm,
+            cool,
+            alpha,
+            beta,
+        } => {
+            g.kind = effect_kind::GOOCH;
+            g.a = Vec4::new(*alpha as f32, *beta as f32, 0.0, 0.0);
+            g.b = rgb(*cool);
+            g.c = rgb(*warm);
+        }
+        Effect::Cel {
+            bands,
+            thresholds,
+            colors,
+        } => {
+            g.kind = effect_kind::CEL;
+            let n = (*bands).clamp(2, 16);
+            g.bands = n;
+            for k in 0..n as usize {
+                g.colors[k] = match colors.get(k) {
+                    Some(c) => rgb(*c),
+                    None => {
+                        let level = 0.35 + 0.65 * k as f32 / (n - 1) as f32;
+                        Vec4::new(base.x * level, base.y * level, base.z * level, base.w)
+                    }
+                };
+            }
+            for k in 0..(n - 1) as usize {
+                let t = thresholds
+                    .get(k)
+                    .map_or((k + 1) as f32 / n as f32, |t| *t as f32);
+                g.thresholds[k / 4][k % 4] = t;
+            }
+        }
+        Effect::Environment { reflectivity } => {
+            g.kind = effect_kind::ENVIRONMENT;
+            g.a.x = *reflectivity as f32;
+        }
+        Effect::Texture {
+            pattern,
+            scale,
+            color,
+        } => {
+            g.kind = effect_kind::TEXTURE;
+            g.a.x = *scale as f32;
+            g.b = rgb(*color);
+            g.pattern = match pattern {
+                Pattern::Checker => 0,
+                Pattern::Stripes => 1,
+                Pattern::Dots => 2,
+            };
+        }
+        Effect::Lava { speed, scale } => {
+            g.kind = effect_kind::LAVA;
+            g.a = Vec4::new(*speed as f32, *scale as f32, 0.0, 0.0);
+        }
+        Effect::Hatching {
+            space,
+            density,
+            ink,
+        } => {
+            g.kind = match space {
+                HatchSpace::Object => effect_kind::HATCH_OBJECT,
+                HatchSpace::Screen => effect_kind::HATCH_SCREEN,
+            };
+            g.a.x = *density as f32;
+            g.b = rgb(*ink);
+        }
+    }
+    g
+}
+
+fn vec4(v: DVec3, w: f32) -> Vec4 {
+    Vec4::new(v.x as f32, v.y as f32, v.z as f32, w)
+}
+
+/// Lays out the layers, rebuilds the texture when their number or size
+/// changed, and lists the layers whose sphere changed.
+pub fn prepare_reference_spheres(
+    mut spheres: ResMut<ReferenceSpheres>,
+    mut materials: ResMut<ExtractedMaterials>,
+    mut roots: ResMut<ExtractedRoots>,
+    mut time: ResMut<ExtractedTime>,
+    device: Res<RenderDevice>,
+    queue: Res<RenderQueue>,
+    pipeline_cache: Res<PipelineCache>,
+) {
+    let spheres = &mut *spheres;
+    let anything = materials.changed || roots.changed || time.changed || spheres.texture.is_none();
+    if !anything {
+        return;
+    }
+    materials.changed = false;
+    roots.changed = false;
+    time.changed = false;
+    let mut entities: Vec<Entity> = materials.materials.keys().copied().collect();
+    entities.sort();
+    spheres.layer_of = entities
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (*e, i as u32))
+        .collect();
+    let size = roots
+        .roots
+        .values()
+        .map(|r| r.shading.sphere_size)
+        .max()
+        .unwrap_or(256)
+        .clamp(16, 2048);
+    let layers = (entities.len() as u32).max(1);
+    let mut all_dirty = false;
+    if spheres.texture.is_none()
+        || spheres.size != size
+        || spheres.layer_views.len() as u32 != layers
+    {
+        let texture = device.create_texture(&TextureDescriptor {
+            label: Some("relief_reference_spheres"),
+            size: Extent3d {
+                width: size,
+                height: size,
+                depth_or_array_layers: layers,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: TextureDimension::D2,
+            format: SPHERE_FORMAT,
+            usage: TextureUsages::RENDER_ATTACHMENT | TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        });
+        spheres.layer_views = (0..layers)
+            .map(|layer| {
+                texture.create_view(&TextureViewDescriptor {
+                    label: Some("relief_reference_sphere_layer"),
+                    dimension: Some(TextureViewDimension::D2),
+                    base_array_layer: layer,
+                    array_layer_count: Some(1),
+                    ..default()
+                })
+            })
+            .collect();
+        spheres.array_view = Some(texture.create_view(&TextureViewDescriptor {
+            label: Some("relief_reference_spheres"),
+            dimension: Some(TextureViewDimension::D2Array),
+            ..default()
+        }));
+        spheres.texture = Some(texture);
+        spheres.size = size;
+        all_dirty = true;
+    }
+    let gpu_materials: Vec<GpuMaterial> = entities
+        .iter()
+        .map(|e| gpu_material(&materials.materials[e]))
+        .collect();
+    let jobs: Vec<GpuSphereJob> = entities
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let m = &materials.materials[e];
+            let root = roots.roots.get(&m.root);
+            let orientation = root.map_or(crate::math::orientation::Orientation::FRONT, |r| {
+                r.orientation
+            });
+            let basis = orientation.normalized().basis();
+            let (direction, intensity) = root.map_or(((-0.4, 0.6, 1.0), 1.0), |r| {
+                (r.light.direction, r.light.intensity)
+            });
+            let light = DVec3::new(direction.0, direction.1, direction.2).normalize_or(DVec3::Z);
+            let animated = matches!(m.effect, Effect::Lava { .. });
+            GpuSphereJob {
+                right: vec4(basis.right, 0.0),
+                up: vec4(basis.up, 0.0),
+                back: vec4(basis.back, 0.0),
+                light: vec4(light, intensity as f32),
+                time: if animated { time.seconds as f32 } else { 0.0 },
+                material: i as u32,
+                padding: UVec2::ZERO,
+            }
+        })
+        .collect();
+    for layer in 0..entities.len() {
+        let changed = all_dirty
+            || spheres.drawn_jobs.get(layer) != Some(&jobs[layer])
+            || spheres.drawn_materials.get(layer) != Some(&gpu_materials[layer]);
+        if changed && !spheres.dirty.contains(&(layer as u32)) {
+            spheres.dirty.push(layer as u32);
+        }
+    }
+    if gpu_materials.is_empty() {
+        return;
+    }
+    spheres.materials.set(gpu_materials.clone());
+    spheres.materials.write_buffer(&device, &queue);
+    spheres.jobs.set(jobs.clone());
+    spheres.jobs.write_buffer(&device, &queue);
+    spheres.drawn_jobs = jobs;
+    spheres.drawn_materials = gpu_materials;
+    let (Some(jobs), Some(materials)) = (spheres.jobs.binding(), spheres.materials.binding())
+    else {
+        return;
+    };
+    let layout = pipeline_cache.get_bind_group_layout(&spheres.layout);
+    spheres.bind_group = Some(device.create_bind_group(
+        "relief_sphere_bind_group",
+        &layout,
+        &BindGroupEntries::sequential((jobs, materials)),
+    ));
+}
+
+/// Draws the dirty layers (before the cameras, in the render graph).
+pub fn draw_reference_spheres(
+    mut spheres: ResMut<ReferenceSpheres>,
+    pipeline_cache: Res<PipelineCache>,
+    mut ctx: RenderContext,
+) {
+    if spheres.dirty.is_empty() {
+        return;
+    }
+    let (Some(pipeline), Some(bind_group)) = (
+        pipeline_cache.get_render_pipeline(spheres.pipeline),
+        spheres.bind_group.as_ref(),
+    ) else {
+        return;
+    };
+    let encoder = ctx.command_encoder();
+    for &layer in &spheres.dirty {
+        let Some(view) = spheres.layer_views.get(layer as usize) else {
+            continue;
+        };
+        let mut pass = encoder.begin_render_pass(&RenderPassDescriptor {
+            label: Some("relief_reference_sphere"),
+            color_attachments: &[Some(RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: Operations {
+                    load: LoadOp::Clear(Default::default()),
+                    store: StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.draw(0..3, layer..layer + 1);
+    }
+    let drawn = spheres.dirty.len() as u64;
+    spheres.renders += drawn;
+    spheres.dirty.clear();
+}
