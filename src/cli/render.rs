@@ -7,6 +7,7 @@ use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
 use crate::render::headless::{FrameJob, render_frames};
 use crate::scene::color::Color;
+use crate::scene::format::NormalFieldMode;
 use crate::scene::load_scene_file;
 use bevy::math::UVec2;
 use clap::Args;
@@ -41,6 +42,42 @@ pub struct RenderArgs {
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
     #[arg(long, default_value_t = 4, value_parser = parse_msaa)]
     msaa: u32,
+    /// Where the normal field is evaluated (default: the scene's, normally grid).
+    #[arg(long, value_name = "grid|per-pixel", value_parser = parse_normal_field)]
+    normal_field: Option<NormalFieldMode>,
+    /// Direction towards the light in model space, X,Y,Z (default: the scene's).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_light, allow_hyphen_values = true)]
+    light: Option<(f64, f64, f64)>,
+    /// Scene time in seconds for animated effects (lava).
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        value_name = "SECONDS",
+        allow_negative_numbers = true
+    )]
+    time: f64,
+}
+
+fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> {
+    match text {
+        "grid" => Ok(NormalFieldMode::Grid),
+        "per-pixel" => Ok(NormalFieldMode::PerPixel),
+        _ => Err(format!("`{text}` is not grid or per-pixel")),
+    }
+}
+
+fn parse_light(text: &str) -> Result<(f64, f64, f64), String> {
+    let parts: Vec<f64> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("`{text}` is not three numbers X,Y,Z"))?;
+    match parts[..] {
+        [x, y, z] if [x, y, z].iter().all(|v| v.is_finite()) && (x, y, z) != (0.0, 0.0, 0.0) => {
+            Ok((x, y, z))
+        }
+        _ => Err(format!("`{text}` is not a non-zero direction X,Y,Z")),
+    }
 }
 
 pub(super) fn parse_msaa(text: &str) -> Result<u32, String> {
@@ -117,10 +154,20 @@ pub fn run(args: &RenderArgs) -> ExitCode {
             )]
         }
     };
-    let loaded = match load_scene_file(&args.scene) {
+    if !args.time.is_finite() {
+        eprintln!("relief render: --time {} is not a finite number", args.time);
+        return ExitCode::from(2);
+    }
+    let mut loaded = match load_scene_file(&args.scene) {
         Ok(loaded) => loaded,
         Err(errors) => return super::report_scene_errors(&errors),
     };
+    if let Some(mode) = args.normal_field {
+        loaded.def.shading.normal_field = mode;
+    }
+    if let Some(direction) = args.light {
+        loaded.def.light.direction = direction;
+    }
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);
     }
@@ -136,6 +183,7 @@ pub fn run(args: &RenderArgs) -> ExitCode {
             background: args.background,
             frames,
             msaa: args.msaa,
+            time: args.time,
         },
     );
     if let Some(error) = report.error {

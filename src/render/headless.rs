@@ -17,7 +17,7 @@ use crate::model::{ModelBounds, ModelOrientation, ModelSystems};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, ReliefScene, SceneAsset};
-use crate::view::{FrameTag, ModelCamera, ModelFraming};
+use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::camera::RenderTarget;
 use bevy::core_pipeline::tonemapping::DebandDither;
@@ -53,6 +53,8 @@ pub struct FrameJob {
     pub frames: Vec<(Orientation, PathBuf)>,
     /// MSAA samples per pixel (see [`super::MSAA_SAMPLES`]).
     pub msaa: u32,
+    /// Scene time in seconds (animated effects).
+    pub time: f64,
 }
 
 /// How it went.
@@ -109,6 +111,7 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         ReliefPlugin,
         ShapeRenderPlugin,
     ))
+    .insert_resource(SceneTime(job.time))
     .insert_resource(Driver {
         pending: (0..job.frames.len()).collect(),
         job,

@@ -51,7 +51,7 @@ pub struct ShadingBuffers {
     /// Grid normals of every shape (vec4 per vertex).
     pub fields: Option<Buffer>,
     /// (first vertex, cells) per slot.
-    layout: Vec<(u32, u32)>,
+    pub layout: Vec<(u32, u32)>,
     /// Slots whose field has been evaluated for their current contour and grid.
     evaluated: Vec<bool>,
     /// Slots to evaluate (the normal-field pass empties it).
@@ -59,7 +59,8 @@ pub struct ShadingBuffers {
     /// Group 1.
     pub bind_group: Option<BindGroup>,
     shared_layout: BindGroupLayoutDescriptor,
-    drawn_records: Vec<GpuShapeRecord>,
+    /// The records as last uploaded, by slot.
+    pub drawn_records: Vec<GpuShapeRecord>,
     /// Grid evaluations so far, one per shape (a measure of recomputation).
     pub field_evaluations: u64,
 }
@@ -212,7 +213,8 @@ pub fn prepare_shading(
         buffers.fields = Some(device.create_buffer(&BufferDescriptor {
             label: Some("relief_normal_fields"),
             size,
-            usage: BufferUsages::STORAGE,
+            // COPY_SRC: tests read the grids back.
+            usage: BufferUsages::STORAGE | BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         }));
         buffers.evaluated = vec![false; layout.len()];

@@ -1,0 +1,275 @@
+//! Shading effects on a circle through `relief render` (small images, on
+//! the machine's Vulkan adapter).
+
+use super::cli::relief;
+use super::crate_root;
+use image::RgbImage;
+use relief::math::DVec2;
+use relief::math::framing::Framing;
+use relief::math::orientation::Orientation;
+use relief::model::Model;
+use relief::scene::format::{Effect, HatchSpace};
+use relief::scene::{load_scene_file, save_scene_file};
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+const SIZE: u32 = 96;
+
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("relief-shading-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The test circle (radius 1, front view) with its material's effect set.
+fn circle_with(dir: &Path, effect: Effect) -> PathBuf {
+    circle_in(dir, effect, None)
+}
+
+/// … and its base colour, if given.
+fn circle_in(dir: &Path, effect: Effect, base: Option<&str>) -> PathBuf {
+    let mut loaded =
+        load_scene_file(&crate_root().join("tests/render_scenes/circle.scene.ron")).unwrap();
+    loaded.def.materials[0].effect = effect;
+    if let Some(base) = base {
+        loaded.def.materials[0].base_color = base.parse().unwrap();
+    }
+    let path = dir.join("circle.scene.ron");
+    save_scene_file(&path, &loaded.def).unwrap();
+    path
+}
+
+fn render(scene: &Path, name: &str, args: &[&str]) -> RgbImage {
+    let out = scene.with_file_name(format!("{name}.png"));
+    let size = format!("{SIZE}x{SIZE}");
+    let mut all = vec![
+        "render",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--size",
+        &size,
+    ];
+    all.extend_from_slice(args);
+    let output = relief(&all);
+    assert!(
+        output.status.success(),
+        "{all:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    image::open(&out).unwrap().to_rgb8()
+}
+
+/// Pixels at least `margin` pixels inside the circle, with their position
+/// relative to the centre in radii (x right, y up).
+fn inside(scene: &Path, image: &RgbImage, margin: f64) -> Vec<(DVec2, [u8; 3])> {
+    let model = Model::build(&load_scene_file(scene).unwrap()).unwrap();
+    let size = DVec2::splat(f64::from(SIZE));
+    let f = Framing::fit(model.space.bounding_sphere(), Orientation::FRONT, size);
+    let (c, r) = (f.to_pixel(DVec2::ZERO), f.pixels_per_unit);
+    image
+        .enumerate_pixels()
+        .filter_map(|(x, y, p)| {
+            let d = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5) - c;
+            (d.length() < r - margin).then(|| (DVec2::new(d.x, -d.y) / r, p.0))
+        })
+        .collect()
+}
+
+fn luminance(p: [u8; 3]) -> f64 {
+    0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])
+}
+
+fn phong() -> Effect {
+    Effect::Phong {
+        ambient: 0.15,
+        diffuse: 0.85,
+        specular: 0.5,
+        shininess: 32.0,
+    }
+}
+
+#[test]
+fn phong_is_brightest_towards_the_light_and_follows_it() {
+    let dir = scratch("phong");
+    let scene = circle_with(&dir, phong());
+    for (light, expected) in [
+        ("-1,1,1", DVec2::new(-1.0, 1.0)),
+        ("1,-1,1", DVec2::new(1.0, -1.0)),
+    ] {
+        let image = render(&scene, &format!("light{light}"), &["--light", light]);
+        let pixels = inside(&scene, &image, 2.0);
+        let (at, _) = pixels
+            .iter()
+            .max_by(|a, b| luminance(a.1).total_cmp(&luminance(b.1)))
+            .unwrap();
+        // The highlight of a light along (x, y, 1)/√3 sits at n_xy = half-vector's xy.
+        assert!(at.dot(expected) > 0.3, "light {light}: brightest at {at}");
+    }
+}
+
+#[test]
+fn cel_shows_exactly_its_bands() {
+    let dir = scratch("cel");
+    let scene = circle_with(
+        &dir,
+        Effect::Cel {
+            bands: 4,
+            thresholds: Vec::new(),
+            colors: Vec::new(),
+        },
+    );
+    let image = render(&scene, "cel", &["--light", "-1,1,1"]);
+    let colors: HashSet<[u8; 3]> = inside(&scene, &image, 2.0).iter().map(|p| p.1).collect();
+    assert_eq!(colors.len(), 4, "{colors:?}");
+}
+
+#[test]
+fn gooch_is_warm_towards_the_light_and_cool_away() {
+    let dir = scratch("gooch");
+    let scene = circle_with(
+        &dir,
+        Effect::Gooch {
+            warm: "#ffd040".parse().unwrap(),
+            cool: "#3050c0".parse().unwrap(),
+            alpha: 0.25,
+            beta: 0.5,
+        },
+    );
+    let image = render(&scene, "gooch", &["--light", "-1,1,0.3"]);
+    let pixels = inside(&scene, &image, 2.0);
+    let warmth = |p: [u8; 3]| f64::from(p[0]) - f64::from(p[2]);
+    let lit: Vec<f64> = pixels
+        .iter()
+        .filter(|(at, _)| at.x < -0.6 && at.y > 0.3)
+        .map(|p| warmth(p.1))
+        .collect();
+    let away: Vec<f64> = pixels
+        .iter()
+        .filter(|(at, _)| at.x > 0.6 && at.y < -0.3)
+        .map(|p| warmth(p.1))
+        .collect();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    assert!(
+        mean(&lit) > 60.0,
+        "towards the light: red − blue = {}",
+        mean(&lit)
+    );
+    assert!(mean(&away) < -20.0, "away: red − blue = {}", mean(&away));
+}
+
+#[test]
+fn hatching_is_denser_where_it_is_darker() {
+    for space in [HatchSpace::Object, HatchSpace::Screen] {
+        let dir = scratch(&format!("hatch-{space:?}"));
+        let scene = circle_in(
+            &dir,
+            Effect::Hatching {
+                space,
+                density: 24.0,
+                ink: "#202020".parse().unwrap(),
+            },
+            Some("#f0f0f0"),
+        );
+        let image = render(&scene, "hatch", &["--light", "-1,1,1"]);
+        let pixels = inside(&scene, &image, 2.0);
+        let ink_share = |keep: &dyn Fn(DVec2) -> bool| {
+            let region: Vec<_> = pixels.iter().filter(|(at, _)| keep(*at)).collect();
+            region.iter().filter(|(_, p)| luminance(*p) < 100.0).count() as f64
+                / region.len() as f64
+        };
+        let lit = ink_share(&|at| at.dot(DVec2::new(-1.0, 1.0).normalize()) > 0.5);
+        let dark = ink_share(&|at| at.dot(DVec2::new(1.0, -1.0).normalize()) > 0.5);
+        assert!(
+            dark > lit + 0.15,
+            "{space:?}: ink {dark} in the dark, {lit} in the light"
+        );
+    }
+}
+
+fn mean_difference(a: &RgbImage, b: &RgbImage) -> f64 {
+    let sum: u64 = a
+        .pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| {
+            p.0.iter()
+                .zip(q.0)
+                .map(|(x, y)| u64::from(x.abs_diff(y)))
+                .sum::<u64>()
+        })
+        .sum();
+    sum as f64 / (3.0 * f64::from(a.width() * a.height()))
+}
+
+#[test]
+fn the_environment_map_turns_with_the_yaw() {
+    let dir = scratch("env");
+    let scene = circle_with(&dir, Effect::Environment { reflectivity: 0.9 });
+    let front = render(&scene, "yaw0", &[]);
+    let turned = render(&scene, "yaw60", &["--yaw", "60"]);
+    assert!(
+        mean_difference(&front, &turned) > 3.0,
+        "{}",
+        mean_difference(&front, &turned)
+    );
+}
+
+#[test]
+fn lava_moves_with_time_and_repeats_for_the_same_time() {
+    let dir = scratch("lava");
+    let scene = circle_with(
+        &dir,
+        Effect::Lava {
+            speed: 0.3,
+            scale: 4.0,
+        },
+    );
+    let a = render(&scene, "t5a", &["--time", "5"]);
+    let b = render(&scene, "t5b", &["--time", "5"]);
+    let c = render(&scene, "t9", &["--time", "9"]);
+    assert!(a == b, "the same time gave different pictures");
+    assert!(mean_difference(&a, &c) > 3.0, "{}", mean_difference(&a, &c));
+}
+
+#[test]
+fn grid_and_per_pixel_fields_shade_alike() {
+    let dir = scratch("grid");
+    let scene = circle_with(&dir, phong());
+    let grid = render(&scene, "grid", &["--normal-field", "grid"]);
+    let exact = render(&scene, "exact", &["--normal-field", "per-pixel"]);
+    // The grid (12 cells across this 92-pixel circle) is coarsest against the
+    // field's steep rise near the contour: stated tolerances, in levels of
+    // 255, are a worst 6 beyond 6 px inside, 24 from 2 px, and 0.5 mean.
+    let differences = |margin: f64| -> Vec<u8> {
+        let (a, b) = (
+            inside(&scene, &grid, margin),
+            inside(&scene, &exact, margin),
+        );
+        a.iter()
+            .zip(&b)
+            .map(|(p, q)| {
+                p.1.iter()
+                    .zip(q.1)
+                    .map(|(x, y)| x.abs_diff(y))
+                    .max()
+                    .unwrap()
+            })
+            .collect()
+    };
+    let near = differences(2.0);
+    let deep = differences(6.0);
+    let worst = |d: &[u8]| *d.iter().max().unwrap();
+    let mean = near.iter().map(|&d| f64::from(d)).sum::<f64>() / near.len() as f64;
+    assert!(
+        worst(&deep) <= 6,
+        "largest difference 6 px inside: {}",
+        worst(&deep)
+    );
+    assert!(
+        worst(&near) <= 24,
+        "largest difference 2 px inside: {}",
+        worst(&near)
+    );
+    assert!(mean < 0.5, "mean difference {mean}");
+}
