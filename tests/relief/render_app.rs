@@ -131,3 +131,79 @@ fn shapes_go_to_the_gpu_only_when_they_change() {
     frames(&mut app, 2);
     assert_eq!(uploads(&app).0, 14);
 }
+
+/// Copies `buffer` (COPY_SRC) back from the GPU as f32s.
+fn read_back(app: &App, buffer: &bevy::render::render_resource::Buffer) -> Vec<f32> {
+    use bevy::render::render_resource::{
+        BufferDescriptor, BufferUsages, CommandEncoderDescriptor, MapMode, PollType,
+    };
+    use bevy::render::renderer::{RenderDevice, RenderQueue};
+    let world = app.sub_app(RenderApp).world();
+    let device = world.resource::<RenderDevice>();
+    let queue = world.resource::<RenderQueue>();
+    let staging = device.create_buffer(&BufferDescriptor {
+        label: Some("test_read_back"),
+        size: buffer.size(),
+        usage: BufferUsages::MAP_READ | BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&CommandEncoderDescriptor::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, buffer.size());
+    queue.submit([encoder.finish()]);
+    let slice = staging.slice(..);
+    slice.map_async(MapMode::Read, |result| result.unwrap());
+    device.poll(PollType::wait_indefinitely()).unwrap();
+    let bytes = slice.get_mapped_range();
+    bytemuck::cast_slice(&bytes).to_vec()
+}
+
+#[test]
+fn the_gpu_normal_field_matches_the_cpu_reference() {
+    use relief::math::DVec2;
+    use relief::math::normal_field::NormalGrid;
+    use relief::render::extract::ExtractedShapes;
+    let (mut app, _) = turtle_app();
+    for _ in 0..500 {
+        app.update();
+        if uploads(&app).2 >= 15 {
+            break;
+        }
+    }
+    frames(&mut app, 2);
+    let world = app.sub_app(RenderApp).world();
+    let buffers = world.resource::<ShadingBuffers>();
+    let slots = world.resource::<GpuShapes>().slots.clone();
+    let shapes = world.resource::<ExtractedShapes>();
+    let fields = read_back(&app, buffers.fields.as_ref().unwrap());
+    let mut compared = 0;
+    for (slot, entity) in slots.iter().enumerate() {
+        let record = buffers.drawn_records[slot];
+        let shape = &shapes.shapes[entity];
+        let (min, max) = (
+            DVec2::new(f64::from(record.bounds.x), f64::from(record.bounds.y)),
+            DVec2::new(f64::from(record.bounds.z), f64::from(record.bounds.w)),
+        );
+        let cpu = NormalGrid::evaluate(
+            &shape.points,
+            &shape.normals,
+            &[],
+            min,
+            max,
+            record.field_cells,
+        );
+        for (k, expected) in cpu.normals.iter().enumerate() {
+            let at = (record.field_offset as usize + k) * 4;
+            let gpu = [fields[at], fields[at + 1], fields[at + 2]];
+            let error = (0..3)
+                .map(|i| (f64::from(gpu[i]) - expected[i]).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                error < 1e-3,
+                "shape {slot}, vertex {k}: GPU {gpu:?}, CPU {expected}"
+            );
+            compared += 1;
+        }
+    }
+    // At 64×48 every grid has the minimum 4 × 4 cells: 25 vertices.
+    assert!(compared >= 15 * 25, "{compared} vertices compared");
+}
