@@ -35,8 +35,8 @@ struct ShapeRecord {
 @group(1) @binding(1) var<storage, read> contours: array<vec4<f32>>;
 // Constraint samples: point.xy, unit normal.xy …
 @group(1) @binding(2) var<storage, read> constraint_points: array<vec4<f32>>;
-// … and kind (0 ridge, 1 valley, 2 bump, 3 dent), strength, the first
-// sample and the sample count of its curve.
+// … and reach², strength, the first sample of its curve, and 4 × the
+// curve's sample count + its kind (0 ridge, 1 valley, 2 bump, 3 dent).
 @group(1) @binding(3) var<storage, read> constraint_info: array<vec4<f32>>;
 
 const FLAG_PER_PIXEL: u32 = 1u;
@@ -57,6 +57,23 @@ fn constraint_winding(p: vec2<f32>, start: u32, count: u32) -> i32 {
         }
     }
     return w;
+}
+
+// Side of the open curve constraints[start .. start+count] that p is on:
+// the sign of ν·(p − q) at the sample q nearest to p.
+fn curve_side(p: vec2<f32>, start: u32, count: u32) -> f32 {
+    var best = 3.4e38;
+    var side = 1.0;
+    for (var k = 0u; k < count; k++) {
+        let s = constraint_points[start + k];
+        let d = p - s.xy;
+        let d2 = dot(d, d);
+        if d2 < best {
+            best = d2;
+            side = select(1.0, -1.0, dot(s.zw, d) < 0.0);
+        }
+    }
+    return side;
 }
 
 // (x, y, sqrt(1 - x² - y²)), xy clamped to the unit disc.
@@ -80,31 +97,36 @@ fn propagate(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
         sum += s.zw / d2;
         weight += 1.0 / d2;
     }
-    var inside_closed = false;
-    var closed_start = 0xffffffffu;
+    // Per curve (its samples are consecutive): the sign its normals take at p.
+    var sign = 0.0;
+    var curve = 0xffffffffu;
     for (var k = 0u; k < shape.constraint_count; k++) {
         let s = constraint_points[shape.constraint_offset + k];
         let info = constraint_info[shape.constraint_offset + k];
-        let kind = u32(info.x);
+        let packed = u32(info.w);
+        let kind = packed % 4u;
         let strength = info.y;
-        if kind >= 2u {
-            let start = u32(info.z);
-            if start != closed_start {
-                closed_start = start;
-                inside_closed = constraint_winding(p, start, u32(info.w)) != 0;
+        let start = u32(info.z);
+        if start != curve {
+            curve = start;
+            let count = packed / 4u;
+            if kind == 0u {
+                sign = curve_side(p, start, count);
+            } else if kind == 1u {
+                sign = -curve_side(p, start, count);
+            } else if constraint_winding(p, start, count) == 0 {
+                sign = 0.0;
+            } else {
+                sign = select(1.0, -1.0, kind == 3u);
             }
-            if !inside_closed { continue; }
         }
+        if sign == 0.0 { continue; }
         let d = p - s.xy;
         let d2 = max(dot(d, d), 1e-20);
-        var side = 1.0;
-        if dot(s.zw, d) < 0.0 { side = -1.0; }
-        var mu = s.zw;
-        if kind == 0u { mu = s.zw * side; }
-        else if kind == 1u { mu = -s.zw * side; }
-        else if kind == 3u { mu = -s.zw; }
-        sum += mu * (strength / d2);
-        weight += strength / d2;
+        let w = strength * info.x / (d2 * (d2 + info.x));
+        let mu = s.zw * sign;
+        sum += mu * w;
+        weight += w;
     }
     if weight <= 0.0 { return vec3<f32>(0.0, 0.0, 1.0); }
     return lift(sum / weight);

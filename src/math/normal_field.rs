@@ -13,10 +13,13 @@
 //! integrals, ∫dθ/(A − B cos θ) = 2π/√(A² − B²)).
 //!
 //! Shading constraints (paper Fig. 9) add samples qⱼ of a curve drawn inside
-//! the shape, with unit normals νⱼ and weights `strength / |p − qⱼ|²`, whose
-//! normal depends on the side of the curve p is on (sⱼ = sign νⱼ·(p − qⱼ)):
-//! a ridge pushes the field away from the curve (sⱼ νⱼ), a valley towards it
-//! (−sⱼ νⱼ); a bump (closed curve, νⱼ outward) tilts the field inside it
+//! the shape, with unit normals νⱼ and weights
+//! `strength · ρ² / (d² (d² + ρ²))`, d = |p − qⱼ|: like the contour's 1/d²
+//! within the curve's reach ρ, falling as ρ²/d⁴ beyond it, so that a curve
+//! shapes its neighbourhood and not the whole shape. Their normal depends on
+//! the side of the curve p is on (s = sign ν·(p − q) at the curve's sample
+//! q nearest to p): a ridge pushes the field away from the curve (s νⱼ), a
+//! valley towards it (−s νⱼ); a bump (closed curve, νⱼ outward) tilts the field inside it
 //! outwards like a small dome (νⱼ, only for p inside the curve), a dent
 //! inwards (−νⱼ); outside a closed curve the field is the contour's alone.
 //! Near the curve these samples dominate; far away their 1/d² weight is small
@@ -49,10 +52,50 @@ pub struct FieldConstraint {
     pub effect: ConstraintEffect,
     /// Weight of its samples relative to the contour's (1: the same).
     pub strength: f64,
+    /// Distance (model units) within which it weighs like the contour.
+    pub reach: f64,
     /// Samples along the curve.
     pub points: Vec<DVec2>,
     /// Unit normals at the samples (outward for closed curves).
     pub normals: Vec<DVec2>,
+}
+
+/// Places a constraint drawn in a key view onto the shape as posed now.
+///
+/// The curve is drawn against the shape's drawing in that view, whose
+/// bounding box is `drawn`; it keeps its place relative to the box, mapped
+/// onto the posed contour's box `posed` (`x' = lo' + (x − lo)·s`, `s` the
+/// ratio of the box sizes), mirrored left–right when the model is seen from
+/// behind that view (`mirror`). Normals map with the inverse transpose,
+/// `ν' ∝ ν / s`.
+pub fn place_constraint(
+    points: &[DVec2],
+    normals: &[DVec2],
+    drawn: (DVec2, DVec2),
+    posed: (DVec2, DVec2),
+    mirror: bool,
+) -> (Vec<DVec2>, Vec<DVec2>) {
+    let size = (drawn.1 - drawn.0).max(DVec2::splat(1e-12));
+    let scale = (posed.1 - posed.0) / size;
+    let flip = if mirror { -1.0 } else { 1.0 };
+    let placed = points
+        .iter()
+        .map(|p| {
+            let mut t = (*p - drawn.0) / size;
+            if mirror {
+                t.x = 1.0 - t.x;
+            }
+            posed.0 + t * (posed.1 - posed.0)
+        })
+        .collect();
+    let turned = normals
+        .iter()
+        .map(|n| {
+            let m = DVec2::new(flip * n.x / scale.x.max(1e-12), n.y / scale.y.max(1e-12));
+            m.normalize_or(*n)
+        })
+        .collect();
+    (placed, turned)
 }
 
 /// Below this squared distance a point is on a sample: the sample's normal.
@@ -76,28 +119,40 @@ pub fn normal_at(
         weight += 1.0 / d2;
     }
     for c in constraints {
-        let closed_sign = match c.effect {
-            ConstraintEffect::Ridge | ConstraintEffect::Valley => 0.0,
+        let sign = match c.effect {
+            ConstraintEffect::Ridge => curve_side(c, p),
+            ConstraintEffect::Valley => -curve_side(c, p),
             _ if winding_number(&c.points, p) == 0 => continue,
             ConstraintEffect::Bump => 1.0,
             ConstraintEffect::Dent => -1.0,
         };
         for (&q, &nu) in c.points.iter().zip(&c.normals) {
             let d2 = p.distance_squared(q).max(ON_SAMPLE);
-            let side = if nu.dot(p - q) >= 0.0 { 1.0 } else { -1.0 };
-            let mu = match c.effect {
-                ConstraintEffect::Ridge => nu * side,
-                ConstraintEffect::Valley => -nu * side,
-                ConstraintEffect::Bump | ConstraintEffect::Dent => nu * closed_sign,
-            };
-            sum += mu * (c.strength / d2);
-            weight += c.strength / d2;
+            let r2 = c.reach * c.reach;
+            let w = c.strength * r2 / (d2 * (d2 + r2));
+            let mu = nu * sign;
+            sum += mu * w;
+            weight += w;
         }
     }
     if weight <= 0.0 {
         return DVec3::Z;
     }
     lift(sum / weight)
+}
+
+/// Which side of an open constraint curve `p` is on: the sign of
+/// ν·(p − q) at the curve's sample q nearest to p (+1 on the side its
+/// normals point to).
+fn curve_side(c: &FieldConstraint, p: DVec2) -> f64 {
+    let nearest = c.points.iter().zip(&c.normals).min_by(|a, b| {
+        p.distance_squared(*a.0)
+            .total_cmp(&p.distance_squared(*b.0))
+    });
+    match nearest {
+        Some((q, nu)) if nu.dot(p - *q) < 0.0 => -1.0,
+        _ => 1.0,
+    }
 }
 
 /// (x, y, √(1 − x² − y²)), the xy clamped to the unit disc.
@@ -122,6 +177,21 @@ pub fn grid_cells(longest_side_pixels: f64, cell_pixels: f64) -> u32 {
         (cells as u32).clamp(MIN_GRID_CELLS, MAX_GRID_CELLS)
     }
 }
+
+/// Grid cells per side for a shape with shading constraints: four times
+/// finer, up to [`MAX_CONSTRAINED_GRID_CELLS`], since ridges and the rims of
+/// bumps are creases that a coarse bilinear grid turns into steps.
+pub fn constrained_grid_cells(longest_side_pixels: f64, cell_pixels: f64) -> u32 {
+    let cells = (longest_side_pixels / (0.25 * cell_pixels).max(1e-6)).ceil();
+    if cells.is_nan() {
+        MIN_GRID_CELLS
+    } else {
+        (cells as u32).clamp(MIN_GRID_CELLS, MAX_CONSTRAINED_GRID_CELLS)
+    }
+}
+
+/// Most grid cells per side of a shape with constraints.
+pub const MAX_CONSTRAINED_GRID_CELLS: u32 = 256;
 
 /// Fewest grid cells per side.
 pub const MIN_GRID_CELLS: u32 = 4;
@@ -236,6 +306,8 @@ mod tests {
         assert_eq!(grid_cells(10.0, DEFAULT_CELL_PIXELS), 4);
         assert_eq!(grid_cells(200.0, DEFAULT_CELL_PIXELS), 25);
         assert_eq!(grid_cells(f64::NAN, DEFAULT_CELL_PIXELS), 4);
+        assert_eq!(constrained_grid_cells(200.0, DEFAULT_CELL_PIXELS), 100);
+        assert_eq!(constrained_grid_cells(4096.0, DEFAULT_CELL_PIXELS), 256);
     }
 
     #[test]
@@ -260,6 +332,7 @@ mod tests {
         FieldConstraint {
             effect,
             strength: 1.0,
+            reach: 0.3,
             normals: vec![DVec2::Y; points.len()],
             points,
         }
@@ -276,10 +349,26 @@ mod tests {
         assert!(normal_at(&p, &n, &ridge, below).y < normal_at(&p, &n, &[], below).y - 0.5);
         let valley = [line_constraint(ConstraintEffect::Valley)];
         assert!(normal_at(&p, &n, &valley, above).y < plain_above.y - 0.5);
-        // Near the far side of the shape the field hardly moves.
-        let far = DVec2::new(0.0, -1.8);
+        // Far from the curve the field hardly moves.
+        let far = DVec2::new(0.0, -1.5);
         let change = (normal_at(&p, &n, &ridge, far) - normal_at(&p, &n, &[], far)).length();
-        assert!(change < 0.02, "far change {change}");
+        assert!(change < 0.01, "far change {change}");
+    }
+
+    #[test]
+    fn constraints_follow_the_box_of_the_shape() {
+        let drawn = (DVec2::new(0.0, 0.0), DVec2::new(2.0, 1.0));
+        let posed = (DVec2::new(10.0, 10.0), DVec2::new(11.0, 12.0));
+        let points = [DVec2::new(0.5, 0.5), DVec2::new(2.0, 0.0)];
+        let normals = [DVec2::X, DVec2::new(1.0, 1.0).normalize()];
+        let (p, n) = place_constraint(&points, &normals, drawn, posed, false);
+        assert_eq!(p, [DVec2::new(10.25, 11.0), DVec2::new(11.0, 10.0)]);
+        assert_eq!(n[0], DVec2::X);
+        // Scaled by (0.5, 2): the normal of the line x + y = c becomes that of 2x + y/2 = c.
+        assert!((n[1] - DVec2::new(4.0, 1.0).normalize()).length() < 1e-12);
+        let (p, n) = place_constraint(&points, &normals, drawn, posed, true);
+        assert_eq!(p[0], DVec2::new(10.75, 11.0));
+        assert_eq!(n[0], -DVec2::X);
     }
 
     #[test]
@@ -289,6 +378,7 @@ mod tests {
         let bump = |effect| FieldConstraint {
             effect,
             strength: 1.0,
+            reach: 0.3,
             points: bp.iter().map(|q| *q + DVec2::new(0.5, 0.0)).collect(),
             normals: bn.clone(),
         };

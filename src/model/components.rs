@@ -9,6 +9,7 @@
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use crate::math::contour_sampling::SampledContour;
+use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::{BoundingSphere, OrientationSpace};
 use crate::scene::color::Color;
@@ -136,3 +137,8 @@ pub struct DrawOrder(pub Vec<Entity>);
 /// root): the framing of every camera that shows it.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 pub struct ModelBounds(pub BoundingSphere);
+
+/// A shape's shading constraints placed on its current pose (computed):
+/// what the normal field adds to the contour's samples.
+#[derive(Component, Clone, Debug, Default, PartialEq)]
+pub struct PlacedConstraints(pub Vec<FieldConstraint>);

@@ -22,6 +22,7 @@ impl Plugin for ModelPlugin {
                 ModelSystems::Sample,
                 ModelSystems::BuildSpace,
                 ModelSystems::Pose,
+                ModelSystems::PlaceConstraints,
             )
                 .chain(),
         )
@@ -32,6 +33,7 @@ impl Plugin for ModelPlugin {
                 systems::sample_changed_shapes.in_set(ModelSystems::Sample),
                 systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
                 systems::pose_shapes.in_set(ModelSystems::Pose),
+                systems::place_shading_constraints.in_set(ModelSystems::PlaceConstraints),
             ),
         );
     }

@@ -2,9 +2,13 @@
 
 use super::build::{sample_shape, shape_views};
 use super::components::*;
+use crate::math::contour_sampling::sample_contour;
+use crate::math::normal_field::{ConstraintEffect, FieldConstraint, place_constraint};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
+use crate::math::polygon::bounding_box;
 use crate::math::pose::{polyline_normals, pose_model};
+use crate::scene::format::ConstraintKind;
 use bevy::prelude::*;
 
 /// Marks the root entity of one model; its children are the model's views,
@@ -22,6 +26,8 @@ pub enum ModelSystems {
     BuildSpace,
     /// Poses every shape when the orientation or the space changed.
     Pose,
+    /// Places shading constraints on the new poses.
+    PlaceConstraints,
 }
 
 /// Samples the shapes whose [`ShapeContour`]s or [`Shape`] settings were added or changed.
@@ -175,5 +181,72 @@ pub fn pose_shapes(
             });
         }
         draw_order.0 = pose.draw_order.iter().map(|&s| model.shapes[s]).collect();
+    }
+}
+
+/// Samples along each shading-constraint curve.
+pub const CONSTRAINT_SAMPLES: usize = 64;
+
+/// A constraint's reach, as a share of its shape's box diagonal.
+pub const CONSTRAINT_REACH: f64 = 0.12;
+
+/// Places every posed shape's shading constraints on its pose (see
+/// [`place_constraint`]): when the pose or a constraint changed.
+pub fn place_shading_constraints(
+    mut commands: Commands,
+    shapes: Query<(Entity, Ref<ShapePose>, &SampledContours, &Children)>,
+    constraints: Query<Ref<ShadingConstraint>>,
+    views: Query<&KeyView>,
+    orientations: Query<&ModelOrientation>,
+    parents: Query<&ChildOf>,
+) {
+    for (entity, pose, sampled, children) in &shapes {
+        let mine: Vec<Ref<ShadingConstraint>> = children
+            .iter()
+            .filter_map(|c| constraints.get(c).ok())
+            .collect();
+        if !pose.is_changed() && !mine.iter().any(|c| c.is_changed()) {
+            continue;
+        }
+        let orientation = parents
+            .get(entity)
+            .ok()
+            .and_then(|p| orientations.get(p.parent()).ok())
+            .map_or(Orientation::FRONT, |o| o.0);
+        let Some(posed_box) = bounding_box(&pose.points) else {
+            continue;
+        };
+        let mut placed = Vec::new();
+        for c in &mine {
+            let Some(Some(drawing)) = sampled.0.get(c.view) else {
+                continue;
+            };
+            let Some(drawn_box) = bounding_box(&drawing.points) else {
+                continue;
+            };
+            let Ok(curve) = sample_contour(&c.path, CONSTRAINT_SAMPLES) else {
+                continue;
+            };
+            let view = views
+                .iter()
+                .find(|v| v.index == c.view)
+                .map_or(Orientation::FRONT, |v| v.orientation);
+            let behind = orientation.basis().back.dot(view.basis().back) < 0.0;
+            let (points, normals) =
+                place_constraint(&curve.points, &curve.normals, drawn_box, posed_box, behind);
+            placed.push(FieldConstraint {
+                effect: match c.kind {
+                    ConstraintKind::Ridge => ConstraintEffect::Ridge,
+                    ConstraintKind::Valley => ConstraintEffect::Valley,
+                    ConstraintKind::Bump => ConstraintEffect::Bump,
+                    ConstraintKind::Dent => ConstraintEffect::Dent,
+                },
+                strength: c.strength,
+                reach: CONSTRAINT_REACH * (posed_box.1 - posed_box.0).length(),
+                points,
+                normals,
+            });
+        }
+        commands.entity(entity).insert(PlacedConstraints(placed));
     }
 }

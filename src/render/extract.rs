@@ -8,9 +8,11 @@
 
 use crate::math::DVec2;
 use crate::math::framing::Framing;
+use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
 use crate::model::{
-    DrawOrder, ModelOrientation, Outline, ShadingMaterial, Shape, ShapeMaterial, ShapePose,
+    DrawOrder, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial, Shape, ShapeMaterial,
+    ShapePose,
 };
 use crate::scene::color::Color as SceneColor;
 use crate::scene::format::{Effect, FillRule, LightDef, ShadingDef};
@@ -67,6 +69,8 @@ pub struct ExtractedShape {
     pub points: Vec<DVec2>,
     /// Its unit outward normals.
     pub normals: Vec<DVec2>,
+    /// Its shading constraints, placed on the pose.
+    pub constraints: Vec<FieldConstraint>,
     /// The material entity.
     pub material: Entity,
     /// The scene root it belongs to.
@@ -108,12 +112,13 @@ pub fn extract_shapes(
             &ShapeMaterial,
             Option<&Outline>,
             &ChildOf,
+            Option<Ref<PlacedConstraints>>,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline, parent) in &shapes {
+    for (entity, shape, pose, material, outline, parent, placed) in &shapes {
         let base = materials
             .get(material.0)
             .map_or(SceneColor::BLACK, |m| m.base_color);
@@ -128,6 +133,10 @@ pub fn extract_shapes(
                     current.closed = shape.closed;
                     current.contour_changed = true;
                 }
+                if let Some(placed) = placed.as_ref().filter(|p| p.is_changed()) {
+                    current.constraints.clone_from(&placed.0);
+                    current.contour_changed = true;
+                }
                 current.geometry_changed |= current.contour_changed || width_changed;
                 current.material = material.0;
                 current.style = style;
@@ -140,6 +149,7 @@ pub fn extract_shapes(
                         closed: shape.closed,
                         points: pose.points.clone(),
                         normals: pose.normals.clone(),
+                        constraints: placed.map_or(Vec::new(), |p| p.0.clone()),
                         material: material.0,
                         root: parent.parent(),
                         geometry_changed: true,

@@ -75,7 +75,13 @@ pub fn evaluate_normal_fields(
         &layout,
         &BindGroupEntries::sequential((fields.as_entire_binding(), jobs.as_entire_binding())),
     );
-    let most = crate::math::normal_field::MAX_GRID_CELLS + 1;
+    let most = buffers
+        .pending
+        .iter()
+        .filter_map(|&slot| buffers.layout.get(slot as usize))
+        .map(|&(_, cells)| cells + 1)
+        .max()
+        .unwrap_or(1);
     {
         let mut pass = ctx
             .command_encoder()

@@ -2,7 +2,8 @@
 //! with its normals, and the normal-field grids.
 //!
 //! A shape's grid covers its bounding box; its cells follow the box's size
-//! on screen ([`grid_cells`]). The grid is evaluated again only when the
+//! on screen ([`grid_cells`], four times finer for a shape with shading
+//! constraints, [`constrained_grid_cells`]). The grid is evaluated again only when the
 //! contour moved or the cell count changed — never for a new light or
 //! material parameter, which only redraw the reference spheres.
 
@@ -13,7 +14,7 @@ use super::gpu::{FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord
 use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
 use crate::math::DVec2;
-use crate::math::normal_field::grid_cells;
+use crate::math::normal_field::{ConstraintEffect, constrained_grid_cells, grid_cells};
 use crate::math::polygon::bounding_box;
 use crate::scene::format::{Effect, HatchSpace, NormalFieldMode};
 use bevy::math::Vec4;
@@ -109,6 +110,7 @@ pub fn prepare_shading(
     let mut layout = Vec::with_capacity(slots.len());
     let mut needs_field = Vec::with_capacity(slots.len());
     let mut contour_count = 0u32;
+    let mut constraint_offset = 0u32;
     let mut field_count = 0u32;
     for entity in &slots {
         let Some(shape) = shapes.shapes.get(entity) else {
@@ -123,7 +125,11 @@ pub fn prepare_shading(
         let margin = DVec2::splat(0.5 / ppu);
         let (lo, hi) = (lo - margin, hi + margin);
         let longest = (hi - lo).max_element() * ppu;
-        let cells = grid_cells(longest, shading.grid_cell_pixels);
+        let cells = if shape.constraints.is_empty() {
+            grid_cells(longest, shading.grid_cell_pixels)
+        } else {
+            constrained_grid_cells(longest, shading.grid_cell_pixels)
+        };
         layout.push((field_count, cells));
         field_count += (cells + 1) * (cells + 1);
         let shaded = !effect.is_solid() && shape.closed && shape.style.fill.is_some();
@@ -169,14 +175,19 @@ pub fn prepare_shading(
             ink,
             contour_offset: contour_count,
             contour_count: shape.points.len() as u32,
-            constraint_offset: 0,
-            constraint_count: 0,
+            constraint_offset,
+            constraint_count: shape
+                .constraints
+                .iter()
+                .map(|c| c.points.len() as u32)
+                .sum(),
             field_offset: layout.last().map_or(0, |l| l.0),
             field_cells: cells,
             layer,
             flags,
         });
         contour_count += shape.points.len() as u32;
+        constraint_offset += records.last().map_or(0, |r| r.constraint_count);
     }
     let geometry_changed = !gpu.changed_contours.is_empty() || gpu.slots_changed;
     let mut rebind = false;
@@ -200,10 +211,42 @@ pub fn prepare_shading(
         buffers.contours.write_buffer(&device, &queue);
         rebind = true;
     }
-    if buffers.constraint_points.get().is_empty() {
-        buffers.constraint_points.set(vec![Vec4::ZERO]);
+    if geometry_changed || buffers.constraint_points.get().is_empty() {
+        // Per sample: (point, normal) and (reach², strength, first sample of
+        // its curve, 4 × its sample count + kind), the curve for the closed
+        // curves' inside test.
+        let (mut points, mut info) = (Vec::new(), Vec::new());
+        for entity in &slots {
+            let Some(shape) = shapes.shapes.get(entity) else {
+                continue;
+            };
+            for c in &shape.constraints {
+                let start = points.len() as f32;
+                let kind = match c.effect {
+                    ConstraintEffect::Ridge => 0.0,
+                    ConstraintEffect::Valley => 1.0,
+                    ConstraintEffect::Bump => 2.0,
+                    ConstraintEffect::Dent => 3.0,
+                };
+                for (p, n) in c.points.iter().zip(&c.normals) {
+                    points.push(Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32));
+                    let count_and_kind = 4.0 * c.points.len() as f32 + kind;
+                    info.push(Vec4::new(
+                        (c.reach * c.reach) as f32,
+                        c.strength as f32,
+                        start,
+                        count_and_kind,
+                    ));
+                }
+            }
+        }
+        if points.is_empty() {
+            points.push(Vec4::ZERO);
+            info.push(Vec4::ZERO);
+        }
+        buffers.constraint_points.set(points);
         buffers.constraint_points.write_buffer(&device, &queue);
-        buffers.constraint_info.set(vec![Vec4::ZERO]);
+        buffers.constraint_info.set(info);
         buffers.constraint_info.write_buffer(&device, &queue);
         rebind = true;
     }

@@ -18,7 +18,7 @@ use relief::render::prepare::GpuShapes;
 use relief::render::reference_sphere::ReferenceSpheres;
 use relief::render::shading::ShadingBuffers;
 use relief::scene::SceneLight;
-use relief::scene::format::Effect;
+use relief::scene::format::{ConstraintDef, ConstraintKind, Effect};
 use relief::scene::{ReliefScene, SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
 
@@ -38,6 +38,28 @@ fn turtle_app() -> (App, Entity) {
     app.finish();
     app.cleanup();
     let mut scene = load_scene_file(&bundled_scene("turtle")).unwrap();
+    // A ridge and a bump on the shell, so that the field's constraints are on the GPU too.
+    let shell = scene
+        .def
+        .shapes
+        .iter_mut()
+        .find(|s| s.name == "shell")
+        .unwrap();
+    shell.constraints.push(ConstraintDef {
+        view: "front".into(),
+        kind: ConstraintKind::Ridge,
+        path: "M -0.5 0.3 C -0.2 0.45 0.2 0.45 0.5 0.3".into(),
+        strength: 1.0,
+    });
+    shell.constraints.push(ConstraintDef {
+        view: "front".into(),
+        kind: ConstraintKind::Bump,
+        path: "M 0.3 0.6 L 0.5 0.6 L 0.5 0.8 L 0.3 0.8 Z".into(),
+        strength: 0.5,
+    });
+    // Scene edits after parsing: validate again so the parsed paths follow.
+    let text = relief::scene::scene_to_ron(&scene.def).unwrap();
+    let mut scene = relief::scene::parse_scene(&text, "turtle (test)").unwrap();
     for material in &mut scene.def.materials {
         material.effect = Effect::Phong {
             ambient: 0.15,
@@ -186,7 +208,7 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
         let cpu = NormalGrid::evaluate(
             &shape.points,
             &shape.normals,
-            &[],
+            &shape.constraints,
             min,
             max,
             record.field_cells,
@@ -206,4 +228,13 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
     }
     // At 64×48 every grid has the minimum 4 × 4 cells: 25 vertices.
     assert!(compared >= 15 * 25, "{compared} vertices compared");
+    let constrained = buffers
+        .drawn_records
+        .iter()
+        .filter(|r| r.constraint_count > 0)
+        .count();
+    assert_eq!(
+        constrained, 1,
+        "the shell carries its constraints to the GPU"
+    );
 }

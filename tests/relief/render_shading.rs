@@ -273,3 +273,36 @@ fn grid_and_per_pixel_fields_shade_alike() {
     );
     assert!(mean < 0.5, "mean difference {mean}");
 }
+
+#[test]
+fn a_ridge_changes_the_shading_near_it_and_not_far_away() {
+    use relief::scene::format::{ConstraintDef, ConstraintKind};
+    let dir = scratch("ridge");
+    let plain = circle_with(&dir, phong());
+    let mut loaded = load_scene_file(&plain).unwrap();
+    loaded.def.shapes[0].constraints.push(ConstraintDef {
+        view: "front".into(),
+        kind: ConstraintKind::Ridge,
+        path: "M -0.6 0.2 C -0.2 0.35 0.2 0.35 0.6 0.2".into(),
+        strength: 1.0,
+    });
+    let ridged = dir.join("ridged.scene.ron");
+    save_scene_file(&ridged, &loaded.def).unwrap();
+    let before = inside(&plain, &render(&plain, "plain", &[]), 2.0);
+    let after = inside(&ridged, &render(&ridged, "ridged", &[]), 2.0);
+    let change = |keep: &dyn Fn(DVec2) -> bool| {
+        let d: Vec<f64> = before
+            .iter()
+            .zip(&after)
+            .filter(|(p, _)| keep(p.0))
+            .map(|(p, q)| luminance(p.1) - luminance(q.1))
+            .map(f64::abs)
+            .collect();
+        d.iter().sum::<f64>() / d.len() as f64
+    };
+    // Just below the ridge (which bends around y ≈ 0.3): the normals turn down.
+    let near = change(&|at| at.x.abs() < 0.4 && (0.15..0.25).contains(&at.y));
+    let far = change(&|at| at.y < -0.6);
+    assert!(near > 8.0, "near the ridge the shading changed by {near}");
+    assert!(far < 1.5, "far from it by {far}");
+}
