@@ -82,6 +82,21 @@ fn check_orientation(command: &str, pitch: f64, yaw: f64) -> Result<(), ExitCode
     Ok(())
 }
 
+/// Gives every material of `loaded` the effect of preset `name`, if any.
+fn apply_effect_preset(
+    loaded: &mut crate::scene::LoadedScene,
+    name: Option<&str>,
+) -> Result<(), String> {
+    let Some(name) = name else {
+        return Ok(());
+    };
+    let effect = crate::scene::presets::preset_effect(name)?;
+    for material in &mut loaded.def.materials {
+        material.effect = effect.clone();
+    }
+    Ok(())
+}
+
 /// Prints a scene's errors and returns exit code 2.
 fn report_scene_errors(errors: &crate::scene::SceneErrors) -> ExitCode {
     eprintln!("{errors}");

@@ -48,6 +48,11 @@ pub struct RenderArgs {
     /// Direction towards the light in model space, X,Y,Z (default: the scene's).
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_light, allow_hyphen_values = true)]
     light: Option<(f64, f64, f64)>,
+    /// Shade every material with this preset's effect (assets/materials/NAME.material.ron),
+    /// keeping the base colours: solid, phong, gooch, cel, environment, texture, lava,
+    /// hatching, screen_hatching.
+    #[arg(long, value_name = "NAME")]
+    effect: Option<String>,
     /// Scene time in seconds for animated effects (lava).
     #[arg(
         long,
@@ -58,7 +63,7 @@ pub struct RenderArgs {
     time: f64,
 }
 
-fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> {
+pub(super) fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> {
     match text {
         "grid" => Ok(NormalFieldMode::Grid),
         "per-pixel" => Ok(NormalFieldMode::PerPixel),
@@ -167,6 +172,10 @@ pub fn run(args: &RenderArgs) -> ExitCode {
     }
     if let Some(direction) = args.light {
         loaded.def.light.direction = direction;
+    }
+    if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
+        eprintln!("relief render: --effect: {message}");
+        return ExitCode::from(2);
     }
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);

@@ -27,13 +27,26 @@ pub struct ViewArgs {
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
     #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
     msaa: u32,
+    /// Shade every material with this preset's effect (see `relief render --help`).
+    #[arg(long, value_name = "NAME")]
+    effect: Option<String>,
+    /// Where the normal field is evaluated (default: the scene's, normally grid).
+    #[arg(long, value_name = "grid|per-pixel", value_parser = super::render::parse_normal_field)]
+    normal_field: Option<crate::scene::format::NormalFieldMode>,
 }
 
 pub fn run(args: &ViewArgs) -> ExitCode {
-    let loaded = match load_scene_file(&args.scene) {
+    let mut loaded = match load_scene_file(&args.scene) {
         Ok(loaded) => loaded,
         Err(errors) => return super::report_scene_errors(&errors),
     };
+    if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
+        eprintln!("relief view: --effect: {message}");
+        return ExitCode::from(2);
+    }
+    if let Some(mode) = args.normal_field {
+        loaded.def.shading.normal_field = mode;
+    }
     let benchmark = match args.benchmark {
         None => None,
         Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),

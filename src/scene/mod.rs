@@ -8,6 +8,7 @@ pub mod file;
 pub mod format;
 pub mod loader;
 pub mod ordered_map;
+pub mod presets;
 pub mod source_map;
 pub mod spawn;
 pub mod svg_export;

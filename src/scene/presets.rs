@@ -1,0 +1,131 @@
+//! The material presets in `assets/materials/`, one per effect, built into
+//! the binary so that `--effect NAME` works from any folder.
+
+use super::format::{Effect, MaterialDef};
+
+/// (file, text) of every preset.
+const PRESET_FILES: [(&str, &str); 9] = [
+    (
+        "solid.material.ron",
+        include_str!("../../assets/materials/solid.material.ron"),
+    ),
+    (
+        "phong.material.ron",
+        include_str!("../../assets/materials/phong.material.ron"),
+    ),
+    (
+        "gooch.material.ron",
+        include_str!("../../assets/materials/gooch.material.ron"),
+    ),
+    (
+        "cel.material.ron",
+        include_str!("../../assets/materials/cel.material.ron"),
+    ),
+    (
+        "environment.material.ron",
+        include_str!("../../assets/materials/environment.material.ron"),
+    ),
+    (
+        "texture.material.ron",
+        include_str!("../../assets/materials/texture.material.ron"),
+    ),
+    (
+        "lava.material.ron",
+        include_str!("../../assets/materials/lava.material.ron"),
+    ),
+    (
+        "hatching.material.ron",
+        include_str!("../../assets/materials/hatching.material.ron"),
+    ),
+    (
+        "screen_hatching.material.ron",
+        include_str!("../../assets/materials/screen_hatching.material.ron"),
+    ),
+];
+
+/// Every preset, parsed; an error names the file (a broken preset is a bug
+/// of this build, caught by its tests).
+pub fn presets() -> Result<Vec<MaterialDef>, String> {
+    PRESET_FILES
+        .iter()
+        .map(|(file, text)| {
+            let material: MaterialDef =
+                ron::from_str(text).map_err(|e| format!("assets/materials/{file}: {e}"))?;
+            if let Some((field, problem)) = material.effect.problems().into_iter().next() {
+                return Err(format!("assets/materials/{file}: {field}: {problem}"));
+            }
+            Ok(material)
+        })
+        .collect()
+}
+
+/// The names of the presets.
+pub fn preset_names() -> Vec<String> {
+    presets()
+        .map(|p| p.into_iter().map(|m| m.name).collect())
+        .unwrap_or_default()
+}
+
+/// The effect of preset `name`, or a message listing the presets.
+pub fn preset_effect(name: &str) -> Result<Effect, String> {
+    let all = presets()?;
+    all.iter()
+        .find(|m| m.name == name)
+        .map(|m| m.effect.clone())
+        .ok_or_else(|| {
+            let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
+            format!(
+                "unknown effect preset {name:?} (the presets: {})",
+                names.join(", ")
+            )
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_parses_validates_and_is_named_after_its_file() {
+        let all = presets().unwrap();
+        assert_eq!(all.len(), PRESET_FILES.len());
+        for (material, (file, _)) in all.iter().zip(PRESET_FILES) {
+            assert_eq!(format!("{}.material.ron", material.name), file);
+        }
+        let names: Vec<&str> = all.iter().map(|m| m.effect.name()).collect();
+        for effect in [
+            "Solid",
+            "Phong",
+            "Gooch",
+            "Cel",
+            "Environment",
+            "Texture",
+            "Lava",
+            "Hatching",
+        ] {
+            assert!(names.contains(&effect), "no preset for {effect}");
+        }
+    }
+
+    #[test]
+    fn an_unknown_preset_lists_the_known_ones() {
+        let e = preset_effect("marble").unwrap_err();
+        assert!(
+            e.contains("\"marble\"") && e.contains("phong") && e.contains("lava"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_presets_folder_holds_exactly_the_built_in_presets() {
+        let folder = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/materials");
+        let mut files: Vec<String> = std::fs::read_dir(folder)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        files.sort();
+        let mut built_in: Vec<String> = PRESET_FILES.iter().map(|(f, _)| f.to_string()).collect();
+        built_in.sort();
+        assert_eq!(files, built_in);
+    }
+}
