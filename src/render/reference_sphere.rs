@@ -307,6 +307,14 @@ pub fn prepare_reference_spheres(
             });
             let light = DVec3::new(direction.0, direction.1, direction.2).normalize_or(DVec3::Z);
             let animated = matches!(m.effect, Effect::Lava { .. });
+            if m.effect.is_solid() {
+                // No shape reads a solid material's sphere: keep its job
+                // constant so that turning the model never redraws it.
+                return GpuSphereJob {
+                    material: i as u32,
+                    ..default()
+                };
+            }
             GpuSphereJob {
                 right: vec4(basis.right, 0.0),
                 up: vec4(basis.up, 0.0),
