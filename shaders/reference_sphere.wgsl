@@ -142,8 +142,8 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
         }
         case 2u: {
             let t = (1.0 + dot(n, l)) * 0.5;
-            let cool = m.b.rgb + m.a.y * base;
-            let warm = m.c.rgb + m.a.x * base;
+            let cool = m.b.rgb + m.a.x * base;
+            let warm = m.c.rgb + m.a.y * base;
             let spec = pow(max(dot(r, v), 0.0), 32.0) * 0.4;
             color = mix(cool, warm, t) + vec3<f32>(spec);
         }

@@ -35,7 +35,7 @@ pub fn run(args: &CheckArgs) -> ExitCode {
         .map(|s| s.contours.iter().flatten().count())
         .sum();
     let nodes = model.space.nodes().iter().filter(|n| !n.seam_copy).count();
-    println!(
+    say!(
         "{}: ok: {} views, {} shapes, {samples} ({contours} contours, {} materials, {nodes} orientation nodes with derived views)",
         args.scene.display(),
         def.views.len(),

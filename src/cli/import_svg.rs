@@ -103,7 +103,7 @@ pub fn run(args: &ImportSvgArgs) -> ExitCode {
         return ExitCode::FAILURE;
     }
     let scene = &imported.scene;
-    println!(
+    say!(
         "{output}: imported {} views, {} shapes, {} materials",
         scene.views.len(),
         scene.shapes.len(),

@@ -2,6 +2,15 @@
 //!
 //! Exit codes: 0 success, 2 bad input (the scene or an argument), 1 anything else.
 
+/// `println!` that does not panic when standard output is closed early
+/// (`relief pose … | head`): the rest is dropped, as other tools do.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod check;
 mod import_svg;
 mod pose;

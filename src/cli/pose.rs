@@ -70,9 +70,9 @@ pub fn run(args: &PoseArgs) -> ExitCode {
             })
             .collect();
         let out = serde_json::json!({ "pitch": args.pitch, "yaw": args.yaw, "shapes": shapes, "hidden": hidden });
-        println!("{out}");
+        say!("{out}");
     } else {
-        println!(
+        say!(
             "pitch {}°, yaw {}°: {} shapes drawn back to front{}",
             args.pitch,
             args.yaw,
@@ -91,7 +91,7 @@ pub fn run(args: &PoseArgs) -> ExitCode {
             .unwrap_or(4);
         for (rank, &s) in pose.draw_order.iter().enumerate() {
             let shape = &pose.shapes[s];
-            println!(
+            say!(
                 "{:>3}. {:<width$}  depth {:>8.4}  center ({:>8.4}, {:>8.4})  {} points",
                 rank + 1,
                 model.names[s],

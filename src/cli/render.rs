@@ -212,7 +212,7 @@ pub fn run(args: &RenderArgs) -> ExitCode {
     } else {
         String::new()
     };
-    println!(
+    say!(
         "{}: wrote {count} frame{} of {}x{} to {} in {seconds:.2} s{rate} (start-up {:.2} s)",
         args.scene.display(),
         if count == 1 { "" } else { "s" },

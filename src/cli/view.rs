@@ -100,7 +100,7 @@ fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32
         },
     );
     if let Some(b) = result {
-        println!(
+        say!(
             "viewer: {} frames in {:.2} s: {:.1} frames/s at {}x{}, MSAA {msaa}",
             b.frames,
             b.seconds,

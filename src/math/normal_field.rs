@@ -178,11 +178,12 @@ pub fn grid_cells(longest_side_pixels: f64, cell_pixels: f64) -> u32 {
     }
 }
 
-/// Grid cells per side for a shape with shading constraints: four times
-/// finer, up to [`MAX_CONSTRAINED_GRID_CELLS`], since ridges and the rims of
-/// bumps are creases that a coarse bilinear grid turns into steps.
+/// Grid cells per side for a shape with shading constraints: eight times
+/// finer (about a pixel per cell by default), up to
+/// [`MAX_CONSTRAINED_GRID_CELLS`], since ridges and the rims of bumps are
+/// creases that a coarse bilinear grid turns into steps.
 pub fn constrained_grid_cells(longest_side_pixels: f64, cell_pixels: f64) -> u32 {
-    let cells = (longest_side_pixels / (0.25 * cell_pixels).max(1e-6)).ceil();
+    let cells = (longest_side_pixels / (0.125 * cell_pixels).max(1e-6)).ceil();
     if cells.is_nan() {
         MIN_GRID_CELLS
     } else {
@@ -306,7 +307,7 @@ mod tests {
         assert_eq!(grid_cells(10.0, DEFAULT_CELL_PIXELS), 4);
         assert_eq!(grid_cells(200.0, DEFAULT_CELL_PIXELS), 25);
         assert_eq!(grid_cells(f64::NAN, DEFAULT_CELL_PIXELS), 4);
-        assert_eq!(constrained_grid_cells(200.0, DEFAULT_CELL_PIXELS), 100);
+        assert_eq!(constrained_grid_cells(200.0, DEFAULT_CELL_PIXELS), 200);
         assert_eq!(constrained_grid_cells(4096.0, DEFAULT_CELL_PIXELS), 256);
     }
 

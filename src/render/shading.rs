@@ -2,7 +2,7 @@
 //! with its normals, and the normal-field grids.
 //!
 //! A shape's grid covers its bounding box; its cells follow the box's size
-//! on screen ([`grid_cells`], four times finer for a shape with shading
+//! on screen ([`grid_cells`], eight times finer for a shape with shading
 //! constraints, [`constrained_grid_cells`]). The grid is evaluated again only when the
 //! contour moved or the cell count changed — never for a new light or
 //! material parameter, which only redraw the reference spheres.

@@ -29,18 +29,20 @@ pub enum Effect {
         #[serde(default = "defaults::shininess")]
         shininess: f64,
     },
-    /// Gooch: `mix(cool + β·base, warm + α·base, (1 + n·l)/2)`, plus a highlight.
+    /// Gooch (Gooch et al. 1998): `mix(cool + α·base, warm + β·base, (1 + n·l)/2)`,
+    /// plus a highlight.
     Gooch {
-        /// Colour facing the light. Default #ffd040.
+        /// The warm tone, facing the light. Default #aaaa00 (the paper's
+        /// yellow, 0.4 linear).
         #[serde(default = "defaults::warm")]
         warm: Color,
-        /// Colour facing away. Default #3050c0.
+        /// The cool tone, facing away. Default #0000aa (the paper's blue).
         #[serde(default = "defaults::cool")]
         cool: Color,
-        /// Share of the base colour in the warm tone, in [0, 1]. Default 0.25.
+        /// Share of the base colour in the cool tone, in [0, 1]. Default 0.2.
         #[serde(default = "defaults::alpha")]
         alpha: f64,
-        /// Share of the base colour in the cool tone, in [0, 1]. Default 0.5.
+        /// Share of the base colour in the warm tone, in [0, 1]. Default 0.6.
         #[serde(default = "defaults::beta")]
         beta: f64,
     },
@@ -234,16 +236,16 @@ mod defaults {
         32.0
     }
     pub fn warm() -> Color {
-        Color::rgb(0xff, 0xd0, 0x40)
+        Color::rgb(0xaa, 0xaa, 0x00)
     }
     pub fn cool() -> Color {
-        Color::rgb(0x30, 0x50, 0xc0)
+        Color::rgb(0x00, 0x00, 0xaa)
     }
     pub fn alpha() -> f64 {
-        0.25
+        0.2
     }
     pub fn beta() -> f64 {
-        0.5
+        0.6
     }
     pub fn bands() -> u32 {
         3

@@ -131,10 +131,10 @@ fn gooch_is_warm_towards_the_light_and_cool_away() {
     let scene = circle_with(
         &dir,
         Effect::Gooch {
-            warm: "#ffd040".parse().unwrap(),
-            cool: "#3050c0".parse().unwrap(),
-            alpha: 0.25,
-            beta: 0.5,
+            warm: "#aaaa00".parse().unwrap(),
+            cool: "#0000aa".parse().unwrap(),
+            alpha: 0.2,
+            beta: 0.6,
         },
     );
     let image = render(&scene, "gooch", &["--light", "-1,1,0.3"]);

@@ -69,3 +69,18 @@ fn the_documented_example_is_a_valid_scene() {
     let text = scene_to_ron(&loaded.def).unwrap();
     assert_eq!(parse_scene(&text, "saved").unwrap().def, loaded.def);
 }
+
+#[test]
+fn every_scene_in_assets_loads_and_builds() {
+    let folder = super::crate_root().join("assets/scenes");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&folder).unwrap() {
+        let path = entry.unwrap().path();
+        if path.to_string_lossy().ends_with(".scene.ron") {
+            let loaded = load_scene_file(&path).unwrap_or_else(|e| panic!("{e}"));
+            relief::model::Model::build(&loaded).unwrap_or_else(|e| panic!("{e}"));
+            count += 1;
+        }
+    }
+    assert!(count >= 3, "{count} scenes");
+}
