@@ -128,7 +128,7 @@ fn cel_shows_exactly_its_bands() {
 #[test]
 fn gooch_is_warm_towards_the_light_and_cool_away() {
     let dir = scratch("gooch");
-    let scene = circle_with(
+    let scene = circle_in(
         &dir,
         Effect::Gooch {
             warm: "#aaaa00".parse().unwrap(),
@@ -136,10 +136,12 @@ fn gooch_is_warm_towards_the_light_and_cool_away() {
             alpha: 0.2,
             beta: 0.6,
         },
+        Some("#808080"),
     );
     let image = render(&scene, "gooch", &["--light", "-1,1,0.3"]);
     let pixels = inside(&scene, &image, 2.0);
-    let warmth = |p: [u8; 3]| f64::from(p[0]) - f64::from(p[2]);
+    // Yellow against blue: (red + green)/2 − blue.
+    let warmth = |p: [u8; 3]| 0.5 * (f64::from(p[0]) + f64::from(p[1])) - f64::from(p[2]);
     let lit: Vec<f64> = pixels
         .iter()
         .filter(|(at, _)| at.x < -0.6 && at.y > 0.3)
@@ -153,10 +155,10 @@ fn gooch_is_warm_towards_the_light_and_cool_away() {
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     assert!(
         mean(&lit) > 60.0,
-        "towards the light: red − blue = {}",
+        "towards the light: warmth {}",
         mean(&lit)
     );
-    assert!(mean(&away) < -20.0, "away: red − blue = {}", mean(&away));
+    assert!(mean(&away) < -20.0, "away: warmth {}", mean(&away));
 }
 
 #[test]
