@@ -284,12 +284,10 @@ fn drive(
             if let Ok(mut r) = driver.report.lock() {
                 r.startup_time = driver.started.elapsed();
             }
+            // Pipelines are compiled and the model is on the GPU. Capture
+            // from now on, each capture under a tag of its own: the frame
+            // that reached `t` is not the one a capture would read back.
             driver.state = State::Streaming;
-            // The first frame is current and complete: capture it below
-            // without changing anything.
-            let first = driver.pending.pop_front().unwrap_or(0);
-            request_capture(&mut commands, driver, &stage, first, t);
-            return;
         }
         State::Streaming | State::Finishing => {}
     }
