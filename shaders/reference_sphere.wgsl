@@ -36,6 +36,10 @@ struct SphereJob {
 
 @group(0) @binding(0) var<storage, read> jobs: array<SphereJob>;
 @group(0) @binding(1) var<storage, read> materials: array<Material>;
+// The environment map: a procedural sky and ground baked into a cube
+// (src/math/environment.rs), looked up with model-space directions.
+@group(0) @binding(2) var environment_map: texture_cube<f32>;
+@group(0) @binding(3) var environment_sampler: sampler;
 
 struct Varyings {
     @builtin(position) clip: vec4<f32>,
@@ -76,21 +80,6 @@ fn noise3(p: vec3<f32>) -> f32 {
     let x01 = mix(n001, n101, u.x);
     let x11 = mix(n011, n111, u.x);
     return mix(mix(x00, x10, u.y), mix(x01, x11, u.y), u.z);
-}
-
-// The procedural environment (a cube map as a function of direction, model
-// space): sky from horizon to zenith, a sun towards the light, a checked
-// ground below the horizon.
-fn environment(d: vec3<f32>, light: vec3<f32>) -> vec3<f32> {
-    if d.y >= 0.0 {
-        let sky = mix(vec3<f32>(0.75, 0.83, 0.92), vec3<f32>(0.10, 0.30, 0.75), pow(d.y, 0.6));
-        let sun = pow(max(dot(d, light), 0.0), 200.0);
-        return sky + vec3<f32>(1.0, 0.9, 0.6) * sun * 2.0;
-    }
-    let g = d.xz / max(-d.y, 0.05) * 2.0;
-    let check = (i32(floor(g.x)) + i32(floor(g.y))) & 1;
-    let ground = select(vec3<f32>(0.28, 0.22, 0.16), vec3<f32>(0.45, 0.38, 0.28), check == 1);
-    return mix(ground, vec3<f32>(0.75, 0.83, 0.92), pow(1.0 + d.y, 8.0));
 }
 
 // Hatching from a tonal art map of 6 tones: tone t ∈ [0, 1] (1 darkest)
@@ -158,7 +147,8 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
         case 4u: {
             let reflected = view_to_model * reflect(-v, n);
             let lit = base * (0.25 + 0.75 * diffuse) * intensity;
-            color = mix(lit, environment(reflected, light_model), m.a.x);
+            let seen = textureSampleLevel(environment_map, environment_sampler, reflected, 0.0).rgb;
+            color = mix(lit, seen, m.a.x);
         }
         case 5u: {
             let lon = atan2(n_model.x, n_model.z) / (2.0 * PI) + 0.5;

@@ -14,6 +14,7 @@ pub mod anchor;
 pub mod contour_path;
 pub mod contour_sampling;
 pub mod correspondence;
+pub mod environment;
 pub mod framing;
 pub mod index_map;
 pub mod normal_field;

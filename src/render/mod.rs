@@ -159,6 +159,7 @@ fn queue_shading_pipelines(
     mut commands: Commands,
     shaders: Res<ShadersToQueue>,
     device: Res<bevy::render::renderer::RenderDevice>,
+    queue: Res<bevy::render::renderer::RenderQueue>,
     cache: Res<bevy::render::render_resource::PipelineCache>,
 ) {
     commands.insert_resource(normal_field::NormalFieldPipeline::new(
@@ -167,6 +168,7 @@ fn queue_shading_pipelines(
     ));
     commands.insert_resource(reference_sphere::ReferenceSpheres::new(
         &device,
+        &queue,
         &cache,
         shaders.sphere.clone(),
     ));

@@ -9,18 +9,22 @@ use super::extract::{
 };
 use super::gpu::{GpuMaterial, GpuSphereJob, effect_kind};
 use crate::math::DVec3;
+use crate::math::environment::{CUBE_FACE_SIZE, environment_cube};
 use crate::scene::format::{Effect, HatchSpace, Pattern};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::{UVec2, Vec4};
 use bevy::prelude::*;
-use bevy::render::render_resource::binding_types::storage_buffer_read_only;
+use bevy::render::render_resource::binding_types::{
+    sampler, storage_buffer_read_only, texture_cube,
+};
 use bevy::render::render_resource::{
     BindGroup, BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries,
     CachedRenderPipelineId, ColorTargetState, ColorWrites, Extent3d, FilterMode, FragmentState,
     LoadOp, Operations, PipelineCache, RenderPassColorAttachment, RenderPassDescriptor,
-    RenderPipelineDescriptor, Sampler, SamplerDescriptor, ShaderStages, StorageBuffer, StoreOp,
-    Texture, TextureDescriptor, TextureDimension, TextureFormat, TextureUsages, TextureView,
-    TextureViewDescriptor, TextureViewDimension, VertexState,
+    RenderPipelineDescriptor, Sampler, SamplerBindingType, SamplerDescriptor, ShaderStages,
+    StorageBuffer, StoreOp, Texture, TextureDataOrder, TextureDescriptor, TextureDimension,
+    TextureFormat, TextureSampleType, TextureUsages, TextureView, TextureViewDescriptor,
+    TextureViewDimension, VertexState,
 };
 use bevy::render::renderer::{RenderContext, RenderDevice, RenderQueue};
 
@@ -30,6 +34,8 @@ pub const SPHERE_FORMAT: TextureFormat = TextureFormat::Rgba16Float;
 /// The spheres of every material, and what it takes to draw them.
 #[derive(Resource)]
 pub struct ReferenceSpheres {
+    /// The environment map's cube (see [`crate::math::environment`]).
+    environment: TextureView,
     texture: Option<Texture>,
     /// All layers, for sampling.
     pub array_view: Option<TextureView>,
@@ -56,8 +62,13 @@ pub struct ReferenceSpheres {
 
 impl ReferenceSpheres {
     /// Samplers and the pipeline, queued with `shader`.
-    pub fn new(device: &RenderDevice, cache: &PipelineCache, shader: Handle<Shader>) -> Self {
-        let sampler = |filter| {
+    pub fn new(
+        device: &RenderDevice,
+        queue: &RenderQueue,
+        cache: &PipelineCache,
+        shader: Handle<Shader>,
+    ) -> Self {
+        let make_sampler = |filter| {
             device.create_sampler(&SamplerDescriptor {
                 label: Some("relief_sphere_sampler"),
                 mag_filter: filter,
@@ -72,6 +83,8 @@ impl ReferenceSpheres {
                 (
                     storage_buffer_read_only::<Vec<GpuSphereJob>>(false),
                     storage_buffer_read_only::<Vec<GpuMaterial>>(false),
+                    texture_cube(TextureSampleType::Float { filterable: true }),
+                    sampler(SamplerBindingType::Filtering),
                 ),
             ),
         );
@@ -96,13 +109,15 @@ impl ReferenceSpheres {
             }),
             ..default()
         });
+        let environment = environment_cube_view(device, queue);
         Self {
+            environment,
             texture: None,
             array_view: None,
             layer_views: Vec::new(),
             size: 0,
-            smooth_sampler: sampler(FilterMode::Linear),
-            nearest_sampler: sampler(FilterMode::Nearest),
+            smooth_sampler: make_sampler(FilterMode::Linear),
+            nearest_sampler: make_sampler(FilterMode::Nearest),
             layer_of: EntityHashMap::default(),
             materials: StorageBuffer::default(),
             jobs: StorageBuffer::default(),
@@ -209,6 +224,47 @@ pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
         }
     }
     g
+}
+
+/// Bakes the procedural environment into a cube texture (sRGB texels).
+fn environment_cube_view(device: &RenderDevice, queue: &RenderQueue) -> TextureView {
+    let encode = |c: f64| {
+        let c = c.clamp(0.0, 1.0);
+        let s = if c <= 0.0031308 {
+            12.92 * c
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round() as u8
+    };
+    let bytes: Vec<u8> = environment_cube()
+        .iter()
+        .flat_map(|c| [encode(c.x), encode(c.y), encode(c.z), 255])
+        .collect();
+    let texture = device.create_texture_with_data(
+        queue,
+        &TextureDescriptor {
+            label: Some("relief_environment_map"),
+            size: Extent3d {
+                width: CUBE_FACE_SIZE,
+                height: CUBE_FACE_SIZE,
+                depth_or_array_layers: 6,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: TextureDimension::D2,
+            format: TextureFormat::Rgba8UnormSrgb,
+            usage: TextureUsages::TEXTURE_BINDING | TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        TextureDataOrder::LayerMajor,
+        &bytes,
+    );
+    texture.create_view(&TextureViewDescriptor {
+        label: Some("relief_environment_map"),
+        dimension: Some(TextureViewDimension::Cube),
+        ..default()
+    })
 }
 
 fn vec4(v: DVec3, w: f32) -> Vec4 {
@@ -351,7 +407,12 @@ pub fn prepare_reference_spheres(
     spheres.bind_group = Some(device.create_bind_group(
         "relief_sphere_bind_group",
         &layout,
-        &BindGroupEntries::sequential((jobs, materials)),
+        &BindGroupEntries::sequential((
+            jobs,
+            materials,
+            &spheres.environment,
+            &spheres.smooth_sampler,
+        )),
     ));
 }
 
