@@ -13,6 +13,8 @@ struct ShapeRecord {
     hatch: vec4<f32>,
     // Screen-space hatching: ink colour (linear).
     ink: vec4<f32>,
+    // Fur: strand width in pixels, tip fade, unused, unused.
+    fur: vec4<f32>,
     // Contour samples (point.xy, outward normal.xy) in `contours`.
     contour_offset: u32,
     contour_count: u32,
@@ -42,6 +44,23 @@ struct ShapeRecord {
 const FLAG_PER_PIXEL: u32 = 1u;
 const FLAG_NEAREST: u32 = 2u;
 const FLAG_SCREEN_HATCH: u32 = 4u;
+
+// Winding number of the shape's contour about p.
+fn contour_winding(shape: ShapeRecord, p: vec2<f32>) -> i32 {
+    var w = 0;
+    let n = shape.contour_count;
+    for (var k = 0u; k < n; k++) {
+        let a = contours[shape.contour_offset + k].xy;
+        let b = contours[shape.contour_offset + (k + 1u) % n].xy;
+        let side = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+        if a.y <= p.y {
+            if b.y > p.y && side > 0.0 { w += 1; }
+        } else if b.y <= p.y && side < 0.0 {
+            w -= 1;
+        }
+    }
+    return w;
+}
 
 // Winding number of the closed polyline constraints[start .. start+count] about p.
 fn constraint_winding(p: vec2<f32>, start: u32, count: u32) -> i32 {

@@ -128,3 +128,46 @@ fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
     }
     return output(vec4<f32>(c.rgb, shape.fill.a));
 }
+
+// Fur strands (vertices from shaders/fur.wgsl): coloured by the shape's
+// effect at the root (the sphere where the root's normal points), darker
+// at the root and lighter at the tip, covering
+// the strand's width with a one-pixel soft edge, fading towards the tip.
+
+struct FurIn {
+    @location(0) position: vec2<f32>,
+    @location(1) offset: vec2<f32>,
+    @location(2) normal: vec2<f32>,
+    @location(3) along_across: vec2<f32>,
+    @builtin(instance_index) shape: u32,
+}
+
+struct FurOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    @location(1) along_across: vec2<f32>,
+    @location(2) @interpolate(flat) shape: u32,
+}
+
+@vertex
+fn fur_vertex(v: FurIn) -> FurOut {
+    let shape = shapes[v.shape];
+    let xy = (v.position - view.center) * view.scale + v.offset * view.pixel;
+    var color = shape.fill;
+    if shape.layer >= 0 {
+        let uv = vec2<f32>(v.normal.x * 0.5 + 0.5, 0.5 - v.normal.y * 0.5);
+        color = vec4<f32>(textureSampleLevel(spheres, smooth_sampler, uv, shape.layer, 0.0).rgb, shape.fill.a);
+    }
+    return FurOut(vec4<f32>(xy, 0.0, 1.0), color, v.along_across, v.shape);
+}
+
+@fragment
+fn fur_fragment(in: FurOut) -> @location(0) vec4<f32> {
+    let fur = shapes[in.shape].fur;
+    let coverage = clamp(fur.x * 0.5 + 0.5 - abs(in.along_across.y), 0.0, 1.0);
+    let alpha = coverage * mix(1.0, 1.0 - fur.y, clamp(in.along_across.x, 0.0, 1.0));
+    // Darker at the root, lighter at the tip (self-shadowing), so strands
+    // read against the surface they grow from.
+    let shade = 0.75 + 0.45 * clamp(in.along_across.x, 0.0, 1.0);
+    return output(vec4<f32>(in.color.rgb * shade, in.color.a * alpha));
+}

@@ -106,6 +106,21 @@ fn apply_effect_preset(
     Ok(())
 }
 
+/// Gives every closed shape of `loaded` the fur of preset `name`, if any.
+fn apply_fur_preset(
+    loaded: &mut crate::scene::LoadedScene,
+    name: Option<&str>,
+) -> Result<(), String> {
+    let Some(name) = name else {
+        return Ok(());
+    };
+    let fur = crate::scene::presets::fur_preset(name)?;
+    for shape in loaded.def.shapes.iter_mut().filter(|s| s.closed) {
+        shape.fur = Some(fur.clone());
+    }
+    Ok(())
+}
+
 /// Prints a scene's errors and returns exit code 2.
 fn report_scene_errors(errors: &crate::scene::SceneErrors) -> ExitCode {
     eprintln!("{errors}");

@@ -48,6 +48,9 @@ pub struct RenderArgs {
     /// Direction towards the light in model space, X,Y,Z (default: the scene's).
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_light, allow_hyphen_values = true)]
     light: Option<(f64, f64, f64)>,
+    /// Give every closed shape the fur of this preset (assets/fur/NAME.fur.ron): soft, shaggy.
+    #[arg(long, value_name = "NAME")]
+    fur: Option<String>,
     /// Shade every material with this preset's effect (assets/materials/NAME.material.ron),
     /// keeping the base colours: solid, phong, gooch, cel, environment, texture, lava,
     /// hatching, screen_hatching.
@@ -175,6 +178,10 @@ pub fn run(args: &RenderArgs) -> ExitCode {
     }
     if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
         eprintln!("relief render: --effect: {message}");
+        return ExitCode::from(2);
+    }
+    if let Err(message) = super::apply_fur_preset(&mut loaded, args.fur.as_deref()) {
+        eprintln!("relief render: --fur: {message}");
         return ExitCode::from(2);
     }
     if let Err(errors) = Model::build(&loaded) {

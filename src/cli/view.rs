@@ -27,6 +27,9 @@ pub struct ViewArgs {
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
     #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
     msaa: u32,
+    /// Give every closed shape the fur of this preset (assets/fur/NAME.fur.ron): soft, shaggy.
+    #[arg(long, value_name = "NAME")]
+    fur: Option<String>,
     /// Shade every material with this preset's effect (see `relief render --help`).
     #[arg(long, value_name = "NAME")]
     effect: Option<String>,
@@ -42,6 +45,10 @@ pub fn run(args: &ViewArgs) -> ExitCode {
     };
     if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
         eprintln!("relief view: --effect: {message}");
+        return ExitCode::from(2);
+    }
+    if let Err(message) = super::apply_fur_preset(&mut loaded, args.fur.as_deref()) {
+        eprintln!("relief view: --fur: {message}");
         return ExitCode::from(2);
     }
     if let Some(mode) = args.normal_field {

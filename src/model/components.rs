@@ -51,6 +51,10 @@ pub struct Shape {
     pub samples: usize,
 }
 
+/// Fur over a shape (its parameters as in the scene file).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Fur(pub crate::scene::format::FurDef);
+
 /// The material entity a shape is filled with.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 pub struct ShapeMaterial(pub Entity);

@@ -11,11 +11,11 @@ use crate::math::framing::Framing;
 use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
 use crate::model::{
-    DrawOrder, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial, Shape, ShapeMaterial,
-    ShapePose,
+    DrawOrder, Fur, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial, Shape,
+    ShapeMaterial, ShapePose,
 };
 use crate::scene::color::Color as SceneColor;
-use crate::scene::format::{Effect, FillRule, LightDef, ShadingDef};
+use crate::scene::format::{Effect, FillRule, FurDef, LightDef, ShadingDef};
 use crate::scene::{SceneLight, SceneShading};
 use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::ecs::entity::EntityHashMap;
@@ -71,6 +71,8 @@ pub struct ExtractedShape {
     pub normals: Vec<DVec2>,
     /// Its shading constraints, placed on the pose.
     pub constraints: Vec<FieldConstraint>,
+    /// Its fur, if any.
+    pub fur: Option<FurDef>,
     /// The material entity.
     pub material: Entity,
     /// The scene root it belongs to.
@@ -113,12 +115,13 @@ pub fn extract_shapes(
             Option<&Outline>,
             &ChildOf,
             Option<Ref<PlacedConstraints>>,
+            Option<&Fur>,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline, parent, placed) in &shapes {
+    for (entity, shape, pose, material, outline, parent, placed, fur) in &shapes {
         let base = materials
             .get(material.0)
             .map_or(SceneColor::BLACK, |m| m.base_color);
@@ -140,6 +143,10 @@ pub fn extract_shapes(
                 current.geometry_changed |= current.contour_changed || width_changed;
                 current.material = material.0;
                 current.style = style;
+                let fur = fur.map(|f| f.0.clone());
+                if current.fur != fur {
+                    current.fur = fur;
+                }
             }
             None => {
                 extracted.shapes.insert(
@@ -150,6 +157,7 @@ pub fn extract_shapes(
                         points: pose.points.clone(),
                         normals: pose.normals.clone(),
                         constraints: placed.map_or(Vec::new(), |p| p.0.clone()),
+                        fur: fur.map(|f| f.0.clone()),
                         material: material.0,
                         root: parent.parent(),
                         geometry_changed: true,

@@ -42,6 +42,8 @@ pub struct GpuShapeRecord {
     pub hatch: Vec4,
     /// Screen-space hatching ink, linear RGBA.
     pub ink: Vec4,
+    /// Fur: strand width in pixels, tip fade.
+    pub fur: Vec4,
     /// First contour sample.
     pub contour_offset: u32,
     /// Contour samples.
@@ -140,5 +142,75 @@ pub fn vertex_layout() -> VertexBufferLayout {
     VertexBufferLayout::from_vertex_formats(
         VertexStepMode::Vertex,
         [VertexFormat::Float32x2, VertexFormat::Float32x2],
+    )
+}
+
+/// A shape's fur for the strand compute pass (`FurRecord` in `shaders/fur.wgsl`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
+#[repr(C)]
+pub struct GpuFurRecord {
+    /// Lower-left corner of the root lattice (model units).
+    pub origin: Vec2,
+    /// Lattice cell side (model units).
+    pub cell: f32,
+    /// Strand length (model units).
+    pub length: f32,
+    /// Tip sag as a share of the length.
+    pub gravity: f32,
+    /// Jitter of direction and length.
+    pub randomness: f32,
+    /// Probability of one more strand in a cell (the density's fraction).
+    pub extra: f32,
+    /// Alignment.
+    pub padding: f32,
+    /// Lattice columns.
+    pub columns: u32,
+    /// Lattice rows.
+    pub rows: u32,
+    /// Whole strands per cell.
+    pub per_cell: u32,
+    /// First strand in the strand buffers.
+    pub strand_offset: u32,
+    /// Strand slots (columns × rows × (per_cell + 1)).
+    pub strand_capacity: u32,
+    /// Seed.
+    pub seed: u32,
+    /// The shape's slot in the shape records.
+    pub shape: u32,
+    /// Alignment.
+    pub padding2: u32,
+}
+
+/// One fur vertex as the strand pass writes it (`FurVertex` in `shaders/fur.wgsl`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
+#[repr(C)]
+pub struct GpuFurVertex {
+    /// A point on the strand (model units).
+    pub position: Vec2,
+    /// Pixels across the strand from it.
+    pub offset: Vec2,
+    /// The propagated normal at the root (xy).
+    pub normal: Vec2,
+    /// Along the strand (0 root, 1 tip) and across it in pixels.
+    pub along_across: Vec2,
+}
+
+/// Segments per strand.
+pub const FUR_SEGMENTS: u32 = 4;
+/// Vertices per strand (two triangles per segment).
+pub const FUR_VERTICES_PER_STRAND: u32 = FUR_SEGMENTS * 6;
+/// Bytes per fur vertex ([`GpuFurVertex`]).
+pub const FUR_VERTEX_BYTES: u64 = std::mem::size_of::<GpuFurVertex>() as u64;
+
+/// The vertex buffer layout of fur strands (written by the compute pass).
+pub fn fur_vertex_layout() -> VertexBufferLayout {
+    VertexBufferLayout::from_vertex_formats(
+        VertexStepMode::Vertex,
+        [
+            VertexFormat::Float32x2,
+            VertexFormat::Float32x2,
+            VertexFormat::Float32x2,
+            VertexFormat::Float32x2,
+        ],
     )
 }

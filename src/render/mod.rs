@@ -14,6 +14,7 @@
 
 pub mod adapter;
 pub mod extract;
+pub mod fur;
 pub mod gpu;
 pub mod headless;
 pub mod normal_field;
@@ -90,6 +91,10 @@ impl Plugin for ShapeRenderPlugin {
             [common, include_str!("../../shaders/normal_field.wgsl")].concat(),
             "relief/shaders/normal_field.wgsl",
         ));
+        let fur = shaders.add(Shader::from_wgsl(
+            [common, include_str!("../../shaders/fur.wgsl")].concat(),
+            "relief/shaders/fur.wgsl",
+        ));
         let sphere = shaders.add(Shader::from_wgsl(
             include_str!("../../shaders/reference_sphere.wgsl"),
             "relief/shaders/reference_sphere.wgsl",
@@ -102,13 +107,14 @@ impl Plugin for ShapeRenderPlugin {
         render_app
             .insert_resource(progress)
             .insert_resource(pipelines::ShapePipelines::new(shape))
-            .insert_resource(ShadersToQueue { field, sphere })
+            .insert_resource(ShadersToQueue { field, fur, sphere })
             .init_resource::<extract::ExtractedShapes>()
             .init_resource::<extract::ExtractedMaterials>()
             .init_resource::<extract::ExtractedRoots>()
             .init_resource::<extract::ExtractedTime>()
             .init_resource::<prepare::GpuShapes>()
             .init_resource::<shading::ShadingBuffers>()
+            .init_resource::<fur::FurBuffers>()
             .add_systems(RenderStartup, queue_shading_pipelines)
             .add_systems(
                 ExtractSchedule,
@@ -125,6 +131,7 @@ impl Plugin for ShapeRenderPlugin {
                         prepare::prepare_shapes,
                         reference_sphere::prepare_reference_spheres,
                         shading::prepare_shading,
+                        fur::prepare_fur,
                     )
                         .chain()
                         .in_set(RenderSystems::PrepareResources),
@@ -136,6 +143,7 @@ impl Plugin for ShapeRenderPlugin {
                 (
                     reference_sphere::draw_reference_spheres,
                     normal_field::evaluate_normal_fields,
+                    fur::grow_fur,
                 )
                     .before(camera_driver),
             )
@@ -152,6 +160,7 @@ impl Plugin for ShapeRenderPlugin {
 #[derive(Resource)]
 struct ShadersToQueue {
     field: Handle<Shader>,
+    fur: Handle<Shader>,
     sphere: Handle<Shader>,
 }
 
@@ -166,6 +175,7 @@ fn queue_shading_pipelines(
         &cache,
         shaders.field.clone(),
     ));
+    commands.insert_resource(fur::FurPipeline::new(&cache, shaders.fur.clone()));
     commands.insert_resource(reference_sphere::ReferenceSpheres::new(
         &device,
         &queue,

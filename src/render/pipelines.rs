@@ -12,7 +12,7 @@
 //! fills and strokes come out antialiased. The cover's fragments are shaded
 //! (normal field → reference sphere, `shade_fragment`).
 
-use super::gpu::{GpuViewTransform, vertex_layout};
+use super::gpu::{GpuViewTransform, fur_vertex_layout, vertex_layout};
 use super::shading::shared_layout;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -52,6 +52,8 @@ pub struct ShapePipelineIds {
     pub stroke: CachedRenderPipelineId,
     /// Clears the stencil under a stroke.
     pub stroke_clear: CachedRenderPipelineId,
+    /// Fur strands, blended, the stencil untouched.
+    pub fur: CachedRenderPipelineId,
 }
 
 /// The shader, the bind group layouts and the pipelines queued so far.
@@ -103,6 +105,15 @@ impl ShapePipelines {
         let queue = |label: &'static str, vertex, front, back, fragment: Option<&'static str>| {
             cache.queue_render_pipeline(self.descriptor(key, label, vertex, front, back, fragment))
         };
+        let mut fur = self.descriptor(
+            key,
+            "relief_fur",
+            "fur_vertex",
+            face(always, StencilOperation::Keep),
+            face(always, StencilOperation::Keep),
+            Some("fur_fragment"),
+        );
+        fur.vertex.buffers = vec![fur_vertex_layout()];
         let ids = ShapePipelineIds {
             stencil_non_zero: queue(
                 "relief_stencil_non_zero",
@@ -139,6 +150,7 @@ impl ShapePipelines {
                 face(set, StencilOperation::Zero),
                 None,
             ),
+            fur: cache.queue_render_pipeline(fur),
         };
         self.ids.insert(key, ids);
         ids

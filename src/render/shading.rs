@@ -173,6 +173,9 @@ pub fn prepare_shading(
             bounds: Vec4::new(lo.x as f32, lo.y as f32, hi.x as f32, hi.y as f32),
             hatch,
             ink,
+            fur: shape.fur.as_ref().map_or(Vec4::ZERO, |f| {
+                Vec4::new(f.width as f32, f.tip_fade as f32, 0.0, 0.0)
+            }),
             contour_offset: contour_count,
             contour_count: shape.points.len() as u32,
             constraint_offset,

@@ -4,6 +4,7 @@
 
 use super::ShapePassProgress;
 use super::extract::ExtractedModelView;
+use super::fur::FurBuffers;
 use super::pipelines::ShapePipelineIds;
 use super::prepare::{GpuShapes, ShapeViewResources};
 use super::reference_sphere::ReferenceSpheres;
@@ -25,6 +26,7 @@ struct Pipelines<'a> {
     cover: &'a RenderPipeline,
     stroke: &'a RenderPipeline,
     stroke_clear: &'a RenderPipeline,
+    fur: &'a RenderPipeline,
 }
 
 impl<'a> Pipelines<'a> {
@@ -35,6 +37,7 @@ impl<'a> Pipelines<'a> {
             cover: cache.get_render_pipeline(ids.cover)?,
             stroke: cache.get_render_pipeline(ids.stroke)?,
             stroke_clear: cache.get_render_pipeline(ids.stroke_clear)?,
+            fur: cache.get_render_pipeline(ids.fur)?,
         })
     }
 }
@@ -50,6 +53,7 @@ pub fn shape_pass(
     gpu: Res<GpuShapes>,
     shading: Res<ShadingBuffers>,
     spheres: Res<ReferenceSpheres>,
+    fur: Res<FurBuffers>,
     pipeline_cache: Res<PipelineCache>,
     progress: Res<ShapePassProgress>,
     mut ctx: RenderContext,
@@ -81,7 +85,8 @@ pub fn shape_pass(
     pass.set_bind_group(1, &resources.shared, &[]);
     pass.set_stencil_reference(0);
     // Complete only when every grid and sphere this frame reads is up to date.
-    let mut complete = shading.pending.is_empty() && spheres.dirty.is_empty();
+    let mut complete =
+        shading.pending.is_empty() && spheres.dirty.is_empty() && fur.pending.is_empty();
     for entity in &model_view.draw_order {
         let Some(shape) = gpu.shapes.get(entity) else {
             complete = false;
@@ -105,7 +110,12 @@ pub fn shape_pass(
             pass.set_render_pipeline(pipelines.stroke);
             pass.draw(shape.stroke.clone(), instance.clone());
             pass.set_render_pipeline(pipelines.stroke_clear);
-            pass.draw(shape.stroke_clear.clone(), instance);
+            pass.draw(shape.stroke_clear.clone(), instance.clone());
+        }
+        if let (Some(range), Some(strands)) = (fur.ranges.get(entity), fur.vertices.as_ref()) {
+            pass.set_render_pipeline(pipelines.fur);
+            pass.set_vertex_buffer(0, strands.slice(..));
+            pass.draw(range.clone(), instance);
         }
     }
     if complete {

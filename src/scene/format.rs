@@ -6,6 +6,7 @@
 
 use super::color::Color;
 pub use super::effect::{Effect, HatchSpace, Pattern};
+pub use super::fur::FurDef;
 use super::ordered_map::OrderedMap;
 use serde::{Deserialize, Serialize};
 
@@ -111,6 +112,9 @@ pub struct ShapeDef {
     /// Shading-constraint curves inside the shape. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub constraints: Vec<ConstraintDef>,
+    /// Optional: fur drawn over the shape's effect. Default: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fur: Option<FurDef>,
     /// The groups the shape belongs to, outermost first (e.g. from SVG `<g>`
     /// elements); recorded for organising, no effect on the model. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

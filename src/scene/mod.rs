@@ -6,6 +6,7 @@ pub mod diagnostic;
 pub mod effect;
 pub mod file;
 pub mod format;
+pub mod fur;
 pub mod loader;
 pub mod ordered_map;
 pub mod presets;

@@ -1,7 +1,30 @@
-//! The material presets in `assets/materials/`, one per effect, built into
-//! the binary so that `--effect NAME` works from any folder.
+//! The material presets in `assets/materials/` (one per effect) and the fur
+//! presets in `assets/fur/`, built into the binary so that `--effect NAME`
+//! and `--fur NAME` work from any folder.
 
-use super::format::{Effect, MaterialDef};
+use super::format::{Effect, FurDef, MaterialDef};
+
+/// (name, text) of every fur preset.
+const FUR_FILES: [(&str, &str); 2] = [
+    ("soft", include_str!("../../assets/fur/soft.fur.ron")),
+    ("shaggy", include_str!("../../assets/fur/shaggy.fur.ron")),
+];
+
+/// Fur preset `name`, or a message listing the presets.
+pub fn fur_preset(name: &str) -> Result<FurDef, String> {
+    let Some((_, text)) = FUR_FILES.iter().find(|(n, _)| *n == name) else {
+        let names: Vec<&str> = FUR_FILES.iter().map(|(n, _)| *n).collect();
+        return Err(format!(
+            "unknown fur preset {name:?} (the presets: {})",
+            names.join(", ")
+        ));
+    };
+    let fur: FurDef = ron::from_str(text).map_err(|e| format!("assets/fur/{name}.fur.ron: {e}"))?;
+    match fur.problems().into_iter().next() {
+        Some((_, problem)) => Err(format!("assets/fur/{name}.fur.ron: {problem}")),
+        None => Ok(fur),
+    }
+}
 
 /// (file, text) of every preset.
 const PRESET_FILES: [(&str, &str); 9] = [
@@ -105,6 +128,16 @@ mod tests {
         ] {
             assert!(names.contains(&effect), "no preset for {effect}");
         }
+    }
+
+    #[test]
+    fn fur_presets_parse_and_validate() {
+        for (name, _) in FUR_FILES {
+            fur_preset(name).unwrap();
+        }
+        assert!(fur_preset("bald").unwrap_err().contains("soft"));
+        let folder = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/fur");
+        assert_eq!(std::fs::read_dir(folder).unwrap().count(), FUR_FILES.len());
     }
 
     #[test]

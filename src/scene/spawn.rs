@@ -9,7 +9,7 @@ use super::format::{LightDef, ShadingDef, TimelineDef};
 use super::loader::{SceneAsset, SceneAssetLoader};
 use crate::math::orientation::Orientation;
 use crate::model::{
-    KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour,
+    Fur, KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour,
     ShapeMaterial,
 };
 use bevy::prelude::*;
@@ -126,6 +126,9 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         ));
         if let Some(&material) = materials.get(parsed.material) {
             entity.insert(ShapeMaterial(material));
+        }
+        if let Some(fur) = &shape.fur {
+            entity.insert(Fur(fur.clone()));
         }
         if let Some(outline) = &shape.outline {
             entity.insert(Outline {

@@ -704,6 +704,7 @@ fn new_shape(
         contours: OrderedMap::default(),
         hidden: Vec::new(),
         constraints: Vec::new(),
+        fur: None,
         groups: element.groups.clone(),
     }
 }

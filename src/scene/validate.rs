@@ -183,6 +183,14 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             path
         };
         let label = format!("shape {:?}", shape.name);
+        if let Some(fur) = &shape.fur {
+            for (field, problem) in fur.problems() {
+                report(
+                    at(&[Field("fur"), Field(field)]),
+                    format!("{label}: {problem}"),
+                );
+            }
+        }
         let earlier = scene.shapes[..s].iter().map(|o| o.name.as_str());
         if let Some(problem) = name_problem("shape", s, &shape.name, earlier) {
             report(at(&[Field("name")]), problem);
