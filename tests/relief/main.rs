@@ -6,6 +6,7 @@ mod cli;
 mod model_stages;
 mod render;
 mod render_app;
+mod render_fur;
 mod render_shading;
 mod scene_files;
 mod svg_import;

@@ -22,9 +22,9 @@ use relief::scene::format::{ConstraintDef, ConstraintKind, Effect};
 use relief::scene::{ReliefScene, SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
 
-/// A windowless app drawing the turtle, every material Phong, into a 64×48
-/// image, the render world updated in step with the main world.
-fn turtle_app() -> (App, Entity) {
+/// A windowless app drawing `scene` into a `width`×`height` image, the
+/// render world updated in step with the main world.
+fn app_with(scene: relief::scene::LoadedScene, width: u32, height: u32) -> (App, Entity) {
     let mut app = App::new();
     app.add_plugins(
         windowless_plugins()
@@ -37,8 +37,28 @@ fn turtle_app() -> (App, Entity) {
     }
     app.finish();
     app.cleanup();
+    let world = app.world_mut();
+    let handle = world
+        .resource_mut::<Assets<SceneAsset>>()
+        .add(SceneAsset { scene });
+    let root = world.spawn(ReliefScene(handle)).id();
+    let mut image = Image::new_target_texture(width, height, TextureFormat::Rgba8UnormSrgb, None);
+    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+    let target = world.resource_mut::<Assets<Image>>().add(image);
+    world.spawn((ModelCamera::new(root), RenderTarget::Image(target.into())));
+    (app, root)
+}
+
+/// `def` validated again (edits after parsing must reach the parsed paths).
+fn reparsed(def: &relief::scene::SceneDef) -> relief::scene::LoadedScene {
+    let text = relief::scene::scene_to_ron(def).unwrap();
+    relief::scene::parse_scene(&text, "test scene").unwrap()
+}
+
+/// The turtle, every material Phong, a ridge and a bump on the shell (so
+/// that constraints are on the GPU too), into a 64×48 image.
+fn turtle_app() -> (App, Entity) {
     let mut scene = load_scene_file(&bundled_scene("turtle")).unwrap();
-    // A ridge and a bump on the shell, so that the field's constraints are on the GPU too.
     let shell = scene
         .def
         .shapes
@@ -57,9 +77,6 @@ fn turtle_app() -> (App, Entity) {
         path: "M 0.3 0.6 L 0.5 0.6 L 0.5 0.8 L 0.3 0.8 Z".into(),
         strength: 0.5,
     });
-    // Scene edits after parsing: validate again so the parsed paths follow.
-    let text = relief::scene::scene_to_ron(&scene.def).unwrap();
-    let mut scene = relief::scene::parse_scene(&text, "turtle (test)").unwrap();
     for material in &mut scene.def.materials {
         material.effect = Effect::Phong {
             ambient: 0.15,
@@ -68,16 +85,7 @@ fn turtle_app() -> (App, Entity) {
             shininess: 32.0,
         };
     }
-    let world = app.world_mut();
-    let handle = world
-        .resource_mut::<Assets<SceneAsset>>()
-        .add(SceneAsset { scene });
-    let root = world.spawn(ReliefScene(handle)).id();
-    let mut image = Image::new_target_texture(64, 48, TextureFormat::Rgba8UnormSrgb, None);
-    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
-    let target = world.resource_mut::<Assets<Image>>().add(image);
-    world.spawn((ModelCamera::new(root), RenderTarget::Image(target.into())));
-    (app, root)
+    app_with(reparsed(&scene.def), 64, 48)
 }
 
 /// (shapes on the GPU, vertex buffers built, grids evaluated, spheres drawn).
@@ -237,4 +245,57 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
         constrained, 1,
         "the shell carries its constraints to the GPU"
     );
+}
+
+#[test]
+fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
+    use relief::math::polygon::{signed_area, winding_number};
+    use relief::render::extract::ExtractedShapes;
+    use relief::render::fur::{FurBuffers, fur_layout};
+    use relief::scene::format::FurDef;
+    let mut scene =
+        load_scene_file(&super::crate_root().join("tests/render_scenes/circle.scene.ron")).unwrap();
+    let fur = FurDef::default();
+    scene.def.shapes[0].fur = Some(fur.clone());
+    let (mut app, _) = app_with(reparsed(&scene.def), 64, 64);
+    for _ in 0..500 {
+        app.update();
+        if app
+            .sub_app(RenderApp)
+            .world()
+            .resource::<FurBuffers>()
+            .growths
+            > 0
+        {
+            break;
+        }
+    }
+    frames(&mut app, 2);
+    let world = app.sub_app(RenderApp).world();
+    let buffers = world.resource::<FurBuffers>();
+    let layout = fur_layout(buffers);
+    assert_eq!(layout.len(), 1);
+    let (entity, record) = layout[0];
+    let contour = &world.resource::<ExtractedShapes>().shapes[&entity].points;
+    let roots = read_back(&app, buffers.roots.as_ref().unwrap());
+    let first = record.strand_offset as usize;
+    let mut grown = 0;
+    for k in first..first + record.strand_capacity as usize {
+        let (root, grows) = (
+            relief::math::DVec2::new(f64::from(roots[4 * k]), f64::from(roots[4 * k + 1])),
+            roots[4 * k + 2],
+        );
+        if grows == 1.0 {
+            grown += 1;
+            assert_ne!(
+                winding_number(contour, root),
+                0,
+                "strand {k} grows outside, at {root}"
+            );
+        }
+    }
+    // density strands per cell², over the shape's area.
+    let expected = fur.density * signed_area(contour).abs() / (fur.cell * fur.cell);
+    let error = (f64::from(grown) - expected).abs() / expected;
+    assert!(error < 0.1, "{grown} strands for {expected:.0} expected");
 }

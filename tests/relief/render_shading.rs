@@ -13,9 +13,9 @@ use relief::scene::{load_scene_file, save_scene_file};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-const SIZE: u32 = 96;
+pub const SIZE: u32 = 96;
 
-fn scratch(test: &str) -> PathBuf {
+pub fn scratch(test: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("relief-shading-{}-{test}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -28,7 +28,7 @@ fn circle_with(dir: &Path, effect: Effect) -> PathBuf {
 }
 
 /// … and its base colour, if given.
-fn circle_in(dir: &Path, effect: Effect, base: Option<&str>) -> PathBuf {
+pub fn circle_in(dir: &Path, effect: Effect, base: Option<&str>) -> PathBuf {
     let mut loaded =
         load_scene_file(&crate_root().join("tests/render_scenes/circle.scene.ron")).unwrap();
     loaded.def.materials[0].effect = effect;
@@ -40,7 +40,7 @@ fn circle_in(dir: &Path, effect: Effect, base: Option<&str>) -> PathBuf {
     path
 }
 
-fn render(scene: &Path, name: &str, args: &[&str]) -> RgbImage {
+pub fn render(scene: &Path, name: &str, args: &[&str]) -> RgbImage {
     let out = scene.with_file_name(format!("{name}.png"));
     let size = format!("{SIZE}x{SIZE}");
     let mut all = vec![
@@ -77,11 +77,11 @@ fn inside(scene: &Path, image: &RgbImage, margin: f64) -> Vec<(DVec2, [u8; 3])> 
         .collect()
 }
 
-fn luminance(p: [u8; 3]) -> f64 {
+pub fn luminance(p: [u8; 3]) -> f64 {
     0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])
 }
 
-fn phong() -> Effect {
+pub fn phong() -> Effect {
     Effect::Phong {
         ambient: 0.15,
         diffuse: 0.85,
@@ -190,7 +190,7 @@ fn hatching_is_denser_where_it_is_darker() {
     }
 }
 
-fn mean_difference(a: &RgbImage, b: &RgbImage) -> f64 {
+pub fn mean_difference(a: &RgbImage, b: &RgbImage) -> f64 {
     let sum: u64 = a
         .pixels()
         .zip(b.pixels())
