@@ -299,3 +299,37 @@ fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
     let error = (f64::from(grown) - expected).abs() / expected;
     assert!(error < 0.1, "{grown} strands for {expected:.0} expected");
 }
+
+#[test]
+fn fur_grows_again_when_the_shape_changes_not_when_the_view_zooms() {
+    use relief::render::fur::FurBuffers;
+    use relief::scene::format::FurDef;
+    let mut scene =
+        load_scene_file(&super::crate_root().join("tests/render_scenes/circle.scene.ron")).unwrap();
+    scene.def.shapes[0].fur = Some(FurDef::default());
+    let (mut app, root) = app_with(reparsed(&scene.def), 64, 64);
+    let growths = |app: &App| {
+        app.sub_app(RenderApp)
+            .world()
+            .resource::<FurBuffers>()
+            .growths
+    };
+    for _ in 0..500 {
+        app.update();
+        if growths(&app) > 0 {
+            break;
+        }
+    }
+    frames(&mut app, 3);
+    assert_eq!(growths(&app), 1);
+    // Zooming changes the strands' size on screen, not the strands.
+    let mut cameras = app.world_mut().query::<&mut ModelCamera>();
+    cameras.single_mut(app.world_mut()).unwrap().zoom = 2.5;
+    frames(&mut app, 3);
+    assert_eq!(growths(&app), 1);
+    // Turning the model moves the contour: new strands.
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
+        Orientation::from_degrees(30.0, 40.0);
+    frames(&mut app, 3);
+    assert_eq!(growths(&app), 2);
+}
