@@ -1,16 +1,19 @@
 //! The GPU stage — the only module that imports `bevy::render`.
 //!
 //! Data flow, each frame: [`extract`] copies from the main world what
-//! changed (a shape's posed contour when its [`ShapePose`] changed, its style
-//! when a colour or width changed; per camera the framing and draw order) →
-//! [`prepare`] rebuilds the vertex buffer of each changed shape and the
-//! style buffer, and per view the transform, stencil and pipelines →
+//! changed (a shape's posed contour and constraints when its pose changed,
+//! its style, materials, roots, the scene time; per camera the framing and
+//! draw order) → prepare systems: [`prepare`] rebuilds the vertex buffer of
+//! each changed shape, [`reference_sphere`] lists the material spheres to
+//! redraw, [`shading`] uploads the shape records and contours and lists the
+//! normal-field grids to evaluate, [`fur`] lays out the strands to grow →
+//! render graph, before the cameras: spheres drawn, grids evaluated
+//! ([`normal_field`]) and strands grown, each only where its inputs changed →
 //! [`shape_pass`] (a render system in the [`Core2d`] camera schedule, after
 //! the main pass) draws the shapes back to front, stencil-then-cover with
-//! MSAA (see [`pipelines`]). [`headless`] renders frames to PNG files
-//! without a window; [`adapter`] checks for a GPU before anything starts.
-//!
-//! [`ShapePose`]: crate::model::ShapePose
+//! MSAA (see [`pipelines`]), shading each fill and adding its fur.
+//! [`headless`] renders frames to PNG files without a window; [`adapter`]
+//! checks for a GPU before anything starts.
 
 pub mod adapter;
 pub mod extract;
