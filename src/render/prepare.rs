@@ -38,7 +38,7 @@ pub struct GpuShape {
     pub stroke_clear: Range<u32>,
     /// Which stencil pipeline fills it.
     pub fill_rule: FillRule,
-    /// Index of its style in the style buffer (the draw's instance index).
+    /// Its index in the shape records (the draws' instance index).
     pub slot: u32,
 }
 
