@@ -11,6 +11,7 @@ macro_rules! say {
     }};
 }
 
+mod bench;
 mod check;
 mod import_svg;
 mod pose;
@@ -41,6 +42,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Open a window showing the scene: drag to turn, wheel to zoom, keys 1–6 for named views.
     View(view::ViewArgs),
+    /// Time frames of the scene in every effect, with Phong on some shapes, grid vs per-pixel.
+    Bench(bench::BenchArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
@@ -75,6 +78,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::ImportSvg(args) => import_svg::run(&args),
         Command::Render(args) => render::run(&args),
         Command::View(args) => view::run(&args),
+        Command::Bench(args) => bench::run(&args),
     }
 }
 

@@ -177,30 +177,32 @@ struct Driver {
 
 /// The headless app's objects: the scene root and the camera.
 #[derive(Resource, Clone)]
-struct Stage {
-    root: Entity,
-    camera: Entity,
-    target: Handle<Image>,
+pub(super) struct Stage {
+    /// The scene root.
+    pub root: Entity,
+    /// The camera drawing it.
+    pub camera: Entity,
+    /// The image it draws into.
+    pub target: Handle<Image>,
 }
 
-/// Spawns the scene root and a camera drawing into a new target image.
-fn set_up_stage(
-    mut commands: Commands,
-    mut driver: ResMut<Driver>,
-    mut scenes: ResMut<Assets<SceneAsset>>,
-    mut images: ResMut<Assets<Image>>,
-) {
-    let Some(scene) = driver.scene.take() else {
-        return;
-    };
+/// Spawns `scene`'s root and a camera drawing it into a new `size` image.
+pub(super) fn spawn_stage(
+    commands: &mut Commands,
+    scenes: &mut Assets<SceneAsset>,
+    images: &mut Assets<Image>,
+    scene: LoadedScene,
+    size: UVec2,
+    background: SceneColor,
+    msaa: u32,
+) -> Stage {
     let root = commands
         .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
         .id();
-    let size = driver.job.size;
     let mut image = Image::new_target_texture(size.x, size.y, TextureFormat::Rgba8UnormSrgb, None);
     image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
     let target = images.add(image);
-    let c = driver.job.background;
+    let c = background;
     let camera = commands
         .spawn((
             ModelCamera::new(root),
@@ -210,15 +212,38 @@ fn set_up_stage(
             },
             RenderTarget::Image(target.clone().into()),
             DebandDither::Disabled,
-            super::antialiasing(driver.job.msaa),
+            super::antialiasing(msaa),
             FrameTag(0),
         ))
         .id();
-    commands.insert_resource(Stage {
+    Stage {
         root,
         camera,
         target,
-    });
+    }
+}
+
+/// Spawns the scene and the camera of the job.
+fn set_up_stage(
+    mut commands: Commands,
+    mut driver: ResMut<Driver>,
+    mut scenes: ResMut<Assets<SceneAsset>>,
+    mut images: ResMut<Assets<Image>>,
+) {
+    let Some(scene) = driver.scene.take() else {
+        return;
+    };
+    let job = &driver.job;
+    let stage = spawn_stage(
+        &mut commands,
+        &mut scenes,
+        &mut images,
+        scene,
+        job.size,
+        job.background,
+        job.msaa,
+    );
+    commands.insert_resource(stage);
 }
 
 /// Steps through the frames (see the module docs).

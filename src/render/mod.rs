@@ -16,6 +16,7 @@
 //! checks for a GPU before anything starts.
 
 pub mod adapter;
+pub mod benchmark;
 pub mod extract;
 pub mod fur;
 pub mod gpu;

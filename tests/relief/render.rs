@@ -388,3 +388,47 @@ fn orbit_frames_are_the_single_frames_at_their_yaws() {
         );
     }
 }
+
+#[test]
+fn bench_times_every_effect_and_prints_json() {
+    let scene = render_scene("overlap");
+    let output = relief(&[
+        "bench",
+        scene.to_str().unwrap(),
+        "--size",
+        "48x36",
+        "--frames",
+        "2",
+        "--warmup",
+        "1",
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let runs = json["runs"].as_array().unwrap();
+    let labels: Vec<&str> = runs.iter().map(|r| r["label"].as_str().unwrap()).collect();
+    for expected in [
+        "effect solid",
+        "effect phong",
+        "effect lava",
+        "effect fur (soft, over phong)",
+        "phong shapes 0 of 2",
+        "phong shapes 2 of 2",
+        "normal field per-pixel (phong)",
+    ] {
+        assert!(
+            labels.contains(&expected),
+            "{expected} missing from {labels:?}"
+        );
+    }
+    for run in runs {
+        let fps = run["fps"].as_f64().unwrap();
+        assert!(fps.is_finite() && fps > 0.0, "{run}");
+        assert!(run["ms"]["min"].as_f64() <= run["ms"]["max"].as_f64());
+    }
+    assert!(json["method"].as_str().unwrap().contains("wall-clock"));
+}

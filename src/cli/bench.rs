@@ -1,0 +1,237 @@
+//! `relief bench SCENE`: frame times of the scene with every shape in each
+//! effect (the paper's Table 1), with Phong on 0, 1, 2, 7 and all shapes and
+//! the rest solid (Table 2), and the grid against the per-pixel normal field.
+
+use crate::render::adapter::probe_adapter;
+use crate::render::benchmark::{BenchJob, time_frames};
+use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
+use crate::scene::presets::{fur_preset, preset_effect};
+use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
+use bevy::math::UVec2;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// The scene file (*.scene.ron).
+    scene: PathBuf,
+    /// Image size in pixels.
+    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = super::render::parse_size)]
+    size: UVec2,
+    /// Frames timed per run.
+    #[arg(long, default_value_t = 60)]
+    frames: usize,
+    /// Frames drawn before timing, per run.
+    #[arg(long, default_value_t = 10)]
+    warmup: usize,
+    /// Print one JSON object instead of tables.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Effects of Table 1, by preset name, and fur over Phong.
+const TABLE_1: [&str; 9] = [
+    "solid",
+    "phong",
+    "cel",
+    "lava",
+    "environment",
+    "gooch",
+    "hatching",
+    "screen_hatching",
+    "texture",
+];
+
+/// Numbers of Phong shapes in Table 2.
+const TABLE_2: [usize; 5] = [0, 1, 2, 7, 15];
+
+/// One run's frame times, summarised.
+struct Run {
+    label: String,
+    ms: Vec<f64>,
+}
+
+impl Run {
+    fn fps(&self) -> f64 {
+        1e3 * self.ms.len() as f64 / self.ms.iter().sum::<f64>().max(1e-9)
+    }
+    fn stats(&self) -> (f64, f64, f64) {
+        let mut v = self.ms.clone();
+        v.sort_by(f64::total_cmp);
+        (v[0], v[v.len() / 2], v[v.len() - 1])
+    }
+    fn json(&self) -> serde_json::Value {
+        let (min, median, max) = self.stats();
+        serde_json::json!({"label": self.label, "fps": self.fps(), "ms": {"min": min, "median": median, "max": max}})
+    }
+}
+
+fn reparsed(def: &SceneDef, file: &str) -> Result<LoadedScene, String> {
+    let text = scene_to_ron(def).map_err(|e| e.to_string())?;
+    parse_scene(&text, file).map_err(|e| e.to_string())
+}
+
+/// Every material with `effect`.
+fn all_with(def: &SceneDef, effect: &Effect) -> SceneDef {
+    let mut d = def.clone();
+    for m in &mut d.materials {
+        m.effect = effect.clone();
+    }
+    d
+}
+
+/// Phong on the first `count` shapes (file order), every other shape solid.
+fn phong_on(def: &SceneDef, count: usize, phong: &Effect) -> SceneDef {
+    let mut d = all_with(def, &Effect::Solid);
+    for s in 0..count.min(d.shapes.len()) {
+        let name = format!("{}__phong", d.shapes[s].material);
+        if !d.materials.iter().any(|m| m.name == name) {
+            let mut m = d
+                .materials
+                .iter()
+                .find(|m| m.name == d.shapes[s].material)
+                .cloned()
+                .unwrap_or_else(|| d.materials[0].clone());
+            m.name = name.clone();
+            m.effect = phong.clone();
+            d.materials.push(m);
+        }
+        d.shapes[s].material = name;
+    }
+    d
+}
+
+pub fn run(args: &BenchArgs) -> ExitCode {
+    if args.frames == 0 {
+        eprintln!("relief bench: --frames must be at least 1");
+        return ExitCode::from(2);
+    }
+    let loaded = match load_scene_file(&args.scene) {
+        Ok(loaded) => loaded,
+        Err(errors) => return super::report_scene_errors(&errors),
+    };
+    let adapter = match probe_adapter() {
+        Ok(name) => name,
+        Err(message) => {
+            eprintln!("relief bench: {message}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let file = loaded.file.clone();
+    let def = loaded.def;
+    let job = BenchJob {
+        size: args.size,
+        frames: args.frames,
+        warmup: args.warmup,
+        msaa: 4,
+        pitch: 15.0,
+    };
+    let phong = match preset_effect("phong") {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("relief bench: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut plan: Vec<(String, SceneDef)> = Vec::new();
+    for name in TABLE_1 {
+        match preset_effect(name) {
+            Ok(effect) => plan.push((format!("effect {name}"), all_with(&def, &effect))),
+            Err(e) => {
+                eprintln!("relief bench: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let mut furry = all_with(&def, &phong);
+    if let Ok(fur) = fur_preset("soft") {
+        for s in furry.shapes.iter_mut().filter(|s| s.closed) {
+            s.fur = Some(fur.clone());
+        }
+    }
+    plan.push(("effect fur (soft, over phong)".into(), furry));
+    let shapes = def.shapes.len();
+    for count in TABLE_2 {
+        let count = count.min(shapes);
+        plan.push((
+            format!("phong shapes {count} of {shapes}"),
+            phong_on(&def, count, &phong),
+        ));
+    }
+    let mut per_pixel = all_with(&def, &phong);
+    per_pixel.shading.normal_field = NormalFieldMode::PerPixel;
+    plan.push(("normal field per-pixel (phong)".into(), per_pixel));
+    let mut runs = Vec::new();
+    for (label, scene) in plan {
+        let loaded = match reparsed(&scene, &file) {
+            Ok(l) => l,
+            Err(e) => {
+                eprintln!("relief bench: {label}: {e}");
+                return ExitCode::FAILURE;
+            }
+        };
+        if !args.json {
+            eprint!("{label} … ");
+        }
+        match time_frames(loaded, job) {
+            Ok(ms) if !ms.is_empty() => {
+                let run = Run { label, ms };
+                if !args.json {
+                    eprintln!("{:.1} frames/s", run.fps());
+                }
+                runs.push(run);
+            }
+            Ok(_) => {
+                eprintln!("relief bench: {label}: no frame timed");
+                return ExitCode::FAILURE;
+            }
+            Err(e) => {
+                eprintln!("relief bench: {label}: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let method = "wall-clock between frames (GPU timestamp queries not used), the model turning 5° per frame";
+    if args.json {
+        let out = serde_json::json!({
+            "scene": args.scene.display().to_string(),
+            "adapter": adapter,
+            "size": [args.size.x, args.size.y],
+            "frames": args.frames,
+            "warmup": args.warmup,
+            "method": method,
+            "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
+        });
+        say!("{out}");
+        return ExitCode::SUCCESS;
+    }
+    say!(
+        "{}: {}x{}, {} frames after {} warm-up, on {adapter}; {method}",
+        args.scene.display(),
+        args.size.x,
+        args.size.y,
+        args.frames,
+        args.warmup
+    );
+    say!(
+        "{:<36} {:>9} {:>9} {:>9} {:>9}",
+        "run",
+        "frames/s",
+        "min ms",
+        "median ms",
+        "max ms"
+    );
+    for run in &runs {
+        let (min, median, max) = run.stats();
+        say!(
+            "{:<36} {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
+            run.label,
+            run.fps(),
+            min,
+            median,
+            max
+        );
+    }
+    ExitCode::SUCCESS
+}
