@@ -1,4 +1,4 @@
-// Reference spheres (paper §4.4): each material's effect rendered on a unit
+// Reference spheres (paper §4.4; hatching.wgsl is prepended): each material's effect rendered on a unit
 // sphere turned to its model's orientation, one texture layer per material.
 // Texel (u, v) holds the colour of the surface whose view-space normal is
 // (2u − 1, 1 − 2v, √(1 − x² − y²)); outside the disc, the rim's.
@@ -80,25 +80,6 @@ fn noise3(p: vec3<f32>) -> f32 {
     let x01 = mix(n001, n101, u.x);
     let x11 = mix(n011, n111, u.x);
     return mix(mix(x00, x10, u.y), mix(x01, x11, u.y), u.z);
-}
-
-// Hatching from a tonal art map of 6 tones: tone t ∈ [0, 1] (1 darkest)
-// switches on stroke layers one by one, each at its own angle, so a darker
-// tone keeps every stroke of a lighter one. Returns ink coverage in [0, 1].
-fn hatch(coord: vec2<f32>, tone: f32, density: f32) -> f32 {
-    var ink = 0.0;
-    let angles = array<f32, 6>(0.785, -0.785, 0.0, 1.571, 0.393, -0.393);
-    for (var k = 0; k < 6; k++) {
-        let on = clamp(tone * 6.5 - f32(k), 0.0, 1.0);
-        if on <= 0.0 { break; }
-        let a = angles[k];
-        let t = dot(coord, vec2<f32>(cos(a), sin(a))) * density;
-        // A line of width 0.25 of the spacing, softened by one sixth.
-        let d = abs(fract(t) - 0.5);
-        let line = 1.0 - smoothstep(0.10, 0.16, d);
-        ink = max(ink, line * on);
-    }
-    return ink;
 }
 
 fn threshold(m: Material, k: u32) -> f32 {

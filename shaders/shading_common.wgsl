@@ -45,6 +45,18 @@ const FLAG_PER_PIXEL: u32 = 1u;
 const FLAG_NEAREST: u32 = 2u;
 const FLAG_SCREEN_HATCH: u32 = 4u;
 
+// The edge a→b's share of the winding number about p: +1 crossing the ray
+// towards +x upwards with p on its left, −1 downwards with p on its right.
+fn winding_step(a: vec2<f32>, b: vec2<f32>, p: vec2<f32>) -> i32 {
+    let side = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    if a.y <= p.y {
+        if b.y > p.y && side > 0.0 { return 1; }
+    } else if b.y <= p.y && side < 0.0 {
+        return -1;
+    }
+    return 0;
+}
+
 // Winding number of the shape's contour about p.
 fn contour_winding(shape: ShapeRecord, p: vec2<f32>) -> i32 {
     var w = 0;
@@ -52,12 +64,7 @@ fn contour_winding(shape: ShapeRecord, p: vec2<f32>) -> i32 {
     for (var k = 0u; k < n; k++) {
         let a = contours[shape.contour_offset + k].xy;
         let b = contours[shape.contour_offset + (k + 1u) % n].xy;
-        let side = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-        if a.y <= p.y {
-            if b.y > p.y && side > 0.0 { w += 1; }
-        } else if b.y <= p.y && side < 0.0 {
-            w -= 1;
-        }
+        w += winding_step(a, b, p);
     }
     return w;
 }
@@ -68,12 +75,7 @@ fn constraint_winding(p: vec2<f32>, start: u32, count: u32) -> i32 {
     for (var k = 0u; k < count; k++) {
         let a = constraint_points[start + k].xy;
         let b = constraint_points[start + (k + 1u) % count].xy;
-        let side = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-        if a.y <= p.y {
-            if b.y > p.y && side > 0.0 { w += 1; }
-        } else if b.y <= p.y && side < 0.0 {
-            w -= 1;
-        }
+        w += winding_step(a, b, p);
     }
     return w;
 }

@@ -96,16 +96,7 @@ fn normal_at(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
 // orientation, over a tone read from the sphere.
 fn screen_hatch(shape: ShapeRecord, frag: vec2<f32>, tone: f32) -> vec3<f32> {
     let coord = (frag + shape.hatch.xy) / 250.0;
-    var ink = 0.0;
-    let angles = array<f32, 6>(0.785, -0.785, 0.0, 1.571, 0.393, -0.393);
-    for (var k = 0; k < 6; k++) {
-        let on = clamp(tone * 6.5 - f32(k), 0.0, 1.0);
-        if on <= 0.0 { break; }
-        let a = angles[k];
-        let t = dot(coord, vec2<f32>(cos(a), sin(a))) * shape.hatch.z;
-        let d = abs(fract(t) - 0.5);
-        ink = max(ink, (1.0 - smoothstep(0.10, 0.16, d)) * on);
-    }
+    let ink = hatch(coord, tone, shape.hatch.z);
     return mix(shape.fill.rgb, shape.ink.rgb, ink);
 }
 

@@ -143,10 +143,7 @@ pub fn extract_shapes(
                 current.geometry_changed |= current.contour_changed || width_changed;
                 current.material = material.0;
                 current.style = style;
-                let fur = fur.map(|f| f.0.clone());
-                if current.fur != fur {
-                    current.fur = fur;
-                }
+                current.fur = fur.map(|f| f.0.clone());
             }
             None => {
                 extracted.shapes.insert(

@@ -87,8 +87,9 @@ impl Plugin for ShapeRenderPlugin {
     fn build(&self, app: &mut App) {
         let mut shaders = app.world_mut().resource_mut::<Assets<Shader>>();
         let common = include_str!("../../shaders/shading_common.wgsl");
+        let hatching = include_str!("../../shaders/hatching.wgsl");
         let shape = shaders.add(Shader::from_wgsl(
-            [common, include_str!("../../shaders/shape.wgsl")].concat(),
+            [common, hatching, include_str!("../../shaders/shape.wgsl")].concat(),
             "relief/shaders/shape.wgsl",
         ));
         let field = shaders.add(Shader::from_wgsl(
@@ -100,7 +101,11 @@ impl Plugin for ShapeRenderPlugin {
             "relief/shaders/fur.wgsl",
         ));
         let sphere = shaders.add(Shader::from_wgsl(
-            include_str!("../../shaders/reference_sphere.wgsl"),
+            [
+                hatching,
+                include_str!("../../shaders/reference_sphere.wgsl"),
+            ]
+            .concat(),
             "relief/shaders/reference_sphere.wgsl",
         ));
         let progress = ShapePassProgress::default();

@@ -51,8 +51,6 @@ pub struct GpuShapes {
     pub slots: Vec<Entity>,
     /// Slots were reassigned this frame.
     pub slots_changed: bool,
-    /// Shapes whose vertex buffer was rebuilt this frame.
-    pub changed_geometry: Vec<Entity>,
     /// Shapes whose contour changed this frame (their fields are stale).
     pub changed_contours: Vec<Entity>,
     /// Vertex buffers built so far (a measure of re-uploads).
@@ -83,7 +81,6 @@ pub fn prepare_shapes(
     let extracted = &mut *extracted;
     let gpu = &mut *gpu;
     gpu.shapes.retain(|e, _| extracted.shapes.contains_key(e));
-    gpu.changed_geometry.clear();
     gpu.changed_contours.clear();
     let mut reslot = extracted.removed;
     extracted.removed = false;
@@ -99,7 +96,6 @@ pub fn prepare_shapes(
         reslot |= slot.is_none();
         let built = build_shape(&device, shape, slot.unwrap_or(0));
         gpu.shapes.insert(entity, built);
-        gpu.changed_geometry.push(entity);
         gpu.geometry_uploads += 1;
     }
     if reslot {

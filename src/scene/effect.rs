@@ -155,13 +155,8 @@ impl Effect {
     pub fn problems(&self) -> Vec<(&'static str, String)> {
         let mut out = Vec::new();
         let mut range = |field: &'static str, value: f64, lo: f64, hi: f64| {
-            if !value.is_finite() || value < lo || value > hi {
-                let hi = if hi.is_finite() {
-                    format!("{hi}]")
-                } else {
-                    "∞)".to_string()
-                };
-                out.push((field, format!("{field} {value} is outside [{lo}, {hi}")));
+            if let Some(problem) = outside(field, value, lo, hi) {
+                out.push((field, problem));
             }
         };
         match self {
@@ -220,6 +215,20 @@ impl Effect {
         }
         out
     }
+}
+
+/// "`field` `value` is outside [lo, hi]" when `value` is not a finite number
+/// in that range (an infinite `hi` is written ∞).
+pub(super) fn outside(field: &str, value: f64, lo: f64, hi: f64) -> Option<String> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        return None;
+    }
+    let hi = if hi.is_finite() {
+        format!("{hi}]")
+    } else {
+        "∞)".to_string()
+    };
+    Some(format!("{field} {value} is outside [{lo}, {hi}"))
 }
 
 mod defaults {

@@ -2,6 +2,7 @@
 //! effect, rooted on a lattice inside the shape, growing along the
 //! propagated normals and bent by gravity.
 
+use super::effect::outside;
 use serde::{Deserialize, Serialize};
 
 /// A shape's fur. Every field is optional; the defaults make a short, soft coat.
@@ -58,11 +59,8 @@ impl FurDef {
     pub fn problems(&self) -> Vec<(&'static str, String)> {
         let mut out = Vec::new();
         let mut range = |field: &'static str, value: f64, lo: f64, hi: f64| {
-            if !value.is_finite() || value < lo || value > hi {
-                out.push((
-                    field,
-                    format!("fur {field} {value} is outside [{lo}, {hi}]"),
-                ));
+            if let Some(problem) = outside(field, value, lo, hi) {
+                out.push((field, format!("fur {problem}")));
             }
         };
         range("density", self.density, 0.1, 64.0);
