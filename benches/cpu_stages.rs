@@ -10,9 +10,9 @@ use relief::math::contour_sampling::sample_contour;
 use relief::math::correspondence::best_index_map;
 use relief::math::orientation::Orientation;
 use relief::math::orientation_space::OrientationSpace;
-use relief::math::polygon::fan_triangles;
-use relief::math::pose::{polyline_normals, pose_model};
-use relief::math::stroke::stroke_triangles;
+use relief::math::polygon::fan_triangles_into;
+use relief::math::pose::{ModelPose, polyline_normals_into, pose_model, pose_model_into};
+use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 use relief::model::Model;
 use relief::model::build::{sample_shape, shape_views};
 use relief::scene::{LoadedScene, load_scene_file};
@@ -49,33 +49,60 @@ fn turtle() -> LoadedScene {
     .unwrap()
 }
 
-/// One frame of the pose stage as the ECS runs it: blend, place, sort, normals.
-fn pose_frame(space: &OrientationSpace, orientation: Orientation) -> usize {
-    let pose = pose_model(space, orientation);
-    let mut n = 0;
-    for shape in &pose.shapes {
-        n += polyline_normals(&shape.points, true).len();
-    }
-    n + pose.draw_order.len()
+/// What the per-frame stages keep between frames, as the ECS and the
+/// render world do.
+#[derive(Default)]
+struct Kept {
+    pose: ModelPose,
+    normals: Vec<Vec<DVec2>>,
+    fan: Vec<DVec2>,
+    stroke: Vec<StrokeVertex>,
+    stroke_memory: StrokeScratch,
+    vertices: Vec<[f32; 4]>,
 }
 
-/// The CPU half of a frame's upload preparation: fan and stroke of every shape.
-fn upload_preparation(shapes: &[Vec<DVec2>]) -> usize {
-    let mut vertices: Vec<[f32; 4]> = Vec::new();
+/// One frame of the pose stage as the ECS runs it: blend, place, sort, normals.
+fn pose_frame(space: &OrientationSpace, orientation: Orientation, kept: &mut Kept) -> usize {
+    pose_model_into(space, orientation, &mut kept.pose);
+    kept.normals.resize_with(kept.pose.shapes.len(), Vec::new);
+    let mut n = 0;
+    for (shape, normals) in kept.pose.shapes.iter().zip(&mut kept.normals) {
+        polyline_normals_into(&shape.points, true, normals);
+        n += normals.len();
+    }
+    n + kept.pose.draw_order.len()
+}
+
+/// The CPU half of a frame's upload preparation: fan and stroke of every
+/// shape into one vertex list (the render world writes each shape's list
+/// into its buffer).
+fn upload_preparation(shapes: &[Vec<DVec2>], kept: &mut Kept) -> usize {
+    let mut total = 0;
     for points in shapes {
-        for p in fan_triangles(points) {
-            vertices.push([p.x as f32, p.y as f32, 0.0, 0.0]);
-        }
-        for v in stroke_triangles(points, true, 0.75) {
-            vertices.push([
+        kept.vertices.clear();
+        kept.fan.clear();
+        fan_triangles_into(points, &mut kept.fan);
+        let fan = kept.fan.iter().map(|p| [p.x as f32, p.y as f32, 0.0, 0.0]);
+        kept.vertices.extend(fan);
+        kept.stroke.clear();
+        stroke_triangles_into(
+            points,
+            true,
+            0.75,
+            &mut kept.stroke_memory,
+            &mut kept.stroke,
+        );
+        kept.vertices.extend(kept.stroke.iter().map(|v| {
+            [
                 v.position.x as f32,
                 v.position.y as f32,
                 v.offset.x as f32,
                 v.offset.y as f32,
-            ]);
-        }
+            ]
+        }));
+        total += kept.vertices.len();
     }
-    vertices.len()
+    total
 }
 
 fn stages(c: &mut Criterion) {
@@ -157,8 +184,9 @@ fn stages(c: &mut Criterion) {
     });
 
     let orientation = Orientation::from_degrees(25.0, 35.0);
+    let mut kept = Kept::default();
     c.bench_function("frame: interpolation + depth sort + normals", |b| {
-        b.iter(|| black_box(pose_frame(&model.space, black_box(orientation))))
+        b.iter(|| black_box(pose_frame(&model.space, black_box(orientation), &mut kept)))
     });
 
     let posed: Vec<Vec<DVec2>> = pose_model(&model.space, orientation)
@@ -167,15 +195,16 @@ fn stages(c: &mut Criterion) {
         .map(|s| s.points)
         .collect();
     c.bench_function("frame: upload preparation (fans and strokes)", |b| {
-        b.iter(|| black_box(upload_preparation(&posed)))
+        b.iter(|| black_box(upload_preparation(&posed, &mut kept)))
     });
 
-    // Allocations of one steady-state frame of each per-frame stage.
+    // Allocations of one steady-state frame of each per-frame stage (the
+    // kept vectors have seen a frame at this orientation already).
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    black_box(pose_frame(&model.space, orientation));
+    black_box(pose_frame(&model.space, orientation, &mut kept));
     let pose_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    black_box(upload_preparation(&posed));
+    black_box(upload_preparation(&posed, &mut kept));
     let upload_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     println!(
         "allocations per frame: pose {pose_allocations}, upload preparation {upload_allocations}"

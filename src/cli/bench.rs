@@ -3,7 +3,7 @@
 //! the rest solid (Table 2), and the grid against the per-pixel normal field.
 
 use crate::render::adapter::probe_adapter;
-use crate::render::benchmark::{BenchJob, time_frames};
+use crate::render::benchmark::{BenchJob, FrameTimes, time_frames};
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
 use crate::scene::presets::{fur_preset, preset_effect};
 use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
@@ -49,21 +49,42 @@ const TABLE_2: [usize; 5] = [0, 1, 2, 7, 15];
 /// One run's frame times, summarised.
 struct Run {
     label: String,
-    ms: Vec<f64>,
+    times: FrameTimes,
+}
+
+/// Minimum, median and maximum of `ms`; `None` when empty.
+fn stats(ms: &[f64]) -> Option<(f64, f64, f64)> {
+    let mut v = ms.to_vec();
+    v.sort_by(f64::total_cmp);
+    Some((*v.first()?, v[v.len() / 2], *v.last()?))
+}
+
+fn stats_json(ms: &[f64]) -> serde_json::Value {
+    match stats(ms) {
+        Some((min, median, max)) => serde_json::json!({"min": min, "median": median, "max": max}),
+        None => serde_json::Value::Null,
+    }
 }
 
 impl Run {
     fn fps(&self) -> f64 {
-        1e3 * self.ms.len() as f64 / self.ms.iter().sum::<f64>().max(1e-9)
-    }
-    fn stats(&self) -> (f64, f64, f64) {
-        let mut v = self.ms.clone();
-        v.sort_by(f64::total_cmp);
-        (v[0], v[v.len() / 2], v[v.len() - 1])
+        let ms = &self.times.wall_ms;
+        1e3 * ms.len() as f64 / ms.iter().sum::<f64>().max(1e-9)
     }
     fn json(&self) -> serde_json::Value {
-        let (min, median, max) = self.stats();
-        serde_json::json!({"label": self.label, "fps": self.fps(), "ms": {"min": min, "median": median, "max": max}})
+        let passes: serde_json::Map<String, serde_json::Value> = self
+            .times
+            .gpu_passes
+            .iter()
+            .map(|(name, ms)| (name.clone(), stats_json(ms)))
+            .collect();
+        serde_json::json!({
+            "label": self.label,
+            "fps": self.fps(),
+            "ms": stats_json(&self.times.wall_ms),
+            "gpu_ms": stats_json(&self.times.gpu_ms),
+            "gpu_passes_ms": passes,
+        })
     }
 }
 
@@ -112,7 +133,7 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         Err(errors) => return super::report_scene_errors(&errors),
     };
     let adapter = match probe_adapter() {
-        Ok(name) => name,
+        Ok(adapter) => adapter,
         Err(message) => {
             eprintln!("relief bench: {message}");
             return ExitCode::FAILURE;
@@ -126,6 +147,7 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         warmup: args.warmup,
         msaa: 4,
         pitch: 15.0,
+        gpu_timestamps: adapter.timestamp_queries,
     };
     let phong = match preset_effect("phong") {
         Ok(e) => e,
@@ -175,8 +197,8 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             eprint!("{label} … ");
         }
         match time_frames(loaded, job) {
-            Ok(ms) if !ms.is_empty() => {
-                let run = Run { label, ms };
+            Ok(times) if !times.wall_ms.is_empty() => {
+                let run = Run { label, times };
                 if !args.json {
                     eprintln!("{:.1} frames/s", run.fps());
                 }
@@ -192,7 +214,12 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             }
         }
     }
-    let method = "wall-clock between frames (GPU timestamp queries not used), the model turning 5° per frame";
+    let method = if adapter.timestamp_queries {
+        "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
+    } else {
+        "wall-clock between frames (this adapter has no timestamp queries, so no GPU time); the model turning 5° per frame"
+    };
+    let adapter = adapter.name;
     if args.json {
         let out = serde_json::json!({
             "scene": args.scene.display().to_string(),
@@ -215,22 +242,27 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         args.warmup
     );
     say!(
-        "{:<36} {:>9} {:>9} {:>9} {:>9}",
+        "{:<36} {:>9} {:>9} {:>9} {:>9} {:>9}",
         "run",
         "frames/s",
         "min ms",
         "median ms",
-        "max ms"
+        "max ms",
+        "GPU ms"
     );
     for run in &runs {
-        let (min, median, max) = run.stats();
+        let Some((min, median, max)) = stats(&run.times.wall_ms) else {
+            continue;
+        };
+        let gpu = stats(&run.times.gpu_ms).map_or("—".to_string(), |(_, m, _)| format!("{m:.1}"));
         say!(
-            "{:<36} {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
+            "{:<36} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9}",
             run.label,
             run.fps(),
             min,
             median,
-            max
+            max,
+            gpu
         );
     }
     ExitCode::SUCCESS

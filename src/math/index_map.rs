@@ -5,6 +5,8 @@
 //! contour flips its winding, so a mirrored contour is read reversed to stay
 //! counter-clockwise.
 
+use super::{DMat2, DVec2};
+
 /// The map i ↦ (i + shift) mod len, or i ↦ (shift − i) mod len when `reversed`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct IndexMap {
@@ -66,6 +68,32 @@ impl IndexMap {
     }
 }
 
+impl IndexMap {
+    /// out[i] += m · source[self.map(i)] for every i < len, as two
+    /// contiguous runs (no modulo per sample): forwards, source[s..] then
+    /// source[..s]; reversed, source[..=s] then source[s+1..], both backwards.
+    pub fn add_mapped(&self, m: DMat2, source: &[DVec2], out: &mut [DVec2]) {
+        let n = self.len.min(source.len()).min(out.len());
+        if n == 0 {
+            return;
+        }
+        let s = self.shift % n;
+        let add = |out: &mut [DVec2], source: &mut dyn Iterator<Item = &DVec2>| {
+            for (o, p) in out.iter_mut().zip(source) {
+                *o += m * *p;
+            }
+        };
+        let (head, tail) = out[..n].split_at_mut(if self.reversed { s + 1 } else { n - s });
+        if self.reversed {
+            add(head, &mut source[..=s].iter().rev());
+            add(tail, &mut source[s + 1..n].iter().rev());
+        } else {
+            add(head, &mut source[s..n].iter());
+            add(tail, &mut source[..s].iter());
+        }
+    }
+}
+
 fn modulo(value: i64, len: usize) -> usize {
     if len == 0 {
         0
@@ -94,6 +122,29 @@ mod tests {
                 for i in 0..n {
                     assert_eq!(composed.map(i), a.map(b.map(i)), "{a:?} after {b:?} at {i}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn adding_in_runs_equals_adding_through_the_map() {
+        let n = 7;
+        let source: Vec<DVec2> = (0..n)
+            .map(|i| DVec2::new(i as f64, 10.0 * i as f64))
+            .collect();
+        let m = DMat2::from_cols_array(&[2.0, 0.5, -1.0, 3.0]);
+        for map in [
+            IndexMap::identity(n),
+            IndexMap::shifted(3, n),
+            IndexMap::shifted(6, n),
+            IndexMap::reversed(0, n),
+            IndexMap::reversed(4, n),
+            IndexMap::reversed(6, n),
+        ] {
+            let mut out = vec![DVec2::ONE; n];
+            map.add_mapped(m, &source, &mut out);
+            for (i, o) in out.iter().enumerate() {
+                assert_eq!(*o, DVec2::ONE + m * source[map.map(i)], "{map:?} at {i}");
             }
         }
     }

@@ -15,8 +15,8 @@
 use super::{DMat2, DVec2, DVec3};
 use std::f64::consts::PI;
 
-/// A viewing direction on the orientation sphere, in radians.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A viewing direction on the orientation sphere, in radians (default: the front view).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Orientation {
     /// Elevation of the camera, in [−π/2, π/2]; positive looks from above.
     pub pitch: f64,

@@ -316,14 +316,30 @@ impl OrientationSpace {
         blend: &Blend,
         orientation: Orientation,
     ) -> BlendedShape {
+        let mut offsets = Vec::new();
+        let placed = self.blend_shape_into(shape, blend, orientation, &mut offsets);
+        BlendedShape { offsets, ..placed }
+    }
+
+    /// [`Self::blend_shape`] with the offsets written into `offsets`
+    /// (resized; no allocation once it is large enough); the returned
+    /// shape's own `offsets` are empty.
+    pub fn blend_shape_into(
+        &self,
+        shape: usize,
+        blend: &Blend,
+        orientation: Orientation,
+        offsets: &mut Vec<DVec2>,
+    ) -> BlendedShape {
         let space = &self.shapes[shape];
-        let mut offsets = vec![DVec2::ZERO; space.samples];
+        offsets.clear();
+        offsets.resize(space.samples, DVec2::ZERO);
         let (residual, visibility) =
-            accumulate(&space.drawings, &space.slots, blend.entries(), &mut offsets);
+            accumulate(&space.drawings, &space.slots, blend.entries(), offsets);
         let basis = orientation.normalized().basis();
         let anchor = space.anchor.position;
         BlendedShape {
-            offsets,
+            offsets: Vec::new(),
             center: basis.project(anchor) + residual,
             depth: basis.depth(anchor),
             visibility,
@@ -557,9 +573,7 @@ fn accumulate(
         let slot = slots[node];
         let drawing = &drawings[slot.drawing];
         let linear = slot.linear * weight;
-        for (i, out) in offsets.iter_mut().enumerate() {
-            *out += linear * drawing.offsets[slot.map.map(i)];
-        }
+        slot.map.add_mapped(linear, &drawing.offsets, offsets);
         residual += linear * drawing.residual;
         visibility += weight * slot.visibility;
     }

@@ -82,14 +82,17 @@ pub fn winding_number(points: &[DVec2], p: DVec2) -> i32 {
 /// which is what a stencil buffer accumulates when the fan is drawn with
 /// increment on front faces and decrement on back faces.
 pub fn fan_triangles(points: &[DVec2]) -> Vec<DVec2> {
+    let mut out = Vec::new();
+    fan_triangles_into(points, &mut out);
+    out
+}
+
+/// [`fan_triangles`] appended to `out` (no allocation once `out` is large enough).
+pub fn fan_triangles_into(points: &[DVec2], out: &mut Vec<DVec2>) {
     let Some(&first) = points.first() else {
-        return Vec::new();
+        return;
     };
-    points
-        .windows(2)
-        .skip(1)
-        .flat_map(|w| [first, w[0], w[1]])
-        .collect()
+    out.extend(points.windows(2).skip(1).flat_map(|w| [first, w[0], w[1]]));
 }
 
 #[cfg(test)]

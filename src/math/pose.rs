@@ -27,7 +27,7 @@ impl PosedShape {
 }
 
 /// The whole model at one orientation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ModelPose {
     /// The orientation, normalised (pitch clamped, yaw in [−π, π)).
     pub orientation: Orientation,
@@ -39,30 +39,43 @@ pub struct ModelPose {
 
 /// Poses every shape of `space` at `orientation`.
 pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPose {
+    let mut pose = ModelPose {
+        orientation,
+        shapes: Vec::new(),
+        draw_order: Vec::new(),
+    };
+    pose_model_into(space, orientation, &mut pose);
+    pose
+}
+
+/// [`pose_model`] written into `pose`, reusing its vectors: once they have
+/// held this model, posing it again allocates nothing.
+pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose: &mut ModelPose) {
     let orientation = orientation.normalized();
     let blend = space.blend_at(orientation);
-    let shapes: Vec<PosedShape> = (0..space.shape_count())
-        .map(|s| {
-            let blended = space.blend_shape(s, &blend, orientation);
-            PosedShape {
+    pose.orientation = orientation;
+    pose.shapes.truncate(space.shape_count());
+    for s in 0..space.shape_count() {
+        if s == pose.shapes.len() {
+            pose.shapes.push(PosedShape {
                 shape: s,
-                points: blended
-                    .offsets
-                    .iter()
-                    .map(|o| *o + blended.center)
-                    .collect(),
-                center: blended.center,
-                depth: blended.depth,
-                visibility: blended.visibility,
-            }
-        })
-        .collect();
-    let draw_order = back_to_front(&shapes);
-    ModelPose {
-        orientation,
-        shapes,
-        draw_order,
+                points: Vec::new(),
+                center: DVec2::ZERO,
+                depth: 0.0,
+                visibility: 0.0,
+            });
+        }
+        let posed = &mut pose.shapes[s];
+        let blended = space.blend_shape_into(s, &blend, orientation, &mut posed.points);
+        for p in &mut posed.points {
+            *p += blended.center;
+        }
+        posed.shape = s;
+        posed.center = blended.center;
+        posed.depth = blended.depth;
+        posed.visibility = blended.visibility;
     }
+    back_to_front_into(&pose.shapes, &mut pose.draw_order);
 }
 
 /// Depths closer than this (model units) count as equal, so that rounding
@@ -73,32 +86,50 @@ pub const DEPTH_TIE_TOLERANCE: f64 = 1e-9;
 /// [`DEPTH_TIE_TOLERANCE`]; equal depths keep file order (earlier shapes
 /// behind), as in SVG's painter's order.
 pub fn back_to_front(shapes: &[PosedShape]) -> Vec<usize> {
-    let key = |s: usize| (shapes[s].depth / DEPTH_TIE_TOLERANCE).round() as i64;
-    let mut order: Vec<usize> = shapes
-        .iter()
-        .filter(|s| s.visible())
-        .map(|s| s.shape)
-        .collect();
-    order.sort_by_key(|&s| (key(s), s));
+    let mut order = Vec::new();
+    back_to_front_into(shapes, &mut order);
     order
+}
+
+/// [`back_to_front`] written into `order` (keys are unique, so an unstable
+/// sort gives the same order without the stable sort's buffer).
+pub fn back_to_front_into(shapes: &[PosedShape], order: &mut Vec<usize>) {
+    let key = |s: usize| (shapes[s].depth / DEPTH_TIE_TOLERANCE).round() as i64;
+    order.clear();
+    order.extend(shapes.iter().filter(|s| s.visible()).map(|s| s.shape));
+    order.sort_unstable_by_key(|&s| (key(s), s));
 }
 
 /// Unit outward normals of a polyline by central differences: the right
 /// normal of pᵢ₊₁ − pᵢ₋₁ (one-sided at the ends of an open polyline). For a
 /// counter-clockwise closed contour they point outward.
 pub fn polyline_normals(points: &[DVec2], closed: bool) -> Vec<DVec2> {
+    let mut normals = Vec::new();
+    polyline_normals_into(points, closed, &mut normals);
+    normals
+}
+
+/// [`polyline_normals`] written into `normals`.
+pub fn polyline_normals_into(points: &[DVec2], closed: bool, normals: &mut Vec<DVec2>) {
     let n = points.len();
-    (0..n)
-        .map(|i| {
-            let (prev, next) = if closed {
-                (points[(i + n - 1) % n], points[(i + 1) % n])
-            } else {
-                (points[i.saturating_sub(1)], points[(i + 1).min(n - 1)])
-            };
-            let d = next - prev;
-            DVec2::new(d.y, -d.x).try_normalize().unwrap_or(DVec2::ZERO)
-        })
-        .collect()
+    normals.clear();
+    if n == 0 {
+        return;
+    }
+    let normal = |prev: DVec2, next: DVec2| {
+        let d = next - prev;
+        DVec2::new(d.y, -d.x).try_normalize().unwrap_or(DVec2::ZERO)
+    };
+    let (first, last) = if closed {
+        (points[n - 1], points[0])
+    } else {
+        (points[0], points[n - 1])
+    };
+    normals.push(normal(first, points[1.min(n - 1)]));
+    normals.extend(points.windows(3).map(|w| normal(w[0], w[2])));
+    if n > 1 {
+        normals.push(normal(points[n - 2], last));
+    }
 }
 
 #[cfg(test)]
@@ -462,6 +493,35 @@ mod tests {
         ];
         // Shape 3 is hidden; 0 and 1 tie despite the noise, so file order holds.
         assert_eq!(back_to_front(&shapes), vec![2, 0, 1]);
+    }
+
+    #[test]
+    fn normals_are_central_differences_with_the_ends_wrapped_or_one_sided() {
+        let reference = |points: &[DVec2], closed: bool, i: usize| {
+            let n = points.len() as i64;
+            let at = |k: i64| {
+                let k = if closed {
+                    k.rem_euclid(n)
+                } else {
+                    k.clamp(0, n - 1)
+                };
+                points[k as usize]
+            };
+            let d = at(i as i64 + 1) - at(i as i64 - 1);
+            DVec2::new(d.y, -d.x).try_normalize().unwrap_or(DVec2::ZERO)
+        };
+        for n in 1..6 {
+            let points: Vec<DVec2> = (0..n)
+                .map(|k| DVec2::new((k * k) as f64 * 0.3, (k as f64 * 1.7).sin()))
+                .collect();
+            for closed in [true, false] {
+                let normals = polyline_normals(&points, closed);
+                assert_eq!(normals.len(), n);
+                for (i, got) in normals.iter().enumerate() {
+                    assert_eq!(*got, reference(&points, closed, i), "n {n} {closed} at {i}");
+                }
+            }
+        }
     }
 
     #[test]

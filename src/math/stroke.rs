@@ -31,14 +31,46 @@ pub struct StrokeVertex {
     pub offset: DVec2,
 }
 
+/// Working memory of [`stroke_triangles_into`], kept between calls so that
+/// stroking allocates nothing once it has seen the largest polyline.
+#[derive(Clone, Debug, Default)]
+pub struct StrokeScratch {
+    points: Vec<DVec2>,
+    normals: Vec<DVec2>,
+    miters: Vec<Option<DVec2>>,
+}
+
 /// The triangle list of a stroke `2·half_width` pixels wide along `points`
 /// (closed: including the segment from the last point back to the first).
 pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<StrokeVertex> {
     let mut out = Vec::new();
+    stroke_triangles_into(
+        points,
+        closed,
+        half_width,
+        &mut StrokeScratch::default(),
+        &mut out,
+    );
+    out
+}
+
+/// [`stroke_triangles`] appended to `out`, with `scratch` as working memory.
+pub fn stroke_triangles_into(
+    points: &[DVec2],
+    closed: bool,
+    half_width: f64,
+    scratch: &mut StrokeScratch,
+    out: &mut Vec<StrokeVertex>,
+) {
     if !(half_width > 0.0 && half_width.is_finite()) {
-        return out;
+        return;
     }
-    let mut pts: Vec<DVec2> = Vec::with_capacity(points.len());
+    let StrokeScratch {
+        points: pts,
+        normals,
+        miters,
+    } = scratch;
+    pts.clear();
     for &p in points {
         if pts
             .last()
@@ -51,20 +83,20 @@ pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<
         pts.pop();
     }
     match pts.len() {
-        0 => return out,
+        0 => return,
         1 => {
-            round(&mut out, pts[0], half_width);
-            return out;
+            round(out, pts[0], half_width);
+            return;
         }
         _ => {}
     }
     let n = pts.len();
     let segments = if closed { n } else { n - 1 };
-    let normal = |i: usize| {
+    normals.clear();
+    normals.extend((0..segments).map(|i| {
         let d = (pts[(i + 1) % n] - pts[i]).normalize();
         DVec2::new(-d.y, d.x)
-    };
-    let normals: Vec<DVec2> = (0..segments).map(normal).collect();
+    }));
     // The offset at each vertex where it meets its neighbours with a miter;
     // None where it needs a round join (or is an open end).
     let miter = |v: usize| -> Option<DVec2> {
@@ -87,7 +119,8 @@ pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<
         let cos = bisector.dot(after);
         (cos * MITER_LIMIT >= 1.0).then(|| bisector * (half_width / cos))
     };
-    let miters: Vec<Option<DVec2>> = (0..n).map(miter).collect();
+    miters.clear();
+    miters.extend((0..n).map(miter));
     for (s, &nrm) in normals.iter().enumerate() {
         let (a, b) = (s, (s + 1) % n);
         let oa = miters[a].unwrap_or(nrm * half_width);
@@ -99,10 +132,9 @@ pub fn stroke_triangles(points: &[DVec2], closed: bool, half_width: f64) -> Vec<
     }
     for (v, m) in miters.iter().enumerate() {
         if m.is_none() {
-            round(&mut out, pts[v], half_width);
+            round(out, pts[v], half_width);
         }
     }
-    out
 }
 
 /// A disc of radius `half_width` pixels around `center`, as a fan.

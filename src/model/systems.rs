@@ -7,7 +7,7 @@ use crate::math::normal_field::{ConstraintEffect, FieldConstraint, place_constra
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
 use crate::math::polygon::bounding_box;
-use crate::math::pose::{polyline_normals, pose_model};
+use crate::math::pose::{ModelPose, polyline_normals, polyline_normals_into, pose_model_into};
 use crate::scene::format::ConstraintKind;
 use bevy::prelude::*;
 
@@ -145,7 +145,9 @@ pub fn rebuild_orientation_spaces(
     }
 }
 
-/// Poses the shapes of every root whose orientation or space changed.
+/// Poses the shapes of every root whose orientation or space changed. The
+/// poses are written into the shapes' existing [`ShapePose`]s and a kept
+/// [`ModelPose`], so a steady-state frame allocates nothing.
 pub fn pose_shapes(
     mut commands: Commands,
     mut roots: Query<
@@ -157,7 +159,8 @@ pub fn pose_shapes(
         ),
         With<ModelRoot>,
     >,
-    shapes: Query<&Shape>,
+    mut shapes: Query<(&Shape, Option<&mut ShapePose>)>,
+    mut pose: Local<ModelPose>,
 ) {
     for (root, orientation, model, mut draw_order) in &mut roots {
         if model.is_changed() {
@@ -168,19 +171,35 @@ pub fn pose_shapes(
         if !orientation.is_changed() && !model.is_changed() {
             continue;
         }
-        let pose = pose_model(&model.space, orientation.0);
+        pose_model_into(&model.space, orientation.0, &mut pose);
         for posed in &pose.shapes {
             let entity = model.shapes[posed.shape];
-            let closed = shapes.get(entity).is_ok_and(|s| s.closed);
-            commands.entity(entity).insert(ShapePose {
-                normals: polyline_normals(&posed.points, closed),
-                points: posed.points.clone(),
-                center: posed.center,
-                depth: posed.depth,
-                visible: posed.visible(),
-            });
+            let Ok((shape, current)) = shapes.get_mut(entity) else {
+                continue;
+            };
+            match current {
+                Some(mut current) => {
+                    let current = &mut *current;
+                    current.points.clone_from(&posed.points);
+                    polyline_normals_into(&posed.points, shape.closed, &mut current.normals);
+                    current.center = posed.center;
+                    current.depth = posed.depth;
+                    current.visible = posed.visible();
+                }
+                None => {
+                    commands.entity(entity).insert(ShapePose {
+                        normals: polyline_normals(&posed.points, shape.closed),
+                        points: posed.points.clone(),
+                        center: posed.center,
+                        depth: posed.depth,
+                        visible: posed.visible(),
+                    });
+                }
+            }
         }
-        draw_order.0 = pose.draw_order.iter().map(|&s| model.shapes[s]).collect();
+        let order = pose.draw_order.iter().map(|&s| model.shapes[s]);
+        draw_order.0.clear();
+        draw_order.0.extend(order);
     }
 }
 

@@ -3,9 +3,12 @@
 //! interactive worst case), wall-clock time between frames once the first
 //! frame was drawn completely and a warm-up has passed.
 //!
-//! Wall-clock per frame, not GPU timestamp queries: with pipelined rendering
-//! the main and render worlds overlap, so the interval between frames is the
-//! throughput an interactive session gets (CPU and GPU together).
+//! Two clocks. Wall-clock between frames: with pipelined rendering the main
+//! and render worlds overlap, so the interval is the throughput an
+//! interactive session gets (CPU and GPU together). And, when the adapter
+//! has timestamp queries, the GPU time of each frame: Bevy's render
+//! diagnostics time every pass that opens a span (Relief's four passes and
+//! Bevy's own), summed per frame.
 
 use super::headless::{LOG_FILTER, windowless_plugins};
 use super::{ShapePassProgress, ShapeRenderPlugin};
@@ -16,11 +19,15 @@ use crate::scene::color::Color as SceneColor;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::view::FrameTag;
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
+use bevy::diagnostic::DiagnosticsStore;
 use bevy::log::LogPlugin;
+use bevy::platform::collections::HashMap;
+use bevy::platform::time::Instant;
 use bevy::prelude::*;
+use bevy::render::diagnostic::RenderDiagnosticsPlugin;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Whether an app of this process has installed the log subscriber.
 static LOGGING: AtomicBool = AtomicBool::new(false);
@@ -44,11 +51,25 @@ pub struct BenchJob {
     pub msaa: u32,
     /// Pitch of the spin, degrees.
     pub pitch: f64,
+    /// Time the passes on the GPU too (the adapter must have timestamp queries).
+    pub gpu_timestamps: bool,
 }
 
-/// Milliseconds per timed frame, or what went wrong.
-pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<Vec<f64>, String> {
-    let result: Arc<Mutex<Result<Vec<f64>, String>>> = Arc::new(Mutex::new(Err(
+/// The timed frames.
+#[derive(Clone, Debug, Default)]
+pub struct FrameTimes {
+    /// Wall-clock milliseconds between consecutive frames.
+    pub wall_ms: Vec<f64>,
+    /// GPU milliseconds per frame, all passes (empty without timestamps).
+    /// Read back a few frames late, so there may be fewer than `wall_ms`.
+    pub gpu_ms: Vec<f64>,
+    /// GPU milliseconds per pass and frame, by span name.
+    pub gpu_passes: Vec<(String, Vec<f64>)>,
+}
+
+/// The timed frames, or what went wrong.
+pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, String> {
+    let result: Arc<Mutex<Result<FrameTimes, String>>> = Arc::new(Mutex::new(Err(
         "the renderer stopped before the first frame".into(),
     )));
     let mut app = App::new();
@@ -75,10 +96,14 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<Vec<f64>, String
             first_tag: None,
             drawn: 0,
             last: None,
-            times: Vec::new(),
+            times: FrameTimes::default(),
+            seen: HashMap::new(),
             result: result.clone(),
         })
         .add_systems(Update, time_a_frame.before(ModelSystems::Pose));
+    if job.gpu_timestamps {
+        app.add_plugins(RenderDiagnosticsPlugin);
+    }
     app.run();
     drop(app);
     result
@@ -96,8 +121,47 @@ struct FrameTimer {
     first_tag: Option<u64>,
     drawn: usize,
     last: Option<Instant>,
-    times: Vec<f64>,
-    result: Arc<Mutex<Result<Vec<f64>, String>>>,
+    times: FrameTimes,
+    /// Per GPU span, the time of its last measurement read.
+    seen: HashMap<String, Instant>,
+    result: Arc<Mutex<Result<FrameTimes, String>>>,
+}
+
+/// Span name of a GPU pass diagnostic: `render/NAME/elapsed_gpu`.
+fn gpu_span(path: &str) -> Option<&str> {
+    path.strip_prefix("render/")?.strip_suffix("/elapsed_gpu")
+}
+
+/// Adds the GPU measurements that arrived since the last call as one
+/// frame (the render world hands over a whole frame's spans at once).
+fn read_gpu_times(timer: &mut FrameTimer, store: &DiagnosticsStore) {
+    let mut frame = 0.0;
+    let mut any = false;
+    for diagnostic in store.iter() {
+        let (Some(name), Some(m)) = (
+            gpu_span(diagnostic.path().as_str()),
+            diagnostic.measurement(),
+        ) else {
+            continue;
+        };
+        if timer.seen.get(name) == Some(&m.time) {
+            continue;
+        }
+        timer.seen.insert(name.to_string(), m.time);
+        if timer.drawn <= timer.job.warmup + 1 {
+            continue;
+        }
+        frame += m.value;
+        any = true;
+        let passes = &mut timer.times.gpu_passes;
+        match passes.iter_mut().find(|(n, _)| n == name) {
+            Some((_, v)) => v.push(m.value),
+            None => passes.push((name.to_string(), vec![m.value])),
+        }
+    }
+    if any {
+        timer.times.gpu_ms.push(frame);
+    }
 }
 
 fn time_a_frame(
@@ -108,9 +172,13 @@ fn time_a_frame(
     progress: Res<ShapePassProgress>,
     mut roots: Query<&mut ModelOrientation>,
     mut tags: Query<&mut FrameTag>,
+    store: Option<Res<DiagnosticsStore>>,
     mut exit: MessageWriter<AppExit>,
 ) {
     let timer = &mut *timer;
+    if let Some(store) = store.as_deref() {
+        read_gpu_times(timer, store);
+    }
     if let Some(scene) = timer.scene.take() {
         let white = SceneColor::rgb(255, 255, 255);
         let (size, msaa) = (timer.job.size, timer.job.msaa);
@@ -155,13 +223,13 @@ fn time_a_frame(
     if timer.drawn > timer.job.warmup
         && let Some(last) = timer.last
     {
-        timer.times.push((now - last).as_secs_f64() * 1e3);
+        timer.times.wall_ms.push((now - last).as_secs_f64() * 1e3);
     }
     timer.last = Some(now);
     timer.drawn += 1;
     let o = orientation.0;
     orientation.0 = Orientation::from_degrees(timer.job.pitch, o.yaw.to_degrees() + SPIN_DEGREES);
-    if timer.times.len() >= timer.job.frames {
+    if timer.times.wall_ms.len() >= timer.job.frames {
         if let Ok(mut r) = timer.result.lock() {
             *r = Ok(std::mem::take(&mut timer.times));
         }

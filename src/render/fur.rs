@@ -8,6 +8,7 @@
 //! than [`MAX_STRANDS_PER_SHAPE`] strand slots gets larger cells. Strands are
 //! grown again only when the shape's contour or its fur changed.
 
+use super::compute_jobs::ComputeJobs;
 use super::extract::ExtractedShapes;
 use super::gpu::{FUR_VERTEX_BYTES, FUR_VERTICES_PER_STRAND, GpuFurRecord, GpuFurVertex};
 use super::prepare::GpuShapes;
@@ -21,8 +22,8 @@ use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::{storage_buffer, storage_buffer_read_only};
 use bevy::render::render_resource::{
     BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries, Buffer, BufferDescriptor,
-    BufferInitDescriptor, BufferUsages, CachedComputePipelineId, ComputePassDescriptor,
-    ComputePipelineDescriptor, PipelineCache, ShaderStages, StorageBuffer,
+    BufferUsages, CachedComputePipelineId, ComputePipelineDescriptor, PipelineCache, ShaderStages,
+    StorageBuffer,
 };
 use bevy::render::renderer::{RenderContext, RenderDevice, RenderQueue};
 use std::ops::Range;
@@ -215,22 +216,7 @@ pub fn grow_fur(
     ) else {
         return;
     };
-    let jobs = device.create_buffer_with_data(&BufferInitDescriptor {
-        label: Some("relief_fur_jobs"),
-        contents: bytemuck::cast_slice(&fur.pending),
-        usage: BufferUsages::STORAGE,
-    });
     let layout = pipeline_cache.get_bind_group_layout(&pipeline.layout);
-    let bind_group = device.create_bind_group(
-        "relief_fur",
-        &layout,
-        &BindGroupEntries::sequential((
-            vertices.as_entire_binding(),
-            roots.as_entire_binding(),
-            records,
-            jobs.as_entire_binding(),
-        )),
-    );
     let most = fur
         .pending
         .iter()
@@ -238,15 +224,25 @@ pub fn grow_fur(
         .map(|l| l.1.strand_capacity)
         .max()
         .unwrap_or(1);
-    {
-        let mut pass = ctx
-            .command_encoder()
-            .begin_compute_pass(&ComputePassDescriptor::default());
-        pass.set_pipeline(compute);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.set_bind_group(1, shared, &[]);
-        pass.dispatch_workgroups(most.div_ceil(WORKGROUP), fur.pending.len() as u32, 1);
+    ComputeJobs {
+        label: "relief_fur",
+        pipeline: compute,
+        jobs: &fur.pending,
+        columns: most.div_ceil(WORKGROUP),
+        shared,
     }
+    .dispatch(&mut ctx, &device, |jobs| {
+        device.create_bind_group(
+            "relief_fur",
+            &layout,
+            &BindGroupEntries::sequential((
+                vertices.as_entire_binding(),
+                roots.as_entire_binding(),
+                records,
+                jobs.as_entire_binding(),
+            )),
+        )
+    });
     fur.growths += fur.pending.len() as u64;
     fur.pending.clear();
 }

@@ -17,6 +17,7 @@
 
 pub mod adapter;
 pub mod benchmark;
+pub mod compute_jobs;
 pub mod extract;
 pub mod fur;
 pub mod gpu;
@@ -33,7 +34,7 @@ use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
 use bevy::core_pipeline::schedule::Core2d;
 use bevy::core_pipeline::schedule::camera_driver;
 use bevy::prelude::*;
-use bevy::render::renderer::RenderGraph;
+use bevy::render::renderer::{RenderGraph, RenderGraphSystems};
 use bevy::render::{ExtractSchedule, Render, RenderApp, RenderStartup, RenderSystems};
 use std::collections::HashSet;
 use std::sync::{Arc, Mutex};
@@ -154,6 +155,7 @@ impl Plugin for ShapeRenderPlugin {
                     normal_field::evaluate_normal_fields,
                     fur::grow_fur,
                 )
+                    .in_set(RenderGraphSystems::Render)
                     .before(camera_driver),
             )
             .add_systems(

@@ -2,13 +2,13 @@
 //! vertices of the shapes listed in [`ShadingBuffers::pending`], before the
 //! cameras draw.
 
+use super::compute_jobs::ComputeJobs;
 use super::shading::{ShadingBuffers, shared_layout};
 use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::{storage_buffer, storage_buffer_read_only};
 use bevy::render::render_resource::{
-    BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries, BufferInitDescriptor,
-    BufferUsages, CachedComputePipelineId, ComputePassDescriptor, ComputePipelineDescriptor,
-    PipelineCache, ShaderStages,
+    BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries, CachedComputePipelineId,
+    ComputePipelineDescriptor, PipelineCache, ShaderStages,
 };
 use bevy::render::renderer::{RenderContext, RenderDevice};
 
@@ -64,17 +64,7 @@ pub fn evaluate_normal_fields(
     ) else {
         return;
     };
-    let jobs = device.create_buffer_with_data(&BufferInitDescriptor {
-        label: Some("relief_normal_field_jobs"),
-        contents: bytemuck::cast_slice(&buffers.pending),
-        usage: BufferUsages::STORAGE,
-    });
     let layout = pipeline_cache.get_bind_group_layout(&pipeline.layout);
-    let bind_group = device.create_bind_group(
-        "relief_normal_field",
-        &layout,
-        &BindGroupEntries::sequential((fields.as_entire_binding(), jobs.as_entire_binding())),
-    );
     let most = buffers
         .pending
         .iter()
@@ -82,19 +72,20 @@ pub fn evaluate_normal_fields(
         .map(|&(_, cells)| cells + 1)
         .max()
         .unwrap_or(1);
-    {
-        let mut pass = ctx
-            .command_encoder()
-            .begin_compute_pass(&ComputePassDescriptor::default());
-        pass.set_pipeline(compute);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.set_bind_group(1, shared, &[]);
-        pass.dispatch_workgroups(
-            (most * most).div_ceil(WORKGROUP),
-            buffers.pending.len() as u32,
-            1,
-        );
+    ComputeJobs {
+        label: "relief_normal_fields",
+        pipeline: compute,
+        jobs: &buffers.pending,
+        columns: (most * most).div_ceil(WORKGROUP),
+        shared,
     }
+    .dispatch(&mut ctx, &device, |jobs| {
+        device.create_bind_group(
+            "relief_normal_field",
+            &layout,
+            &BindGroupEntries::sequential((fields.as_entire_binding(), jobs.as_entire_binding())),
+        )
+    });
     buffers.field_evaluations += buffers.pending.len() as u64;
     buffers.pending.clear();
 }

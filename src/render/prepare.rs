@@ -9,15 +9,15 @@ use super::pipelines::{PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipel
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
 use crate::math::DVec2;
-use crate::math::polygon::{bounding_box, fan_triangles};
-use crate::math::stroke::{MITER_LIMIT, stroke_triangles};
+use crate::math::polygon::{bounding_box, fan_triangles_into};
+use crate::math::stroke::{MITER_LIMIT, StrokeScratch, StrokeVertex, stroke_triangles_into};
 use crate::scene::format::FillRule;
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec2;
 use bevy::prelude::*;
 use bevy::render::render_resource::{
-    BindGroup, BindGroupEntries, Buffer, BufferInitDescriptor, BufferUsages, Extent3d,
-    PipelineCache, TextureDescriptor, TextureDimension, TextureUsages, UniformBuffer,
+    BindGroup, BindGroupEntries, Buffer, BufferDescriptor, BufferUsages, Extent3d, PipelineCache,
+    TextureDescriptor, TextureDimension, TextureUsages, UniformBuffer,
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
 use bevy::render::texture::{CachedTexture, TextureCache};
@@ -26,7 +26,8 @@ use std::ops::Range;
 
 /// A shape's vertex buffer and the vertex ranges of its four draws.
 pub struct GpuShape {
-    /// All the shape's vertices; `None` when it draws nothing.
+    /// All the shape's vertices (the buffer may be larger); `None` when it
+    /// draws nothing.
     pub buffer: Option<Buffer>,
     /// Fan into the stencil.
     pub fan: Range<u32>,
@@ -53,8 +54,23 @@ pub struct GpuShapes {
     pub slots_changed: bool,
     /// Shapes whose contour changed this frame (their fields are stale).
     pub changed_contours: Vec<Entity>,
-    /// Vertex buffers built so far (a measure of re-uploads).
+    /// Vertex buffers uploaded so far (a measure of re-uploads).
     pub geometry_uploads: u64,
+    /// Vertex buffers created so far (an upload that fits the shape's
+    /// buffer writes into it instead).
+    pub buffers_created: u64,
+    /// Working memory of the vertex building, kept between frames.
+    scratch: ShapeScratch,
+}
+
+/// Vectors reused from frame to frame, so that rebuilding a shape's
+/// vertices allocates nothing once they have held the largest shape.
+#[derive(Default)]
+struct ShapeScratch {
+    vertices: Vertices,
+    fan: Vec<DVec2>,
+    stroke: Vec<StrokeVertex>,
+    stroke_memory: StrokeScratch,
 }
 
 /// Per-view resources of the shape pass.
@@ -77,6 +93,7 @@ pub fn prepare_shapes(
     mut extracted: ResMut<ExtractedShapes>,
     mut gpu: ResMut<GpuShapes>,
     device: Res<RenderDevice>,
+    queue: Res<RenderQueue>,
 ) {
     let extracted = &mut *extracted;
     let gpu = &mut *gpu;
@@ -92,9 +109,17 @@ pub fn prepare_shapes(
             continue;
         }
         shape.geometry_changed = false;
-        let slot = gpu.shapes.get(&entity).map(|g| g.slot);
-        reslot |= slot.is_none();
-        let built = build_shape(&device, shape, slot.unwrap_or(0));
+        let old = gpu.shapes.remove(&entity);
+        reslot |= old.is_none();
+        let mut built = build_shape(&mut gpu.scratch, shape);
+        let vertices = &gpu.scratch.vertices.0;
+        if let Some(old) = old {
+            built.slot = old.slot;
+            built.buffer = old.buffer;
+        }
+        let (buffer, created) = upload(&device, &queue, built.buffer.take(), vertices);
+        built.buffer = buffer;
+        gpu.buffers_created += u64::from(created);
         gpu.shapes.insert(entity, built);
         gpu.geometry_uploads += 1;
     }
@@ -111,9 +136,51 @@ pub fn prepare_shapes(
     }
 }
 
-/// The vertices of one shape: fan, cover box, stroke, stroke box.
-fn build_shape(device: &RenderDevice, shape: &ExtractedShape, slot: u32) -> GpuShape {
-    let mut vertices = Vertices::default();
+/// Bytes of the buffer made for `vertices`: a quarter more than needed, so
+/// that a contour growing a little does not need a new buffer.
+fn capacity_for(vertices: &[GpuVertex]) -> usize {
+    let bytes = std::mem::size_of_val(vertices);
+    (bytes + bytes / 4).next_multiple_of(256)
+}
+
+/// `vertices` in `buffer` when they fit, else in a new buffer (then
+/// `true`); `None` when there are none.
+fn upload(
+    device: &RenderDevice,
+    queue: &RenderQueue,
+    buffer: Option<Buffer>,
+    vertices: &[GpuVertex],
+) -> (Option<Buffer>, bool) {
+    if vertices.is_empty() {
+        return (None, false);
+    }
+    let bytes: &[u8] = bytemuck::cast_slice(vertices);
+    let (buffer, created) = match buffer {
+        Some(b) if b.size() as usize >= bytes.len() => (b, false),
+        _ => {
+            let b = device.create_buffer(&BufferDescriptor {
+                label: Some("relief_shape_vertices"),
+                size: capacity_for(vertices) as u64,
+                usage: BufferUsages::VERTEX | BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            (b, true)
+        }
+    };
+    queue.write_buffer(&buffer, 0, bytes);
+    (Some(buffer), created)
+}
+
+/// The vertices of one shape into `scratch.vertices`: fan, cover box,
+/// stroke, stroke box. The returned shape has no buffer and slot 0.
+fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
+    let ShapeScratch {
+        vertices,
+        fan: fan_points,
+        stroke: stroke_points,
+        stroke_memory,
+    } = scratch;
+    vertices.0.clear();
     let mut fan = 0..0;
     let mut cover = 0..0;
     let mut stroke = 0..0;
@@ -126,41 +193,36 @@ fn build_shape(device: &RenderDevice, shape: &ExtractedShape, slot: u32) -> GpuS
         shape.closed && shape.points.len() >= 3,
     ) {
         fill_rule = rule;
-        fan = vertices.extend(
-            fan_triangles(&shape.points)
-                .into_iter()
-                .map(|p| (p, DVec2::ZERO)),
-        );
+        fan_points.clear();
+        fan_triangles_into(&shape.points, fan_points);
+        fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
         cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
     }
     if let (Some((half_width, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
         let half_width = f64::from(half_width);
-        stroke = vertices.extend(
-            stroke_triangles(&shape.points, shape.closed, half_width)
-                .into_iter()
-                .map(|v| (v.position, v.offset)),
+        stroke_points.clear();
+        stroke_triangles_into(
+            &shape.points,
+            shape.closed,
+            half_width,
+            stroke_memory,
+            stroke_points,
         );
+        stroke = vertices.extend(stroke_points.iter().map(|v| (v.position, v.offset)));
         // Stroke vertices lie within MITER_LIMIT half-widths of a contour point.
         let reach = MITER_LIMIT * half_width + 1.0;
         let offsets = box_triangles(DVec2::splat(-reach), DVec2::splat(reach));
         let corners = box_triangles(lo, hi);
         stroke_clear = vertices.extend(corners.into_iter().zip(offsets));
     }
-    let buffer = (!vertices.0.is_empty()).then(|| {
-        device.create_buffer_with_data(&BufferInitDescriptor {
-            label: Some("relief_shape_vertices"),
-            contents: bytemuck::cast_slice(&vertices.0),
-            usage: BufferUsages::VERTEX,
-        })
-    });
     GpuShape {
-        buffer,
+        buffer: None,
         fan,
         cover,
         stroke,
         stroke_clear,
         fill_rule,
-        slot,
+        slot: 0,
     }
 }
 

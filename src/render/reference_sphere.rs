@@ -14,6 +14,7 @@ use crate::scene::format::{Effect, HatchSpace, Pattern};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::{UVec2, Vec4};
 use bevy::prelude::*;
+use bevy::render::diagnostic::RecordDiagnostics;
 use bevy::render::render_resource::binding_types::{
     sampler, storage_buffer_read_only, texture_cube,
 };
@@ -431,7 +432,10 @@ pub fn draw_reference_spheres(
     ) else {
         return;
     };
+    let diagnostics = ctx.diagnostic_recorder();
+    let diagnostics = diagnostics.as_deref();
     let encoder = ctx.command_encoder();
+    let span = diagnostics.time_span(encoder, "relief_reference_spheres");
     for &layer in &spheres.dirty {
         let Some(view) = spheres.layer_views.get(layer as usize) else {
             continue;
@@ -456,6 +460,7 @@ pub fn draw_reference_spheres(
         pass.set_bind_group(0, bind_group, &[]);
         pass.draw(0..3, layer..layer + 1);
     }
+    span.end(encoder);
     let drawn = spheres.dirty.len() as u64;
     spheres.renders += drawn;
     spheres.dirty.clear();

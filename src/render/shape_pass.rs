@@ -12,6 +12,7 @@ use super::shading::ShadingBuffers;
 use crate::scene::format::FillRule;
 use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
+use bevy::render::diagnostic::RecordDiagnostics;
 use bevy::render::render_resource::{
     LoadOp, Operations, PipelineCache, RenderPassDepthStencilAttachment, RenderPassDescriptor,
     RenderPipeline, StoreOp,
@@ -62,6 +63,8 @@ pub fn shape_pass(
     let Some(pipelines) = Pipelines::get(&pipeline_cache, &resources.pipelines) else {
         return;
     };
+    let diagnostics = ctx.diagnostic_recorder();
+    let diagnostics = diagnostics.as_deref();
     let color = target.get_color_attachment();
     let mut pass = ctx.begin_tracked_render_pass(RenderPassDescriptor {
         label: Some("relief_shape_pass"),
@@ -78,6 +81,7 @@ pub fn shape_pass(
         occlusion_query_set: None,
         multiview_mask: None,
     });
+    let span = diagnostics.pass_span(&mut pass, "relief_shapes");
     if let Some(viewport) = camera.viewport.as_ref() {
         pass.set_camera_viewport(viewport);
     }
@@ -118,6 +122,7 @@ pub fn shape_pass(
             pass.draw(range.clone(), instance);
         }
     }
+    span.end(&mut pass);
     if complete {
         progress.record_complete(model_view.tag);
     }

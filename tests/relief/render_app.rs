@@ -97,6 +97,14 @@ fn uploads(app: &App) -> (usize, u64, u64, u64) {
     (gpu.shapes.len(), gpu.geometry_uploads, fields, spheres)
 }
 
+/// Vertex buffers created so far.
+fn buffers_created(app: &App) -> u64 {
+    app.sub_app(RenderApp)
+        .world()
+        .resource::<GpuShapes>()
+        .buffers_created
+}
+
 fn frames(app: &mut App, n: usize) {
     for _ in 0..n {
         app.update();
@@ -145,12 +153,16 @@ fn shapes_go_to_the_gpu_only_when_they_change() {
     frames(&mut app, 2);
     assert_eq!(uploads(&app), (15, 16, 15, 11));
 
-    // Turning the model moves every contour and turns every sphere.
+    // Turning the model moves every contour and turns every sphere; the
+    // new vertices are written into the shapes' buffers, none is created.
+    let created = buffers_created(&app);
+    assert_eq!(created, 15, "one vertex buffer per shape");
     app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
         Orientation::from_degrees(20.0, 30.0);
     frames(&mut app, 2);
     let (_, geometry, fields, spheres) = uploads(&app);
     assert_eq!(geometry, 16 + 15);
+    assert_eq!(buffers_created(&app), created);
     assert!(fields >= 15 + 15, "{fields} grid evaluations");
     assert_eq!(spheres, 11 + 5);
 
