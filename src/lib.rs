@@ -10,18 +10,24 @@ pub mod math;
 pub mod model;
 pub mod render;
 pub mod scene;
+pub mod timeline;
 pub mod view;
 pub mod viewer;
 
 use bevy::prelude::*;
 
 /// Everything Relief adds to a Bevy app's main world: scenes as assets and
-/// entities, the model systems and camera framing. Drawing is
+/// entities, the model systems, the timeline and camera framing. Drawing is
 /// [`render::ShapeRenderPlugin`], added by apps that have a renderer.
 pub struct ReliefPlugin;
 
 impl Plugin for ReliefPlugin {
     fn build(&self, app: &mut App) {
-        app.add_plugins((scene::ScenePlugin, model::ModelPlugin, view::ViewPlugin));
+        app.add_plugins((
+            scene::ScenePlugin,
+            model::ModelPlugin,
+            timeline::TimelinePlugin,
+            view::ViewPlugin,
+        ));
     }
 }

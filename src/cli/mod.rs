@@ -15,6 +15,7 @@ mod bench;
 mod check;
 mod import_svg;
 mod pose;
+mod progress;
 mod render;
 mod view;
 

@@ -1,14 +1,17 @@
-//! `relief render SCENE --out FILE.png | --out DIR --orbit N`: frames
-//! rendered without a window.
+//! `relief render SCENE --out FILE.png | --out DIR --orbit N | --out DIR
+//! --timeline [--frames A..B]`: frames rendered without a window.
 
+use super::progress::Progress;
 use crate::math::orientation::Orientation;
+use crate::math::timeline::frame_time;
 use crate::model::Model;
 use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
-use crate::render::headless::{FrameJob, render_frames};
+use crate::render::headless::{FrameJob, FrameSpec, render_frames};
 use crate::scene::color::Color;
 use crate::scene::format::NormalFieldMode;
 use crate::scene::load_scene_file;
+use crate::timeline::timeline_frames;
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
@@ -64,6 +67,33 @@ pub struct RenderArgs {
         allow_negative_numbers = true
     )]
     time: f64,
+    /// Render the scene's timeline into the folder --out: frame N (time N / fps)
+    /// to DIR/frame_NNNN.png; keyed pitch, yaw and light override the options.
+    #[arg(long, conflicts_with_all = ["orbit", "time"])]
+    timeline: bool,
+    /// With --timeline, only frames A to B (both included), or one frame N.
+    #[arg(long, value_name = "A..B", value_parser = parse_frames, requires = "timeline")]
+    frames: Option<(u32, u32)>,
+}
+
+/// `A..B` (both included) or `N`.
+fn parse_frames(text: &str) -> Result<(u32, u32), String> {
+    let number = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{s}` in `{text}` is not a frame number (0, 1, 2, …)"))
+    };
+    let (a, b) = match text.split_once("..") {
+        Some((a, b)) => (number(a)?, number(b.trim_start_matches('='))?),
+        None => {
+            let n = number(text)?;
+            (n, n)
+        }
+    };
+    if a > b {
+        return Err(format!("`{text}`: the first frame comes after the last"));
+    }
+    Ok((a, b))
 }
 
 pub(super) fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> {
@@ -120,24 +150,26 @@ pub fn run(args: &RenderArgs) -> ExitCode {
     if let Err(code) = super::check_orientation("render", args.pitch, args.yaw) {
         return code;
     }
-    let frames: Vec<(Orientation, PathBuf)> = match args.orbit {
+    let base = Orientation::from_degrees(args.pitch, args.yaw);
+    let at = |orientation, path| FrameSpec {
+        orientation,
+        time: args.time,
+        path,
+    };
+    let frame_file = |k: u32| args.out.join(format!("frame_{k:04}.png"));
+    let mut frames: Vec<FrameSpec> = match args.orbit {
         Some(0) => {
             eprintln!("relief render: --orbit needs at least 1 frame");
             return ExitCode::from(2);
         }
-        Some(n) => {
-            if let Err(e) = std::fs::create_dir_all(&args.out) {
-                eprintln!("{}: cannot create the folder: {e}", args.out.display());
-                return ExitCode::FAILURE;
-            }
-            (0..n)
-                .map(|k| {
-                    let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
-                    let file = args.out.join(format!("frame_{k:04}.png"));
-                    (Orientation::from_degrees(args.pitch, yaw), file)
-                })
-                .collect()
-        }
+        Some(n) => (0..n)
+            .map(|k| {
+                let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
+                at(Orientation::from_degrees(args.pitch, yaw), frame_file(k))
+            })
+            .collect(),
+        // Filled in once the scene (its fps and duration) is loaded.
+        None if args.timeline => Vec::new(),
         None => {
             let is_png = args
                 .out
@@ -145,21 +177,12 @@ pub fn run(args: &RenderArgs) -> ExitCode {
                 .is_some_and(|e| e.eq_ignore_ascii_case("png"));
             if !is_png {
                 eprintln!(
-                    "relief render: --out {} must end in .png (or add --orbit N to write a folder of frames)",
+                    "relief render: --out {} must end in .png (or add --orbit N or --timeline to write a folder of frames)",
                     args.out.display()
                 );
                 return ExitCode::from(2);
             }
-            if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty())
-                && let Err(e) = std::fs::create_dir_all(parent)
-            {
-                eprintln!("{}: cannot create the folder: {e}", parent.display());
-                return ExitCode::FAILURE;
-            }
-            vec![(
-                Orientation::from_degrees(args.pitch, args.yaw),
-                args.out.clone(),
-            )]
+            vec![at(base, args.out.clone())]
         }
     };
     if !args.time.is_finite() {
@@ -187,11 +210,44 @@ pub fn run(args: &RenderArgs) -> ExitCode {
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);
     }
+    if args.timeline {
+        let timeline = &loaded.def.timeline;
+        let count = timeline_frames(timeline);
+        let (first, last) = args.frames.unwrap_or((0, count - 1));
+        if last >= count {
+            eprintln!(
+                "relief render: --frames {first}..{last}: the timeline has frames 0..{} ({} s at {} fps)",
+                count - 1,
+                timeline.duration,
+                timeline.fps
+            );
+            return ExitCode::from(2);
+        }
+        frames = (first..=last)
+            .map(|n| FrameSpec {
+                orientation: base,
+                time: frame_time(n, timeline.fps),
+                path: frame_file(n),
+            })
+            .collect();
+    }
+    let folder = if args.orbit.is_some() || args.timeline {
+        Some(args.out.as_path())
+    } else {
+        args.out.parent().filter(|p| !p.as_os_str().is_empty())
+    };
+    if let Some(folder) = folder
+        && let Err(e) = std::fs::create_dir_all(folder)
+    {
+        eprintln!("{}: cannot create the folder: {e}", folder.display());
+        return ExitCode::FAILURE;
+    }
     if let Err(message) = probe_adapter() {
         eprintln!("relief render: {message}");
         return ExitCode::FAILURE;
     }
     let count = frames.len();
+    let mut progress = (count > 1).then(|| Progress::new(count));
     let report = render_frames(
         loaded,
         FrameJob {
@@ -199,7 +255,12 @@ pub fn run(args: &RenderArgs) -> ExitCode {
             background: args.background,
             frames,
             msaa: args.msaa,
-            time: args.time,
+            timeline: args.timeline,
+        },
+        move |written, _| {
+            if let Some(p) = progress.as_mut() {
+                p.frame_written(written);
+            }
         },
     );
     if let Some(error) = report.error {

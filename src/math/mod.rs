@@ -23,6 +23,7 @@ pub mod orientation_space;
 pub mod polygon;
 pub mod pose;
 pub mod stroke;
+pub mod timeline;
 pub mod triangulation;
 
 pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

@@ -17,6 +17,7 @@ use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSystems};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::{LoadedScene, SceneAsset};
+use crate::timeline::Playback;
 use crate::view::FrameTag;
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::diagnostic::DiagnosticsStore;
@@ -99,6 +100,11 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, Stri
             times: FrameTimes::default(),
             seen: HashMap::new(),
             result: result.clone(),
+        })
+        // The benchmark turns the model itself; the scene's timeline stays out.
+        .insert_resource(Playback {
+            drives_model: false,
+            ..default()
         })
         .add_systems(Update, time_a_frame.before(ModelSystems::Pose));
     if job.gpu_timestamps {

@@ -17,6 +17,7 @@ use crate::model::{ModelBounds, ModelOrientation, ModelSystems};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, ReliefScene, SceneAsset};
+use crate::timeline::{Playback, TimelineSystems};
 use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::camera::RenderTarget;
@@ -42,6 +43,18 @@ const STALL_TIMEOUT: Duration = Duration::from_secs(120);
 /// renderer's note that a software adapter is slow.
 pub const LOG_FILTER: &str = "warn,bevy_render::renderer=error,wgpu=error,naga=warn,winit=error";
 
+/// One picture to render.
+#[derive(Clone, Debug)]
+pub struct FrameSpec {
+    /// The model's orientation (the timeline's keyed channels override it
+    /// when [`FrameJob::timeline`] is set).
+    pub orientation: Orientation,
+    /// Scene time in seconds: animated effects, and the timeline.
+    pub time: f64,
+    /// The PNG to write.
+    pub path: PathBuf,
+}
+
 /// What to render.
 #[derive(Clone, Debug)]
 pub struct FrameJob {
@@ -49,12 +62,12 @@ pub struct FrameJob {
     pub size: UVec2,
     /// Colour behind the model.
     pub background: SceneColor,
-    /// One PNG per orientation.
-    pub frames: Vec<(Orientation, PathBuf)>,
+    /// The pictures, in order.
+    pub frames: Vec<FrameSpec>,
     /// MSAA samples per pixel (see [`super::MSAA_SAMPLES`]).
     pub msaa: u32,
-    /// Scene time in seconds (animated effects).
-    pub time: f64,
+    /// Let the scene's timeline pose the model at each frame's time.
+    pub timeline: bool,
 }
 
 /// How it went.
@@ -82,11 +95,18 @@ pub fn windowless_plugins() -> bevy::app::PluginGroupBuilder {
         .disable::<WinitPlugin>()
 }
 
-/// Renders `job` for `scene`; blocks until every file is written or an error.
-pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
+/// Renders `job` for `scene`; blocks until every file is written or an
+/// error. `progress(written, total)` is called (on the writer thread) after
+/// each file written.
+pub fn render_frames(
+    scene: LoadedScene,
+    job: FrameJob,
+    mut progress: impl FnMut(usize, usize) + Send + 'static,
+) -> FrameReport {
     let report = Arc::new(Mutex::new(FrameReport::default()));
     let (to_writer, from_driver) = channel::<(Image, PathBuf)>();
     let writer_report = report.clone();
+    let total = job.frames.len();
     let writer = std::thread::spawn(move || {
         for (image, path) in from_driver {
             let result = write_png(&image, &path);
@@ -94,7 +114,12 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
                 return;
             };
             match result {
-                Ok(()) => r.written += 1,
+                Ok(()) => {
+                    r.written += 1;
+                    let written = r.written;
+                    drop(r);
+                    progress(written, total);
+                }
                 Err(e) => {
                     r.error.get_or_insert(e);
                 }
@@ -111,7 +136,12 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         ReliefPlugin,
         ShapeRenderPlugin,
     ))
-    .insert_resource(SceneTime(job.time))
+    .insert_resource(SceneTime(job.frames.first().map_or(0.0, |f| f.time)))
+    .insert_resource(Playback {
+        playing: false,
+        looping: false,
+        drives_model: job.timeline,
+    })
     .insert_resource(Driver {
         pending: (0..job.frames.len()).collect(),
         job,
@@ -130,6 +160,7 @@ pub fn render_frames(scene: LoadedScene, job: FrameJob) -> FrameReport {
         Update,
         drive
             .run_if(resource_exists::<Stage>)
+            .before(TimelineSystems::Apply)
             .before(ModelSystems::Pose),
     );
     app.run();
@@ -254,6 +285,7 @@ fn drive(
     progress: Res<ShapePassProgress>,
     mut roots: Query<(&mut ModelOrientation, Option<&ModelBounds>)>,
     mut cameras: Query<(&mut FrameTag, Option<&ModelFraming>)>,
+    mut time: ResMut<SceneTime>,
     mut exit: MessageWriter<AppExit>,
 ) {
     let driver = &mut *driver;
@@ -295,7 +327,9 @@ fn drive(
                 exit.write(AppExit::Success);
                 return;
             };
-            orientation.0 = driver.job.frames[first].0;
+            let spec = &driver.job.frames[first];
+            orientation.0 = spec.orientation;
+            time.0 = spec.time;
             tag.0 += 1;
             driver.state = State::WarmingUp(tag.0);
             driver.last_progress = Instant::now();
@@ -329,7 +363,7 @@ fn drive(
         progress.forget_through(t);
         if complete {
             if let Some(writer) = &driver.writer {
-                let _ = writer.send((image, driver.job.frames[frame].1.clone()));
+                let _ = writer.send((image, driver.job.frames[frame].path.clone()));
             }
         } else {
             driver.pending.push_front(frame);
@@ -339,7 +373,9 @@ fn drive(
         && driver.in_flight < MAX_IN_FLIGHT
     {
         driver.pending.pop_front();
-        orientation.0 = driver.job.frames[frame].0;
+        let spec = &driver.job.frames[frame];
+        orientation.0 = spec.orientation;
+        time.0 = spec.time;
         tag.0 += 1;
         request_capture(&mut commands, driver, &stage, frame, tag.0);
     }

@@ -210,9 +210,13 @@ pub struct TimelineDef {
     /// Pitch keys, degrees, in increasing time.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub pitch: Vec<KeyDef>,
-    /// Yaw keys, degrees, unwrapped (0 → 360 is one full turn), in increasing time.
+    /// Yaw keys, degrees, in increasing time; from each key to the next
+    /// along the shortest arc unless the key says `path: Unwrapped`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub yaw: Vec<KeyDef>,
+    /// Keys of the light's direction (model space), in increasing time.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub light: Vec<LightKeyDef>,
 }
 
 impl Default for TimelineDef {
@@ -222,6 +226,7 @@ impl Default for TimelineDef {
             duration: 0.0,
             pitch: Vec::new(),
             yaw: Vec::new(),
+            light: Vec::new(),
         }
     }
 }
@@ -232,36 +237,11 @@ impl TimelineDef {
     }
 }
 
-/// One key of a timeline track.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct KeyDef {
-    /// Seconds from the start.
-    pub time: f64,
-    /// The value at that time.
-    pub value: f64,
-    /// How the value moves on to the next key. Default: `Linear`.
-    #[serde(default, skip_serializing_if = "Interpolation::is_linear")]
-    pub interpolation: Interpolation,
-}
-
-/// Interpolation from a key to the next.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Interpolation {
-    /// Straight line.
-    #[default]
-    Linear,
-    /// Smooth curve through the keys.
-    Smooth,
-    /// Hold the value until the next key.
-    Step,
-}
-
-impl Interpolation {
-    fn is_linear(&self) -> bool {
-        *self == Interpolation::Linear
-    }
-}
+/// One key of the light's direction track.
+pub use crate::math::timeline::DirectionKey as LightKeyDef;
+/// One key of a pitch or yaw track (see [`crate::math::timeline`]).
+pub use crate::math::timeline::Key as KeyDef;
+pub use crate::math::timeline::{Interpolation, YawPath};
 
 impl ShapeDef {
     /// The number of samples per contour for this shape in `scene`.

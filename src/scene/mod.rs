@@ -20,4 +20,4 @@ pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
 pub use file::{LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron};
 pub use format::SceneDef;
 pub use loader::{SceneAsset, SceneAssetLoader};
-pub use spawn::{ReliefScene, SceneLight, ScenePlugin, SceneShading};
+pub use spawn::{ReliefScene, SceneLight, ScenePlugin, SceneShading, SceneTimeline};

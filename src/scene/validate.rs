@@ -378,19 +378,52 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             ),
         );
     }
+    let mut key_times = |track: &'static str, times: Vec<f64>| {
+        for (k, &time) in times.iter().enumerate() {
+            let here = vec![Field("timeline"), Field(track), Index(k), Field("time")];
+            if let Some(problem) = not_finite(time) {
+                report(here, format!("{track} key {k}: time is {problem}"));
+            } else if k > 0 && time <= times[k - 1] {
+                report(
+                    here,
+                    format!(
+                        "{track} key {k}: time {time} is not after the previous key's {}",
+                        times[k - 1]
+                    ),
+                );
+            }
+        }
+    };
+    key_times("pitch", timeline.pitch.iter().map(|k| k.time).collect());
+    key_times("yaw", timeline.yaw.iter().map(|k| k.time).collect());
+    key_times("light", timeline.light.iter().map(|k| k.time).collect());
+    for (k, key) in timeline.light.iter().enumerate() {
+        let (x, y, z) = key.direction;
+        let here = vec![
+            Field("timeline"),
+            Field("light"),
+            Index(k),
+            Field("direction"),
+        ];
+        if [x, y, z].iter().any(|v| !v.is_finite()) {
+            report(
+                here,
+                format!("light key {k}: direction ({x}, {y}, {z}) is not finite"),
+            );
+        } else if x == 0.0 && y == 0.0 && z == 0.0 {
+            report(
+                here,
+                format!("light key {k}: direction (0, 0, 0) has no length"),
+            );
+        }
+    }
     for (track, keys) in [("pitch", &timeline.pitch), ("yaw", &timeline.yaw)] {
         for (k, key) in keys.iter().enumerate() {
             let here = |field| vec![Field("timeline"), Field(track), Index(k), Field(field)];
-            if let Some(problem) = not_finite(key.time) {
-                report(here("time"), format!("{track} key {k}: time is {problem}"));
-            } else if k > 0 && key.time <= keys[k - 1].time {
+            if track == "pitch" && !key.path.is_shortest() {
                 report(
-                    here("time"),
-                    format!(
-                        "{track} key {k}: time {} is not after the previous key's {}",
-                        key.time,
-                        keys[k - 1].time
-                    ),
+                    here("path"),
+                    format!("pitch key {k}: `path` is for yaw keys only"),
                 );
             }
             if let Some(problem) = not_finite(key.value) {

@@ -4,7 +4,9 @@ use super::ViewerBenchmark;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSystems};
-use crate::view::ModelCamera;
+use crate::scene::SceneTimeline;
+use crate::timeline::{Playback, TimelineSystems, is_animated, timeline_frames};
+use crate::view::{ModelCamera, SceneTime};
 use bevy::app::AppExit;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
@@ -71,6 +73,7 @@ impl Plugin for ViewerControlsPlugin {
             Update,
             (
                 (turn_with_mouse_and_keys, spin_for_benchmark).before(ModelSystems::Pose),
+                play_with_keys.before(TimelineSystems::Advance),
                 show_orientation_in_title,
             ),
         );
@@ -127,27 +130,73 @@ pub fn turn_with_mouse_and_keys(
     }
 }
 
-/// The title: scene name, pitch, yaw and zoom.
+/// The timeline from the keyboard: Space plays or pauses, ← and → step
+/// one frame back or on (and pause), Home goes to the start.
+pub fn play_with_keys(
+    keys: Res<ButtonInput<KeyCode>>,
+    mut playback: ResMut<Playback>,
+    mut time: ResMut<SceneTime>,
+    timelines: Query<&SceneTimeline>,
+) {
+    let Some(timeline) = timelines.iter().find(|t| is_animated(&t.0)) else {
+        return;
+    };
+    let (fps, duration) = (timeline.0.fps, timeline.0.duration);
+    if keys.just_pressed(KeyCode::Space) {
+        if !playback.playing && time.0 >= duration {
+            time.0 = 0.0;
+        }
+        playback.playing = !playback.playing;
+    }
+    let frame = (time.0 * fps).round();
+    let last = f64::from(timeline_frames(&timeline.0) - 1);
+    let step = |to: f64| to.clamp(0.0, last) / fps;
+    if keys.just_pressed(KeyCode::ArrowRight) {
+        playback.playing = false;
+        time.0 = step(frame + 1.0);
+    }
+    if keys.just_pressed(KeyCode::ArrowLeft) {
+        playback.playing = false;
+        time.0 = step(frame - 1.0);
+    }
+    if keys.just_pressed(KeyCode::Home) {
+        time.0 = 0.0;
+    }
+}
+
+/// The title: scene name, pitch, yaw and zoom (and the timeline's frame
+/// when the scene is animated).
 pub fn show_orientation_in_title(
     title: Res<ViewerTitle>,
     cameras: Query<&ModelCamera>,
-    roots: Query<Ref<ModelOrientation>>,
+    roots: Query<(Ref<ModelOrientation>, &SceneTimeline)>,
+    playback: Res<Playback>,
+    time: Res<SceneTime>,
     mut windows: Query<&mut Window, With<PrimaryWindow>>,
 ) {
     let (Some(camera), Ok(mut window)) = (cameras.iter().next(), windows.single_mut()) else {
         return;
     };
-    let Ok(orientation) = roots.get(camera.root) else {
+    let Ok((orientation, timeline)) = roots.get(camera.root) else {
         return;
     };
     let o = orientation.0.normalized();
-    let text = format!(
+    let mut text = format!(
         "Relief — {} — pitch {:.0}°, yaw {:.0}°, zoom {:.2}×",
         title.0,
         o.pitch.to_degrees(),
         o.yaw.to_degrees(),
         camera.zoom
     );
+    if is_animated(&timeline.0) {
+        let frame = (time.0 * timeline.0.fps).round();
+        let state = if playback.playing { "playing" } else { "paused" };
+        text += &format!(
+            " — frame {frame:.0}/{} ({:.2} s, {state})",
+            timeline_frames(&timeline.0) - 1,
+            time.0
+        );
+    }
     if window.title != text {
         window.title = text;
     }

@@ -10,6 +10,7 @@ mod render_fur;
 mod render_shading;
 mod scene_files;
 mod svg_import;
+mod timeline;
 
 use std::path::{Path, PathBuf};
 

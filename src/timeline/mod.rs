@@ -1,0 +1,182 @@
+//! The timeline in the app: the scene's keys (see [`crate::math::timeline`])
+//! drive each model's orientation and light from the [`SceneTime`].
+//!
+//! Whoever owns the clock sets [`SceneTime`]: playback (wall-clock seconds
+//! while [`Playback::playing`]), a scrub, or the headless renderer (frame n
+//! at n / fps). Whenever the time or the keys change, [`apply_timeline`]
+//! writes the keyed channels (pitch, yaw, light direction) into the model;
+//! channels without keys keep what the user set. The same systems run in
+//! the viewer, the editor and headless, so a frame depends on its time only.
+
+use crate::math::orientation::Orientation;
+use crate::math::timeline::{frame_count, sample_direction, sample_track, sample_yaw};
+use crate::model::{ModelOrientation, ModelSystems};
+use crate::scene::format::TimelineDef;
+use crate::scene::{SceneLight, SceneTimeline};
+use crate::view::SceneTime;
+use bevy::math::DVec3;
+use bevy::prelude::*;
+
+/// The keyed channels of a timeline at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TimelineSample {
+    /// Pitch, degrees, when the pitch track has keys.
+    pub pitch: Option<f64>,
+    /// Yaw, degrees (unwrapped), when the yaw track has keys.
+    pub yaw: Option<f64>,
+    /// Unit light direction, when the light track has keys.
+    pub light: Option<DVec3>,
+}
+
+/// `timeline`'s channels at time `t` seconds.
+pub fn sample_timeline(timeline: &TimelineDef, t: f64) -> TimelineSample {
+    TimelineSample {
+        pitch: sample_track(&timeline.pitch, t),
+        yaw: sample_yaw(&timeline.yaw, t),
+        light: sample_direction(&timeline.light, t),
+    }
+}
+
+/// Whether `timeline` keys anything.
+pub fn is_animated(timeline: &TimelineDef) -> bool {
+    !(timeline.pitch.is_empty() && timeline.yaw.is_empty() && timeline.light.is_empty())
+}
+
+/// Frames of `timeline` (see [`frame_count`]).
+pub fn timeline_frames(timeline: &TimelineDef) -> u32 {
+    frame_count(timeline.duration, timeline.fps)
+}
+
+/// Who drives the clock.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct Playback {
+    /// Advance [`SceneTime`] by the wall clock every frame.
+    pub playing: bool,
+    /// At the end, start again (else stop at the end).
+    pub looping: bool,
+    /// Let the timeline set the models' orientation and light. Off for
+    /// renders that pose the model themselves (`relief render --orbit`).
+    pub drives_model: bool,
+}
+
+impl Default for Playback {
+    fn default() -> Self {
+        Self {
+            playing: false,
+            looping: true,
+            drives_model: true,
+        }
+    }
+}
+
+/// The timeline's systems, in `Update` before the model is posed.
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TimelineSystems {
+    /// Advances the clock while playing.
+    Advance,
+    /// Writes the keyed channels into the models.
+    Apply,
+}
+
+/// Playback and the timeline's hold on the models.
+pub struct TimelinePlugin;
+
+impl Plugin for TimelinePlugin {
+    fn build(&self, app: &mut App) {
+        app.init_resource::<Playback>()
+            .configure_sets(
+                Update,
+                (TimelineSystems::Advance, TimelineSystems::Apply)
+                    .chain()
+                    .before(ModelSystems::Pose),
+            )
+            .add_systems(
+                Update,
+                (
+                    advance_playback.in_set(TimelineSystems::Advance),
+                    apply_timeline.in_set(TimelineSystems::Apply),
+                ),
+            );
+    }
+}
+
+/// The time `elapsed` seconds after `time` on a timeline `duration` long:
+/// wrapped when looping, else held at the end (then `false`: stop).
+pub fn advance_time(time: f64, elapsed: f64, duration: f64, looping: bool) -> (f64, bool) {
+    let next = time + elapsed;
+    if duration <= 0.0 {
+        return (0.0, false);
+    }
+    if next < duration {
+        (next, true)
+    } else if looping {
+        (next.rem_euclid(duration), true)
+    } else {
+        (duration, false)
+    }
+}
+
+/// While playing, moves the scene time on by the frame's wall-clock time
+/// (the timeline of the first animated root sets the length).
+pub fn advance_playback(
+    mut playback: ResMut<Playback>,
+    mut time: ResMut<SceneTime>,
+    clock: Option<Res<Time<Real>>>,
+    timelines: Query<&SceneTimeline>,
+) {
+    let Some(clock) = clock.filter(|_| playback.playing) else {
+        return;
+    };
+    let duration = timelines
+        .iter()
+        .find(|t| is_animated(&t.0))
+        .map_or(0.0, |t| t.0.duration);
+    let (next, still) = advance_time(time.0, clock.delta_secs_f64(), duration, playback.looping);
+    time.0 = next;
+    if !still {
+        playback.playing = false;
+    }
+}
+
+/// Writes every animated root's keyed channels when the time or its keys changed.
+pub fn apply_timeline(
+    time: Res<SceneTime>,
+    playback: Res<Playback>,
+    mut roots: Query<(Ref<SceneTimeline>, &mut ModelOrientation, &mut SceneLight)>,
+) {
+    if !playback.drives_model {
+        return;
+    }
+    for (timeline, mut orientation, mut light) in &mut roots {
+        if !(time.is_changed() || timeline.is_changed()) || !is_animated(&timeline.0) {
+            continue;
+        }
+        let sample = sample_timeline(&timeline.0, time.0);
+        let current = orientation.0;
+        let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());
+        let yaw = sample.yaw.unwrap_or(current.yaw.to_degrees());
+        let keyed = Orientation::from_degrees(pitch, yaw);
+        if (sample.pitch.is_some() || sample.yaw.is_some()) && keyed != current {
+            orientation.0 = keyed;
+        }
+        if let Some(d) = sample.light {
+            let direction = (d.x, d.y, d.z);
+            if light.0.direction != direction {
+                light.0.direction = direction;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn playback_wraps_when_looping_and_stops_at_the_end_otherwise() {
+        assert_eq!(advance_time(1.0, 0.5, 4.0, true), (1.5, true));
+        assert_eq!(advance_time(3.75, 0.5, 4.0, true), (0.25, true));
+        assert_eq!(advance_time(3.75, 0.5, 4.0, false), (4.0, false));
+        assert_eq!(advance_time(0.0, 0.5, 0.0, true), (0.0, false));
+    }
+}

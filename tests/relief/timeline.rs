@@ -1,0 +1,200 @@
+//! The timeline driving a model, in an app and through `relief render --timeline`.
+
+use super::cli::relief;
+use super::{bundled_scene, crate_root};
+use bevy::asset::AssetPlugin;
+use bevy::prelude::*;
+use bevy::time::{TimePlugin, TimeUpdateStrategy};
+use relief::ReliefPlugin;
+use relief::math::orientation::Orientation;
+use relief::math::timeline::{DirectionKey, Interpolation};
+use relief::model::{DrawOrder, ModelOrientation, ModelSpace};
+use relief::scene::{
+    LoadedScene, ReliefScene, SceneAsset, SceneLight, load_scene_file, parse_scene, scene_to_ron,
+};
+use relief::timeline::{Playback, sample_timeline};
+use relief::view::SceneTime;
+use std::time::Duration;
+
+const FPS: f64 = 24.0;
+
+/// The turtle, with a light track added to its turntable and nod.
+fn animated_turtle() -> LoadedScene {
+    let mut scene = load_scene_file(&bundled_scene("turtle")).unwrap();
+    let key = |time, direction| DirectionKey {
+        time,
+        direction,
+        interpolation: Interpolation::Linear,
+    };
+    scene.def.timeline.light = vec![key(0.0, (1.0, 0.0, 0.0)), key(4.0, (0.0, 0.0, 1.0))];
+    let text = scene_to_ron(&scene.def).unwrap();
+    parse_scene(&text, "turtle").unwrap()
+}
+
+/// An app whose clock moves 1/24 s per update, with the scene spawned and posed.
+fn playing_app(scene: LoadedScene) -> (App, Entity) {
+    let mut app = App::new();
+    app.add_plugins((
+        TaskPoolPlugin::default(),
+        TimePlugin,
+        AssetPlugin {
+            file_path: crate_root().join("assets").to_string_lossy().into_owned(),
+            watch_for_changes_override: Some(false),
+            ..Default::default()
+        },
+        ReliefPlugin,
+    ))
+    .insert_resource(TimeUpdateStrategy::ManualDuration(Duration::from_secs_f64(
+        1.0 / FPS,
+    )));
+    let handle = app
+        .world_mut()
+        .resource_mut::<Assets<SceneAsset>>()
+        .add(SceneAsset { scene });
+    let root = app.world_mut().spawn(ReliefScene(handle)).id();
+    for _ in 0..200 {
+        app.update();
+        if app.world().get::<ModelSpace>(root).is_some()
+            && app
+                .world()
+                .get::<DrawOrder>(root)
+                .is_some_and(|d| !d.0.is_empty())
+        {
+            return (app, root);
+        }
+    }
+    panic!("the scene never got posed");
+}
+
+/// The orientation and light the keys give at the app's scene time.
+fn expected(app: &App, scene: &LoadedScene) -> (f64, Orientation, (f64, f64, f64)) {
+    let t = app.world().resource::<SceneTime>().0;
+    let sample = sample_timeline(&scene.def.timeline, t);
+    let o = Orientation::from_degrees(sample.pitch.unwrap(), sample.yaw.unwrap());
+    let l = sample.light.unwrap();
+    (t, o, (l.x, l.y, l.z))
+}
+
+fn state(app: &App, root: Entity) -> (Orientation, (f64, f64, f64)) {
+    let o = app.world().get::<ModelOrientation>(root).unwrap().0;
+    let l = app.world().get::<SceneLight>(root).unwrap().0.direction;
+    (o, l)
+}
+
+#[test]
+fn playing_the_timeline_puts_the_model_where_the_keys_say() {
+    let scene = animated_turtle();
+    let (mut app, root) = playing_app(scene.clone());
+    // Not playing: the keys at time 0 hold, and the user may turn the model.
+    let (_, o, _) = expected(&app, &scene);
+    assert_eq!(state(&app, root).0, o);
+    let free = Orientation::from_degrees(10.0, 50.0);
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 = free;
+    app.update();
+    assert_eq!(
+        state(&app, root).0,
+        free,
+        "a still timeline leaves the user's orientation"
+    );
+
+    app.world_mut().resource_mut::<Playback>().playing = true;
+    let start = app.world().resource::<SceneTime>().0;
+    let k = 30;
+    for _ in 0..k {
+        app.update();
+    }
+    let (t, o, light) = expected(&app, &scene);
+    assert!(
+        (t - start - k as f64 / FPS).abs() < 1e-6,
+        "{k} frames at 1/24 s moved the time from {start} to {t}"
+    );
+    let (got, got_light) = state(&app, root);
+    assert!((got.pitch - o.pitch).abs() < 1e-12 && (got.yaw - o.yaw).abs() < 1e-12);
+    assert!(
+        (got.pitch.to_degrees() - 12.0).abs() > 1.0,
+        "the nod is under way"
+    );
+    let unit = |v: (f64, f64, f64)| Vec3::new(v.0 as f32, v.1 as f32, v.2 as f32).normalize();
+    assert!((unit(got_light) - unit(light)).length() < 1e-6);
+
+    // Scrubbing sets the time; the model follows while paused.
+    app.world_mut().resource_mut::<Playback>().playing = false;
+    app.world_mut().resource_mut::<SceneTime>().0 = 3.0;
+    app.update();
+    let (_, o, _) = expected(&app, &scene);
+    assert_eq!(state(&app, root).0, o);
+    assert!(
+        (o.pitch.to_degrees() + 15.0).abs() < 1e-9,
+        "pitch −15° at 3 s"
+    );
+
+    // Playing to the end loops back to the start.
+    app.world_mut().resource_mut::<Playback>().playing = true;
+    for _ in 0..30 {
+        app.update();
+    }
+    let t = app.world().resource::<SceneTime>().0;
+    assert!(t < 1.0, "looped to {t}");
+}
+
+fn frame(dir: &std::path::Path, n: u32) -> image::RgbImage {
+    image::open(dir.join(format!("frame_{n:04}.png")))
+        .unwrap()
+        .to_rgb8()
+}
+
+#[test]
+fn a_frame_rendered_alone_equals_the_same_frame_of_a_range() {
+    let dir = std::env::temp_dir().join(format!("relief-timeline-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (range, alone) = (dir.join("range"), dir.join("alone"));
+    let turtle = bundled_scene("turtle");
+    let turtle = turtle.to_str().unwrap();
+    let run = |out: &std::path::Path, frames: &str| {
+        let args = [
+            "render",
+            turtle,
+            "--timeline",
+            "--frames",
+            frames,
+            "--size",
+            "96x72",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        let output = relief(&args);
+        assert!(
+            output.status.success(),
+            "relief {args:?}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        String::from_utf8_lossy(&output.stderr).into_owned()
+    };
+    let progress = run(&range, "20..23");
+    // Not a terminal: one plain progress line per frame.
+    assert!(progress.contains("4/4 frames"), "{progress}");
+    run(&alone, "22");
+    assert!(frame(&range, 22) == frame(&alone, 22), "frame 22 differs");
+    assert!(!alone.join("frame_0021.png").exists());
+    assert!(frame(&range, 20) != frame(&range, 23), "the turtle moves");
+
+    // A range past the end, and --frames without --timeline, are refused.
+    let past = relief(&[
+        "render",
+        turtle,
+        "--timeline",
+        "--frames",
+        "90..96",
+        "--out",
+        dir.join("past").to_str().unwrap(),
+    ]);
+    assert_eq!(past.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&past.stderr);
+    assert!(
+        message.contains("the timeline has frames 0..95"),
+        "{message}"
+    );
+    let lone = relief(&["render", turtle, "--frames", "1..2", "--out", "x"]);
+    assert_eq!(lone.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
