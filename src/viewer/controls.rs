@@ -74,7 +74,7 @@ impl Plugin for ViewerControlsPlugin {
             (
                 (turn_with_mouse_and_keys, spin_for_benchmark).before(ModelSystems::Pose),
                 play_with_keys.before(TimelineSystems::Advance),
-                show_orientation_in_title,
+                show_orientation_in_title.after(ModelSystems::Pose),
             ),
         );
     }
@@ -190,7 +190,11 @@ pub fn show_orientation_in_title(
     );
     if is_animated(&timeline.0) {
         let frame = (time.0 * timeline.0.fps).round();
-        let state = if playback.playing { "playing" } else { "paused" };
+        let state = if playback.playing {
+            "playing"
+        } else {
+            "paused"
+        };
         text += &format!(
             " — frame {frame:.0}/{} ({:.2} s, {state})",
             timeline_frames(&timeline.0) - 1,
