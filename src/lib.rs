@@ -6,6 +6,7 @@
 //! section for how data flows through the modules.
 
 pub mod cli;
+pub mod editor;
 pub mod math;
 pub mod model;
 pub mod render;

@@ -3,6 +3,7 @@
 mod app;
 mod bad_input;
 mod cli;
+mod editor;
 mod model_stages;
 mod render;
 mod render_app;

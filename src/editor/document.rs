@@ -1,0 +1,148 @@
+//! The scene being edited: its definition, where it is saved, what changed
+//! since, and the undo history. Every edit is checked as a whole scene
+//! (the same validation as loading a file); an edit that would make the
+//! scene invalid is refused with the validator's message and changes
+//! nothing. Saving is atomic ([`save_scene_file`]).
+
+use super::history::History;
+use crate::scene::{
+    LoadedScene, SceneDef, load_scene_file, parse_scene, save_scene_file, scene_to_ron,
+};
+use std::path::{Path, PathBuf};
+
+/// An open scene.
+#[derive(Clone, Debug)]
+pub struct Document {
+    scene: SceneDef,
+    path: Option<PathBuf>,
+    saved: Option<SceneDef>,
+    history: History<SceneDef>,
+    revision: u64,
+}
+
+impl Document {
+    /// A document for `scene`, never saved (or saved at `path`, as it is there).
+    pub fn new(scene: SceneDef, path: Option<PathBuf>) -> Self {
+        let saved = path.as_ref().map(|_| scene.clone());
+        Self {
+            scene,
+            path,
+            saved,
+            history: History::default(),
+            revision: 0,
+        }
+    }
+
+    /// Opens the scene file at `path`.
+    pub fn open(path: &Path) -> Result<Self, String> {
+        let loaded = load_scene_file(path).map_err(|e| e.to_string())?;
+        Ok(Self::new(loaded.def, Some(path.to_path_buf())))
+    }
+
+    /// The scene as it is now.
+    pub fn scene(&self) -> &SceneDef {
+        &self.scene
+    }
+
+    /// Where it is saved, if anywhere.
+    pub fn path(&self) -> Option<&Path> {
+        self.path.as_deref()
+    }
+
+    /// Changed since it was opened or last saved (a new document always is,
+    /// until saved).
+    pub fn is_modified(&self) -> bool {
+        self.saved.as_ref() != Some(&self.scene)
+    }
+
+    /// Goes up by one with every change (undo and redo included).
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// The scene parsed and validated, for the model systems.
+    pub fn loaded(&self) -> Result<LoadedScene, String> {
+        checked(&self.scene, &self.file_name())
+    }
+
+    fn file_name(&self) -> String {
+        self.path
+            .as_ref()
+            .map_or_else(|| "untitled".to_string(), |p| p.display().to_string())
+    }
+
+    /// Applies `edit` as one undo step; refused (document unchanged) when the
+    /// edit fails or leaves the scene invalid.
+    pub fn apply(
+        &mut self,
+        edit: impl FnOnce(&mut SceneDef) -> Result<(), String>,
+    ) -> Result<(), String> {
+        let mut next = self.scene.clone();
+        edit(&mut next)?;
+        checked(&next, &self.file_name())?;
+        if next != self.scene {
+            let before = std::mem::replace(&mut self.scene, next);
+            if self.history.in_gesture() {
+                // Part of a gesture: its one step is recorded when it ends.
+            } else {
+                self.history.record(before);
+            }
+            self.revision += 1;
+        }
+        Ok(())
+    }
+
+    /// Starts a gesture: the edits until [`Self::end_gesture`] are one step.
+    pub fn begin_gesture(&mut self) {
+        self.history.begin_gesture(&self.scene);
+    }
+
+    /// Ends the gesture (one undo step if anything changed).
+    pub fn end_gesture(&mut self) {
+        self.history.end_gesture(&self.scene);
+    }
+
+    /// Undoes the last step; `false` when there is none.
+    pub fn undo(&mut self) -> bool {
+        let done = self.history.undo(&mut self.scene);
+        self.revision += u64::from(done);
+        done
+    }
+
+    /// Redoes the last undone step; `false` when there is none.
+    pub fn redo(&mut self) -> bool {
+        let done = self.history.redo(&mut self.scene);
+        self.revision += u64::from(done);
+        done
+    }
+
+    /// Steps that can be undone and redone.
+    pub fn history_depth(&self) -> (usize, usize) {
+        self.history.depth()
+    }
+
+    /// Saves where it was opened or last saved.
+    pub fn save(&mut self) -> Result<(), String> {
+        let path = self
+            .path
+            .clone()
+            .ok_or_else(|| "the scene has no file yet: save it as a new file".to_string())?;
+        self.save_as(&path)
+    }
+
+    /// Saves to `path` (atomically) and keeps that as its file.
+    pub fn save_as(&mut self, path: &Path) -> Result<(), String> {
+        save_scene_file(path, &self.scene)
+            .map_err(|e| format!("{}: cannot save: {e}", path.display()))?;
+        self.path = Some(path.to_path_buf());
+        self.saved = Some(self.scene.clone());
+        Ok(())
+    }
+}
+
+/// `scene` validated as if read from a file called `file`.
+pub fn checked(scene: &SceneDef, file: &str) -> Result<LoadedScene, String> {
+    let text =
+        scene_to_ron(scene).map_err(|e| format!("{file}: cannot serialise the scene: {e}"))?;
+    parse_scene(&text, file).map_err(|e| e.to_string())
+}

@@ -1,0 +1,250 @@
+//! The editor's commands, tools and undo without a window.
+
+use super::bundled_scene;
+use relief::editor::commands::{
+    add_key_view, add_shape, contour, delete_key_view, rename_shape, set_contour,
+};
+use relief::editor::document::Document;
+use relief::editor::move_tool::MoveTool;
+use relief::editor::path_edit::{Grip, grip_position};
+use relief::editor::pen::{PenOutcome, PenTool};
+use relief::editor::select::PickShape;
+use relief::editor::tool_input::PointerEvent;
+use relief::math::DVec2;
+use relief::math::contour_sampling::sample_contour;
+use relief::math::orientation::Orientation;
+use relief::model::Model;
+use relief::scene::{load_scene_file, parse_scene};
+use std::collections::BTreeSet;
+
+const EMPTY: &str = r##"(
+    version: 1,
+    views: [(name: "front", pitch: 0.0, yaw: 0.0)],
+    materials: [(name: "clay", base_color: "#cc8855")],
+)"##;
+
+fn click(pen: &mut PenTool, x: f64, y: f64) -> PenOutcome {
+    let at = DVec2::new(x, y);
+    pen.pointer(PointerEvent::Down { at, shift: false }, 0.05);
+    pen.pointer(PointerEvent::Up { at }, 0.05)
+}
+
+/// The drawings of `view` as the tools pick them.
+fn pick_shapes(document: &Document, view: &str) -> Vec<PickShape> {
+    document
+        .scene()
+        .shapes
+        .iter()
+        .filter_map(|s| {
+            let path = contour(document.scene(), &s.name, view)?;
+            Some(PickShape {
+                name: s.name.clone(),
+                points: sample_contour(&path, 64).ok()?.points,
+                closed: s.closed,
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn draw_a_closed_spline_move_a_point_and_undo_twice_to_the_original() {
+    let original = parse_scene(EMPTY, "empty").unwrap().def;
+    let mut document = Document::new(original.clone(), None);
+
+    // Pen: three corners and a smooth node, closed on the first.
+    let mut pen = PenTool::default();
+    click(&mut pen, -1.0, -1.0);
+    click(&mut pen, 1.0, -1.0);
+    let at = DVec2::new(1.0, 1.0);
+    pen.pointer(PointerEvent::Down { at, shift: false }, 0.05);
+    pen.pointer(
+        PointerEvent::Move {
+            at: DVec2::new(0.5, 1.5),
+        },
+        0.05,
+    );
+    pen.pointer(
+        PointerEvent::Up {
+            at: DVec2::new(0.5, 1.5),
+        },
+        0.05,
+    );
+    click(&mut pen, -1.0, 1.0);
+    let PenOutcome::Finished(path) = click(&mut pen, -1.0, -1.0) else {
+        panic!("the contour did not close");
+    };
+    let mut name = String::new();
+    document
+        .apply(|scene| {
+            name = add_shape(scene, "front", &path, None)?;
+            Ok(())
+        })
+        .unwrap();
+    assert_eq!(name, "shape");
+    let drawn = document.scene().clone();
+    assert!(Model::build(&document.loaded().unwrap()).is_ok());
+
+    // Move: drag node 1's anchor from (1, −1) to (2, −1.5), in many small moves.
+    let mut tool = MoveTool::default();
+    let mut selection = BTreeSet::from([name.clone()]);
+    let shapes = pick_shapes(&document, "front");
+    let steps = [(1.0, -1.0), (1.3, -1.2), (1.7, -1.4), (2.0, -1.5)];
+    tool.pointer(
+        PointerEvent::Down {
+            at: DVec2::new(1.0, -1.0),
+            shift: false,
+        },
+        &mut document,
+        "front",
+        &mut selection,
+        &shapes,
+        0.05,
+    );
+    for (x, y) in steps {
+        tool.pointer(
+            PointerEvent::Move {
+                at: DVec2::new(x, y),
+            },
+            &mut document,
+            "front",
+            &mut selection,
+            &shapes,
+            0.05,
+        );
+    }
+    tool.pointer(
+        PointerEvent::Up {
+            at: DVec2::new(2.0, -1.5),
+        },
+        &mut document,
+        "front",
+        &mut selection,
+        &shapes,
+        0.05,
+    );
+    let moved = contour(document.scene(), &name, "front").unwrap();
+    assert_eq!(
+        grip_position(&moved, Grip::Anchor(1)),
+        Some(DVec2::new(2.0, -1.5))
+    );
+    assert_eq!(document.history_depth(), (2, 0), "the drag is one step");
+
+    assert!(document.undo());
+    assert_eq!(*document.scene(), drawn);
+    assert!(document.undo());
+    assert_eq!(*document.scene(), original);
+    assert!(!document.undo());
+    assert!(document.redo() && document.redo());
+    assert_eq!(contour(document.scene(), &name, "front").unwrap(), moved);
+}
+
+#[test]
+fn a_refused_edit_changes_nothing_and_says_why() {
+    let mut document = Document::open(&bundled_scene("turtle")).unwrap();
+    let before = document.scene().clone();
+    let error = document
+        .apply(|scene| rename_shape(scene, "shell", "head"))
+        .unwrap_err();
+    assert!(error.contains("already a shape called `head`"), "{error}");
+    // A drawing flattened to a line is rejected by the scene's own validation.
+    let flat = relief::math::contour_path::ContourPath {
+        segments: vec![
+            kurbo::CubicBez::new((0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0)),
+            kurbo::CubicBez::new((3.0, 0.0), (2.0, 0.0), (1.0, 0.0), (0.0, 0.0)),
+        ],
+        closed: true,
+    };
+    let error = document
+        .apply(|scene| set_contour(scene, "shell", "front", &flat))
+        .unwrap_err();
+    assert!(error.contains("shell"), "{error}");
+    assert_eq!(*document.scene(), before);
+    assert_eq!(document.history_depth(), (0, 0));
+    assert!(!document.is_modified());
+}
+
+#[test]
+fn save_and_reopen_through_the_editor_keeps_everything() {
+    let dir = std::env::temp_dir().join(format!("relief-editor-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("turtle copy.scene.ron");
+    let mut document = Document::open(&bundled_scene("turtle")).unwrap();
+    let mut view = String::new();
+    document
+        .apply(|scene| {
+            view = add_key_view(scene, Orientation::from_degrees(20.0, 45.0))?;
+            Ok(())
+        })
+        .unwrap();
+    assert!(document.is_modified());
+    document.save_as(&file).unwrap();
+    assert!(!document.is_modified());
+    let reopened = Document::open(&file).unwrap();
+    assert_eq!(reopened.scene(), document.scene());
+    assert_eq!(reopened.path(), Some(file.as_path()));
+    // No temporary file is left beside it.
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_new_key_view_is_prefilled_with_the_interpolated_drawing() {
+    let turtle = load_scene_file(&bundled_scene("turtle")).unwrap();
+    let model = Model::build(&turtle).unwrap();
+    let at = Orientation::from_degrees(20.0, 45.0);
+    let posed = model.pose(at);
+    let mut document = Document::new(turtle.def.clone(), None);
+    let mut view = String::new();
+    document
+        .apply(|scene| {
+            view = add_key_view(scene, at)?;
+            Ok(())
+        })
+        .unwrap();
+    assert_eq!(view, "view");
+    let scene = document.scene();
+    assert_eq!(scene.views.len(), 4);
+    let shell = posed
+        .shapes
+        .iter()
+        .find(|s| turtle.def.shapes[s.shape].name == "shell")
+        .unwrap();
+    let drawing = contour(scene, "shell", &view).expect("the shell is drawn in the new view");
+    let sampled = sample_contour(&drawing, 200).unwrap().points;
+    // Every point of the prefilled drawing lies near the interpolated contour.
+    let size = shell
+        .points
+        .iter()
+        .map(|p| (*p - shell.center).length())
+        .fold(0.0, f64::max);
+    for p in &sampled {
+        let d = shell
+            .points
+            .iter()
+            .map(|q| q.distance(*p))
+            .fold(f64::INFINITY, f64::min);
+        assert!(d < 0.02 * size, "{p} is {d} from the shell (size {size})");
+    }
+    // The model still builds, and deleting the view gives the turtle back.
+    assert!(Model::build(&document.loaded().unwrap()).is_ok());
+    document
+        .apply(|scene| delete_key_view(scene, &view))
+        .unwrap();
+    assert_eq!(document.scene().views, turtle.def.views);
+    assert_eq!(document.scene().shapes, turtle.def.shapes);
+    let mut one = turtle.def.clone();
+    one.views.truncate(1);
+    for s in &mut one.shapes {
+        s.contours.0.truncate(1);
+    }
+    let only = one.views[0].name.clone();
+    assert!(
+        delete_key_view(&mut one, &only)
+            .unwrap_err()
+            .contains("only view")
+    );
+}
