@@ -3,7 +3,7 @@
 //! the rest solid (Table 2), and the grid against the per-pixel normal field.
 
 use crate::render::adapter::probe_adapter;
-use crate::render::benchmark::{BenchJob, FrameTimes, time_frames};
+use crate::render::benchmark::{BenchJob, FrameTimes, Spin, time_frames};
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
 use crate::scene::presets::{fur_preset, preset_effect};
 use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
@@ -84,6 +84,9 @@ impl Run {
             "ms": stats_json(&self.times.wall_ms),
             "gpu_ms": stats_json(&self.times.gpu_ms),
             "gpu_passes_ms": passes,
+            "frames_drawn": self.times.frames_drawn,
+            "grids_evaluated": self.times.grids_evaluated,
+            "spheres_drawn": self.times.spheres_drawn,
         })
     }
 }
@@ -148,6 +151,7 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         msaa: 4,
         pitch: 15.0,
         gpu_timestamps: adapter.timestamp_queries,
+        spin: Spin::Model,
     };
     let phong = match preset_effect("phong") {
         Ok(e) => e,
@@ -156,10 +160,14 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let mut plan: Vec<(String, SceneDef)> = Vec::new();
+    let mut plan: Vec<(String, SceneDef, Spin)> = Vec::new();
     for name in TABLE_1 {
         match preset_effect(name) {
-            Ok(effect) => plan.push((format!("effect {name}"), all_with(&def, &effect))),
+            Ok(effect) => plan.push((
+                format!("effect {name}"),
+                all_with(&def, &effect),
+                Spin::Model,
+            )),
             Err(e) => {
                 eprintln!("relief bench: {e}");
                 return ExitCode::FAILURE;
@@ -172,20 +180,30 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             s.fur = Some(fur.clone());
         }
     }
-    plan.push(("effect fur (soft, over phong)".into(), furry));
+    plan.push(("effect fur (soft, over phong)".into(), furry, Spin::Model));
     let shapes = def.shapes.len();
     for count in TABLE_2 {
         let count = count.min(shapes);
         plan.push((
             format!("phong shapes {count} of {shapes}"),
             phong_on(&def, count, &phong),
+            Spin::Model,
         ));
     }
     let mut per_pixel = all_with(&def, &phong);
     per_pixel.shading.normal_field = NormalFieldMode::PerPixel;
-    plan.push(("normal field per-pixel (phong)".into(), per_pixel));
+    plan.push((
+        "normal field per-pixel (phong)".into(),
+        per_pixel,
+        Spin::Model,
+    ));
+    plan.push((
+        "light turning only (phong)".into(),
+        all_with(&def, &phong),
+        Spin::Light,
+    ));
     let mut runs = Vec::new();
-    for (label, scene) in plan {
+    for (label, scene, spin) in plan {
         let loaded = match reparsed(&scene, &file) {
             Ok(l) => l,
             Err(e) => {
@@ -196,7 +214,7 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         if !args.json {
             eprint!("{label} … ");
         }
-        match time_frames(loaded, job) {
+        match time_frames(loaded, BenchJob { spin, ..job }) {
             Ok(times) if !times.wall_ms.is_empty() => {
                 let run = Run { label, times };
                 if !args.json {
@@ -242,27 +260,30 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         args.warmup
     );
     say!(
-        "{:<36} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "{:<36} {:>9} {:>9} {:>9} {:>9} {:>9} {:>14}",
         "run",
         "frames/s",
         "min ms",
         "median ms",
         "max ms",
-        "GPU ms"
+        "GPU ms",
+        "grids/frames"
     );
     for run in &runs {
         let Some((min, median, max)) = stats(&run.times.wall_ms) else {
             continue;
         };
         let gpu = stats(&run.times.gpu_ms).map_or("—".to_string(), |(_, m, _)| format!("{m:.1}"));
+        let grids = format!("{}/{}", run.times.grids_evaluated, run.times.frames_drawn);
         say!(
-            "{:<36} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9}",
+            "{:<36} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9} {:>14}",
             run.label,
             run.fps(),
             min,
             median,
             max,
-            gpu
+            gpu,
+            grids
         );
     }
     ExitCode::SUCCESS

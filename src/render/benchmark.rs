@@ -11,12 +11,14 @@
 //! Bevy's own), summed per frame.
 
 use super::headless::{LOG_FILTER, windowless_plugins};
+use super::reference_sphere::ReferenceSpheres;
+use super::shading::ShadingBuffers;
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSystems};
 use crate::scene::color::Color as SceneColor;
-use crate::scene::{LoadedScene, SceneAsset};
+use crate::scene::{LoadedScene, SceneAsset, SceneLight};
 use crate::timeline::Playback;
 use crate::view::FrameTag;
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
@@ -26,6 +28,7 @@ use bevy::platform::collections::HashMap;
 use bevy::platform::time::Instant;
 use bevy::prelude::*;
 use bevy::render::diagnostic::RenderDiagnosticsPlugin;
+use bevy::render::{Render, RenderApp, RenderSystems};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -54,6 +57,18 @@ pub struct BenchJob {
     pub pitch: f64,
     /// Time the passes on the GPU too (the adapter must have timestamp queries).
     pub gpu_timestamps: bool,
+    /// What turns every frame.
+    pub spin: Spin,
+}
+
+/// What the benchmark turns every frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spin {
+    /// The model's yaw: every contour, grid, sphere and strand is redone.
+    Model,
+    /// Only the light's direction (about the vertical): the spheres are
+    /// redrawn, the contours and normal fields stay.
+    Light,
 }
 
 /// The timed frames.
@@ -66,6 +81,12 @@ pub struct FrameTimes {
     pub gpu_ms: Vec<f64>,
     /// GPU milliseconds per pass and frame, by span name.
     pub gpu_passes: Vec<(String, Vec<f64>)>,
+    /// Normal-field grids evaluated over the whole run (warm-up included).
+    pub grids_evaluated: u64,
+    /// Reference spheres drawn over the whole run (warm-up included).
+    pub spheres_drawn: u64,
+    /// Frames drawn over the whole run.
+    pub frames_drawn: usize,
 }
 
 /// The timed frames, or what went wrong.
@@ -110,12 +131,40 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, Stri
     if job.gpu_timestamps {
         app.add_plugins(RenderDiagnosticsPlugin);
     }
+    let counters = RenderCounters::default();
+    if let Some(render) = app.get_sub_app_mut(RenderApp) {
+        render
+            .insert_resource(counters.clone())
+            .add_systems(Render, copy_counters.in_set(RenderSystems::Cleanup));
+    }
     app.run();
     drop(app);
-    result
+    let (grids, spheres) = counters.0.lock().map_or((0, 0), |c| *c);
+    let mut result = result
         .lock()
         .map(|r| r.clone())
-        .unwrap_or_else(|_| Err("poisoned".into()))
+        .unwrap_or_else(|_| Err("poisoned".into()));
+    if let Ok(times) = &mut result {
+        times.grids_evaluated = grids;
+        times.spheres_drawn = spheres;
+    }
+    result
+}
+
+/// The render world's work counters (grids evaluated, spheres drawn), copied
+/// out every frame: with pipelined rendering the render world lives on its
+/// own thread and is gone when the app ends.
+#[derive(Resource, Clone, Default)]
+struct RenderCounters(Arc<Mutex<(u64, u64)>>);
+
+fn copy_counters(
+    counters: Res<RenderCounters>,
+    shading: Res<ShadingBuffers>,
+    spheres: Res<ReferenceSpheres>,
+) {
+    if let Ok(mut c) = counters.0.lock() {
+        *c = (shading.field_evaluations, spheres.renders);
+    }
 }
 
 #[derive(Resource)]
@@ -176,7 +225,7 @@ fn time_a_frame(
     mut scenes: ResMut<Assets<SceneAsset>>,
     mut images: ResMut<Assets<Image>>,
     progress: Res<ShapePassProgress>,
-    mut roots: Query<&mut ModelOrientation>,
+    mut roots: Query<(&mut ModelOrientation, &mut SceneLight)>,
     mut tags: Query<&mut FrameTag>,
     store: Option<Res<DiagnosticsStore>>,
     mut exit: MessageWriter<AppExit>,
@@ -202,7 +251,7 @@ fn time_a_frame(
     let Some(stage) = timer.stage.clone() else {
         return;
     };
-    let (Ok(mut orientation), Ok(mut tag)) =
+    let (Ok((mut orientation, mut light)), Ok(mut tag)) =
         (roots.get_mut(stage.root), tags.get_mut(stage.camera))
     else {
         return;
@@ -233,9 +282,20 @@ fn time_a_frame(
     }
     timer.last = Some(now);
     timer.drawn += 1;
-    let o = orientation.0;
-    orientation.0 = Orientation::from_degrees(timer.job.pitch, o.yaw.to_degrees() + SPIN_DEGREES);
+    match timer.job.spin {
+        Spin::Model => {
+            let o = orientation.0;
+            orientation.0 =
+                Orientation::from_degrees(timer.job.pitch, o.yaw.to_degrees() + SPIN_DEGREES);
+        }
+        Spin::Light => {
+            let (x, y, z) = light.0.direction;
+            let (sin, cos) = SPIN_DEGREES.to_radians().sin_cos();
+            light.0.direction = (cos * x + sin * z, y, -sin * x + cos * z);
+        }
+    }
     if timer.times.wall_ms.len() >= timer.job.frames {
+        timer.times.frames_drawn = timer.drawn;
         if let Ok(mut r) = timer.result.lock() {
             *r = Ok(std::mem::take(&mut timer.times));
         }

@@ -430,5 +430,16 @@ fn bench_times_every_effect_and_prints_json() {
         assert!(fps.is_finite() && fps > 0.0, "{run}");
         assert!(run["ms"]["min"].as_f64() <= run["ms"]["max"].as_f64());
     }
-    assert!(json["method"].as_str().unwrap().contains("wall-clock"));
+    let method = json["method"].as_str().unwrap();
+    assert!(method.contains("wall-clock"));
+    let run = |label: &str| runs.iter().find(|r| r["label"] == label).unwrap();
+    if method.contains("timestamp queries") {
+        assert!(run("effect phong")["gpu_ms"]["median"].as_f64().unwrap() > 0.0);
+    }
+    // Turning the light redraws spheres but evaluates each grid once, at the
+    // first frame; turning the model evaluates them again every frame.
+    let light = run("light turning only (phong)");
+    assert_eq!(light["grids_evaluated"], 2, "{light}");
+    let turning = run("effect phong")["grids_evaluated"].as_u64().unwrap();
+    assert!(turning > 2, "{turning}");
 }
