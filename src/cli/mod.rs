@@ -13,6 +13,7 @@ macro_rules! say {
 
 mod bench;
 mod check;
+mod edit;
 mod import_svg;
 mod pose;
 mod progress;
@@ -43,6 +44,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Open a window showing the scene: drag to turn, wheel to zoom, keys 1–6 for named views.
     View(view::ViewArgs),
+    /// Open the editor: draw key views, turn the model, tweak materials, save.
+    Edit(edit::EditArgs),
     /// Time frames of the scene in every effect, with Phong on some shapes, grid vs per-pixel.
     Bench(bench::BenchArgs),
 }
@@ -51,8 +54,8 @@ enum Command {
 pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     let mut args: Vec<OsString> = args.into_iter().collect();
     if args.len() <= 1 {
-        // Until the editor lands, plain `relief` opens the viewer on the turtle.
-        return view::run_bundled_turtle();
+        // Plain `relief` opens the editor on the bundled turtle.
+        return edit::run_bundled_turtle();
     }
     // `relief SCENE` is `relief view SCENE`.
     let first = args[1].to_string_lossy();
@@ -79,6 +82,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::ImportSvg(args) => import_svg::run(&args),
         Command::Render(args) => render::run(&args),
         Command::View(args) => view::run(&args),
+        Command::Edit(args) => edit::run(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::model::Model;
 use crate::render::adapter::probe_adapter;
-use crate::scene::{LoadedScene, load_scene_file, parse_scene};
+use crate::scene::{LoadedScene, load_scene_file};
 use crate::viewer::{ViewerOptions, run_viewer};
 use bevy::math::UVec2;
 use clap::Args;
@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 /// The turtle, built into the binary so plain `relief` works from any folder.
-const BUNDLED_TURTLE: &str = include_str!("../../assets/scenes/turtle.scene.ron");
+pub(super) const BUNDLED_TURTLE: &str = include_str!("../../assets/scenes/turtle.scene.ron");
 
 #[derive(Args, Debug)]
 pub struct ViewArgs {
@@ -65,27 +65,12 @@ pub fn run(args: &ViewArgs) -> ExitCode {
     open(loaded, args.size, benchmark, args.msaa)
 }
 
-/// Plain `relief`: the viewer on the bundled turtle.
-pub fn run_bundled_turtle() -> ExitCode {
-    match parse_scene(BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
-        Ok(loaded) => open(loaded, UVec2::new(800, 600), None, 4),
-        Err(errors) => super::report_scene_errors(&errors),
-    }
-}
-
 fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32) -> ExitCode {
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);
     }
-    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
-        .iter()
-        .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()));
-    if !has_display {
-        eprintln!(
-            "relief view: no display (neither DISPLAY nor WAYLAND_DISPLAY is set). \
-             Run it in a desktop session or under `xvfb-run`, or render without a window: \
-             `relief render SCENE --out picture.png` (see `relief --help`)."
-        );
+    if let Some(message) = super::edit::display_problem("view") {
+        eprintln!("{message}");
         return ExitCode::FAILURE;
     }
     if let Err(message) = probe_adapter() {

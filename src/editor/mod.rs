@@ -2,13 +2,20 @@
 //! with its undo history, the scene edits of [`commands`], and the tools
 //! (pen, select, move) as state machines fed [`tool_input`] events in the
 //! edited view's model coordinates. The viewport and panels feed them from
-//! the mouse; tests feed them directly.
+//! the mouse; tests feed them directly. [`app`] is the window: egui panels
+//! ([`panels`], [`widgets`]) around the shaded model, autosave and recent
+//! files ([`files`]).
 
+pub mod app;
 pub mod commands;
 pub mod document;
+pub mod files;
 pub mod history;
 pub mod move_tool;
+pub mod panels;
 pub mod path_edit;
 pub mod pen;
 pub mod select;
+pub mod timeline_panel;
 pub mod tool_input;
+pub mod widgets;

@@ -374,7 +374,11 @@ fn drive(
     {
         driver.pending.pop_front();
         let spec = &driver.job.frames[frame];
-        orientation.0 = spec.orientation;
+        // With a timeline the keyed channels come from the time; the
+        // orientation set for the first frame holds the unkeyed ones.
+        if !driver.job.timeline {
+            orientation.0 = spec.orientation;
+        }
         time.0 = spec.time;
         tag.0 += 1;
         request_capture(&mut commands, driver, &stage, frame, tag.0);

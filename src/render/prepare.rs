@@ -15,6 +15,7 @@ use crate::scene::format::FillRule;
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec2;
 use bevy::prelude::*;
+use bevy::render::camera::ExtractedCamera;
 use bevy::render::render_resource::{
     BindGroup, BindGroupEntries, Buffer, BufferDescriptor, BufferUsages, Extent3d, PipelineCache,
     TextureDescriptor, TextureDimension, TextureUsages, UniformBuffer,
@@ -252,7 +253,13 @@ fn box_triangles(lo: DVec2, hi: DVec2) -> [DVec2; 6] {
 /// Per view: the transform, the bind group, the stencil texture and the pipelines.
 pub fn prepare_shape_views(
     mut commands: Commands,
-    views: Query<(Entity, &ExtractedModelView, &ViewTarget, &Msaa)>,
+    views: Query<(
+        Entity,
+        &ExtractedModelView,
+        &ViewTarget,
+        &Msaa,
+        Option<&ExtractedCamera>,
+    )>,
     shading: Res<ShadingBuffers>,
     spheres: Res<ReferenceSpheres>,
     mut pipelines: ResMut<ShapePipelines>,
@@ -268,9 +275,14 @@ pub fn prepare_shape_views(
     ) else {
         return;
     };
-    for (entity, view, target, msaa) in &views {
+    for (entity, view, target, msaa, camera) in &views {
         let size = target.main_texture().size();
-        let (w, h) = (size.width.max(1) as f32, size.height.max(1) as f32);
+        // The transform maps to the camera's viewport (the whole target
+        // unless the editor's panels take part of the window).
+        let viewport = camera
+            .and_then(|c| c.physical_viewport_size)
+            .unwrap_or(UVec2::new(size.width, size.height));
+        let (w, h) = (viewport.x.max(1) as f32, viewport.y.max(1) as f32);
         let ppu = view.framing.pixels_per_unit as f32;
         let format = target.main_texture_format();
         let mut transform = UniformBuffer::from(GpuViewTransform {

@@ -15,6 +15,7 @@ use crate::scene::format::TimelineDef;
 use crate::scene::{SceneLight, SceneTimeline};
 use crate::view::SceneTime;
 use bevy::math::DVec3;
+use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
 
 /// The keyed channels of a timeline at one time.
@@ -138,19 +139,34 @@ pub fn advance_playback(
     }
 }
 
-/// Writes every animated root's keyed channels when the time or its keys changed.
+/// Writes every animated root's keyed channels when the time or its keys
+/// changed (keys re-inserted unchanged, as when an edit respawns the scene,
+/// leave the model alone).
 pub fn apply_timeline(
     time: Res<SceneTime>,
     playback: Res<Playback>,
-    mut roots: Query<(Ref<SceneTimeline>, &mut ModelOrientation, &mut SceneLight)>,
+    mut roots: Query<(
+        Entity,
+        Ref<SceneTimeline>,
+        &mut ModelOrientation,
+        &mut SceneLight,
+    )>,
+    mut applied: Local<HashMap<Entity, (f64, TimelineDef)>>,
 ) {
     if !playback.drives_model {
         return;
     }
-    for (timeline, mut orientation, mut light) in &mut roots {
+    for (root, timeline, mut orientation, mut light) in &mut roots {
         if !(time.is_changed() || timeline.is_changed()) || !is_animated(&timeline.0) {
             continue;
         }
+        if applied
+            .get(&root)
+            .is_some_and(|(t, keys)| *t == time.0 && *keys == timeline.0)
+        {
+            continue;
+        }
+        applied.insert(root, (time.0, timeline.0.clone()));
         let sample = sample_timeline(&timeline.0, time.0);
         let current = orientation.0;
         let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());

@@ -162,7 +162,7 @@ fn help_prints_usage_and_a_bare_relief_without_display_says_so() {
     let help = relief(&["--help"]);
     assert_eq!(help.status.code(), Some(0));
     assert!(stdout(&help).contains("Usage: relief"));
-    // Plain `relief` opens the viewer on the turtle, which needs a display.
+    // Plain `relief` opens the editor on the turtle, which needs a display.
     let bare = Command::new(env!("CARGO_BIN_EXE_relief"))
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
@@ -174,7 +174,7 @@ fn help_prints_usage_and_a_bare_relief_without_display_says_so() {
         stderr.contains("no display") && stderr.contains("relief render"),
         "{stderr}"
     );
-    for command in ["check", "pose", "render", "view"] {
+    for command in ["check", "pose", "render", "view", "edit"] {
         let help = relief(&[command, "--help"]);
         assert_eq!(help.status.code(), Some(0));
         assert!(stdout(&help).contains(&format!("Usage: relief {command}")));

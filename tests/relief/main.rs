@@ -4,6 +4,7 @@ mod app;
 mod bad_input;
 mod cli;
 mod editor;
+mod editor_app;
 mod model_stages;
 mod render;
 mod render_app;

@@ -1,0 +1,82 @@
+//! `relief edit [SCENE]` (and plain `relief`): the editor window.
+
+use crate::editor::app::{EditorOptions, empty_scene, run_editor};
+use crate::editor::document::Document;
+use crate::render::adapter::probe_adapter;
+use bevy::math::UVec2;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct EditArgs {
+    /// The scene file (*.scene.ron); a new scene when left out.
+    scene: Option<PathBuf>,
+    /// Window size in pixels.
+    #[arg(long, default_value = "1280x800", value_name = "WxH", value_parser = super::render::parse_size)]
+    size: UVec2,
+    /// Quit after this many frames (for scripted screenshots and tests).
+    #[arg(long, value_name = "N", hide = true)]
+    frames: Option<u32>,
+}
+
+/// A new scene's document, or the file's (a file that does not exist yet
+/// is created at the first save).
+fn document(path: Option<&PathBuf>) -> Result<Document, String> {
+    match path {
+        Some(p) if p.exists() => Document::open(p),
+        Some(p) => {
+            let mut doc = Document::new(empty_scene(), None);
+            doc.save_as(p)?;
+            Ok(doc)
+        }
+        None => Ok(Document::new(empty_scene(), None)),
+    }
+}
+
+/// Whether a window can be opened, with the message to print when not.
+pub fn display_problem(command: &str) -> Option<String> {
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()));
+    (!has_display).then(|| {
+        format!(
+            "relief {command}: no display (neither DISPLAY nor WAYLAND_DISPLAY is set). \
+             Run it in a desktop session or under `xvfb-run`, or render without a window: \
+             `relief render SCENE --out picture.png` (see `relief --help`)."
+        )
+    })
+}
+
+pub fn run(args: &EditArgs) -> ExitCode {
+    let document = match document(args.scene.as_ref()) {
+        Ok(d) => d,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    open(document, args.size, args.frames)
+}
+
+/// Plain `relief`: the editor on the bundled turtle (not tied to a file:
+/// saving asks where).
+pub fn run_bundled_turtle() -> ExitCode {
+    match crate::scene::parse_scene(super::view::BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
+        Ok(loaded) => open(Document::new(loaded.def, None), UVec2::new(1280, 800), None),
+        Err(errors) => super::report_scene_errors(&errors),
+    }
+}
+
+fn open(document: Document, size: UVec2, frames: Option<u32>) -> ExitCode {
+    if let Some(message) = display_problem("edit") {
+        eprintln!("{message}");
+        return ExitCode::FAILURE;
+    }
+    if let Err(message) = probe_adapter() {
+        eprintln!("relief edit: {message}");
+        return ExitCode::FAILURE;
+    }
+    run_editor(document, EditorOptions { size, frames });
+    ExitCode::SUCCESS
+}

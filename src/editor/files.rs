@@ -1,0 +1,155 @@
+//! The editor's files beside the scene: the autosave copy a crash leaves
+//! behind (recovered at the next open), and the list of recent files.
+//!
+//! A scene `DIR/NAME.scene.ron` autosaves to `DIR/.NAME.scene.ron.autosave`
+//! (an untitled one to `$XDG_STATE_HOME/relief/untitled.autosave.scene.ron`);
+//! saving the scene removes it. Recent files live in
+//! `$XDG_CONFIG_HOME/relief/recent.ron`. Every write is atomic.
+
+use crate::scene::file::write_atomically;
+use crate::scene::{SceneDef, parse_scene, scene_to_ron};
+use std::path::{Path, PathBuf};
+
+/// Recent files kept.
+pub const RECENT_FILES: usize = 10;
+
+/// Seconds between autosaves of a modified scene.
+pub const AUTOSAVE_SECONDS: f64 = 30.0;
+
+fn home_dir(variable: &str, fallback: &str) -> PathBuf {
+    std::env::var_os(variable)
+        .filter(|v| !v.is_empty())
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(fallback)))
+        .unwrap_or_else(std::env::temp_dir)
+        .join("relief")
+}
+
+/// Where the autosave copy of the scene at `path` (or an untitled one) goes.
+pub fn autosave_path(path: Option<&Path>) -> PathBuf {
+    match path {
+        Some(p) => {
+            let name = p
+                .file_name()
+                .map_or_else(|| "scene".into(), |n| n.to_string_lossy().into_owned());
+            p.with_file_name(format!(".{name}.autosave"))
+        }
+        None => home_dir("XDG_STATE_HOME", ".local/state").join("untitled.autosave.scene.ron"),
+    }
+}
+
+/// Writes the autosave copy of `scene`.
+pub fn write_autosave(path: Option<&Path>, scene: &SceneDef) -> Result<(), String> {
+    let target = autosave_path(path);
+    if let Some(folder) = target.parent() {
+        std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    }
+    let text = scene_to_ron(scene).map_err(|e| e.to_string())?;
+    write_atomically(&target, text.as_bytes()).map_err(|e| format!("{}: {e}", target.display()))
+}
+
+/// Removes the autosave copy (after a save, or when the user declines it).
+pub fn remove_autosave(path: Option<&Path>) {
+    let _ = std::fs::remove_file(autosave_path(path));
+}
+
+/// The autosaved scene to offer when opening `path`: one that is newer than
+/// the file, reads as a valid scene and differs from it.
+pub fn recovery(path: Option<&Path>) -> Option<SceneDef> {
+    let copy = autosave_path(path);
+    let copy_time = std::fs::metadata(&copy).and_then(|m| m.modified()).ok()?;
+    let text = std::fs::read_to_string(&copy).ok()?;
+    let saved = parse_scene(&text, &copy.display().to_string()).ok()?.def;
+    if let Some(p) = path {
+        let file_time = std::fs::metadata(p).and_then(|m| m.modified()).ok();
+        if file_time.is_some_and(|t| t > copy_time) {
+            return None;
+        }
+        let current = std::fs::read_to_string(p)
+            .ok()
+            .and_then(|t| parse_scene(&t, "").ok())
+            .map(|l| l.def);
+        if current.as_ref() == Some(&saved) {
+            return None;
+        }
+    }
+    Some(saved)
+}
+
+fn recent_file() -> PathBuf {
+    home_dir("XDG_CONFIG_HOME", ".config").join("recent.ron")
+}
+
+/// The recent files, most recent first.
+pub fn recent_files() -> Vec<PathBuf> {
+    std::fs::read_to_string(recent_file())
+        .ok()
+        .and_then(|t| ron::from_str::<Vec<PathBuf>>(&t).ok())
+        .unwrap_or_default()
+}
+
+/// `list` with `path` moved to the front, without repeats, at most [`RECENT_FILES`].
+pub fn with_recent(mut list: Vec<PathBuf>, path: &Path) -> Vec<PathBuf> {
+    let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    list.retain(|p| *p != path);
+    list.insert(0, path);
+    list.truncate(RECENT_FILES);
+    list
+}
+
+/// Puts `path` first in the recent files.
+pub fn remember_recent(path: &Path) -> Result<(), String> {
+    let list = with_recent(recent_files(), path);
+    let file = recent_file();
+    if let Some(folder) = file.parent() {
+        std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    }
+    let text = ron::to_string(&list).map_err(|e| e.to_string())?;
+    write_atomically(&file, text.as_bytes()).map_err(|e| format!("{}: {e}", file.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn autosave_sits_beside_the_scene_and_is_offered_only_when_newer_and_different() {
+        let dir = std::env::temp_dir().join(format!("relief-autosave-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("cup.scene.ron");
+        assert_eq!(
+            autosave_path(Some(&file)),
+            dir.join(".cup.scene.ron.autosave")
+        );
+        let text = r##"(version: 1, views: [(name: "front", pitch: 0.0, yaw: 0.0)], materials: [(name: "m", base_color: "#ffffff")])"##;
+        std::fs::write(&file, text).unwrap();
+        let mut scene = parse_scene(text, "cup").unwrap().def;
+        // The same scene autosaved: nothing to recover.
+        write_autosave(Some(&file), &scene).unwrap();
+        assert!(recovery(Some(&file)).is_none());
+        // A changed scene autosaved after the file: offered.
+        scene.name = "changed".into();
+        write_autosave(Some(&file), &scene).unwrap();
+        assert_eq!(
+            recovery(Some(&file)).map(|s| s.name),
+            Some("changed".to_string())
+        );
+        remove_autosave(Some(&file));
+        assert!(recovery(Some(&file)).is_none());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn recent_files_put_the_latest_first_once() {
+        let list = (0..12)
+            .map(|k| PathBuf::from(format!("/s/{k}.scene.ron")))
+            .collect();
+        let list = with_recent(list, Path::new("/s/5.scene.ron"));
+        assert_eq!(list[0], PathBuf::from("/s/5.scene.ron"));
+        assert_eq!(list.len(), RECENT_FILES);
+        assert_eq!(
+            list.iter().filter(|p| p.ends_with("5.scene.ron")).count(),
+            1
+        );
+    }
+}

@@ -1,0 +1,270 @@
+//! The timeline panel: play, pause, loop, the frame counter, fps and
+//! duration, and a track area with the keys of pitch, yaw and light as
+//! markers — click one to select it, drag it to move it in time (one undo
+//! step), click or drag elsewhere to scrub. Keys: Space plays or pauses,
+//! ← and → step a frame, K keys the current orientation at the playhead.
+
+use super::app::EditorState;
+use super::commands::{Track, delete_key, key_at, move_key, set_key_interpolation};
+use crate::math::orientation::Orientation;
+use crate::math::timeline::{frame_count, frame_time};
+use crate::scene::format::Interpolation;
+use crate::timeline::Playback;
+use crate::view::SceneTime;
+use bevy_egui::egui;
+use egui::{Color32, Key, Pos2, Rect, Sense, Stroke, Vec2};
+
+/// The key selected in the panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SelectedKey {
+    /// Its track.
+    pub track: Track,
+    /// Its index in the track.
+    pub index: usize,
+}
+
+/// Space, arrows and K, when no text field has the keyboard.
+pub fn timeline_keys(
+    ctx: &egui::Context,
+    state: &mut EditorState,
+    playback: &mut Playback,
+    time: &mut SceneTime,
+    current: Orientation,
+) {
+    if ctx.egui_wants_keyboard_input() {
+        return;
+    }
+    let timeline = &state.document.scene().timeline;
+    let (fps, duration) = (timeline.fps, timeline.duration);
+    let frames = frame_count(duration, fps);
+    let pressed = |k| ctx.input(|i| i.key_pressed(k));
+    if pressed(Key::Space) {
+        if !playback.playing && time.0 >= duration {
+            time.0 = 0.0;
+        }
+        playback.playing = !playback.playing;
+    }
+    let frame = (time.0 * fps).round();
+    for (key, step) in [(Key::ArrowRight, 1.0), (Key::ArrowLeft, -1.0)] {
+        if pressed(key) {
+            playback.playing = false;
+            time.0 = frame_time((frame + step).clamp(0.0, f64::from(frames - 1)) as u32, fps);
+        }
+    }
+    if pressed(Key::K) {
+        add_key(state, time.0, current);
+    }
+}
+
+fn add_key(state: &mut EditorState, t: f64, current: Orientation) {
+    let light = state
+        .key_light
+        .then(|| state.document.scene().light.direction);
+    state.edit(&format!("keyed at {t:.2} s"), |scene| {
+        key_at(scene, t, current, light)
+    });
+}
+
+/// The panel.
+pub fn timeline_panel(
+    ui: &mut egui::Ui,
+    state: &mut EditorState,
+    playback: &mut Playback,
+    time: &mut SceneTime,
+    current: Orientation,
+) {
+    let timeline = state.document.scene().timeline.clone();
+    let (fps, duration) = (timeline.fps, timeline.duration);
+    let frames = frame_count(duration, fps);
+    ui.horizontal(|ui| {
+        let label = if playback.playing {
+            "⏸ Pause"
+        } else {
+            "▶ Play"
+        };
+        if ui.button(label).on_hover_text("Space").clicked() {
+            if !playback.playing && time.0 >= duration {
+                time.0 = 0.0;
+            }
+            playback.playing = !playback.playing;
+        }
+        ui.checkbox(&mut playback.looping, "Loop");
+        let frame = (time.0 * fps).round() as u32;
+        ui.label(format!("frame {frame}/{} · {:.2} s", frames - 1, time.0));
+        ui.separator();
+        let mut new_fps = fps;
+        ui.label("fps");
+        let r = ui.add(
+            egui::DragValue::new(&mut new_fps)
+                .range(1.0..=240.0)
+                .speed(0.5),
+        );
+        if r.changed() {
+            state.edit("fps", |scene| {
+                scene.timeline.fps = new_fps;
+                Ok(())
+            });
+        }
+        let mut new_duration = duration;
+        ui.label("duration s");
+        let r = ui.add(
+            egui::DragValue::new(&mut new_duration)
+                .range(0.0..=3600.0)
+                .speed(0.05),
+        );
+        if r.changed() {
+            state.edit("duration", |scene| {
+                scene.timeline.duration = new_duration;
+                Ok(())
+            });
+        }
+        ui.separator();
+        if ui
+            .button("Key")
+            .on_hover_text("K: key pitch and yaw (and the light, if ticked) at the playhead")
+            .clicked()
+        {
+            add_key(state, time.0, current);
+        }
+        ui.checkbox(&mut state.key_light, "key the light");
+        if let Some(sel) = state.timeline_key {
+            let interpolation = match sel.track {
+                Track::Pitch => timeline.pitch.get(sel.index).map(|k| k.interpolation),
+                Track::Yaw => timeline.yaw.get(sel.index).map(|k| k.interpolation),
+                Track::Light => timeline.light.get(sel.index).map(|k| k.interpolation),
+            };
+            if let Some(mut i) = interpolation {
+                let before = i;
+                egui::ComboBox::from_id_salt("interpolation")
+                    .selected_text(format!("{i:?}"))
+                    .show_ui(ui, |ui| {
+                        for option in [
+                            Interpolation::Linear,
+                            Interpolation::Smooth,
+                            Interpolation::Step,
+                        ] {
+                            ui.selectable_value(&mut i, option, format!("{option:?}"));
+                        }
+                    });
+                if i != before {
+                    state.edit("interpolation", |scene| {
+                        set_key_interpolation(scene, sel.track, sel.index, i)
+                    });
+                }
+                if ui.button("Delete key").clicked() {
+                    state.edit("key deleted", |scene| {
+                        delete_key(scene, sel.track, sel.index)
+                    });
+                    state.timeline_key = None;
+                }
+            } else {
+                state.timeline_key = None;
+            }
+        }
+    });
+    track_area(ui, state, playback, time, duration.max(1e-3));
+}
+
+fn track_area(
+    ui: &mut egui::Ui,
+    state: &mut EditorState,
+    playback: &mut Playback,
+    time: &mut SceneTime,
+    duration: f64,
+) {
+    let width = ui.available_width().max(100.0);
+    let row = 18.0;
+    let label = 46.0;
+    let (response, painter) =
+        ui.allocate_painter(Vec2::new(width, row * 3.0 + 4.0), Sense::click_and_drag());
+    let rect = response.rect;
+    let area = Rect::from_min_max(Pos2::new(rect.left() + label, rect.top()), rect.max);
+    painter.rect_filled(area, 2.0, Color32::from_gray(35));
+    let x_of = |t: f64| area.left() + area.width() * (t / duration).clamp(0.0, 1.0) as f32;
+    let t_of = |x: f32| f64::from((x - area.left()) / area.width()).clamp(0.0, 1.0) * duration;
+    let scene = state.document.scene().clone();
+    let pointer = response.interact_pointer_pos().or(response.hover_pos());
+    let mut under_pointer = None;
+    for (r, track) in Track::ALL.iter().enumerate() {
+        let y = rect.top() + 2.0 + row * (r as f32 + 0.5);
+        painter.text(
+            Pos2::new(rect.left() + 2.0, y),
+            egui::Align2::LEFT_CENTER,
+            format!("{track:?}"),
+            egui::FontId::proportional(11.0),
+            Color32::from_gray(200),
+        );
+        painter.line_segment(
+            [Pos2::new(area.left(), y), Pos2::new(area.right(), y)],
+            Stroke::new(1.0, Color32::from_gray(60)),
+        );
+        for (i, t) in track.times(&scene).iter().enumerate() {
+            let p = Pos2::new(x_of(*t), y);
+            let selected = state.timeline_key
+                == Some(SelectedKey {
+                    track: *track,
+                    index: i,
+                });
+            let colour = if selected {
+                Color32::from_rgb(255, 200, 60)
+            } else {
+                Color32::from_rgb(120, 200, 255)
+            };
+            let d = 5.0;
+            painter.add(egui::Shape::convex_polygon(
+                vec![
+                    p + Vec2::new(0.0, -d),
+                    p + Vec2::new(d, 0.0),
+                    p + Vec2::new(0.0, d),
+                    p + Vec2::new(-d, 0.0),
+                ],
+                colour,
+                Stroke::new(1.0, Color32::BLACK),
+            ));
+            if pointer.is_some_and(|q| q.distance(p) < 7.0) {
+                under_pointer = Some(SelectedKey {
+                    track: *track,
+                    index: i,
+                });
+            }
+        }
+    }
+    let playhead = x_of(time.0);
+    painter.line_segment(
+        [
+            Pos2::new(playhead, rect.top()),
+            Pos2::new(playhead, rect.bottom()),
+        ],
+        Stroke::new(2.0, Color32::from_rgb(255, 90, 90)),
+    );
+    let response = response.on_hover_text(
+        "Click a key to select it, drag it to move it; click or drag elsewhere to scrub",
+    );
+    if response.drag_started() || response.clicked() {
+        state.dragging_key = under_pointer;
+        if let Some(key) = under_pointer {
+            state.timeline_key = Some(key);
+            if response.drag_started() {
+                state.document.begin_gesture();
+            }
+        }
+    }
+    if let Some(p) = response.interact_pointer_pos() {
+        match state.dragging_key {
+            Some(key) if response.dragged() => {
+                let t = t_of(p.x);
+                state.edit("key moved", |scene| {
+                    move_key(scene, key.track, key.index, t)
+                });
+            }
+            None if response.dragged() || response.clicked() => {
+                playback.playing = false;
+                time.0 = t_of(p.x);
+            }
+            _ => {}
+        }
+    }
+    if response.drag_stopped() && state.dragging_key.take().is_some() {
+        state.document.end_gesture();
+    }
+}

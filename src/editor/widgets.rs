@@ -1,0 +1,270 @@
+//! Two orientation widgets painted with egui: the pitch–yaw map (the
+//! orientation space as a grid with its key, derived and current views,
+//! paper §5 / Rivers et al.) and the view cube (click a face, an edge or a
+//! corner for that view; drag to turn).
+
+use crate::math::orientation::Orientation;
+use crate::math::orientation_space::{Node, NodeKind};
+use bevy_egui::egui;
+use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
+
+/// What the map shows.
+pub struct MapContent<'a> {
+    /// Key views: name and orientation.
+    pub keys: &'a [(String, Orientation)],
+    /// Every node of the space (derived views included).
+    pub nodes: &'a [Node],
+    /// Triangles over `nodes`, drawn when asked.
+    pub triangles: Option<&'a [[usize; 3]]>,
+    /// The model's orientation now.
+    pub current: Orientation,
+    /// The key view being edited, if any.
+    pub editing: Option<&'a str>,
+}
+
+/// What the user did on the map.
+pub enum MapAction {
+    /// Clicked empty space: go to this orientation.
+    GoTo(Orientation),
+    /// Clicked a key view: edit it.
+    EditKey(usize),
+}
+
+/// Yaw −180…180 left to right, pitch 90…−90 top to bottom.
+fn map_point(rect: Rect, o: Orientation) -> Pos2 {
+    let yaw = o.yaw.to_degrees();
+    let pitch = o.pitch.to_degrees();
+    Pos2::new(
+        rect.left() + rect.width() * ((yaw + 180.0) / 360.0) as f32,
+        rect.top() + rect.height() * ((90.0 - pitch) / 180.0) as f32,
+    )
+}
+
+fn map_orientation(rect: Rect, p: Pos2) -> Orientation {
+    let yaw = -180.0 + 360.0 * f64::from((p.x - rect.left()) / rect.width());
+    let pitch = 90.0 - 180.0 * f64::from((p.y - rect.top()) / rect.height());
+    Orientation::from_degrees(pitch.clamp(-90.0, 90.0), yaw)
+}
+
+/// Draws the pitch–yaw map `width` wide; returns what was clicked.
+pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> Option<MapAction> {
+    let (response, painter) = ui.allocate_painter(Vec2::new(width, width / 2.0), Sense::click());
+    let rect = response.rect;
+    painter.rect_filled(rect, 2.0, Color32::from_gray(30));
+    let grid = Stroke::new(1.0, Color32::from_gray(55));
+    for k in 0..=8 {
+        let x = rect.left() + rect.width() * k as f32 / 8.0;
+        painter.line_segment(
+            [Pos2::new(x, rect.top()), Pos2::new(x, rect.bottom())],
+            grid,
+        );
+    }
+    for k in 0..=4 {
+        let y = rect.top() + rect.height() * k as f32 / 4.0;
+        painter.line_segment(
+            [Pos2::new(rect.left(), y), Pos2::new(rect.right(), y)],
+            grid,
+        );
+    }
+    let inside = |o: &Orientation| (-std::f64::consts::PI..=std::f64::consts::PI).contains(&o.yaw);
+    if let Some(triangles) = content.triangles {
+        let edge = Stroke::new(1.0, Color32::from_rgba_unmultiplied(120, 160, 220, 90));
+        for t in triangles {
+            let corners = t.map(|i| content.nodes.get(i).map(|n| n.orientation));
+            if let [Some(a), Some(b), Some(c)] = corners
+                && [a, b, c].iter().all(inside)
+            {
+                let [a, b, c] = [a, b, c].map(|o| map_point(rect, o));
+                painter.line_segment([a, b], edge);
+                painter.line_segment([b, c], edge);
+                painter.line_segment([c, a], edge);
+            }
+        }
+    }
+    for node in content
+        .nodes
+        .iter()
+        .filter(|n| !n.seam_copy && !matches!(n.kind, NodeKind::Key(_)))
+    {
+        painter.circle_filled(
+            map_point(rect, node.orientation),
+            2.0,
+            Color32::from_gray(150),
+        );
+    }
+    let mut hovered_key = None;
+    let pointer = response.hover_pos();
+    for (k, (name, o)) in content.keys.iter().enumerate() {
+        let p = map_point(rect, o.normalized());
+        let editing = content.editing == Some(name.as_str());
+        let colour = if editing {
+            Color32::from_rgb(255, 200, 60)
+        } else {
+            Color32::from_rgb(90, 200, 120)
+        };
+        painter.circle_filled(p, 5.0, colour);
+        painter.text(
+            p + Vec2::new(7.0, -7.0),
+            egui::Align2::LEFT_BOTTOM,
+            name,
+            egui::FontId::proportional(11.0),
+            Color32::from_gray(220),
+        );
+        if pointer.is_some_and(|q| q.distance(p) < 7.0) {
+            hovered_key = Some(k);
+        }
+    }
+    let now = map_point(rect, content.current.normalized());
+    painter.circle_stroke(now, 6.0, Stroke::new(2.0, Color32::from_rgb(255, 90, 90)));
+    let response = response.on_hover_text(
+        "Orientation space: key views (green; click to edit), derived views (grey), \
+         now (red). Click anywhere to go there.",
+    );
+    if response.clicked() {
+        return match (hovered_key, response.interact_pointer_pos()) {
+            (Some(k), _) => Some(MapAction::EditKey(k)),
+            (None, Some(p)) => Some(MapAction::GoTo(map_orientation(rect, p))),
+            _ => None,
+        };
+    }
+    None
+}
+
+/// The 26 views of the cube: faces, edges and corners, as (direction in
+/// model space x right, y up, z towards the front camera).
+fn cube_directions() -> Vec<[i32; 3]> {
+    let mut all = Vec::new();
+    for x in -1..=1 {
+        for y in -1..=1 {
+            for z in -1..=1 {
+                if (x, y, z) != (0, 0, 0) {
+                    all.push([x, y, z]);
+                }
+            }
+        }
+    }
+    all
+}
+
+/// The orientation looking from direction `d` (model space) at the model.
+pub fn orientation_from(d: [i32; 3]) -> Orientation {
+    let (x, y, z) = (f64::from(d[0]), f64::from(d[1]), f64::from(d[2]));
+    let pitch = y.atan2(x.hypot(z));
+    let yaw = if x == 0.0 && z == 0.0 {
+        0.0
+    } else {
+        x.atan2(z)
+    };
+    Orientation { pitch, yaw }
+}
+
+/// Draws the view cube `size` wide for `current`; returns the orientation
+/// clicked (a face, edge or corner) or dragged to.
+pub fn view_cube(ui: &mut egui::Ui, size: f32, current: Orientation) -> Option<Orientation> {
+    let (response, painter) = ui.allocate_painter(Vec2::splat(size), Sense::click_and_drag());
+    let rect = response.rect;
+    let centre = rect.center();
+    let basis = current.basis();
+    // Screen position of a model direction, and whether it faces the viewer.
+    let project = |d: [f64; 3]| {
+        let v = crate::math::DVec3::new(d[0], d[1], d[2]);
+        let p = basis.project(v);
+        let depth = basis.depth(v);
+        (
+            centre + Vec2::new(p.x as f32, -p.y as f32) * size * 0.28,
+            depth,
+        )
+    };
+    let faces = [
+        ([0, 0, 1], "Front"),
+        ([0, 0, -1], "Back"),
+        ([1, 0, 0], "Right"),
+        ([-1, 0, 0], "Left"),
+        ([0, 1, 0], "Top"),
+        ([0, -1, 0], "Bottom"),
+    ];
+    let mut drawn: Vec<(f64, [i32; 3], &str)> = faces
+        .iter()
+        .map(|(d, n)| (project(d.map(f64::from)).1, *d, *n))
+        .collect();
+    drawn.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (depth, d, name) in &drawn {
+        if *depth <= 1e-6 {
+            continue;
+        }
+        // The face's square: centre ± the two other axes.
+        let axes: Vec<[f64; 3]> = (0..3)
+            .filter(|&i| d[i] == 0)
+            .map(|i| {
+                let mut a = [0.0; 3];
+                a[i] = 1.0;
+                a
+            })
+            .collect();
+        let c = d.map(f64::from);
+        let corner = |s: f64, t: f64| {
+            project([
+                c[0] + s * axes[0][0] + t * axes[1][0],
+                c[1] + s * axes[0][1] + t * axes[1][1],
+                c[2] + s * axes[0][2] + t * axes[1][2],
+            ])
+            .0
+        };
+        let points = vec![
+            corner(-1.0, -1.0),
+            corner(1.0, -1.0),
+            corner(1.0, 1.0),
+            corner(-1.0, 1.0),
+        ];
+        let shade = (60.0 + 140.0 * depth.clamp(0.0, 1.0)) as u8;
+        painter.add(egui::Shape::convex_polygon(
+            points,
+            Color32::from_rgb(shade / 2, shade / 2 + 20, shade),
+            Stroke::new(1.0, Color32::from_gray(20)),
+        ));
+        painter.text(
+            project(c).0,
+            egui::Align2::CENTER_CENTER,
+            *name,
+            egui::FontId::proportional(10.0),
+            Color32::WHITE,
+        );
+    }
+    let response =
+        response.on_hover_text("View cube: click a face, an edge or a corner; drag to turn");
+    if response.dragged() {
+        let d = response.drag_delta();
+        let pitch = (current.pitch + f64::from(d.y).to_radians() * 0.6)
+            .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+        let yaw = current.yaw - f64::from(d.x).to_radians() * 0.6;
+        return Some(Orientation { pitch, yaw }.normalized());
+    }
+    if response.clicked()
+        && let Some(p) = response.interact_pointer_pos()
+    {
+        // The nearest visible face centre, edge midpoint or corner.
+        return cube_directions()
+            .into_iter()
+            .map(|d| (d, project(d.map(f64::from))))
+            .filter(|(_, (_, depth))| *depth > 1e-6)
+            .min_by(|a, b| a.1.0.distance(p).total_cmp(&b.1.0.distance(p)))
+            .map(|(d, _)| orientation_from(d));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cube_faces_edges_and_corners_give_their_views() {
+        let deg = |o: Orientation| (o.pitch.to_degrees().round(), o.yaw.to_degrees().round());
+        assert_eq!(deg(orientation_from([0, 0, 1])), (0.0, 0.0));
+        assert_eq!(deg(orientation_from([1, 0, 0])), (0.0, 90.0));
+        assert_eq!(deg(orientation_from([0, 1, 0])), (90.0, 0.0));
+        assert_eq!(deg(orientation_from([1, 0, 1])), (0.0, 45.0));
+        assert_eq!(deg(orientation_from([-1, 1, 1])), (35.0, -45.0));
+        assert_eq!(cube_directions().len(), 26);
+    }
+}

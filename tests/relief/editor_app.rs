@@ -1,0 +1,69 @@
+//! The editor's plugins in a windowless app, egui included: a few frames
+//! must run without a panic, and an edit must reach the model.
+
+use super::bundled_scene;
+use bevy::app::PluginsState;
+use bevy::camera::RenderTarget;
+use bevy::log::LogPlugin;
+use bevy::prelude::*;
+use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
+use bevy::render::render_resource::{TextureFormat, TextureUsages};
+use relief::ReliefPlugin;
+use relief::editor::app::{EditorPlugin, EditorState};
+use relief::editor::commands::add_shape;
+use relief::editor::document::Document;
+use relief::math::contour_path::ContourPath;
+use relief::model::Shape;
+use relief::render::ShapeRenderPlugin;
+use relief::render::headless::windowless_plugins;
+
+#[test]
+fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
+    let mut app = App::new();
+    app.add_plugins(
+        windowless_plugins()
+            .disable::<LogPlugin>()
+            .disable::<PipelinedRenderingPlugin>(),
+    )
+    .add_plugins((ReliefPlugin, ShapeRenderPlugin, EditorPlugin));
+    let mut image = Image::new_target_texture(160, 120, TextureFormat::Rgba8UnormSrgb, None);
+    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+    let target = app.world_mut().resource_mut::<Assets<Image>>().add(image);
+    let mut state = EditorState::new(Document::open(&bundled_scene("turtle")).unwrap());
+    state.target = Some(RenderTarget::Image(target.into()));
+    app.insert_resource(state);
+    while app.plugins_state() == PluginsState::Adding {
+        bevy::tasks::tick_global_task_pools_on_main_thread();
+    }
+    app.finish();
+    app.cleanup();
+    let shapes = |app: &mut App| app.world_mut().query::<&Shape>().iter(app.world()).count();
+    for _ in 0..200 {
+        app.update();
+        if shapes(&mut app) == 15 {
+            break;
+        }
+    }
+    assert_eq!(shapes(&mut app), 15);
+    for _ in 0..5 {
+        app.update();
+    }
+    assert!(
+        app.world().resource::<EditorState>().viewport.is_some(),
+        "the interface was drawn"
+    );
+    let square =
+        ContourPath::parse_svg("M -0.2 -0.2 L 0.2 -0.2 L 0.2 0.2 L -0.2 0.2 Z", true).unwrap();
+    app.world_mut()
+        .resource_mut::<EditorState>()
+        .edit("test", |scene| {
+            add_shape(scene, "front", &square, None).map(|_| ())
+        });
+    for _ in 0..20 {
+        app.update();
+        if shapes(&mut app) == 16 {
+            break;
+        }
+    }
+    assert_eq!(shapes(&mut app), 16, "the new shape is in the model");
+}
