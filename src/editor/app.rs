@@ -119,6 +119,8 @@ pub struct EditorState {
     pub dragging_key: Option<SelectedKey>,
     /// The Key button keys the light too.
     pub key_light: bool,
+    /// Fit the camera to the model again (a new document).
+    pub refit: bool,
 }
 
 impl EditorState {
@@ -147,6 +149,7 @@ impl EditorState {
             timeline_key: None,
             dragging_key: None,
             key_light: false,
+            refit: false,
         }
     }
 
@@ -161,6 +164,7 @@ impl EditorState {
         self.shown_revision = None;
         self.timeline_key = None;
         self.dragging_key = None;
+        self.refit = true;
     }
 
     /// Opens `path`, offering its autosaved copy when there is a newer one.
@@ -502,6 +506,9 @@ fn set_camera_viewport(
         camera.viewport = Some(viewport);
     }
 }
+
+/// Model units across the viewport of a scene with nothing drawn yet.
+pub const EMPTY_SCENE_EXTENT: f64 = 2.5;
 
 /// The framing of the editor's camera (for the viewport's pixel ↔ model mapping).
 pub fn camera_framing(

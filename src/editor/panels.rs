@@ -16,10 +16,12 @@ use super::timeline_panel::{timeline_keys, timeline_panel};
 use super::tool_input::{PointerEvent, ToolKey};
 use super::widgets::{MapAction, MapContent, orientation_map, view_cube};
 use crate::math::DVec2;
+use crate::math::DVec3;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::framing::Framing;
 use crate::math::orientation::Orientation;
-use crate::model::{ModelOrientation, ModelSpace};
+use crate::math::orientation_space::BoundingSphere;
+use crate::model::{ModelBounds, ModelOrientation, ModelSpace};
 use crate::scene::format::{ConstraintKind, Effect, MaterialDef};
 use crate::scene::presets::presets;
 use crate::timeline::Playback;
@@ -50,6 +52,7 @@ pub fn editor_ui(
     windows: Query<&Window, With<PrimaryWindow>>,
     mut playback_resource: ResMut<Playback>,
     mut time_resource: ResMut<SceneTime>,
+    bounds: Query<&ModelBounds>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?.clone();
     let state = &mut *state;
@@ -60,6 +63,7 @@ pub fn editor_ui(
         .map_or(Orientation::FRONT, |o| o.0);
 
     shortcuts(&ctx, state);
+    hold_the_view(&ctx, state, &bounds, &mut cameras);
     // Copies, written back only when they change (a write marks them changed).
     let mut playback = *playback_resource;
     let mut time = *time_resource;
@@ -173,6 +177,41 @@ pub fn editor_ui(
         *playback_resource = playback;
     }
     Ok(())
+}
+
+/// Keeps the camera's fit still while the model is edited: the model's
+/// bounds when first known (or a sphere about the origin for an empty
+/// scene); F fits the model again.
+fn hold_the_view(
+    ctx: &egui::Context,
+    state: &mut EditorState,
+    bounds: &Query<&ModelBounds>,
+    cameras: &mut Query<&mut ModelCamera>,
+) {
+    let Some(mut camera) = state.camera.and_then(|c| cameras.get_mut(c).ok()) else {
+        return;
+    };
+    let model = state.root.and_then(|r| bounds.get(r).ok()).map(|b| b.0);
+    let refit = std::mem::take(&mut state.refit)
+        || (!ctx.egui_wants_keyboard_input() && ctx.input(|i| i.key_pressed(Key::F)));
+    if refit {
+        camera.zoom = 1.0;
+        camera.pan = DVec2::ZERO;
+    }
+    if camera.fit.is_none() || refit {
+        let empty = state.document.scene().shapes.is_empty();
+        let fit = match (model, empty) {
+            (_, true) => Some(BoundingSphere {
+                center: DVec3::ZERO,
+                radius: 0.5 * super::app::EMPTY_SCENE_EXTENT,
+            }),
+            (Some(sphere), false) => Some(sphere),
+            (None, false) => None,
+        };
+        if fit.is_some() && camera.fit != fit {
+            camera.fit = fit;
+        }
+    }
 }
 
 fn shortcuts(ctx: &egui::Context, state: &mut EditorState) {
@@ -366,7 +405,7 @@ fn status_bar(ui: &mut egui::Ui, state: &EditorState, current: Orientation) {
         });
         ui.separator();
         if state.document.is_modified() {
-            ui.colored_label(Color32::from_rgb(230, 160, 60), "● unsaved");
+            ui.colored_label(Color32::from_rgb(230, 160, 60), "unsaved *");
         } else {
             ui.label("saved");
         }
@@ -798,10 +837,6 @@ fn viewport_input(
             let d = response.drag_delta();
             camera.pan += DVec2::new(f64::from(d.x), -f64::from(d.y)) * ppp;
         }
-        if !ctx.egui_wants_keyboard_input() && ctx.input(|i| i.key_pressed(Key::F)) {
-            camera.zoom = 1.0;
-            camera.pan = DVec2::ZERO;
-        }
     }
     let (Some(view), Some(framing)) = (state.editing_view.clone(), framing) else {
         // Not drawing: a left drag turns the model.
@@ -828,13 +863,15 @@ fn viewport_input(
             i.modifiers.shift,
         )
     });
+    // A quick click can press and release within one frame: both count.
     let mut events = Vec::new();
     if pressed && response.hovered() {
         events.push(PointerEvent::Down { at, shift });
-    } else if released {
-        events.push(PointerEvent::Up { at });
     } else if ctx.input(|i| i.pointer.is_moving()) {
         events.push(PointerEvent::Move { at });
+    }
+    if released {
+        events.push(PointerEvent::Up { at });
     }
     let shapes = pick_shapes(state, &view);
     for event in events {

@@ -49,8 +49,9 @@ fn map_orientation(rect: Rect, p: Pos2) -> Orientation {
 /// Draws the pitch–yaw map `width` wide; returns what was clicked.
 pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> Option<MapAction> {
     let (response, painter) = ui.allocate_painter(Vec2::new(width, width / 2.0), Sense::click());
-    let rect = response.rect;
-    painter.rect_filled(rect, 2.0, Color32::from_gray(30));
+    painter.rect_filled(response.rect, 2.0, Color32::from_gray(30));
+    // Inset, so that the poles' and the seam's markers are not cut.
+    let rect = response.rect.shrink(7.0);
     let grid = Stroke::new(1.0, Color32::from_gray(55));
     for k in 0..=8 {
         let x = rect.left() + rect.width() * k as f32 / 8.0;

@@ -2,6 +2,7 @@
 
 use crate::math::DVec2;
 use crate::math::framing::Framing;
+use crate::math::orientation_space::BoundingSphere;
 use crate::model::{ModelBounds, ModelOrientation};
 use bevy::prelude::*;
 
@@ -15,6 +16,9 @@ pub struct ModelCamera {
     pub zoom: f64,
     /// Image offset in pixels (x right, y up).
     pub pan: DVec2,
+    /// Fit this sphere instead of the model's bounds: the editor holds its
+    /// view still while edits change the model (`None`: follow the model).
+    pub fit: Option<BoundingSphere>,
 }
 
 impl ModelCamera {
@@ -24,6 +28,7 @@ impl ModelCamera {
             root,
             zoom: 1.0,
             pan: DVec2::ZERO,
+            fit: None,
         }
     }
 }
@@ -43,7 +48,7 @@ pub struct FrameTag(pub u64);
 pub fn frame_model_cameras(
     mut commands: Commands,
     cameras: Query<(Entity, &ModelCamera, &Camera, Option<&ModelFraming>)>,
-    roots: Query<(&ModelOrientation, &ModelBounds)>,
+    roots: Query<(&ModelOrientation, Option<&ModelBounds>)>,
 ) {
     for (entity, view, camera, current) in &cameras {
         let (Ok((orientation, bounds)), Some(size)) =
@@ -51,9 +56,12 @@ pub fn frame_model_cameras(
         else {
             continue;
         };
+        let Some(sphere) = view.fit.or(bounds.map(|b| b.0)) else {
+            continue;
+        };
         let size = DVec2::new(f64::from(size.x), f64::from(size.y));
         let framing = ModelFraming(
-            Framing::fit(bounds.0, orientation.0, size).zoomed_and_panned(view.zoom, view.pan),
+            Framing::fit(sphere, orientation.0, size).zoomed_and_panned(view.zoom, view.pan),
         );
         if current != Some(&framing) {
             commands.entity(entity).insert(framing);
