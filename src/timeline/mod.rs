@@ -151,22 +151,19 @@ pub fn apply_timeline(
         &mut ModelOrientation,
         &mut SceneLight,
     )>,
-    mut applied: Local<HashMap<Entity, (f64, TimelineDef)>>,
+    mut applied: Local<HashMap<Entity, TimelineDef>>,
 ) {
     if !playback.drives_model {
         return;
     }
     for (root, timeline, mut orientation, mut light) in &mut roots {
-        if !(time.is_changed() || timeline.is_changed()) || !is_animated(&timeline.0) {
+        // Keys re-inserted unchanged (a respawn) are no reason to pose the model.
+        let keys_changed =
+            timeline.is_changed() && applied.get(&root).is_none_or(|keys| *keys != timeline.0);
+        if !(time.is_changed() || keys_changed) || !is_animated(&timeline.0) {
             continue;
         }
-        if applied
-            .get(&root)
-            .is_some_and(|(t, keys)| *t == time.0 && *keys == timeline.0)
-        {
-            continue;
-        }
-        applied.insert(root, (time.0, timeline.0.clone()));
+        applied.insert(root, timeline.0.clone());
         let sample = sample_timeline(&timeline.0, time.0);
         let current = orientation.0;
         let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());
