@@ -121,6 +121,8 @@ pub struct EditorState {
     pub key_light: bool,
     /// Fit the camera to the model again (a new document).
     pub refit: bool,
+    /// The material library (built-in and saved presets); `None`: read it again.
+    pub library: Option<Vec<crate::scene::format::MaterialDef>>,
 }
 
 impl EditorState {
@@ -150,6 +152,7 @@ impl EditorState {
             dragging_key: None,
             key_light: false,
             refit: false,
+            library: None,
         }
     }
 

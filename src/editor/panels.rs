@@ -23,13 +23,17 @@ use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::model::{ModelBounds, ModelOrientation, ModelSpace};
 use crate::scene::format::{ConstraintKind, Effect, MaterialDef};
-use crate::scene::presets::presets;
+use crate::scene::presets::library;
 use crate::timeline::Playback;
 use crate::view::{ModelCamera, ModelFraming, SceneTime};
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
 use bevy_egui::{EguiContexts, egui};
 use egui::{Color32, Key, KeyboardShortcut, Modifiers, Pos2, Rect, Sense, Stroke, Vec2};
+
+/// Where saved presets go and the library reads them from (besides the
+/// built-in ones), relative to the working folder.
+pub const LIBRARY_FOLDER: &str = "assets/materials";
 
 /// Pixels within which the pointer grabs a point or closes a contour.
 const GRAB_PIXELS: f64 = 7.0;
@@ -593,7 +597,10 @@ fn edit_numbers(ui: &mut egui::Ui, value: &mut serde_json::Value) -> bool {
 fn material_section(ui: &mut egui::Ui, state: &mut EditorState) {
     ui.collapsing("Material", |ui| {
         let materials = state.document.scene().materials.clone();
-        let library = presets().unwrap_or_default();
+        let library = state
+            .library
+            .get_or_insert_with(|| library(std::path::Path::new(LIBRARY_FOLDER)).0)
+            .clone();
         ui.label("Scene materials (click to edit):");
         ui.horizontal_wrapped(|ui| {
             for m in &materials {
@@ -1073,9 +1080,13 @@ fn dialogs(ctx: &egui::Context, state: &mut EditorState) {
             PathDialog::SaveAs => "Save the scene as",
             PathDialog::SavePreset => "Save the material as a preset",
         });
-        ui.add(egui::TextEdit::singleline(&mut path).desired_width(420.0))
-            .request_focus();
-        let enter = ui.input(|i| i.key_pressed(Key::Enter));
+        let field = ui.add(egui::TextEdit::singleline(&mut path).desired_width(420.0));
+        // The field keeps the keyboard while the dialog is open.
+        if !field.has_focus() && !field.lost_focus() {
+            field.request_focus();
+        }
+        // Enter in the field ends its editing: that is the OK.
+        let enter = field.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter));
         let escape = ui.input(|i| i.key_pressed(Key::Escape));
         let (ok, cancel) = ui
             .horizontal(|ui| (ui.button("OK").clicked() || enter, ui.button("Cancel").clicked() || escape))
@@ -1112,11 +1123,15 @@ fn save_preset(state: &mut EditorState, path: &std::path::Path) {
     else {
         return;
     };
+    if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        let _ = std::fs::create_dir_all(folder);
+    }
     let text = ron::ser::to_string_pretty(m, ron::ser::PrettyConfig::new().struct_names(false));
     let result = text.map_err(|e| e.to_string()).and_then(|t| {
         crate::scene::file::write_atomically(path, format!("{t}\n").as_bytes())
             .map_err(|e| e.to_string())
     });
+    state.library = None;
     state.message = match result {
         Ok(()) => format!("preset written to {}", path.display()),
         Err(e) => format!("{}: {e}", path.display()),

@@ -82,6 +82,36 @@ pub fn presets() -> Result<Vec<MaterialDef>, String> {
         .collect()
 }
 
+/// The built-in presets, then every `*.material.ron` in `folder` whose name
+/// is not among them (presets the user saved; files that do not read as a
+/// material are listed in the second vector with their problem).
+pub fn library(folder: &std::path::Path) -> (Vec<MaterialDef>, Vec<String>) {
+    let mut all = presets().unwrap_or_default();
+    let mut problems = Vec::new();
+    let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(folder)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.to_string_lossy().ends_with(".material.ron"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    for file in files {
+        let read = std::fs::read_to_string(&file).map_err(|e| e.to_string());
+        match read.and_then(|t| ron::from_str::<MaterialDef>(&t).map_err(|e| e.to_string())) {
+            Ok(m) if m.effect.problems().is_empty() => {
+                if !all.iter().any(|p| p.name == m.name) {
+                    all.push(m);
+                }
+            }
+            Ok(m) => problems.push(format!("{}: {:?}", file.display(), m.effect.problems())),
+            Err(e) => problems.push(format!("{}: {e}", file.display())),
+        }
+    }
+    (all, problems)
+}
+
 /// The names of the presets.
 pub fn preset_names() -> Vec<String> {
     presets()
@@ -107,6 +137,24 @@ pub fn preset_effect(name: &str) -> Result<Effect, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_library_adds_saved_presets_to_the_built_in_ones() {
+        let dir = std::env::temp_dir().join(format!("relief-library-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("rust.material.ron"),
+            "(name: \"rust\", base_color: \"#aa4411\", effect: Phong(shininess: 8.0))",
+        )
+        .unwrap();
+        std::fs::write(dir.join("broken.material.ron"), "(name: ").unwrap();
+        let (all, problems) = library(&dir);
+        assert_eq!(all.len(), presets().unwrap().len() + 1);
+        assert_eq!(all.last().unwrap().name, "rust");
+        assert_eq!(problems.len(), 1);
+        assert!(problems[0].contains("broken.material.ron"), "{problems:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn every_preset_parses_validates_and_is_named_after_its_file() {
