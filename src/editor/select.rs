@@ -5,7 +5,7 @@
 
 use super::tool_input::PointerEvent;
 use crate::math::DVec2;
-use crate::math::polygon::{bounding_box, winding_number};
+use crate::math::polygon::{bounding_box, distance_to_polyline, winding_number};
 use std::collections::BTreeSet;
 
 /// A shape as the selection sees it: its name and its drawing as a polyline.
@@ -19,24 +19,6 @@ pub struct PickShape {
     pub closed: bool,
 }
 
-/// Distance from `p` to the polyline.
-fn distance_to(points: &[DVec2], closed: bool, p: DVec2) -> f64 {
-    let n = points.len();
-    let segments = if closed { n } else { n.saturating_sub(1) };
-    (0..segments)
-        .map(|i| {
-            let (a, b) = (points[i], points[(i + 1) % n]);
-            let ab = b - a;
-            let t = if ab.length_squared() > 0.0 {
-                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            (a + t * ab).distance(p)
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
 /// The frontmost shape at `p` (`shapes` back to front), within `reach` of
 /// an outline or inside a closed shape.
 pub fn shape_at(shapes: &[PickShape], p: DVec2, reach: f64) -> Option<&str> {
@@ -45,7 +27,7 @@ pub fn shape_at(shapes: &[PickShape], p: DVec2, reach: f64) -> Option<&str> {
         .rev()
         .find(|s| {
             (s.closed && winding_number(&s.points, p) != 0)
-                || distance_to(&s.points, s.closed, p) <= reach
+                || distance_to_polyline(&s.points, s.closed, p) <= reach
         })
         .map(|s| s.name.as_str())
 }

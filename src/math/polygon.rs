@@ -95,9 +95,50 @@ pub fn fan_triangles_into(points: &[DVec2], out: &mut Vec<DVec2>) {
     out.extend(points.windows(2).skip(1).flat_map(|w| [first, w[0], w[1]]));
 }
 
+/// Distance from `p` to the polyline through `points` (closed: with the
+/// segment back to the first point): min over segments ab of |a + t(b − a) − p|,
+/// t = clamp((p − a)·(b − a)/|b − a|², 0, 1).
+pub fn distance_to_polyline(points: &[DVec2], closed: bool, p: DVec2) -> f64 {
+    let n = points.len();
+    if n == 1 {
+        return points[0].distance(p);
+    }
+    let segments = if closed { n } else { n.saturating_sub(1) };
+    (0..segments)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            let ab = b - a;
+            let t = if ab.length_squared() > 0.0 {
+                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (a + t * ab).distance(p)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn distance_to_a_polyline_is_to_its_nearest_segment() {
+        let l = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(2.0, 2.0),
+        ];
+        assert_eq!(distance_to_polyline(&l, false, DVec2::new(1.0, 0.5)), 0.5);
+        assert_eq!(distance_to_polyline(&l, false, DVec2::new(-3.0, 4.0)), 5.0);
+        // Closed, the segment back from (2, 2) to (0, 0) is nearest to (0, 1).
+        let d = distance_to_polyline(&l, true, DVec2::new(0.0, 1.0));
+        assert!((d - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
+        assert_eq!(
+            distance_to_polyline(&l[..1], false, DVec2::new(3.0, 4.0)),
+            5.0
+        );
+    }
 
     fn star() -> Vec<DVec2> {
         // A pentagram: the centre is wound twice, the points once.
