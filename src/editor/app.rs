@@ -29,6 +29,7 @@ use bevy::camera::{CameraOutputMode, RenderTarget, Viewport};
 use bevy::log::LogPlugin;
 use bevy::prelude::*;
 use bevy::window::{PrimaryWindow, WindowCloseRequested, WindowResolution};
+use bevy_egui::input::egui_wants_any_keyboard_input;
 use bevy_egui::{EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -284,6 +285,7 @@ impl Plugin for EditorPlugin {
                     close_requests,
                     count_fps,
                     set_camera_viewport,
+                    super::panels::command_shortcuts.run_if(not(egui_wants_any_keyboard_input)),
                 ),
             )
             .add_systems(EguiPrimaryContextPass, super::panels::editor_ui);

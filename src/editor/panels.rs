@@ -29,7 +29,7 @@ use crate::view::{ModelCamera, ModelFraming, SceneTime};
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
 use bevy_egui::{EguiContexts, egui};
-use egui::{Color32, Key, KeyboardShortcut, Modifiers, Pos2, Rect, Sense, Stroke, Vec2};
+use egui::{Color32, Key, Pos2, Rect, Sense, Stroke, Vec2};
 
 /// Where saved presets go and the library reads them from (besides the
 /// built-in ones), relative to the working folder.
@@ -40,10 +40,6 @@ const GRAB_PIXELS: f64 = 7.0;
 
 /// Degrees turned per point dragged in the viewport.
 const DEGREES_PER_POINT: f64 = 0.4;
-
-fn shortcut(modifiers: Modifiers, key: Key) -> KeyboardShortcut {
-    KeyboardShortcut::new(modifiers, key)
-}
 
 /// The whole interface, once per frame.
 pub fn editor_ui(
@@ -219,27 +215,6 @@ fn hold_the_view(
 }
 
 fn shortcuts(ctx: &egui::Context, state: &mut EditorState) {
-    let command = Modifiers::COMMAND;
-    let shift_command = Modifiers::COMMAND | Modifiers::SHIFT;
-    let pressed = |m, k| ctx.input_mut(|i| i.consume_shortcut(&shortcut(m, k)));
-    if pressed(shift_command, Key::Z) {
-        if state.document.redo() {
-            state.message = "redo".into();
-        }
-    } else if pressed(command, Key::Z) && state.document.undo() {
-        state.message = "undo".into();
-    }
-    if pressed(shift_command, Key::S) {
-        state.dialog = Some(Dialog::SaveAs(default_save_path(state)));
-    } else if pressed(command, Key::S) {
-        state.save();
-    }
-    if pressed(command, Key::O) {
-        state.dialog = Some(Dialog::Open(String::new()));
-    }
-    if pressed(command, Key::N) {
-        state.after_asking(Then::New);
-    }
     if ctx.egui_wants_keyboard_input() {
         return;
     }
@@ -286,6 +261,47 @@ fn delete_selection(state: &mut EditorState) {
         delete_shapes(scene, &names)
     });
     state.select.selection.clear();
+}
+
+/// Ctrl (Cmd) shortcuts, from Bevy's key state: bevy_egui gives a key the
+/// modifiers held at the end of its frame, so a quick Ctrl+S within one slow
+/// frame would lose its Ctrl. Ctrl counts when it was down at any time in
+/// the frame. Not while a text field has the keyboard (egui undoes text).
+pub fn command_shortcuts(keys: Res<ButtonInput<KeyCode>>, mut state: ResMut<EditorState>) {
+    let held = |pair: [KeyCode; 2]| {
+        pair.iter()
+            .any(|&k| keys.pressed(k) || keys.just_pressed(k) || keys.just_released(k))
+    };
+    let command = held([KeyCode::ControlLeft, KeyCode::ControlRight])
+        || held([KeyCode::SuperLeft, KeyCode::SuperRight]);
+    if !command {
+        return;
+    }
+    let shift = held([KeyCode::ShiftLeft, KeyCode::ShiftRight]);
+    let state = &mut *state;
+    if keys.just_pressed(KeyCode::KeyZ) {
+        let done = if shift {
+            state.document.redo()
+        } else {
+            state.document.undo()
+        };
+        if done {
+            state.message = if shift { "redo" } else { "undo" }.into();
+        }
+    }
+    if keys.just_pressed(KeyCode::KeyS) {
+        if shift {
+            state.dialog = Some(Dialog::SaveAs(default_save_path(state)));
+        } else {
+            state.save();
+        }
+    }
+    if keys.just_pressed(KeyCode::KeyO) {
+        state.dialog = Some(Dialog::Open(String::new()));
+    }
+    if keys.just_pressed(KeyCode::KeyN) {
+        state.after_asking(Then::New);
+    }
 }
 
 fn default_save_path(state: &EditorState) -> String {
@@ -491,7 +507,7 @@ fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
                     }
                 }
                 if ui
-                    .small_button("▲")
+                    .small_button("front")
                     .on_hover_text("In front of the next shape when depths tie")
                     .clicked()
                 {
@@ -499,7 +515,7 @@ fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
                     state.edit("reordered", |scene| reorder_shape(scene, &name, 1));
                 }
                 if ui
-                    .small_button("▼")
+                    .small_button("back")
                     .on_hover_text("Behind the previous shape when depths tie")
                     .clicked()
                 {
