@@ -12,13 +12,14 @@ use super::document::Document;
 use super::files::{
     AUTOSAVE_SECONDS, recent_files, recovery, remember_recent, remove_autosave, write_autosave,
 };
+use super::live_update::{RootParts, updatable_in_place, update_in_place};
 use super::move_tool::MoveTool;
 use super::pen::PenTool;
 use super::select::SelectTool;
 use super::timeline_panel::SelectedKey;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
-use crate::model::ModelOrientation;
+use crate::model::{ModelOrientation, ShadingMaterial, Shape, ShapeContour};
 use crate::render::headless::LOG_FILTER;
 use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::scene::format::ConstraintKind;
@@ -104,6 +105,8 @@ pub struct EditorState {
     pub camera: Option<Entity>,
     /// The document revision the model shows.
     pub shown_revision: Option<u64>,
+    /// The scene the model shows (to tell an in-place update from a respawn).
+    pub shown_scene: Option<SceneDef>,
     /// When the scene was last autosaved (or found unmodified).
     pub autosaved: Instant,
     /// Frames per second, smoothed.
@@ -144,6 +147,7 @@ impl EditorState {
             root: None,
             camera: None,
             shown_revision: None,
+            shown_scene: None,
             autosaved: Instant::now(),
             fps: 0.0,
             viewport: None,
@@ -166,6 +170,7 @@ impl EditorState {
         self.mover = MoveTool::default();
         self.material = None;
         self.shown_revision = None;
+        self.shown_scene = None;
         self.timeline_key = None;
         self.dragging_key = None;
         self.refit = true;
@@ -364,6 +369,7 @@ fn spawn_editor_scene(
         }
     };
     state.shown_revision = Some(state.document.revision());
+    state.shown_scene = Some(scene.def.clone());
     let root = commands
         .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
         .id();
@@ -409,6 +415,10 @@ fn show_document(
     mut scenes: ResMut<Assets<SceneAsset>>,
     roots: Query<&ReliefScene>,
     mut windows: Query<&mut Window, With<PrimaryWindow>>,
+    mut parts: Query<RootParts>,
+    shapes: Query<(&Shape, &Children)>,
+    mut contours: Query<&mut ShapeContour>,
+    mut materials: Query<&mut ShadingMaterial>,
 ) {
     let revision = state.document.revision();
     let path = state
@@ -438,7 +448,25 @@ fn show_document(
     };
     match state.document.loaded() {
         Ok(scene) => {
-            let _ = scenes.insert(&handle, SceneAsset { scene });
+            let in_place = state
+                .shown_scene
+                .as_ref()
+                .is_some_and(|shown| updatable_in_place(shown, &scene.def));
+            let root = state.root;
+            state.shown_scene = Some(scene.def.clone());
+            match (in_place, root) {
+                (true, Some(root)) => update_in_place(
+                    &scene,
+                    root,
+                    &mut parts,
+                    &shapes,
+                    &mut contours,
+                    &mut materials,
+                ),
+                _ => {
+                    let _ = scenes.insert(&handle, SceneAsset { scene });
+                }
+            }
             state.shown_revision = Some(revision);
         }
         Err(e) => state.message = e,

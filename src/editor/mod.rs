@@ -11,6 +11,7 @@ pub mod commands;
 pub mod document;
 pub mod files;
 pub mod history;
+pub mod live_update;
 pub mod move_tool;
 pub mod panels;
 pub mod path_edit;

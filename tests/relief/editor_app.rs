@@ -10,10 +10,10 @@ use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use relief::ReliefPlugin;
 use relief::editor::app::{EditorPlugin, EditorState};
-use relief::editor::commands::add_shape;
+use relief::editor::commands::{add_shape, set_contour};
 use relief::editor::document::Document;
 use relief::math::contour_path::ContourPath;
-use relief::model::Shape;
+use relief::model::{Shape, ShapePose};
 use relief::render::ShapeRenderPlugin;
 use relief::render::headless::windowless_plugins;
 
@@ -66,4 +66,41 @@ fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
         }
     }
     assert_eq!(shapes(&mut app), 16, "the new shape is in the model");
+
+    // Moving a drawing updates the model in place: the same entities, the
+    // shape's pose moved.
+    let entities = |app: &mut App| {
+        let mut q = app.world_mut().query_filtered::<Entity, With<Shape>>();
+        let mut all: Vec<Entity> = q.iter(app.world()).collect();
+        all.sort();
+        all
+    };
+    let centre = |app: &mut App| {
+        let mut q = app.world_mut().query::<(&Name, &ShapePose)>();
+        q.iter(app.world())
+            .find(|(n, _)| n.as_str() == "shape")
+            .map(|(_, p)| p.center)
+    };
+    for _ in 0..5 {
+        app.update();
+    }
+    let before = (
+        entities(&mut app),
+        centre(&mut app).expect("the new shape is posed"),
+    );
+    let moved =
+        ContourPath::parse_svg("M 0.3 -0.2 L 0.7 -0.2 L 0.7 0.2 L 0.3 0.2 Z", true).unwrap();
+    app.world_mut()
+        .resource_mut::<EditorState>()
+        .edit("test", |scene| set_contour(scene, "shape", "front", &moved));
+    for _ in 0..5 {
+        app.update();
+    }
+    assert_eq!(entities(&mut app), before.0, "no respawn");
+    let after = centre(&mut app).unwrap();
+    assert!(
+        (after.x - before.1.x - 0.5).abs() < 1e-6,
+        "{:?} → {after:?}",
+        before.1
+    );
 }
