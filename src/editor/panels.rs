@@ -168,6 +168,14 @@ pub fn editor_ui(
         overlays(&ctx, rect, ppp, &framing, state);
     }
     dialogs(&ctx, state);
+    // A clicked button keeps egui's focus, and a focused button is pressed
+    // again by Space or Enter — the timeline's and the pen's keys. Only text
+    // fields keep the keyboard.
+    if !ctx.text_edit_focused()
+        && let Some(id) = ctx.memory(|m| m.focused())
+    {
+        ctx.memory_mut(|m| m.surrender_focus(id));
+    }
     if time != *time_resource {
         // The timeline poses the model: the key view is left.
         state.editing_view = None;
@@ -193,7 +201,7 @@ fn hold_the_view(
     };
     let model = state.root.and_then(|r| bounds.get(r).ok()).map(|b| b.0);
     let refit = std::mem::take(&mut state.refit)
-        || (!ctx.egui_wants_keyboard_input() && ctx.input(|i| i.key_pressed(Key::F)));
+        || (!ctx.text_edit_focused() && ctx.input(|i| i.key_pressed(Key::F)));
     if refit {
         camera.zoom = 1.0;
         camera.pan = DVec2::ZERO;
@@ -215,7 +223,7 @@ fn hold_the_view(
 }
 
 fn shortcuts(ctx: &egui::Context, state: &mut EditorState) {
-    if ctx.egui_wants_keyboard_input() {
+    if ctx.text_edit_focused() {
         return;
     }
     let key = |k| ctx.input(|i| i.key_pressed(k));

@@ -31,7 +31,7 @@ pub fn timeline_keys(
     time: &mut SceneTime,
     current: Orientation,
 ) {
-    if ctx.egui_wants_keyboard_input() {
+    if ctx.text_edit_focused() {
         return;
     }
     let timeline = &state.document.scene().timeline;
