@@ -120,6 +120,7 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, Stri
             last: None,
             times: FrameTimes::default(),
             seen: HashMap::new(),
+            drain: 0,
             result: result.clone(),
         })
         // The benchmark turns the model itself; the scene's timeline stays out.
@@ -179,6 +180,8 @@ struct FrameTimer {
     times: FrameTimes,
     /// Per GPU span, the time of its last measurement read.
     seen: HashMap<String, Instant>,
+    /// Frames drawn since every frame was timed.
+    drain: usize,
     result: Arc<Mutex<Result<FrameTimes, String>>>,
 }
 
@@ -274,6 +277,9 @@ fn time_a_frame(
         }
         _ => {}
     }
+    if finish_when_timed(timer, &mut exit) {
+        return;
+    }
     let now = Instant::now();
     if timer.drawn > timer.job.warmup
         && let Some(last) = timer.last
@@ -294,11 +300,32 @@ fn time_a_frame(
             light.0.direction = (cos * x + sin * z, y, -sin * x + cos * z);
         }
     }
-    if timer.times.wall_ms.len() >= timer.job.frames {
-        timer.times.frames_drawn = timer.drawn;
+}
+
+/// Frames drawn after the timed ones while GPU times are still on their way.
+const GPU_DRAIN_FRAMES: usize = 12;
+
+/// Once every frame is timed: waits (at most [`GPU_DRAIN_FRAMES`]) for the
+/// GPU times of the timed frames, which are read back a few frames late,
+/// then hands the result over and quits. `true` once timing is over.
+fn finish_when_timed(timer: &mut FrameTimer, exit: &mut MessageWriter<AppExit>) -> bool {
+    let timed = timer.times.wall_ms.len();
+    if timed < timer.job.frames {
+        return false;
+    }
+    timer.drain += 1;
+    let gpu_done = !timer.job.gpu_timestamps || timer.times.gpu_ms.len() >= timed;
+    if gpu_done || timer.drain > GPU_DRAIN_FRAMES {
+        let times = &mut timer.times;
+        times.gpu_ms.truncate(timed);
+        for (_, ms) in &mut times.gpu_passes {
+            ms.truncate(timed);
+        }
+        times.frames_drawn = timer.drawn;
         if let Ok(mut r) = timer.result.lock() {
             *r = Ok(std::mem::take(&mut timer.times));
         }
         exit.write(AppExit::Success);
     }
+    true
 }
