@@ -7,7 +7,7 @@ use image::RgbImage;
 use relief::math::DVec2;
 use relief::math::framing::Framing;
 use relief::math::orientation::Orientation;
-use relief::math::polygon::winding_number;
+use relief::math::polygon::{distance_to_polyline, winding_number};
 use relief::model::Model;
 use relief::scene::color::Color;
 use relief::scene::format::FillRule;
@@ -127,22 +127,6 @@ fn the_nearer_of_two_overlapping_shapes_flips_between_front_and_back() {
 
 fn distance_to_segments(points: &[DVec2], p: DVec2) -> f64 {
     distance_to_polyline(points, true, p)
-}
-
-fn distance_to_polyline(points: &[DVec2], closed: bool, p: DVec2) -> f64 {
-    let n = points.len();
-    (0..if closed { n } else { n - 1 })
-        .map(|i| {
-            let (a, b) = (points[i], points[(i + 1) % n]);
-            let ab = b - a;
-            let t = if ab.length_squared() > 0.0 {
-                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            p.distance(a + ab * t)
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 #[test]
