@@ -281,6 +281,20 @@ impl Track {
             Track::Light => t.light.iter().map(|k| k.time).collect(),
         }
     }
+
+    /// How key `index` moves on to the next, if the track has that key.
+    pub fn interpolation(
+        self,
+        scene: &SceneDef,
+        index: usize,
+    ) -> Option<crate::scene::format::Interpolation> {
+        let t = &scene.timeline;
+        match self {
+            Track::Pitch => t.pitch.get(index).map(|k| k.interpolation),
+            Track::Yaw => t.yaw.get(index).map(|k| k.interpolation),
+            Track::Light => t.light.get(index).map(|k| k.interpolation),
+        }
+    }
 }
 
 /// Keys closer in time than this are the same key.
@@ -380,15 +394,10 @@ pub fn move_key(scene: &mut SceneDef, track: Track, index: usize, time: f64) -> 
 
 /// Deletes key `index` of `track`.
 pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), String> {
-    let t = &mut scene.timeline;
-    let len = match track {
-        Track::Pitch => t.pitch.len(),
-        Track::Yaw => t.yaw.len(),
-        Track::Light => t.light.len(),
-    };
-    if index >= len {
+    if index >= track.times(scene).len() {
         return Err(format!("{track:?} has no key {index}"));
     }
+    let t = &mut scene.timeline;
     match track {
         Track::Pitch => drop(t.pitch.remove(index)),
         Track::Yaw => drop(t.yaw.remove(index)),

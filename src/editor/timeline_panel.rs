@@ -128,11 +128,7 @@ pub fn timeline_panel(
         }
         ui.checkbox(&mut state.key_light, "key the light");
         if let Some(sel) = state.timeline_key {
-            let interpolation = match sel.track {
-                Track::Pitch => timeline.pitch.get(sel.index).map(|k| k.interpolation),
-                Track::Yaw => timeline.yaw.get(sel.index).map(|k| k.interpolation),
-                Track::Light => timeline.light.get(sel.index).map(|k| k.interpolation),
-            };
+            let interpolation = sel.track.interpolation(state.document.scene(), sel.index);
             if let Some(mut i) = interpolation {
                 let before = i;
                 egui::ComboBox::from_id_salt("interpolation")
