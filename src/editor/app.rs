@@ -125,6 +125,8 @@ pub struct EditorState {
     pub key_light: bool,
     /// Fit the camera to the model again (a new document).
     pub refit: bool,
+    /// The drawings of a view sampled for picking, at a document revision.
+    pub picks: Option<(u64, String, Vec<super::select::PickShape>)>,
     /// The material library (built-in and saved presets); `None`: read it again.
     pub library: Option<Vec<crate::scene::format::MaterialDef>>,
 }
@@ -158,6 +160,7 @@ impl EditorState {
             key_light: false,
             refit: false,
             library: None,
+            picks: None,
         }
     }
 
@@ -173,6 +176,7 @@ impl EditorState {
         self.shown_scene = None;
         self.timeline_key = None;
         self.dragging_key = None;
+        self.picks = None;
         self.refit = true;
     }
 

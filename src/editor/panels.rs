@@ -486,29 +486,39 @@ fn key_views_section(
 
 fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
     ui.collapsing("Shapes", |ui| {
-        let shapes = state.document.scene().shapes.clone();
         let view = state.editing_view.clone();
-        for s in &shapes {
+        // Names and visibility only: the drawings stay where they are.
+        let shapes: Vec<(String, bool)> = state
+            .document
+            .scene()
+            .shapes
+            .iter()
+            .map(|s| {
+                let hidden = view.as_ref().is_some_and(|v| s.hidden.contains(v));
+                (s.name.clone(), hidden)
+            })
+            .collect();
+        for (name, hidden) in &shapes {
             ui.horizontal(|ui| {
-                let selected = state.select.selection.contains(&s.name);
-                let response = ui.selectable_label(selected, &s.name);
+                let selected = state.select.selection.contains(name);
+                let response = ui.selectable_label(selected, name);
                 if response.clicked() {
                     let shift = ui.input(|i| i.modifiers.shift);
                     if !shift {
                         state.select.selection.clear();
                     }
-                    if !state.select.selection.remove(&s.name) || !shift {
-                        state.select.selection.insert(s.name.clone());
+                    if !state.select.selection.remove(name) || !shift {
+                        state.select.selection.insert(name.clone());
                     }
                 }
                 if let Some(view) = &view {
-                    let mut shown = !s.hidden.contains(view);
+                    let mut shown = !*hidden;
                     if ui
                         .checkbox(&mut shown, "")
                         .on_hover_text("Shown in this view")
                         .changed()
                     {
-                        let (name, view) = (s.name.clone(), view.clone());
+                        let (name, view) = (name.clone(), view.clone());
                         state.edit("visibility", |scene| {
                             set_hidden(scene, &name, &view, !shown)
                         });
@@ -519,7 +529,7 @@ fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
                     .on_hover_text("In front of the next shape when depths tie")
                     .clicked()
                 {
-                    let name = s.name.clone();
+                    let name = name.clone();
                     state.edit("reordered", |scene| reorder_shape(scene, &name, 1));
                 }
                 if ui
@@ -527,7 +537,7 @@ fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
                     .on_hover_text("Behind the previous shape when depths tie")
                     .clicked()
                 {
-                    let name = s.name.clone();
+                    let name = name.clone();
                     state.edit("reordered", |scene| reorder_shape(scene, &name, -1));
                 }
             });
@@ -904,10 +914,18 @@ fn viewport_input(
     if released {
         events.push(PointerEvent::Up { at });
     }
-    let shapes = pick_shapes(state, &view);
+    if events.is_empty() {
+        return;
+    }
+    let revision = state.document.revision();
+    let picks = match state.picks.take() {
+        Some(p) if p.0 == revision && p.1 == view => p,
+        _ => (revision, view.clone(), pick_shapes(state, &view)),
+    };
+    let shapes = &picks.2;
     for event in events {
         match state.tool {
-            Tool::Select => state.select.pointer(event, &shapes, reach),
+            Tool::Select => state.select.pointer(event, shapes, reach),
             Tool::Move => {
                 let EditorState {
                     mover,
@@ -915,14 +933,7 @@ fn viewport_input(
                     select,
                     ..
                 } = state;
-                mover.pointer(
-                    event,
-                    document,
-                    &view,
-                    &mut select.selection,
-                    &shapes,
-                    reach,
-                );
+                mover.pointer(event, document, &view, &mut select.selection, shapes, reach);
             }
             Tool::Pen | Tool::Constraint(_) => {
                 let outcome = state.pen.pointer(event, reach);
@@ -930,6 +941,8 @@ fn viewport_input(
             }
         }
     }
+    // Kept for the next event; stale once an edit raises the revision.
+    state.picks = Some(picks);
 }
 
 /// Turns a finished pen drawing into a shape or a constraint.

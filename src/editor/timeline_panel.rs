@@ -73,8 +73,10 @@ pub fn timeline_panel(
     time: &mut SceneTime,
     current: Orientation,
 ) {
-    let timeline = state.document.scene().timeline.clone();
-    let (fps, duration) = (timeline.fps, timeline.duration);
+    let (fps, duration) = {
+        let t = &state.document.scene().timeline;
+        (t.fps, t.duration)
+    };
     let frames = frame_count(duration, fps);
     ui.horizontal(|ui| {
         let label = if playback.playing {
@@ -178,7 +180,7 @@ fn track_area(
     painter.rect_filled(area, 2.0, Color32::from_gray(35));
     let x_of = |t: f64| area.left() + area.width() * (t / duration).clamp(0.0, 1.0) as f32;
     let t_of = |x: f32| f64::from((x - area.left()) / area.width()).clamp(0.0, 1.0) * duration;
-    let scene = state.document.scene().clone();
+    let times = Track::ALL.map(|t| t.times(state.document.scene()));
     let pointer = response.interact_pointer_pos().or(response.hover_pos());
     let mut under_pointer = None;
     for (r, track) in Track::ALL.iter().enumerate() {
@@ -194,7 +196,7 @@ fn track_area(
             [Pos2::new(area.left(), y), Pos2::new(area.right(), y)],
             Stroke::new(1.0, Color32::from_gray(60)),
         );
-        for (i, t) in track.times(&scene).iter().enumerate() {
+        for (i, t) in times[r].iter().enumerate() {
             let p = Pos2::new(x_of(*t), y);
             let selected = state.timeline_key
                 == Some(SelectedKey {
