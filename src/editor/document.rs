@@ -18,6 +18,9 @@ pub struct Document {
     saved: Option<SceneDef>,
     history: History<SceneDef>,
     revision: u64,
+    /// The current scene as validated by the last edit (so that showing it
+    /// does not parse it again); `None` after undo, redo or a new document.
+    validated: Option<LoadedScene>,
 }
 
 impl Document {
@@ -30,6 +33,7 @@ impl Document {
             saved,
             history: History::default(),
             revision: 0,
+            validated: None,
         }
     }
 
@@ -60,9 +64,15 @@ impl Document {
         self.revision
     }
 
-    /// The scene parsed and validated, for the model systems.
-    pub fn loaded(&self) -> Result<LoadedScene, String> {
-        checked(&self.scene, &self.file_name())
+    /// The scene parsed and validated, for the model systems (kept from the
+    /// edit that made it, parsed again only after undo or redo).
+    pub fn loaded(&mut self) -> Result<LoadedScene, String> {
+        if let Some(loaded) = &self.validated {
+            return Ok(loaded.clone());
+        }
+        let loaded = checked(&self.scene, &self.file_name())?;
+        self.validated = Some(loaded.clone());
+        Ok(loaded)
     }
 
     fn file_name(&self) -> String {
@@ -79,8 +89,9 @@ impl Document {
     ) -> Result<(), String> {
         let mut next = self.scene.clone();
         edit(&mut next)?;
-        checked(&next, &self.file_name())?;
+        let loaded = checked(&next, &self.file_name())?;
         if next != self.scene {
+            self.validated = Some(loaded);
             let before = std::mem::replace(&mut self.scene, next);
             if self.history.in_gesture() {
                 // Part of a gesture: its one step is recorded when it ends.
@@ -105,14 +116,20 @@ impl Document {
     /// Undoes the last step; `false` when there is none.
     pub fn undo(&mut self) -> bool {
         let done = self.history.undo(&mut self.scene);
-        self.revision += u64::from(done);
+        if done {
+            self.revision += 1;
+            self.validated = None;
+        }
         done
     }
 
     /// Redoes the last undone step; `false` when there is none.
     pub fn redo(&mut self) -> bool {
         let done = self.history.redo(&mut self.scene);
-        self.revision += u64::from(done);
+        if done {
+            self.revision += 1;
+            self.validated = None;
+        }
         done
     }
 
@@ -134,6 +151,10 @@ impl Document {
     pub fn save_as(&mut self, path: &Path) -> Result<(), String> {
         save_scene_file(path, &self.scene)
             .map_err(|e| format!("{}: cannot save: {e}", path.display()))?;
+        if self.path.as_deref() != Some(path) {
+            // The validated scene names its file.
+            self.validated = None;
+        }
         self.path = Some(path.to_path_buf());
         self.saved = Some(self.scene.clone());
         Ok(())
