@@ -7,9 +7,9 @@
 use super::app::EditorState;
 use super::commands::{Track, delete_key, key_at, move_key, set_key_interpolation};
 use crate::math::orientation::Orientation;
-use crate::math::timeline::{frame_count, frame_time};
+use crate::math::timeline::frame_count;
 use crate::scene::format::Interpolation;
-use crate::timeline::Playback;
+use crate::timeline::{Playback, stepped_time};
 use crate::view::SceneTime;
 use bevy_egui::egui;
 use egui::{Color32, Key, Pos2, Rect, Sense, Stroke, Vec2};
@@ -35,20 +35,16 @@ pub fn timeline_keys(
         return;
     }
     let timeline = &state.document.scene().timeline;
-    let (fps, duration) = (timeline.fps, timeline.duration);
-    let frames = frame_count(duration, fps);
     let pressed = |k| ctx.input(|i| i.key_pressed(k));
-    if pressed(Key::Space) {
-        if !playback.playing && time.0 >= duration {
-            time.0 = 0.0;
-        }
-        playback.playing = !playback.playing;
+    if pressed(Key::Space)
+        && let Some(start) = playback.toggle(time.0, timeline.duration)
+    {
+        time.0 = start;
     }
-    let frame = (time.0 * fps).round();
-    for (key, step) in [(Key::ArrowRight, 1.0), (Key::ArrowLeft, -1.0)] {
+    for (key, step) in [(Key::ArrowRight, 1), (Key::ArrowLeft, -1)] {
         if pressed(key) {
             playback.playing = false;
-            time.0 = frame_time((frame + step).clamp(0.0, f64::from(frames - 1)) as u32, fps);
+            time.0 = stepped_time(timeline, time.0, step);
         }
     }
     if pressed(Key::K) {
@@ -84,11 +80,10 @@ pub fn timeline_panel(
         } else {
             "▶ Play"
         };
-        if ui.button(label).on_hover_text("Space").clicked() {
-            if !playback.playing && time.0 >= duration {
-                time.0 = 0.0;
-            }
-            playback.playing = !playback.playing;
+        if ui.button(label).on_hover_text("Space").clicked()
+            && let Some(start) = playback.toggle(time.0, duration)
+        {
+            time.0 = start;
         }
         ui.checkbox(&mut playback.looping, "Loop");
         let frame = (time.0 * fps).round() as u32;

@@ -9,7 +9,7 @@
 //! the viewer, the editor and headless, so a frame depends on its time only.
 
 use crate::math::orientation::Orientation;
-use crate::math::timeline::{frame_count, sample_direction, sample_track, sample_yaw};
+use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_track, sample_yaw};
 use crate::model::{ModelOrientation, ModelSystems};
 use crate::scene::format::TimelineDef;
 use crate::scene::{SceneLight, SceneTimeline};
@@ -68,6 +68,24 @@ impl Default for Playback {
             drives_model: true,
         }
     }
+}
+
+impl Playback {
+    /// Plays or pauses; returns the time to start from when playing is
+    /// asked for at (or past) the end, `duration`.
+    pub fn toggle(&mut self, time: f64, duration: f64) -> Option<f64> {
+        let restart = (!self.playing && time >= duration).then_some(0.0);
+        self.playing = !self.playing;
+        restart
+    }
+}
+
+/// The time `step` frames on from the frame nearest `time` (back when
+/// negative), kept within `timeline`'s frames.
+pub fn stepped_time(timeline: &TimelineDef, time: f64, step: i64) -> f64 {
+    let last = i64::from(timeline_frames(timeline) - 1);
+    let frame = (time * timeline.fps).round() as i64 + step;
+    frame_time(frame.clamp(0, last) as u32, timeline.fps)
 }
 
 /// The timeline's systems, in `Update` before the model is posed.
@@ -184,6 +202,24 @@ pub fn apply_timeline(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn toggling_at_the_end_restarts_and_steps_stay_within_the_frames() {
+        let mut playback = Playback::default();
+        assert_eq!(playback.toggle(4.0, 4.0), Some(0.0));
+        assert!(playback.playing);
+        assert_eq!(playback.toggle(2.0, 4.0), None);
+        assert!(!playback.playing);
+        assert_eq!(playback.toggle(1.0, 4.0), None);
+        let timeline = TimelineDef {
+            fps: 24.0,
+            duration: 4.0,
+            ..Default::default()
+        };
+        assert_eq!(stepped_time(&timeline, 1.0, 1), 25.0 / 24.0);
+        assert_eq!(stepped_time(&timeline, 0.0, -1), 0.0);
+        assert_eq!(stepped_time(&timeline, 3.99, 1), 95.0 / 24.0);
+    }
 
     #[test]
     fn playback_wraps_when_looping_and_stops_at_the_end_otherwise() {

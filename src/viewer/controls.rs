@@ -5,7 +5,7 @@ use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSystems};
 use crate::scene::SceneTimeline;
-use crate::timeline::{Playback, TimelineSystems, is_animated, timeline_frames};
+use crate::timeline::{Playback, TimelineSystems, is_animated, stepped_time, timeline_frames};
 use crate::view::{ModelCamera, SceneTime};
 use bevy::app::AppExit;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
@@ -141,23 +141,16 @@ pub fn play_with_keys(
     let Some(timeline) = timelines.iter().find(|t| is_animated(&t.0)) else {
         return;
     };
-    let (fps, duration) = (timeline.0.fps, timeline.0.duration);
-    if keys.just_pressed(KeyCode::Space) {
-        if !playback.playing && time.0 >= duration {
-            time.0 = 0.0;
+    if keys.just_pressed(KeyCode::Space)
+        && let Some(start) = playback.toggle(time.0, timeline.0.duration)
+    {
+        time.0 = start;
+    }
+    for (key, step) in [(KeyCode::ArrowRight, 1), (KeyCode::ArrowLeft, -1)] {
+        if keys.just_pressed(key) {
+            playback.playing = false;
+            time.0 = stepped_time(&timeline.0, time.0, step);
         }
-        playback.playing = !playback.playing;
-    }
-    let frame = (time.0 * fps).round();
-    let last = f64::from(timeline_frames(&timeline.0) - 1);
-    let step = |to: f64| to.clamp(0.0, last) / fps;
-    if keys.just_pressed(KeyCode::ArrowRight) {
-        playback.playing = false;
-        time.0 = step(frame + 1.0);
-    }
-    if keys.just_pressed(KeyCode::ArrowLeft) {
-        playback.playing = false;
-        time.0 = step(frame - 1.0);
     }
     if keys.just_pressed(KeyCode::Home) {
         time.0 = 0.0;
