@@ -11,7 +11,7 @@ use super::commands::{
 use super::files::remove_autosave;
 use super::path_edit::grips;
 use super::pen::PenOutcome;
-use super::select::PickShape;
+use super::select::pick_shapes;
 use super::timeline_panel::{timeline_keys, timeline_panel};
 use super::tool_input::{PointerEvent, ToolKey};
 use super::widgets::{MapAction, MapContent, orientation_map, view_cube};
@@ -824,23 +824,6 @@ fn light_section(ui: &mut egui::Ui, state: &mut EditorState) {
     });
 }
 
-/// The drawings of `view`, sampled, in file order, for picking.
-fn pick_shapes(state: &EditorState, view: &str) -> Vec<PickShape> {
-    let scene = state.document.scene();
-    scene
-        .shapes
-        .iter()
-        .filter_map(|s| {
-            let path = contour(scene, &s.name, view)?;
-            Some(PickShape {
-                name: s.name.clone(),
-                points: sample_contour(&path, 96).ok()?.points,
-                closed: s.closed,
-            })
-        })
-        .collect()
-}
-
 fn to_model(framing: &Framing, rect: Rect, ppp: f64, p: Pos2) -> DVec2 {
     let q = DVec2::new(f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)) * ppp;
     framing.to_model(q)
@@ -920,7 +903,11 @@ fn viewport_input(
     let revision = state.document.revision();
     let picks = match state.picks.take() {
         Some(p) if p.0 == revision && p.1 == view => p,
-        _ => (revision, view.clone(), pick_shapes(state, &view)),
+        _ => (
+            revision,
+            view.clone(),
+            pick_shapes(state.document.scene(), &view),
+        ),
     };
     let shapes = &picks.2;
     for event in events {

@@ -3,9 +3,12 @@
 //! outline), Shift-click adds or removes it, a drag from empty space draws
 //! a box selecting every shape drawn entirely inside it (Shift adds them).
 
+use super::commands::contour;
 use super::tool_input::PointerEvent;
 use crate::math::DVec2;
+use crate::math::contour_sampling::sample_contour;
 use crate::math::polygon::{bounding_box, distance_to_polyline, winding_number};
+use crate::scene::SceneDef;
 use std::collections::BTreeSet;
 
 /// A shape as the selection sees it: its name and its drawing as a polyline.
@@ -17,6 +20,25 @@ pub struct PickShape {
     pub points: Vec<DVec2>,
     /// Closed (pickable inside) or an open curve.
     pub closed: bool,
+}
+
+/// Points per drawing sampled for picking.
+pub const PICK_SAMPLES: usize = 96;
+
+/// The drawings of `view` in `scene`, sampled, in file order, for picking.
+pub fn pick_shapes(scene: &SceneDef, view: &str) -> Vec<PickShape> {
+    scene
+        .shapes
+        .iter()
+        .filter_map(|s| {
+            let path = contour(scene, &s.name, view)?;
+            Some(PickShape {
+                name: s.name.clone(),
+                points: sample_contour(&path, PICK_SAMPLES).ok()?.points,
+                closed: s.closed,
+            })
+        })
+        .collect()
 }
 
 /// The frontmost shape at `p` (`shapes` back to front), within `reach` of

@@ -8,7 +8,7 @@ use relief::editor::document::Document;
 use relief::editor::move_tool::MoveTool;
 use relief::editor::path_edit::{Grip, grip_position};
 use relief::editor::pen::{PenOutcome, PenTool};
-use relief::editor::select::PickShape;
+use relief::editor::select::pick_shapes;
 use relief::editor::tool_input::PointerEvent;
 use relief::math::DVec2;
 use relief::math::contour_sampling::sample_contour;
@@ -27,23 +27,6 @@ fn click(pen: &mut PenTool, x: f64, y: f64) -> PenOutcome {
     let at = DVec2::new(x, y);
     pen.pointer(PointerEvent::Down { at, shift: false }, 0.05);
     pen.pointer(PointerEvent::Up { at }, 0.05)
-}
-
-/// The drawings of `view` as the tools pick them.
-fn pick_shapes(document: &Document, view: &str) -> Vec<PickShape> {
-    document
-        .scene()
-        .shapes
-        .iter()
-        .filter_map(|s| {
-            let path = contour(document.scene(), &s.name, view)?;
-            Some(PickShape {
-                name: s.name.clone(),
-                points: sample_contour(&path, 64).ok()?.points,
-                closed: s.closed,
-            })
-        })
-        .collect()
 }
 
 #[test]
@@ -87,7 +70,7 @@ fn draw_a_closed_spline_move_a_point_and_undo_twice_to_the_original() {
     // Move: drag node 1's anchor from (1, −1) to (2, −1.5), in many small moves.
     let mut tool = MoveTool::default();
     let mut selection = BTreeSet::from([name.clone()]);
-    let shapes = pick_shapes(&document, "front");
+    let shapes = pick_shapes(document.scene(), "front");
     let steps = [(1.0, -1.0), (1.3, -1.2), (1.7, -1.4), (2.0, -1.5)];
     tool.pointer(
         PointerEvent::Down {
