@@ -204,10 +204,10 @@ fn stages(c: &mut Criterion) {
     black_box(pose_frame(&model.space, orientation, &mut kept));
     let pose_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    black_box(upload_preparation(&posed, &mut kept));
+    let vertices = black_box(upload_preparation(&posed, &mut kept));
     let upload_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     println!(
-        "allocations per frame: pose {pose_allocations}, upload preparation {upload_allocations}"
+        "allocations per frame: pose {pose_allocations}, upload preparation {upload_allocations} ({vertices} vertices)"
     );
 }
 
