@@ -3,7 +3,7 @@
 use crate::model::Model;
 use crate::scene::format::DEFAULT_SAMPLES;
 use crate::scene::svg_import::{
-    ImportOptions, Origin, Scale, SvgView, import_svg_views, parse_view_spec,
+    GroupMode, ImportOptions, Origin, Scale, SvgView, import_svg_views, parse_view_spec,
 };
 use crate::scene::{parse_scene, save_scene_file, scene_to_ron};
 use clap::{Args, ValueEnum};
@@ -25,9 +25,22 @@ pub struct ImportSvgArgs {
     /// Model units per SVG pixel; by default the largest drawing becomes 2 units across.
     #[arg(long, value_name = "FACTOR", allow_negative_numbers = true)]
     scale: Option<f64>,
+    /// What the drawing's groups (Inkscape layers, `<g>`) become: parts that
+    /// hold together (one anchor, their drawn order kept inside), or folders
+    /// that only organise. A group around the whole drawing is always a folder.
+    #[arg(long, value_enum, default_value_t = GroupsArg::Parts)]
+    groups: GroupsArg,
     /// The scene file to write (atomically).
     #[arg(short = 'o', long = "output", value_name = "OUT.scene.ron")]
     output: PathBuf,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum GroupsArg {
+    /// Every named group is a part.
+    Parts,
+    /// Groups only organise.
+    Folders,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -79,6 +92,10 @@ pub fn run(args: &ImportSvgArgs) -> ExitCode {
             OriginArg::Page => Origin::Page,
         },
         scale: args.scale.map_or(Scale::Unit, Scale::Factor),
+        groups: match args.groups {
+            GroupsArg::Parts => GroupMode::Parts,
+            GroupsArg::Folders => GroupMode::Folders,
+        },
     };
     let imported = match import_svg_views(&views, &options) {
         Ok(imported) => imported,
@@ -104,9 +121,10 @@ pub fn run(args: &ImportSvgArgs) -> ExitCode {
     }
     let scene = &imported.scene;
     say!(
-        "{output}: imported {} views, {} shapes, {} materials",
+        "{output}: imported {} views, {} shapes, {} parts, {} materials",
         scene.views.len(),
         scene.shapes.len(),
+        scene.parts.len(),
         scene.materials.len()
     );
     ExitCode::SUCCESS

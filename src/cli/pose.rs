@@ -20,7 +20,7 @@ pub struct PoseArgs {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     yaw: f64,
     /// Print one JSON object instead of a table:
-    /// {"pitch":P,"yaw":Y,"shapes":[{"name","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
+    /// {"pitch":P,"yaw":Y,"shapes":[{"name","groups","part","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
     #[arg(long)]
     json: bool,
     /// Also write the pose as an SVG picture (shapes in their base colours, back to front).
@@ -61,8 +61,12 @@ pub fn run(args: &PoseArgs) -> ExitCode {
             .iter()
             .map(|&s| {
                 let shape = &pose.shapes[s];
+                let def = &loaded.def.shapes[s];
+                let part = loaded.parsed.paint.shape_parts.get(s).copied().flatten();
                 serde_json::json!({
                     "name": model.names[s],
+                    "groups": def.groups,
+                    "part": part.map(|p| loaded.def.parts[p].clone()),
                     "depth": shape.depth,
                     "center": [shape.center.x, shape.center.y],
                     "points": shape.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),

@@ -66,6 +66,7 @@ pub fn add_shape(
         material,
         closed: path.closed,
         filled: true,
+        open_fill: false,
         fill_rule: Default::default(),
         symmetric: false,
         samples: None,
@@ -223,10 +224,17 @@ pub fn add_key_view(scene: &mut SceneDef, orientation: Orientation) -> Result<St
     let model = Model::build(&loaded).map_err(|e| e.to_string())?;
     let pose = model.pose(o);
     let name = unique_name("view", scene.views.iter().map(|v| v.name.as_str()));
+    // The new view paints in the order the interpolation drew there.
+    let order = pose
+        .draw_order
+        .iter()
+        .map(|&s| scene.shapes[s].name.clone())
+        .collect();
     scene.views.push(ViewDef {
         name: name.clone(),
         pitch,
         yaw,
+        order,
     });
     for posed in &pose.shapes {
         let shape = &mut scene.shapes[posed.shape];

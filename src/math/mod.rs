@@ -5,8 +5,9 @@
 //! (uniform arc-length samples with outward normals) → [`correspondence`]
 //! (same N, same winding, best start offset) → [`anchor`] (least-squares 3D
 //! anchor per shape) → [`orientation_space`] (key and derived views on the
-//! pitch/yaw plane, triangulated by [`triangulation`]) → [`pose`]
-//! (barycentric blend + depth order at one orientation). For drawing,
+//! pitch/yaw plane, triangulated by [`triangulation`], with the depths of
+//! [`paint_order`] at every node) → [`pose`] (barycentric blend + depth
+//! order at one orientation). For drawing,
 //! [`framing`] places the pose in an image, [`polygon::fan_triangles`] fills
 //! it through a stencil and [`stroke`] outlines it.
 
@@ -20,6 +21,7 @@ pub mod index_map;
 pub mod normal_field;
 pub mod orientation;
 pub mod orientation_space;
+pub mod paint_order;
 pub mod polygon;
 pub mod pose;
 pub mod stroke;

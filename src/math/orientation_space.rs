@@ -57,6 +57,7 @@ use super::anchor::{Anchor, solve_anchor};
 use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
+use super::paint_order::{DepthOrder, NodeDepths, PaintOrder, ShownDrawing};
 use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
 use super::{DMat2, DVec2, DVec3};
@@ -206,29 +207,55 @@ pub struct BoundingSphere {
 pub struct OrientationSpace {
     layout: NodeLayout,
     shapes: Vec<ShapeSpace>,
+    /// The anchor each shape moves on: its own, or its outermost part's.
+    anchors: Vec<Anchor>,
+    order: DepthOrder,
 }
 
 impl OrientationSpace {
-    /// Builds the space from the key views' orientations and every shape's drawings.
+    /// Builds the space from the key views' orientations and every shape's
+    /// drawings, with no parts and no drawn order (depth from the anchors).
     pub fn build(views: &[Orientation], shapes: &[ShapeViews]) -> Result<Self, SpaceError> {
+        Self::build_ordered(views, shapes, &PaintOrder::default())
+    }
+
+    /// Builds the space with the shapes' parts and the key views' drawn
+    /// orders (see [`super::paint_order`]): a part's shapes move on the
+    /// mean of their anchors, and every key view paints in its drawn order.
+    pub fn build_ordered(
+        views: &[Orientation],
+        shapes: &[ShapeViews],
+        paint: &PaintOrder,
+    ) -> Result<Self, SpaceError> {
         let layout = NodeLayout::build(views, shapes.iter().any(|s| s.symmetric))?;
-        let shapes = shapes
+        let anchors = placement_anchors(&layout.keys, shapes, paint)?;
+        let built = shapes
             .iter()
             .enumerate()
-            .map(|(s, shape)| ShapeSpace::build(&layout, s, shape))
+            .map(|(s, shape)| ShapeSpace::build(&layout, s, shape, anchors[s]))
             .collect::<Result<_, _>>()?;
-        Ok(Self { layout, shapes })
+        let mut space = Self {
+            layout,
+            shapes: built,
+            anchors,
+            order: DepthOrder::default(),
+        };
+        space.order = space.depth_order_of(shapes, paint);
+        Ok(space)
     }
 
     /// Brings the space up to date after the drawings of the shapes listed in
     /// `changed` changed. When the views, the number of shapes and whether
-    /// any is symmetric are as before, only those shapes are rebuilt (the
-    /// nodes and their triangulation do not depend on the drawings);
-    /// otherwise everything is. The result equals [`Self::build`]'s.
+    /// any is symmetric are as before, only those shapes (and the other
+    /// shapes of their parts, whose shared anchor moved) are rebuilt — the
+    /// nodes and their triangulation do not depend on the drawings;
+    /// otherwise everything is. The depth order is always computed anew.
+    /// The result equals [`Self::build_ordered`]'s.
     pub fn update(
         &mut self,
         views: &[Orientation],
         shapes: &[ShapeViews],
+        paint: &PaintOrder,
         changed: &[usize],
     ) -> Result<(), SpaceError> {
         let same_layout = shapes.len() == self.shapes.len()
@@ -236,13 +263,73 @@ impl OrientationSpace {
                 .layout
                 .matches(views, shapes.iter().any(|s| s.symmetric));
         if !same_layout {
-            *self = Self::build(views, shapes)?;
+            *self = Self::build_ordered(views, shapes, paint)?;
             return Ok(());
         }
-        for &s in changed {
-            self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s])?;
+        let anchors = placement_anchors(&self.layout.keys, shapes, paint)?;
+        for s in 0..shapes.len() {
+            if changed.contains(&s) || anchors[s] != self.anchors[s] {
+                self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s], anchors[s])?;
+            }
         }
+        self.anchors = anchors;
+        self.order = self.depth_order_of(shapes, paint);
         Ok(())
+    }
+
+    /// Every unit's depth at every node (see [`super::paint_order`]).
+    fn depth_order_of(&self, shapes: &[ShapeViews], paint: &PaintOrder) -> DepthOrder {
+        let nodes: Vec<(Orientation, NodeDepths)> = self
+            .layout
+            .base
+            .iter()
+            .map(|(node, provenance)| {
+                let how = match *provenance {
+                    Provenance::Key(k) => NodeDepths::Key(k),
+                    Provenance::Mirror(source) | Provenance::Pole { source, .. } => {
+                        NodeDepths::Corrected(source)
+                    }
+                    Provenance::Reverse(source) => NodeDepths::Negated(source),
+                };
+                (node.orientation, how)
+            })
+            .collect();
+        let shown: Vec<Vec<Option<ShownDrawing>>> = shapes
+            .iter()
+            .map(|shape| {
+                shape
+                    .drawings
+                    .iter()
+                    .map(|d| {
+                        d.as_ref().filter(|d| !d.hidden).map(|d| ShownDrawing {
+                            points: &d.points,
+                            closed: shape.closed,
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        // A part sorts at its outermost part's anchor, which its shapes move on.
+        let mut unit_anchors: Vec<DVec3> = self.anchors.iter().map(|a| a.position).collect();
+        for p in 0..paint.part_parents.len() {
+            let mut outer = p;
+            for _ in 0..paint.part_parents.len() {
+                match paint.part_parents[outer] {
+                    Some(parent) => outer = parent,
+                    None => break,
+                }
+            }
+            let anchor = (0..shapes.len())
+                .find(|&s| paint.outermost_part(s) == Some(outer))
+                .map_or(DVec3::ZERO, |s| self.anchors[s].position);
+            unit_anchors.push(anchor);
+        }
+        DepthOrder::build(paint, &self.layout.keys, &shown, &unit_anchors, &nodes)
+    }
+
+    /// The depths and levels the pose sorts with.
+    pub fn depth_order(&self) -> &DepthOrder {
+        &self.order
     }
 
     /// All nodes, seam copies included, in triangulation order.
@@ -260,7 +347,7 @@ impl OrientationSpace {
         self.shapes.len()
     }
 
-    /// The 3D anchor of shape `shape`.
+    /// The 3D anchor shape `shape` moves on (its part's, if it is in one).
     pub fn anchor(&self, shape: usize) -> Anchor {
         self.shapes[shape].anchor
     }
@@ -513,8 +600,13 @@ struct ShapeSpace {
 
 impl ShapeSpace {
     /// The shape's slot at every node of `layout` (steps 1–5 of the module docs).
-    fn build(layout: &NodeLayout, index: usize, shape: &ShapeViews) -> Result<Self, SpaceError> {
-        let mut build = ShapeBuild::new(index, shape, &layout.keys)?;
+    fn build(
+        layout: &NodeLayout,
+        index: usize,
+        shape: &ShapeViews,
+        anchor: Anchor,
+    ) -> Result<Self, SpaceError> {
+        let mut build = ShapeBuild::new(index, shape, &layout.keys, anchor)?;
         let mut states: Vec<State> = Vec::with_capacity(layout.base.len());
         for &(_, provenance) in &layout.base {
             let state = match provenance {
@@ -597,8 +689,67 @@ struct ShapeBuild {
     reference: Vec<DVec2>,
 }
 
+/// Each shape's own least-squares anchor (see [`super::anchor`]).
+fn own_anchor(
+    index: usize,
+    shape: &ShapeViews,
+    keys: &[Orientation],
+) -> Result<Anchor, SpaceError> {
+    if shape.drawings.len() != keys.len() {
+        return Err(SpaceError::WrongDrawingCount(index));
+    }
+    let observations: Vec<_> = shape
+        .drawings
+        .iter()
+        .zip(keys)
+        .filter_map(|(d, key)| {
+            d.as_ref()
+                .map(|d| (key.basis(), bounding_box_center(&d.points)))
+        })
+        .collect();
+    if observations.is_empty() {
+        return Err(SpaceError::ShapeNotDrawn(index));
+    }
+    Ok(solve_anchor(&observations))
+}
+
+/// The anchor every shape moves on: its own, or, in a part, the mean of the
+/// own anchors of all shapes of its outermost part (Rivers et al. §5.2).
+fn placement_anchors(
+    keys: &[Orientation],
+    shapes: &[ShapeViews],
+    paint: &PaintOrder,
+) -> Result<Vec<Anchor>, SpaceError> {
+    let own: Vec<Anchor> = shapes
+        .iter()
+        .enumerate()
+        .map(|(s, shape)| own_anchor(s, shape, keys))
+        .collect::<Result<_, _>>()?;
+    let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
+    for (s, anchor) in own.iter().enumerate() {
+        if let Some(p) = paint.outermost_part(s) {
+            sums[p].0 += anchor.position;
+            sums[p].1 += 1;
+        }
+    }
+    Ok((0..shapes.len())
+        .map(|s| match paint.outermost_part(s) {
+            Some(p) => Anchor {
+                position: sums[p].0 / sums[p].1 as f64,
+                ..own[s]
+            },
+            None => own[s],
+        })
+        .collect())
+}
+
 impl ShapeBuild {
-    fn new(index: usize, shape: &ShapeViews, keys: &[Orientation]) -> Result<Self, SpaceError> {
+    fn new(
+        index: usize,
+        shape: &ShapeViews,
+        keys: &[Orientation],
+        anchor: Anchor,
+    ) -> Result<Self, SpaceError> {
         if shape.drawings.len() != keys.len() {
             return Err(SpaceError::WrongDrawingCount(index));
         }
@@ -619,12 +770,6 @@ impl ShapeBuild {
             .iter()
             .map(|(_, d)| bounding_box_center(&d.points))
             .collect();
-        let observations: Vec<_> = drawn
-            .iter()
-            .zip(&centers)
-            .map(|((k, _), c)| (keys[*k].basis(), *c))
-            .collect();
-        let anchor = solve_anchor(&observations);
         let drawings = drawn
             .iter()
             .zip(&centers)

@@ -3,6 +3,8 @@
 use super::DVec2;
 use super::orientation::Orientation;
 use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
+pub use super::paint_order::DEPTH_TIE_TOLERANCE;
+use super::paint_order::SortScratch;
 
 /// One shape of a posed model.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,7 +15,9 @@ pub struct PosedShape {
     pub points: Vec<DVec2>,
     /// Image-space placement of the shape's centre.
     pub center: DVec2,
-    /// Depth of the shape's anchor; larger is nearer the viewer.
+    /// The shape's depth among the shapes of its level (its part's, or the
+    /// model's top level): its anchor's depth with the drawn order's
+    /// correction, blended over the nodes; larger is nearer the viewer.
     pub depth: f64,
     /// Blended visibility in [0, 1]; shown when ≥ the threshold.
     pub visibility: f64,
@@ -35,14 +39,17 @@ pub struct ModelPose {
     pub shapes: Vec<PosedShape>,
     /// Indices of the visible shapes, back (drawn first) to front.
     pub draw_order: Vec<usize>,
+    /// Blended depth of every unit, shapes then parts (see [`super::paint_order`]).
+    pub unit_depths: Vec<f64>,
+    /// Buffers of the sort, kept so that posing again allocates nothing.
+    pub sort_scratch: SortScratch,
 }
 
 /// Poses every shape of `space` at `orientation`.
 pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPose {
     let mut pose = ModelPose {
         orientation,
-        shapes: Vec::new(),
-        draw_order: Vec::new(),
+        ..ModelPose::default()
     };
     pose_model_into(space, orientation, &mut pose);
     pose
@@ -72,32 +79,20 @@ pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose:
         }
         posed.shape = s;
         posed.center = blended.center;
-        posed.depth = blended.depth;
         posed.visibility = blended.visibility;
     }
-    back_to_front_into(&pose.shapes, &mut pose.draw_order);
-}
-
-/// Depths closer than this (model units) count as equal, so that rounding
-/// noise in anchors (1e-17 against 0) cannot flip an intended tie.
-pub const DEPTH_TIE_TOLERANCE: f64 = 1e-9;
-
-/// Visible shapes sorted by increasing depth, depth rounded to multiples of
-/// [`DEPTH_TIE_TOLERANCE`]; equal depths keep file order (earlier shapes
-/// behind), as in SVG's painter's order.
-pub fn back_to_front(shapes: &[PosedShape]) -> Vec<usize> {
-    let mut order = Vec::new();
-    back_to_front_into(shapes, &mut order);
-    order
-}
-
-/// [`back_to_front`] written into `order` (keys are unique, so an unstable
-/// sort gives the same order without the stable sort's buffer).
-pub fn back_to_front_into(shapes: &[PosedShape], order: &mut Vec<usize>) {
-    let key = |s: usize| (shapes[s].depth / DEPTH_TIE_TOLERANCE).round() as i64;
-    order.clear();
-    order.extend(shapes.iter().filter(|s| s.visible()).map(|s| s.shape));
-    order.sort_unstable_by_key(|&s| (key(s), s));
+    let order = space.depth_order();
+    order.blended_depths_into(&blend.0, &mut pose.unit_depths);
+    for posed in &mut pose.shapes {
+        posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
+    }
+    let shapes = &pose.shapes;
+    order.draw_order_into(
+        &pose.unit_depths,
+        |s| shapes[s].visible(),
+        &mut pose.sort_scratch,
+        &mut pose.draw_order,
+    );
 }
 
 /// Unit outward normals of a polyline by central differences: the right
@@ -136,6 +131,7 @@ pub fn polyline_normals_into(points: &[DVec2], closed: bool, normals: &mut Vec<D
 mod tests {
     use super::*;
     use crate::math::orientation_space::{KeyDrawing, NodeKind, ShapeViews};
+    use crate::math::paint_order::{ORDER_MARGIN, PaintOrder};
     use crate::math::polygon::signed_area;
     use std::f64::consts::TAU;
 
@@ -449,7 +445,12 @@ mod tests {
             drawn(ellipse(0.3, 0.3, DVec2::ZERO)),
         ]);
         space
-            .update(&views, &[a.clone(), edited.clone()], &[1])
+            .update(
+                &views,
+                &[a.clone(), edited.clone()],
+                &PaintOrder::default(),
+                &[1],
+            )
             .unwrap();
         let fresh = OrientationSpace::build(&views, &[a.clone(), edited.clone()]).unwrap();
         for pitch in [-60.0, 0.0, 45.0] {
@@ -468,7 +469,12 @@ mod tests {
             ..edited
         };
         space
-            .update(&views, &[a.clone(), symmetric.clone()], &[1])
+            .update(
+                &views,
+                &[a.clone(), symmetric.clone()],
+                &PaintOrder::default(),
+                &[1],
+            )
             .unwrap();
         let fresh = OrientationSpace::build(&views, &[a, symmetric]).unwrap();
         assert_eq!(space.nodes().len(), fresh.nodes().len());
@@ -476,23 +482,134 @@ mod tests {
         assert_eq!(pose_model(&space, o), pose_model(&fresh, o));
     }
 
-    #[test]
-    fn near_equal_depths_keep_file_order() {
-        let posed = |shape: usize, depth: f64, visibility: f64| PosedShape {
-            shape,
-            points: vec![],
-            center: DVec2::ZERO,
-            depth,
-            visibility,
+    /// Two overlapping discs in a front and a side view, each view with the
+    /// drawn order given (indices back to front, empty: none).
+    fn disagreeing_discs(front: Vec<usize>, side: Vec<usize>) -> OrientationSpace {
+        // Front: A at x = 0.1, B at x = −0.1. Side (image x = −z): A at 0.1,
+        // B at −0.2. Anchors: A (0.1, 0, −0.1), B (−0.1, 0, 0.2).
+        let views = vec![Orientation::FRONT, Orientation::from_degrees(0.0, 90.0)];
+        let disc = |front_x: f64, side_x: f64| {
+            shape(vec![
+                drawn(ellipse(0.5, 0.5, DVec2::new(front_x, 0.0))),
+                drawn(ellipse(0.5, 0.5, DVec2::new(side_x, 0.0))),
+            ])
         };
-        let shapes = [
-            posed(0, 1e-17, 1.0),
-            posed(1, 0.0, 1.0),
-            posed(2, -0.5, 1.0),
-            posed(3, -1.0, 0.2),
+        let paint = PaintOrder {
+            views: vec![front, side],
+            ..PaintOrder::default()
+        };
+        OrientationSpace::build_ordered(&views, &[disc(0.1, 0.1), disc(-0.1, -0.2)], &paint)
+            .unwrap()
+    }
+
+    #[test]
+    fn two_views_that_disagree_on_a_pair_swap_it_once_where_computed() {
+        // Anchor depths (z at the front, x at the side): A −0.1 / 0.1, B 0.2 / −0.1.
+        // Between the views (pitch 0) the blend is linear in yaw, w = yaw / 90°,
+        // and D_B − D_A = (1 − w)·Δ₀ + w·Δ₁ with Δ at each view after the
+        // corrections: a drawing that agrees with the anchors keeps them
+        // (front "A, B": Δ₀ = 0.3; side "B, A": Δ₁ = −0.2); one that
+        // disagrees is corrected to the margin ε (front "B, A": Δ₀ = −ε; side
+        // "A, B": Δ₁ = +ε). The pair swaps at w* = Δ₀ / (Δ₀ − Δ₁), or never.
+        let e = ORDER_MARGIN;
+        let cases: [(Vec<usize>, Vec<usize>, f64, f64); 5] = [
+            (vec![0, 1], vec![1, 0], 0.3, -0.2),
+            (vec![], vec![], 0.3, -0.2),
+            (vec![1, 0], vec![0, 1], -e, e),
+            (vec![0, 1], vec![0, 1], 0.3, e),
+            (vec![1, 0], vec![1, 0], -e, -0.2),
         ];
-        // Shape 3 is hidden; 0 and 1 tie despite the noise, so file order holds.
-        assert_eq!(back_to_front(&shapes), vec![2, 0, 1]);
+        for (front, side, d0, d1) in cases {
+            let label = format!("front {front:?}, side {side:?}");
+            let space = disagreeing_discs(front, side);
+            let b_in_front = |yaw: f64| {
+                pose_model(&space, Orientation::from_degrees(0.0, yaw)).draw_order == vec![0, 1]
+            };
+            assert_eq!(b_in_front(0.0), d0 > 0.0, "{label} at the front");
+            assert_eq!(b_in_front(90.0), d1 > 0.0, "{label} at the side");
+            let swaps = (0..900)
+                .filter(|&i| b_in_front(i as f64 * 0.1) != b_in_front((i + 1) as f64 * 0.1))
+                .map(|i| i as f64 * 0.1)
+                .collect::<Vec<_>>();
+            if d0.signum() == d1.signum() {
+                assert!(swaps.is_empty(), "{label}: views agree, swaps at {swaps:?}");
+            } else {
+                let expected = 90.0 * d0 / (d0 - d1);
+                assert_eq!(swaps.len(), 1, "{label}: swaps at {swaps:?}");
+                assert!(
+                    (swaps[0] - expected).abs() <= 0.1,
+                    "{label}: {swaps:?} vs {expected}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_part_moves_on_one_anchor_and_keeps_its_order_at_every_orientation() {
+        // An eye: white, iris, pupil (a part), on a face; drawn front and side,
+        // with its parts at slightly different places in each view.
+        let views = three_views();
+        let face = shape(vec![
+            drawn(ellipse(1.0, 1.2, DVec2::ZERO)),
+            drawn(ellipse(0.9, 1.2, DVec2::ZERO)),
+            drawn(ellipse(1.0, 0.9, DVec2::ZERO)),
+        ]);
+        let part = |r: f64, front: DVec2, side: DVec2| {
+            shape(vec![
+                drawn(ellipse(r, r, front)),
+                drawn(ellipse(r * 0.5, r, side)),
+                None,
+            ])
+        };
+        let white = part(0.3, DVec2::new(0.4, 0.3), DVec2::new(-0.8, 0.3));
+        let iris = part(0.2, DVec2::new(0.42, 0.3), DVec2::new(-0.85, 0.31));
+        let pupil = part(0.1, DVec2::new(0.43, 0.29), DVec2::new(-0.86, 0.3));
+        let paint = PaintOrder {
+            part_parents: vec![None],
+            shape_parts: vec![None, Some(0), Some(0), Some(0)],
+            views: vec![vec![0, 1, 2, 3], vec![0, 1, 2, 3], vec![0]],
+        };
+        let shapes = [face, white.clone(), iris.clone(), pupil.clone()];
+        let space = OrientationSpace::build_ordered(&views, &shapes, &paint).unwrap();
+        let shared = space.anchor(1).position;
+        assert_eq!(space.anchor(2).position, shared);
+        assert_eq!(space.anchor(3).position, shared);
+        // Key views reproduce the drawings exactly.
+        for (k, view) in views.iter().enumerate() {
+            let pose = pose_model(&space, *view);
+            for (s, input) in shapes.iter().enumerate() {
+                if let Some(d) = &input.drawings[k] {
+                    assert!(max_distance(&pose.shapes[s].points, &d.points) < TOLERANCE);
+                }
+            }
+        }
+        // The part's drawn order at its key views; elsewhere that order, or
+        // its reverse where the model is seen from behind (reverse views),
+        // and always drawn together.
+        assert_eq!(pose_model(&space, views[0]).draw_order, vec![0, 1, 2, 3]);
+        assert_eq!(pose_model(&space, views[1]).draw_order, vec![0, 1, 2, 3]);
+        for pitch in (-80..=80).step_by(10) {
+            for yaw in (-180..180).step_by(5) {
+                let pose = pose_model(&space, Orientation::from_degrees(pitch as f64, yaw as f64));
+                let inner: Vec<usize> =
+                    pose.draw_order.iter().copied().filter(|&s| s > 0).collect();
+                if inner.len() == 3 {
+                    assert!(
+                        inner == [1, 2, 3] || inner == [3, 2, 1],
+                        "({pitch}, {yaw}): {inner:?}"
+                    );
+                }
+                let at: Vec<usize> = inner
+                    .iter()
+                    .filter_map(|s| pose.draw_order.iter().position(|x| x == s))
+                    .collect();
+                assert!(
+                    at.windows(2).all(|w| w[1] == w[0] + 1),
+                    "({pitch}, {yaw}): {:?}",
+                    pose.draw_order
+                );
+            }
+        }
     }
 
     #[test]

@@ -140,12 +140,13 @@ impl Model {
             .iter()
             .map(|v| Orientation::from_degrees(v.pitch, v.yaw))
             .collect();
-        let space = OrientationSpace::build(&views, &inputs).map_err(|e| {
-            SceneErrors::single(
-                &loaded.file,
-                format!("cannot build the orientation space: {e}"),
-            )
-        })?;
+        let space = OrientationSpace::build_ordered(&views, &inputs, &loaded.parsed.paint)
+            .map_err(|e| {
+                SceneErrors::single(
+                    &loaded.file,
+                    format!("cannot build the orientation space: {e}"),
+                )
+            })?;
         Ok(Self {
             space,
             names: def.shapes.iter().map(|s| s.name.clone()).collect(),

@@ -43,6 +43,8 @@ pub struct Shape {
     pub closed: bool,
     /// A closed shape's inside is painted (false: only its outline).
     pub filled: bool,
+    /// An open shape is also filled, as if closed by a straight line.
+    pub open_fill: bool,
     /// Which points of a self-intersecting contour are inside.
     pub fill_rule: FillRule,
     /// Left/right symmetric (gains mirrored views).
@@ -62,10 +64,12 @@ pub struct ShapeMaterial(pub Entity);
 /// An outline stroke around a shape.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 pub struct Outline {
-    /// Width in pixels.
+    /// Width, in `units`.
     pub width: f32,
     /// Stroke colour.
     pub color: Color,
+    /// Pixels (any zoom) or model units (scales with the drawing).
+    pub units: crate::scene::format::StrokeUnits,
 }
 
 /// A shape's contour in one key view (a child of the shape).
@@ -146,3 +150,7 @@ pub struct ModelBounds(pub BoundingSphere);
 /// what the normal field adds to the contour's samples.
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct PlacedConstraints(pub Vec<FieldConstraint>);
+
+/// The model's parts and its key views' drawn orders, by shape index (on the root).
+#[derive(Component, Clone, Debug, Default, PartialEq)]
+pub struct ScenePaintOrder(pub crate::math::paint_order::PaintOrder);

@@ -6,6 +6,7 @@ use crate::math::contour_sampling::sample_contour;
 use crate::math::normal_field::{ConstraintEffect, FieldConstraint, place_constraint};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
+use crate::math::paint_order::PaintOrder;
 use crate::math::polygon::bounding_box;
 use crate::math::pose::{ModelPose, polyline_normals, polyline_normals_into, pose_model_into};
 use crate::scene::format::ConstraintKind;
@@ -81,14 +82,23 @@ pub fn sample_changed_shapes(
 /// shapes changed, which rebuilds the whole space.
 pub fn rebuild_orientation_spaces(
     mut commands: Commands,
-    mut roots: Query<(Entity, &Children, Option<&Name>, Option<&mut ModelSpace>), With<ModelRoot>>,
+    mut roots: Query<
+        (
+            Entity,
+            &Children,
+            Option<&Name>,
+            Option<&mut ModelSpace>,
+            Option<Ref<ScenePaintOrder>>,
+        ),
+        With<ModelRoot>,
+    >,
     views: Query<Ref<KeyView>>,
     shapes: Query<(Entity, Ref<Shape>, Ref<SampledContours>, &Children)>,
     contours: Query<&ShapeContour>,
     mut removed_samples: RemovedComponents<SampledContours>,
 ) {
     let removed: Vec<Entity> = removed_samples.read().collect();
-    for (root, children, name, existing) in &mut roots {
+    for (root, children, name, existing, paint) in &mut roots {
         let mut key_views: Vec<Ref<KeyView>> = Vec::new();
         let mut members = Vec::new();
         let mut structure_changed = false;
@@ -107,9 +117,13 @@ pub fn rebuild_orientation_spaces(
             .filter(|&i| members[i].1.is_changed() || members[i].2.is_changed())
             .collect();
         let views_changed = key_views.iter().any(|v| v.is_changed());
-        if changed.is_empty() && !views_changed && !structure_changed {
+        let order_changed = paint.as_ref().is_some_and(|p| p.is_changed());
+        if changed.is_empty() && !views_changed && !structure_changed && !order_changed {
             continue;
         }
+        // The order by file index, for the shapes that made it into the model.
+        let kept: Vec<usize> = members.iter().map(|(_, shape, _, _)| shape.index).collect();
+        let paint = paint.map_or_else(PaintOrder::default, |p| p.0.restricted(&kept));
         let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
         let inputs: Vec<_> = members
             .iter()
@@ -128,9 +142,9 @@ pub fn rebuild_orientation_spaces(
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();
         let result = match existing {
             Some(mut model) if model.shapes == entities => {
-                model.space.update(&orientations, &inputs, &changed)
+                model.space.update(&orientations, &inputs, &paint, &changed)
             }
-            _ => OrientationSpace::build(&orientations, &inputs).map(|space| {
+            _ => OrientationSpace::build_ordered(&orientations, &inputs, &paint).map(|space| {
                 commands.entity(root).insert(ModelSpace {
                     space,
                     shapes: entities,

@@ -15,7 +15,7 @@ use crate::model::{
     ShapeMaterial, ShapePose,
 };
 use crate::scene::color::Color as SceneColor;
-use crate::scene::format::{Effect, FillRule, FurDef, LightDef, ShadingDef};
+use crate::scene::format::{Effect, FillRule, FurDef, LightDef, ShadingDef, StrokeUnits};
 use crate::scene::{SceneLight, SceneShading};
 use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::ecs::entity::EntityHashMap;
@@ -32,20 +32,26 @@ pub const OPEN_CURVE_WIDTH: f32 = 2.0;
 pub struct ShapeStyle {
     /// Fill colour (linear RGBA) and rule; `None` when the inside is not painted.
     pub fill: Option<(Vec4, FillRule)>,
-    /// Stroke half-width in pixels and colour (linear RGBA); `None`: no stroke.
-    pub stroke: Option<(f32, Vec4)>,
+    /// Stroke half-width, its unit and colour (linear RGBA); `None`: no stroke.
+    pub stroke: Option<(f32, StrokeUnits, Vec4)>,
 }
 
 impl ShapeStyle {
-    /// The style of a shape: closed and filled shapes are filled with their
-    /// material's base colour; an outline strokes any shape; an open curve
-    /// without one is stroked [`OPEN_CURVE_WIDTH`] pixels wide in the base colour.
+    /// The style of a shape: closed and filled shapes (and open ones with
+    /// `open_fill`) are filled with their material's base colour; an outline
+    /// strokes any shape; an open curve with neither is stroked
+    /// [`OPEN_CURVE_WIDTH`] pixels wide in the base colour.
     pub fn of(shape: &Shape, base: SceneColor, outline: Option<&Outline>) -> Self {
-        let fill = (shape.closed && shape.filled).then(|| (linear(base), shape.fill_rule));
+        let filled = if shape.closed {
+            shape.filled
+        } else {
+            shape.open_fill
+        };
+        let fill = filled.then(|| (linear(base), shape.fill_rule));
         let stroke = match outline {
-            Some(o) if o.width > 0.0 => Some((0.5 * o.width, linear(o.color))),
+            Some(o) if o.width > 0.0 => Some((0.5 * o.width, o.units, linear(o.color))),
             Some(_) => None,
-            None if !shape.closed => Some((0.5 * OPEN_CURVE_WIDTH, linear(base))),
+            None if !filled => Some((0.5 * OPEN_CURVE_WIDTH, StrokeUnits::Pixels, linear(base))),
             None => None,
         };
         Self { fill, stroke }
@@ -129,7 +135,8 @@ pub fn extract_shapes(
         seen += 1;
         match extracted.shapes.get_mut(&entity) {
             Some(current) => {
-                let width_changed = current.style.stroke.map(|s| s.0) != style.stroke.map(|s| s.0);
+                let width = |s: &ShapeStyle| s.stroke.map(|(w, units, _)| (w, units));
+                let width_changed = width(&current.style) != width(&style);
                 if pose.is_changed() || shape.is_changed() {
                     current.points.clone_from(&pose.points);
                     current.normals.clone_from(&pose.normals);

@@ -11,7 +11,7 @@ use super::shading::ShadingBuffers;
 use crate::math::DVec2;
 use crate::math::polygon::{bounding_box, fan_triangles_into};
 use crate::math::stroke::{MITER_LIMIT, StrokeScratch, StrokeVertex, stroke_triangles_into};
-use crate::scene::format::FillRule;
+use crate::scene::format::{FillRule, StrokeUnits};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec2;
 use bevy::prelude::*;
@@ -188,18 +188,16 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     let mut stroke_clear = 0..0;
     let mut fill_rule = FillRule::NonZero;
     let bounds = bounding_box(&shape.points);
-    if let (Some((_, rule)), Some((lo, hi)), true) = (
-        shape.style.fill,
-        bounds,
-        shape.closed && shape.points.len() >= 3,
-    ) {
+    if let (Some((_, rule)), Some((lo, hi)), true) =
+        (shape.style.fill, bounds, shape.points.len() >= 3)
+    {
         fill_rule = rule;
         fan_points.clear();
         fan_triangles_into(&shape.points, fan_points);
         fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
         cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
     }
-    if let (Some((half_width, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
+    if let (Some((half_width, units, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
         let half_width = f64::from(half_width);
         stroke_points.clear();
         stroke_triangles_into(
@@ -209,12 +207,28 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
             stroke_memory,
             stroke_points,
         );
-        stroke = vertices.extend(stroke_points.iter().map(|v| (v.position, v.offset)));
         // Stroke vertices lie within MITER_LIMIT half-widths of a contour point.
         let reach = MITER_LIMIT * half_width + 1.0;
-        let offsets = box_triangles(DVec2::splat(-reach), DVec2::splat(reach));
         let corners = box_triangles(lo, hi);
-        stroke_clear = vertices.extend(corners.into_iter().zip(offsets));
+        match units {
+            // Offsets in pixels, placed by the shader: the width holds at any zoom.
+            StrokeUnits::Pixels => {
+                stroke = vertices.extend(stroke_points.iter().map(|v| (v.position, v.offset)));
+                let offsets = box_triangles(DVec2::splat(-reach), DVec2::splat(reach));
+                stroke_clear = vertices.extend(corners.into_iter().zip(offsets));
+            }
+            // Offsets in model units: the stroke scales with the drawing.
+            StrokeUnits::Model => {
+                stroke = vertices.extend(
+                    stroke_points
+                        .iter()
+                        .map(|v| (v.position + v.offset, DVec2::ZERO)),
+                );
+                let reach = DVec2::splat(1.01 * MITER_LIMIT * half_width);
+                let grown = box_triangles(lo - reach, hi + reach);
+                stroke_clear = vertices.extend(grown.map(|p| (p, DVec2::ZERO)));
+            }
+        }
     }
     GpuShape {
         buffer: None,

@@ -169,7 +169,7 @@ pub fn prepare_shading(
         };
         records.push(GpuShapeRecord {
             fill: shape.style.fill.map_or(Vec4::ZERO, |f| f.0),
-            stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.1),
+            stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.2),
             bounds: Vec4::new(lo.x as f32, lo.y as f32, hi.x as f32, hi.y as f32),
             hatch,
             ink,

@@ -39,6 +39,12 @@ pub struct SceneDef {
     /// The shapes, in painter's order for equal depths (earlier is behind).
     #[serde(default)]
     pub shapes: Vec<ShapeDef>,
+    /// The groups that are *parts*, as paths of group names joined by `/`
+    /// (`"Head/RightEye"`): a part's shapes move on one anchor (the mean of
+    /// theirs), sort against the rest as one unit and keep their own order
+    /// inside it. Groups not listed only organise. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub parts: Vec<String>,
     /// The light. Default: see [`LightDef`].
     #[serde(default)]
     pub light: LightDef,
@@ -61,6 +67,12 @@ pub struct ViewDef {
     pub pitch: f64,
     /// Degrees; 0 is the front, 90 looks from +x. Any value (wrapped to [−180, 180)).
     pub yaw: f64,
+    /// The drawing's paint order: shape names, back to front. At this view
+    /// every two listed shapes that overlap are drawn in this order; shapes
+    /// not listed (or without a contour here) are ordered by their anchors.
+    /// Default: none (every shape by its anchor, as before).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub order: Vec<String>,
 }
 
 /// A material: how the inside of a shape is shaded.
@@ -91,6 +103,11 @@ pub struct ShapeDef {
     /// which needs an `outline`). Default: true.
     #[serde(default = "yes", skip_serializing_if = "is_true")]
     pub filled: bool,
+    /// An open shape (`closed: false`) is also filled, as SVG fills an open
+    /// path: the region closed by the straight line from its end back to its
+    /// start. Its outline stays open. Default: false.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub open_fill: bool,
     /// Which points a self-intersecting closed contour fills. Default: `NonZero`.
     #[serde(default, skip_serializing_if = "FillRule::is_non_zero")]
     pub fill_rule: FillRule,
@@ -116,7 +133,8 @@ pub struct ShapeDef {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fur: Option<FurDef>,
     /// The groups the shape belongs to, outermost first (e.g. from SVG `<g>`
-    /// elements); recorded for organising, no effect on the model. Default: none.
+    /// elements). Those listed in the scene's `parts` hold it together with
+    /// their other shapes; the others only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub groups: Vec<String>,
 }
@@ -141,10 +159,29 @@ impl FillRule {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OutlineDef {
-    /// Width in pixels, > 0.
+    /// Width, > 0, in `units`.
     pub width: f64,
     /// Stroke colour.
     pub color: Color,
+    /// What the width is measured in. Default: `Pixels`.
+    #[serde(default, skip_serializing_if = "StrokeUnits::is_pixels")]
+    pub units: StrokeUnits,
+}
+
+/// The unit of an outline's width.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StrokeUnits {
+    /// Screen pixels: the same width at any zoom (hand-made scenes).
+    #[default]
+    Pixels,
+    /// Model units: the stroke scales with the drawing, as in SVG.
+    Model,
+}
+
+impl StrokeUnits {
+    fn is_pixels(&self) -> bool {
+        *self == StrokeUnits::Pixels
+    }
 }
 
 /// A curve inside a shape that adds its own normals to the normal field (paper Fig. 9).

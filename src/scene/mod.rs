@@ -9,6 +9,7 @@ pub mod format;
 pub mod fur;
 pub mod loader;
 pub mod ordered_map;
+pub mod parts;
 pub mod presets;
 pub mod source_map;
 pub mod spawn;

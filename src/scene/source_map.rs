@@ -168,6 +168,10 @@ fn leak_field(name: &str) -> &'static str {
         "filled",
         "fill_rule",
         "groups",
+        "parts",
+        "order",
+        "open_fill",
+        "units",
     ];
     KNOWN
         .iter()

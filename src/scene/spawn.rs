@@ -9,8 +9,8 @@ use super::format::{LightDef, ShadingDef, TimelineDef};
 use super::loader::{SceneAsset, SceneAssetLoader};
 use crate::math::orientation::Orientation;
 use crate::model::{
-    Fur, KeyView, ModelRoot, Outline, ShadingConstraint, ShadingMaterial, Shape, ShapeContour,
-    ShapeMaterial,
+    Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, ShadingConstraint, ShadingMaterial, Shape,
+    ShapeContour, ShapeMaterial,
 };
 use bevy::prelude::*;
 
@@ -84,6 +84,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         SceneLight(def.light.clone()),
         SceneShading(def.shading.clone()),
         SceneTimeline(def.timeline.clone()),
+        ScenePaintOrder(parsed.paint.clone()),
     ));
     for (index, view) in def.views.iter().enumerate() {
         commands.spawn((
@@ -118,6 +119,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
                 index,
                 closed: shape.closed,
                 filled: shape.filled,
+                open_fill: shape.open_fill,
                 fill_rule: shape.fill_rule,
                 symmetric: shape.symmetric,
                 samples: parsed.samples,
@@ -134,6 +136,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
             entity.insert(Outline {
                 width: outline.width as f32,
                 color: outline.color,
+                units: outline.units,
             });
         }
         let shape_entity = entity.id();

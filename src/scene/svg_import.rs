@@ -33,9 +33,10 @@
 use super::color::Color;
 use super::format::{
     DEFAULT_SAMPLES, FillRule, LightDef, MaterialDef, OutlineDef, SCENE_FORMAT_VERSION, SceneDef,
-    ShapeDef, TimelineDef, ViewDef,
+    ShapeDef, StrokeUnits, TimelineDef, ViewDef,
 };
 use super::ordered_map::OrderedMap;
+use super::parts::group_path;
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use std::collections::HashMap;
@@ -90,6 +91,8 @@ pub struct ImportOptions {
     pub origin: Origin,
     /// Page to model scale.
     pub scale: Scale,
+    /// Whether groups become parts.
+    pub groups: GroupMode,
 }
 
 impl Default for ImportOptions {
@@ -98,6 +101,7 @@ impl Default for ImportOptions {
             samples: DEFAULT_SAMPLES,
             origin: Origin::default(),
             scale: Scale::Unit,
+            groups: GroupMode::default(),
         }
     }
 }
@@ -140,23 +144,40 @@ struct Subpath {
     closed: bool,
 }
 
+/// What a subpath becomes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SubpathKind {
+    /// A closed region (closed with `Z`, or filled with no stroke).
+    Region,
+    /// An open path with a fill and a stroke: filled as if closed, its
+    /// stroke left open (as SVG paints it).
+    OpenFilled,
+    /// An open stroke.
+    Stroke,
+}
+
 impl Subpath {
-    /// Whether the subpath is drawn as a region: closed with `Z`, or filled
-    /// and enclosing an area. A filled subpath that encloses none (a `<line>`,
-    /// which SVG fills black by default but paints only by its stroke) is a
-    /// stroke.
-    fn is_region(&self, style: &Style) -> bool {
+    /// How the subpath is drawn: closed with `Z` → a region; open and
+    /// filled, enclosing an area → a region when it has no stroke (nothing
+    /// shows the open end), filled-open when it has one; otherwise a stroke
+    /// (a `<line>`, which SVG fills black by default but paints only by its
+    /// stroke, encloses no area).
+    fn kind(&self, style: &Style) -> SubpathKind {
         if self.closed {
-            return true;
+            return SubpathKind::Region;
         }
         if style.fill.is_none() {
-            return false;
+            return SubpathKind::Stroke;
         }
         let mut points = vec![self.start];
         points.extend(self.segments.iter().flatten().copied());
         let area = crate::math::polygon::signed_area(&points).abs();
         let length = crate::math::polygon::polyline_length(&points, true);
-        style.stroke.is_none() || area > 1e-6 * length * length
+        match (style.stroke.is_some(), area > 1e-6 * length * length) {
+            (false, _) => SubpathKind::Region,
+            (true, true) => SubpathKind::OpenFilled,
+            (true, false) => SubpathKind::Stroke,
+        }
     }
 }
 
@@ -173,26 +194,50 @@ struct Style {
 struct Element {
     id: String,
     label: Option<String>,
+    /// Names of the groups around it, outermost first, without those that
+    /// hold the whole drawing and those without a name of their own.
     groups: Vec<String>,
+    /// Every `<g>` around it in the XML, outermost first.
+    group_nodes: Vec<(roxmltree::NodeId, Option<String>)>,
     style: Style,
     subpaths: Vec<Subpath>,
 }
 
 impl Element {
-    /// The name an editor shows: the label, else the id.
+    /// The name an editor shows: the label, else the id (without the
+    /// `_1_` Illustrator adds to repeated names).
     fn display_name(&self) -> Option<&str> {
         self.label
             .as_deref()
             .filter(|l| !l.trim().is_empty())
-            .or((!self.id.is_empty()).then_some(self.id.as_str()))
+            .or((!self.id.is_empty()).then(|| illustrator_name(&self.id)))
+    }
+
+    /// The name with its groups' names in front, `RightEye/iris`.
+    fn qualified_name(&self) -> Option<String> {
+        let name = self.display_name()?;
+        Some(if self.groups.is_empty() {
+            name.to_string()
+        } else {
+            format!("{}/{name}", self.groups.join("/"))
+        })
     }
 }
 
 /// Groups the elements of all views into shapes: two elements of different
-/// views are one shape when they have the same id, or the same name shown by
-/// an editor (label, else id). A group never takes two elements of one view.
-/// Returns a shape key per element, per view.
+/// views are one shape when they have the same id, the same qualified name
+/// (groups and label, `RightEye/iris`), or the same name shown by an editor
+/// (label, else id) when that name is used once in each of their views. A
+/// group never takes two elements of one view. Returns a shape key per
+/// element, per view.
 fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
+    let unique_in_view = |v: usize, name: &str| {
+        views[v]
+            .iter()
+            .filter(|e| e.display_name() == Some(name))
+            .count()
+            == 1
+    };
     let all: Vec<(usize, &Element)> = views
         .iter()
         .enumerate()
@@ -210,8 +255,13 @@ fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
         for b in a + 1..all.len() {
             let ((va, ea), (vb, eb)) = (all[a], all[b]);
             let same_id = !ea.id.is_empty() && ea.id == eb.id;
-            let same_name = ea.display_name().is_some() && ea.display_name() == eb.display_name();
-            if va == vb || !(same_id || same_name) {
+            let same_qualified =
+                ea.qualified_name().is_some() && ea.qualified_name() == eb.qualified_name();
+            let same_name = match (ea.display_name(), eb.display_name()) {
+                (Some(a), Some(b)) => a == b && unique_in_view(va, a) && unique_in_view(vb, b),
+                _ => false,
+            };
+            if va == vb || !(same_id || same_qualified || same_name) {
                 continue;
             }
             let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
@@ -251,7 +301,21 @@ fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
 #[derive(Clone, Debug, Default)]
 struct XmlInfo {
     label: Option<String>,
-    groups: Vec<String>,
+    /// The `<g>` elements around it, outermost first: (node, name if it has one).
+    groups: Vec<(roxmltree::NodeId, Option<String>)>,
+    /// A `<use>` element: the paths usvg copies into it take its name.
+    is_use: bool,
+}
+
+/// How import treats the SVG's groups.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum GroupMode {
+    /// Every named group is a part (one anchor, sorted as a unit, its drawn
+    /// order kept inside), except a group that holds a whole drawing.
+    #[default]
+    Parts,
+    /// Groups are recorded for organising only.
+    Folders,
 }
 
 /// Imports the views into one scene (see the module docs).
@@ -356,19 +420,21 @@ pub fn import_svg_views(
         .collect();
     let to_model = |v: usize, p: DVec2| DVec2::new(p.x - origins[v].x, origins[v].y - p.y) * scale;
 
-    // Shapes in order of first appearance: first view's document order, then the others'.
+    // Shapes in order of first appearance: first view's document order, then
+    // the others'. Each view's document order is its paint order.
     let mut shapes: Vec<ShapeDef> = Vec::new();
     let mut shape_index: HashMap<(usize, usize), usize> = HashMap::new();
     let mut materials: Vec<MaterialDef> = Vec::new();
     let mut used_names: Vec<String> = Vec::new();
+    let mut orders: Vec<Vec<usize>> = vec![Vec::new(); views.len()];
     for (v, (elements, _)) in parsed.iter().enumerate() {
         for (e, element) in elements.iter().enumerate() {
             let base_name = element
-                .display_name()
-                .map_or_else(|| format!("shape_{}", shapes.len() + 1), str::to_string);
+                .qualified_name()
+                .unwrap_or_else(|| format!("shape_{}", shapes.len() + 1));
             for (k, subpath) in element.subpaths.iter().enumerate() {
                 let key = (keys[v][e], k);
-                let closed_here = subpath.is_region(&element.style);
+                let kind = subpath.kind(&element.style);
                 let index = match shape_index.get(&key) {
                     Some(&i) => i,
                     None => {
@@ -380,7 +446,7 @@ pub fn import_svg_views(
                             },
                             &mut used_names,
                         );
-                        let shape = new_shape(name, element, closed_here, &mut materials);
+                        let shape = new_shape(name, element, kind, scale, &mut materials);
                         shapes.push(shape);
                         shape_index.insert(key, shapes.len() - 1);
                         shapes.len() - 1
@@ -399,33 +465,56 @@ pub fn import_svg_views(
                 }
                 if shape.contours.get(&views[v].name).is_none() {
                     shape.contours.0.push((views[v].name.clone(), data));
+                    orders[v].push(index);
                 }
             }
         }
     }
+    let view_defs = views
+        .iter()
+        .zip(&orders)
+        .map(|(v, order)| ViewDef {
+            name: v.name.clone(),
+            pitch: v.pitch,
+            yaw: v.yaw,
+            order: order.iter().map(|&s| shapes[s].name.clone()).collect(),
+        })
+        .collect();
     shapes.retain(|s| !s.contours.is_empty());
     let used: Vec<&str> = shapes.iter().map(|s| s.material.as_str()).collect();
     materials.retain(|m| used.contains(&m.name.as_str()));
+    let parts = match options.groups {
+        GroupMode::Parts => group_paths(&shapes),
+        GroupMode::Folders => Vec::new(),
+    };
 
     let scene = SceneDef {
         version: SCENE_FORMAT_VERSION,
         name: String::new(),
         samples: options.samples,
-        views: views
-            .iter()
-            .map(|v| ViewDef {
-                name: v.name.clone(),
-                pitch: v.pitch,
-                yaw: v.yaw,
-            })
-            .collect(),
+        views: view_defs,
         materials,
         shapes,
+        parts,
         light: LightDef::default(),
         timeline: TimelineDef::default(),
         shading: Default::default(),
     };
     Ok(Imported { scene, warnings })
+}
+
+/// Every group path of the shapes (`Head`, `Head/RightEye`, …), outer paths first.
+fn group_paths(shapes: &[ShapeDef]) -> Vec<String> {
+    let mut paths: Vec<String> = Vec::new();
+    for shape in shapes {
+        for depth in 1..=shape.groups.len() {
+            let path = group_path(&shape.groups, depth);
+            if !paths.contains(&path) {
+                paths.push(path);
+            }
+        }
+    }
+    paths
 }
 
 /// Parses one view into its drawable elements and its page size.
@@ -451,12 +540,16 @@ fn read_view(
             document.root_element().tag_name().name()
         )));
     }
-    let info = xml_info(&document);
+    let info = xml_info(&document, view, warnings);
     let tree = usvg::Tree::from_str(&view.text, &usvg::Options::default())
         .map_err(|e| error(format!("not a usable SVG file: {e}")))?;
     let page = DVec2::new(tree.size().width() as f64, tree.size().height() as f64);
     let mut elements = Vec::new();
-    collect_paths(tree.root(), &info, view, &mut elements, warnings);
+    let context = PaintContext {
+        opacity: 1.0,
+        used_as: None,
+    };
+    collect_paths(tree.root(), &info, view, context, &mut elements, warnings);
     if elements.is_empty() {
         return Err(error(
             "no drawable elements: the file has no path or basic shape (rect, circle, ellipse, polygon, \
@@ -464,43 +557,179 @@ fn read_view(
                 .into(),
         ));
     }
+    // A group around every element is the drawing itself (Illustrator's
+    // `Layer_1`, Inkscape's "Layer 1"), not a part of it.
+    let whole: Vec<roxmltree::NodeId> = elements[0]
+        .group_nodes
+        .iter()
+        .map(|(node, _)| *node)
+        .filter(|node| {
+            elements
+                .iter()
+                .all(|e| e.group_nodes.iter().any(|(n, _)| n == node))
+        })
+        .collect();
+    for element in &mut elements {
+        element.groups = element
+            .group_nodes
+            .iter()
+            .filter(|(node, _)| !whole.contains(node))
+            .filter_map(|(_, name)| name.clone())
+            .collect();
+    }
     Ok((elements, page))
 }
 
-/// Labels and group chains of every element with an id.
-fn xml_info(document: &roxmltree::Document) -> HashMap<String, XmlInfo> {
+/// Whether an id looks made up by an editor (`g123`, `layer1`, `path42`)
+/// rather than given by the artist: such a group is not named by it.
+fn generated_id(id: &str) -> bool {
+    const PREFIXES: &[&str] = &[
+        "g", "layer", "path", "rect", "circle", "ellipse", "use", "polygon", "polyline", "line",
+        "group", "svg", "Layer", "Group", "Calque",
+    ];
+    let stem = id.trim_end_matches(|c: char| c.is_ascii_digit() || c == '-' || c == '_');
+    stem.len() < id.len() && PREFIXES.contains(&stem)
+}
+
+/// An id as the name it stands for: Illustrator makes repeated layer and
+/// object names unique by appending `_1_`, `_2_`, … (`pupil_1_` is the
+/// second "pupil").
+fn illustrator_name(id: &str) -> &str {
+    let Some(inner) = id.strip_suffix('_') else {
+        return id;
+    };
+    let stem = inner.trim_end_matches(|c: char| c.is_ascii_digit());
+    match stem.strip_suffix('_') {
+        Some(name) if stem.len() < inner.len() && !name.is_empty() => name,
+        _ => id,
+    }
+}
+
+/// The name of a group as an editor's layers panel shows it: its
+/// `inkscape:label`, else its id unless the id was made up by the editor.
+fn group_name(g: roxmltree::Node) -> Option<String> {
+    g.attribute((INKSCAPE, "label"))
+        .filter(|l| !l.trim().is_empty())
+        .map(str::to_string)
+        .or_else(|| {
+            g.attribute("id")
+                .filter(|id| !generated_id(id))
+                .map(|id| illustrator_name(id).to_string())
+        })
+}
+
+/// Whether an element is not rendered: `display:none` or `visibility:hidden`,
+/// as an attribute or in its `style`.
+fn hidden_by_style(node: roxmltree::Node) -> Option<&'static str> {
+    let style = node.attribute("style").unwrap_or("").replace(' ', "");
+    if node.attribute("display") == Some("none") || style.contains("display:none") {
+        Some("display:none")
+    } else if node.attribute("visibility") == Some("hidden") || style.contains("visibility:hidden")
+    {
+        Some("visibility:hidden")
+    } else {
+        None
+    }
+}
+
+/// Labels, group chains and `<use>`s of every element with an id; warns of
+/// every element that is not rendered (outside `<defs>`).
+fn xml_info(
+    document: &roxmltree::Document,
+    view: &SvgView,
+    warnings: &mut Vec<String>,
+) -> HashMap<String, XmlInfo> {
     let mut info = HashMap::new();
     for node in document.descendants().filter(|n| n.is_element()) {
+        let in_defs = node
+            .ancestors()
+            .any(|a| matches!(a.tag_name().name(), "defs" | "symbol" | "clipPath" | "mask"));
+        if let Some(why) = hidden_by_style(node)
+            && !in_defs
+            && !node
+                .ancestors()
+                .skip(1)
+                .any(|a| a.is_element() && hidden_by_style(a).is_some())
+        {
+            let name = node
+                .attribute((INKSCAPE, "label"))
+                .or(node.attribute("id"))
+                .map_or_else(
+                    || format!("a <{}>", node.tag_name().name()),
+                    |n| format!("{n:?}"),
+                );
+            warnings.push(format!(
+                "{}: skipped {name}, which is not shown ({why})",
+                view.file
+            ));
+        }
         let Some(id) = node.attribute("id") else {
             continue;
         };
         let label = node.attribute((INKSCAPE, "label")).map(str::to_string);
-        let mut groups: Vec<String> = node
+        let mut groups: Vec<(roxmltree::NodeId, Option<String>)> = node
             .ancestors()
             .skip(1)
             .filter(|a| a.is_element() && a.tag_name().name() == "g")
-            .filter_map(|g| {
-                g.attribute((INKSCAPE, "label"))
-                    .or(g.attribute("id"))
-                    .map(str::to_string)
-            })
+            .map(|g| (g.id(), group_name(g)))
             .collect();
         groups.reverse();
-        info.insert(id.to_string(), XmlInfo { label, groups });
+        info.insert(
+            id.to_string(),
+            XmlInfo {
+                label,
+                groups,
+                is_use: node.tag_name().name() == "use",
+            },
+        );
     }
     info
 }
 
-fn collect_paths(
-    group: &usvg::Group,
+/// What the groups above a path pass down to it.
+#[derive(Clone, Copy)]
+struct PaintContext<'a> {
+    /// The product of the groups' opacities.
+    opacity: f32,
+    /// The `<use>` element whose copy this is, and how many paths it holds.
+    used_as: Option<(&'a str, usize)>,
+}
+
+fn count_paths(group: &usvg::Group) -> usize {
+    group
+        .children()
+        .iter()
+        .map(|node| match node {
+            usvg::Node::Group(g) => count_paths(g),
+            usvg::Node::Path(_) => 1,
+            _ => 0,
+        })
+        .sum()
+}
+
+fn collect_paths<'a>(
+    group: &'a usvg::Group,
     info: &HashMap<String, XmlInfo>,
     view: &SvgView,
+    context: PaintContext<'a>,
     out: &mut Vec<Element>,
     warnings: &mut Vec<String>,
 ) {
     for node in group.children() {
         match node {
-            usvg::Node::Group(g) => collect_paths(g, info, view, out, warnings),
+            usvg::Node::Group(g) => {
+                let used_as = match info.get(g.id()) {
+                    Some(i) if i.is_use && context.used_as.is_none() => {
+                        Some((g.id(), count_paths(g)))
+                    }
+                    _ => context.used_as,
+                };
+                let inner = PaintContext {
+                    opacity: context.opacity * g.opacity().get(),
+                    used_as,
+                };
+                collect_paths(g, info, view, inner, out, warnings)
+            }
             usvg::Node::Path(path) => {
                 if !path.is_visible() || (path.fill().is_none() && path.stroke().is_none()) {
                     continue;
@@ -510,26 +739,48 @@ fn collect_paths(
                 };
                 let ts = path.abs_transform();
                 let pixel_scale = ((ts.sx * ts.sy - ts.kx * ts.ky).abs() as f64).sqrt();
+                let opacity = context.opacity;
                 let style = Style {
                     fill: path
                         .fill()
-                        .map(|f| paint_color(f.paint(), f.opacity().get(), view, warnings)),
+                        .map(|f| {
+                            paint_color(f.paint(), f.opacity().get() * opacity, view, warnings)
+                        })
+                        .filter(|c| c.a > 0),
                     fill_rule: match path.fill().map(|f| f.rule()) {
                         Some(usvg::FillRule::EvenOdd) => FillRule::EvenOdd,
                         _ => FillRule::NonZero,
                     },
-                    stroke: path.stroke().map(|s| {
-                        (
-                            paint_color(s.paint(), s.opacity().get(), view, warnings),
-                            s.width().get() as f64 * pixel_scale,
-                        )
-                    }),
+                    stroke: path
+                        .stroke()
+                        .map(|s| {
+                            (
+                                paint_color(s.paint(), s.opacity().get() * opacity, view, warnings),
+                                s.width().get() as f64 * pixel_scale,
+                            )
+                        })
+                        .filter(|(c, _)| c.a > 0),
                 };
-                let extra = info.get(path.id()).cloned().unwrap_or_default();
+                if style.fill.is_none() && style.stroke.is_none() {
+                    continue;
+                }
+                // A copy made by a <use> takes the use's name (and, when it
+                // copies several paths, the copied path's name after it).
+                let (id, key) = match context.used_as {
+                    Some((use_id, 1)) => (use_id.to_string(), use_id),
+                    Some((use_id, _)) => (format!("{use_id}/{}", path.id()), use_id),
+                    None => (path.id().to_string(), path.id()),
+                };
+                let extra = info.get(key).cloned().unwrap_or_default();
+                let label = match (context.used_as, extra.label) {
+                    (Some((_, n)), Some(label)) if n > 1 => Some(format!("{label}/{}", path.id())),
+                    (_, label) => label,
+                };
                 out.push(Element {
-                    id: path.id().to_string(),
-                    label: extra.label,
-                    groups: extra.groups,
+                    id,
+                    label,
+                    groups: Vec::new(),
+                    group_nodes: extra.groups,
                     style,
                     subpaths: split_subpaths(&data),
                 });
@@ -673,33 +924,39 @@ fn number(x: f64) -> String {
     }
 }
 
+/// A new shape for `element`: a region, a filled open path or a stroke;
+/// its outline in model units (`scale` model units per page pixel), so that
+/// it scales with the drawing as in SVG.
 fn new_shape(
     name: String,
     element: &Element,
-    closed: bool,
+    kind: SubpathKind,
+    scale: f64,
     materials: &mut Vec<MaterialDef>,
 ) -> ShapeDef {
     let style = &element.style;
     // Outline-only and open shapes take their stroke colour as material.
     let stroke = style.stroke.map(|(c, _)| c);
-    let base = if closed && style.fill.is_some() {
-        style.fill
-    } else {
-        stroke.or(style.fill)
+    let base = match kind {
+        SubpathKind::Region | SubpathKind::OpenFilled if style.fill.is_some() => style.fill,
+        _ => stroke.or(style.fill),
     };
     let base = base.unwrap_or(Color::BLACK);
     let material = material_for(base, materials);
+    let closed = kind == SubpathKind::Region;
     ShapeDef {
         name,
         material,
         closed,
         filled: style.fill.is_some() || !closed,
+        open_fill: kind == SubpathKind::OpenFilled,
         fill_rule: style.fill_rule,
         symmetric: false,
         samples: None,
         outline: style.stroke.map(|(color, width)| OutlineDef {
-            width: if width > 0.0 { width } else { 1.0 },
+            width: if width > 0.0 { width * scale } else { scale },
             color,
+            units: StrokeUnits::Model,
         }),
         contours: OrderedMap::default(),
         hidden: Vec::new(),
@@ -885,8 +1142,9 @@ mod tests {
         assert_eq!(
             scene.shapes[1].outline,
             Some(OutlineDef {
-                width: 2.0,
-                color: Color::rgb(255, 0, 0)
+                width: 2.0 * 2.0 / 80.0,
+                color: Color::rgb(255, 0, 0),
+                units: StrokeUnits::Model,
             })
         );
     }
@@ -920,9 +1178,10 @@ mod tests {
             shape.outline,
             Some(OutlineDef {
                 width: 8.0,
-                color: Color::rgb(0, 0, 255)
+                color: Color::rgb(0, 0, 255),
+                units: StrokeUnits::Model,
             }),
-            "width 4 scaled by 2"
+            "width 4 scaled by 2, at 1 model unit per pixel"
         );
         let front = ContourPath::parse_svg(shape.contours.get("front").unwrap(), true).unwrap();
         let corners: Vec<_> = front.segments.iter().map(|c| (c.p0.x, c.p0.y)).collect();

@@ -6,9 +6,11 @@
 
 use super::diagnostic::Diagnostic;
 use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef};
+use super::parts::resolve_paint_order;
 use super::source_map::PathKey::{self, Field, Index, Key};
 use crate::math::contour_path::{ContourPath, ContourPathError};
 use crate::math::orientation::Orientation;
+use crate::math::paint_order::PaintOrder;
 
 /// Fewest and most samples per contour a scene may ask for.
 pub const SAMPLE_RANGE: std::ops::RangeInclusive<usize> = 3..=100_000;
@@ -53,6 +55,8 @@ pub struct ParsedShape {
 pub struct ParsedScene {
     /// One per shape of the scene, same order.
     pub shapes: Vec<ParsedShape>,
+    /// The parts and every view's drawn order, by index.
+    pub paint: PaintOrder,
 }
 
 /// Checks `scene`; returns its parsed contours, or every problem found.
@@ -440,8 +444,11 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         }
     }
 
+    let (paint, order_problems) = resolve_paint_order(scene);
+    problems.extend(order_problems);
+
     if problems.is_empty() {
-        Ok(ParsedScene { shapes })
+        Ok(ParsedScene { shapes, paint })
     } else {
         Err(problems)
     }

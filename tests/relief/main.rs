@@ -2,6 +2,7 @@
 
 mod app;
 mod bad_input;
+mod character_head;
 mod cli;
 mod editor;
 mod editor_app;

@@ -3,10 +3,11 @@
 
 use super::cli::relief;
 use relief::math::DVec2;
+use relief::math::contour_path::ContourPath;
 use relief::math::orientation::Orientation;
 use relief::math::polygon::{bounding_box, signed_area};
 use relief::model::Model;
-use relief::scene::format::FillRule;
+use relief::scene::format::{FillRule, StrokeUnits};
 use relief::scene::load_scene_file;
 use std::path::PathBuf;
 
@@ -54,12 +55,12 @@ fn the_snowman_imports_with_matching_styles_and_groups() {
             "belt",
             "buttons",
             "buttons#2",
-            "head",
-            "eye_left",
-            "eye_right",
-            "nose",
-            "mouth",
-            "hat",
+            "head parts/head",
+            "head parts/face/eye_left",
+            "head parts/face/eye_right",
+            "head parts/face/nose",
+            "head parts/face/mouth",
+            "head parts/hat_group/hat",
             "arm"
         ]
     );
@@ -74,25 +75,47 @@ fn the_snowman_imports_with_matching_styles_and_groups() {
     // Matched by inkscape:label (front, side) and by the shown name (top's id).
     assert_eq!(views_of("body"), ["front", "side", "top"]);
     assert_eq!(
-        views_of("eye_left"),
+        views_of("head parts/face/eye_left"),
         ["front"],
         "absent from the side and top views"
     );
     assert_eq!(views_of("buttons#2"), ["front", "side"]);
     assert_eq!(views_of("arm"), ["front"]);
-    assert!(!shape("mouth").closed, "an open stroke");
+    assert!(!shape("head parts/face/mouth").closed, "an open stroke");
     assert!(!shape("arm").closed, "a <line> is a stroke");
     assert!(
         shape("belt").closed && !shape("belt").filled,
         "an unfilled closed outline"
     );
-    assert_eq!(shape("nose").fill_rule, FillRule::EvenOdd);
-    assert_eq!(shape("head").groups, ["Snowman", "head parts"]);
-    assert_eq!(shape("eye_left").groups, ["Snowman", "head parts", "face"]);
-    let outline = shape("body").outline.as_ref().unwrap();
+    assert_eq!(shape("head parts/face/nose").fill_rule, FillRule::EvenOdd);
+    assert_eq!(shape("head parts/head").groups, ["head parts"]);
     assert_eq!(
-        (outline.width, outline.color.to_string().as_str()),
-        (2.0, "#8090a0")
+        shape("head parts/face/eye_left").groups,
+        ["head parts", "face"]
+    );
+    // A 2 px stroke, in model units: the body (a circle 100 px across) sets the scale.
+    let outline = shape("body").outline.as_ref().unwrap();
+    let body = ContourPath::parse_svg(shape("body").contours.get("front").unwrap(), true).unwrap();
+    let xs: Vec<f64> = body
+        .segments
+        .iter()
+        .flat_map(|c| [c.p0.x, c.p3.x])
+        .collect();
+    let scale = (xs.iter().copied().fold(f64::MIN, f64::max)
+        - xs.iter().copied().fold(f64::MAX, f64::min))
+        / 100.0;
+    assert_eq!(outline.units, StrokeUnits::Model);
+    assert!(
+        (outline.width - 2.0 * scale).abs() < 1e-4,
+        "{} vs {}",
+        outline.width,
+        2.0 * scale
+    );
+    assert_eq!(outline.color.to_string(), "#8090a0");
+    // The snowman's layers and groups are parts, but not the layer around everything.
+    assert_eq!(
+        scene.parts,
+        ["head parts", "head parts/face", "head parts/hat_group"]
     );
     let material = |name: &str| {
         scene
@@ -144,7 +167,7 @@ fn key_views_reproduce_the_drawings_in_model_space() {
     let top = points(90.0, 0.0, "body");
     assert!(ellipse_error(&top, DVec2::new(1.0, -1.0), DVec2::splat(0.5)) < TOLERANCE);
     // The hat sits in translate(100 30): x 80..120, y 5..30.
-    let (lo, hi) = bounding_box(&points(0.0, 0.0, "hat")).unwrap();
+    let (lo, hi) = bounding_box(&points(0.0, 0.0, "head parts/hat_group/hat")).unwrap();
     assert!(
         (lo - DVec2::new(0.8, -0.3)).length() < 1e-6
             && (hi - DVec2::new(1.2, -0.05)).length() < 1e-6,
@@ -158,7 +181,11 @@ fn drawings_with_different_nodes_interpolate_without_twisting() {
     // at its bottom in the side view.
     let out = import(&[], "snowman_twist.scene.ron");
     let model = Model::build(&load_scene_file(&out).unwrap()).unwrap();
-    let head = model.names.iter().position(|n| n == "head").unwrap();
+    let head = model
+        .names
+        .iter()
+        .position(|n| n == "head parts/head")
+        .unwrap();
     let area = |yaw: f64| {
         signed_area(&model.pose(Orientation::from_degrees(0.0, yaw)).shapes[head].points)
     };

@@ -1,0 +1,121 @@
+//! The scene's parts and drawn orders, checked and resolved to indices: the
+//! model's [`PaintOrder`].
+//!
+//! A shape's `groups` is a path from the outermost group in; a group is
+//! named by its path joined with `/` (`"Head/RightEye"`). The groups listed
+//! in the scene's `parts` are parts; a shape lies in the innermost part on
+//! its path, and a part in the innermost part on its own path's prefixes.
+
+use super::diagnostic::Diagnostic;
+use super::format::SceneDef;
+use super::source_map::PathKey::{self, Field, Index};
+use crate::math::paint_order::PaintOrder;
+
+/// The path of the `depth` outermost groups of `groups`, joined by `/`.
+pub fn group_path(groups: &[String], depth: usize) -> String {
+    groups[..depth.min(groups.len())].join("/")
+}
+
+/// The resolved parts and orders of `scene`, with a problem for each unknown
+/// or repeated name.
+pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
+    let mut problems = Vec::new();
+    let mut report =
+        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
+    // Parts: known group paths, each once.
+    let mut parts: Vec<&str> = Vec::new();
+    for (i, part) in scene.parts.iter().enumerate() {
+        let exists = scene.shapes.iter().any(|shape| {
+            (1..=shape.groups.len()).any(|depth| group_path(&shape.groups, depth) == *part)
+        });
+        if !exists {
+            report(
+                vec![Field("parts"), Index(i)],
+                format!(
+                    "part {part:?} is not a group of any shape; a part names a group path such as \"Head/RightEye\" \
+                     that appears in some shape's groups"
+                ),
+            );
+        } else if parts.contains(&part.as_str()) {
+            report(
+                vec![Field("parts"), Index(i)],
+                format!("part {part:?} is listed twice"),
+            );
+        } else {
+            parts.push(part);
+        }
+    }
+    let innermost = |groups: &[String], below: usize| {
+        (1..=below.min(groups.len()))
+            .rev()
+            .find_map(|depth| parts.iter().position(|p| *p == group_path(groups, depth)))
+    };
+    let shape_parts: Vec<Option<usize>> = scene
+        .shapes
+        .iter()
+        .map(|shape| innermost(&shape.groups, shape.groups.len()))
+        .collect();
+    let part_parents: Vec<Option<usize>> = parts
+        .iter()
+        .map(|p| {
+            let groups: Vec<String> = p.split('/').map(str::to_string).collect();
+            innermost(&groups, groups.len() - 1)
+        })
+        .collect();
+    // Orders: known shapes, each once per view.
+    let mut views = Vec::with_capacity(scene.views.len());
+    for (v, view) in scene.views.iter().enumerate() {
+        let mut order = Vec::with_capacity(view.order.len());
+        for (i, name) in view.order.iter().enumerate() {
+            let at = vec![Field("views"), Index(v), Field("order"), Index(i)];
+            match scene.shapes.iter().position(|s| s.name == *name) {
+                None => report(
+                    at,
+                    format!(
+                        "view {:?}: order lists {name:?}, which is not a shape",
+                        view.name
+                    ),
+                ),
+                Some(s) if order.contains(&s) => report(
+                    at,
+                    format!("view {:?}: order lists {name:?} twice", view.name),
+                ),
+                Some(s) => order.push(s),
+            }
+        }
+        views.push(order);
+    }
+    (
+        PaintOrder {
+            part_parents,
+            shape_parts,
+            views,
+        },
+        problems,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::file::parse_scene;
+
+    #[test]
+    fn parts_nest_by_their_paths_and_orders_resolve_to_indices() {
+        let text = r##"(version: 1,
+            views: [(name: "front", pitch: 0, yaw: 0, order: ["b", "a", "c"])],
+            materials: [(name: "m", base_color: "#ffffff")],
+            parts: ["Head", "Head/Eye"],
+            shapes: [
+                (name: "a", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z"}, groups: ["Head"]),
+                (name: "b", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z"}, groups: ["Head", "Eye", "Loose"]),
+                (name: "c", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z"}, groups: ["Other"]),
+            ])"##;
+        let scene = parse_scene(text, "test.scene.ron").unwrap().def;
+        let (order, problems) = resolve_paint_order(&scene);
+        assert!(problems.is_empty());
+        assert_eq!(order.part_parents, vec![None, Some(0)]);
+        assert_eq!(order.shape_parts, vec![Some(0), Some(1), None]);
+        assert_eq!(order.views, vec![vec![1, 0, 2]]);
+    }
+}
