@@ -2,6 +2,7 @@
 //! --timeline [--frames A..B]`: frames rendered without a window.
 
 use super::progress::Progress;
+use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::math::timeline::frame_time;
 use crate::model::Model;
@@ -42,6 +43,13 @@ pub struct RenderArgs {
     /// Write N frames turning the yaw through 360° at the given pitch.
     #[arg(long, value_name = "N")]
     orbit: Option<u32>,
+    /// Magnification about the image centre over the framing that fits the
+    /// model at every orientation (1: the model fits; 2: twice as large).
+    #[arg(long, default_value_t = 1.0, value_name = "FACTOR", value_parser = parse_zoom)]
+    zoom: f64,
+    /// Moves the picture by X,Y pixels (x right, y up) after the zoom.
+    #[arg(long, default_value = "0,0", value_name = "X,Y", value_parser = parse_pan, allow_hyphen_values = true)]
+    pan: DVec2,
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
     #[arg(long, default_value_t = 4, value_parser = parse_msaa)]
     msaa: u32,
@@ -115,6 +123,25 @@ fn parse_light(text: &str) -> Result<(f64, f64, f64), String> {
             Ok((x, y, z))
         }
         _ => Err(format!("`{text}` is not a non-zero direction X,Y,Z")),
+    }
+}
+
+fn parse_pan(text: &str) -> Result<DVec2, String> {
+    let parts: Vec<f64> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("`{text}` is not two numbers X,Y"))?;
+    match parts[..] {
+        [x, y] if x.is_finite() && y.is_finite() => Ok(DVec2::new(x, y)),
+        _ => Err(format!("`{text}` is not two numbers X,Y")),
+    }
+}
+
+fn parse_zoom(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(z) if z.is_finite() && z > 0.0 => Ok(z),
+        _ => Err(format!("`{text}` is not a positive magnification (e.g. 2)")),
     }
 }
 
@@ -255,6 +282,8 @@ pub fn run(args: &RenderArgs) -> ExitCode {
             background: args.background,
             frames,
             msaa: args.msaa,
+            zoom: args.zoom,
+            pan: args.pan,
             timeline: args.timeline,
         },
         move |written, _| {

@@ -10,6 +10,7 @@ use crate::scene::SceneDef;
 use crate::scene::format::{ConstraintDef, ConstraintKind, Effect, ShapeDef, ViewDef};
 use crate::scene::ordered_map::OrderedMap;
 
+use super::order_commands::{prune_order, put_on_top, rename_in_orders};
 use super::path_edit::smooth_contour_through;
 
 /// Anchors of a drawing made from the interpolated model (see [`add_key_view`]).
@@ -77,6 +78,7 @@ pub fn add_shape(
         fur: None,
         groups: Vec::new(),
     });
+    put_on_top(scene, view, &name);
     Ok(name)
 }
 
@@ -98,7 +100,10 @@ pub fn set_contour(
     let data = path.to_svg();
     match s.contours.0.iter_mut().find(|(v, _)| v == view) {
         Some((_, d)) => *d = data,
-        None => s.contours.0.push((view.to_string(), data)),
+        None => {
+            s.contours.0.push((view.to_string(), data));
+            put_on_top(scene, view, shape);
+        }
     }
     Ok(())
 }
@@ -115,6 +120,7 @@ pub fn delete_shapes(scene: &mut SceneDef, names: &[String]) -> Result<(), Strin
         shape_mut(scene, n)?;
     }
     scene.shapes.retain(|s| !names.contains(&s.name));
+    prune_order(scene);
     Ok(())
 }
 
@@ -128,6 +134,7 @@ pub fn rename_shape(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), St
         return Err(format!("there is already a shape called `{new}`"));
     }
     shape_mut(scene, old)?.name = new.to_string();
+    rename_in_orders(scene, old, new);
     Ok(())
 }
 
@@ -262,6 +269,7 @@ pub fn delete_key_view(scene: &mut SceneDef, view: &str) -> Result<(), String> {
     }
     // Shapes drawn only there go with it.
     scene.shapes.retain(|s| !s.contours.is_empty());
+    prune_order(scene);
     Ok(())
 }
 

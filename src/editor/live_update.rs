@@ -1,17 +1,18 @@
 //! Showing an edited document without respawning the model, when the edit
-//! only moved drawings or changed materials, the light, the timeline or the
-//! shading settings: the components are written in place, so the model
+//! only moved drawings or changed materials, the light, the timeline, the
+//! shading settings, the views' paint orders or the groups and parts: the
+//! components are written in place, so the model
 //! systems resample and rebuild only the shapes whose contours changed
 //! (instead of every shape and the whole orientation space).
 
-use crate::model::{ShadingMaterial, Shape, ShapeContour};
+use crate::model::{ScenePaintOrder, ShadingMaterial, Shape, ShapeContour};
 use crate::scene::format::{Effect, SceneDef};
 use crate::scene::{LoadedScene, SceneLight, SceneShading, SceneTimeline};
 use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
 /// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings.
+/// shading settings, paint orders, groups and parts.
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
     let blank = |scene: &SceneDef| {
         let mut s = scene.clone();
@@ -27,6 +28,13 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         s.light = Default::default();
         s.timeline = Default::default();
         s.shading = Default::default();
+        s.parts.clear();
+        for view in &mut s.views {
+            view.order.clear();
+        }
+        for shape in &mut s.shapes {
+            shape.groups.clear();
+        }
         s
     };
     blank(old) == blank(new)
@@ -37,6 +45,7 @@ pub type RootParts<'a> = (
     &'a mut SceneLight,
     &'a mut SceneTimeline,
     &'a mut SceneShading,
+    &'a mut ScenePaintOrder,
     &'a Children,
 );
 
@@ -51,9 +60,13 @@ pub fn update_in_place(
     contours: &mut Query<&mut ShapeContour>,
     materials: &mut Query<&mut ShadingMaterial>,
 ) {
-    let Ok((mut light, mut timeline, mut shading, children)) = roots.get_mut(root) else {
+    let Ok((mut light, mut timeline, mut shading, mut paint, children)) = roots.get_mut(root)
+    else {
         return;
     };
+    if paint.0 != scene.parsed.paint {
+        paint.0 = scene.parsed.paint.clone();
+    }
     let def = &scene.def;
     if light.0 != def.light {
         light.0 = def.light.clone();
@@ -115,5 +128,11 @@ mod tests {
             crate::math::contour_path::ContourPath::parse_svg("M 0 0 L 2 0 L 2 2 Z", true).unwrap();
         super::super::commands::set_contour(&mut moved, "shape", "front", &other).unwrap();
         assert!(updatable_in_place(&new, &moved));
+        // A new paint order or a new group is written in place too.
+        let mut grouped = moved.clone();
+        super::super::order_commands::group_shapes(&mut grouped, &["shape".into()], "Part")
+            .unwrap();
+        grouped.views[0].order = vec!["shape".into()];
+        assert!(updatable_in_place(&moved, &grouped));
     }
 }

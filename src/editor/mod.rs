@@ -13,6 +13,7 @@ pub mod files;
 pub mod history;
 pub mod live_update;
 pub mod move_tool;
+pub mod order_commands;
 pub mod panels;
 pub mod path_edit;
 pub mod pen;

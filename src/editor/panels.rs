@@ -6,9 +6,10 @@
 use super::app::{Dialog, EditorState, Then, Tool, camera_framing};
 use super::commands::{
     add_constraint, add_key_view, add_shape, assign_material, contour, delete_key_view,
-    delete_shapes, rename_shape, reorder_shape, set_hidden,
+    delete_shapes, rename_shape, reorder_shape, set_hidden, unique_name,
 };
 use super::files::remove_autosave;
+use super::order_commands::{group_shapes, restack_in_view, shared_group, ungroup};
 use super::path_edit::grips;
 use super::pen::PenOutcome;
 use super::select::pick_shapes;
@@ -23,6 +24,7 @@ use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::model::{ModelBounds, ModelOrientation, ModelSpace};
 use crate::scene::format::{ConstraintKind, Effect, MaterialDef};
+use crate::scene::parts::group_path;
 use crate::scene::presets::library;
 use crate::timeline::Playback;
 use crate::view::{ModelCamera, ModelFraming, SceneTime};
@@ -484,64 +486,164 @@ fn key_views_section(
     });
 }
 
+/// The shapes at `depth` of their group paths: a row per shape, a
+/// collapsible header per group (consecutive shapes of one group), as
+/// Inkscape's Layers and Objects panel shows them.
+fn shape_tree(
+    ui: &mut egui::Ui,
+    state: &mut EditorState,
+    rows: &[ShapeRow],
+    view: &Option<String>,
+    depth: usize,
+) {
+    let mut i = 0;
+    while i < rows.len() {
+        let Some(group) = rows[i].groups.get(depth) else {
+            shape_row(ui, state, &rows[i], view);
+            i += 1;
+            continue;
+        };
+        let end = i + rows[i..]
+            .iter()
+            .take_while(|r| r.groups.get(depth) == Some(group))
+            .count();
+        let path = group_path(&rows[i].groups, depth + 1);
+        let part = state.document.scene().parts.contains(&path);
+        let title = if part {
+            format!("{group} (part)")
+        } else {
+            group.clone()
+        };
+        egui::CollapsingHeader::new(title)
+            .id_salt(("group", &path))
+            .default_open(true)
+            .show(ui, |ui| {
+                shape_tree(ui, state, &rows[i..end], view, depth + 1)
+            });
+        i = end;
+    }
+}
+
+/// One shape's row: select (Shift adds), shown in the edited view, raise and lower.
+fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &Option<String>) {
+    let name = &row.name;
+    ui.horizontal(|ui| {
+        let selected = state.select.selection.contains(name);
+        let response = ui.selectable_label(selected, name);
+        if response.clicked() {
+            let shift = ui.input(|i| i.modifiers.shift);
+            if !shift {
+                state.select.selection.clear();
+            }
+            if !state.select.selection.remove(name) || !shift {
+                state.select.selection.insert(name.clone());
+            }
+        }
+        let Some(view) = view else {
+            // No key view edited: the buttons move the shape in file order,
+            // which breaks depth ties.
+            if ui
+                .small_button("front")
+                .on_hover_text("In front of the next shape when depths tie")
+                .clicked()
+            {
+                let name = name.clone();
+                state.edit("reordered", |scene| reorder_shape(scene, &name, 1));
+            }
+            if ui
+                .small_button("back")
+                .on_hover_text("Behind the previous shape when depths tie")
+                .clicked()
+            {
+                let name = name.clone();
+                state.edit("reordered", |scene| reorder_shape(scene, &name, -1));
+            }
+            return;
+        };
+        let mut shown = !row.hidden;
+        if ui
+            .checkbox(&mut shown, "")
+            .on_hover_text("Shown in this view")
+            .changed()
+        {
+            let (name, view) = (name.clone(), view.clone());
+            state.edit("visibility", |scene| {
+                set_hidden(scene, &name, &view, !shown)
+            });
+        }
+        for (label, step, hint) in [
+            (
+                "raise",
+                1,
+                "Raise in this view's paint order, past the next shape it overlaps",
+            ),
+            (
+                "lower",
+                -1,
+                "Lower in this view's paint order, past the next shape it overlaps",
+            ),
+        ] {
+            if ui.small_button(label).on_hover_text(hint).clicked() {
+                let (name, view) = (name.clone(), view.clone());
+                state.edit(&format!("{label}d {name} in {view}"), |scene| {
+                    restack_in_view(scene, &view, &name, step)
+                });
+            }
+        }
+    });
+}
+
+/// One shape as the Shapes panel lists it.
+struct ShapeRow {
+    name: String,
+    hidden: bool,
+    groups: Vec<String>,
+}
+
 fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
     ui.collapsing("Shapes", |ui| {
         let view = state.editing_view.clone();
-        // Names and visibility only: the drawings stay where they are.
-        let shapes: Vec<(String, bool)> = state
+        // Names, groups and visibility only: the drawings stay where they are.
+        let rows: Vec<ShapeRow> = state
             .document
             .scene()
             .shapes
             .iter()
-            .map(|s| {
-                let hidden = view.as_ref().is_some_and(|v| s.hidden.contains(v));
-                (s.name.clone(), hidden)
+            .map(|s| ShapeRow {
+                name: s.name.clone(),
+                hidden: view.as_ref().is_some_and(|v| s.hidden.contains(v)),
+                groups: s.groups.clone(),
             })
             .collect();
-        for (name, hidden) in &shapes {
-            ui.horizontal(|ui| {
-                let selected = state.select.selection.contains(name);
-                let response = ui.selectable_label(selected, name);
-                if response.clicked() {
-                    let shift = ui.input(|i| i.modifiers.shift);
-                    if !shift {
-                        state.select.selection.clear();
-                    }
-                    if !state.select.selection.remove(name) || !shift {
-                        state.select.selection.insert(name.clone());
-                    }
+        shape_tree(ui, state, &rows, &view, 0);
+        ui.horizontal(|ui| {
+            if ui
+                .button("Group")
+                .on_hover_text("Put the selected shapes into a new part: they turn as one and keep their order")
+                .clicked()
+            {
+                let names: Vec<String> = state.select.selection.iter().cloned().collect();
+                let scene = state.document.scene();
+                let taken: Vec<&str> = scene
+                    .shapes
+                    .iter()
+                    .flat_map(|s| s.groups.iter().map(String::as_str))
+                    .collect();
+                let name = unique_name("Group", taken.iter().copied());
+                state.edit("grouped", |scene| group_shapes(scene, &names, &name).map(|_| ()));
+            }
+            if ui
+                .button("Ungroup")
+                .on_hover_text("Dissolve the innermost group of the selection into its parent")
+                .clicked()
+            {
+                let names: Vec<String> = state.select.selection.iter().cloned().collect();
+                match shared_group(state.document.scene(), &names) {
+                    Some(path) => state.edit("ungrouped", |scene| ungroup(scene, &path)),
+                    None => state.message = "ungroup: the selection is in no group".into(),
                 }
-                if let Some(view) = &view {
-                    let mut shown = !*hidden;
-                    if ui
-                        .checkbox(&mut shown, "")
-                        .on_hover_text("Shown in this view")
-                        .changed()
-                    {
-                        let (name, view) = (name.clone(), view.clone());
-                        state.edit("visibility", |scene| {
-                            set_hidden(scene, &name, &view, !shown)
-                        });
-                    }
-                }
-                if ui
-                    .small_button("front")
-                    .on_hover_text("In front of the next shape when depths tie")
-                    .clicked()
-                {
-                    let name = name.clone();
-                    state.edit("reordered", |scene| reorder_shape(scene, &name, 1));
-                }
-                if ui
-                    .small_button("back")
-                    .on_hover_text("Behind the previous shape when depths tie")
-                    .clicked()
-                {
-                    let name = name.clone();
-                    state.edit("reordered", |scene| reorder_shape(scene, &name, -1));
-                }
-            });
-        }
+            }
+        });
         if state.select.selection.len() == 1 {
             let old = state
                 .select

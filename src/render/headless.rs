@@ -12,6 +12,7 @@
 
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
+use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelBounds, ModelOrientation, ModelSystems};
 use crate::scene::color::Color as SceneColor;
@@ -66,6 +67,10 @@ pub struct FrameJob {
     pub frames: Vec<FrameSpec>,
     /// MSAA samples per pixel (see [`super::MSAA_SAMPLES`]).
     pub msaa: u32,
+    /// Magnification over the fitted framing (see [`ModelCamera::zoom`]).
+    pub zoom: f64,
+    /// Offset in pixels after the zoom (see [`ModelCamera::pan`]).
+    pub pan: DVec2,
     /// Let the scene's timeline pose the model at each frame's time.
     pub timeline: bool,
 }
@@ -274,6 +279,11 @@ fn set_up_stage(
         job.background,
         job.msaa,
     );
+    commands.entity(stage.camera).insert(ModelCamera {
+        zoom: job.zoom,
+        pan: job.pan,
+        ..ModelCamera::new(stage.root)
+    });
     commands.insert_resource(stage);
 }
 

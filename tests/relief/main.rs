@@ -6,6 +6,7 @@ mod character_head;
 mod cli;
 mod editor;
 mod editor_app;
+mod fidelity;
 mod model_stages;
 mod render;
 mod render_app;

@@ -21,7 +21,7 @@ fn render_scene(name: &str) -> PathBuf {
 }
 
 /// A fresh folder for one test's files.
-fn scratch(test: &str) -> PathBuf {
+pub(super) fn scratch(test: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("relief-render-{}-{test}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -29,7 +29,7 @@ fn scratch(test: &str) -> PathBuf {
 }
 
 /// Runs `relief render SCENE --out OUT ARGS…`, which must succeed.
-fn render(scene: &Path, out: &Path, args: &[&str]) {
+pub(super) fn render(scene: &Path, out: &Path, args: &[&str]) {
     let mut all = vec![
         "render",
         scene.to_str().unwrap(),
@@ -45,7 +45,7 @@ fn render(scene: &Path, out: &Path, args: &[&str]) {
     );
 }
 
-fn render_one(scene: &Path, dir: &Path, size: &str, pitch: f64, yaw: f64) -> RgbImage {
+pub(super) fn render_one(scene: &Path, dir: &Path, size: &str, pitch: f64, yaw: f64) -> RgbImage {
     let out = dir.join(format!("p{pitch}_y{yaw}.png"));
     let (p, y) = (pitch.to_string(), yaw.to_string());
     render(scene, &out, &["--size", size, "--pitch", &p, "--yaw", &y]);
@@ -53,7 +53,7 @@ fn render_one(scene: &Path, dir: &Path, size: &str, pitch: f64, yaw: f64) -> Rgb
 }
 
 /// The framing the renderer uses for `scene` at an orientation.
-fn framing(model: &Model, orientation: Orientation, image: &RgbImage) -> Framing {
+pub(super) fn framing(model: &Model, orientation: Orientation, image: &RgbImage) -> Framing {
     let size = DVec2::new(f64::from(image.width()), f64::from(image.height()));
     Framing::fit(model.space.bounding_sphere(), orientation, size)
 }

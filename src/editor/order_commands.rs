@@ -1,0 +1,322 @@
+//! Edits of the drawn order and of the groups: raise and lower a shape in a
+//! key view's paint order, group and ungroup shapes, and keep the views'
+//! orders and the scene's parts true when shapes are renamed, added or
+//! deleted. Like [`super::commands`], each is a function of the scene
+//! definition, run as one undo step by the document.
+
+use crate::math::orientation::Orientation;
+use crate::math::paint_order::drawings_overlap;
+use crate::model::Model;
+use crate::scene::SceneDef;
+use crate::scene::parts::group_path;
+
+/// Drops from the views' orders the shapes that no longer exist, and from
+/// the parts the groups no shape is in any more.
+pub fn prune_order(scene: &mut SceneDef) {
+    let shapes: Vec<String> = scene.shapes.iter().map(|s| s.name.clone()).collect();
+    for view in &mut scene.views {
+        view.order.retain(|n| shapes.contains(n));
+    }
+    let groups = all_group_paths(scene);
+    scene.parts.retain(|p| groups.contains(p));
+}
+
+/// Renames shape `old` to `new` in every view's order.
+pub fn rename_in_orders(scene: &mut SceneDef, old: &str, new: &str) {
+    for name in scene.views.iter_mut().flat_map(|v| v.order.iter_mut()) {
+        if name == old {
+            *name = new.to_string();
+        }
+    }
+}
+
+/// Puts `shape`, newly drawn in `view`, on top of that view's order when
+/// the view has one (a new drawing goes on top, as in any drawing program).
+pub fn put_on_top(scene: &mut SceneDef, view: &str, shape: &str) {
+    if let Some(v) = scene.views.iter_mut().find(|v| v.name == view)
+        && !v.order.is_empty()
+        && !v.order.iter().any(|n| n == shape)
+    {
+        v.order.push(shape.to_string());
+    }
+}
+
+/// Every group path of the scene's shapes (`Head`, `Head/RightEye`, …).
+fn all_group_paths(scene: &SceneDef) -> Vec<String> {
+    let mut paths = Vec::new();
+    for shape in &scene.shapes {
+        for depth in 1..=shape.groups.len() {
+            let path = group_path(&shape.groups, depth);
+            if !paths.contains(&path) {
+                paths.push(path);
+            }
+        }
+    }
+    paths
+}
+
+/// Raises (`step > 0`) or lowers (`step < 0`) `shape` in `view`'s paint
+/// order, past the next shape it overlaps in that view's drawing (as
+/// Inkscape's Raise and Lower do), or to the top or bottom when none does.
+/// A view without an order gets the one the model paints there now.
+pub fn restack_in_view(
+    scene: &mut SceneDef,
+    view: &str,
+    shape: &str,
+    step: i32,
+) -> Result<(), String> {
+    let v = scene
+        .views
+        .iter()
+        .position(|v| v.name == view)
+        .ok_or_else(|| format!("there is no view called `{view}`"))?;
+    let loaded = super::document::checked(scene, "scene")?;
+    let model = Model::build(&loaded).map_err(|e| e.to_string())?;
+    let def = &scene.views[v];
+    let pose = model.pose(Orientation::from_degrees(def.pitch, def.yaw));
+    let index = |name: &str| scene.shapes.iter().position(|s| s.name == name);
+    let mut order: Vec<String> = if def.order.is_empty() {
+        pose.draw_order
+            .iter()
+            .map(|&s| scene.shapes[s].name.clone())
+            .collect()
+    } else {
+        def.order.clone()
+    };
+    let Some(s) = index(shape) else {
+        return Err(format!("there is no shape called `{shape}`"));
+    };
+    if !scene.shapes[s]
+        .contours
+        .0
+        .iter()
+        .any(|(name, _)| name == view)
+    {
+        return Err(format!("`{shape}` is not drawn in `{view}`"));
+    }
+    let i = match order.iter().position(|n| n == shape) {
+        Some(i) => i,
+        None => {
+            order.push(shape.to_string());
+            order.len() - 1
+        }
+    };
+    let overlaps = |name: &str| {
+        index(name).is_some_and(|o| {
+            let (a, b) = (&pose.shapes[s], &pose.shapes[o]);
+            a.visible()
+                && b.visible()
+                && drawings_overlap(
+                    &a.points,
+                    scene.shapes[s].closed,
+                    &b.points,
+                    scene.shapes[o].closed,
+                )
+        })
+    };
+    let target = if step > 0 {
+        (i + 1..order.len())
+            .find(|&j| overlaps(&order[j]))
+            .unwrap_or(order.len() - 1)
+    } else {
+        (0..i).rev().find(|&j| overlaps(&order[j])).unwrap_or(0)
+    };
+    let moved = order.remove(i);
+    order.insert(target, moved);
+    scene.views[v].order = order;
+    Ok(())
+}
+
+/// Puts the shapes `names` into a new group `name`, inside the innermost
+/// group they all share, and makes it a part (they then turn as one and
+/// keep their order). Returns the new group's path.
+pub fn group_shapes(scene: &mut SceneDef, names: &[String], name: &str) -> Result<String, String> {
+    let name = name.trim();
+    if name.is_empty() || name.contains('/') {
+        return Err("a group needs a name without `/`".into());
+    }
+    if names.is_empty() {
+        return Err("select the shapes to group".into());
+    }
+    let chosen: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            scene
+                .shapes
+                .iter()
+                .position(|s| s.name == *n)
+                .ok_or_else(|| format!("there is no shape called `{n}`"))
+        })
+        .collect::<Result<_, _>>()?;
+    // The longest group path they all start with.
+    let first = &scene.shapes[chosen[0]].groups;
+    let shared = (0..=first.len())
+        .rev()
+        .find(|&d| {
+            chosen
+                .iter()
+                .all(|&s| scene.shapes[s].groups.get(..d) == Some(&first[..d]))
+        })
+        .unwrap_or(0);
+    let parent: Vec<String> = first[..shared].to_vec();
+    let mut path_groups = parent.clone();
+    path_groups.push(name.to_string());
+    let path = group_path(&path_groups, path_groups.len());
+    if all_group_paths(scene).contains(&path) {
+        return Err(format!("there is already a group `{path}`"));
+    }
+    // Parts inside the moved groups move with them.
+    let moved_parts: Vec<String> = scene
+        .parts
+        .iter()
+        .filter(|p| {
+            chosen.iter().any(|&s| {
+                let groups = &scene.shapes[s].groups;
+                (shared + 1..=groups.len()).any(|d| group_path(groups, d) == **p)
+            })
+        })
+        .cloned()
+        .collect();
+    for &s in &chosen {
+        let groups = &mut scene.shapes[s].groups;
+        groups.insert(shared, name.to_string());
+    }
+    let prefix = group_path(&parent, parent.len());
+    for part in moved_parts {
+        let rest = if prefix.is_empty() {
+            part.as_str()
+        } else {
+            part.strip_prefix(&format!("{prefix}/")).unwrap_or(&part)
+        };
+        scene.parts.push(format!("{path}/{rest}"));
+    }
+    scene.parts.push(path.clone());
+    prune_order(scene);
+    Ok(path)
+}
+
+/// The innermost group all of `names` are in, if any.
+pub fn shared_group(scene: &SceneDef, names: &[String]) -> Option<String> {
+    let groups: Vec<&Vec<String>> = names
+        .iter()
+        .filter_map(|n| scene.shapes.iter().find(|s| s.name == *n))
+        .map(|s| &s.groups)
+        .collect();
+    let first = groups.first()?;
+    let depth = (1..=first.len())
+        .rev()
+        .find(|&d| groups.iter().all(|g| g.get(..d) == Some(&first[..d])))?;
+    Some(group_path(first, depth))
+}
+
+/// Dissolves the group `path`: its shapes and groups move into its parent,
+/// and it is no longer a part (the parts inside it stay parts).
+pub fn ungroup(scene: &mut SceneDef, path: &str) -> Result<(), String> {
+    let depth = path.split('/').count();
+    let mut found = false;
+    for shape in &mut scene.shapes {
+        if shape.groups.len() >= depth && group_path(&shape.groups, depth) == path {
+            shape.groups.remove(depth - 1);
+            found = true;
+        }
+    }
+    if !found {
+        return Err(format!("there is no group `{path}`"));
+    }
+    let parent = path.rsplit_once('/').map(|(p, _)| p.to_string());
+    let mut parts = Vec::new();
+    for part in &scene.parts {
+        let moved = if part == path {
+            continue;
+        } else if let Some(rest) = part.strip_prefix(&format!("{path}/")) {
+            match &parent {
+                Some(parent) => format!("{parent}/{rest}"),
+                None => rest.to_string(),
+            }
+        } else {
+            part.clone()
+        };
+        if !parts.contains(&moved) {
+            parts.push(moved);
+        }
+    }
+    scene.parts = parts;
+    prune_order(scene);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::parse_scene;
+
+    /// Three overlapping squares a, b, c and a far one d, drawn in one view in that order.
+    fn scene() -> SceneDef {
+        let text = r##"(version: 1,
+            views: [(name: "front", pitch: 0, yaw: 0, order: ["a", "b", "c", "d"])],
+            materials: [(name: "m", base_color: "#808080")],
+            shapes: [
+                (name: "a", material: "m", contours: {"front": "M 0 0 L 1 0 L 1 1 L 0 1 Z"}),
+                (name: "b", material: "m", contours: {"front": "M 0.5 0 L 1.5 0 L 1.5 1 L 0.5 1 Z"}, groups: ["G"]),
+                (name: "c", material: "m", contours: {"front": "M 0.2 0.2 L 1.2 0.2 L 1.2 1.2 L 0.2 1.2 Z"}, groups: ["G", "H"]),
+                (name: "d", material: "m", contours: {"front": "M 5 5 L 6 5 L 6 6 L 5 6 Z"}),
+            ],
+            parts: ["G", "G/H"])"##;
+        parse_scene(text, "test").unwrap().def
+    }
+
+    fn order(scene: &SceneDef) -> Vec<&str> {
+        scene.views[0].order.iter().map(String::as_str).collect()
+    }
+
+    #[test]
+    fn raising_and_lowering_step_past_the_next_overlapping_shape() {
+        let mut s = scene();
+        restack_in_view(&mut s, "front", "a", 1).unwrap();
+        assert_eq!(order(&s), ["b", "a", "c", "d"]);
+        // c overlaps a: lowered past it; d overlaps nothing: it goes to the bottom.
+        restack_in_view(&mut s, "front", "c", -1).unwrap();
+        assert_eq!(order(&s), ["b", "c", "a", "d"]);
+        restack_in_view(&mut s, "front", "d", -1).unwrap();
+        assert_eq!(order(&s), ["d", "b", "c", "a"]);
+        assert!(restack_in_view(&mut s, "side", "a", 1).is_err());
+    }
+
+    #[test]
+    fn grouping_and_ungrouping_keep_parts_and_orders_true() {
+        let mut s = scene();
+        // b and c share G: the new group goes inside it, and G/H moves along.
+        let path = group_shapes(&mut s, &["b".into(), "c".into()], "Eye").unwrap();
+        assert_eq!(path, "G/Eye");
+        assert_eq!(s.shapes[2].groups, ["G", "Eye", "H"]);
+        assert!(s.parts.contains(&"G/Eye/H".to_string()) && !s.parts.contains(&"G/H".to_string()));
+        assert!(super::super::document::checked(&s, "t").is_ok());
+        assert_eq!(
+            shared_group(&s, &["b".into(), "c".into()]).as_deref(),
+            Some("G/Eye")
+        );
+        ungroup(&mut s, "G/Eye").unwrap();
+        assert_eq!(s.shapes[2].groups, ["G", "H"]);
+        assert_eq!(s.parts, ["G", "G/H"]);
+        // a and d share nothing: a top-level group.
+        assert_eq!(
+            group_shapes(&mut s, &["a".into(), "d".into()], "Pair").unwrap(),
+            "Pair"
+        );
+        group_shapes(&mut s, &["b".into()], "Solo").unwrap();
+        assert_eq!(s.shapes[1].groups, ["G", "Solo"]);
+        // d's new group beside a's, under the same name, would be the same group.
+        group_shapes(&mut s, &["a".into()], "Inner").unwrap();
+        assert!(
+            group_shapes(&mut s, &["d".into()], "Inner").is_err(),
+            "Pair/Inner exists"
+        );
+        assert!(ungroup(&mut s, "Nothing").is_err());
+        // Deleting shapes prunes the orders and the parts left empty.
+        s.shapes.retain(|shape| shape.name != "c");
+        prune_order(&mut s);
+        assert_eq!(order(&s), ["a", "b", "d"]);
+        assert!(!s.parts.contains(&"G/H".to_string()));
+        assert!(super::super::document::checked(&s, "t").is_ok());
+    }
+}
