@@ -20,9 +20,13 @@
 //! least-squares change that makes them increase along it, each by at least
 //! [`ORDER_MARGIN`] ([`order_corrections`]: isotonic regression by
 //! pool-adjacent-violators). Units without any constraint keep their anchor
-//! depth. A derived view takes its source's depths: a reverse view sees
-//! them negated (it looks the other way, so it paints in the reverse order),
-//! mirrors and pole rotations keep the source's corrections.
+//! depth. A derived view takes its source's depths: a reverse view sees the
+//! top level's negated (it looks the other way, so it paints the model in
+//! the reverse order), mirrors and pole rotations keep the source's
+//! corrections. Inside a part a reverse view keeps the source's stacking:
+//! a part's members are marks stacked on one surface (pupil on iris on
+//! white), which keep their stacking from wherever they show; from behind,
+//! the part as a whole falls behind the rest.
 //!
 //! **Between nodes** a unit's depth is the blend Σ wₙ Dₙ of its node depths
 //! with the shapes' barycentric weights. Two units therefore swap only where
@@ -311,6 +315,10 @@ impl DepthOrder {
             .iter()
             .map(|m| m.iter().copied().min().unwrap_or(usize::MAX))
             .collect();
+        let mut top_level = vec![false; units];
+        for &u in &levels[0] {
+            top_level[unit_index(u)] = true;
+        }
         let base_nodes = nodes.len();
         let mut corrections = vec![0.0; units * base_nodes];
         let mut depths = vec![0.0; units * base_nodes];
@@ -365,8 +373,15 @@ impl DepthOrder {
                 }
                 NodeDepths::Negated(source) => {
                     for u in 0..units {
-                        corrections[u * base_nodes + n] = -corrections[u * base_nodes + source];
-                        depths[u * base_nodes + n] = -depths[u * base_nodes + source];
+                        let (from, to) = (u * base_nodes + source, u * base_nodes + n);
+                        if top_level[u] {
+                            corrections[to] = -corrections[from];
+                            depths[to] = -depths[from];
+                        } else {
+                            // Inside a part the stacking is kept (see the module docs).
+                            corrections[to] = corrections[from];
+                            depths[to] = basis.depth(anchors[u]) + corrections[from];
+                        }
                     }
                 }
             }
@@ -796,5 +811,47 @@ mod tests {
         depth_order.blended_depths_into(&[(1 + 2, 1.0)], &mut depths);
         depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
         assert_eq!(out, vec![2, 1, 0]);
+    }
+
+    #[test]
+    fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
+        // 0 and 1 (a part, anchored at 0.5) overlap; 2 (at 0.2) overlaps 0 and is drawn first.
+        let drawings = [
+            square(0.0, 0.0, 1.0),
+            square(0.5, 0.0, 1.0),
+            square(-0.5, 0.0, 1.0),
+        ];
+        let shown: Vec<Vec<Option<ShownDrawing>>> = drawings
+            .iter()
+            .map(|d| {
+                vec![Some(ShownDrawing {
+                    points: d,
+                    closed: true,
+                })]
+            })
+            .collect();
+        let z = |z: f64| DVec3::new(0.0, 0.0, z);
+        let anchors = [z(0.5), z(0.5), z(0.2), z(0.5)];
+        let order = PaintOrder {
+            part_parents: vec![None],
+            shape_parts: vec![Some(0), Some(0), None],
+            views: vec![vec![2, 0, 1]],
+        };
+        let nodes = [
+            (Orientation::FRONT, NodeDepths::Key(0)),
+            (
+                Orientation::from_degrees(0.0, 180.0),
+                NodeDepths::Negated(0),
+            ),
+        ];
+        let depth_order =
+            DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
+        let (mut depths, mut out, mut scratch) = (Vec::new(), Vec::new(), SortScratch::default());
+        depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
+        depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+        assert_eq!(out, vec![2, 0, 1]);
+        depth_order.blended_depths_into(&[(1, 1.0)], &mut depths);
+        depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+        assert_eq!(out, vec![0, 1, 2], "the part behind, its stacking kept");
     }
 }

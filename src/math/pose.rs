@@ -583,9 +583,8 @@ mod tests {
                 }
             }
         }
-        // The part's drawn order at its key views; elsewhere that order, or
-        // its reverse where the model is seen from behind (reverse views),
-        // and always drawn together.
+        // The part's drawn order at every orientation (a reverse view
+        // reverses the model, not the stacking inside a part), drawn together.
         assert_eq!(pose_model(&space, views[0]).draw_order, vec![0, 1, 2, 3]);
         assert_eq!(pose_model(&space, views[1]).draw_order, vec![0, 1, 2, 3]);
         for pitch in (-80..=80).step_by(10) {
@@ -594,10 +593,7 @@ mod tests {
                 let inner: Vec<usize> =
                     pose.draw_order.iter().copied().filter(|&s| s > 0).collect();
                 if inner.len() == 3 {
-                    assert!(
-                        inner == [1, 2, 3] || inner == [3, 2, 1],
-                        "({pitch}, {yaw}): {inner:?}"
-                    );
+                    assert_eq!(inner, [1, 2, 3], "({pitch}, {yaw})");
                 }
                 let at: Vec<usize> = inner
                     .iter()

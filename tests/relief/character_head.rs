@@ -241,13 +241,11 @@ fn turning_the_head_keeps_its_parts_together_and_swaps_pairs_at_most_once_betwee
                     broken.push(format!("{part} apart at ({pitch}, {yaw})"));
                 }
                 // Its overlapping members in their drawn order (file order:
-                // every view agrees inside each part), or all reversed where
-                // the head is seen from behind.
-                let relations: Vec<bool> = pairs
+                // every view agrees inside each part), from every side.
+                let reversed = pairs
                     .iter()
-                    .filter_map(|&(a, b)| Some(at[a]? < at[b]?))
-                    .collect();
-                if relations.iter().any(|&r| r) && relations.iter().any(|&r| !r) {
+                    .any(|&(a, b)| matches!((at[a], at[b]), (Some(p), Some(q)) if p > q));
+                if reversed {
                     broken.push(format!("{part} out of order at ({pitch}, {yaw})"));
                 }
             }
