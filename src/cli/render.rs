@@ -112,12 +112,15 @@ pub(super) fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> 
     }
 }
 
+/// Comma-separated numbers, or `None` when one does not parse.
+fn numbers(text: &str) -> Option<Vec<f64>> {
+    text.split(',')
+        .map(|p| p.trim().parse::<f64>().ok())
+        .collect()
+}
+
 fn parse_light(text: &str) -> Result<(f64, f64, f64), String> {
-    let parts: Vec<f64> = text
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("`{text}` is not three numbers X,Y,Z"))?;
+    let parts = numbers(text).ok_or_else(|| format!("`{text}` is not three numbers X,Y,Z"))?;
     match parts[..] {
         [x, y, z] if [x, y, z].iter().all(|v| v.is_finite()) && (x, y, z) != (0.0, 0.0, 0.0) => {
             Ok((x, y, z))
@@ -127,13 +130,8 @@ fn parse_light(text: &str) -> Result<(f64, f64, f64), String> {
 }
 
 fn parse_pan(text: &str) -> Result<DVec2, String> {
-    let parts: Vec<f64> = text
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("`{text}` is not two numbers X,Y"))?;
-    match parts[..] {
-        [x, y] if x.is_finite() && y.is_finite() => Ok(DVec2::new(x, y)),
+    match numbers(text).as_deref() {
+        Some(&[x, y]) if x.is_finite() && y.is_finite() => Ok(DVec2::new(x, y)),
         _ => Err(format!("`{text}` is not two numbers X,Y")),
     }
 }

@@ -8,7 +8,7 @@ use crate::math::orientation::Orientation;
 use crate::math::paint_order::drawings_overlap;
 use crate::model::Model;
 use crate::scene::SceneDef;
-use crate::scene::parts::group_path;
+use crate::scene::parts::{group_path, group_paths};
 
 /// Drops from the views' orders the shapes that no longer exist, and from
 /// the parts the groups no shape is in any more.
@@ -17,7 +17,7 @@ pub fn prune_order(scene: &mut SceneDef) {
     for view in &mut scene.views {
         view.order.retain(|n| shapes.contains(n));
     }
-    let groups = all_group_paths(scene);
+    let groups = group_paths(&scene.shapes);
     scene.parts.retain(|p| groups.contains(p));
 }
 
@@ -39,20 +39,6 @@ pub fn put_on_top(scene: &mut SceneDef, view: &str, shape: &str) {
     {
         v.order.push(shape.to_string());
     }
-}
-
-/// Every group path of the scene's shapes (`Head`, `Head/RightEye`, …).
-fn all_group_paths(scene: &SceneDef) -> Vec<String> {
-    let mut paths = Vec::new();
-    for shape in &scene.shapes {
-        for depth in 1..=shape.groups.len() {
-            let path = group_path(&shape.groups, depth);
-            if !paths.contains(&path) {
-                paths.push(path);
-            }
-        }
-    }
-    paths
 }
 
 /// Raises (`step > 0`) or lowers (`step < 0`) `shape` in `view`'s paint
@@ -162,7 +148,7 @@ pub fn group_shapes(scene: &mut SceneDef, names: &[String], name: &str) -> Resul
     let mut path_groups = parent.clone();
     path_groups.push(name.to_string());
     let path = group_path(&path_groups, path_groups.len());
-    if all_group_paths(scene).contains(&path) {
+    if group_paths(&scene.shapes).contains(&path) {
         return Err(format!("there is already a group `{path}`"));
     }
     // Parts inside the moved groups move with them.

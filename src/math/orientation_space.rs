@@ -312,13 +312,7 @@ impl OrientationSpace {
         // A part sorts at its outermost part's anchor, which its shapes move on.
         let mut unit_anchors: Vec<DVec3> = self.anchors.iter().map(|a| a.position).collect();
         for p in 0..paint.part_parents.len() {
-            let mut outer = p;
-            for _ in 0..paint.part_parents.len() {
-                match paint.part_parents[outer] {
-                    Some(parent) => outer = parent,
-                    None => break,
-                }
-            }
+            let outer = paint.outermost_of_part(p);
             let anchor = (0..shapes.len())
                 .find(|&s| paint.outermost_part(s) == Some(outer))
                 .map_or(DVec3::ZERO, |s| self.anchors[s].position);

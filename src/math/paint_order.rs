@@ -212,15 +212,19 @@ impl PaintOrder {
 
     /// The outermost part around shape `s`, if any (the one whose anchor it moves on).
     pub fn outermost_part(&self, s: usize) -> Option<usize> {
-        let mut part = self.part_of(s)?;
-        // A parent chain cannot be longer than the number of parts (validated acyclic).
+        self.part_of(s).map(|p| self.outermost_of_part(p))
+    }
+
+    /// The outermost part around part `part` (itself at the top level).
+    pub fn outermost_of_part(&self, mut part: usize) -> usize {
+        // A parent chain cannot be longer than the number of parts (parents are prefixes).
         for _ in 0..self.part_parents.len() {
             match self.part_parents[part] {
                 Some(parent) => part = parent,
                 None => break,
             }
         }
-        Some(part)
+        part
     }
 }
 
@@ -688,6 +692,19 @@ mod tests {
             .collect()
     }
 
+    /// Closed drawings, each shown in the one key view.
+    fn shown_in_one_view(drawings: &[Vec<DVec2>]) -> Vec<Vec<Option<ShownDrawing<'_>>>> {
+        drawings
+            .iter()
+            .map(|d| {
+                vec![Some(ShownDrawing {
+                    points: d,
+                    closed: true,
+                })]
+            })
+            .collect()
+    }
+
     #[test]
     fn overlap_is_shared_area_or_a_crossing() {
         let a = square(0.0, 0.0, 1.0);
@@ -770,15 +787,7 @@ mod tests {
             square(0.5, 0.0, 1.0),
             square(5.0, 0.0, 1.0),
         ];
-        let shown: Vec<Vec<Option<ShownDrawing>>> = drawings
-            .iter()
-            .map(|d| {
-                vec![Some(ShownDrawing {
-                    points: d,
-                    closed: true,
-                })]
-            })
-            .collect();
+        let shown = shown_in_one_view(&drawings);
         let anchors = [
             DVec3::new(0.0, 0.0, 0.3),
             DVec3::new(0.0, 0.0, 0.1),
@@ -821,15 +830,7 @@ mod tests {
             square(0.5, 0.0, 1.0),
             square(-0.5, 0.0, 1.0),
         ];
-        let shown: Vec<Vec<Option<ShownDrawing>>> = drawings
-            .iter()
-            .map(|d| {
-                vec![Some(ShownDrawing {
-                    points: d,
-                    closed: true,
-                })]
-            })
-            .collect();
+        let shown = shown_in_one_view(&drawings);
         let z = |z: f64| DVec3::new(0.0, 0.0, z);
         let anchors = [z(0.5), z(0.5), z(0.2), z(0.5)];
         let order = PaintOrder {

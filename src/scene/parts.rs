@@ -7,13 +7,28 @@
 //! its path, and a part in the innermost part on its own path's prefixes.
 
 use super::diagnostic::Diagnostic;
-use super::format::SceneDef;
+use super::format::{SceneDef, ShapeDef};
 use super::source_map::PathKey::{self, Field, Index};
 use crate::math::paint_order::PaintOrder;
 
 /// The path of the `depth` outermost groups of `groups`, joined by `/`.
 pub fn group_path(groups: &[String], depth: usize) -> String {
     groups[..depth.min(groups.len())].join("/")
+}
+
+/// Every group path of `shapes` (`Head`, `Head/RightEye`, …), outer paths
+/// first, in the order the shapes name them.
+pub fn group_paths(shapes: &[ShapeDef]) -> Vec<String> {
+    let mut paths: Vec<String> = Vec::new();
+    for shape in shapes {
+        for depth in 1..=shape.groups.len() {
+            let path = group_path(&shape.groups, depth);
+            if !paths.contains(&path) {
+                paths.push(path);
+            }
+        }
+    }
+    paths
 }
 
 /// The resolved parts and orders of `scene`, with a problem for each unknown
@@ -24,11 +39,9 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
         |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
     // Parts: known group paths, each once.
     let mut parts: Vec<&str> = Vec::new();
+    let groups = group_paths(&scene.shapes);
     for (i, part) in scene.parts.iter().enumerate() {
-        let exists = scene.shapes.iter().any(|shape| {
-            (1..=shape.groups.len()).any(|depth| group_path(&shape.groups, depth) == *part)
-        });
-        if !exists {
+        if !groups.contains(part) {
             report(
                 vec![Field("parts"), Index(i)],
                 format!(

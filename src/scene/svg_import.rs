@@ -36,7 +36,7 @@ use super::format::{
     ShapeDef, StrokeUnits, TimelineDef, ViewDef,
 };
 use super::ordered_map::OrderedMap;
-use super::parts::group_path;
+use super::parts::group_paths;
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use std::collections::HashMap;
@@ -501,20 +501,6 @@ pub fn import_svg_views(
         shading: Default::default(),
     };
     Ok(Imported { scene, warnings })
-}
-
-/// Every group path of the shapes (`Head`, `Head/RightEye`, …), outer paths first.
-fn group_paths(shapes: &[ShapeDef]) -> Vec<String> {
-    let mut paths: Vec<String> = Vec::new();
-    for shape in shapes {
-        for depth in 1..=shape.groups.len() {
-            let path = group_path(&shape.groups, depth);
-            if !paths.contains(&path) {
-                paths.push(path);
-            }
-        }
-    }
-    paths
 }
 
 /// Parses one view into its drawable elements and its page size.
