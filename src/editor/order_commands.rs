@@ -5,7 +5,7 @@
 //! definition, run as one undo step by the document.
 
 use crate::math::orientation::Orientation;
-use crate::math::paint_order::drawings_overlap;
+use crate::math::paint_order::{Unit, drawings_overlap};
 use crate::model::Model;
 use crate::scene::SceneDef;
 use crate::scene::parts::{group_path, group_paths};
@@ -42,9 +42,11 @@ pub fn put_on_top(scene: &mut SceneDef, view: &str, shape: &str) {
 }
 
 /// Raises (`step > 0`) or lowers (`step < 0`) `shape` in `view`'s paint
-/// order, past the next shape it overlaps in that view's drawing (as
-/// Inkscape's Raise and Lower do), or to the top or bottom when none does.
-/// A view without an order gets the one the model paints there now.
+/// order, past the next shape or part of its own level (its part, or the
+/// top level) that it overlaps in that view's drawing — as Inkscape's Raise
+/// and Lower step over the next overlapping object, a whole group at once —
+/// or to the top or bottom of its level when none does. A view without an
+/// order gets the one the model paints there now.
 pub fn restack_in_view(
     scene: &mut SceneDef,
     view: &str,
@@ -100,14 +102,48 @@ pub fn restack_in_view(
                 )
         })
     };
-    let target = if step > 0 {
-        (i + 1..order.len())
-            .find(|&j| overlaps(&order[j]))
-            .unwrap_or(order.len() - 1)
-    } else {
-        (0..i).rev().find(|&j| overlaps(&order[j])).unwrap_or(0)
+    // The shape moves among the units of its level (its part's shapes and
+    // parts), stepping over a whole part at once: a part holds together.
+    let paint = &loaded.parsed.paint;
+    let level = paint.shape_parts[s];
+    let unit_at_level = |name: &str| -> Option<Unit> {
+        let t = index(name)?;
+        let mut part = paint.shape_parts[t];
+        if part == level {
+            return Some(Unit::Shape(t));
+        }
+        for _ in 0..paint.part_parents.len() {
+            let p = part?;
+            if paint.part_parents[p] == level {
+                return Some(Unit::Part(p));
+            }
+            part = paint.part_parents[p];
+        }
+        None
     };
     let moved = order.remove(i);
+    let units: Vec<Option<Unit>> = order.iter().map(|n| unit_at_level(n)).collect();
+    let past = |u: Unit| {
+        let units = &units;
+        (0..units.len()).filter(move |&k| units[k] == Some(u))
+    };
+    let target = if step > 0 {
+        let over = (i..order.len()).find(|&j| units[j].is_some() && overlaps(&order[j]));
+        match over {
+            Some(j) => past(units[j].unwrap_or(Unit::Shape(s))).max(),
+            None => units.iter().rposition(Option::is_some),
+        }
+        .map_or(i, |k| k + 1)
+    } else {
+        let under = (0..i)
+            .rev()
+            .find(|&j| units[j].is_some() && overlaps(&order[j]));
+        match under {
+            Some(j) => past(units[j].unwrap_or(Unit::Shape(s))).min(),
+            None => units.iter().position(Option::is_some),
+        }
+        .unwrap_or(i)
+    };
     order.insert(target, moved);
     scene.views[v].order = order;
     Ok(())
@@ -256,15 +292,20 @@ mod tests {
     }
 
     #[test]
-    fn raising_and_lowering_step_past_the_next_overlapping_shape() {
+    fn raising_and_lowering_step_past_the_next_overlapping_shape_or_part() {
         let mut s = scene();
+        // a steps over the whole part G (b, and c in G/H), not into it.
         restack_in_view(&mut s, "front", "a", 1).unwrap();
-        assert_eq!(order(&s), ["b", "a", "c", "d"]);
-        // c overlaps a: lowered past it; d overlaps nothing: it goes to the bottom.
-        restack_in_view(&mut s, "front", "c", -1).unwrap();
         assert_eq!(order(&s), ["b", "c", "a", "d"]);
+        restack_in_view(&mut s, "front", "a", -1).unwrap();
+        assert_eq!(order(&s), ["a", "b", "c", "d"]);
+        // d overlaps nothing: it goes to the bottom of its level.
         restack_in_view(&mut s, "front", "d", -1).unwrap();
-        assert_eq!(order(&s), ["d", "b", "c", "a"]);
+        assert_eq!(order(&s), ["d", "a", "b", "c"]);
+        // Inside G, b steps over the part G/H.
+        restack_in_view(&mut s, "front", "b", 1).unwrap();
+        assert_eq!(order(&s), ["d", "a", "c", "b"]);
+        assert!(super::super::document::checked(&s, "t").is_ok());
         assert!(restack_in_view(&mut s, "side", "a", 1).is_err());
     }
 

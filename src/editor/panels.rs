@@ -529,7 +529,10 @@ fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &
     let name = &row.name;
     ui.horizontal(|ui| {
         let selected = state.select.selection.contains(name);
-        let response = ui.selectable_label(selected, name);
+        // Inside its groups' headers a shape shows the rest of its name.
+        let prefix = format!("{}/", row.groups.join("/"));
+        let label = name.strip_prefix(&prefix).unwrap_or(name);
+        let response = ui.selectable_label(selected, label).on_hover_text(name);
         if response.clicked() {
             let shift = ui.input(|i| i.modifiers.shift);
             if !shift {

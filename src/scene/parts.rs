@@ -42,12 +42,14 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
     let groups = group_paths(&scene.shapes);
     for (i, part) in scene.parts.iter().enumerate() {
         if !groups.contains(part) {
+            let known = if groups.is_empty() {
+                "no shape has groups".to_string()
+            } else {
+                format!("the shapes' groups: {}", groups.join(", "))
+            };
             report(
                 vec![Field("parts"), Index(i)],
-                format!(
-                    "part {part:?} is not a group of any shape; a part names a group path such as \"Head/RightEye\" \
-                     that appears in some shape's groups"
-                ),
+                format!("part {part:?} is not a group of any shape ({known})"),
             );
         } else if parts.contains(&part.as_str()) {
             report(

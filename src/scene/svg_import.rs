@@ -1189,6 +1189,64 @@ mod tests {
     }
 
     #[test]
+    fn styles_are_read_as_an_svg_renderer_paints_them() {
+        let svg = r##"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
+                xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="100" height="100">
+            <defs><circle id="dot" r="3"/></defs>
+            <g id="layer1" inkscape:label="Everything">
+              <path id="cup" d="M 10 10 C 10 40 40 40 40 10" fill="#ff0000" stroke="#000000" stroke-width="2"/>
+              <path id="line" d="M 50 10 Q 60 30 70 10" style="fill:#ff0000;fill-opacity:0;stroke:#000000"/>
+              <g id="g42" opacity="0.5"><rect id="faded" x="10" y="50" width="20" height="20" fill="#0000ff"/></g>
+              <g id="Eyes_1_"><use id="pupil_1_" xlink:href="#dot" x="80" y="80" fill="#101010"/></g>
+              <rect id="sketch" x="0" y="0" width="5" height="5" style="display:none"/>
+              <rect id="guide" x="0" y="0" width="5" height="5" visibility="hidden"/>
+            </g>
+        </svg>"##;
+        let imported =
+            import_svg_views(&[view("front", 0.0, 0.0, svg)], &ImportOptions::default()).unwrap();
+        let scene = &imported.scene;
+        let names: Vec<&str> = scene.shapes.iter().map(|s| s.name.as_str()).collect();
+        // The layer around everything and the made-up id g42 name nothing;
+        // Illustrator's `_1_` is dropped; the <use> copy is named by the use.
+        assert_eq!(names, ["cup", "line", "faded", "Eyes/pupil"]);
+        assert_eq!(scene.parts, ["Eyes"]);
+        assert_eq!(scene.views[0].order, names);
+        let shape = |name: &str| scene.shapes.iter().find(|s| s.name == name).unwrap();
+        // Open, filled and stroked: filled to its chord, its stroke open.
+        let cup = shape("cup");
+        assert!(!cup.closed && cup.open_fill && cup.outline.is_some());
+        // An invisible fill is no fill: an open stroke.
+        let line = shape("line");
+        assert!(!line.closed && !line.open_fill);
+        let material = |name: &str| {
+            scene
+                .materials
+                .iter()
+                .find(|m| m.name == shape(name).material)
+                .unwrap()
+                .base_color
+        };
+        assert_eq!(
+            material("line"),
+            Color::rgb(0, 0, 0),
+            "a stroke takes the stroke colour"
+        );
+        // The group's opacity multiplies the fill's.
+        assert_eq!(material("faded").a, 128);
+        let warned = |what: &str| imported.warnings.iter().any(|w| w.contains(what));
+        assert!(
+            warned("\"sketch\", which is not shown (display:none)"),
+            "{:?}",
+            imported.warnings
+        );
+        assert!(
+            warned("\"guide\", which is not shown (visibility:hidden)"),
+            "{:?}",
+            imported.warnings
+        );
+    }
+
+    #[test]
     fn colours_get_readable_distinct_names() {
         let mut materials = Vec::new();
         assert_eq!(

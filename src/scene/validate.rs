@@ -241,6 +241,14 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
                 ),
             );
         }
+        if shape.closed && shape.open_fill {
+            report(
+                at(&[Field("open_fill")]),
+                format!(
+                    "{label} is closed: open_fill is for open shapes (closed: false), which it fills to their chord"
+                ),
+            );
+        }
         if shape.closed && !shape.filled && shape.outline.is_none() {
             report(
                 at(&[Field("filled")]),

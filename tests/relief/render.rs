@@ -354,6 +354,50 @@ fn an_open_curve_is_stroked_not_filled() {
 }
 
 #[test]
+fn an_open_path_with_open_fill_is_filled_to_its_chord_and_stroked_open() {
+    let dir = scratch("open_fill");
+    let scene = render_scene("open_fill");
+    let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
+    let model = model(&scene);
+    let f = framing(&model, Orientation::FRONT, &image);
+    let curve: Vec<DVec2> = model.pose(Orientation::FRONT).shapes[0]
+        .points
+        .iter()
+        .map(|&p| f.to_pixel(p))
+        .collect();
+    // The outline is 0.06 model units wide, whatever the image size.
+    let half = 0.03 * f.pixels_per_unit;
+    let chord = [curve[0], curve[curve.len() - 1]];
+    let (mut inside, mut on_stroke, mut on_chord) = (0, 0, 0);
+    for (x, y, p) in image.enumerate_pixels() {
+        let c = centre(x, y);
+        let to_curve = distance_to_polyline(&curve, false, c);
+        let to_chord = distance_to_polyline(&chord, false, c);
+        if to_curve < half - 1.0 {
+            on_stroke += 1;
+            assert!(
+                p.0.iter().all(|&v| v < 90),
+                "stroke pixel ({x}, {y}) is {:?}",
+                p.0
+            );
+        } else if winding_number(&curve, c) != 0 && to_curve > half + 1.0 && to_chord > 1.0 {
+            inside += 1;
+            assert_eq!(p.0, [224, 16, 16], "inside pixel ({x}, {y})");
+        } else if to_chord < 0.5 && to_curve > half + 2.0 {
+            // On the chord, away from the curve's ends: fill or background, never stroke.
+            on_chord += 1;
+            assert!(p.0[0] > 200, "chord pixel ({x}, {y}) is {:?}", p.0);
+        } else if winding_number(&curve, c) == 0 && to_curve > half + 1.0 && to_chord > 1.0 {
+            assert_eq!(p.0, WHITE, "outside pixel ({x}, {y})");
+        }
+    }
+    assert!(
+        inside > 500 && on_stroke > 30 && on_chord > 20,
+        "{inside} {on_stroke} {on_chord}"
+    );
+}
+
+#[test]
 fn orbit_frames_are_the_single_frames_at_their_yaws() {
     let dir = scratch("orbit");
     let scene = render_scene("overlap");
