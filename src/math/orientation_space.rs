@@ -51,7 +51,9 @@
 //! bounding-box centre c, with the residual ρ = c − P(anchor) of that centre
 //! from the projected 3D anchor. At orientation o the shape is placed at
 //! P(o)·anchor + Σ wᵢ ρᵢ, so key views reproduce the drawing exactly while
-//! the anchor supplies the depth and the motion in between.
+//! the anchor supplies the depth and the motion in between. The shapes of
+//! a part (see [`super::paint_order`]) share one anchor, the mean of their
+//! own, so they move together; their residuals still reproduce each drawing.
 
 use super::anchor::{Anchor, solve_anchor};
 use super::correspondence::{best_index_map, remap};
@@ -207,8 +209,6 @@ pub struct BoundingSphere {
 pub struct OrientationSpace {
     layout: NodeLayout,
     shapes: Vec<ShapeSpace>,
-    /// The anchor each shape moves on: its own, or its outermost part's.
-    anchors: Vec<Anchor>,
     order: DepthOrder,
 }
 
@@ -237,7 +237,6 @@ impl OrientationSpace {
         let mut space = Self {
             layout,
             shapes: built,
-            anchors,
             order: DepthOrder::default(),
         };
         space.order = space.depth_order_of(shapes, paint);
@@ -268,11 +267,10 @@ impl OrientationSpace {
         }
         let anchors = placement_anchors(&self.layout.keys, shapes, paint)?;
         for s in 0..shapes.len() {
-            if changed.contains(&s) || anchors[s] != self.anchors[s] {
+            if changed.contains(&s) || anchors[s] != self.shapes[s].anchor {
                 self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s], anchors[s])?;
             }
         }
-        self.anchors = anchors;
         self.order = self.depth_order_of(shapes, paint);
         Ok(())
     }
@@ -310,12 +308,12 @@ impl OrientationSpace {
             })
             .collect();
         // A part sorts at its outermost part's anchor, which its shapes move on.
-        let mut unit_anchors: Vec<DVec3> = self.anchors.iter().map(|a| a.position).collect();
+        let mut unit_anchors: Vec<DVec3> = self.shapes.iter().map(|s| s.anchor.position).collect();
         for p in 0..paint.part_parents.len() {
             let outer = paint.outermost_of_part(p);
             let anchor = (0..shapes.len())
                 .find(|&s| paint.outermost_part(s) == Some(outer))
-                .map_or(DVec3::ZERO, |s| self.anchors[s].position);
+                .map_or(DVec3::ZERO, |s| self.shapes[s].anchor.position);
             unit_anchors.push(anchor);
         }
         DepthOrder::build(paint, &self.layout.keys, &shown, &unit_anchors, &nodes)
