@@ -456,7 +456,12 @@ fn bench_times_every_effect_and_prints_json() {
     for run in runs {
         let fps = run["fps"].as_f64().unwrap();
         assert!(fps.is_finite() && fps > 0.0, "{run}");
-        assert!(run["ms"]["min"].as_f64() <= run["ms"]["max"].as_f64());
+        let ms = |key: &str| {
+            run["ms"][key]
+                .as_f64()
+                .unwrap_or_else(|| panic!("{run}: no ms.{key}"))
+        };
+        assert!(ms("min") <= ms("max"), "{run}");
     }
     let method = json["method"].as_str().unwrap();
     assert!(method.contains("wall-clock"));

@@ -35,7 +35,20 @@ fn saving_is_atomic_and_leaves_no_temporary_file() {
     );
     assert_eq!(load_scene_file(&path).unwrap().def, scene.def);
 
-    // A save into a folder that does not exist fails and leaves the old file alone.
+    // A save that fails (its temporary file cannot be made: a folder is in
+    // the way) leaves the old file as it was.
+    let blocker = folder.join(format!(".model.scene.ron.{}.tmp", std::process::id()));
+    std::fs::create_dir(&blocker).unwrap();
+    let other = load_scene_file(&bundled_scene("turtle")).unwrap();
+    assert!(save_scene_file(&path, &other.def).is_err());
+    assert_eq!(
+        load_scene_file(&path).unwrap().def,
+        scene.def,
+        "the old file is intact"
+    );
+    std::fs::remove_dir(&blocker).unwrap();
+
+    // A save into a folder that does not exist fails.
     let missing = folder.join("missing/model.scene.ron");
     assert!(save_scene_file(&missing, &scene.def).is_err());
     std::fs::remove_dir_all(&folder).unwrap();
