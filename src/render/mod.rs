@@ -26,6 +26,7 @@ pub mod normal_field;
 pub mod pipelines;
 pub mod prepare;
 pub mod reference_sphere;
+pub mod shader_sources;
 pub mod shading;
 pub mod shape_pass;
 
@@ -87,28 +88,13 @@ pub struct ShapeRenderPlugin;
 impl Plugin for ShapeRenderPlugin {
     fn build(&self, app: &mut App) {
         let mut shaders = app.world_mut().resource_mut::<Assets<Shader>>();
-        let common = include_str!("../../shaders/shading_common.wgsl");
-        let hatching = include_str!("../../shaders/hatching.wgsl");
-        let shape = shaders.add(Shader::from_wgsl(
-            [common, hatching, include_str!("../../shaders/shape.wgsl")].concat(),
-            "relief/shaders/shape.wgsl",
-        ));
-        let field = shaders.add(Shader::from_wgsl(
-            [common, include_str!("../../shaders/normal_field.wgsl")].concat(),
-            "relief/shaders/normal_field.wgsl",
-        ));
-        let fur = shaders.add(Shader::from_wgsl(
-            [common, include_str!("../../shaders/fur.wgsl")].concat(),
-            "relief/shaders/fur.wgsl",
-        ));
-        let sphere = shaders.add(Shader::from_wgsl(
-            [
-                hatching,
-                include_str!("../../shaders/reference_sphere.wgsl"),
-            ]
-            .concat(),
-            "relief/shaders/reference_sphere.wgsl",
-        ));
+        let mut add = |composed: shader_sources::ShaderSource| {
+            shaders.add(Shader::from_wgsl(composed.source, composed.path))
+        };
+        let shape = add(shader_sources::shape_shader());
+        let field = add(shader_sources::normal_field_shader());
+        let fur = add(shader_sources::fur_shader());
+        let sphere = add(shader_sources::reference_sphere_shader());
         let progress = ShapePassProgress::default();
         app.insert_resource(progress.clone());
         let Some(render_app) = app.get_sub_app_mut(RenderApp) else {

@@ -13,6 +13,7 @@ mod render_app;
 mod render_fur;
 mod render_shading;
 mod scene_files;
+mod shaders;
 mod svg_import;
 mod timeline;
 
