@@ -1,5 +1,6 @@
 //! `relief edit [SCENE]` (and plain `relief`): the editor window.
 
+use super::window::{BUNDLED_TURTLE, display_problem};
 use crate::editor::app::{EditorOptions, empty_scene, run_editor};
 use crate::editor::document::Document;
 use crate::render::adapter::probe_adapter;
@@ -34,20 +35,6 @@ fn document(path: Option<&PathBuf>) -> Result<Document, String> {
     }
 }
 
-/// Whether a window can be opened, with the message to print when not.
-pub fn display_problem(command: &str) -> Option<String> {
-    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
-        .iter()
-        .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()));
-    (!has_display).then(|| {
-        format!(
-            "relief {command}: no display (neither DISPLAY nor WAYLAND_DISPLAY is set). \
-             Run it in a desktop session or under `xvfb-run`, or render without a window: \
-             `relief render SCENE --out picture.png` (see `relief --help`)."
-        )
-    })
-}
-
 pub fn run(args: &EditArgs) -> ExitCode {
     let document = match document(args.scene.as_ref()) {
         Ok(d) => d,
@@ -62,7 +49,7 @@ pub fn run(args: &EditArgs) -> ExitCode {
 /// Plain `relief`: the editor on the bundled turtle (not tied to a file:
 /// saving asks where).
 pub fn run_bundled_turtle() -> ExitCode {
-    match crate::scene::parse_scene(super::view::BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
+    match crate::scene::parse_scene(BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
         Ok(loaded) => open(Document::new(loaded.def, None), UVec2::new(1280, 800), None),
         Err(errors) => super::report_scene_errors(&errors),
     }

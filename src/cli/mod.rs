@@ -19,6 +19,7 @@ mod pose;
 mod progress;
 mod render;
 mod view;
+mod window;
 
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;

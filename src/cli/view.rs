@@ -1,6 +1,7 @@
 //! `relief view SCENE`: the interactive viewer (also `relief SCENE`, and
 //! plain `relief` on the bundled turtle).
 
+use super::window::display_problem;
 use crate::model::Model;
 use crate::render::adapter::probe_adapter;
 use crate::scene::{LoadedScene, load_scene_file};
@@ -10,9 +11,6 @@ use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
-
-/// The turtle, built into the binary so plain `relief` works from any folder.
-pub(super) const BUNDLED_TURTLE: &str = include_str!("../../assets/scenes/turtle.scene.ron");
 
 #[derive(Args, Debug)]
 pub struct ViewArgs {
@@ -69,7 +67,7 @@ fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32
     if let Err(errors) = Model::build(&loaded) {
         return super::report_scene_errors(&errors);
     }
-    if let Some(message) = super::edit::display_problem("view") {
+    if let Some(message) = display_problem("view") {
         eprintln!("{message}");
         return ExitCode::FAILURE;
     }

@@ -1034,43 +1034,6 @@ fn describe(element: &Element) -> String {
     }
 }
 
-/// Parses a `--view` spec, `NAME=PITCH,YAW:FILE`.
-pub fn parse_view_spec(spec: &str) -> Result<(String, f64, f64, String), String> {
-    let bad = |why: &str| {
-        format!(
-            "bad --view {spec:?}: {why}; expected NAME=PITCH,YAW:FILE, e.g. front=0,0:front.svg"
-        )
-    };
-    let (name, rest) = spec.split_once('=').ok_or_else(|| bad("no '='"))?;
-    let (angles, file) = rest
-        .split_once(':')
-        .ok_or_else(|| bad("no ':' before the file"))?;
-    let (pitch, yaw) = angles
-        .split_once(',')
-        .ok_or_else(|| bad("no ',' between pitch and yaw"))?;
-    let pitch: f64 = pitch
-        .trim()
-        .parse()
-        .map_err(|_| bad("the pitch is not a number"))?;
-    let yaw: f64 = yaw
-        .trim()
-        .parse()
-        .map_err(|_| bad("the yaw is not a number"))?;
-    if name.trim().is_empty() {
-        return Err(bad("the name is empty"));
-    }
-    if file.is_empty() {
-        return Err(bad("the file is empty"));
-    }
-    if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
-        return Err(bad("the pitch must be within [-90, 90]"));
-    }
-    if !yaw.is_finite() {
-        return Err(bad("the yaw must be a finite number"));
-    }
-    Ok((name.trim().to_string(), pitch, yaw, file.to_string()))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1265,29 +1228,5 @@ mod tests {
             material_for(Color::rgb(250, 250, 250), &mut materials),
             "white"
         );
-    }
-
-    #[test]
-    fn view_specs_parse_or_explain() {
-        assert_eq!(
-            parse_view_spec("front=0,0:a/front.svg"),
-            Ok(("front".into(), 0.0, 0.0, "a/front.svg".into()))
-        );
-        assert_eq!(
-            parse_view_spec("top=90,-30:c:/x.svg").unwrap().3,
-            "c:/x.svg"
-        );
-        for bad in [
-            "front",
-            "front=0,0",
-            "front=0:f.svg",
-            "front=a,0:f.svg",
-            "front=100,0:f.svg",
-            "=0,0:f.svg",
-            "front=0,0:",
-        ] {
-            let e = parse_view_spec(bad).unwrap_err();
-            assert!(e.starts_with(&format!("bad --view {bad:?}")), "{e}");
-        }
     }
 }
