@@ -29,6 +29,7 @@ pub mod reference_sphere;
 pub mod shader_sources;
 pub mod shading;
 pub mod shape_pass;
+pub mod shape_views;
 
 use bevy::core_pipeline::Core2dSystems;
 use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
@@ -131,7 +132,7 @@ impl Plugin for ShapeRenderPlugin {
                     )
                         .chain()
                         .in_set(RenderSystems::PrepareResources),
-                    prepare::prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
+                    shape_views::prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
                 ),
             )
             .add_systems(

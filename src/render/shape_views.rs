@@ -1,0 +1,120 @@
+//! Per-view resources of the shape pass: the view transform, the bind
+//! group of the normal fields and reference spheres, the stencil texture
+//! and the pipelines for the view's target.
+
+use super::extract::ExtractedModelView;
+use super::gpu::GpuViewTransform;
+use super::pipelines::{PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
+use super::reference_sphere::ReferenceSpheres;
+use super::shading::ShadingBuffers;
+use bevy::math::Vec2;
+use bevy::prelude::*;
+use bevy::render::camera::ExtractedCamera;
+use bevy::render::render_resource::{
+    BindGroup, BindGroupEntries, Extent3d, PipelineCache, TextureDescriptor, TextureDimension,
+    TextureUsages, UniformBuffer,
+};
+use bevy::render::renderer::{RenderDevice, RenderQueue};
+use bevy::render::texture::{CachedTexture, TextureCache};
+use bevy::render::view::{Msaa, ViewTarget};
+
+/// Per-view resources of the shape pass.
+#[derive(Component)]
+pub struct ShapeViewResources {
+    /// Group 0: view transform, normal fields, reference spheres, samplers.
+    pub bind_group: BindGroup,
+    /// Group 1: the shapes' shading data.
+    pub shared: BindGroup,
+    /// The stencil, as many samples as the colour target.
+    pub stencil: CachedTexture,
+    /// The pipelines for this view's target.
+    pub pipelines: ShapePipelineIds,
+}
+
+/// Per view: the transform, the bind group, the stencil texture and the pipelines.
+pub fn prepare_shape_views(
+    mut commands: Commands,
+    views: Query<(
+        Entity,
+        &ExtractedModelView,
+        &ViewTarget,
+        &Msaa,
+        Option<&ExtractedCamera>,
+    )>,
+    shading: Res<ShadingBuffers>,
+    spheres: Res<ReferenceSpheres>,
+    mut pipelines: ResMut<ShapePipelines>,
+    pipeline_cache: Res<PipelineCache>,
+    mut texture_cache: ResMut<TextureCache>,
+    device: Res<RenderDevice>,
+    queue: Res<RenderQueue>,
+) {
+    let (Some(fields), Some(sphere_view), Some(shared)) = (
+        shading.fields.as_ref(),
+        spheres.array_view.as_ref(),
+        shading.bind_group.as_ref(),
+    ) else {
+        return;
+    };
+    for (entity, view, target, msaa, camera) in &views {
+        let size = target.main_texture().size();
+        // The transform maps to the camera's viewport (the whole target
+        // unless the editor's panels take part of the window).
+        let viewport = camera
+            .and_then(|c| c.physical_viewport_size)
+            .unwrap_or(UVec2::new(size.width, size.height));
+        let (w, h) = (viewport.x.max(1) as f32, viewport.y.max(1) as f32);
+        let ppu = view.framing.pixels_per_unit as f32;
+        let format = target.main_texture_format();
+        let mut transform = UniformBuffer::from(GpuViewTransform {
+            center: Vec2::new(view.framing.center.x as f32, view.framing.center.y as f32),
+            scale: Vec2::new(2.0 * ppu / w, 2.0 * ppu / h),
+            pixel: Vec2::new(2.0 / w, 2.0 / h),
+            encode_srgb: if format.is_srgb() { 0.0 } else { 1.0 },
+            padding: 0.0,
+        });
+        transform.write_buffer(&device, &queue);
+        let Some(transform) = transform.binding() else {
+            continue;
+        };
+        let layout = pipeline_cache.get_bind_group_layout(&pipelines.view_layout);
+        let bind_group = device.create_bind_group(
+            "relief_shape_view_bind_group",
+            &layout,
+            &BindGroupEntries::sequential((
+                transform,
+                fields.as_entire_binding(),
+                sphere_view,
+                &spheres.smooth_sampler,
+                &spheres.nearest_sampler,
+            )),
+        );
+        let stencil = texture_cache.get(
+            &device,
+            TextureDescriptor {
+                label: Some("relief_shape_stencil"),
+                size: Extent3d {
+                    width: size.width,
+                    height: size.height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: msaa.samples(),
+                dimension: TextureDimension::D2,
+                format: STENCIL_FORMAT,
+                usage: TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            },
+        );
+        let key = PipelineKey {
+            format,
+            samples: msaa.samples(),
+        };
+        commands.entity(entity).insert(ShapeViewResources {
+            bind_group,
+            shared: shared.clone(),
+            stencil,
+            pipelines: pipelines.ids(&pipeline_cache, key),
+        });
+    }
+}
