@@ -5,9 +5,10 @@
 //! systems resample and rebuild only the shapes whose contours changed
 //! (instead of every shape and the whole orientation space).
 
+use crate::model::{SceneLight, SceneShading, SceneTimeline};
 use crate::model::{ScenePaintOrder, ShadingMaterial, Shape, ShapeContour};
+use crate::scene::LoadedScene;
 use crate::scene::format::{Effect, SceneDef};
-use crate::scene::{LoadedScene, SceneLight, SceneShading, SceneTimeline};
 use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]

@@ -18,6 +18,7 @@ pub mod panels;
 pub mod path_edit;
 pub mod pen;
 pub mod select;
+pub mod state;
 pub mod timeline_panel;
 pub mod tool_input;
 pub mod widgets;

@@ -3,7 +3,6 @@
 //! pitch–yaw map and status bar, the viewport (turning, zooming, and the
 //! tools while a key view is being edited) and its overlays, and dialogs.
 
-use super::app::{Dialog, EditorState, Then, Tool, camera_framing};
 use super::commands::{
     add_constraint, add_key_view, add_shape, assign_material, contour, delete_key_view,
     delete_shapes, rename_shape, reorder_shape, set_hidden, unique_name,
@@ -13,6 +12,7 @@ use super::order_commands::{group_shapes, restack_in_view, shared_group, ungroup
 use super::path_edit::grips;
 use super::pen::PenOutcome;
 use super::select::pick_shapes;
+use super::state::{Dialog, EditorState, Then, Tool, camera_framing};
 use super::timeline_panel::{timeline_keys, timeline_panel};
 use super::tool_input::{PointerEvent, ToolKey};
 use super::widgets::{MapAction, MapContent, orientation_map, view_cube};
@@ -213,7 +213,7 @@ fn hold_the_view(
         let fit = match (model, empty) {
             (_, true) => Some(BoundingSphere {
                 center: DVec3::ZERO,
-                radius: 0.5 * super::app::EMPTY_SCENE_EXTENT,
+                radius: 0.5 * super::state::EMPTY_SCENE_EXTENT,
             }),
             (Some(sphere), false) => Some(sphere),
             (None, false) => None,

@@ -4,8 +4,8 @@
 //! step), click or drag elsewhere to scrub. Keys: Space plays or pauses,
 //! ← and → step a frame, K keys the current orientation at the playhead.
 
-use super::app::EditorState;
 use super::commands::{Track, delete_key, key_at, move_key, set_key_interpolation};
+use super::state::{EditorState, SelectedKey};
 use crate::math::orientation::Orientation;
 use crate::math::timeline::frame_count;
 use crate::scene::format::Interpolation;
@@ -13,15 +13,6 @@ use crate::timeline::{Playback, stepped_time};
 use crate::view::SceneTime;
 use bevy_egui::egui;
 use egui::{Color32, Key, Pos2, Rect, Sense, Stroke, Vec2};
-
-/// The key selected in the panel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SelectedKey {
-    /// Its track.
-    pub track: Track,
-    /// Its index in the track.
-    pub index: usize,
-}
 
 /// Space, arrows and K, when no text field has the keyboard.
 pub fn timeline_keys(

@@ -1,6 +1,6 @@
 //! The model's entities and what they carry.
 //!
-//! A scene spawns one root entity ([`crate::scene::ReliefScene`]) whose
+//! A scene spawns one root entity ([`crate::model::ReliefScene`]) whose
 //! children are its [`KeyView`]s, [`ShadingMaterial`]s and [`Shape`]s; each
 //! shape's children are its [`ShapeContour`]s (one per view it is drawn in)
 //! and its [`ShadingConstraint`]s. Components below the line "computed" are

@@ -3,19 +3,23 @@
 
 pub mod build;
 pub mod components;
+pub mod spawn;
 pub mod systems;
 
 pub use build::Model;
 pub use components::*;
+pub use spawn::{ReliefScene, SceneLight, SceneShading, SceneTimeline};
 pub use systems::{ModelRoot, ModelSystems};
 
 use bevy::prelude::*;
 
-/// Samples contours, builds orientation spaces and poses shapes.
+/// Spawns loaded scenes, samples contours, builds orientation spaces and poses shapes.
 pub struct ModelPlugin;
 
 impl Plugin for ModelPlugin {
     fn build(&self, app: &mut App) {
+        // Loaded (or modified) scene assets become entities before the frame's systems.
+        app.add_systems(PreUpdate, spawn::spawn_loaded_scenes);
         app.configure_sets(
             Update,
             (

@@ -14,9 +14,9 @@ use crate::model::{
     DrawOrder, Fur, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial, Shape,
     ShapeMaterial, ShapePose,
 };
+use crate::model::{SceneLight, SceneShading};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::format::{Effect, FillRule, FurDef, LightDef, ShadingDef, StrokeUnits};
-use crate::scene::{SceneLight, SceneShading};
 use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec4;

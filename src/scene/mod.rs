@@ -12,7 +12,6 @@ pub mod ordered_map;
 pub mod parts;
 pub mod presets;
 pub mod source_map;
-pub mod spawn;
 pub mod svg_export;
 pub mod svg_import;
 pub mod validate;
@@ -21,4 +20,16 @@ pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
 pub use file::{LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron};
 pub use format::SceneDef;
 pub use loader::{SceneAsset, SceneAssetLoader};
-pub use spawn::{ReliefScene, SceneLight, ScenePlugin, SceneShading, SceneTimeline};
+
+use bevy::prelude::*;
+
+/// Registers the scene asset and its loader (the model spawns loaded scenes
+/// as entities: [`crate::model::spawn`]).
+pub struct ScenePlugin;
+
+impl Plugin for ScenePlugin {
+    fn build(&self, app: &mut App) {
+        app.init_asset::<SceneAsset>()
+            .init_asset_loader::<SceneAssetLoader>();
+    }
+}

@@ -11,8 +11,8 @@
 use crate::math::orientation::Orientation;
 use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_track, sample_yaw};
 use crate::model::{ModelOrientation, ModelSystems};
+use crate::model::{SceneLight, SceneTimeline};
 use crate::scene::format::TimelineDef;
-use crate::scene::{SceneLight, SceneTimeline};
 use crate::view::SceneTime;
 use bevy::math::DVec3;
 use bevy::platform::collections::HashMap;

@@ -10,7 +10,7 @@ use bevy::prelude::*;
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 #[require(Camera2d)]
 pub struct ModelCamera {
-    /// The scene root ([`crate::scene::ReliefScene`]) shown.
+    /// The scene root ([`crate::model::ReliefScene`]) shown.
     pub root: Entity,
     /// Magnification over the fitted framing (1: the model fits the view).
     pub zoom: f64,

@@ -3,8 +3,8 @@
 use super::ViewerBenchmark;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
+use crate::model::SceneTimeline;
 use crate::model::{ModelOrientation, ModelSystems};
-use crate::scene::SceneTimeline;
 use crate::timeline::{Playback, TimelineSystems, is_animated, stepped_time, timeline_frames};
 use crate::view::{ModelCamera, SceneTime};
 use bevy::app::AppExit;

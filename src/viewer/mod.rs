@@ -7,9 +7,10 @@
 pub mod controls;
 
 use crate::ReliefPlugin;
+use crate::model::ReliefScene;
 use crate::render::headless::LOG_FILTER;
 use crate::render::{ShapeRenderPlugin, antialiasing};
-use crate::scene::{LoadedScene, ReliefScene, SceneAsset};
+use crate::scene::{LoadedScene, SceneAsset};
 use crate::view::ModelCamera;
 use bevy::log::LogPlugin;
 use bevy::prelude::*;

@@ -4,11 +4,12 @@ use bevy::asset::AssetPlugin;
 use bevy::prelude::*;
 use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
+use relief::model::ReliefScene;
 use relief::model::{
     DrawOrder, KeyView, ModelOrientation, ModelSpace, SampledContours, ShadingMaterial, Shape,
     ShapeContour, ShapePose,
 };
-use relief::scene::{ReliefScene, SceneAsset};
+use relief::scene::SceneAsset;
 
 /// Frames to wait for a load before giving up.
 const MAX_FRAMES: usize = 2000;

@@ -11,15 +11,16 @@ use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
+use relief::model::ReliefScene;
+use relief::model::SceneLight;
 use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape};
 use relief::render::ShapeRenderPlugin;
 use relief::render::headless::windowless_plugins;
 use relief::render::prepare::GpuShapes;
 use relief::render::reference_sphere::ReferenceSpheres;
 use relief::render::shading::ShadingBuffers;
-use relief::scene::SceneLight;
 use relief::scene::format::{ConstraintDef, ConstraintKind, Effect};
-use relief::scene::{ReliefScene, SceneAsset, load_scene_file};
+use relief::scene::{SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
 
 /// A windowless app drawing `scene` into a `width`×`height` image, the

@@ -8,10 +8,8 @@ use bevy::time::{TimePlugin, TimeUpdateStrategy};
 use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
 use relief::math::timeline::{DirectionKey, Interpolation};
-use relief::model::{DrawOrder, ModelOrientation, ModelSpace};
-use relief::scene::{
-    LoadedScene, ReliefScene, SceneAsset, SceneLight, load_scene_file, parse_scene, scene_to_ron,
-};
+use relief::model::{DrawOrder, ModelOrientation, ModelSpace, ReliefScene, SceneLight};
+use relief::scene::{LoadedScene, SceneAsset, load_scene_file, parse_scene, scene_to_ron};
 use relief::timeline::{Playback, sample_timeline};
 use relief::view::SceneTime;
 use std::time::Duration;

@@ -5,13 +5,13 @@
 //! children are despawned and the views, materials and shapes spawned again,
 //! so a reload never leaks entities.
 
-use super::format::{LightDef, ShadingDef, TimelineDef};
-use super::loader::{SceneAsset, SceneAssetLoader};
-use crate::math::orientation::Orientation;
-use crate::model::{
+use super::{
     Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, ShadingConstraint, ShadingMaterial, Shape,
     ShapeContour, ShapeMaterial,
 };
+use crate::math::orientation::Orientation;
+use crate::scene::SceneAsset;
+use crate::scene::format::{LightDef, ShadingDef, TimelineDef};
 use bevy::prelude::*;
 
 /// The root of a model spawned from a scene asset.
@@ -30,17 +30,6 @@ pub struct SceneShading(pub ShadingDef);
 /// The scene's animation keys (on the root).
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct SceneTimeline(pub TimelineDef);
-
-/// Registers the scene asset and spawns scenes as entities.
-pub struct ScenePlugin;
-
-impl Plugin for ScenePlugin {
-    fn build(&self, app: &mut App) {
-        app.init_asset::<SceneAsset>()
-            .init_asset_loader::<SceneAssetLoader>()
-            .add_systems(PreUpdate, spawn_loaded_scenes);
-    }
-}
 
 /// Respawns the children of every [`ReliefScene`] whose asset was loaded or
 /// modified, and spawns newly added roots whose asset is already there.
