@@ -3,6 +3,18 @@
 // Texel (u, v) holds the colour of the surface whose view-space normal is
 // (2u − 1, 1 − 2v, √(1 − x² − y²)); outside the disc, the rim's.
 
+// Effect kinds (GpuMaterial.kind), as src/render/gpu.rs numbers them
+// (`effect_kind`; a test checks that both agree).
+const EFFECT_SOLID: u32 = 0u;
+const EFFECT_PHONG: u32 = 1u;
+const EFFECT_GOOCH: u32 = 2u;
+const EFFECT_CEL: u32 = 3u;
+const EFFECT_ENVIRONMENT: u32 = 4u;
+const EFFECT_TEXTURE: u32 = 5u;
+const EFFECT_LAVA: u32 = 6u;
+const EFFECT_HATCH_OBJECT: u32 = 7u;
+const EFFECT_HATCH_SCREEN: u32 = 8u;
+
 struct Material {
     base: vec4<f32>,
     // Effect parameters; which means what depends on `kind` (see
@@ -106,18 +118,18 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
     let base = m.base.rgb;
     var color = base;
     switch m.kind {
-        case 1u: {
+        case EFFECT_PHONG: {
             let spec = pow(max(dot(r, v), 0.0), m.a.w) * m.a.z;
             color = base * (m.a.x + m.a.y * diffuse) * intensity + vec3<f32>(spec * intensity);
         }
-        case 2u: {
+        case EFFECT_GOOCH: {
             let t = (1.0 + dot(n, l)) * 0.5;
             let cool = m.b.rgb + m.a.x * base;
             let warm = m.c.rgb + m.a.y * base;
             let spec = pow(max(dot(r, v), 0.0), 32.0) * 0.4;
             color = mix(cool, warm, t) + vec3<f32>(spec);
         }
-        case 3u: {
+        case EFFECT_CEL: {
             let d = diffuse * intensity;
             var k = 0u;
             for (var i = 0u; i + 1u < m.bands; i++) {
@@ -125,13 +137,13 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
             }
             color = m.colors[k].rgb;
         }
-        case 4u: {
+        case EFFECT_ENVIRONMENT: {
             let reflected = view_to_model * reflect(-v, n);
             let lit = base * (0.25 + 0.75 * diffuse) * intensity;
             let seen = textureSampleLevel(environment_map, environment_sampler, reflected, 0.0).rgb;
             color = mix(lit, seen, m.a.x);
         }
-        case 5u: {
+        case EFFECT_TEXTURE: {
             let lon = atan2(n_model.x, n_model.z) / (2.0 * PI) + 0.5;
             let lat = asin(clamp(n_model.y, -1.0, 1.0)) / PI + 0.5;
             let s = m.a.x;
@@ -148,7 +160,7 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
             let spec = pow(max(dot(r, v), 0.0), 48.0) * 0.25;
             color = albedo * (0.2 + 0.8 * diffuse) * intensity + vec3<f32>(spec);
         }
-        case 6u: {
+        case EFFECT_LAVA: {
             // Two noise layers scrolled with time; the far one at half speed (parallax).
             let shift = job.time * m.a.x;
             let p = n_model * m.a.y;
@@ -159,10 +171,10 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
             let crust = base * (0.3 + 0.5 * diffuse);
             color = mix(crust, glow, smoothstep(0.4, 0.6, heat));
         }
-        case 7u, 8u: {
+        case EFFECT_HATCH_OBJECT, EFFECT_HATCH_SCREEN: {
             let spec = pow(max(dot(r, v), 0.0), 24.0);
             let tone = clamp(1.0 - diffuse * intensity, 0.0, 1.0) * (1.0 - spec);
-            if m.kind == 8u {
+            if m.kind == EFFECT_HATCH_SCREEN {
                 // Screen space: the shape pass draws the strokes from this tone.
                 return vec4<f32>(vec3<f32>(tone), 1.0);
             }

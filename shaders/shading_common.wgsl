@@ -2,6 +2,15 @@
 // compute pass and the shape pass: the Rust side prepends this file to each
 // of them (group 1 is the same in both pipelines).
 
+// Constraint kinds, packed with a curve's sample count as
+// CONSTRAINT_KINDS × count + kind, as src/render/gpu.rs numbers them
+// (`constraint_kind`; a test checks that both agree).
+const CONSTRAINT_RIDGE: u32 = 0u;
+const CONSTRAINT_VALLEY: u32 = 1u;
+const CONSTRAINT_BUMP: u32 = 2u;
+const CONSTRAINT_DENT: u32 = 3u;
+const CONSTRAINT_KINDS: u32 = 4u;
+
 // One shape, as every shading pass sees it (mirrors GpuShapeRecord).
 struct ShapeRecord {
     // Linear RGBA fill and stroke colours.
@@ -125,20 +134,20 @@ fn propagate(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
         let s = constraint_points[shape.constraint_offset + k];
         let info = constraint_info[shape.constraint_offset + k];
         let packed = u32(info.w);
-        let kind = packed % 4u;
+        let kind = packed % CONSTRAINT_KINDS;
         let strength = info.y;
         let start = u32(info.z);
         if start != curve {
             curve = start;
-            let count = packed / 4u;
-            if kind == 0u {
+            let count = packed / CONSTRAINT_KINDS;
+            if kind == CONSTRAINT_RIDGE {
                 sign = curve_side(p, start, count);
-            } else if kind == 1u {
+            } else if kind == CONSTRAINT_VALLEY {
                 sign = -curve_side(p, start, count);
             } else if constraint_winding(p, start, count) == 0 {
                 sign = 0.0;
             } else {
-                sign = select(1.0, -1.0, kind == 3u);
+                sign = select(1.0, -1.0, kind == CONSTRAINT_DENT);
             }
         }
         if sign == 0.0 { continue; }

@@ -62,7 +62,24 @@ pub struct GpuShapeRecord {
     pub flags: u32,
 }
 
-/// Effect kinds as the sphere shader numbers them.
+/// Shading-constraint kinds as the shaders number them, packed with a
+/// curve's sample count as `KINDS × count + kind` (`CONSTRAINT_*` in
+/// `shaders/shading_common.wgsl`; a test checks that both agree).
+pub mod constraint_kind {
+    /// A crest along an open curve.
+    pub const RIDGE: u32 = 0;
+    /// A crease along an open curve.
+    pub const VALLEY: u32 = 1;
+    /// A dome inside a closed curve.
+    pub const BUMP: u32 = 2;
+    /// A hollow inside a closed curve.
+    pub const DENT: u32 = 3;
+    /// How many kinds there are: the packing's multiplier.
+    pub const KINDS: u32 = 4;
+}
+
+/// Effect kinds as the sphere shader numbers them (`EFFECT_*` in
+/// `shaders/reference_sphere.wgsl`; a test checks that both agree).
 pub mod effect_kind {
     /// Flat colour.
     pub const SOLID: u32 = 0;

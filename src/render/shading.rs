@@ -10,7 +10,9 @@
 use super::extract::{
     ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes, linear,
 };
-use super::gpu::{FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord};
+use super::gpu::{
+    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, constraint_kind,
+};
 use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
 use crate::math::DVec2;
@@ -226,14 +228,15 @@ pub fn prepare_shading(
             for c in &shape.constraints {
                 let start = points.len() as f32;
                 let kind = match c.effect {
-                    ConstraintEffect::Ridge => 0.0,
-                    ConstraintEffect::Valley => 1.0,
-                    ConstraintEffect::Bump => 2.0,
-                    ConstraintEffect::Dent => 3.0,
-                };
+                    ConstraintEffect::Ridge => constraint_kind::RIDGE,
+                    ConstraintEffect::Valley => constraint_kind::VALLEY,
+                    ConstraintEffect::Bump => constraint_kind::BUMP,
+                    ConstraintEffect::Dent => constraint_kind::DENT,
+                } as f32;
                 for (p, n) in c.points.iter().zip(&c.normals) {
                     points.push(Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32));
-                    let count_and_kind = 4.0 * c.points.len() as f32 + kind;
+                    let count_and_kind =
+                        constraint_kind::KINDS as f32 * c.points.len() as f32 + kind;
                     info.push(Vec4::new(
                         (c.reach * c.reach) as f32,
                         c.strength as f32,
