@@ -19,6 +19,7 @@ use relief::render::headless::windowless_plugins;
 
 #[test]
 fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
+    require_gpu!();
     let mut app = App::new();
     app.add_plugins(
         windowless_plugins()

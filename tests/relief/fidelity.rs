@@ -246,6 +246,7 @@ fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
 
 #[test]
 fn the_heads_key_views_look_like_its_drawings() {
+    require_gpu!();
     check_key_views(
         "head",
         &[
@@ -258,6 +259,7 @@ fn the_heads_key_views_look_like_its_drawings() {
 
 #[test]
 fn the_snowmans_key_views_look_like_its_drawings() {
+    require_gpu!();
     check_key_views(
         "snowman",
         &[

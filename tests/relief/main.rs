@@ -1,5 +1,23 @@
 //! Relief's integration tests, in one binary so that Bevy is linked once.
 
+/// Starts a test that draws on the GPU: on a machine without any adapter
+/// (no Vulkan driver, not even Mesa's lavapipe) it says so and returns, so
+/// the test reports why instead of failing obscurely — unless
+/// `RELIEF_REQUIRE_GPU` is set (`.ci/run` sets it), where a missing adapter
+/// fails the test.
+macro_rules! require_gpu {
+    () => {
+        if let Some(reason) = $crate::gpu_problem() {
+            assert!(
+                std::env::var_os("RELIEF_REQUIRE_GPU").is_none(),
+                "no GPU adapter, and RELIEF_REQUIRE_GPU is set: {reason}"
+            );
+            eprintln!("skipped: this test needs a GPU adapter: {reason}");
+            return;
+        }
+    };
+}
+
 mod app;
 mod bad_input;
 mod character_head;
@@ -33,3 +51,11 @@ pub fn bundled_scene(stem: &str) -> PathBuf {
 
 /// The bundled sample scenes.
 pub const BUNDLED_SCENES: [&str; 2] = ["turtle", "chair"];
+
+/// Why this machine cannot render (no GPU adapter), if it cannot; probed once.
+pub fn gpu_problem() -> Option<&'static str> {
+    static PROBE: std::sync::OnceLock<Option<String>> = std::sync::OnceLock::new();
+    PROBE
+        .get_or_init(|| relief::render::adapter::probe_adapter().err())
+        .as_deref()
+}

@@ -71,6 +71,7 @@ const WHITE: [u8; 3] = [255, 255, 255];
 
 #[test]
 fn a_circle_is_filled_inside_background_outside_and_antialiased_on_its_edge() {
+    require_gpu!();
     let dir = scratch("circle");
     let scene = render_scene("circle");
     let image = render_one(&scene, &dir, "64x64", 0.0, 0.0);
@@ -102,6 +103,7 @@ fn a_circle_is_filled_inside_background_outside_and_antialiased_on_its_edge() {
 
 #[test]
 fn the_nearer_of_two_overlapping_shapes_flips_between_front_and_back() {
+    require_gpu!();
     let dir = scratch("overlap");
     let scene = render_scene("overlap");
     let red = [0xd0, 0x20, 0x20];
@@ -131,6 +133,7 @@ fn distance_to_segments(points: &[DVec2], p: DVec2) -> f64 {
 
 #[test]
 fn at_a_key_view_the_coverage_matches_a_cpu_rasterisation_of_its_polygons() {
+    require_gpu!();
     let dir = scratch("coverage");
     // The turtle in black without outlines: each pixel's grey level is
     // then its coverage by the union of the fills (sRGB compositing blends
@@ -199,6 +202,7 @@ fn at_a_key_view_the_coverage_matches_a_cpu_rasterisation_of_its_polygons() {
 
 #[test]
 fn the_bundled_scenes_render_at_twelve_orientations_including_poles_and_seam() {
+    require_gpu!();
     for stem in super::BUNDLED_SCENES {
         let dir = scratch(&format!("twelve-{stem}"));
         let scene = bundled_scene(stem);
@@ -239,6 +243,7 @@ fn the_bundled_scenes_render_at_twelve_orientations_including_poles_and_seam() {
 
 #[test]
 fn an_outline_is_drawn_where_asked_and_nowhere_else() {
+    require_gpu!();
     let dir = scratch("outline");
     let scene = render_scene("outline");
     let image = render_one(&scene, &dir, "192x96", 0.0, 0.0);
@@ -325,6 +330,7 @@ fn render_reports_bad_arguments_and_missing_adapters_without_a_panic() {
 
 #[test]
 fn an_open_curve_is_stroked_not_filled() {
+    require_gpu!();
     let dir = scratch("open");
     let scene = render_scene("open_curve");
     let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
@@ -355,6 +361,7 @@ fn an_open_curve_is_stroked_not_filled() {
 
 #[test]
 fn an_open_path_with_open_fill_is_filled_to_its_chord_and_stroked_open() {
+    require_gpu!();
     let dir = scratch("open_fill");
     let scene = render_scene("open_fill");
     let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
@@ -399,6 +406,7 @@ fn an_open_path_with_open_fill_is_filled_to_its_chord_and_stroked_open() {
 
 #[test]
 fn orbit_frames_are_the_single_frames_at_their_yaws() {
+    require_gpu!();
     let dir = scratch("orbit");
     let scene = render_scene("overlap");
     let orbit = dir.join("orbit");
@@ -419,6 +427,7 @@ fn orbit_frames_are_the_single_frames_at_their_yaws() {
 
 #[test]
 fn bench_times_every_effect_and_prints_json() {
+    require_gpu!();
     let scene = render_scene("overlap");
     let output = relief(&[
         "bench",

@@ -114,6 +114,7 @@ fn frames(app: &mut App, n: usize) {
 
 #[test]
 fn shapes_go_to_the_gpu_only_when_they_change() {
+    require_gpu!();
     let (mut app, root) = turtle_app();
     for _ in 0..500 {
         app.update();
@@ -202,6 +203,7 @@ fn read_back(app: &App, buffer: &bevy::render::render_resource::Buffer) -> Vec<f
 
 #[test]
 fn the_gpu_normal_field_matches_the_cpu_reference() {
+    require_gpu!();
     use relief::math::DVec2;
     use relief::math::normal_field::NormalGrid;
     use relief::render::extract::ExtractedShapes;
@@ -262,6 +264,7 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
 
 #[test]
 fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
+    require_gpu!();
     use relief::math::polygon::{signed_area, winding_number};
     use relief::render::extract::ExtractedShapes;
     use relief::render::fur::{FurBuffers, fur_layout};
@@ -315,6 +318,7 @@ fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
 
 #[test]
 fn fur_grows_again_when_the_shape_changes_not_when_the_view_zooms() {
+    require_gpu!();
     use relief::render::fur::FurBuffers;
     use relief::scene::format::FurDef;
     let mut scene =

@@ -40,6 +40,7 @@ fn at(x: u32, y: u32) -> DVec2 {
 
 #[test]
 fn fur_is_repeatable_by_seed_and_changes_only_the_shape_and_its_rim() {
+    require_gpu!();
     let dir = scratch("fur-seed");
     let plain = circle_in(&dir, phong(), None);
     let (a, b, c) = (furry(&plain, 1), furry(&plain, 1), furry(&plain, 2));
@@ -92,6 +93,7 @@ fn rim_luminance(image: &RgbImage, scene: &Path, towards: DVec2) -> f64 {
 
 #[test]
 fn fur_takes_its_colour_from_the_effect_under_it() {
+    require_gpu!();
     let dir = scratch("fur-colour");
     let plain = circle_in(&dir, phong(), Some("#c06020"));
     let scene = furry(&plain, 3);

@@ -92,6 +92,7 @@ pub fn phong() -> Effect {
 
 #[test]
 fn phong_is_brightest_towards_the_light_and_follows_it() {
+    require_gpu!();
     let dir = scratch("phong");
     let scene = circle_with(&dir, phong());
     for (light, expected) in [
@@ -111,6 +112,7 @@ fn phong_is_brightest_towards_the_light_and_follows_it() {
 
 #[test]
 fn cel_shows_exactly_its_bands() {
+    require_gpu!();
     let dir = scratch("cel");
     let scene = circle_with(
         &dir,
@@ -127,6 +129,7 @@ fn cel_shows_exactly_its_bands() {
 
 #[test]
 fn gooch_is_warm_towards_the_light_and_cool_away() {
+    require_gpu!();
     let dir = scratch("gooch");
     let scene = circle_in(
         &dir,
@@ -163,6 +166,7 @@ fn gooch_is_warm_towards_the_light_and_cool_away() {
 
 #[test]
 fn hatching_is_denser_where_it_is_darker() {
+    require_gpu!();
     for space in [HatchSpace::Object, HatchSpace::Screen] {
         let dir = scratch(&format!("hatch-{space:?}"));
         let scene = circle_in(
@@ -206,6 +210,7 @@ pub fn mean_difference(a: &RgbImage, b: &RgbImage) -> f64 {
 
 #[test]
 fn the_environment_map_turns_with_the_yaw() {
+    require_gpu!();
     let dir = scratch("env");
     let scene = circle_with(&dir, Effect::Environment { reflectivity: 0.9 });
     let front = render(&scene, "yaw0", &[]);
@@ -219,6 +224,7 @@ fn the_environment_map_turns_with_the_yaw() {
 
 #[test]
 fn lava_moves_with_time_and_repeats_for_the_same_time() {
+    require_gpu!();
     let dir = scratch("lava");
     let scene = circle_with(
         &dir,
@@ -236,6 +242,7 @@ fn lava_moves_with_time_and_repeats_for_the_same_time() {
 
 #[test]
 fn grid_and_per_pixel_fields_shade_alike() {
+    require_gpu!();
     let dir = scratch("grid");
     let scene = circle_with(&dir, phong());
     let grid = render(&scene, "grid", &["--normal-field", "grid"]);
@@ -278,6 +285,7 @@ fn grid_and_per_pixel_fields_shade_alike() {
 
 #[test]
 fn a_ridge_changes_the_shading_near_it_and_not_far_away() {
+    require_gpu!();
     use relief::scene::format::{ConstraintDef, ConstraintKind};
     let dir = scratch("ridge");
     let plain = circle_with(&dir, phong());

@@ -263,6 +263,7 @@ fn bad_imports_are_explained_with_exit_code_2() {
 
 #[test]
 fn relief_render_draws_the_imported_snowman() {
+    require_gpu!();
     let scene = import(&[], "snowman_render.scene.ron");
     let png = output("snowman.png");
     let result = relief(&[
