@@ -328,19 +328,26 @@ fn render_reports_bad_arguments_and_missing_adapters_without_a_panic() {
     assert!(!out.exists());
 }
 
-#[test]
-fn an_open_curve_is_stroked_not_filled() {
-    require_gpu!();
-    let dir = scratch("open");
-    let scene = render_scene("open_curve");
+/// A test scene (one shape) rendered at 128×96 from the front, its framing,
+/// and its shape's contour in pixels.
+fn render_front_of_first_shape(name: &str) -> (RgbImage, Framing, Vec<DVec2>) {
+    let dir = scratch(name);
+    let scene = render_scene(name);
     let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
     let model = model(&scene);
     let f = framing(&model, Orientation::FRONT, &image);
-    let curve: Vec<DVec2> = model.pose(Orientation::FRONT).shapes[0]
+    let curve = model.pose(Orientation::FRONT).shapes[0]
         .points
         .iter()
         .map(|&p| f.to_pixel(p))
         .collect();
+    (image, f, curve)
+}
+
+#[test]
+fn an_open_curve_is_stroked_not_filled() {
+    require_gpu!();
+    let (image, _, curve) = render_front_of_first_shape("open_curve");
     let mut on_curve = 0;
     for (x, y, p) in image.enumerate_pixels() {
         let d = distance_to_polyline(&curve, false, centre(x, y));
@@ -362,16 +369,7 @@ fn an_open_curve_is_stroked_not_filled() {
 #[test]
 fn an_open_path_with_open_fill_is_filled_to_its_chord_and_stroked_open() {
     require_gpu!();
-    let dir = scratch("open_fill");
-    let scene = render_scene("open_fill");
-    let image = render_one(&scene, &dir, "128x96", 0.0, 0.0);
-    let model = model(&scene);
-    let f = framing(&model, Orientation::FRONT, &image);
-    let curve: Vec<DVec2> = model.pose(Orientation::FRONT).shapes[0]
-        .points
-        .iter()
-        .map(|&p| f.to_pixel(p))
-        .collect();
+    let (image, f, curve) = render_front_of_first_shape("open_fill");
     // The outline is 0.06 model units wide, whatever the image size.
     let half = 0.03 * f.pixels_per_unit;
     let chord = [curve[0], curve[curve.len() - 1]];
