@@ -231,18 +231,25 @@ impl Element {
 /// group never takes two elements of one view. Returns a shape key per
 /// element, per view.
 fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
-    let unique_in_view = |v: usize, name: &str| {
-        views[v]
-            .iter()
-            .filter(|e| e.display_name() == Some(name))
-            .count()
-            == 1
-    };
+    // How often each plain name occurs in each view, counted once.
+    let name_counts: Vec<HashMap<&str, usize>> = views
+        .iter()
+        .map(|els| {
+            let mut counts = HashMap::new();
+            for name in els.iter().filter_map(Element::display_name) {
+                *counts.entry(name).or_insert(0) += 1;
+            }
+            counts
+        })
+        .collect();
+    let unique_in_view = |v: usize, name: &str| name_counts[v].get(name) == Some(&1);
     let all: Vec<(usize, &Element)> = views
         .iter()
         .enumerate()
         .flat_map(|(v, els)| els.iter().map(move |e| (v, e)))
         .collect();
+    // Qualified names built once, not once per compared pair.
+    let qualified: Vec<Option<String>> = all.iter().map(|(_, e)| e.qualified_name()).collect();
     let mut parent: Vec<usize> = (0..all.len()).collect();
     fn root(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {
@@ -255,8 +262,7 @@ fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
         for b in a + 1..all.len() {
             let ((va, ea), (vb, eb)) = (all[a], all[b]);
             let same_id = !ea.id.is_empty() && ea.id == eb.id;
-            let same_qualified =
-                ea.qualified_name().is_some() && ea.qualified_name() == eb.qualified_name();
+            let same_qualified = qualified[a].is_some() && qualified[a] == qualified[b];
             let same_name = match (ea.display_name(), eb.display_name()) {
                 (Some(a), Some(b)) => a == b && unique_in_view(va, a) && unique_in_view(vb, b),
                 _ => false,
