@@ -127,19 +127,17 @@ pub fn restack_in_view(
         let units = &units;
         (0..units.len()).filter(move |&k| units[k] == Some(u))
     };
+    // The unit of order[j] when it is of this level and overlaps the shape.
+    let overlapping = |j: usize| units[j].filter(|_| overlaps(&order[j]));
     let target = if step > 0 {
-        let over = (i..order.len()).find(|&j| units[j].is_some() && overlaps(&order[j]));
-        match over {
-            Some(j) => past(units[j].unwrap_or(Unit::Shape(s))).max(),
+        match (i..order.len()).find_map(overlapping) {
+            Some(u) => past(u).max(),
             None => units.iter().rposition(Option::is_some),
         }
         .map_or(i, |k| k + 1)
     } else {
-        let under = (0..i)
-            .rev()
-            .find(|&j| units[j].is_some() && overlaps(&order[j]));
-        match under {
-            Some(j) => past(units[j].unwrap_or(Unit::Shape(s))).min(),
+        match (0..i).rev().find_map(overlapping) {
+            Some(u) => past(u).min(),
             None => units.iter().position(Option::is_some),
         }
         .unwrap_or(i)
