@@ -50,10 +50,10 @@ impl Plugin for EditorPlugin {
                     close_requests,
                     count_fps,
                     set_camera_viewport,
-                    super::panels::command_shortcuts.run_if(not(egui_wants_any_keyboard_input)),
+                    super::ui::keys::command_shortcuts.run_if(not(egui_wants_any_keyboard_input)),
                 ),
             )
-            .add_systems(EguiPrimaryContextPass, super::panels::editor_ui);
+            .add_systems(EguiPrimaryContextPass, super::ui::editor_ui);
     }
 }
 

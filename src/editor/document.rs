@@ -113,6 +113,18 @@ impl Document {
         self.history.end_gesture(&self.scene);
     }
 
+    /// Aborts the gesture: the scene goes back to where it began, no step
+    /// is recorded; `false` when no gesture was under way.
+    pub fn abort_gesture(&mut self) -> bool {
+        let before = self.scene.clone();
+        let done = self.history.abort_gesture(&mut self.scene);
+        if done && self.scene != before {
+            self.revision += 1;
+            self.validated = None;
+        }
+        done
+    }
+
     /// Undoes the last step; `false` when there is none.
     pub fn undo(&mut self) -> bool {
         let done = self.history.undo(&mut self.scene);

@@ -4,9 +4,12 @@
 //! A scene `DIR/NAME.scene.ron` autosaves to `DIR/.NAME.scene.ron.autosave`
 //! (an untitled one to `$XDG_STATE_HOME/relief/untitled.autosave.scene.ron`);
 //! saving the scene removes it. Recent files live in
-//! `$XDG_CONFIG_HOME/relief/recent.ron`. Every write is atomic.
+//! `$XDG_CONFIG_HOME/relief/recent.ron`, the user's material presets in
+//! `$XDG_CONFIG_HOME/relief/materials/` (never in the project's
+//! `assets/`). Every write is atomic.
 
 use crate::scene::file::write_atomically;
+use crate::scene::format::MaterialDef;
 use crate::scene::{SceneDef, parse_scene, scene_to_ron};
 use std::path::{Path, PathBuf};
 
@@ -23,6 +26,39 @@ fn home_dir(variable: &str, fallback: &str) -> PathBuf {
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(fallback)))
         .unwrap_or_else(std::env::temp_dir)
         .join("relief")
+}
+
+/// The folder of the user's material presets (the library shows them
+/// beside the built-in ones).
+pub fn preset_folder() -> PathBuf {
+    home_dir("XDG_CONFIG_HOME", ".config").join("materials")
+}
+
+/// Where a preset named `name` is saved by default.
+pub fn preset_path(name: &str) -> PathBuf {
+    let file: String = name
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    preset_folder().join(format!("{file}.material.ron"))
+}
+
+/// Writes `material` as a preset file at `path` (its folder made if need be).
+pub fn write_preset(material: &MaterialDef, path: &Path) -> Result<(), String> {
+    let shown = path.display();
+    if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    }
+    let text =
+        ron::ser::to_string_pretty(material, ron::ser::PrettyConfig::new().struct_names(false))
+            .map_err(|e| format!("{shown}: {e}"))?;
+    write_atomically(path, format!("{text}\n").as_bytes()).map_err(|e| format!("{shown}: {e}"))
 }
 
 /// Where the autosave copy of the scene at `path` (or an untitled one) goes.
@@ -136,6 +172,30 @@ mod tests {
         );
         remove_autosave(Some(&file));
         assert!(recovery(Some(&file)).is_none());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_written_preset_is_read_back_by_the_library() {
+        let dir = std::env::temp_dir().join(format!("relief-presets-{}", std::process::id()));
+        let scene = super::super::state::empty_scene();
+        let mut clay = scene.materials[0].clone();
+        clay.name = "my clay".into();
+        let path = dir.join("nested").join("my_clay.material.ron");
+        write_preset(&clay, &path).unwrap();
+        let (library, problems) = crate::scene::presets::library(&dir.join("nested"));
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(library.iter().find(|m| m.name == "my clay"), Some(&clay));
+        let name = preset_path("a/b c")
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .into_owned();
+        assert_eq!(
+            name, "a_b_c.material.ron",
+            "no folder or space from the name"
+        );
+        assert!(preset_path("x").starts_with(preset_folder()));
         let _ = std::fs::remove_dir_all(&dir);
     }
 

@@ -6,7 +6,8 @@
 //! One gesture (a drag, a typed value while its field has focus) is one
 //! step: [`History::begin_gesture`] keeps the state before it, the edits
 //! of the gesture change the document freely, and [`History::end_gesture`]
-//! records one step if the document changed.
+//! records one step if the document changed; [`History::abort_gesture`]
+//! (Escape) puts the document back as the gesture found it.
 
 /// Steps kept; older ones are forgotten.
 pub const HISTORY_LIMIT: usize = 200;
@@ -57,6 +58,18 @@ impl<T: Clone + PartialEq> History<T> {
             && before != *current
         {
             self.record(before);
+        }
+    }
+
+    /// Aborts the gesture: `current` goes back to where it began, and no
+    /// step is recorded; `false` when no gesture was under way.
+    pub fn abort_gesture(&mut self, current: &mut T) -> bool {
+        match self.gesture.take() {
+            Some(before) => {
+                *current = before;
+                true
+            }
+            None => false,
         }
     }
 
@@ -123,5 +136,21 @@ mod tests {
         h.begin_gesture(&doc);
         h.end_gesture(&doc);
         assert_eq!(h.depth(), (0, 1), "a click without a change is no step");
+    }
+
+    #[test]
+    fn an_aborted_gesture_restores_where_it_began_and_records_nothing() {
+        let mut h = History::default();
+        let mut doc = 7;
+        h.record(6);
+        h.begin_gesture(&doc);
+        doc = 8;
+        doc += 1;
+        assert!(h.abort_gesture(&mut doc));
+        assert_eq!(doc, 7);
+        assert_eq!(h.depth(), (1, 0), "the step before stays, none is added");
+        assert!(!h.in_gesture());
+        assert!(!h.abort_gesture(&mut doc), "nothing to abort");
+        assert_eq!(doc, 7);
     }
 }

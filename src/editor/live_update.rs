@@ -131,8 +131,7 @@ mod tests {
         assert!(updatable_in_place(&new, &moved));
         // A new paint order or a new group is written in place too.
         let mut grouped = moved.clone();
-        super::super::order_commands::group_shapes(&mut grouped, &["shape".into()], "Part")
-            .unwrap();
+        super::super::commands::group_shapes(&mut grouped, &["shape".into()], "Part").unwrap();
         grouped.views[0].order = vec!["shape".into()];
         assert!(updatable_in_place(&moved, &grouped));
     }

@@ -2,10 +2,12 @@
 //! with its undo history, the scene edits of [`commands`], and the tools
 //! (pen, select, move) as state machines fed [`tool_input`] events in the
 //! edited view's model coordinates. The viewport and panels feed them from
-//! the mouse; tests feed them directly. [`app`] is the window: egui panels
-//! ([`panels`], [`widgets`]) around the shaded model, autosave and recent
-//! files ([`files`]).
+//! the mouse; tests feed them directly, through [`tools`] as the window
+//! does. [`actions`] are what the menus and keys can ask. [`app`] is the
+//! window: the egui interface ([`ui`], one file per part of the window)
+//! around the shaded model, autosave and recent files ([`files`]).
 
+pub mod actions;
 pub mod app;
 pub mod commands;
 pub mod document;
@@ -13,12 +15,10 @@ pub mod files;
 pub mod history;
 pub mod live_update;
 pub mod move_tool;
-pub mod order_commands;
-pub mod panels;
 pub mod path_edit;
 pub mod pen;
 pub mod select;
 pub mod state;
-pub mod timeline_panel;
 pub mod tool_input;
-pub mod widgets;
+pub mod tools;
+pub mod ui;

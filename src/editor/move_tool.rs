@@ -3,12 +3,10 @@
 //! the pointer). One drag is one undo step.
 
 use super::commands::{contour, set_contour};
-use super::document::Document;
 use super::path_edit::{Grip, move_handle, pick_grip, translate};
-use super::select::{PickShape, shape_at};
-use super::tool_input::PointerEvent;
+use super::select::shape_at;
+use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
 use crate::math::DVec2;
-use std::collections::BTreeSet;
 
 /// What a drag moves.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,55 +23,44 @@ pub struct MoveTool {
     drag: Option<Drag>,
 }
 
-impl MoveTool {
-    /// Whether a drag is under way.
-    pub fn dragging(&self) -> bool {
-        self.drag.is_some()
-    }
-
-    /// Feeds one pointer event. `shapes` are the drawings of `view` back to
-    /// front; `reach` is the grab distance in model units. A press on no
-    /// shape does nothing; an edit the scene refuses (e.g. a contour
-    /// dragged flat) is skipped and the drag goes on.
-    pub fn pointer(
-        &mut self,
-        event: PointerEvent,
-        document: &mut Document,
-        view: &str,
-        selection: &mut BTreeSet<String>,
-        shapes: &[PickShape],
-        reach: f64,
-    ) {
+impl EditingTool for MoveTool {
+    /// A press on a grip of a selected drawing drags that grip; on a shape,
+    /// the selection (the shape joins it first, Shift adds it). A press on
+    /// no shape does nothing; an edit the scene refuses (e.g. a contour
+    /// dragged flat) is skipped and the drag goes on. One drag is one undo
+    /// step.
+    fn pointer(&mut self, event: PointerEvent, cx: &mut ToolContext) -> ToolOutcome {
+        let view = cx.view;
         match event {
             PointerEvent::Down { at, shift } => {
-                let grip = selection.iter().find_map(|name| {
-                    let path = contour(document.scene(), name, view)?;
-                    pick_grip(&path, at, reach).map(|g| (name.clone(), g))
+                let grip = cx.selection.iter().find_map(|name| {
+                    let path = contour(cx.document.scene(), name, view)?;
+                    pick_grip(&path, at, cx.reach).map(|g| (name.clone(), g))
                 });
-                self.drag = match (grip, shape_at(shapes, at, reach)) {
+                self.drag = match (grip, shape_at(cx.shapes, at, cx.reach)) {
                     (Some((shape, grip)), _) => Some(Drag::Grip { shape, grip }),
                     (None, Some(name)) => {
-                        if !selection.contains(name) {
+                        if !cx.selection.contains(name) {
                             if !shift {
-                                selection.clear();
+                                cx.selection.clear();
                             }
-                            selection.insert(name.to_string());
+                            cx.selection.insert(name.to_string());
                         }
                         Some(Drag::Shapes {
-                            names: selection.iter().cloned().collect(),
+                            names: cx.selection.iter().cloned().collect(),
                             last: at,
                         })
                     }
                     (None, None) => None,
                 };
                 if self.drag.is_some() {
-                    document.begin_gesture();
+                    cx.document.begin_gesture();
                 }
             }
             PointerEvent::Move { at } => match &mut self.drag {
                 Some(Drag::Grip { shape, grip }) => {
                     let (shape, grip) = (shape.clone(), *grip);
-                    let _ = document.apply(|scene| {
+                    let _ = cx.document.apply(|scene| {
                         let mut path = contour(scene, &shape, view).ok_or("no drawing")?;
                         move_handle(&mut path, grip, at);
                         set_contour(scene, &shape, view, &path)
@@ -83,7 +70,7 @@ impl MoveTool {
                     let d = at - *last;
                     *last = at;
                     let names = names.clone();
-                    let _ = document.apply(|scene| {
+                    let _ = cx.document.apply(|scene| {
                         for name in &names {
                             if let Some(mut path) = contour(scene, name, view) {
                                 translate(&mut path, d);
@@ -97,18 +84,23 @@ impl MoveTool {
             },
             PointerEvent::Up { at } => {
                 if self.drag.is_some() {
-                    self.pointer(
-                        PointerEvent::Move { at },
-                        document,
-                        view,
-                        selection,
-                        shapes,
-                        reach,
-                    );
+                    self.pointer(PointerEvent::Move { at }, cx);
                     self.drag = None;
-                    document.end_gesture();
+                    cx.document.end_gesture();
                 }
             }
         }
+        ToolOutcome::Working
+    }
+
+    /// Drops the drag: the drawings go back to where it found them.
+    fn abort(&mut self, cx: &mut ToolContext) {
+        if self.drag.take().is_some() {
+            cx.document.abort_gesture();
+        }
+    }
+
+    fn busy(&self) -> bool {
+        self.drag.is_some()
     }
 }

@@ -4,7 +4,7 @@
 //! there are at least two closes the contour; Enter finishes an open curve,
 //! Escape drops it.
 
-use super::tool_input::{PointerEvent, ToolKey};
+use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use kurbo::{CubicBez, Point};
@@ -19,78 +19,29 @@ pub struct PenNode {
     pub handle: DVec2,
 }
 
-/// What the pen made of an event.
-#[derive(Clone, Debug, PartialEq)]
-pub enum PenOutcome {
-    /// Still drawing (or nothing to do).
-    Drawing,
-    /// A finished contour, closed or open.
-    Finished(ContourPath),
-    /// The drawing was dropped.
-    Cancelled,
+/// What the pressed button is doing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Press {
+    /// The button is up.
+    #[default]
+    Up,
+    /// Down on the node just placed: dragging shapes its handle.
+    Shaping,
+    /// Down on the first node: the contour closes on release.
+    Closing,
 }
 
 /// The pen's state.
 #[derive(Clone, Debug, Default)]
 pub struct PenTool {
     nodes: Vec<PenNode>,
-    /// The button is down on the last node (dragging shapes its handle).
-    dragging: bool,
-    /// The press was on the first node: closing on release.
-    closing: bool,
+    press: Press,
 }
 
 impl PenTool {
     /// The nodes placed so far.
     pub fn nodes(&self) -> &[PenNode] {
         &self.nodes
-    }
-
-    /// Feeds one pointer event; `grab` is how near (model units) the
-    /// pointer must be to the first node to close the contour.
-    pub fn pointer(&mut self, event: PointerEvent, grab: f64) -> PenOutcome {
-        match event {
-            PointerEvent::Down { at, .. } => {
-                if self.nodes.len() >= 2 && self.nodes[0].anchor.distance(at) <= grab {
-                    self.closing = true;
-                } else {
-                    self.nodes.push(PenNode {
-                        anchor: at,
-                        handle: DVec2::ZERO,
-                    });
-                    self.dragging = true;
-                }
-                PenOutcome::Drawing
-            }
-            PointerEvent::Move { at } => {
-                if self.dragging
-                    && let Some(last) = self.nodes.last_mut()
-                {
-                    last.handle = at - last.anchor;
-                }
-                PenOutcome::Drawing
-            }
-            PointerEvent::Up { .. } => {
-                self.dragging = false;
-                if std::mem::take(&mut self.closing) {
-                    return self.finish(true);
-                }
-                PenOutcome::Drawing
-            }
-        }
-    }
-
-    /// Feeds a key: Enter finishes an open curve, Escape drops the drawing.
-    pub fn key(&mut self, key: ToolKey) -> PenOutcome {
-        match key {
-            ToolKey::Confirm => self.finish(false),
-            ToolKey::Cancel => {
-                self.nodes.clear();
-                self.dragging = false;
-                PenOutcome::Cancelled
-            }
-            _ => PenOutcome::Drawing,
-        }
     }
 
     /// The contour drawn so far (for the preview), closed or not.
@@ -119,15 +70,70 @@ impl PenTool {
         Some(ContourPath { segments, closed })
     }
 
-    fn finish(&mut self, closed: bool) -> PenOutcome {
+    fn finish(&mut self, closed: bool) -> ToolOutcome {
         let path = self
             .preview(closed)
             .filter(|p| p.check_degenerate().is_ok());
         self.nodes.clear();
-        self.dragging = false;
+        self.press = Press::Up;
         match path {
-            Some(p) => PenOutcome::Finished(p),
-            None => PenOutcome::Cancelled,
+            Some(p) => ToolOutcome::Finished(p),
+            None => ToolOutcome::Cancelled,
+        }
+    }
+}
+
+impl EditingTool for PenTool {
+    /// Presses place nodes (or close on the first one, within `cx.reach`),
+    /// drags shape the last node's handle; the document is not touched:
+    /// the finished contour is the outcome.
+    fn pointer(&mut self, event: PointerEvent, cx: &mut ToolContext) -> ToolOutcome {
+        match event {
+            PointerEvent::Down { at, .. } => {
+                if self.nodes.len() >= 2 && self.nodes[0].anchor.distance(at) <= cx.reach {
+                    self.press = Press::Closing;
+                } else {
+                    self.nodes.push(PenNode {
+                        anchor: at,
+                        handle: DVec2::ZERO,
+                    });
+                    self.press = Press::Shaping;
+                }
+            }
+            PointerEvent::Move { at } => {
+                if self.press == Press::Shaping
+                    && let Some(last) = self.nodes.last_mut()
+                {
+                    last.handle = at - last.anchor;
+                }
+            }
+            PointerEvent::Up { .. } => {
+                if std::mem::take(&mut self.press) == Press::Closing {
+                    return self.finish(true);
+                }
+            }
+        }
+        ToolOutcome::Working
+    }
+
+    fn abort(&mut self, _cx: &mut ToolContext) {
+        self.nodes.clear();
+        self.press = Press::Up;
+    }
+
+    fn busy(&self) -> bool {
+        !self.nodes.is_empty()
+    }
+
+    /// Enter finishes an open curve, Escape drops the drawing.
+    fn key(&mut self, key: ToolKey, cx: &mut ToolContext) -> ToolOutcome {
+        match key {
+            ToolKey::Confirm => self.finish(false),
+            ToolKey::Cancel => {
+                self.abort(cx);
+                ToolOutcome::Cancelled
+            }
+            ToolKey::Delete => ToolOutcome::Working,
         }
     }
 }
@@ -136,20 +142,29 @@ impl PenTool {
 mod tests {
     use super::*;
     use crate::editor::path_edit::{Grip, grip_position, is_smooth, node_count};
+    use crate::editor::tool_input::with_empty_context;
 
-    fn click(pen: &mut PenTool, x: f64, y: f64) -> PenOutcome {
+    fn feed(pen: &mut PenTool, event: PointerEvent) -> ToolOutcome {
+        with_empty_context(0.1, |cx| pen.pointer(event, cx))
+    }
+
+    fn press(pen: &mut PenTool, key: ToolKey) -> ToolOutcome {
+        with_empty_context(0.1, |cx| pen.key(key, cx))
+    }
+
+    fn click(pen: &mut PenTool, x: f64, y: f64) -> ToolOutcome {
         let at = DVec2::new(x, y);
-        pen.pointer(PointerEvent::Down { at, shift: false }, 0.1);
-        pen.pointer(PointerEvent::Up { at }, 0.1)
+        feed(pen, PointerEvent::Down { at, shift: false });
+        feed(pen, PointerEvent::Up { at })
     }
 
     #[test]
     fn clicks_make_corners_and_clicking_the_first_node_closes() {
         let mut pen = PenTool::default();
         for (x, y) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)] {
-            assert_eq!(click(&mut pen, x, y), PenOutcome::Drawing);
+            assert_eq!(click(&mut pen, x, y), ToolOutcome::Working);
         }
-        let PenOutcome::Finished(path) = click(&mut pen, 0.02, 0.01) else {
+        let ToolOutcome::Finished(path) = click(&mut pen, 0.02, 0.01) else {
             panic!("not closed");
         };
         assert!(path.closed);
@@ -169,21 +184,13 @@ mod tests {
         let mut pen = PenTool::default();
         click(&mut pen, 0.0, 0.0);
         let at = DVec2::new(2.0, 0.0);
-        pen.pointer(PointerEvent::Down { at, shift: false }, 0.1);
-        pen.pointer(
-            PointerEvent::Move {
-                at: DVec2::new(2.5, 1.0),
-            },
-            0.1,
-        );
-        pen.pointer(
-            PointerEvent::Up {
-                at: DVec2::new(3.0, 1.0),
-            },
-            0.1,
-        );
+        feed(&mut pen, PointerEvent::Down { at, shift: false });
+        let at = DVec2::new(2.5, 1.0);
+        feed(&mut pen, PointerEvent::Move { at });
+        let at = DVec2::new(3.0, 1.0);
+        feed(&mut pen, PointerEvent::Up { at });
         click(&mut pen, 4.0, 0.0);
-        let PenOutcome::Finished(path) = pen.key(ToolKey::Confirm) else {
+        let ToolOutcome::Finished(path) = press(&mut pen, ToolKey::Confirm) else {
             panic!("not finished");
         };
         assert!(!path.closed);
@@ -203,10 +210,14 @@ mod tests {
     fn escape_drops_and_too_little_is_no_contour() {
         let mut pen = PenTool::default();
         click(&mut pen, 0.0, 0.0);
-        assert_eq!(pen.key(ToolKey::Confirm), PenOutcome::Cancelled, "one node");
+        assert_eq!(
+            press(&mut pen, ToolKey::Confirm),
+            ToolOutcome::Cancelled,
+            "one node"
+        );
         click(&mut pen, 0.0, 0.0);
         click(&mut pen, 1.0, 0.0);
-        assert_eq!(pen.key(ToolKey::Cancel), PenOutcome::Cancelled);
+        assert_eq!(press(&mut pen, ToolKey::Cancel), ToolOutcome::Cancelled);
         assert!(pen.nodes().is_empty());
     }
 }

@@ -4,7 +4,7 @@
 //! a box selecting every shape drawn entirely inside it (Shift adds them).
 
 use super::commands::contour;
-use super::tool_input::PointerEvent;
+use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
 use crate::math::DVec2;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::polygon::{bounding_box, distance_to_polyline, winding_number};
@@ -54,32 +54,35 @@ pub fn shape_at(shapes: &[PickShape], p: DVec2, reach: f64) -> Option<&str> {
         .map(|s| s.name.as_str())
 }
 
-/// The box-select tool's state and the selection it edits.
+/// A click on shape `name`: it alone is selected, or with Shift it joins
+/// or leaves the selection (the viewport and the Shapes panel alike).
+pub fn click_select(selection: &mut BTreeSet<String>, name: &str, shift: bool) {
+    if !shift {
+        *selection = BTreeSet::from([name.to_string()]);
+    } else if !selection.remove(name) {
+        selection.insert(name.to_string());
+    }
+}
+
+/// The select tool's state: the box being dragged (the selection itself
+/// is the editor's, in [`ToolContext::selection`]).
 #[derive(Clone, Debug, Default)]
 pub struct SelectTool {
-    /// The selected shapes, by name.
-    pub selection: BTreeSet<String>,
     /// The corner where a box drag began, and whether Shift was held.
     drag: Option<(DVec2, bool)>,
     /// The box being dragged (corner, pointer), for drawing it.
     pub rubber_band: Option<(DVec2, DVec2)>,
 }
 
-impl SelectTool {
-    /// Feeds one pointer event over `shapes` (back to front).
-    pub fn pointer(&mut self, event: PointerEvent, shapes: &[PickShape], reach: f64) {
+impl EditingTool for SelectTool {
+    /// A press on a shape selects it (Shift toggles it); a press elsewhere
+    /// starts a box, and the release selects the shapes inside it (Shift
+    /// adds them).
+    fn pointer(&mut self, event: PointerEvent, cx: &mut ToolContext) -> ToolOutcome {
+        let selection = &mut *cx.selection;
         match event {
-            PointerEvent::Down { at, shift } => match shape_at(shapes, at, reach) {
-                Some(name) => {
-                    let name = name.to_string();
-                    if shift {
-                        if !self.selection.remove(&name) {
-                            self.selection.insert(name);
-                        }
-                    } else {
-                        self.selection = BTreeSet::from([name]);
-                    }
-                }
+            PointerEvent::Down { at, shift } => match shape_at(cx.shapes, at, cx.reach) {
+                Some(name) => click_select(selection, name, shift),
                 None => {
                     self.drag = Some((at, shift));
                     self.rubber_band = Some((at, at));
@@ -94,25 +97,38 @@ impl SelectTool {
                 if let Some((corner, shift)) = self.drag.take() {
                     self.rubber_band = None;
                     let (lo, hi) = (corner.min(at), corner.max(at));
-                    let inside = shapes.iter().filter(|s| {
+                    let inside = cx.shapes.iter().filter(|s| {
                         bounding_box(&s.points)
                             .is_some_and(|(a, b)| a.cmpge(lo).all() && b.cmple(hi).all())
                     });
                     let names = inside.map(|s| s.name.clone());
                     if shift {
-                        self.selection.extend(names);
+                        selection.extend(names);
                     } else {
-                        self.selection = names.collect();
+                        *selection = names.collect();
                     }
                 }
             }
         }
+        ToolOutcome::Working
+    }
+
+    /// Drops the box; the selection stays.
+    fn abort(&mut self, _cx: &mut ToolContext) {
+        self.drag = None;
+        self.rubber_band = None;
+    }
+
+    fn busy(&self) -> bool {
+        self.drag.is_some()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::editor::document::Document;
+    use crate::editor::tool_input::ToolKey;
 
     fn square(name: &str, x: f64, y: f64, side: f64) -> PickShape {
         PickShape {
@@ -143,43 +159,52 @@ mod tests {
             square("far", 10.0, 0.0, 1.0),
         ];
         let mut tool = SelectTool::default();
-        tool.pointer(down(1.5, 1.5, false), &shapes, 0.1);
-        assert_eq!(tool.selection, BTreeSet::from(["small".to_string()]));
-        tool.pointer(down(3.0, 3.0, false), &shapes, 0.1);
-        assert_eq!(tool.selection, BTreeSet::from(["big".to_string()]));
-        tool.pointer(down(10.5, 0.5, true), &shapes, 0.1);
-        assert_eq!(tool.selection.len(), 2);
-        tool.pointer(down(10.5, 0.5, true), &shapes, 0.1);
-        assert_eq!(tool.selection, BTreeSet::from(["big".to_string()]));
+        let mut selection = BTreeSet::new();
+        let mut document = Document::new(crate::editor::state::empty_scene(), None);
+        let mut feed = |tool: &mut SelectTool, event| {
+            let mut cx = ToolContext {
+                document: &mut document,
+                view: "front",
+                selection: &mut selection,
+                shapes: &shapes,
+                reach: 0.1,
+            };
+            tool.pointer(event, &mut cx);
+            cx.selection.clone()
+        };
+        let one = |name: &str| BTreeSet::from([name.to_string()]);
+        assert_eq!(feed(&mut tool, down(1.5, 1.5, false)), one("small"));
+        assert_eq!(feed(&mut tool, down(3.0, 3.0, false)), one("big"));
+        assert_eq!(feed(&mut tool, down(10.5, 0.5, true)).len(), 2);
+        assert_eq!(feed(&mut tool, down(10.5, 0.5, true)), one("big"));
         // A box from empty space around "small" and "far" but not all of "big".
-        tool.pointer(down(0.5, -1.0, false), &shapes, 0.1);
-        tool.pointer(
-            PointerEvent::Move {
-                at: DVec2::new(12.0, 3.0),
-            },
-            &shapes,
-            0.1,
-        );
+        feed(&mut tool, down(0.5, -1.0, false));
+        let at = DVec2::new(12.0, 3.0);
+        feed(&mut tool, PointerEvent::Move { at });
         assert!(tool.rubber_band.is_some());
-        tool.pointer(
-            PointerEvent::Up {
-                at: DVec2::new(12.0, 3.0),
-            },
-            &shapes,
-            0.1,
-        );
+        let selected = feed(&mut tool, PointerEvent::Up { at });
         let want: BTreeSet<String> = ["far".to_string(), "small".to_string()].into();
-        assert_eq!(tool.selection, want);
+        assert_eq!(selected, want);
         // An empty click (a box around nothing) clears the selection.
-        tool.pointer(down(20.0, 20.0, false), &shapes, 0.1);
-        tool.pointer(
-            PointerEvent::Up {
-                at: DVec2::new(20.0, 20.0),
-            },
-            &shapes,
-            0.1,
-        );
-        assert!(tool.selection.is_empty());
+        feed(&mut tool, down(20.0, 20.0, false));
+        let at = DVec2::new(20.0, 20.0);
+        assert!(feed(&mut tool, PointerEvent::Up { at }).is_empty());
+        // Escape drops a box under way and keeps the selection.
+        feed(&mut tool, down(1.5, 1.5, false));
+        feed(&mut tool, down(20.0, 20.0, false));
+        assert!(tool.busy());
+        let mut cx_selection = one("small");
+        let mut document = Document::new(crate::editor::state::empty_scene(), None);
+        let mut cx = ToolContext {
+            document: &mut document,
+            view: "front",
+            selection: &mut cx_selection,
+            shapes: &shapes,
+            reach: 0.1,
+        };
+        assert_eq!(tool.key(ToolKey::Cancel, &mut cx), ToolOutcome::Cancelled);
+        assert!(tool.rubber_band.is_none() && !tool.busy());
+        assert_eq!(*cx.selection, one("small"));
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! The editor's state outside the document: the tools, the selection, the
 //! edited key view, the open dialog, the timeline panel's key, the camera.
-//! The window's systems ([`super::app`]) and panels ([`super::panels`],
-//! [`super::timeline_panel`]) read and change it; it knows none of them.
+//! The window's systems ([`super::app`]) and panels ([`super::ui`]) read
+//! and change it; it knows none of them. The tools are fed through it
+//! ([`super::tools`]), the key table's actions run on it
+//! ([`super::actions`]).
 
 use super::commands::Track;
 use super::document::Document;
@@ -17,6 +19,7 @@ use crate::scene::format::ConstraintKind;
 use crate::view::ModelFraming;
 use bevy::camera::RenderTarget;
 use bevy::prelude::*;
+use std::collections::BTreeSet;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -68,7 +71,9 @@ pub struct EditorState {
     pub tool: Tool,
     /// The pen's drawing under way.
     pub pen: PenTool,
-    /// The selection (and box select).
+    /// The selected shapes, by name.
+    pub selection: BTreeSet<String>,
+    /// The select tool's box.
     pub select: SelectTool,
     /// The move tool's drag.
     pub mover: MoveTool,
@@ -123,6 +128,7 @@ impl EditorState {
             document,
             tool: Tool::Select,
             pen: PenTool::default(),
+            selection: BTreeSet::new(),
             select: SelectTool::default(),
             mover: MoveTool::default(),
             editing_view: None,
@@ -153,7 +159,8 @@ impl EditorState {
     pub fn replace_document(&mut self, document: Document) {
         self.document = document;
         self.editing_view = None;
-        self.select.selection.clear();
+        self.selection.clear();
+        self.select = SelectTool::default();
         self.pen = PenTool::default();
         self.mover = MoveTool::default();
         self.material = None;

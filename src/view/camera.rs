@@ -2,6 +2,7 @@
 
 use crate::math::DVec2;
 use crate::math::framing::Framing;
+use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::model::{ModelBounds, ModelOrientation};
 use bevy::prelude::*;
@@ -21,7 +22,34 @@ pub struct ModelCamera {
     pub fit: Option<BoundingSphere>,
 }
 
+/// Degrees the model turns per pixel dragged (viewer and editor alike).
+pub const DEGREES_PER_PIXEL: f64 = 0.4;
+/// Zoom factor per wheel line.
+pub const ZOOM_PER_LINE: f64 = 1.1;
+/// Wheel pixels that count as one line (touchpads scroll in pixels).
+pub const PIXELS_PER_LINE: f64 = 40.0;
+/// Zoom limits.
+pub const ZOOM_RANGE: (f64, f64) = (0.1, 50.0);
+
+/// `o` turned by a drag of `drag` pixels (x right, y down): right turns the
+/// model's front to the right (yaw falls), down tips its top towards the
+/// viewer (pitch rises, held within ±90°); [`DEGREES_PER_PIXEL`] each.
+pub fn orbit(o: Orientation, drag: DVec2) -> Orientation {
+    let pitch = (o.pitch + (drag.y * DEGREES_PER_PIXEL).to_radians())
+        .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+    let yaw = o.yaw - (drag.x * DEGREES_PER_PIXEL).to_radians();
+    Orientation { pitch, yaw }.normalized()
+}
+
 impl ModelCamera {
+    /// Zooms by `lines` wheel lines, [`ZOOM_PER_LINE`] each, within
+    /// [`ZOOM_RANGE`], about the image centre (the pan scales with the zoom).
+    pub fn zoom_by_lines(&mut self, lines: f64) {
+        let zoom = (self.zoom * ZOOM_PER_LINE.powf(lines)).clamp(ZOOM_RANGE.0, ZOOM_RANGE.1);
+        self.pan *= zoom / self.zoom;
+        self.zoom = zoom;
+    }
+
     /// Shows `root`, fitted, not panned.
     pub fn new(root: Entity) -> Self {
         Self {
@@ -66,5 +94,32 @@ pub fn frame_model_cameras(
         if current != Some(&framing) {
             commands.entity(entity).insert(framing);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_drag_turns_by_the_pixel_rate_and_pitch_stops_at_the_poles() {
+        let o = orbit(Orientation::FRONT, DVec2::new(100.0, 50.0));
+        assert!((o.yaw.to_degrees() + 40.0).abs() < 1e-9, "{o:?}");
+        assert!((o.pitch.to_degrees() - 20.0).abs() < 1e-9);
+        let top = orbit(Orientation::FRONT, DVec2::new(0.0, 1000.0));
+        assert!((top.pitch - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn zoom_keeps_the_image_centre_and_its_limits() {
+        let mut camera = ModelCamera::new(Entity::PLACEHOLDER);
+        camera.pan = DVec2::new(10.0, -4.0);
+        camera.zoom_by_lines(2.0);
+        assert!((camera.zoom - 1.21).abs() < 1e-12);
+        assert!((camera.pan - DVec2::new(12.1, -4.84)).length() < 1e-9);
+        camera.zoom_by_lines(1e3);
+        assert_eq!(camera.zoom, ZOOM_RANGE.1);
+        camera.zoom_by_lines(-1e4);
+        assert_eq!(camera.zoom, ZOOM_RANGE.0);
     }
 }

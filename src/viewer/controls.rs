@@ -6,7 +6,8 @@ use crate::math::orientation::Orientation;
 use crate::model::SceneTimeline;
 use crate::model::{ModelOrientation, ModelSystems};
 use crate::timeline::{Playback, TimelineSystems, is_animated, stepped_time, timeline_frames};
-use crate::view::{ModelCamera, SceneTime};
+use crate::view::camera::PIXELS_PER_LINE;
+use crate::view::{ModelCamera, SceneTime, orbit};
 use bevy::app::AppExit;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
@@ -14,14 +15,6 @@ use bevy::window::PrimaryWindow;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// Degrees turned per pixel dragged.
-pub const DEGREES_PER_PIXEL: f64 = 0.4;
-/// Zoom factor per wheel line.
-pub const ZOOM_PER_LINE: f64 = 1.1;
-/// Wheel pixels that count as one line (touchpads scroll in pixels).
-const PIXELS_PER_LINE: f64 = 40.0;
-/// Zoom limits.
-pub const ZOOM_RANGE: (f64, f64) = (0.1, 50.0);
 /// Benchmark spin, degrees of yaw per frame.
 const BENCHMARK_DEGREES_PER_FRAME: f64 = 3.0;
 /// Frames spun before the benchmark clock starts (pipelines compile meanwhile).
@@ -95,13 +88,7 @@ pub fn turn_with_mouse_and_keys(
         };
         let delta = DVec2::new(f64::from(motion.delta.x), f64::from(motion.delta.y));
         if buttons.pressed(MouseButton::Left) && delta != DVec2::ZERO {
-            // Dragging right turns the model's front to the right (the eye
-            // moves left); dragging down tips its top towards the viewer.
-            let o = orientation.0;
-            let pitch = (o.pitch + (delta.y * DEGREES_PER_PIXEL).to_radians())
-                .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
-            let yaw = o.yaw - (delta.x * DEGREES_PER_PIXEL).to_radians();
-            orientation.0 = Orientation { pitch, yaw }.normalized();
+            orientation.0 = orbit(orientation.0, delta);
         }
         if buttons.pressed(MouseButton::Right) && delta != DVec2::ZERO {
             camera.pan += DVec2::new(delta.x, -delta.y);
@@ -112,11 +99,7 @@ pub fn turn_with_mouse_and_keys(
                 MouseScrollUnit::Pixel => PIXELS_PER_LINE,
             };
         if lines != 0.0 {
-            let zoom = (camera.zoom * ZOOM_PER_LINE.powf(lines)).clamp(ZOOM_RANGE.0, ZOOM_RANGE.1);
-            // Zoom about the image centre: the pan scales with the zoom.
-            let pan = camera.pan * (zoom / camera.zoom);
-            camera.zoom = zoom;
-            camera.pan = pan;
+            camera.zoom_by_lines(lines);
         }
         for (key, _, pitch, yaw) in NAMED_VIEWS {
             if keys.just_pressed(key) {

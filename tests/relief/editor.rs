@@ -7,9 +7,9 @@ use relief::editor::commands::{
 use relief::editor::document::Document;
 use relief::editor::move_tool::MoveTool;
 use relief::editor::path_edit::{Grip, grip_position};
-use relief::editor::pen::{PenOutcome, PenTool};
+use relief::editor::pen::PenTool;
 use relief::editor::select::pick_shapes;
-use relief::editor::tool_input::PointerEvent;
+use relief::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
 use relief::math::DVec2;
 use relief::math::contour_sampling::sample_contour;
 use relief::math::orientation::Orientation;
@@ -23,10 +23,24 @@ const EMPTY: &str = r##"(
     materials: [(name: "clay", base_color: "#cc8855")],
 )"##;
 
-fn click(pen: &mut PenTool, x: f64, y: f64) -> PenOutcome {
+/// Feeds the pen one event (it leaves the document alone: a scratch one).
+fn pen_event(pen: &mut PenTool, event: PointerEvent) -> ToolOutcome {
+    let mut scratch = Document::new(parse_scene(EMPTY, "empty").unwrap().def, None);
+    let mut selection = BTreeSet::new();
+    let mut cx = ToolContext {
+        document: &mut scratch,
+        view: "front",
+        selection: &mut selection,
+        shapes: &[],
+        reach: 0.05,
+    };
+    pen.pointer(event, &mut cx)
+}
+
+fn click(pen: &mut PenTool, x: f64, y: f64) -> ToolOutcome {
     let at = DVec2::new(x, y);
-    pen.pointer(PointerEvent::Down { at, shift: false }, 0.05);
-    pen.pointer(PointerEvent::Up { at }, 0.05)
+    pen_event(pen, PointerEvent::Down { at, shift: false });
+    pen_event(pen, PointerEvent::Up { at })
 }
 
 #[test]
@@ -39,21 +53,12 @@ fn draw_a_closed_spline_move_a_point_and_undo_twice_to_the_original() {
     click(&mut pen, -1.0, -1.0);
     click(&mut pen, 1.0, -1.0);
     let at = DVec2::new(1.0, 1.0);
-    pen.pointer(PointerEvent::Down { at, shift: false }, 0.05);
-    pen.pointer(
-        PointerEvent::Move {
-            at: DVec2::new(0.5, 1.5),
-        },
-        0.05,
-    );
-    pen.pointer(
-        PointerEvent::Up {
-            at: DVec2::new(0.5, 1.5),
-        },
-        0.05,
-    );
+    pen_event(&mut pen, PointerEvent::Down { at, shift: false });
+    let at = DVec2::new(0.5, 1.5);
+    pen_event(&mut pen, PointerEvent::Move { at });
+    pen_event(&mut pen, PointerEvent::Up { at });
     click(&mut pen, -1.0, 1.0);
-    let PenOutcome::Finished(path) = click(&mut pen, -1.0, -1.0) else {
+    let ToolOutcome::Finished(path) = click(&mut pen, -1.0, -1.0) else {
         panic!("the contour did not close");
     };
     let mut name = String::new();
@@ -72,39 +77,21 @@ fn draw_a_closed_spline_move_a_point_and_undo_twice_to_the_original() {
     let mut selection = BTreeSet::from([name.clone()]);
     let shapes = pick_shapes(document.scene(), "front");
     let steps = [(1.0, -1.0), (1.3, -1.2), (1.7, -1.4), (2.0, -1.5)];
-    tool.pointer(
-        PointerEvent::Down {
-            at: DVec2::new(1.0, -1.0),
-            shift: false,
-        },
-        &mut document,
-        "front",
-        &mut selection,
-        &shapes,
-        0.05,
-    );
+    let mut cx = ToolContext {
+        document: &mut document,
+        view: "front",
+        selection: &mut selection,
+        shapes: &shapes,
+        reach: 0.05,
+    };
+    let at = DVec2::new(1.0, -1.0);
+    tool.pointer(PointerEvent::Down { at, shift: false }, &mut cx);
     for (x, y) in steps {
-        tool.pointer(
-            PointerEvent::Move {
-                at: DVec2::new(x, y),
-            },
-            &mut document,
-            "front",
-            &mut selection,
-            &shapes,
-            0.05,
-        );
+        let at = DVec2::new(x, y);
+        tool.pointer(PointerEvent::Move { at }, &mut cx);
     }
-    tool.pointer(
-        PointerEvent::Up {
-            at: DVec2::new(2.0, -1.5),
-        },
-        &mut document,
-        "front",
-        &mut selection,
-        &shapes,
-        0.05,
-    );
+    let at = DVec2::new(2.0, -1.5);
+    tool.pointer(PointerEvent::Up { at }, &mut cx);
     let moved = contour(document.scene(), &name, "front").unwrap();
     assert_eq!(
         grip_position(&moved, Grip::Anchor(1)),
@@ -119,6 +106,46 @@ fn draw_a_closed_spline_move_a_point_and_undo_twice_to_the_original() {
     assert!(!document.undo());
     assert!(document.redo() && document.redo());
     assert_eq!(contour(document.scene(), &name, "front").unwrap(), moved);
+}
+
+#[test]
+fn escape_aborts_a_drag_and_leaves_the_document_as_it_was() {
+    let mut document = Document::open(&bundled_scene("turtle")).unwrap();
+    let before = document.scene().clone();
+    let shapes = pick_shapes(document.scene(), "front");
+    let shell = shapes.iter().find(|s| s.name == "shell").unwrap();
+    // The mean of the shell's outline lies inside it, on no other shape's grip.
+    let inside = shell.points.iter().copied().sum::<DVec2>() / shell.points.len() as f64;
+    let mut selection = BTreeSet::new();
+    let mut tool = MoveTool::default();
+    let mut cx = ToolContext {
+        document: &mut document,
+        view: "front",
+        selection: &mut selection,
+        shapes: &shapes,
+        reach: 0.01,
+    };
+    tool.pointer(
+        PointerEvent::Down {
+            at: inside,
+            shift: false,
+        },
+        &mut cx,
+    );
+    assert!(tool.busy(), "a press on a shape starts a drag");
+    let at = inside + DVec2::new(0.3, 0.2);
+    tool.pointer(PointerEvent::Move { at }, &mut cx);
+    assert_ne!(*cx.document.scene(), before, "the drag moved something");
+    assert_eq!(tool.key(ToolKey::Cancel, &mut cx), ToolOutcome::Cancelled);
+    assert!(!tool.busy());
+    // The release after Escape moves nothing.
+    tool.pointer(PointerEvent::Up { at }, &mut cx);
+    assert_eq!(*document.scene(), before);
+    assert_eq!(
+        document.history_depth(),
+        (0, 0),
+        "an aborted drag is no step"
+    );
 }
 
 #[test]

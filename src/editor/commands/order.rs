@@ -1,7 +1,7 @@
 //! Edits of the drawn order and of the groups: raise and lower a shape in a
 //! key view's paint order, group and ungroup shapes, and keep the views'
 //! orders and the scene's parts true when shapes are renamed, added or
-//! deleted. Like [`super::commands`], each is a function of the scene
+//! deleted. Like the rest of [`super`], each is a function of the scene
 //! definition, run as one undo step by the document.
 
 use crate::math::orientation::Orientation;
@@ -58,7 +58,7 @@ pub fn restack_in_view(
         .iter()
         .position(|v| v.name == view)
         .ok_or_else(|| format!("there is no view called `{view}`"))?;
-    let loaded = super::document::checked(scene, "scene")?;
+    let loaded = crate::editor::document::checked(scene, "scene")?;
     let model = Model::build(&loaded).map_err(|e| e.to_string())?;
     let def = &scene.views[v];
     let pose = model.pose(Orientation::from_degrees(def.pitch, def.yaw));
@@ -145,6 +145,17 @@ pub fn restack_in_view(
     order.insert(target, moved);
     scene.views[v].order = order;
     Ok(())
+}
+
+/// `base`, or `base 2`, `base 3`, … — the first name no group of the scene
+/// has at any level (a new group's name, unambiguous in any path).
+pub fn free_group_name(scene: &SceneDef, base: &str) -> String {
+    let taken: Vec<&str> = scene
+        .shapes
+        .iter()
+        .flat_map(|s| s.groups.iter().map(String::as_str))
+        .collect();
+    super::unique_name(base, taken.iter().copied())
 }
 
 /// Puts the shapes `names` into a new group `name`, inside the innermost
@@ -303,19 +314,26 @@ mod tests {
         // Inside G, b steps over the part G/H.
         restack_in_view(&mut s, "front", "b", 1).unwrap();
         assert_eq!(order(&s), ["d", "a", "c", "b"]);
-        assert!(super::super::document::checked(&s, "t").is_ok());
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
         assert!(restack_in_view(&mut s, "side", "a", 1).is_err());
     }
 
     #[test]
     fn grouping_and_ungrouping_keep_parts_and_orders_true() {
+        assert_eq!(free_group_name(&scene(), "G"), "G 2");
+        assert_eq!(
+            free_group_name(&scene(), "H"),
+            "H 2",
+            "a name taken at any level"
+        );
+        assert_eq!(free_group_name(&scene(), "Group"), "Group");
         let mut s = scene();
         // b and c share G: the new group goes inside it, and G/H moves along.
         let path = group_shapes(&mut s, &["b".into(), "c".into()], "Eye").unwrap();
         assert_eq!(path, "G/Eye");
         assert_eq!(s.shapes[2].groups, ["G", "Eye", "H"]);
         assert!(s.parts.contains(&"G/Eye/H".to_string()) && !s.parts.contains(&"G/H".to_string()));
-        assert!(super::super::document::checked(&s, "t").is_ok());
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
         assert_eq!(
             shared_group(&s, &["b".into(), "c".into()]).as_deref(),
             Some("G/Eye")
@@ -342,6 +360,6 @@ mod tests {
         prune_order(&mut s);
         assert_eq!(order(&s), ["a", "b", "d"]);
         assert!(!s.parts.contains(&"G/H".to_string()));
-        assert!(super::super::document::checked(&s, "t").is_ok());
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
     }
 }

@@ -4,42 +4,42 @@
 //! step), click or drag elsewhere to scrub. Keys: Space plays or pauses,
 //! ← and → step a frame, K keys the current orientation at the playhead.
 
-use super::commands::{Track, delete_key, key_at, move_key, set_key_interpolation};
-use super::state::{EditorState, SelectedKey};
+use super::keys::shortcut;
+use crate::editor::actions::Action;
+use crate::editor::commands::{
+    Track, delete_key, key_at, move_key, set_duration, set_fps, set_key_interpolation,
+};
+use crate::editor::state::{EditorState, SelectedKey};
 use crate::math::orientation::Orientation;
 use crate::math::timeline::frame_count;
 use crate::scene::format::Interpolation;
 use crate::timeline::{Playback, stepped_time};
 use crate::view::SceneTime;
 use bevy_egui::egui;
-use egui::{Color32, Key, Pos2, Rect, Sense, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 
-/// Space, arrows and K, when no text field has the keyboard.
-pub fn timeline_keys(
-    ctx: &egui::Context,
+/// Runs a timeline action of the key table (Space, ← and →, K).
+pub fn timeline_action(
+    action: Action,
     state: &mut EditorState,
     playback: &mut Playback,
     time: &mut SceneTime,
     current: Orientation,
 ) {
-    if ctx.text_edit_focused() {
-        return;
-    }
     let timeline = &state.document.scene().timeline;
-    let pressed = |k| ctx.input(|i| i.key_pressed(k));
-    if pressed(Key::Space)
-        && let Some(start) = playback.toggle(time.0, timeline.duration)
-    {
-        time.0 = start;
-    }
-    for (key, step) in [(Key::ArrowRight, 1), (Key::ArrowLeft, -1)] {
-        if pressed(key) {
+    match action {
+        Action::PlayPause => {
+            if let Some(start) = playback.toggle(time.0, timeline.duration) {
+                time.0 = start;
+            }
+        }
+        Action::NextFrame | Action::PreviousFrame => {
+            let step = if action == Action::NextFrame { 1 } else { -1 };
             playback.playing = false;
             time.0 = stepped_time(timeline, time.0, step);
         }
-    }
-    if pressed(Key::K) {
-        add_key(state, time.0, current);
+        Action::AddKey => add_key(state, time.0, current),
+        _ => {}
     }
 }
 
@@ -71,10 +71,12 @@ pub fn timeline_panel(
         } else {
             "▶ Play"
         };
-        if ui.button(label).on_hover_text("Space").clicked()
-            && let Some(start) = playback.toggle(time.0, duration)
+        if ui
+            .button(label)
+            .on_hover_text(shortcut(Action::PlayPause))
+            .clicked()
         {
-            time.0 = start;
+            timeline_action(Action::PlayPause, state, playback, time, current);
         }
         ui.checkbox(&mut playback.looping, "Loop");
         let frame = (time.0 * fps).round() as u32;
@@ -88,10 +90,7 @@ pub fn timeline_panel(
                 .speed(0.5),
         );
         if r.changed() {
-            state.edit("fps", |scene| {
-                scene.timeline.fps = new_fps;
-                Ok(())
-            });
+            state.edit("fps", |scene| set_fps(scene, new_fps));
         }
         let mut new_duration = duration;
         ui.label("duration s");
@@ -101,15 +100,15 @@ pub fn timeline_panel(
                 .speed(0.05),
         );
         if r.changed() {
-            state.edit("duration", |scene| {
-                scene.timeline.duration = new_duration;
-                Ok(())
-            });
+            state.edit("duration", |scene| set_duration(scene, new_duration));
         }
         ui.separator();
         if ui
             .button("Key")
-            .on_hover_text("K: key pitch and yaw (and the light, if ticked) at the playhead")
+            .on_hover_text(format!(
+                "{}: key pitch and yaw (and the light, if ticked) at the playhead",
+                shortcut(Action::AddKey)
+            ))
             .clicked()
         {
             add_key(state, time.0, current);

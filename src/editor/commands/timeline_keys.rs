@@ -1,0 +1,240 @@
+//! Edits of the timeline's keys: key the current orientation (and light)
+//! at a time, move a key, delete it, set how it moves on to the next.
+
+use crate::math::orientation::Orientation;
+use crate::scene::SceneDef;
+
+/// A keyed channel of the timeline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Track {
+    /// Pitch keys.
+    Pitch,
+    /// Yaw keys.
+    Yaw,
+    /// Light-direction keys.
+    Light,
+}
+
+impl Track {
+    /// All tracks, top to bottom in the panel.
+    pub const ALL: [Track; 3] = [Track::Pitch, Track::Yaw, Track::Light];
+
+    /// The times of the track's keys.
+    pub fn times(self, scene: &SceneDef) -> Vec<f64> {
+        let t = &scene.timeline;
+        match self {
+            Track::Pitch => t.pitch.iter().map(|k| k.time).collect(),
+            Track::Yaw => t.yaw.iter().map(|k| k.time).collect(),
+            Track::Light => t.light.iter().map(|k| k.time).collect(),
+        }
+    }
+
+    /// How key `index` moves on to the next, if the track has that key.
+    pub fn interpolation(
+        self,
+        scene: &SceneDef,
+        index: usize,
+    ) -> Option<crate::scene::format::Interpolation> {
+        let t = &scene.timeline;
+        match self {
+            Track::Pitch => t.pitch.get(index).map(|k| k.interpolation),
+            Track::Yaw => t.yaw.get(index).map(|k| k.interpolation),
+            Track::Light => t.light.get(index).map(|k| k.interpolation),
+        }
+    }
+}
+
+/// Keys closer in time than this are the same key.
+pub const SAME_KEY_TIME: f64 = 1e-6;
+
+/// Sets the keys at `time` from the current orientation (degrees) and light:
+/// pitch and yaw always, the light when `light` is set; a key already at
+/// that time takes the new value, else one is inserted in time order.
+pub fn key_at(
+    scene: &mut SceneDef,
+    time: f64,
+    orientation: Orientation,
+    light: Option<(f64, f64, f64)>,
+) -> Result<(), String> {
+    use crate::scene::format::{KeyDef, LightKeyDef};
+    if !time.is_finite() || time < 0.0 {
+        return Err(format!("cannot key at time {time}"));
+    }
+    let o = orientation.normalized();
+    let key = |value| KeyDef {
+        time,
+        value,
+        interpolation: Default::default(),
+        path: Default::default(),
+    };
+    fn put<K>(
+        keys: &mut Vec<K>,
+        time_of: impl Fn(&K) -> f64,
+        key: K,
+        keep: impl FnOnce(&K, &mut K),
+    ) {
+        match keys
+            .iter()
+            .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEY_TIME)
+        {
+            Some(i) => {
+                let mut key = key;
+                keep(&keys[i], &mut key);
+                keys[i] = key;
+            }
+            None => {
+                let i = keys.partition_point(|k| time_of(k) < time_of(&key));
+                keys.insert(i, key);
+            }
+        }
+    }
+    let keep = |old: &KeyDef, new: &mut KeyDef| {
+        new.interpolation = old.interpolation;
+        new.path = old.path;
+    };
+    let t = &mut scene.timeline;
+    put(&mut t.pitch, |k| k.time, key(o.pitch.to_degrees()), keep);
+    put(&mut t.yaw, |k| k.time, key(o.yaw.to_degrees()), keep);
+    if let Some(direction) = light {
+        let light_key = LightKeyDef {
+            time,
+            direction,
+            interpolation: Default::default(),
+        };
+        put(
+            &mut t.light,
+            |k| k.time,
+            light_key,
+            |old, new| {
+                new.interpolation = old.interpolation;
+            },
+        );
+    }
+    if t.duration < time {
+        t.duration = time;
+    }
+    Ok(())
+}
+
+/// Moves key `index` of `track` to `time`, kept strictly between its neighbours.
+pub fn move_key(scene: &mut SceneDef, track: Track, index: usize, time: f64) -> Result<(), String> {
+    let times = track.times(scene);
+    if index >= times.len() {
+        return Err(format!("{track:?} has no key {index}"));
+    }
+    let gap = 1e-3;
+    let lo = if index > 0 {
+        times[index - 1] + gap
+    } else {
+        0.0
+    };
+    let hi = times.get(index + 1).map_or(f64::INFINITY, |t| t - gap);
+    let time = time.clamp(lo, hi.max(lo));
+    let t = &mut scene.timeline;
+    match track {
+        Track::Pitch => t.pitch[index].time = time,
+        Track::Yaw => t.yaw[index].time = time,
+        Track::Light => t.light[index].time = time,
+    }
+    Ok(())
+}
+
+/// Deletes key `index` of `track`.
+pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), String> {
+    if index >= track.times(scene).len() {
+        return Err(format!("{track:?} has no key {index}"));
+    }
+    let t = &mut scene.timeline;
+    match track {
+        Track::Pitch => drop(t.pitch.remove(index)),
+        Track::Yaw => drop(t.yaw.remove(index)),
+        Track::Light => drop(t.light.remove(index)),
+    }
+    Ok(())
+}
+
+/// Sets how key `index` of `track` moves on to the next key.
+pub fn set_key_interpolation(
+    scene: &mut SceneDef,
+    track: Track,
+    index: usize,
+    interpolation: crate::scene::format::Interpolation,
+) -> Result<(), String> {
+    let t = &mut scene.timeline;
+    let slot = match track {
+        Track::Pitch => t.pitch.get_mut(index).map(|k| &mut k.interpolation),
+        Track::Yaw => t.yaw.get_mut(index).map(|k| &mut k.interpolation),
+        Track::Light => t.light.get_mut(index).map(|k| &mut k.interpolation),
+    };
+    *slot.ok_or_else(|| format!("{track:?} has no key {index}"))? = interpolation;
+    Ok(())
+}
+
+/// Sets the timeline's frames per second (finite, > 0).
+pub fn set_fps(scene: &mut SceneDef, fps: f64) -> Result<(), String> {
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(format!("frames per second is a number > 0, not {fps}"));
+    }
+    scene.timeline.fps = fps;
+    Ok(())
+}
+
+/// Sets the timeline's duration in seconds (finite, ≥ 0).
+pub fn set_duration(scene: &mut SceneDef, seconds: f64) -> Result<(), String> {
+    if !(seconds.is_finite() && seconds >= 0.0) {
+        return Err(format!(
+            "a duration is a number of seconds ≥ 0, not {seconds}"
+        ));
+    }
+    scene.timeline.duration = seconds;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene() -> SceneDef {
+        crate::editor::state::empty_scene()
+    }
+
+    #[test]
+    fn keys_go_in_time_order_and_a_key_at_the_same_time_is_replaced() {
+        let mut s = scene();
+        key_at(&mut s, 2.0, Orientation::from_degrees(10.0, 30.0), None).unwrap();
+        key_at(
+            &mut s,
+            1.0,
+            Orientation::from_degrees(0.0, -20.0),
+            Some((0.0, 1.0, 0.0)),
+        )
+        .unwrap();
+        key_at(&mut s, 2.0, Orientation::from_degrees(15.0, 40.0), None).unwrap();
+        assert_eq!(Track::Pitch.times(&s), vec![1.0, 2.0]);
+        assert!((s.timeline.pitch[1].value - 15.0).abs() < 1e-9);
+        assert!((s.timeline.yaw[0].value + 20.0).abs() < 1e-9);
+        assert_eq!(Track::Light.times(&s), vec![1.0]);
+        assert_eq!(
+            s.timeline.duration, 2.0,
+            "the timeline grows to the last key"
+        );
+        // Moving a key keeps it between its neighbours; the scene stays valid.
+        move_key(&mut s, Track::Pitch, 0, 5.0).unwrap();
+        assert!(s.timeline.pitch[0].time < s.timeline.pitch[1].time);
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
+        delete_key(&mut s, Track::Yaw, 0).unwrap();
+        assert_eq!(Track::Yaw.times(&s), vec![2.0]);
+        assert!(delete_key(&mut s, Track::Yaw, 3).is_err());
+    }
+
+    #[test]
+    fn fps_and_duration_take_only_numbers_a_timeline_can_hold() {
+        let mut s = scene();
+        set_fps(&mut s, 30.0).unwrap();
+        set_duration(&mut s, 4.5).unwrap();
+        assert_eq!((s.timeline.fps, s.timeline.duration), (30.0, 4.5));
+        assert!(set_fps(&mut s, 0.0).is_err() && set_fps(&mut s, f64::INFINITY).is_err());
+        assert!(set_duration(&mut s, -1.0).is_err() && set_duration(&mut s, f64::NAN).is_err());
+        assert_eq!((s.timeline.fps, s.timeline.duration), (30.0, 4.5));
+    }
+}

@@ -1,0 +1,95 @@
+//! The tool in use, fed through the editor's state: the input goes to the
+//! tool chosen by [`Tool`] with one [`ToolContext`] (the edited view, the
+//! selection, the document); a finished pen drawing becomes a shape, or a
+//! shading constraint inside the selected shape.
+
+use super::commands::{add_constraint, add_shape};
+use super::select::PickShape;
+use super::state::{EditorState, Tool};
+use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
+use crate::scene::format::ConstraintKind;
+
+/// One input for the tool in use.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ToolInput {
+    /// A pointer event in the edited view's model units.
+    Pointer(PointerEvent),
+    /// A key.
+    Key(ToolKey),
+}
+
+impl EditorState {
+    /// Feeds the tool in use one input in the edited key view (nothing
+    /// happens when no view is edited); `shapes` are the view's drawings
+    /// for picking, `reach` the grab distance in model units.
+    pub fn feed(&mut self, input: ToolInput, shapes: &[PickShape], reach: f64) {
+        let Some(view) = self.editing_view.clone() else {
+            return;
+        };
+        let EditorState {
+            document,
+            selection,
+            select,
+            mover,
+            pen,
+            tool,
+            ..
+        } = self;
+        let active: &mut dyn EditingTool = match tool {
+            Tool::Select => select,
+            Tool::Move => mover,
+            Tool::Pen | Tool::Constraint(_) => pen,
+        };
+        let mut cx = ToolContext {
+            document,
+            view: &view,
+            selection,
+            shapes,
+            reach,
+        };
+        let outcome = match input {
+            ToolInput::Pointer(event) => active.pointer(event, &mut cx),
+            ToolInput::Key(key) => active.key(key, &mut cx),
+        };
+        match outcome {
+            ToolOutcome::Finished(path) => self.place_drawing(&view, &path),
+            ToolOutcome::Cancelled if input == ToolInput::Key(ToolKey::Cancel) => {
+                self.message = "cancelled".into();
+            }
+            _ => {}
+        }
+    }
+
+    /// Turns a finished pen drawing in `view` into a shape (selected), or,
+    /// with the constraint tool, into a constraint of the selected shape.
+    fn place_drawing(&mut self, view: &str, path: &crate::math::contour_path::ContourPath) {
+        match self.tool {
+            Tool::Constraint(kind) => {
+                let Some(shape) = self.selection.iter().next().cloned() else {
+                    self.message = "select the shape the constraint goes in first".into();
+                    return;
+                };
+                // Closed curves bump or dent, open ones ridge or valley.
+                let kind = match (kind, path.closed) {
+                    (ConstraintKind::Ridge | ConstraintKind::Valley, true) => ConstraintKind::Bump,
+                    (ConstraintKind::Bump | ConstraintKind::Dent, false) => ConstraintKind::Ridge,
+                    (k, _) => k,
+                };
+                self.edit(&format!("{kind:?} added to {shape}"), |scene| {
+                    add_constraint(scene, &shape, view, kind, path)
+                });
+            }
+            _ => {
+                let material = self.material.clone();
+                let mut name = String::new();
+                self.edit("shape drawn", |scene| {
+                    name = add_shape(scene, view, path, material.as_deref())?;
+                    Ok(())
+                });
+                if !name.is_empty() {
+                    self.selection = [name].into();
+                }
+            }
+        }
+    }
+}

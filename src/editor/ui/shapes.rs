@@ -1,0 +1,204 @@
+//! The Shapes section, as Inkscape's Layers and Objects panel: the shapes
+//! as a tree of their groups (a part marked), each row selecting (Shift
+//! adds), showing or hiding in the edited view, raising and lowering in its
+//! paint order (or, with no view edited, in file order); Group, Ungroup,
+//! rename, delete.
+
+use super::keys::shortcut;
+use crate::editor::actions::{Action, perform};
+use crate::editor::commands::{
+    free_group_name, group_shapes, rename_shape, reorder_shape, restack_in_view, set_hidden,
+    shared_group, ungroup,
+};
+use crate::editor::select::click_select;
+use crate::editor::state::EditorState;
+use crate::scene::parts::group_path;
+use bevy_egui::egui;
+
+/// The shapes at `depth` of their group paths: a row per shape, a
+/// collapsible header per group (consecutive shapes of one group), as
+/// Inkscape's Layers and Objects panel shows them.
+fn shape_tree(
+    ui: &mut egui::Ui,
+    state: &mut EditorState,
+    rows: &[ShapeRow],
+    view: &Option<String>,
+    depth: usize,
+) {
+    let mut i = 0;
+    while i < rows.len() {
+        let Some(group) = rows[i].groups.get(depth) else {
+            shape_row(ui, state, &rows[i], view);
+            i += 1;
+            continue;
+        };
+        let end = i + rows[i..]
+            .iter()
+            .take_while(|r| r.groups.get(depth) == Some(group))
+            .count();
+        let path = group_path(&rows[i].groups, depth + 1);
+        let part = state.document.scene().parts.contains(&path);
+        let title = if part {
+            format!("{group} (part)")
+        } else {
+            group.clone()
+        };
+        egui::CollapsingHeader::new(title)
+            .id_salt(("group", &path))
+            .default_open(true)
+            .show(ui, |ui| {
+                shape_tree(ui, state, &rows[i..end], view, depth + 1)
+            });
+        i = end;
+    }
+}
+
+/// One shape's row: select (Shift adds), shown in the edited view, raise and lower.
+fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &Option<String>) {
+    let name = &row.name;
+    ui.horizontal(|ui| {
+        let selected = state.selection.contains(name);
+        // Inside its groups' headers a shape shows the rest of its name.
+        let prefix = format!("{}/", row.groups.join("/"));
+        let label = name.strip_prefix(&prefix).unwrap_or(name);
+        let response = ui.selectable_label(selected, label).on_hover_text(name);
+        if response.clicked() {
+            let shift = ui.input(|i| i.modifiers.shift);
+            click_select(&mut state.selection, name, shift);
+        }
+        let Some(view) = view else {
+            // No key view edited: the buttons move the shape in file order,
+            // which breaks depth ties.
+            if ui
+                .small_button("front")
+                .on_hover_text("In front of the next shape when depths tie")
+                .clicked()
+            {
+                let name = name.clone();
+                state.edit("reordered", |scene| reorder_shape(scene, &name, 1));
+            }
+            if ui
+                .small_button("back")
+                .on_hover_text("Behind the previous shape when depths tie")
+                .clicked()
+            {
+                let name = name.clone();
+                state.edit("reordered", |scene| reorder_shape(scene, &name, -1));
+            }
+            return;
+        };
+        let mut shown = !row.hidden;
+        if ui
+            .checkbox(&mut shown, "")
+            .on_hover_text("Shown in this view")
+            .changed()
+        {
+            let (name, view) = (name.clone(), view.clone());
+            state.edit("visibility", |scene| {
+                set_hidden(scene, &name, &view, !shown)
+            });
+        }
+        for (label, step, hint) in [
+            (
+                "raise",
+                1,
+                "Raise in this view's paint order, past the next shape it overlaps",
+            ),
+            (
+                "lower",
+                -1,
+                "Lower in this view's paint order, past the next shape it overlaps",
+            ),
+        ] {
+            if ui.small_button(label).on_hover_text(hint).clicked() {
+                let (name, view) = (name.clone(), view.clone());
+                state.edit(&format!("{label}d {name} in {view}"), |scene| {
+                    restack_in_view(scene, &view, &name, step)
+                });
+            }
+        }
+    });
+}
+
+/// One shape as the Shapes panel lists it.
+struct ShapeRow {
+    name: String,
+    hidden: bool,
+    groups: Vec<String>,
+}
+
+/// The Shapes section: the tree, Group and Ungroup, the name of a single
+/// selected shape, Delete.
+pub fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
+    ui.collapsing("Shapes", |ui| {
+        let view = state.editing_view.clone();
+        // Names, groups and visibility only: the drawings stay where they are.
+        let rows: Vec<ShapeRow> = state
+            .document
+            .scene()
+            .shapes
+            .iter()
+            .map(|s| ShapeRow {
+                name: s.name.clone(),
+                hidden: view.as_ref().is_some_and(|v| s.hidden.contains(v)),
+                groups: s.groups.clone(),
+            })
+            .collect();
+        shape_tree(ui, state, &rows, &view, 0);
+        ui.horizontal(|ui| {
+            if ui
+                .button("Group")
+                .on_hover_text("Put the selected shapes into a new part: they turn as one and keep their order")
+                .clicked()
+            {
+                let names: Vec<String> = state.selection.iter().cloned().collect();
+                let name = free_group_name(state.document.scene(), "Group");
+                state.edit("grouped", |scene| group_shapes(scene, &names, &name).map(|_| ()));
+            }
+            if ui
+                .button("Ungroup")
+                .on_hover_text("Dissolve the innermost group of the selection into its parent")
+                .clicked()
+            {
+                let names: Vec<String> = state.selection.iter().cloned().collect();
+                match shared_group(state.document.scene(), &names) {
+                    Some(path) => state.edit("ungrouped", |scene| ungroup(scene, &path)),
+                    None => state.message = "ungroup: the selection is in no group".into(),
+                }
+            }
+        });
+        if state.selection.len() == 1 {
+            let old = state.selection.iter().next().cloned().unwrap_or_default();
+            let id = ui.id().with("rename");
+            let mut name = ui
+                .data_mut(|d| d.get_temp::<String>(id))
+                .unwrap_or_else(|| old.clone());
+            ui.horizontal(|ui| {
+                ui.label("Name");
+                let edit = ui.text_edit_singleline(&mut name);
+                if edit.lost_focus() && name != old {
+                    let new = name.clone();
+                    state.edit("renamed", |scene| rename_shape(scene, &old, &new));
+                    if state
+                        .document
+                        .scene()
+                        .shapes
+                        .iter()
+                        .any(|s| s.name == new.trim())
+                    {
+                        state.selection = [new.trim().to_string()].into();
+                    }
+                    name = new.trim().to_string();
+                }
+            });
+            ui.data_mut(|d| d.insert_temp(id, name));
+        }
+        if ui
+            .button("Delete selected")
+            .on_hover_text(shortcut(Action::Delete))
+            .clicked()
+        {
+            perform(state, Action::Delete);
+        }
+    });
+}
