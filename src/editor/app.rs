@@ -128,8 +128,8 @@ fn spawn_editor_scene(
             }
         }
     };
-    state.shown_revision = Some(state.document.revision());
-    state.shown_scene = Some(scene.def.clone());
+    state.shown.revision = Some(state.document.revision());
+    state.shown.scene = Some(scene.def.clone());
     let root = commands
         .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
         .id();
@@ -161,12 +161,12 @@ fn spawn_editor_scene(
             },
         ))
         .id();
-    if let Some(target) = state.target.clone() {
+    if let Some(target) = state.shown.target.clone() {
         commands.entity(camera).insert(target.clone());
         commands.entity(ui_camera).insert(target);
     }
-    state.root = Some(root);
-    state.camera = Some(camera);
+    state.shown.root = Some(root);
+    state.shown.camera = Some(camera);
 }
 
 /// Replaces the scene asset when the document changed.
@@ -196,10 +196,11 @@ fn show_document(
             window.title = title;
         }
     }
-    if state.shown_revision == Some(revision) {
+    if state.shown.revision == Some(revision) {
         return;
     }
     let Some(handle) = state
+        .shown
         .root
         .and_then(|r| roots.get(r).ok())
         .map(|s| s.0.clone())
@@ -209,11 +210,12 @@ fn show_document(
     match state.document.loaded() {
         Ok(scene) => {
             let in_place = state
-                .shown_scene
+                .shown
+                .scene
                 .as_ref()
                 .is_some_and(|shown| updatable_in_place(shown, &scene.def));
-            let root = state.root;
-            state.shown_scene = Some(scene.def.clone());
+            let root = state.shown.root;
+            state.shown.scene = Some(scene.def.clone());
             match (in_place, root) {
                 (true, Some(root)) => update_in_place(
                     &scene,
@@ -227,7 +229,7 @@ fn show_document(
                     let _ = scenes.insert(&handle, SceneAsset { scene });
                 }
             }
-            state.shown_revision = Some(revision);
+            state.shown.revision = Some(revision);
         }
         Err(e) => state.message = e,
     }
@@ -277,7 +279,7 @@ fn set_camera_viewport(
     state: Res<EditorState>,
     mut cameras: Query<&mut Camera, With<ModelCamera>>,
 ) {
-    let (Some((position, size)), Some(entity)) = (state.viewport, state.camera) else {
+    let (Some((position, size)), Some(entity)) = (state.shown.viewport, state.shown.camera) else {
         return;
     };
     let Ok(mut camera) = cameras.get_mut(entity) else {

@@ -62,6 +62,26 @@ pub enum Then {
     Quit,
 }
 
+/// The model the editor shows: its entities, the document revision and
+/// scene it shows, and the viewport it is drawn in.
+#[derive(Default)]
+pub struct ShownModel {
+    /// The scene root.
+    pub root: Option<Entity>,
+    /// The camera showing the model.
+    pub camera: Option<Entity>,
+    /// The document revision the model shows.
+    pub revision: Option<u64>,
+    /// The scene the model shows (to tell an in-place update from a respawn).
+    pub scene: Option<SceneDef>,
+    /// The viewport's rectangle in physical pixels (origin top-left).
+    pub viewport: Option<(DVec2, DVec2)>,
+    /// Where the camera draws: the window, unless set (tests draw into an image).
+    pub target: Option<RenderTarget>,
+    /// The drawings of a view sampled for picking, at a document revision.
+    pub picks: Option<(u64, String, Vec<super::select::PickShape>)>,
+}
+
 /// Everything the editor holds.
 #[derive(Resource)]
 pub struct EditorState {
@@ -89,24 +109,14 @@ pub struct EditorState {
     pub show_triangulation: bool,
     /// Recently opened files.
     pub recent: Vec<PathBuf>,
-    /// The scene root and the camera.
-    pub root: Option<Entity>,
-    /// The camera showing the model.
-    pub camera: Option<Entity>,
-    /// The document revision the model shows.
-    pub shown_revision: Option<u64>,
-    /// The scene the model shows (to tell an in-place update from a respawn).
-    pub shown_scene: Option<SceneDef>,
+    /// The model on screen: its entities, what it shows, where.
+    pub shown: ShownModel,
     /// When the scene was last autosaved (or found unmodified).
     pub autosaved: Instant,
     /// Frames per second, smoothed.
     pub fps: f64,
-    /// The viewport's rectangle in physical pixels (origin top-left).
-    pub viewport: Option<(DVec2, DVec2)>,
     /// Close the window at the next frame.
     pub quit: bool,
-    /// Where the camera draws: the window, unless set (tests draw into an image).
-    pub target: Option<RenderTarget>,
     /// The timeline key selected in the timeline panel.
     pub timeline_key: Option<SelectedKey>,
     /// The timeline key being dragged.
@@ -115,8 +125,6 @@ pub struct EditorState {
     pub key_light: bool,
     /// Fit the camera to the model again (a new document).
     pub refit: bool,
-    /// The drawings of a view sampled for picking, at a document revision.
-    pub picks: Option<(u64, String, Vec<super::select::PickShape>)>,
     /// The material library (built-in and saved presets); `None`: read it again.
     pub library: Option<Vec<crate::scene::format::MaterialDef>>,
 }
@@ -137,21 +145,15 @@ impl EditorState {
             message: String::new(),
             show_triangulation: false,
             recent: recent_files(),
-            root: None,
-            camera: None,
-            shown_revision: None,
-            shown_scene: None,
+            shown: ShownModel::default(),
             autosaved: Instant::now(),
             fps: 0.0,
-            viewport: None,
             quit: false,
-            target: None,
             timeline_key: None,
             dragging_key: None,
             key_light: false,
             refit: false,
             library: None,
-            picks: None,
         }
     }
 
@@ -164,11 +166,11 @@ impl EditorState {
         self.pen = PenTool::default();
         self.mover = MoveTool::default();
         self.material = None;
-        self.shown_revision = None;
-        self.shown_scene = None;
+        self.shown.revision = None;
+        self.shown.scene = None;
         self.timeline_key = None;
         self.dragging_key = None;
-        self.picks = None;
+        self.shown.picks = None;
         self.refit = true;
     }
 
@@ -247,7 +249,7 @@ impl EditorState {
     pub fn look(&mut self, o: Orientation, orientations: &mut Query<&mut ModelOrientation>) {
         self.editing_view = None;
         self.pen = PenTool::default();
-        if let Some(mut current) = self.root.and_then(|r| orientations.get_mut(r).ok()) {
+        if let Some(mut current) = self.shown.root.and_then(|r| orientations.get_mut(r).ok()) {
             current.0 = o.normalized();
         }
     }
@@ -282,5 +284,9 @@ pub fn camera_framing(
     state: &EditorState,
     framings: &Query<&ModelFraming>,
 ) -> Option<crate::math::framing::Framing> {
-    state.camera.and_then(|c| framings.get(c).ok()).map(|f| f.0)
+    state
+        .shown
+        .camera
+        .and_then(|c| framings.get(c).ok())
+        .map(|f| f.0)
 }

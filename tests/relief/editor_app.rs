@@ -31,7 +31,7 @@ fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
     image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
     let target = app.world_mut().resource_mut::<Assets<Image>>().add(image);
     let mut state = EditorState::new(Document::open(&bundled_scene("turtle")).unwrap());
-    state.target = Some(RenderTarget::Image(target.into()));
+    state.shown.target = Some(RenderTarget::Image(target.into()));
     app.insert_resource(state);
     while app.plugins_state() == PluginsState::Adding {
         bevy::tasks::tick_global_task_pools_on_main_thread();
@@ -50,7 +50,11 @@ fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
         app.update();
     }
     assert!(
-        app.world().resource::<EditorState>().viewport.is_some(),
+        app.world()
+            .resource::<EditorState>()
+            .shown
+            .viewport
+            .is_some(),
         "the interface was drawn"
     );
     let square =

@@ -49,6 +49,7 @@ pub fn editor_ui(
     let state = &mut *state;
     let ppp = f64::from(windows.single().map_or(1.0, |w| w.scale_factor()));
     let current = state
+        .shown
         .root
         .and_then(|r| orientations.get(r).ok())
         .map_or(Orientation::FRONT, |o| o.0);
@@ -80,7 +81,7 @@ pub fn editor_ui(
     egui::Panel::bottom("map")
         .resizable(false)
         .show(&mut root, |ui| {
-            let space = state.root.and_then(|r| spaces.get(r).ok());
+            let space = state.shown.root.and_then(|r| spaces.get(r).ok());
             map::map_panel(ui, state, space, current, &mut orientations);
         });
     egui::Panel::left("tools")
@@ -103,7 +104,7 @@ pub fn editor_ui(
     // The viewport: what the panels leave.
     let rect = root.available_rect_before_wrap();
     let response = root.allocate_rect(rect, egui::Sense::click_and_drag());
-    state.viewport = Some((
+    state.shown.viewport = Some((
         DVec2::new(f64::from(rect.min.x), f64::from(rect.min.y)) * ppp,
         DVec2::new(f64::from(rect.width()), f64::from(rect.height())) * ppp,
     ));
@@ -148,10 +149,14 @@ fn hold_the_view(
     bounds: &Query<&ModelBounds>,
     cameras: &mut Query<&mut ModelCamera>,
 ) {
-    let Some(mut camera) = state.camera.and_then(|c| cameras.get_mut(c).ok()) else {
+    let Some(mut camera) = state.shown.camera.and_then(|c| cameras.get_mut(c).ok()) else {
         return;
     };
-    let model = state.root.and_then(|r| bounds.get(r).ok()).map(|b| b.0);
+    let model = state
+        .shown
+        .root
+        .and_then(|r| bounds.get(r).ok())
+        .map(|b| b.0);
     let refit = std::mem::take(&mut state.refit);
     if refit {
         camera.zoom = 1.0;

@@ -59,7 +59,7 @@ pub fn viewport_input(
     orientations: &mut Query<&mut ModelOrientation>,
     cameras: &mut Query<&mut ModelCamera>,
 ) {
-    let camera = state.camera.and_then(|c| cameras.get_mut(c).ok());
+    let camera = state.shown.camera.and_then(|c| cameras.get_mut(c).ok());
     if let Some(mut camera) = camera {
         if response.hovered() {
             let scroll = ctx.input(|i| i.smooth_scroll_delta.y);
@@ -77,7 +77,7 @@ pub fn viewport_input(
     let (Some(view), Some(framing)) = (state.editing_view.clone(), area.framing) else {
         // Not drawing: a left drag turns the model.
         if response.dragged_by(egui::PointerButton::Primary)
-            && let Some(mut o) = state.root.and_then(|r| orientations.get_mut(r).ok())
+            && let Some(mut o) = state.shown.root.and_then(|r| orientations.get_mut(r).ok())
         {
             let d = response.drag_delta();
             // Points, as before: a drag turns as far at any window scale.
@@ -111,7 +111,7 @@ pub fn viewport_input(
         return;
     }
     let revision = state.document.revision();
-    let picks = match state.picks.take() {
+    let picks = match state.shown.picks.take() {
         Some(p) if p.0 == revision && p.1 == view => p,
         _ => (
             revision,
@@ -123,7 +123,7 @@ pub fn viewport_input(
         state.feed(ToolInput::Pointer(event), &picks.2, reach);
     }
     // Kept for the next event; stale once an edit raises the revision.
-    state.picks = Some(picks);
+    state.shown.picks = Some(picks);
 }
 
 /// What the viewport draws over the model while a key view is edited: the
