@@ -7,6 +7,7 @@
 
 pub mod cli;
 pub mod editor;
+pub mod logging;
 pub mod math;
 pub mod model;
 pub mod render;

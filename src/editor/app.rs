@@ -14,15 +14,14 @@ use super::live_update::{RootParts, updatable_in_place, update_in_place};
 pub use super::state::{
     Dialog, EMPTY_SCENE_EXTENT, EditorState, Then, Tool, camera_framing, empty_scene,
 };
+use crate::logging::log_plugin;
 use crate::model::ReliefScene;
 use crate::model::{ShadingMaterial, Shape, ShapeContour};
-use crate::render::headless::LOG_FILTER;
 use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::scene::SceneAsset;
 use crate::view::ModelCamera;
 use bevy::camera::visibility::RenderLayers;
 use bevy::camera::{CameraOutputMode, Viewport};
-use bevy::log::LogPlugin;
 use bevy::prelude::*;
 use bevy::window::{PrimaryWindow, WindowCloseRequested, WindowResolution};
 use bevy_egui::input::egui_wants_any_keyboard_input;
@@ -80,10 +79,7 @@ pub fn run_editor(document: Document, options: EditorOptions) {
                 close_when_requested: false,
                 ..default()
             })
-            .set(LogPlugin {
-                filter: LOG_FILTER.to_string(),
-                ..default()
-            }),
+            .set(log_plugin()),
     )
     .add_plugins((crate::ReliefPlugin, ShapeRenderPlugin, EditorPlugin))
     .insert_resource(offer_recovery(EditorState::new(document)));

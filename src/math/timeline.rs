@@ -17,10 +17,9 @@
 //! normalised (`Smooth`).
 
 use super::DVec3;
-use serde::{Deserialize, Serialize};
 
 /// How a key's value moves on to the next key.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Interpolation {
     /// Straight line.
     #[default]
@@ -39,7 +38,7 @@ impl Interpolation {
 }
 
 /// Which way a yaw key turns to the next key.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum YawPath {
     /// Along the shorter arc (at exactly 180°, the positive way).
     #[default]
@@ -56,31 +55,26 @@ impl YawPath {
 }
 
 /// One key of a scalar track.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Key {
     /// Seconds from the start.
     pub time: f64,
     /// The value at that time (degrees for pitch and yaw).
     pub value: f64,
     /// How the value moves on to the next key. Default: `Linear`.
-    #[serde(default, skip_serializing_if = "Interpolation::is_linear")]
     pub interpolation: Interpolation,
     /// Yaw keys only: which way to turn to the next key. Default: `Shortest`.
-    #[serde(default, skip_serializing_if = "YawPath::is_shortest")]
     pub path: YawPath,
 }
 
 /// One key of a direction track (the light).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct DirectionKey {
     /// Seconds from the start.
     pub time: f64,
     /// The direction (any length but zero; it is normalised).
     pub direction: (f64, f64, f64),
     /// How the direction moves on to the next key. Default: `Linear`.
-    #[serde(default, skip_serializing_if = "Interpolation::is_linear")]
     pub interpolation: Interpolation,
 }
 

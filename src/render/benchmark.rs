@@ -10,11 +10,12 @@
 //! diagnostics time every pass that opens a span (Relief's four passes and
 //! Bevy's own), summed per frame.
 
-use super::headless::{LOG_FILTER, windowless_plugins};
+use super::headless::windowless_plugins;
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
+use crate::logging::log_plugin;
 use crate::math::orientation::Orientation;
 use crate::model::SceneLight;
 use crate::model::{ModelOrientation, ModelSystems};
@@ -100,10 +101,7 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, Stri
     let plugins = if LOGGING.swap(true, Ordering::SeqCst) {
         windowless_plugins().disable::<LogPlugin>()
     } else {
-        windowless_plugins().set(LogPlugin {
-            filter: LOG_FILTER.to_string(),
-            ..default()
-        })
+        windowless_plugins().set(log_plugin())
     };
     app.add_plugins(plugins)
         .add_plugins((

@@ -12,6 +12,7 @@
 
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
+use crate::logging::log_plugin;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ReliefScene;
@@ -24,7 +25,6 @@ use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::camera::RenderTarget;
 use bevy::core_pipeline::tonemapping::DebandDither;
-use bevy::log::LogPlugin;
 use bevy::prelude::*;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
@@ -40,10 +40,6 @@ pub const MAX_IN_FLIGHT: usize = 4;
 
 /// Give up when the renderer makes no progress for this long.
 const STALL_TIMEOUT: Duration = Duration::from_secs(120);
-
-/// Log filter of the command-line apps: warnings and errors, without the
-/// renderer's note that a software adapter is slow.
-pub const LOG_FILTER: &str = "warn,bevy_render::renderer=error,wgpu=error,naga=warn,winit=error";
 
 /// One picture to render.
 #[derive(Clone, Debug)]
@@ -133,42 +129,39 @@ pub fn render_frames(
         }
     });
     let mut app = App::new();
-    app.add_plugins(windowless_plugins().set(LogPlugin {
-        filter: LOG_FILTER.to_string(),
-        ..default()
-    }))
-    .add_plugins((
-        ScheduleRunnerPlugin::run_loop(Duration::ZERO),
-        ReliefPlugin,
-        ShapeRenderPlugin,
-    ))
-    .insert_resource(SceneTime(job.frames.first().map_or(0.0, |f| f.time)))
-    .insert_resource(Playback {
-        playing: false,
-        looping: false,
-        drives_model: job.timeline,
-    })
-    .insert_resource(Driver {
-        pending: (0..job.frames.len()).collect(),
-        job,
-        scene: Some(scene),
-        state: State::Loading,
-        in_flight: 0,
-        report: report.clone(),
-        started: Instant::now(),
-        last_progress: Instant::now(),
-        first_frame: None,
-        captured: Arc::new(Mutex::new(Vec::new())),
-        writer: Some(to_writer),
-    })
-    .add_systems(Startup, set_up_stage)
-    .add_systems(
-        Update,
-        drive
-            .run_if(resource_exists::<Stage>)
-            .before(TimelineSystems::Apply)
-            .before(ModelSystems::Pose),
-    );
+    app.add_plugins(windowless_plugins().set(log_plugin()))
+        .add_plugins((
+            ScheduleRunnerPlugin::run_loop(Duration::ZERO),
+            ReliefPlugin,
+            ShapeRenderPlugin,
+        ))
+        .insert_resource(SceneTime(job.frames.first().map_or(0.0, |f| f.time)))
+        .insert_resource(Playback {
+            playing: false,
+            looping: false,
+            drives_model: job.timeline,
+        })
+        .insert_resource(Driver {
+            pending: (0..job.frames.len()).collect(),
+            job,
+            scene: Some(scene),
+            state: State::Loading,
+            in_flight: 0,
+            report: report.clone(),
+            started: Instant::now(),
+            last_progress: Instant::now(),
+            first_frame: None,
+            captured: Arc::new(Mutex::new(Vec::new())),
+            writer: Some(to_writer),
+        })
+        .add_systems(Startup, set_up_stage)
+        .add_systems(
+            Update,
+            drive
+                .run_if(resource_exists::<Stage>)
+                .before(TimelineSystems::Apply)
+                .before(ModelSystems::Pose),
+        );
     app.run();
     // The app (and with it the channel's sender) is gone: the writer ends
     // once it has written what it was sent.

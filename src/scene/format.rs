@@ -8,6 +8,7 @@ use super::color::Color;
 pub use super::effect::{Effect, HatchSpace, Pattern};
 pub use super::fur::FurDef;
 use super::ordered_map::OrderedMap;
+use super::timeline_format::{direction_key_list, key_list};
 use serde::{Deserialize, Serialize};
 
 /// The format version this build reads and writes.
@@ -245,14 +246,18 @@ pub struct TimelineDef {
     #[serde(default)]
     pub duration: f64,
     /// Pitch keys, degrees, in increasing time.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, with = "key_list", skip_serializing_if = "Vec::is_empty")]
     pub pitch: Vec<KeyDef>,
     /// Yaw keys, degrees, in increasing time; from each key to the next
     /// along the shortest arc unless the key says `path: Unwrapped`.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, with = "key_list", skip_serializing_if = "Vec::is_empty")]
     pub yaw: Vec<KeyDef>,
     /// Keys of the light's direction (model space), in increasing time.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        with = "direction_key_list",
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub light: Vec<LightKeyDef>,
 }
 
@@ -274,7 +279,8 @@ impl TimelineDef {
     }
 }
 
-/// One key of the light's direction track.
+/// One key of the light's direction track (written as
+/// [`super::timeline_format`] says).
 pub use crate::math::timeline::DirectionKey as LightKeyDef;
 /// One key of a pitch or yaw track (see [`crate::math::timeline`]).
 pub use crate::math::timeline::Key as KeyDef;

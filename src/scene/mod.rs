@@ -14,6 +14,7 @@ pub mod presets;
 pub mod source_map;
 pub mod svg_export;
 pub mod svg_import;
+pub mod timeline_format;
 pub mod validate;
 
 pub use diagnostic::{Diagnostic, SceneError, SceneErrors};

@@ -7,12 +7,11 @@
 pub mod controls;
 
 use crate::ReliefPlugin;
+use crate::logging::log_plugin;
 use crate::model::ReliefScene;
-use crate::render::headless::LOG_FILTER;
 use crate::render::{ShapeRenderPlugin, antialiasing};
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::view::ModelCamera;
-use bevy::log::LogPlugin;
 use bevy::prelude::*;
 use bevy::window::{PresentMode, WindowResolution};
 use std::sync::{Arc, Mutex};
@@ -60,10 +59,7 @@ pub fn run_viewer(scene: LoadedScene, options: ViewerOptions) -> Option<ViewerBe
                 }),
                 ..default()
             })
-            .set(LogPlugin {
-                filter: LOG_FILTER.to_string(),
-                ..default()
-            }),
+            .set(log_plugin()),
     )
     .add_plugins((
         ReliefPlugin,
