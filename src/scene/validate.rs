@@ -5,7 +5,7 @@
 //! infinite numbers, angles out of range, bad or degenerate path data.
 
 use super::diagnostic::Diagnostic;
-use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef};
+use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef, ShapeDef};
 use super::parts::resolve_paint_order;
 use super::source_map::PathKey::{self, Field, Index, Key};
 use crate::math::contour_path::{ContourPath, ContourPathError};
@@ -59,11 +59,37 @@ pub struct ParsedScene {
     pub paint: PaintOrder,
 }
 
+/// The problems found so far, each at its place in the file.
+struct Problems(Vec<Diagnostic>);
+
+impl Problems {
+    fn report(&mut self, path: Vec<PathKey>, message: String) {
+        self.0.push(Diagnostic::new(path, message));
+    }
+}
+
 /// Checks `scene`; returns its parsed contours, or every problem found.
 pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
-    let mut problems = Vec::new();
-    let mut report =
-        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
+    let mut problems = Problems(Vec::new());
+    validate_header(scene, &mut problems);
+    validate_views(scene, &mut problems);
+    validate_shading(scene, &mut problems);
+    validate_materials(scene, &mut problems);
+    let shapes = validate_shapes(scene, &mut problems);
+    validate_light(scene, &mut problems);
+    validate_timeline(scene, &mut problems);
+    let (paint, order_problems) = resolve_paint_order(scene);
+    problems.0.extend(order_problems);
+    if problems.0.is_empty() {
+        Ok(ParsedScene { shapes, paint })
+    } else {
+        Err(problems.0)
+    }
+}
+
+/// The format version and the scene's sample count.
+fn validate_header(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
 
     if scene.version != SCENE_FORMAT_VERSION {
         report(
@@ -83,8 +109,12 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             ),
         );
     }
+}
 
-    // Views.
+/// The views: some, named once, finite angles, pitch within ±90°, no two
+/// at one orientation.
+fn validate_views(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
     if scene.views.is_empty() {
         report(
             vec![Field("views")],
@@ -134,8 +164,11 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             }
         }
     }
+}
 
-    // Shading.
+/// The shading settings: grid cell and reference-sphere size in range.
+fn validate_shading(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
     let cell = scene.shading.grid_cell_pixels;
     if !cell.is_finite() || !(1.0..=512.0).contains(&cell) {
         report(
@@ -152,8 +185,11 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             ),
         );
     }
+}
 
-    // Materials.
+/// The materials: named once, effects with sound parameters.
+fn validate_materials(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
     for (i, material) in scene.materials.iter().enumerate() {
         let earlier = scene.materials[..i].iter().map(|m| m.name.as_str());
         if let Some(problem) = name_problem("material", i, &material.name, earlier) {
@@ -170,9 +206,10 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             );
         }
     }
+}
 
-    // Shapes.
-    let view_index = |name: &str| scene.views.iter().position(|v| v.name == name);
+/// The shapes, each with its contours and constraints parsed.
+fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<ParsedShape> {
     let view_names = scene
         .views
         .iter()
@@ -180,174 +217,247 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         .collect::<Vec<_>>()
         .join(", ");
     let mut shapes = Vec::with_capacity(scene.shapes.len());
-    for (s, shape) in scene.shapes.iter().enumerate() {
-        let at = |rest: &[PathKey]| {
-            let mut path = vec![Field("shapes"), Index(s)];
-            path.extend_from_slice(rest);
-            path
+    for (index, shape) in scene.shapes.iter().enumerate() {
+        let cx = ShapeCheck {
+            scene,
+            index,
+            shape,
+            label: format!("shape {:?}", shape.name),
+            view_names: &view_names,
         };
-        let label = format!("shape {:?}", shape.name);
-        if let Some(fur) = &shape.fur {
-            for (field, problem) in fur.problems() {
-                report(
-                    at(&[Field("fur"), Field(field)]),
-                    format!("{label}: {problem}"),
-                );
-            }
-        }
-        let earlier = scene.shapes[..s].iter().map(|o| o.name.as_str());
-        if let Some(problem) = name_problem("shape", s, &shape.name, earlier) {
-            report(at(&[Field("name")]), problem);
-        }
-        let material = scene
-            .materials
-            .iter()
-            .position(|m| m.name == shape.material);
-        if material.is_none() {
-            let known = scene
-                .materials
-                .iter()
-                .map(|m| m.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ");
-            let known = if known.is_empty() {
-                "none".to_string()
-            } else {
-                known
-            };
-            report(
-                at(&[Field("material")]),
-                format!(
-                    "{label}: unknown material {:?} (the scene's materials: {known})",
-                    shape.material
-                ),
-            );
-        }
-        let samples = shape.sample_count(scene);
-        if let Some(n) = shape.samples.filter(|n| !SAMPLE_RANGE.contains(n)) {
-            report(
-                at(&[Field("samples")]),
-                format!("{label}: samples must be between 3 and 100000, got {n}"),
-            );
-        }
-        if let Some(outline) = &shape.outline
-            && (not_finite(outline.width).is_some() || outline.width <= 0.0)
-        {
-            report(
-                at(&[Field("outline"), Field("width")]),
-                format!(
-                    "{label}: outline width must be a positive number, got {}",
-                    outline.width
-                ),
-            );
-        }
-        if shape.closed && shape.open_fill {
-            report(
-                at(&[Field("open_fill")]),
-                format!(
-                    "{label} is closed: open_fill is for open shapes (closed: false), which it fills to their chord"
-                ),
-            );
-        }
-        if shape.closed && !shape.filled && shape.outline.is_none() {
-            report(
-                at(&[Field("filled")]),
-                format!("{label} is not filled and has no outline: it would be invisible"),
-            );
-        }
-        if shape.contours.is_empty() {
-            report(
-                at(&[Field("contours")]),
-                format!("{label} has no contour in any view"),
-            );
-        }
-        let mut contours: Vec<Option<ViewContour>> = vec![None; scene.views.len()];
-        for (view_name, data) in shape.contours.iter() {
-            let here = at(&[Field("contours"), Key(view_name.to_string())]);
-            let Some(v) = view_index(view_name) else {
-                report(
-                    here,
-                    format!(
-                        "{label}: unknown view {view_name:?} (the scene's views: {view_names})"
-                    ),
-                );
-                continue;
-            };
-            match ContourPath::parse_svg(data, shape.closed) {
-                Ok(path) => {
-                    contours[v] = Some(ViewContour {
-                        path,
-                        hidden: false,
-                    })
-                }
-                Err(e) => report(here, format!("{label}, view {view_name:?}: {e}")),
-            }
-        }
-        for (h, view_name) in shape.hidden.iter().enumerate() {
-            match view_index(view_name) {
-                Some(v) => {
-                    if let Some(c) = contours[v].as_mut() {
-                        c.hidden = true;
-                    }
-                }
-                None => report(
-                    at(&[Field("hidden"), Index(h)]),
-                    format!(
-                        "{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"
-                    ),
-                ),
-            }
-        }
-        let mut constraints = Vec::new();
-        for (c, constraint) in shape.constraints.iter().enumerate() {
-            let here = |field| at(&[Field("constraints"), Index(c), Field(field)]);
-            let view = view_index(&constraint.view);
-            if view.is_none() {
-                report(
-                    here("view"),
-                    format!(
-                        "{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})",
-                        constraint.view
-                    ),
-                );
-            }
-            if let Some(problem) = not_finite(constraint.strength) {
-                report(
-                    here("strength"),
-                    format!("{label}: constraint {c} strength is {problem}"),
-                );
-            }
-            let closed = matches!(constraint.kind, ConstraintKind::Bump | ConstraintKind::Dent);
-            match ContourPath::parse_svg(&constraint.path, closed) {
-                Ok(path) => {
-                    if let Some(view) = view {
-                        constraints.push(ParsedConstraint {
-                            view,
-                            kind: constraint.kind,
-                            path,
-                            strength: constraint.strength,
-                        });
-                    }
-                }
-                Err(ContourPathError::ClosedButShapeIsOpen) => report(
-                    here("path"),
-                    format!(
-                        "{label}: constraint {c} is a {:?}, an open curve, but its path closes with Z",
-                        constraint.kind
-                    ),
-                ),
-                Err(e) => report(here("path"), format!("{label}: constraint {c}: {e}")),
-            }
-        }
+        let material = validate_shape_properties(&cx, problems);
+        let contours = parse_shape_contours(&cx, problems);
+        let constraints = parse_shape_constraints(&cx, problems);
         shapes.push(ParsedShape {
             material: material.unwrap_or(0),
             contours,
             constraints,
-            samples,
+            samples: shape.sample_count(scene),
         });
     }
+    shapes
+}
 
-    // Light.
+/// One shape being checked, and what its messages need.
+struct ShapeCheck<'a> {
+    scene: &'a SceneDef,
+    index: usize,
+    shape: &'a ShapeDef,
+    /// `shape "NAME"`, the start of its messages.
+    label: String,
+    /// The scene's views, for messages about unknown ones.
+    view_names: &'a str,
+}
+
+impl ShapeCheck<'_> {
+    /// The path of `rest` inside this shape.
+    fn at(&self, rest: &[PathKey]) -> Vec<PathKey> {
+        let mut path = vec![Field("shapes"), Index(self.index)];
+        path.extend_from_slice(rest);
+        path
+    }
+
+    fn view_index(&self, name: &str) -> Option<usize> {
+        self.scene.views.iter().position(|v| v.name == name)
+    }
+}
+
+/// A shape's own settings: fur, name, material (its index, if known),
+/// samples, outline, and fill that can show; the material's index.
+fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems) -> Option<usize> {
+    let ShapeCheck {
+        scene,
+        shape,
+        label,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    if let Some(fur) = &shape.fur {
+        for (field, problem) in fur.problems() {
+            report(
+                at(&[Field("fur"), Field(field)]),
+                format!("{label}: {problem}"),
+            );
+        }
+    }
+    let earlier = scene.shapes[..cx.index].iter().map(|o| o.name.as_str());
+    if let Some(problem) = name_problem("shape", cx.index, &shape.name, earlier) {
+        report(at(&[Field("name")]), problem);
+    }
+    let material = scene
+        .materials
+        .iter()
+        .position(|m| m.name == shape.material);
+    if material.is_none() {
+        let known = scene
+            .materials
+            .iter()
+            .map(|m| m.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ");
+        let known = if known.is_empty() {
+            "none".to_string()
+        } else {
+            known
+        };
+        report(
+            at(&[Field("material")]),
+            format!(
+                "{label}: unknown material {:?} (the scene's materials: {known})",
+                shape.material
+            ),
+        );
+    }
+    if let Some(n) = shape.samples.filter(|n| !SAMPLE_RANGE.contains(n)) {
+        report(
+            at(&[Field("samples")]),
+            format!("{label}: samples must be between 3 and 100000, got {n}"),
+        );
+    }
+    if let Some(outline) = &shape.outline
+        && (not_finite(outline.width).is_some() || outline.width <= 0.0)
+    {
+        report(
+            at(&[Field("outline"), Field("width")]),
+            format!(
+                "{label}: outline width must be a positive number, got {}",
+                outline.width
+            ),
+        );
+    }
+    if shape.closed && shape.open_fill {
+        report(
+            at(&[Field("open_fill")]),
+            format!(
+                "{label} is closed: open_fill is for open shapes (closed: false), which it fills to their chord"
+            ),
+        );
+    }
+    if shape.closed && !shape.filled && shape.outline.is_none() {
+        report(
+            at(&[Field("filled")]),
+            format!("{label} is not filled and has no outline: it would be invisible"),
+        );
+    }
+    if shape.contours.is_empty() {
+        report(
+            at(&[Field("contours")]),
+            format!("{label} has no contour in any view"),
+        );
+    }
+    material
+}
+
+/// A shape's contours, one per view it is drawn in, parsed, with `hidden`
+/// applied.
+fn parse_shape_contours(cx: &ShapeCheck, problems: &mut Problems) -> Vec<Option<ViewContour>> {
+    let ShapeCheck {
+        scene,
+        shape,
+        label,
+        view_names,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let view_index = |name: &str| cx.view_index(name);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    let mut contours: Vec<Option<ViewContour>> = vec![None; scene.views.len()];
+    for (view_name, data) in shape.contours.iter() {
+        let here = at(&[Field("contours"), Key(view_name.to_string())]);
+        let Some(v) = view_index(view_name) else {
+            report(
+                here,
+                format!("{label}: unknown view {view_name:?} (the scene's views: {view_names})"),
+            );
+            continue;
+        };
+        match ContourPath::parse_svg(data, shape.closed) {
+            Ok(path) => {
+                contours[v] = Some(ViewContour {
+                    path,
+                    hidden: false,
+                })
+            }
+            Err(e) => report(here, format!("{label}, view {view_name:?}: {e}")),
+        }
+    }
+    for (h, view_name) in shape.hidden.iter().enumerate() {
+        match view_index(view_name) {
+            Some(v) => {
+                if let Some(c) = contours[v].as_mut() {
+                    c.hidden = true;
+                }
+            }
+            None => report(
+                at(&[Field("hidden"), Index(h)]),
+                format!(
+                    "{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"
+                ),
+            ),
+        }
+    }
+    contours
+}
+
+/// A shape's shading-constraint curves, parsed.
+fn parse_shape_constraints(cx: &ShapeCheck, problems: &mut Problems) -> Vec<ParsedConstraint> {
+    let ShapeCheck {
+        shape,
+        label,
+        view_names,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let view_index = |name: &str| cx.view_index(name);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    let mut constraints = Vec::new();
+    for (c, constraint) in shape.constraints.iter().enumerate() {
+        let here = |field| at(&[Field("constraints"), Index(c), Field(field)]);
+        let view = view_index(&constraint.view);
+        if view.is_none() {
+            report(
+                here("view"),
+                format!(
+                    "{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})",
+                    constraint.view
+                ),
+            );
+        }
+        if let Some(problem) = not_finite(constraint.strength) {
+            report(
+                here("strength"),
+                format!("{label}: constraint {c} strength is {problem}"),
+            );
+        }
+        let closed = matches!(constraint.kind, ConstraintKind::Bump | ConstraintKind::Dent);
+        match ContourPath::parse_svg(&constraint.path, closed) {
+            Ok(path) => {
+                if let Some(view) = view {
+                    constraints.push(ParsedConstraint {
+                        view,
+                        kind: constraint.kind,
+                        path,
+                        strength: constraint.strength,
+                    });
+                }
+            }
+            Err(ContourPathError::ClosedButShapeIsOpen) => report(
+                here("path"),
+                format!(
+                    "{label}: constraint {c} is a {:?}, an open curve, but its path closes with Z",
+                    constraint.kind
+                ),
+            ),
+            Err(e) => report(here("path"), format!("{label}: constraint {c}: {e}")),
+        }
+    }
+    constraints
+}
+
+/// The light: a finite, non-zero direction and an intensity ≥ 0.
+fn validate_light(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
     let (x, y, z) = scene.light.direction;
     if [x, y, z].iter().any(|c| not_finite(*c).is_some()) {
         report(
@@ -369,8 +479,12 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             ),
         );
     }
+}
 
-    // Timeline.
+/// The timeline: fps and duration, keys in time order, finite values,
+/// pitch keys within ±90° and without a yaw path.
+fn validate_timeline(scene: &SceneDef, problems: &mut Problems) {
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
     let timeline = &scene.timeline;
     if not_finite(timeline.fps).is_some() || timeline.fps <= 0.0 {
         report(
@@ -450,15 +564,6 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
                 );
             }
         }
-    }
-
-    let (paint, order_problems) = resolve_paint_order(scene);
-    problems.extend(order_problems);
-
-    if problems.is_empty() {
-        Ok(ParsedScene { shapes, paint })
-    } else {
-        Err(problems)
     }
 }
 
