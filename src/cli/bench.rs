@@ -2,6 +2,7 @@
 //! effect (the paper's Table 1), with Phong on 0, 1, 2, 7 and all shapes and
 //! the rest solid (Table 2), and the grid against the per-pixel normal field.
 
+use super::error::{CliError, CliResult};
 use crate::render::adapter::probe_adapter;
 use crate::render::benchmark::{BenchJob, FrameTimes, Spin, time_frames};
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
@@ -10,7 +11,6 @@ use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct BenchArgs {
@@ -126,24 +126,13 @@ fn phong_on(def: &SceneDef, count: usize, phong: &Effect) -> SceneDef {
     d
 }
 
-pub fn run(args: &BenchArgs) -> ExitCode {
+pub fn run(args: &BenchArgs) -> CliResult {
     if args.frames == 0 {
-        eprintln!("relief bench: --frames must be at least 1");
-        return ExitCode::from(2);
+        return Err(CliError::usage("bench", "--frames must be at least 1"));
     }
-    let loaded = match load_scene_file(&args.scene) {
-        Ok(loaded) => loaded,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
-    let adapter = match probe_adapter() {
-        Ok(adapter) => adapter,
-        Err(message) => {
-            eprintln!("relief bench: {message}");
-            return ExitCode::FAILURE;
-        }
-    };
+    let loaded = load_scene_file(&args.scene)?;
+    let adapter = probe_adapter().map_err(|e| CliError::failed("bench", e))?;
     let file = loaded.file.clone();
-    let def = loaded.def;
     let job = BenchJob {
         size: args.size,
         frames: args.frames,
@@ -153,28 +142,75 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         gpu_timestamps: adapter.timestamp_queries,
         spin: Spin::Model,
     };
-    let phong = match preset_effect("phong") {
-        Ok(e) => e,
-        Err(e) => {
-            eprintln!("relief bench: {e}");
-            return ExitCode::FAILURE;
+    let mut runs = Vec::new();
+    for (label, scene, spin) in bench_plan(&loaded.def)? {
+        let loaded = reparsed(&scene, &file)
+            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
+        if !args.json {
+            eprint!("{label} … ");
         }
+        let times = time_frames(loaded, BenchJob { spin, ..job })
+            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
+        if times.wall_ms.is_empty() {
+            return Err(CliError::failed(
+                "bench",
+                format!("{label}: no frame timed"),
+            ));
+        }
+        let run = Run { label, times };
+        if !args.json {
+            eprintln!("{:.1} frames/s", run.fps());
+        }
+        runs.push(run);
+    }
+    let method = if adapter.timestamp_queries {
+        "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
+    } else {
+        "wall-clock between frames (this adapter has no timestamp queries, so no GPU time); the model turning 5° per frame"
     };
+    if args.json {
+        let out = serde_json::json!({
+            "scene": args.scene.display().to_string(),
+            "adapter": adapter.name,
+            "size": [args.size.x, args.size.y],
+            "frames": args.frames,
+            "warmup": args.warmup,
+            "method": method,
+            "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
+        });
+        say!("{out}");
+    } else {
+        say!(
+            "{}: {}x{}, {} frames after {} warm-up, on {}; {method}",
+            args.scene.display(),
+            args.size.x,
+            args.size.y,
+            args.frames,
+            args.warmup,
+            adapter.name
+        );
+        print_table(&runs);
+    }
+    Ok(())
+}
+
+/// The runs of the benchmark, each a label, the scene to time and what
+/// turns: the paper's Table 1 (every effect, and fur over Phong), Table 2
+/// (Phong on some of the shapes), the normal field per pixel, and the
+/// light turning alone.
+fn bench_plan(def: &SceneDef) -> Result<Vec<(String, SceneDef, Spin)>, CliError> {
+    let preset = |name: &str| preset_effect(name).map_err(|e| CliError::failed("bench", e));
+    let phong = preset("phong")?;
     let mut plan: Vec<(String, SceneDef, Spin)> = Vec::new();
     for name in TABLE_1 {
-        match preset_effect(name) {
-            Ok(effect) => plan.push((
-                format!("effect {name}"),
-                all_with(&def, &effect),
-                Spin::Model,
-            )),
-            Err(e) => {
-                eprintln!("relief bench: {e}");
-                return ExitCode::FAILURE;
-            }
-        }
+        let effect = preset(name)?;
+        plan.push((
+            format!("effect {name}"),
+            all_with(def, &effect),
+            Spin::Model,
+        ));
     }
-    let mut furry = all_with(&def, &phong);
+    let mut furry = all_with(def, &phong);
     if let Ok(fur) = fur_preset("soft") {
         for s in furry.shapes.iter_mut().filter(|s| s.closed) {
             s.fur = Some(fur.clone());
@@ -186,11 +222,11 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         let count = count.min(shapes);
         plan.push((
             format!("phong shapes {count} of {shapes}"),
-            phong_on(&def, count, &phong),
+            phong_on(def, count, &phong),
             Spin::Model,
         ));
     }
-    let mut per_pixel = all_with(&def, &phong);
+    let mut per_pixel = all_with(def, &phong);
     per_pixel.shading.normal_field = NormalFieldMode::PerPixel;
     plan.push((
         "normal field per-pixel (phong)".into(),
@@ -199,66 +235,15 @@ pub fn run(args: &BenchArgs) -> ExitCode {
     ));
     plan.push((
         "light turning only (phong)".into(),
-        all_with(&def, &phong),
+        all_with(def, &phong),
         Spin::Light,
     ));
-    let mut runs = Vec::new();
-    for (label, scene, spin) in plan {
-        let loaded = match reparsed(&scene, &file) {
-            Ok(l) => l,
-            Err(e) => {
-                eprintln!("relief bench: {label}: {e}");
-                return ExitCode::FAILURE;
-            }
-        };
-        if !args.json {
-            eprint!("{label} … ");
-        }
-        match time_frames(loaded, BenchJob { spin, ..job }) {
-            Ok(times) if !times.wall_ms.is_empty() => {
-                let run = Run { label, times };
-                if !args.json {
-                    eprintln!("{:.1} frames/s", run.fps());
-                }
-                runs.push(run);
-            }
-            Ok(_) => {
-                eprintln!("relief bench: {label}: no frame timed");
-                return ExitCode::FAILURE;
-            }
-            Err(e) => {
-                eprintln!("relief bench: {label}: {e}");
-                return ExitCode::FAILURE;
-            }
-        }
-    }
-    let method = if adapter.timestamp_queries {
-        "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
-    } else {
-        "wall-clock between frames (this adapter has no timestamp queries, so no GPU time); the model turning 5° per frame"
-    };
-    let adapter = adapter.name;
-    if args.json {
-        let out = serde_json::json!({
-            "scene": args.scene.display().to_string(),
-            "adapter": adapter,
-            "size": [args.size.x, args.size.y],
-            "frames": args.frames,
-            "warmup": args.warmup,
-            "method": method,
-            "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
-        });
-        say!("{out}");
-        return ExitCode::SUCCESS;
-    }
-    say!(
-        "{}: {}x{}, {} frames after {} warm-up, on {adapter}; {method}",
-        args.scene.display(),
-        args.size.x,
-        args.size.y,
-        args.frames,
-        args.warmup
-    );
+    Ok(plan)
+}
+
+/// The runs as a table: frames/s, wall-clock min, median and max, GPU
+/// median, and how many frames evaluated the normal-field grid.
+fn print_table(runs: &[Run]) {
     say!(
         "{:<36} {:>9} {:>9} {:>9} {:>9} {:>9} {:>14}",
         "run",
@@ -269,7 +254,7 @@ pub fn run(args: &BenchArgs) -> ExitCode {
         "GPU ms",
         "grids/frames"
     );
-    for run in &runs {
+    for run in runs {
         let Some((min, median, max)) = stats(&run.times.wall_ms) else {
             continue;
         };
@@ -286,5 +271,4 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             grids
         );
     }
-    ExitCode::SUCCESS
 }

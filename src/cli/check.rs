@@ -1,10 +1,10 @@
 //! `relief check SCENE`.
 
+use super::error::CliResult;
 use crate::model::Model;
 use crate::scene::load_scene_file;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CheckArgs {
@@ -12,15 +12,9 @@ pub struct CheckArgs {
     scene: PathBuf,
 }
 
-pub fn run(args: &CheckArgs) -> ExitCode {
-    let loaded = match load_scene_file(&args.scene) {
-        Ok(loaded) => loaded,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
-    let model = match Model::build(&loaded) {
-        Ok(model) => model,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
+pub fn run(args: &CheckArgs) -> CliResult {
+    let loaded = load_scene_file(&args.scene)?;
+    let model = Model::build(&loaded)?;
     let def = &loaded.def;
     let counts: Vec<usize> = loaded.parsed.shapes.iter().map(|s| s.samples).collect();
     let samples = match (counts.iter().min(), counts.iter().max()) {
@@ -42,5 +36,5 @@ pub fn run(args: &CheckArgs) -> ExitCode {
         def.shapes.len(),
         def.materials.len(),
     );
-    ExitCode::SUCCESS
+    Ok(())
 }

@@ -1,5 +1,6 @@
 //! `relief edit [SCENE]` (and plain `relief`): the editor window.
 
+use super::error::{CliError, CliResult};
 use super::window::{BUNDLED_TURTLE, display_problem};
 use crate::editor::app::{EditorOptions, empty_scene, run_editor};
 use crate::editor::document::Document;
@@ -7,7 +8,6 @@ use crate::render::adapter::probe_adapter;
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct EditArgs {
@@ -35,35 +35,25 @@ fn document(path: Option<&PathBuf>) -> Result<Document, String> {
     }
 }
 
-pub fn run(args: &EditArgs) -> ExitCode {
-    let document = match document(args.scene.as_ref()) {
-        Ok(d) => d,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(2);
-        }
-    };
+pub fn run(args: &EditArgs) -> CliResult {
+    let document = document(args.scene.as_ref()).map_err(CliError::Input)?;
     open(document, args.size, args.frames)
 }
 
 /// Plain `relief`: the editor on the bundled turtle (not tied to a file:
 /// saving asks where).
-pub fn run_bundled_turtle() -> ExitCode {
+pub fn run_bundled_turtle() -> CliResult {
     match crate::scene::parse_scene(BUNDLED_TURTLE, "turtle.scene.ron (bundled)") {
         Ok(loaded) => open(Document::new(loaded.def, None), UVec2::new(1280, 800), None),
-        Err(errors) => super::report_scene_errors(&errors),
+        Err(errors) => Err(errors.into()),
     }
 }
 
-fn open(document: Document, size: UVec2, frames: Option<u32>) -> ExitCode {
+fn open(document: Document, size: UVec2, frames: Option<u32>) -> CliResult {
     if let Some(message) = display_problem("edit") {
-        eprintln!("{message}");
-        return ExitCode::FAILURE;
+        return Err(CliError::Failed(message));
     }
-    if let Err(message) = probe_adapter() {
-        eprintln!("relief edit: {message}");
-        return ExitCode::FAILURE;
-    }
+    probe_adapter().map_err(|message| CliError::failed("edit", message))?;
     run_editor(document, EditorOptions { size, frames });
-    ExitCode::SUCCESS
+    Ok(())
 }

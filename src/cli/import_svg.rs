@@ -1,5 +1,6 @@
 //! `relief import-svg --view NAME=PITCH,YAW:FILE … -o OUT.scene.ron`.
 
+use super::error::{CliError, CliResult};
 use crate::model::Model;
 use crate::scene::format::DEFAULT_SAMPLES;
 use crate::scene::svg_import::{
@@ -8,7 +9,6 @@ use crate::scene::svg_import::{
 use crate::scene::{parse_scene, save_scene_file, scene_to_ron};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct ImportSvgArgs {
@@ -53,11 +53,8 @@ enum OriginArg {
     Page,
 }
 
-pub fn run(args: &ImportSvgArgs) -> ExitCode {
-    let fail = |message: String| {
-        eprintln!("{message}");
-        ExitCode::from(2)
-    };
+pub fn run(args: &ImportSvgArgs) -> CliResult {
+    let fail = |message: String| Err(CliError::Input(message));
     let mut views = Vec::with_capacity(args.views.len());
     for spec in &args.views {
         let (name, pitch, yaw, file) = match parse_view_spec(spec) {
@@ -116,8 +113,9 @@ pub fn run(args: &ImportSvgArgs) -> ExitCode {
         ));
     }
     if let Err(e) = save_scene_file(&args.output, &imported.scene) {
-        eprintln!("{output}: cannot write the scene: {e}");
-        return ExitCode::FAILURE;
+        return Err(CliError::Failed(format!(
+            "{output}: cannot write the scene: {e}"
+        )));
     }
     let scene = &imported.scene;
     say!(
@@ -127,7 +125,7 @@ pub fn run(args: &ImportSvgArgs) -> ExitCode {
         scene.parts.len(),
         scene.materials.len()
     );
-    ExitCode::SUCCESS
+    Ok(())
 }
 
 /// Parses a `--view` spec, `NAME=PITCH,YAW:FILE`.

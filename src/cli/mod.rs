@@ -14,6 +14,7 @@ macro_rules! say {
 mod bench;
 mod check;
 mod edit;
+mod error;
 mod import_svg;
 mod pose;
 mod progress;
@@ -56,7 +57,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     let mut args: Vec<OsString> = args.into_iter().collect();
     if args.len() <= 1 {
         // Plain `relief` opens the editor on the bundled turtle.
-        return edit::run_bundled_turtle();
+        return error::exit(edit::run_bundled_turtle());
     }
     // `relief SCENE` is `relief view SCENE`.
     let first = args[1].to_string_lossy();
@@ -77,7 +78,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             };
         }
     };
-    match cli.command {
+    error::exit(match cli.command {
         Command::Check(args) => check::run(&args),
         Command::Pose(args) => pose::run(&args),
         Command::ImportSvg(args) => import_svg::run(&args),
@@ -85,18 +86,22 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::View(args) => view::run(&args),
         Command::Edit(args) => edit::run(&args),
         Command::Bench(args) => bench::run(&args),
-    }
+    })
 }
 
-/// `Err(2)` with a message when `--pitch`/`--yaw` of `command` are not an orientation.
-fn check_orientation(command: &str, pitch: f64, yaw: f64) -> Result<(), ExitCode> {
+/// Bad input when `--pitch`/`--yaw` of `command` are not an orientation.
+fn check_orientation(command: &str, pitch: f64, yaw: f64) -> error::CliResult {
     if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
-        eprintln!("relief {command}: --pitch {pitch} is outside [-90, 90]");
-        return Err(ExitCode::from(2));
+        return Err(error::CliError::usage(
+            command,
+            format!("--pitch {pitch} is outside [-90, 90]"),
+        ));
     }
     if !yaw.is_finite() {
-        eprintln!("relief {command}: --yaw {yaw} is not a finite number");
-        return Err(ExitCode::from(2));
+        return Err(error::CliError::usage(
+            command,
+            format!("--yaw {yaw} is not a finite number"),
+        ));
     }
     Ok(())
 }
@@ -129,10 +134,4 @@ fn apply_fur_preset(
         shape.fur = Some(fur.clone());
     }
     Ok(())
-}
-
-/// Prints a scene's errors and returns exit code 2.
-fn report_scene_errors(errors: &crate::scene::SceneErrors) -> ExitCode {
-    eprintln!("{errors}");
-    ExitCode::from(2)
 }

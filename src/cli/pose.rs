@@ -1,5 +1,6 @@
 //! `relief pose SCENE --pitch P --yaw Y [--json]`.
 
+use super::error::{CliError, CliResult};
 use crate::math::orientation::Orientation;
 use crate::model::Model;
 use crate::scene::file::write_atomically;
@@ -7,7 +8,6 @@ use crate::scene::load_scene_file;
 use crate::scene::svg_export::pose_to_svg;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct PoseArgs {
@@ -31,22 +31,16 @@ pub struct PoseArgs {
     svg_width: u32,
 }
 
-pub fn run(args: &PoseArgs) -> ExitCode {
-    if let Err(code) = super::check_orientation("pose", args.pitch, args.yaw) {
-        return code;
-    }
-    let (loaded, model) = match load_scene_file(&args.scene)
-        .and_then(|loaded| Model::build(&loaded).map(|m| (loaded, m)))
-    {
-        Ok(both) => both,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
+pub fn run(args: &PoseArgs) -> CliResult {
+    super::check_orientation("pose", args.pitch, args.yaw)?;
+    let loaded = load_scene_file(&args.scene)?;
+    let model = Model::build(&loaded)?;
     let pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
     if let Some(path) = &args.svg {
         let svg = pose_to_svg(&loaded.def, &pose, args.svg_width.max(1), None);
         if let Err(e) = write_atomically(path, svg.as_bytes()) {
-            eprintln!("{}: cannot write the picture: {e}", path.display());
-            return ExitCode::FAILURE;
+            let message = format!("{}: cannot write the picture: {e}", path.display());
+            return Err(CliError::Failed(message));
         }
     }
     let hidden: Vec<&str> = pose
@@ -106,5 +100,5 @@ pub fn run(args: &PoseArgs) -> ExitCode {
             );
         }
     }
-    ExitCode::SUCCESS
+    Ok(())
 }

@@ -1,6 +1,7 @@
 //! `relief render SCENE --out FILE.png | --out DIR --orbit N | --out DIR
 //! --timeline [--frames A..B]`: frames rendered without a window.
 
+use super::error::{CliError, CliResult};
 use super::progress::Progress;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
@@ -10,13 +11,12 @@ use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
 use crate::render::headless::{FrameJob, FrameSpec, render_frames};
 use crate::scene::color::Color;
-use crate::scene::format::NormalFieldMode;
-use crate::scene::load_scene_file;
+use crate::scene::format::{NormalFieldMode, TimelineDef};
+use crate::scene::{LoadedScene, load_scene_file};
 use crate::timeline::timeline_frames;
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// Largest image side accepted, in pixels.
 const MAX_SIDE: u32 = 8192;
@@ -171,106 +171,21 @@ fn parse_color(text: &str) -> Result<Color, String> {
     text.parse()
 }
 
-pub fn run(args: &RenderArgs) -> ExitCode {
-    if let Err(code) = super::check_orientation("render", args.pitch, args.yaw) {
-        return code;
-    }
-    let base = Orientation::from_degrees(args.pitch, args.yaw);
-    let at = |orientation, path| FrameSpec {
-        orientation,
-        time: args.time,
-        path,
-    };
-    let frame_file = |k: u32| args.out.join(format!("frame_{k:04}.png"));
-    let mut frames: Vec<FrameSpec> = match args.orbit {
-        Some(0) => {
-            eprintln!("relief render: --orbit needs at least 1 frame");
-            return ExitCode::from(2);
-        }
-        Some(n) => (0..n)
-            .map(|k| {
-                let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
-                at(Orientation::from_degrees(args.pitch, yaw), frame_file(k))
-            })
-            .collect(),
-        // Filled in once the scene (its fps and duration) is loaded.
-        None if args.timeline => Vec::new(),
-        None => {
-            let is_png = args
-                .out
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-            if !is_png {
-                eprintln!(
-                    "relief render: --out {} must end in .png (or add --orbit N or --timeline to write a folder of frames)",
-                    args.out.display()
-                );
-                return ExitCode::from(2);
-            }
-            vec![at(base, args.out.clone())]
-        }
-    };
+pub fn run(args: &RenderArgs) -> CliResult {
+    super::check_orientation("render", args.pitch, args.yaw)?;
+    let mut frames = planned_frames(args)?;
     if !args.time.is_finite() {
-        eprintln!("relief render: --time {} is not a finite number", args.time);
-        return ExitCode::from(2);
+        return Err(CliError::usage(
+            "render",
+            format!("--time {} is not a finite number", args.time),
+        ));
     }
-    let mut loaded = match load_scene_file(&args.scene) {
-        Ok(loaded) => loaded,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
-    if let Some(mode) = args.normal_field {
-        loaded.def.shading.normal_field = mode;
-    }
-    if let Some(direction) = args.light {
-        loaded.def.light.direction = direction;
-    }
-    if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
-        eprintln!("relief render: --effect: {message}");
-        return ExitCode::from(2);
-    }
-    if let Err(message) = super::apply_fur_preset(&mut loaded, args.fur.as_deref()) {
-        eprintln!("relief render: --fur: {message}");
-        return ExitCode::from(2);
-    }
-    if let Err(errors) = Model::build(&loaded) {
-        return super::report_scene_errors(&errors);
-    }
+    let loaded = load_with_overrides(args)?;
     if args.timeline {
-        let timeline = &loaded.def.timeline;
-        let count = timeline_frames(timeline);
-        let (first, last) = args.frames.unwrap_or((0, count - 1));
-        if last >= count {
-            eprintln!(
-                "relief render: --frames {first}..{last}: the timeline has frames 0..{} ({} s at {} fps)",
-                count - 1,
-                timeline.duration,
-                timeline.fps
-            );
-            return ExitCode::from(2);
-        }
-        frames = (first..=last)
-            .map(|n| FrameSpec {
-                orientation: base,
-                time: frame_time(n, timeline.fps),
-                path: frame_file(n),
-            })
-            .collect();
+        frames = timeline_frames_of(args, &loaded.def.timeline)?;
     }
-    let folder = if args.orbit.is_some() || args.timeline {
-        Some(args.out.as_path())
-    } else {
-        args.out.parent().filter(|p| !p.as_os_str().is_empty())
-    };
-    if let Some(folder) = folder
-        && let Err(e) = std::fs::create_dir_all(folder)
-    {
-        eprintln!("{}: cannot create the folder: {e}", folder.display());
-        return ExitCode::FAILURE;
-    }
-    if let Err(message) = probe_adapter() {
-        eprintln!("relief render: {message}");
-        return ExitCode::FAILURE;
-    }
+    create_output_folder(args)?;
+    probe_adapter().map_err(|message| CliError::failed("render", message))?;
     let count = frames.len();
     let mut progress = (count > 1).then(|| Progress::new(count));
     let report = render_frames(
@@ -291,15 +206,16 @@ pub fn run(args: &RenderArgs) -> ExitCode {
         },
     );
     if let Some(error) = report.error {
-        eprintln!("relief render: {error}");
-        return ExitCode::FAILURE;
+        return Err(CliError::failed("render", error));
     }
     if report.written != count {
-        eprintln!(
-            "relief render: the renderer stopped after {} of {count} frames",
-            report.written
-        );
-        return ExitCode::FAILURE;
+        return Err(CliError::failed(
+            "render",
+            format!(
+                "the renderer stopped after {} of {count} frames",
+                report.written
+            ),
+        ));
     }
     let seconds = report.frames_time.as_secs_f64();
     let rate = if count > 1 && seconds > 0.0 {
@@ -316,5 +232,115 @@ pub fn run(args: &RenderArgs) -> ExitCode {
         args.out.display(),
         report.startup_time.as_secs_f64(),
     );
-    ExitCode::SUCCESS
+    Ok(())
+}
+
+/// `DIR/frame_NNNN.png`.
+fn frame_file(args: &RenderArgs, k: u32) -> PathBuf {
+    args.out.join(format!("frame_{k:04}.png"))
+}
+
+/// The frames the options ask for: one picture, or an orbit of N frames
+/// turning the yaw through 360°; none yet for a timeline (its frames need
+/// the scene's fps and duration).
+fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
+    let at = |orientation, path| FrameSpec {
+        orientation,
+        time: args.time,
+        path,
+    };
+    match args.orbit {
+        Some(0) => Err(CliError::usage("render", "--orbit needs at least 1 frame")),
+        Some(n) => Ok((0..n)
+            .map(|k| {
+                let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
+                at(
+                    Orientation::from_degrees(args.pitch, yaw),
+                    frame_file(args, k),
+                )
+            })
+            .collect()),
+        None if args.timeline => Ok(Vec::new()),
+        None => {
+            let is_png = args
+                .out
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+            if !is_png {
+                return Err(CliError::usage(
+                    "render",
+                    format!(
+                        "--out {} must end in .png (or add --orbit N or --timeline to write a folder of frames)",
+                        args.out.display()
+                    ),
+                ));
+            }
+            let base = Orientation::from_degrees(args.pitch, args.yaw);
+            Ok(vec![at(base, args.out.clone())])
+        }
+    }
+}
+
+/// The scene with the options' normal field, light, effect and fur, checked
+/// to build.
+fn load_with_overrides(args: &RenderArgs) -> Result<LoadedScene, CliError> {
+    let mut loaded = load_scene_file(&args.scene)?;
+    if let Some(mode) = args.normal_field {
+        loaded.def.shading.normal_field = mode;
+    }
+    if let Some(direction) = args.light {
+        loaded.def.light.direction = direction;
+    }
+    super::apply_effect_preset(&mut loaded, args.effect.as_deref())
+        .map_err(|message| CliError::usage("render", format!("--effect: {message}")))?;
+    super::apply_fur_preset(&mut loaded, args.fur.as_deref())
+        .map_err(|message| CliError::usage("render", format!("--fur: {message}")))?;
+    Model::build(&loaded)?;
+    Ok(loaded)
+}
+
+/// The timeline's frames `--frames A..B` (all by default): frame n at time
+/// n / fps.
+fn timeline_frames_of(
+    args: &RenderArgs,
+    timeline: &TimelineDef,
+) -> Result<Vec<FrameSpec>, CliError> {
+    let count = timeline_frames(timeline);
+    let (first, last) = args.frames.unwrap_or((0, count - 1));
+    if last >= count {
+        return Err(CliError::usage(
+            "render",
+            format!(
+                "--frames {first}..{last}: the timeline has frames 0..{} ({} s at {} fps)",
+                count - 1,
+                timeline.duration,
+                timeline.fps
+            ),
+        ));
+    }
+    let orientation = Orientation::from_degrees(args.pitch, args.yaw);
+    Ok((first..=last)
+        .map(|n| FrameSpec {
+            orientation,
+            time: frame_time(n, timeline.fps),
+            path: frame_file(args, n),
+        })
+        .collect())
+}
+
+/// The folder the frames go in (`--out` for a folder of frames, else the
+/// picture's folder), made if need be.
+fn create_output_folder(args: &RenderArgs) -> CliResult {
+    let folder = if args.orbit.is_some() || args.timeline {
+        Some(args.out.as_path())
+    } else {
+        args.out.parent().filter(|p| !p.as_os_str().is_empty())
+    };
+    if let Some(folder) = folder
+        && let Err(e) = std::fs::create_dir_all(folder)
+    {
+        let message = format!("{}: cannot create the folder: {e}", folder.display());
+        return Err(CliError::Failed(message));
+    }
+    Ok(())
 }

@@ -1,6 +1,7 @@
 //! `relief view SCENE`: the interactive viewer (also `relief SCENE`, and
 //! plain `relief` on the bundled turtle).
 
+use super::error::{CliError, CliResult};
 use super::window::display_problem;
 use crate::model::Model;
 use crate::render::adapter::probe_adapter;
@@ -9,7 +10,6 @@ use crate::viewer::{ViewerOptions, run_viewer};
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
-use std::process::ExitCode;
 use std::time::Duration;
 
 #[derive(Args, Debug)]
@@ -36,19 +36,12 @@ pub struct ViewArgs {
     normal_field: Option<crate::scene::format::NormalFieldMode>,
 }
 
-pub fn run(args: &ViewArgs) -> ExitCode {
-    let mut loaded = match load_scene_file(&args.scene) {
-        Ok(loaded) => loaded,
-        Err(errors) => return super::report_scene_errors(&errors),
-    };
-    if let Err(message) = super::apply_effect_preset(&mut loaded, args.effect.as_deref()) {
-        eprintln!("relief view: --effect: {message}");
-        return ExitCode::from(2);
-    }
-    if let Err(message) = super::apply_fur_preset(&mut loaded, args.fur.as_deref()) {
-        eprintln!("relief view: --fur: {message}");
-        return ExitCode::from(2);
-    }
+pub fn run(args: &ViewArgs) -> CliResult {
+    let mut loaded = load_scene_file(&args.scene)?;
+    super::apply_effect_preset(&mut loaded, args.effect.as_deref())
+        .map_err(|message| CliError::usage("view", format!("--effect: {message}")))?;
+    super::apply_fur_preset(&mut loaded, args.fur.as_deref())
+        .map_err(|message| CliError::usage("view", format!("--fur: {message}")))?;
     if let Some(mode) = args.normal_field {
         loaded.def.shading.normal_field = mode;
     }
@@ -56,25 +49,21 @@ pub fn run(args: &ViewArgs) -> ExitCode {
         None => None,
         Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
         Some(s) => {
-            eprintln!("relief view: --benchmark {s} is not a positive number of seconds");
-            return ExitCode::from(2);
+            return Err(CliError::usage(
+                "view",
+                format!("--benchmark {s} is not a positive number of seconds"),
+            ));
         }
     };
     open(loaded, args.size, benchmark, args.msaa)
 }
 
-fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32) -> ExitCode {
-    if let Err(errors) = Model::build(&loaded) {
-        return super::report_scene_errors(&errors);
-    }
+fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32) -> CliResult {
+    Model::build(&loaded)?;
     if let Some(message) = display_problem("view") {
-        eprintln!("{message}");
-        return ExitCode::FAILURE;
+        return Err(CliError::Failed(message));
     }
-    if let Err(message) = probe_adapter() {
-        eprintln!("relief view: {message}");
-        return ExitCode::FAILURE;
-    }
+    probe_adapter().map_err(|message| CliError::failed("view", message))?;
     let name = if loaded.def.name.is_empty() {
         loaded.file.clone()
     } else {
@@ -99,5 +88,5 @@ fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32
             size.y
         );
     }
-    ExitCode::SUCCESS
+    Ok(())
 }
