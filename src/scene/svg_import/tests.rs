@@ -13,12 +13,12 @@ fn view(name: &str, pitch: f64, yaw: f64, text: &str) -> SvgView {
 }
 
 const FRONT: &str = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
-    <circle id="body" cx="50" cy="60" r="30" fill="#2080f0"/>
-    <rect id="hat" x="35" y="10" width="30" height="20" fill="#000000" stroke="#ff0000" stroke-width="2"/>
-</svg>"##;
+        <circle id="body" cx="50" cy="60" r="30" fill="#2080f0"/>
+        <rect id="hat" x="35" y="10" width="30" height="20" fill="#000000" stroke="#ff0000" stroke-width="2"/>
+    </svg>"##;
 const SIDE: &str = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
-    <ellipse id="body" cx="50" cy="60" rx="20" ry="30" fill="#2080f0"/>
-</svg>"##;
+        <ellipse id="body" cx="50" cy="60" rx="20" ry="30" fill="#2080f0"/>
+    </svg>"##;
 
 #[test]
 fn views_are_matched_by_id_and_placed_in_model_space() {
@@ -66,13 +66,13 @@ fn views_are_matched_by_id_and_placed_in_model_space() {
 fn editor_styles_and_matrix_transforms_are_resolved() {
     // Illustrator writes CSS classes, Inkscape style="…" attributes and matrix() transforms.
     let illustrator = r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
-        <defs><style>.st0{fill:#00ff00;stroke:#0000ff;stroke-width:4}</style></defs>
-        <rect id="box" class="st0" x="0" y="0" width="10" height="10" transform="matrix(2 0 0 2 40 40)"/>
-    </svg>"##;
+            <defs><style>.st0{fill:#00ff00;stroke:#0000ff;stroke-width:4}</style></defs>
+            <rect id="box" class="st0" x="0" y="0" width="10" height="10" transform="matrix(2 0 0 2 40 40)"/>
+        </svg>"##;
     let inkscape = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
-        <path id="box" style="fill:#ff0000;stroke:none" d="m 45,40 h 10 v 20 h -10 z"/>
-        <circle id="dot" style="fill:#00ff00;fill-opacity:0.5" cx="10" cy="10" r="5"/>
-    </svg>"##;
+            <path id="box" style="fill:#ff0000;stroke:none" d="m 45,40 h 10 v 20 h -10 z"/>
+            <circle id="dot" style="fill:#00ff00;fill-opacity:0.5" cx="10" cy="10" r="5"/>
+        </svg>"##;
     let options = ImportOptions {
         origin: Origin::Page,
         scale: Scale::Factor(1.0),
@@ -118,17 +118,17 @@ fn editor_styles_and_matrix_transforms_are_resolved() {
 #[test]
 fn styles_are_read_as_an_svg_renderer_paints_them() {
     let svg = r##"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
-            xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="100" height="100">
-        <defs><circle id="dot" r="3"/></defs>
-        <g id="layer1" inkscape:label="Everything">
-          <path id="cup" d="M 10 10 C 10 40 40 40 40 10" fill="#ff0000" stroke="#000000" stroke-width="2"/>
-          <path id="line" d="M 50 10 Q 60 30 70 10" style="fill:#ff0000;fill-opacity:0;stroke:#000000"/>
-          <g id="g42" opacity="0.5"><rect id="faded" x="10" y="50" width="20" height="20" fill="#0000ff"/></g>
-          <g id="Eyes_1_"><use id="pupil_1_" xlink:href="#dot" x="80" y="80" fill="#101010"/></g>
-          <rect id="sketch" x="0" y="0" width="5" height="5" style="display:none"/>
-          <rect id="guide" x="0" y="0" width="5" height="5" visibility="hidden"/>
-        </g>
-    </svg>"##;
+                xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="100" height="100">
+            <defs><circle id="dot" r="3"/></defs>
+            <g id="layer1" inkscape:label="Everything">
+              <path id="cup" d="M 10 10 C 10 40 40 40 40 10" fill="#ff0000" stroke="#000000" stroke-width="2"/>
+              <path id="line" d="M 50 10 Q 60 30 70 10" style="fill:#ff0000;fill-opacity:0;stroke:#000000"/>
+              <g id="g42" opacity="0.5"><rect id="faded" x="10" y="50" width="20" height="20" fill="#0000ff"/></g>
+              <g id="Eyes_1_"><use id="pupil_1_" xlink:href="#dot" x="80" y="80" fill="#101010"/></g>
+              <rect id="sketch" x="0" y="0" width="5" height="5" style="display:none"/>
+              <rect id="guide" x="0" y="0" width="5" height="5" visibility="hidden"/>
+            </g>
+        </svg>"##;
     let imported =
         import_svg_views(&[view("front", 0.0, 0.0, svg)], &ImportOptions::default()).unwrap();
     let scene = &imported.scene;

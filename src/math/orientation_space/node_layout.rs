@@ -1,0 +1,150 @@
+//! The nodes of the orientation space (key views, reverses, mirrors, pole
+//! rows, seam copies) and their triangulation.
+
+use super::*;
+
+/// The nodes of the space and their triangulation. They depend only on the
+/// key views and on whether any shape is symmetric, not on the drawings.
+#[derive(Clone, Debug)]
+pub(super) struct NodeLayout {
+    pub(super) keys: Vec<Orientation>,
+    pub(super) mirrors: bool,
+    /// The base nodes (no seam copies), each with how it was made; a node's
+    /// source always comes before it.
+    pub(super) base: Vec<(Node, Provenance)>,
+    /// All nodes: the base ones, then their copies at yaw −2π, then at +2π.
+    pub(super) nodes: Vec<Node>,
+    pub(super) triangulation: OrientationTriangulation,
+}
+
+impl NodeLayout {
+    pub(super) fn build(views: &[Orientation], mirrors: bool) -> Result<Self, SpaceError> {
+        if views.is_empty() {
+            return Err(SpaceError::NoViews);
+        }
+        let keys: Vec<Orientation> = views.iter().map(|v| v.normalized()).collect();
+        for i in 0..keys.len() {
+            for j in i + 1..keys.len() {
+                if same_position(keys[i], keys[j]) {
+                    return Err(SpaceError::CoincidentViews(i, j));
+                }
+            }
+        }
+        let mut layout = Self {
+            keys: keys.clone(),
+            mirrors,
+            base: Vec::new(),
+            nodes: Vec::new(),
+            triangulation: OrientationTriangulation::new(Vec::new()),
+        };
+        for (k, &orientation) in keys.iter().enumerate() {
+            layout.push(orientation, NodeKind::Key(k), Provenance::Key(k));
+        }
+        layout.add_reverses(0);
+        if mirrors {
+            let first_mirror = layout.base.len();
+            for (k, key) in keys.iter().enumerate() {
+                let target = Orientation {
+                    pitch: key.pitch,
+                    yaw: wrap_angle(-key.yaw),
+                };
+                if layout.find(target).is_none() {
+                    layout.push(target, NodeKind::Mirror, Provenance::Mirror(k));
+                }
+            }
+            layout.add_reverses(first_mirror);
+        }
+        layout.add_pole_rows();
+        let base: Vec<Node> = layout.base.iter().map(|(n, _)| *n).collect();
+        let mut nodes = base.clone();
+        for shift in [-TAU, TAU] {
+            nodes.extend(base.iter().map(|n| Node {
+                orientation: Orientation {
+                    yaw: n.orientation.yaw + shift,
+                    ..n.orientation
+                },
+                seam_copy: true,
+                ..*n
+            }));
+        }
+        layout.triangulation =
+            OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
+        layout.nodes = nodes;
+        Ok(layout)
+    }
+
+    /// Whether this layout is the one `build(views, mirrors)` would make.
+    pub(super) fn matches(&self, views: &[Orientation], mirrors: bool) -> bool {
+        self.mirrors == mirrors
+            && self.keys.len() == views.len()
+            && self
+                .keys
+                .iter()
+                .zip(views)
+                .all(|(a, b)| same_position(*a, b.normalized()))
+    }
+
+    pub(super) fn find(&self, o: Orientation) -> Option<usize> {
+        self.base
+            .iter()
+            .position(|(n, _)| same_position(n.orientation, o))
+    }
+
+    pub(super) fn push(
+        &mut self,
+        orientation: Orientation,
+        kind: NodeKind,
+        provenance: Provenance,
+    ) {
+        self.base.push((
+            Node {
+                orientation,
+                kind,
+                seam_copy: false,
+            },
+            provenance,
+        ));
+    }
+
+    /// Adds the reverse of every base node from index `first` on.
+    pub(super) fn add_reverses(&mut self, first: usize) {
+        for n in first..self.base.len() {
+            let target = self.base[n].0.orientation.reversed();
+            if self.find(target).is_none() {
+                self.push(target, NodeKind::Reverse, Provenance::Reverse(n));
+            }
+        }
+    }
+
+    pub(super) fn add_pole_rows(&mut self) {
+        let steps = (360.0 / POLE_ROW_STEP_DEGREES).round() as usize;
+        for pole in [FRAC_PI_2, -FRAC_PI_2] {
+            let sources: Vec<usize> = (0..self.base.len())
+                .filter(|&n| (self.base[n].0.orientation.pitch - pole).abs() < SAME_NODE_TOLERANCE)
+                .collect();
+            if sources.is_empty() {
+                continue;
+            }
+            for j in 0..steps {
+                let yaw = wrap_angle(-PI + TAU * j as f64 / steps as f64);
+                let target = Orientation { pitch: pole, yaw };
+                if self.find(target).is_some() {
+                    continue;
+                }
+                let distance = |n: usize| wrap_angle(yaw - self.base[n].0.orientation.yaw).abs();
+                let source = sources
+                    .iter()
+                    .copied()
+                    .min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+                    .unwrap_or(sources[0]);
+                let from = self.base[source].0.orientation.yaw;
+                let angle = pole_image_rotation(pole, from, from + wrap_angle(yaw - from));
+                self.push(
+                    target,
+                    NodeKind::PoleRotation,
+                    Provenance::Pole { source, angle },
+                );
+            }
+        }
+    }
+}

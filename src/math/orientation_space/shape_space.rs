@@ -1,0 +1,303 @@
+//! One shape across the orientation space: its drawing at every node
+//! (steps 1–5 of the module docs), its anchor, and its depths.
+
+use super::*;
+
+/// One shape's data across all nodes.
+#[derive(Clone, Debug)]
+pub(super) struct ShapeSpace {
+    pub(super) drawings: Vec<Drawing>,
+    /// One per node of the space.
+    pub(super) slots: Vec<Slot>,
+    pub(super) anchor: Anchor,
+    pub(super) samples: usize,
+}
+
+impl ShapeSpace {
+    /// The shape's slot at every node of `layout` (steps 1–5 of the module docs).
+    pub(super) fn build(
+        layout: &NodeLayout,
+        index: usize,
+        shape: &ShapeViews,
+        anchor: Anchor,
+    ) -> Result<Self, SpaceError> {
+        let mut build = ShapeBuild::new(index, shape, &layout.keys, anchor)?;
+        let mut states: Vec<State> = Vec::with_capacity(layout.base.len());
+        for &(_, provenance) in &layout.base {
+            let state = match provenance {
+                Provenance::Key(k) => match &shape.drawings[k] {
+                    Some(drawing) => State::Own(Slot {
+                        // Drawings are stored in view order, skipping views without one.
+                        drawing: shape.drawings[..k].iter().filter(|d| d.is_some()).count(),
+                        linear: DMat2::IDENTITY,
+                        map: IndexMap::identity(build.samples),
+                        visibility: if drawing.hidden { 0.0 } else { 1.0 },
+                    }),
+                    None => ABSENT,
+                },
+                Provenance::Mirror(source) => match (shape.symmetric, states[source]) {
+                    (true, State::Own(slot)) => State::Own(build.mirrored(slot)),
+                    (true, other) => other,
+                    (false, _) => State::Missing(None),
+                },
+                // Shown from the other side: what the source view hid behind
+                // other shapes, the depth order now decides.
+                Provenance::Reverse(source) => match states[source] {
+                    State::Own(slot) => State::Own(Slot {
+                        visibility: 1.0,
+                        ..build.mirrored(slot)
+                    }),
+                    State::Missing(_) => State::Missing(Some(1.0)),
+                },
+                Provenance::Pole { source, angle } => match states[source] {
+                    State::Own(slot) => State::Own(build.rotated(slot, angle)),
+                    other => other,
+                },
+            };
+            states.push(state);
+        }
+        let base_slots = build.fill(layout, &states);
+        let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
+        Ok(Self {
+            drawings: build.drawings,
+            slots,
+            anchor: build.anchor,
+            samples: build.samples,
+        })
+    }
+}
+
+/// Adds Σ w · slot's drawing into `offsets`; returns the blended (residual, visibility).
+pub(super) fn accumulate(
+    drawings: &[Drawing],
+    slots: &[Slot],
+    entries: impl Iterator<Item = (usize, f64)>,
+    offsets: &mut [DVec2],
+) -> (DVec2, f64) {
+    let mut residual = DVec2::ZERO;
+    let mut visibility = 0.0;
+    for (node, weight) in entries {
+        let slot = slots[node];
+        let drawing = &drawings[slot.drawing];
+        let linear = slot.linear * weight;
+        slot.map.add_mapped(linear, &drawing.offsets, offsets);
+        residual += linear * drawing.residual;
+        visibility += weight * slot.visibility;
+    }
+    (residual, visibility)
+}
+
+pub(super) fn same_position(a: Orientation, b: Orientation) -> bool {
+    (a.yaw - b.yaw).abs() < SAME_NODE_TOLERANCE && (a.pitch - b.pitch).abs() < SAME_NODE_TOLERANCE
+}
+
+pub(super) fn position(o: Orientation) -> DVec2 {
+    DVec2::new(o.yaw, o.pitch)
+}
+
+pub(super) struct ShapeBuild {
+    pub(super) drawings: Vec<Drawing>,
+    pub(super) anchor: Anchor,
+    pub(super) samples: usize,
+    pub(super) closed: bool,
+    /// Points of the reference contour (the first drawn view), for re-indexing mirrors.
+    pub(super) reference: Vec<DVec2>,
+}
+
+/// Each shape's own least-squares anchor (see [`super::anchor`]).
+pub(super) fn own_anchor(
+    index: usize,
+    shape: &ShapeViews,
+    keys: &[Orientation],
+) -> Result<Anchor, SpaceError> {
+    if shape.drawings.len() != keys.len() {
+        return Err(SpaceError::WrongDrawingCount(index));
+    }
+    let observations: Vec<_> = shape
+        .drawings
+        .iter()
+        .zip(keys)
+        .filter_map(|(d, key)| {
+            d.as_ref()
+                .map(|d| (key.basis(), bounding_box_center(&d.points)))
+        })
+        .collect();
+    if observations.is_empty() {
+        return Err(SpaceError::ShapeNotDrawn(index));
+    }
+    Ok(solve_anchor(&observations))
+}
+
+/// The anchor every shape moves on: its own, or, in a part, the mean of the
+/// own anchors of all shapes of its outermost part (Rivers et al. §5.2).
+pub(super) fn placement_anchors(
+    keys: &[Orientation],
+    shapes: &[ShapeViews],
+    paint: &PaintOrder,
+) -> Result<Vec<Anchor>, SpaceError> {
+    let own: Vec<Anchor> = shapes
+        .iter()
+        .enumerate()
+        .map(|(s, shape)| own_anchor(s, shape, keys))
+        .collect::<Result<_, _>>()?;
+    let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
+    for (s, anchor) in own.iter().enumerate() {
+        if let Some(p) = paint.outermost_part(s) {
+            sums[p].0 += anchor.position;
+            sums[p].1 += 1;
+        }
+    }
+    Ok((0..shapes.len())
+        .map(|s| match paint.outermost_part(s) {
+            Some(p) => Anchor {
+                position: sums[p].0 / sums[p].1 as f64,
+                ..own[s]
+            },
+            None => own[s],
+        })
+        .collect())
+}
+
+impl ShapeBuild {
+    pub(super) fn new(
+        index: usize,
+        shape: &ShapeViews,
+        keys: &[Orientation],
+        anchor: Anchor,
+    ) -> Result<Self, SpaceError> {
+        if shape.drawings.len() != keys.len() {
+            return Err(SpaceError::WrongDrawingCount(index));
+        }
+        let drawn: Vec<(usize, &KeyDrawing)> = shape
+            .drawings
+            .iter()
+            .enumerate()
+            .filter_map(|(k, d)| d.as_ref().map(|d| (k, d)))
+            .collect();
+        let Some(&(_, first)) = drawn.first() else {
+            return Err(SpaceError::ShapeNotDrawn(index));
+        };
+        let samples = first.points.len();
+        if samples == 0 || drawn.iter().any(|(_, d)| d.points.len() != samples) {
+            return Err(SpaceError::SampleCountMismatch(index));
+        }
+        let centers: Vec<DVec2> = drawn
+            .iter()
+            .map(|(_, d)| bounding_box_center(&d.points))
+            .collect();
+        let drawings = drawn
+            .iter()
+            .zip(&centers)
+            .map(|((k, d), c)| Drawing {
+                offsets: d.points.iter().map(|p| *p - *c).collect(),
+                residual: *c - keys[*k].basis().project(anchor.position),
+            })
+            .collect();
+        Ok(Self {
+            drawings,
+            anchor,
+            samples,
+            closed: shape.closed,
+            reference: first.points.clone(),
+        })
+    }
+
+    /// The points a slot reads (relative to the centre).
+    pub(super) fn read(&self, slot: &Slot) -> Vec<DVec2> {
+        remap(&self.drawings[slot.drawing].offsets, slot.linear, slot.map)
+    }
+
+    /// The slot seen through a horizontal mirror, re-indexed to match the reference.
+    pub(super) fn mirrored(&self, slot: Slot) -> Slot {
+        let current = self.read(&slot);
+        let map = best_index_map(
+            &current,
+            MIRROR_X,
+            self.closed,
+            &self.reference,
+            self.closed,
+        );
+        Slot {
+            drawing: slot.drawing,
+            linear: MIRROR_X * slot.linear,
+            map: slot.map.after(map),
+            visibility: slot.visibility,
+        }
+    }
+
+    /// The slot rotated by `angle` in the image plane, re-indexed to keep screen angles.
+    pub(super) fn rotated(&self, slot: Slot, angle: f64) -> Slot {
+        let map = if self.closed {
+            let shift = (-angle / TAU * self.samples as f64).round() as i64;
+            slot.map.after(IndexMap::shifted(shift, self.samples))
+        } else {
+            slot.map
+        };
+        Slot {
+            drawing: slot.drawing,
+            linear: rotation_matrix(angle) * slot.linear,
+            map,
+            visibility: slot.visibility,
+        }
+    }
+
+    /// Interpolates the shape where it has no drawing of its own (step 4)
+    /// and returns its slot at every base node.
+    pub(super) fn fill(&mut self, layout: &NodeLayout, states: &[State]) -> Vec<Slot> {
+        let placeholder = Slot {
+            drawing: 0,
+            linear: DMat2::IDENTITY,
+            map: IndexMap::identity(self.samples),
+            visibility: 0.0,
+        };
+        let mut slots: Vec<Slot> = states
+            .iter()
+            .map(|s| {
+                if let State::Own(slot) = s {
+                    *slot
+                } else {
+                    placeholder
+                }
+            })
+            .collect();
+        let own: Vec<usize> = (0..states.len())
+            .filter(|&n| matches!(states[n], State::Own(_)))
+            .collect();
+        if own.len() == states.len() {
+            return slots;
+        }
+        // Own nodes plus their seam copies.
+        let mut positions = Vec::with_capacity(own.len() * 3);
+        let mut owners = Vec::with_capacity(own.len() * 3);
+        for &n in &own {
+            let o = layout.base[n].0.orientation;
+            for shift in [0.0, -TAU, TAU] {
+                positions.push(DVec2::new(o.yaw + shift, o.pitch));
+                owners.push(n);
+            }
+        }
+        let triangulation = OrientationTriangulation::new(positions);
+        for (n, state) in states.iter().enumerate() {
+            let State::Missing(fixed) = *state else {
+                continue;
+            };
+            let blend = triangulation.blend(position(layout.base[n].0.orientation));
+            let mut offsets = vec![DVec2::ZERO; self.samples];
+            // Blends only own nodes, whose slots and drawings stay as they are here.
+            let (residual, blended_visibility) = accumulate(
+                &self.drawings,
+                &slots,
+                blend.entries().map(|(i, w)| (owners[i], w)),
+                &mut offsets,
+            );
+            self.drawings.push(Drawing { offsets, residual });
+            slots[n] = Slot {
+                drawing: self.drawings.len() - 1,
+                linear: DMat2::IDENTITY,
+                map: IndexMap::identity(self.samples),
+                visibility: fixed.unwrap_or(blended_visibility),
+            };
+        }
+        slots
+    }
+}

@@ -1,0 +1,318 @@
+//! Building the node depths of every unit (the corrections at key views,
+//! derived views' depths) and sorting a pose back to front, level by level.
+
+use super::*;
+
+impl DepthOrder {
+    /// Node depths for every unit. `anchors` holds each unit's anchor,
+    /// shapes then parts; `shown[s][k]` shape s's drawing in key view k when
+    /// it is shown there; `nodes` the base nodes in order (sources first),
+    /// with their orientations.
+    pub fn build(
+        order: &PaintOrder,
+        keys: &[Orientation],
+        shown: &[Vec<Option<ShownDrawing>>],
+        anchors: &[DVec3],
+        nodes: &[(Orientation, NodeDepths)],
+    ) -> Self {
+        let shape_count = shown.len();
+        let part_count = order.part_parents.len();
+        let units = shape_count + part_count;
+        let unit_index = |u: Unit| match u {
+            Unit::Shape(s) => s,
+            Unit::Part(p) => shape_count + p,
+        };
+        let mut levels: Vec<Vec<Unit>> = vec![Vec::new(); 1 + part_count];
+        for s in 0..shape_count {
+            levels[order.part_of(s).map_or(0, |p| p + 1)].push(Unit::Shape(s));
+        }
+        for (p, parent) in order.part_parents.iter().enumerate() {
+            levels[parent.map_or(0, |q| q + 1)].push(Unit::Part(p));
+        }
+        // Members (shapes) of every unit, and the tie-break.
+        let mut members: Vec<Vec<usize>> = (0..units)
+            .map(|u| if u < shape_count { vec![u] } else { Vec::new() })
+            .collect();
+        for s in 0..shape_count {
+            let mut part = order.part_of(s);
+            for _ in 0..=part_count {
+                let Some(p) = part else { break };
+                members[shape_count + p].push(s);
+                part = order.part_parents[p];
+            }
+        }
+        let first_shape: Vec<usize> = members
+            .iter()
+            .map(|m| m.iter().copied().min().unwrap_or(usize::MAX))
+            .collect();
+        let mut top_level = vec![false; units];
+        for &u in &levels[0] {
+            top_level[unit_index(u)] = true;
+        }
+        let base_nodes = nodes.len();
+        let mut corrections = vec![0.0; units * base_nodes];
+        let mut depths = vec![0.0; units * base_nodes];
+        for (n, &(orientation, how)) in nodes.iter().enumerate() {
+            let basis = orientation.normalized().basis();
+            match how {
+                NodeDepths::Key(k) => {
+                    let key_basis = keys[k].normalized().basis();
+                    let ranks = view_ranks(order.views.get(k), shape_count, |s| {
+                        shown[s].get(k).copied().flatten().is_some()
+                    });
+                    let mut overlaps = OverlapCache::new(shape_count);
+                    for level in &levels {
+                        let level_units: Vec<usize> =
+                            level.iter().map(|&u| unit_index(u)).collect();
+                        let anchor_depths: Vec<f64> = level_units
+                            .iter()
+                            .map(|&u| key_basis.depth(anchors[u]))
+                            .collect();
+                        let constraints =
+                            level_constraints(&level_units, &members, &ranks, |a, b| {
+                                overlaps.get(a, b, || match (shown[a][k], shown[b][k]) {
+                                    (Some(x), Some(y)) => {
+                                        drawings_overlap(x.points, x.closed, y.points, y.closed)
+                                    }
+                                    _ => false,
+                                })
+                            });
+                        for (component, before) in components(level_units.len(), &constraints) {
+                            let keys: Vec<f64> =
+                                component.iter().map(|&i| anchor_depths[i]).collect();
+                            let chain = linear_extension(&keys, &before);
+                            let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
+                            for (&i, delta) in
+                                chain.iter().zip(order_corrections(&chained, ORDER_MARGIN))
+                            {
+                                corrections[level_units[component[i]] * base_nodes + n] = delta;
+                            }
+                        }
+                    }
+                    for u in 0..units {
+                        depths[u * base_nodes + n] =
+                            basis.depth(anchors[u]) + corrections[u * base_nodes + n];
+                    }
+                }
+                NodeDepths::Corrected(source) => {
+                    for u in 0..units {
+                        let delta = corrections[u * base_nodes + source];
+                        corrections[u * base_nodes + n] = delta;
+                        depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
+                    }
+                }
+                NodeDepths::Negated(source) => {
+                    for u in 0..units {
+                        let (from, to) = (u * base_nodes + source, u * base_nodes + n);
+                        if top_level[u] {
+                            corrections[to] = -corrections[from];
+                            depths[to] = -depths[from];
+                        } else {
+                            // Inside a part the stacking is kept (see the module docs).
+                            corrections[to] = corrections[from];
+                            depths[to] = basis.depth(anchors[u]) + corrections[from];
+                        }
+                    }
+                }
+            }
+        }
+        Self {
+            shape_count,
+            base_nodes,
+            depths,
+            levels,
+            first_shape,
+        }
+    }
+
+    /// Number of units: shapes, then parts.
+    pub fn unit_count(&self) -> usize {
+        self.first_shape.len()
+    }
+
+    /// Every unit's blended depth Σ wₙ Dₙ, written into `out` (shapes, then
+    /// parts). `entries` are (node, weight) pairs; a node index past the base
+    /// nodes is a seam copy of node `index % base_nodes`.
+    pub fn blended_depths_into(&self, entries: &[(usize, f64)], out: &mut Vec<f64>) {
+        out.clear();
+        if self.base_nodes == 0 {
+            out.resize(self.unit_count(), 0.0);
+            return;
+        }
+        for u in 0..self.unit_count() {
+            let row = &self.depths[u * self.base_nodes..(u + 1) * self.base_nodes];
+            out.push(
+                entries
+                    .iter()
+                    .map(|&(node, w)| w * row[node % self.base_nodes])
+                    .sum(),
+            );
+        }
+    }
+
+    /// The visible shapes back to front: each level sorted by depth (ties:
+    /// file order), parts expanded in place. `depths` from
+    /// [`Self::blended_depths_into`]; nothing is allocated once `scratch`
+    /// and `out` have held this model.
+    pub fn draw_order_into(
+        &self,
+        depths: &[f64],
+        visible: impl Fn(usize) -> bool,
+        scratch: &mut SortScratch,
+        out: &mut Vec<usize>,
+    ) {
+        out.clear();
+        if depths.len() != self.unit_count() {
+            return;
+        }
+        let index = |u: Unit| match u {
+            Unit::Shape(s) => s,
+            Unit::Part(p) => self.shape_count + p,
+        };
+        let key = |u: Unit| {
+            let i = index(u);
+            (
+                (depths[i] / DEPTH_TIE_TOLERANCE).round() as i64,
+                self.first_shape[i],
+            )
+        };
+        scratch.levels.resize_with(self.levels.len(), Vec::new);
+        for (sorted, level) in scratch.levels.iter_mut().zip(&self.levels) {
+            sorted.clone_from(level);
+            sorted.sort_unstable_by_key(|&u| key(u));
+        }
+        scratch.stack.clear();
+        scratch.stack.push((0, 0));
+        while let Some(&mut (level, ref mut next)) = scratch.stack.last_mut() {
+            let Some(&unit) = scratch.levels[level].get(*next) else {
+                scratch.stack.pop();
+                continue;
+            };
+            *next += 1;
+            match unit {
+                Unit::Shape(s) => {
+                    if visible(s) {
+                        out.push(s);
+                    }
+                }
+                Unit::Part(p) => scratch.stack.push((p + 1, 0)),
+            }
+        }
+    }
+}
+
+/// Each shape's position in a view's drawn order, for shapes shown there.
+pub(super) fn view_ranks(
+    order: Option<&Vec<usize>>,
+    shape_count: usize,
+    shown: impl Fn(usize) -> bool,
+) -> Vec<Option<usize>> {
+    let mut ranks = vec![None; shape_count];
+    for (rank, &s) in order.into_iter().flatten().enumerate() {
+        if s < shape_count && shown(s) && ranks[s].is_none() {
+            ranks[s] = Some(rank);
+        }
+    }
+    ranks
+}
+
+/// The pairs (i, j) of a level's units (indices into `units`) where unit i
+/// must be behind unit j: some member of i overlaps some member of j and is
+/// drawn before it.
+pub(super) fn level_constraints(
+    units: &[usize],
+    members: &[Vec<usize>],
+    ranks: &[Option<usize>],
+    mut overlap: impl FnMut(usize, usize) -> bool,
+) -> Vec<(usize, usize)> {
+    let mut constraints = Vec::new();
+    for i in 0..units.len() {
+        for j in i + 1..units.len() {
+            let (mut i_first, mut j_first) = (false, false);
+            for &a in &members[units[i]] {
+                let Some(ra) = ranks[a] else { continue };
+                for &b in &members[units[j]] {
+                    let Some(rb) = ranks[b] else { continue };
+                    if (ra < rb && i_first) || (rb < ra && j_first) || !overlap(a, b) {
+                        continue;
+                    }
+                    if ra < rb {
+                        i_first = true;
+                    } else {
+                        j_first = true;
+                    }
+                }
+            }
+            if i_first {
+                constraints.push((i, j));
+            }
+            if j_first {
+                constraints.push((j, i));
+            }
+        }
+    }
+    constraints
+}
+
+/// The connected sets of units with at least one constraint, each with its
+/// constraints re-indexed into the set.
+pub(super) fn components(
+    count: usize,
+    constraints: &[(usize, usize)],
+) -> Vec<(Vec<usize>, Vec<(usize, usize)>)> {
+    let mut root: Vec<usize> = (0..count).collect();
+    fn find(root: &mut [usize], mut i: usize) -> usize {
+        while root[i] != i {
+            root[i] = root[root[i]];
+            i = root[i];
+        }
+        i
+    }
+    for &(a, b) in constraints {
+        let (ra, rb) = (find(&mut root, a), find(&mut root, b));
+        root[ra.max(rb)] = ra.min(rb);
+    }
+    let mut out: Vec<(Vec<usize>, Vec<(usize, usize)>)> = Vec::new();
+    let mut slot = vec![usize::MAX; count];
+    let mut constrained = vec![false; count];
+    for &(a, b) in constraints {
+        constrained[a] = true;
+        constrained[b] = true;
+    }
+    for (i, _) in constrained.iter().enumerate().filter(|(_, c)| **c) {
+        let r = find(&mut root, i);
+        if slot[r] == usize::MAX {
+            slot[r] = out.len();
+            out.push((Vec::new(), Vec::new()));
+        }
+        out[slot[r]].0.push(i);
+    }
+    for &(a, b) in constraints {
+        let component = &mut out[slot[find(&mut root, a)]];
+        let local = |x: usize| component.0.iter().position(|&y| y == x).unwrap_or(0);
+        let pair = (local(a), local(b));
+        component.1.push(pair);
+    }
+    out
+}
+
+/// Overlap of two shapes in one view, computed once per pair.
+pub(super) struct OverlapCache {
+    pub(super) count: usize,
+    pub(super) known: Vec<Option<bool>>,
+}
+
+impl OverlapCache {
+    pub(super) fn new(count: usize) -> Self {
+        Self {
+            count,
+            known: vec![None; count * count],
+        }
+    }
+
+    pub(super) fn get(&mut self, a: usize, b: usize, compute: impl FnOnce() -> bool) -> bool {
+        let (i, j) = (a.min(b), a.max(b));
+        let slot = &mut self.known[i * self.count + j];
+        *slot.get_or_insert_with(compute)
+    }
+}

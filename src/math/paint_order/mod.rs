@@ -1,0 +1,282 @@
+//! The drawn order: per-node depths that make every key view paint its shapes
+//! in the artist's order, and the back-to-front sort of shapes nested in parts.
+//!
+//! **Units and parts.** A *part* is a group of shapes (and of smaller parts)
+//! that sorts as one unit, Rivers et al. §5.2's grouping: the pupil stays on
+//! its eye. The things sorted against each other at one level of the tree —
+//! the model's top level, or the inside of one part — are *units*: the shapes
+//! and parts directly in it. Every unit has an anchor (a shape's own, or its
+//! part's; see [`super::orientation_space`]) and a depth at every node of the
+//! orientation space.
+//!
+//! **Node depths.** At key view k, the anchors give each unit a depth dᵤ; the
+//! drawing gives a paint order. Two units are *constrained* there when some
+//! member of one overlaps some member of the other in the drawing (the
+//! order of units that do not overlap is invisible, so it is not imposed);
+//! the later one in the drawing must be nearer. Each connected set of
+//! constrained units is put in one order that satisfies every constraint
+//! ([`linear_extension`], which prefers the anchors' order where the
+//! drawing leaves it free), and their depths are corrected by the smallest
+//! least-squares change that makes them increase along it, each by at least
+//! [`ORDER_MARGIN`] ([`order_corrections`]: isotonic regression by
+//! pool-adjacent-violators). Units without any constraint keep their anchor
+//! depth. A derived view takes its source's depths: a reverse view sees the
+//! top level's negated (it looks the other way, so it paints the model in
+//! the reverse order), mirrors and pole rotations keep the source's
+//! corrections. Inside a part a reverse view keeps the source's stacking:
+//! a part's members are marks stacked on one surface (pupil on iris on
+//! white), which keep their stacking from wherever they show; from behind,
+//! the part as a whole falls behind the rest.
+//!
+//! **Between nodes** a unit's depth is the blend Σ wₙ Dₙ of its node depths
+//! with the shapes' barycentric weights. Two units therefore swap only where
+//! their blended depths cross: the difference is linear inside each triangle
+//! of the orientation plane and continuous across its edges, so along a path
+//! between two key views it changes sign at most once when the views
+//! disagree, never when they agree, and never by a jump.
+//!
+//! **Sorting** is by levels: the top-level units back to front by depth,
+//! and each part replaced by its own units sorted the same way, so a part's
+//! members are drawn together, in their own order, wherever the part goes.
+//! Depths within [`DEPTH_TIE_TOLERANCE`] keep file order (earlier behind).
+
+use super::orientation::Orientation;
+use super::polygon::{bounding_box, winding_number};
+use super::{DVec2, DVec3};
+
+mod depth_order;
+#[cfg(test)]
+mod tests;
+
+/// The least depth difference (model units) the corrections leave between
+/// two constrained units at a key view: far above the tie tolerance, far
+/// below anything visible in placement.
+pub const ORDER_MARGIN: f64 = 1e-6;
+
+/// Depths closer than this (model units) count as equal, so that rounding
+/// noise in anchors (1e-17 against 0) cannot flip an intended tie.
+pub const DEPTH_TIE_TOLERANCE: f64 = 1e-9;
+
+/// The nearest non-decreasing sequence to `values` in least squares
+/// (pool-adjacent-violators): adjacent values that decrease are pooled into
+/// their mean until no block is above the next.
+pub fn isotonic_non_decreasing(values: &[f64]) -> Vec<f64> {
+    // Blocks of (sum, count), merged from the right end while out of order.
+    let mut blocks: Vec<(f64, usize)> = Vec::with_capacity(values.len());
+    for &v in values {
+        blocks.push((v, 1));
+        while blocks.len() > 1 {
+            let (s1, n1) = blocks[blocks.len() - 1];
+            let (s0, n0) = blocks[blocks.len() - 2];
+            if s0 / n0 as f64 <= s1 / n1 as f64 {
+                break;
+            }
+            blocks.pop();
+            let last = blocks.len() - 1;
+            blocks[last] = (s0 + s1, n0 + n1);
+        }
+    }
+    blocks
+        .iter()
+        .flat_map(|&(sum, count)| std::iter::repeat_n(sum / count as f64, count))
+        .collect()
+}
+
+/// The least-squares smallest corrections δ such that `depths[i] + δ[i]`
+/// increases with i by at least `margin`: with cᵢ = dᵢ + δᵢ = eᵢ + i·margin,
+/// e is the isotonic regression of dᵢ − i·margin.
+pub fn order_corrections(depths: &[f64], margin: f64) -> Vec<f64> {
+    let shifted: Vec<f64> = depths
+        .iter()
+        .enumerate()
+        .map(|(i, d)| d - i as f64 * margin)
+        .collect();
+    isotonic_non_decreasing(&shifted)
+        .iter()
+        .enumerate()
+        .map(|(i, e)| e + i as f64 * margin - depths[i])
+        .collect()
+}
+
+/// An order of `keys.len()` items in which every pair `(a, b)` of `before`
+/// has a before b, preferring the smallest key (then the smallest index)
+/// whenever several items are free. Where `before` has a cycle, the
+/// smallest key among the items left is taken next, which breaks it.
+pub fn linear_extension(keys: &[f64], before: &[(usize, usize)]) -> Vec<usize> {
+    let n = keys.len();
+    let mut pending = vec![0usize; n];
+    for &(_, b) in before {
+        pending[b] += 1;
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    let smallest = |candidates: &mut dyn Iterator<Item = usize>| {
+        candidates.min_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b)))
+    };
+    while order.len() < n {
+        let next = smallest(&mut (0..n).filter(|&i| !done[i] && pending[i] == 0))
+            .or_else(|| smallest(&mut (0..n).filter(|&i| !done[i])));
+        let Some(next) = next else { break };
+        done[next] = true;
+        order.push(next);
+        for &(a, b) in before {
+            if a == next && !done[b] {
+                pending[b] = pending[b].saturating_sub(1);
+            }
+        }
+    }
+    order
+}
+
+/// Whether two drawings share any area or cross: a closed one is a polygon
+/// (non-zero rule), an open one a polyline. Sampled contours are dense, so
+/// overlap is tested by the samples of each that lie inside the other, and
+/// by crossing segments (which also catches two strokes that cross).
+pub fn drawings_overlap(a: &[DVec2], a_closed: bool, b: &[DVec2], b_closed: bool) -> bool {
+    let (Some((a_lo, a_hi)), Some((b_lo, b_hi))) = (bounding_box(a), bounding_box(b)) else {
+        return false;
+    };
+    if a_hi.x < b_lo.x || b_hi.x < a_lo.x || a_hi.y < b_lo.y || b_hi.y < a_lo.y {
+        return false;
+    }
+    let inside = |points: &[DVec2], polygon: &[DVec2], lo: DVec2, hi: DVec2| {
+        points.iter().any(|p| {
+            p.x >= lo.x
+                && p.x <= hi.x
+                && p.y >= lo.y
+                && p.y <= hi.y
+                && winding_number(polygon, *p) != 0
+        })
+    };
+    (b_closed && inside(a, b, b_lo, b_hi))
+        || (a_closed && inside(b, a, a_lo, a_hi))
+        || polylines_cross(a, a_closed, b, b_closed)
+}
+
+/// Whether any segment of one polyline crosses or touches a segment of the other.
+fn polylines_cross(a: &[DVec2], a_closed: bool, b: &[DVec2], b_closed: bool) -> bool {
+    fn segments(p: &[DVec2], closed: bool) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
+        let n = p.len();
+        let count = if closed { n } else { n.saturating_sub(1) };
+        (0..count).map(move |i| (p[i], p[(i + 1) % n]))
+    }
+    let b_segments: Vec<(DVec2, DVec2)> = segments(b, b_closed).collect();
+    segments(a, a_closed).any(|(p, q)| {
+        b_segments.iter().any(|&(r, s)| {
+            if p.x.max(q.x) < r.x.min(s.x)
+                || r.x.max(s.x) < p.x.min(q.x)
+                || p.y.max(q.y) < r.y.min(s.y)
+                || r.y.max(s.y) < p.y.min(q.y)
+            {
+                return false;
+            }
+            let d1 = (q - p).perp_dot(r - p);
+            let d2 = (q - p).perp_dot(s - p);
+            let d3 = (s - r).perp_dot(p - r);
+            let d4 = (s - r).perp_dot(q - r);
+            // Crossing or touching, not both on one line.
+            d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0)
+        })
+    })
+}
+
+/// The shapes' tree of parts and each key view's drawn order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PaintOrder {
+    /// Per part: the part it lies in, `None` at the model's top level.
+    pub part_parents: Vec<Option<usize>>,
+    /// Per shape: the innermost part it lies in, `None` at the top level.
+    /// Empty: every shape at the top level.
+    pub shape_parts: Vec<Option<usize>>,
+    /// Per key view: shapes back to front as drawn there. Empty (or missing):
+    /// the view imposes no order.
+    pub views: Vec<Vec<usize>>,
+}
+
+impl PaintOrder {
+    /// The part of shape `s`, if any.
+    fn part_of(&self, s: usize) -> Option<usize> {
+        self.shape_parts.get(s).copied().flatten()
+    }
+
+    /// The order of a model made of the shapes `kept` only (indices into
+    /// this order's shapes, increasing): shape i of the result is `kept[i]`.
+    pub fn restricted(&self, kept: &[usize]) -> PaintOrder {
+        let new_index = |s: usize| kept.iter().position(|&k| k == s);
+        PaintOrder {
+            part_parents: self.part_parents.clone(),
+            shape_parts: kept.iter().map(|&s| self.part_of(s)).collect(),
+            views: self
+                .views
+                .iter()
+                .map(|order| order.iter().filter_map(|&s| new_index(s)).collect())
+                .collect(),
+        }
+    }
+
+    /// The outermost part around shape `s`, if any (the one whose anchor it moves on).
+    pub fn outermost_part(&self, s: usize) -> Option<usize> {
+        self.part_of(s).map(|p| self.outermost_of_part(p))
+    }
+
+    /// The outermost part around part `part` (itself at the top level).
+    pub fn outermost_of_part(&self, mut part: usize) -> usize {
+        // A parent chain cannot be longer than the number of parts (parents are prefixes).
+        for _ in 0..self.part_parents.len() {
+            match self.part_parents[part] {
+                Some(parent) => part = parent,
+                None => break,
+            }
+        }
+        part
+    }
+}
+
+/// A shape or a part, as sorted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unit {
+    /// Shape with this index.
+    Shape(usize),
+    /// Part with this index.
+    Part(usize),
+}
+
+/// How a base node of the orientation space gets its depths.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum NodeDepths {
+    /// Key view k: the anchors' depths corrected by its drawn order.
+    Key(usize),
+    /// The anchors' depths at the node plus the corrections of an earlier node.
+    Corrected(usize),
+    /// The negated depths of an earlier node (a reverse view).
+    Negated(usize),
+}
+
+/// One key drawing as the order sees it: shown, with its samples.
+#[derive(Clone, Copy, Debug)]
+pub struct ShownDrawing<'a> {
+    /// Samples in the view.
+    pub points: &'a [DVec2],
+    /// Closed region or open stroke.
+    pub closed: bool,
+}
+
+/// Every unit's depth at every base node, and the levels to sort.
+#[derive(Clone, Debug, Default)]
+pub struct DepthOrder {
+    shape_count: usize,
+    base_nodes: usize,
+    /// Unit u (shapes first, then parts) at base node n: `depths[u * base_nodes + n]`.
+    depths: Vec<f64>,
+    /// The units of the top level (index 0) and inside each part (1 + p), in file order.
+    levels: Vec<Vec<Unit>>,
+    /// Smallest shape index in each unit (the tie-break), shapes then parts.
+    first_shape: Vec<usize>,
+}
+
+/// Reusable buffers of [`DepthOrder::draw_order_into`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SortScratch {
+    levels: Vec<Vec<Unit>>,
+    stack: Vec<(usize, usize)>,
+}

@@ -1,0 +1,260 @@
+//! The drawn order's unit tests, against hand-computed orders and depths.
+
+use super::*;
+
+const TOLERANCE: f64 = 1e-12;
+
+fn close(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < TOLERANCE)
+}
+
+#[test]
+fn pool_adjacent_violators_pools_decreasing_runs_into_their_means() {
+    let cases: &[(&[f64], &[f64])] = &[
+        (&[], &[]),
+        (&[1.0, 2.0, 3.0], &[1.0, 2.0, 3.0]),
+        (&[1.0, 3.0, 2.0], &[1.0, 2.5, 2.5]),
+        (&[3.0, 2.0, 1.0], &[2.0, 2.0, 2.0]),
+        // 4 3 pool to 3.5, then 3.5 3.5 0 pool to 7/3.
+        (
+            &[4.0, 3.0, 0.0, 5.0],
+            &[7.0 / 3.0, 7.0 / 3.0, 7.0 / 3.0, 5.0],
+        ),
+        (
+            &[0.0, 5.0, 1.0, 2.0, 6.0],
+            &[0.0, 8.0 / 3.0, 8.0 / 3.0, 8.0 / 3.0, 6.0],
+        ),
+    ];
+    for (input, expected) in cases {
+        let got = isotonic_non_decreasing(input);
+        assert!(
+            close(&got, expected),
+            "{input:?} → {got:?}, expected {expected:?}"
+        );
+    }
+}
+
+#[test]
+fn corrections_are_zero_when_the_order_already_holds_and_minimal_otherwise() {
+    let margin = 0.1;
+    // Already increasing by more than the margin: nothing changes.
+    assert!(close(
+        &order_corrections(&[0.0, 1.0, 5.0], margin),
+        &[0.0, 0.0, 0.0]
+    ));
+    // Two in the wrong order meet in the middle, a margin apart.
+    assert!(close(
+        &order_corrections(&[1.0, 0.0], margin),
+        &[-0.55, 0.55]
+    ));
+    // Equal depths are spread by the margin about their mean.
+    assert!(close(
+        &order_corrections(&[2.0, 2.0, 2.0], margin),
+        &[-0.1, 0.0, 0.1]
+    ));
+    // Every corrected sequence increases by at least the margin.
+    let depths = [3.0, -1.0, 0.5, 0.5, 7.0, 2.0];
+    let corrected: Vec<f64> = depths
+        .iter()
+        .zip(order_corrections(&depths, margin))
+        .map(|(d, c)| d + c)
+        .collect();
+    assert!(
+        corrected
+            .windows(2)
+            .all(|w| w[1] - w[0] >= margin - TOLERANCE),
+        "{corrected:?}"
+    );
+}
+
+#[test]
+fn a_linear_extension_keeps_every_pair_and_otherwise_follows_the_keys() {
+    // 3 must precede 0; the rest by key.
+    let order = linear_extension(&[0.0, 1.0, 2.0, 3.0], &[(3, 0)]);
+    assert_eq!(order, vec![1, 2, 3, 0]);
+    // A chain against the keys.
+    assert_eq!(
+        linear_extension(&[0.0, 1.0, 2.0], &[(2, 1), (1, 0)]),
+        vec![2, 1, 0]
+    );
+    // A cycle is broken at the smallest key; every item appears once.
+    let order = linear_extension(&[5.0, 1.0, 3.0], &[(0, 1), (1, 2), (2, 0)]);
+    assert_eq!(order, vec![1, 2, 0]);
+}
+
+fn square(x: f64, y: f64, side: f64) -> Vec<DVec2> {
+    let n = 40;
+    (0..n)
+        .map(|i| {
+            let t = i as f64 / n as f64 * 4.0;
+            let (edge, f) = (t.floor(), t.fract());
+            let p = match edge as i32 {
+                0 => DVec2::new(f, 0.0),
+                1 => DVec2::new(1.0, f),
+                2 => DVec2::new(1.0 - f, 1.0),
+                _ => DVec2::new(0.0, 1.0 - f),
+            };
+            DVec2::new(x, y) + p * side
+        })
+        .collect()
+}
+
+/// Closed drawings, each shown in the one key view.
+fn shown_in_one_view(drawings: &[Vec<DVec2>]) -> Vec<Vec<Option<ShownDrawing<'_>>>> {
+    drawings
+        .iter()
+        .map(|d| {
+            vec![Some(ShownDrawing {
+                points: d,
+                closed: true,
+            })]
+        })
+        .collect()
+}
+
+#[test]
+fn overlap_is_shared_area_or_a_crossing() {
+    let a = square(0.0, 0.0, 1.0);
+    assert!(drawings_overlap(&a, true, &square(0.5, 0.5, 1.0), true));
+    assert!(
+        drawings_overlap(&a, true, &square(0.2, 0.2, 0.3), true),
+        "inside"
+    );
+    assert!(
+        !drawings_overlap(&a, true, &square(1.5, 0.0, 1.0), true),
+        "apart"
+    );
+    assert!(
+        !drawings_overlap(&a, true, &square(1.05, 1.05, 1.0), true),
+        "corners near"
+    );
+    // A thin bar across the square's middle, its samples all outside it.
+    let bar = [DVec2::new(-0.5, 0.5), DVec2::new(1.5, 0.5)];
+    assert!(drawings_overlap(&a, true, &bar, false), "a stroke across");
+    let beside = [DVec2::new(1.5, 0.0), DVec2::new(1.5, 1.0)];
+    assert!(!drawings_overlap(&a, true, &beside, false));
+}
+
+#[test]
+fn parts_sort_as_units_and_keep_their_members_together() {
+    // Shapes 0, 1 in part 0; shape 2 on its own; one node, no corrections.
+    let order = PaintOrder {
+        part_parents: vec![None],
+        shape_parts: vec![Some(0), Some(0), None],
+        views: vec![],
+    };
+    let anchors = [
+        DVec3::new(0.0, 0.0, 0.5),
+        DVec3::new(0.0, 0.0, 0.5),
+        DVec3::new(0.0, 0.0, 0.2),
+        DVec3::new(0.0, 0.0, 0.5), // the part
+    ];
+    let shown = vec![vec![None]; 3];
+    let nodes = [(Orientation::FRONT, NodeDepths::Key(0))];
+    let depth_order = DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
+    let mut depths = Vec::new();
+    depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
+    let mut scratch = SortScratch::default();
+    let mut out = Vec::new();
+    // Shape 2 (depth 0.2) is behind the part (0.5); the part's members keep file order.
+    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    assert_eq!(out, vec![2, 0, 1]);
+    depth_order.draw_order_into(&depths, |s| s != 0, &mut scratch, &mut out);
+    assert_eq!(out, vec![2, 1]);
+}
+
+#[test]
+fn near_equal_depths_keep_file_order() {
+    let order = PaintOrder::default();
+    let shown = vec![vec![None]; 4];
+    let anchors = [
+        DVec3::new(0.0, 0.0, 1e-17),
+        DVec3::ZERO,
+        DVec3::new(0.0, 0.0, -0.5),
+        DVec3::new(0.0, 0.0, -1.0),
+    ];
+    let nodes = [(Orientation::FRONT, NodeDepths::Key(0))];
+    let depth_order = DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
+    let mut depths = Vec::new();
+    depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
+    let mut out = Vec::new();
+    // Shape 3 is hidden; 0 and 1 tie despite the noise, so file order holds.
+    depth_order.draw_order_into(&depths, |s| s != 3, &mut SortScratch::default(), &mut out);
+    assert_eq!(out, vec![2, 0, 1]);
+}
+
+#[test]
+fn a_key_view_paints_overlapping_shapes_in_its_drawn_order_and_leaves_the_rest() {
+    // Three unit squares: 0 and 1 overlap, 2 lies apart. The anchors put 0
+    // in front of 1; the drawing paints 0 first (behind) and 2 before both.
+    let drawings = [
+        square(0.0, 0.0, 1.0),
+        square(0.5, 0.0, 1.0),
+        square(5.0, 0.0, 1.0),
+    ];
+    let shown = shown_in_one_view(&drawings);
+    let anchors = [
+        DVec3::new(0.0, 0.0, 0.3),
+        DVec3::new(0.0, 0.0, 0.1),
+        DVec3::new(0.0, 0.0, 0.7),
+    ];
+    let order = PaintOrder {
+        views: vec![vec![2, 0, 1]],
+        ..PaintOrder::default()
+    };
+    let back = Orientation::from_degrees(0.0, 180.0);
+    let nodes = [
+        (Orientation::FRONT, NodeDepths::Key(0)),
+        (back, NodeDepths::Negated(0)),
+    ];
+    let depth_order = DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
+    let mut depths = Vec::new();
+    depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
+    // 0 and 1 meet at their mean 0.2, a margin apart; 2 keeps its anchor depth.
+    let m = ORDER_MARGIN;
+    assert!(
+        close(&depths, &[0.2 - m / 2.0, 0.2 + m / 2.0, 0.7]),
+        "{depths:?}"
+    );
+    let mut out = Vec::new();
+    let mut scratch = SortScratch::default();
+    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    assert_eq!(out, vec![0, 1, 2]);
+    // The reverse view (a seam copy's index too) paints in the reverse order.
+    depth_order.blended_depths_into(&[(1 + 2, 1.0)], &mut depths);
+    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    assert_eq!(out, vec![2, 1, 0]);
+}
+
+#[test]
+fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
+    // 0 and 1 (a part, anchored at 0.5) overlap; 2 (at 0.2) overlaps 0 and is drawn first.
+    let drawings = [
+        square(0.0, 0.0, 1.0),
+        square(0.5, 0.0, 1.0),
+        square(-0.5, 0.0, 1.0),
+    ];
+    let shown = shown_in_one_view(&drawings);
+    let z = |z: f64| DVec3::new(0.0, 0.0, z);
+    let anchors = [z(0.5), z(0.5), z(0.2), z(0.5)];
+    let order = PaintOrder {
+        part_parents: vec![None],
+        shape_parts: vec![Some(0), Some(0), None],
+        views: vec![vec![2, 0, 1]],
+    };
+    let nodes = [
+        (Orientation::FRONT, NodeDepths::Key(0)),
+        (
+            Orientation::from_degrees(0.0, 180.0),
+            NodeDepths::Negated(0),
+        ),
+    ];
+    let depth_order = DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
+    let (mut depths, mut out, mut scratch) = (Vec::new(), Vec::new(), SortScratch::default());
+    depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
+    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    assert_eq!(out, vec![2, 0, 1]);
+    depth_order.blended_depths_into(&[(1, 1.0)], &mut depths);
+    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    assert_eq!(out, vec![0, 1, 2], "the part behind, its stacking kept");
+}

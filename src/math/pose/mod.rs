@@ -1,0 +1,131 @@
+//! The model at one orientation: every shape blended, placed, and sorted back to front.
+
+use super::DVec2;
+use super::orientation::Orientation;
+use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
+pub use super::paint_order::DEPTH_TIE_TOLERANCE;
+use super::paint_order::SortScratch;
+
+#[cfg(test)]
+mod tests;
+
+/// One shape of a posed model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PosedShape {
+    /// Index of the shape in the model (file order).
+    pub shape: usize,
+    /// Final contour in model units, y up.
+    pub points: Vec<DVec2>,
+    /// Image-space placement of the shape's centre.
+    pub center: DVec2,
+    /// The shape's depth among the shapes of its level (its part's, or the
+    /// model's top level): its anchor's depth with the drawn order's
+    /// correction, blended over the nodes; larger is nearer the viewer.
+    pub depth: f64,
+    /// Blended visibility in [0, 1]; shown when ≥ the threshold.
+    pub visibility: f64,
+}
+
+impl PosedShape {
+    /// Whether the shape is drawn at this orientation.
+    pub fn visible(&self) -> bool {
+        self.visibility >= VISIBILITY_THRESHOLD
+    }
+}
+
+/// The whole model at one orientation.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ModelPose {
+    /// The orientation, normalised (pitch clamped, yaw in [−π, π)).
+    pub orientation: Orientation,
+    /// Every shape, in file order.
+    pub shapes: Vec<PosedShape>,
+    /// Indices of the visible shapes, back (drawn first) to front.
+    pub draw_order: Vec<usize>,
+    /// Blended depth of every unit, shapes then parts (see [`super::paint_order`]).
+    pub unit_depths: Vec<f64>,
+    /// Buffers of the sort, kept so that posing again allocates nothing.
+    pub sort_scratch: SortScratch,
+}
+
+/// Poses every shape of `space` at `orientation`.
+pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPose {
+    let mut pose = ModelPose {
+        orientation,
+        ..ModelPose::default()
+    };
+    pose_model_into(space, orientation, &mut pose);
+    pose
+}
+
+/// [`pose_model`] written into `pose`, reusing its vectors: once they have
+/// held this model, posing it again allocates nothing.
+pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose: &mut ModelPose) {
+    let orientation = orientation.normalized();
+    let blend = space.blend_at(orientation);
+    pose.orientation = orientation;
+    pose.shapes.truncate(space.shape_count());
+    for s in 0..space.shape_count() {
+        if s == pose.shapes.len() {
+            pose.shapes.push(PosedShape {
+                shape: s,
+                points: Vec::new(),
+                center: DVec2::ZERO,
+                depth: 0.0,
+                visibility: 0.0,
+            });
+        }
+        let posed = &mut pose.shapes[s];
+        let blended = space.blend_shape_into(s, &blend, orientation, &mut posed.points);
+        for p in &mut posed.points {
+            *p += blended.center;
+        }
+        posed.shape = s;
+        posed.center = blended.center;
+        posed.visibility = blended.visibility;
+    }
+    let order = space.depth_order();
+    order.blended_depths_into(&blend.0, &mut pose.unit_depths);
+    for posed in &mut pose.shapes {
+        posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
+    }
+    let shapes = &pose.shapes;
+    order.draw_order_into(
+        &pose.unit_depths,
+        |s| shapes[s].visible(),
+        &mut pose.sort_scratch,
+        &mut pose.draw_order,
+    );
+}
+
+/// Unit outward normals of a polyline by central differences: the right
+/// normal of pᵢ₊₁ − pᵢ₋₁ (one-sided at the ends of an open polyline). For a
+/// counter-clockwise closed contour they point outward.
+pub fn polyline_normals(points: &[DVec2], closed: bool) -> Vec<DVec2> {
+    let mut normals = Vec::new();
+    polyline_normals_into(points, closed, &mut normals);
+    normals
+}
+
+/// [`polyline_normals`] written into `normals`.
+pub fn polyline_normals_into(points: &[DVec2], closed: bool, normals: &mut Vec<DVec2>) {
+    let n = points.len();
+    normals.clear();
+    if n == 0 {
+        return;
+    }
+    let normal = |prev: DVec2, next: DVec2| {
+        let d = next - prev;
+        DVec2::new(d.y, -d.x).try_normalize().unwrap_or(DVec2::ZERO)
+    };
+    let (first, last) = if closed {
+        (points[n - 1], points[0])
+    } else {
+        (points[0], points[n - 1])
+    };
+    normals.push(normal(first, points[1.min(n - 1)]));
+    normals.extend(points.windows(3).map(|w| normal(w[0], w[2])));
+    if n > 1 {
+        normals.push(normal(points[n - 2], last));
+    }
+}
