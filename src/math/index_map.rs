@@ -69,7 +69,7 @@ impl IndexMap {
 }
 
 impl IndexMap {
-    /// out[i] += m · source[self.map(i)] for every i < len, as two
+    /// out\[i\] += m · source\[self.map(i)\] for every i < len, as two
     /// contiguous runs (no modulo per sample): forwards, source[s..] then
     /// source[..s]; reversed, source[..=s] then source[s+1..], both backwards.
     pub fn add_mapped(&self, m: DMat2, source: &[DVec2], out: &mut [DVec2]) {

@@ -1,4 +1,4 @@
-//! GPU-side data layouts (mirrored in `shaders/*.wgsl`).
+//! GPU-side data layouts (mirrored in the WGSL of each feature folder).
 
 use bevy::math::{Vec2, Vec4};
 use bevy::render::mesh::VertexBufferLayout;
@@ -28,7 +28,7 @@ pub const FLAG_NEAREST: u32 = 2;
 pub const FLAG_SCREEN_HATCH: u32 = 4;
 
 /// One shape as the shading passes see it (`ShapeRecord` in
-/// `shaders/shading_common.wgsl`).
+/// `shading/shading_common.wgsl`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
 #[repr(C)]
 pub struct GpuShapeRecord {
@@ -64,7 +64,7 @@ pub struct GpuShapeRecord {
 
 /// Shading-constraint kinds as the shaders number them, packed with a
 /// curve's sample count as `KINDS × count + kind` (`CONSTRAINT_*` in
-/// `shaders/shading_common.wgsl`; a test checks that both agree).
+/// `shading/shading_common.wgsl`; a test checks that both agree).
 pub mod constraint_kind {
     /// A crest along an open curve.
     pub const RIDGE: u32 = 0;
@@ -79,7 +79,7 @@ pub mod constraint_kind {
 }
 
 /// Effect kinds as the sphere shader numbers them (`EFFECT_*` in
-/// `shaders/reference_sphere.wgsl`; a test checks that both agree).
+/// `reference_sphere/reference_sphere.wgsl`; a test checks that both agree).
 pub mod effect_kind {
     /// Flat colour.
     pub const SOLID: u32 = 0;
@@ -162,7 +162,7 @@ pub fn vertex_layout() -> VertexBufferLayout {
     )
 }
 
-/// A shape's fur for the strand compute pass (`FurRecord` in `shaders/fur.wgsl`).
+/// A shape's fur for the strand compute pass (`FurRecord` in `fur/fur.wgsl`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
 #[repr(C)]
 pub struct GpuFurRecord {
@@ -198,7 +198,7 @@ pub struct GpuFurRecord {
     pub padding2: u32,
 }
 
-/// One fur vertex as the strand pass writes it (`FurVertex` in `shaders/fur.wgsl`).
+/// One fur vertex as the strand pass writes it (`FurVertex` in `fur/fur.wgsl`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, ShaderType)]
 #[repr(C)]
 pub struct GpuFurVertex {

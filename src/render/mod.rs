@@ -14,6 +14,12 @@
 //! MSAA (see [`pipelines`]), shading each fill and adding its fur.
 //! [`headless`] renders frames to PNG files without a window; [`adapter`]
 //! checks for a GPU before anything starts.
+//!
+//! One folder per feature, as Bevy's own crates have (`bevy_pbr`'s
+//! `atmosphere/`): the feature's Rust beside its WGSL — [`shading`] (the
+//! shape records, contours and the shared WGSL modules), [`normal_field`],
+//! [`fur`], [`reference_sphere`], [`shape_pass`]; [`shader_sources`] lists
+//! the WGSL, whose passes `#import` the shared modules.
 
 pub mod adapter;
 pub mod benchmark;
@@ -83,19 +89,26 @@ pub fn antialiasing(samples: u32) -> impl Bundle {
     })
 }
 
+/// The WGSL modules the passes `#import`, held so they stay loaded.
+#[derive(Resource)]
+pub struct SharedShaderModules(pub Vec<Handle<Shader>>);
+
 /// Draws every [`ModelCamera`](crate::view::ModelCamera)'s model.
 pub struct ShapeRenderPlugin;
 
 impl Plugin for ShapeRenderPlugin {
     fn build(&self, app: &mut App) {
         let mut shaders = app.world_mut().resource_mut::<Assets<Shader>>();
-        let mut add = |composed: shader_sources::ShaderSource| {
-            shaders.add(Shader::from_wgsl(composed.source, composed.path))
+        let mut add = |file: shader_sources::ShaderSource| {
+            shaders.add(Shader::from_wgsl(file.source, file.path))
         };
-        let shape = add(shader_sources::shape_shader());
-        let field = add(shader_sources::normal_field_shader());
-        let fur = add(shader_sources::fur_shader());
-        let sphere = add(shader_sources::reference_sphere_shader());
+        // The shared modules stay loaded (held here) for the passes' imports.
+        let modules = shader_sources::SHARED_MODULES.map(&mut add);
+        let shape = add(shader_sources::SHAPE);
+        let field = add(shader_sources::NORMAL_FIELD);
+        let fur = add(shader_sources::FUR);
+        let sphere = add(shader_sources::REFERENCE_SPHERE);
+        app.insert_resource(SharedShaderModules(modules.to_vec()));
         let progress = ShapePassProgress::default();
         app.insert_resource(progress.clone());
         let Some(render_app) = app.get_sub_app_mut(RenderApp) else {

@@ -1,72 +1,67 @@
-//! The WGSL of Relief's passes, composed from the files in `shaders/`: each
-//! pass's file with the shared modules it uses concatenated in front. One
-//! list serves Bevy (which compiles them on the GPU) and the validation
-//! test (naga, without a GPU).
+//! The WGSL of Relief's passes, each file beside the Rust of its feature
+//! (`shape_pass/shape.wgsl`, `normal_field/normal_field.wgsl`, …) and
+//! embedded in the binary, so `relief` runs from any directory. The shared
+//! modules declare `#define_import_path relief::…` and the passes
+//! `#import` what they use from them; Bevy's shader composer (naga_oil)
+//! links them. One list serves Bevy, which compiles them on the GPU, and
+//! the validation test, which composes them with naga_oil on the CPU.
+//!
+//! - `relief::shading_common` (`shading/shading_common.wgsl`): the shape
+//!   records, contours, constraint samples and the normal field (eq. 1–3).
+//! - `relief::hatching` (`shading/hatching.wgsl`): the tonal art map.
+//! - the shape pass: stencil fans, shaded covers, strokes, fur strands;
+//! - the normal-field compute pass: eq. 1–3 at the grid vertices;
+//! - the fur compute pass: strands grown on a root lattice inside each shape;
+//! - the reference spheres: every effect on a unit sphere, one texture layer
+//!   per material.
 
-/// Types and functions the shading passes share.
-const SHADING_COMMON: &str = include_str!("../../shaders/shading_common.wgsl");
-/// The tonal art map of both hatchings.
-const HATCHING: &str = include_str!("../../shaders/hatching.wgsl");
-
-/// A composed shader: its asset path and its source.
+/// One WGSL file: its asset path and its source.
+#[derive(Clone, Copy, Debug)]
 pub struct ShaderSource {
     /// Asset path Bevy knows it by (and error messages name).
     pub path: &'static str,
-    /// The WGSL, shared modules first.
-    pub source: String,
+    /// The WGSL, as written (imports unresolved).
+    pub source: &'static str,
 }
+
+/// `relief::shading_common`: the shapes' shading data and the normal field.
+pub const SHADING_COMMON: ShaderSource = ShaderSource {
+    path: "relief/shading/shading_common.wgsl",
+    source: include_str!("shading/shading_common.wgsl"),
+};
+
+/// `relief::hatching`: the tonal art map of both hatchings.
+pub const HATCHING: ShaderSource = ShaderSource {
+    path: "relief/shading/hatching.wgsl",
+    source: include_str!("shading/hatching.wgsl"),
+};
 
 /// The shape pass: stencil, cover with the normal field and the spheres, strokes.
-pub fn shape_shader() -> ShaderSource {
-    ShaderSource {
-        path: "relief/shaders/shape.wgsl",
-        source: [
-            SHADING_COMMON,
-            HATCHING,
-            include_str!("../../shaders/shape.wgsl"),
-        ]
-        .concat(),
-    }
-}
+pub const SHAPE: ShaderSource = ShaderSource {
+    path: "relief/shape_pass/shape.wgsl",
+    source: include_str!("shape_pass/shape.wgsl"),
+};
 
 /// The normal-field compute pass (eq. 1–3 at the grid vertices).
-pub fn normal_field_shader() -> ShaderSource {
-    ShaderSource {
-        path: "relief/shaders/normal_field.wgsl",
-        source: [
-            SHADING_COMMON,
-            include_str!("../../shaders/normal_field.wgsl"),
-        ]
-        .concat(),
-    }
-}
+pub const NORMAL_FIELD: ShaderSource = ShaderSource {
+    path: "relief/normal_field/normal_field.wgsl",
+    source: include_str!("normal_field/normal_field.wgsl"),
+};
 
 /// The fur compute pass and its strands' drawing.
-pub fn fur_shader() -> ShaderSource {
-    ShaderSource {
-        path: "relief/shaders/fur.wgsl",
-        source: [SHADING_COMMON, include_str!("../../shaders/fur.wgsl")].concat(),
-    }
-}
+pub const FUR: ShaderSource = ShaderSource {
+    path: "relief/fur/fur.wgsl",
+    source: include_str!("fur/fur.wgsl"),
+};
 
 /// The reference spheres, one per material and effect.
-pub fn reference_sphere_shader() -> ShaderSource {
-    ShaderSource {
-        path: "relief/shaders/reference_sphere.wgsl",
-        source: [
-            HATCHING,
-            include_str!("../../shaders/reference_sphere.wgsl"),
-        ]
-        .concat(),
-    }
-}
+pub const REFERENCE_SPHERE: ShaderSource = ShaderSource {
+    path: "relief/reference_sphere/reference_sphere.wgsl",
+    source: include_str!("reference_sphere/reference_sphere.wgsl"),
+};
 
-/// Every composed shader.
-pub fn all_shaders() -> [ShaderSource; 4] {
-    [
-        shape_shader(),
-        normal_field_shader(),
-        fur_shader(),
-        reference_sphere_shader(),
-    ]
-}
+/// The modules the passes import, each before those that import it.
+pub const SHARED_MODULES: [ShaderSource; 2] = [SHADING_COMMON, HATCHING];
+
+/// The passes, each with entry points.
+pub const PASSES: [ShaderSource; 4] = [SHAPE, NORMAL_FIELD, FUR, REFERENCE_SPHERE];

@@ -1,33 +1,68 @@
-//! Every WGSL shader, composed as the renderer composes it, parsed and
-//! validated by naga on the CPU: a shader error fails `cargo test` on any
+//! Every WGSL shader, composed as the renderer composes it (naga_oil links
+//! the passes' `#import`s to the shared modules), validated by naga on the
+//! CPU: a shader error fails `cargo test` on any
 //! machine, with or without a GPU (as bevy_hanabi checks its shaders).
 
+use naga_oil::compose::{
+    ComposableModuleDescriptor, Composer, NagaModuleDescriptor, ShaderLanguage,
+};
 use relief::render::gpu::{constraint_kind, effect_kind};
-use relief::render::shader_sources::{all_shaders, normal_field_shader, reference_sphere_shader};
+use relief::render::shader_sources::{
+    PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHARED_MODULES, ShaderSource,
+};
+
+/// A composer that knows the shared modules, as Bevy's does.
+fn composer() -> Composer {
+    let mut composer = Composer::default();
+    for module in SHARED_MODULES {
+        let added = composer.add_composable_module(ComposableModuleDescriptor {
+            source: module.source,
+            file_path: module.path,
+            language: ShaderLanguage::Wgsl,
+            ..Default::default()
+        });
+        if let Err(e) = added {
+            panic!("{}:\n{}", module.path, e.emit_to_string(&composer));
+        }
+    }
+    composer
+}
+
+/// `file` with its imports resolved, as one naga module.
+fn composed(composer: &mut Composer, file: ShaderSource) -> naga::Module {
+    composer
+        .make_naga_module(NagaModuleDescriptor {
+            source: file.source,
+            file_path: file.path,
+            ..Default::default()
+        })
+        .unwrap_or_else(|e| panic!("{}:\n{}", file.path, e.emit_to_string(composer)))
+}
 
 #[test]
-fn every_shader_parses_and_validates_without_a_gpu() {
-    for shader in all_shaders() {
-        let module = naga::front::wgsl::parse_str(&shader.source)
-            .unwrap_or_else(|e| panic!("{}:\n{}", shader.path, e.emit_to_string(&shader.source)));
+fn every_shader_composes_and_validates_without_a_gpu() {
+    let mut composer = composer();
+    for pass in PASSES {
+        let module = composed(&mut composer, pass);
         let mut validator = naga::valid::Validator::new(
             naga::valid::ValidationFlags::all(),
             naga::valid::Capabilities::default(),
         );
         if let Err(e) = validator.validate(&module) {
-            panic!("{}:\n{}", shader.path, e.emit_to_string(&shader.source));
+            panic!("{}: {e:?}", pass.path);
         }
         assert!(
             !module.entry_points.is_empty(),
             "{} has no entry point",
-            shader.path
+            pass.path
         );
     }
 }
 
-/// The `u32` constants a composed shader declares, by name.
-fn u32_constants(source: &str) -> Vec<(String, u32)> {
-    let module = naga::front::wgsl::parse_str(source).unwrap();
+/// The `u32` constants a module declares, by name (a module composed on
+/// its own keeps its names).
+fn u32_constants(file: ShaderSource) -> Vec<(String, u32)> {
+    let module = composed(&mut composer(), file);
     module
         .constants
         .iter()
@@ -40,7 +75,7 @@ fn u32_constants(source: &str) -> Vec<(String, u32)> {
 
 #[test]
 fn effect_and_constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
-    let sphere = u32_constants(&reference_sphere_shader().source);
+    let sphere = u32_constants(REFERENCE_SPHERE);
     let effects = [
         ("EFFECT_SOLID", effect_kind::SOLID),
         ("EFFECT_PHONG", effect_kind::PHONG),
@@ -52,7 +87,7 @@ fn effect_and_constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
         ("EFFECT_HATCH_OBJECT", effect_kind::HATCH_OBJECT),
         ("EFFECT_HATCH_SCREEN", effect_kind::HATCH_SCREEN),
     ];
-    let field = u32_constants(&normal_field_shader().source);
+    let field = u32_constants(SHADING_COMMON);
     let constraints = [
         ("CONSTRAINT_RIDGE", constraint_kind::RIDGE),
         ("CONSTRAINT_VALLEY", constraint_kind::VALLEY),

@@ -12,10 +12,10 @@ use crate::scene::SceneDef;
 use crate::scene::format::{ConstraintDef, ConstraintKind, ShapeDef, ViewDef};
 use crate::scene::ordered_map::OrderedMap;
 
-mod light;
-mod materials;
-mod order;
-mod timeline_keys;
+pub mod light;
+pub mod materials;
+pub mod order;
+pub mod timeline_keys;
 
 pub use light::*;
 pub use materials::*;

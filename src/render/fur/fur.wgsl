@@ -1,4 +1,4 @@
-// The fur pass (appended to shading_common.wgsl): for each shape listed in
+// The fur pass: for each shape listed in
 // `jobs`, one invocation per strand slot of its root lattice. A strand is
 // rooted at a jittered point of its cell, dropped unless the root is inside
 // the contour (the paper's mask test), grows along the propagated normal
@@ -6,6 +6,8 @@
 // gravity; it is written as FUR_SEGMENTS quads whose corners are offset in
 // pixels, so the width stays the same at any zoom. Deterministic: the
 // placement and jitter hash (seed, cell, slot).
+
+#import relief::shading_common::{shapes, contour_winding, propagate}
 
 struct FurRecord {
     origin: vec2<f32>,

@@ -1,7 +1,9 @@
-// Reference spheres (paper §4.4; hatching.wgsl is prepended): each material's effect rendered on a unit
+// Reference spheres (paper §4.4): each material's effect rendered on a unit
 // sphere turned to its model's orientation, one texture layer per material.
 // Texel (u, v) holds the colour of the surface whose view-space normal is
 // (2u − 1, 1 − 2v, √(1 − x² − y²)); outside the disc, the rim's.
+
+#import relief::hatching::hatch
 
 // Effect kinds (GpuMaterial.kind), as src/render/gpu.rs numbers them
 // (`effect_kind`; a test checks that both agree).

@@ -1,6 +1,8 @@
 // The shapes' shading data and the normal field, shared by the normal-field
-// compute pass and the shape pass: the Rust side prepends this file to each
-// of them (group 1 is the same in both pipelines).
+// compute pass, the fur pass and the shape pass, which import what they use
+// from it (group 1 is the same in their pipelines).
+
+#define_import_path relief::shading_common
 
 // Constraint kinds, packed with a curve's sample count as
 // CONSTRAINT_KINDS × count + kind, as src/render/gpu.rs numbers them

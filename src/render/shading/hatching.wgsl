@@ -1,5 +1,7 @@
 // The tonal art map shared by object-space hatching (on the reference
-// sphere) and screen-space hatching (in the shape pass); prepended to both.
+// sphere) and screen-space hatching (in the shape pass); imported by both.
+
+#define_import_path relief::hatching
 
 // Hatching from a tonal art map of 6 tones: tone t ∈ [0, 1] (1 darkest)
 // switches on stroke layers one by one, each at its own angle, so a darker

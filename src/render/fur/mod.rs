@@ -1,5 +1,5 @@
 //! Fur (paper §4.6, Fig. 10): strands grown by a compute pass
-//! (`shaders/fur.wgsl`) over every shape with [`FurDef`], drawn by the shape
+//! (`fur.wgsl`) over every shape with [`FurDef`], drawn by the shape
 //! pass right after the shape's fill and outline.
 //!
 //! Roots lie on a lattice of `cell`-sized squares over the shape's bounding

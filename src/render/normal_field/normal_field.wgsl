@@ -1,6 +1,8 @@
 // The normal-field pass: for each shape listed in `jobs`, eq. 1-3 at every
 // vertex of its grid, written to `fields`. Runs only for shapes whose
-// contour or grid changed. (Appended to shading_common.wgsl.)
+// contour or grid changed.
+
+#import relief::shading_common::{shapes, propagate}
 
 @group(0) @binding(0) var<storage, read_write> fields: array<vec4<f32>>;
 @group(0) @binding(1) var<storage, read> jobs: array<u32>;

@@ -1,4 +1,4 @@
-// Relief's shape pass (appended to shading_common.wgsl): fills drawn through
+// Relief's shape pass: fills drawn through
 // a stencil (stencil-then-cover), shaded from the normal field and the
 // material's reference sphere; strokes as triangles whose corners are
 // offset in pixels.
@@ -6,6 +6,11 @@
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
 // view maps the point to clip space, clip = (p − centre) · scale, and the
 // offset by 2 / viewport size. The instance index selects the shape.
+
+#import relief::shading_common::{
+    ShapeRecord, shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate
+}
+#import relief::hatching::hatch
 
 struct ViewTransform {
     // Model point at the centre of the viewport.
@@ -120,7 +125,7 @@ fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
     return output(vec4<f32>(c.rgb, shape.fill.a));
 }
 
-// Fur strands (vertices from shaders/fur.wgsl): coloured by the shape's
+// Fur strands (vertices from fur/fur.wgsl): coloured by the shape's
 // effect at the root (the sphere where the root's normal points), darker
 // at the root and lighter at the tip, covering
 // the strand's width with a one-pixel soft edge, fading towards the tip.
