@@ -7,18 +7,12 @@
 //! contour moved or the cell count changed — never for a new light or
 //! material parameter, which only redraw the reference spheres.
 
-use super::extract::{
-    ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes, linear,
-};
-use super::gpu::{
-    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, constraint_kind,
-};
+mod records;
+
+use super::extract::{ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes};
+use super::gpu::GpuShapeRecord;
 use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
-use crate::math::DVec2;
-use crate::math::normal_field::{ConstraintEffect, constrained_grid_cells, grid_cells};
-use crate::math::polygon::bounding_box;
-use crate::scene::format::{Effect, HatchSpace, NormalFieldMode};
 use bevy::math::Vec4;
 use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::storage_buffer_read_only;
@@ -27,6 +21,7 @@ use bevy::render::render_resource::{
     BufferDescriptor, BufferUsages, PipelineCache, ShaderStages, StorageBuffer,
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
+use records::{RecordInputs, ShapeRecords, constraint_samples, contour_samples, shape_records};
 
 /// Group 1 of the shape and normal-field pipelines.
 pub fn shared_layout() -> BindGroupLayoutDescriptor {
@@ -107,158 +102,56 @@ pub fn prepare_shading(
         .map(|v| v.framing.pixels_per_unit)
         .fold(0.0, f64::max);
     let ppu = if ppu > 0.0 { ppu } else { 1.0 };
-    let slots = gpu.slots.clone();
-    let mut records = Vec::with_capacity(slots.len());
-    let mut layout = Vec::with_capacity(slots.len());
-    let mut needs_field = Vec::with_capacity(slots.len());
-    let mut contour_count = 0u32;
-    let mut constraint_offset = 0u32;
-    let mut field_count = 0u32;
-    for entity in &slots {
-        let Some(shape) = shapes.shapes.get(entity) else {
-            continue;
-        };
-        let root = roots.roots.get(&shape.root);
-        let shading = root.map(|r| r.shading.clone()).unwrap_or_default();
-        let material = materials.materials.get(&shape.material);
-        let effect = material.map_or(&Effect::Solid, |m| &m.effect);
-        let (lo, hi) = bounding_box(&shape.points).unwrap_or((DVec2::ZERO, DVec2::ONE));
-        // Half a pixel of margin: antialiased edge samples stay on the grid.
-        let margin = DVec2::splat(0.5 / ppu);
-        let (lo, hi) = (lo - margin, hi + margin);
-        let longest = (hi - lo).max_element() * ppu;
-        let cells = if shape.constraints.is_empty() {
-            grid_cells(longest, shading.grid_cell_pixels)
-        } else {
-            constrained_grid_cells(longest, shading.grid_cell_pixels)
-        };
-        layout.push((field_count, cells));
-        field_count += (cells + 1) * (cells + 1);
-        let shaded = !effect.is_solid() && shape.closed && shape.style.fill.is_some();
-        let mut flags = 0;
-        if shading.normal_field == NormalFieldMode::PerPixel {
-            flags |= FLAG_PER_PIXEL;
-        }
-        if matches!(effect, Effect::Cel { .. }) {
-            flags |= FLAG_NEAREST;
-        }
-        let (mut hatch, mut ink) = (Vec4::ZERO, Vec4::ZERO);
-        if let Effect::Hatching {
-            space: HatchSpace::Screen,
-            density,
-            ink: ink_color,
-        } = effect
-        {
-            flags |= FLAG_SCREEN_HATCH;
-            // Strokes move with the orientation: a surface point at the
-            // box's half-diagonal moves that far per radian of turn.
-            let o = root.map_or(crate::math::orientation::Orientation::FRONT, |r| {
-                r.orientation
-            });
-            let reach = 0.5 * (hi - lo).length() * ppu;
-            hatch = Vec4::new(
-                (o.yaw * reach) as f32,
-                (o.pitch * reach) as f32,
-                *density as f32,
-                0.0,
-            );
-            ink = linear(*ink_color);
-        }
-        needs_field.push(shaded && flags & FLAG_PER_PIXEL == 0);
-        let layer = match (shaded, spheres.layer_of.get(&shape.material)) {
-            (true, Some(&layer)) => layer as i32,
-            _ => -1,
-        };
-        records.push(GpuShapeRecord {
-            fill: shape.style.fill.map_or(Vec4::ZERO, |f| f.0),
-            stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.2),
-            bounds: Vec4::new(lo.x as f32, lo.y as f32, hi.x as f32, hi.y as f32),
-            hatch,
-            ink,
-            fur: shape.fur.as_ref().map_or(Vec4::ZERO, |f| {
-                Vec4::new(f.width as f32, f.tip_fade as f32, 0.0, 0.0)
-            }),
-            contour_offset: contour_count,
-            contour_count: shape.points.len() as u32,
-            constraint_offset,
-            constraint_count: shape
-                .constraints
-                .iter()
-                .map(|c| c.points.len() as u32)
-                .sum(),
-            field_offset: layout.last().map_or(0, |l| l.0),
-            field_cells: cells,
-            layer,
-            flags,
-        });
-        contour_count += shape.points.len() as u32;
-        constraint_offset += records.last().map_or(0, |r| r.constraint_count);
-    }
+    let inputs = RecordInputs {
+        shapes: &shapes,
+        materials: &materials,
+        roots: &roots,
+        spheres: &spheres,
+        pixels_per_unit: ppu,
+    };
+    let mut records = shape_records(&gpu.slots, &inputs);
     let geometry_changed = !gpu.changed_contours.is_empty() || gpu.slots_changed;
     let mut rebind = false;
     if geometry_changed || buffers.contours.get().is_empty() {
-        let mut contours = Vec::with_capacity(contour_count.max(1) as usize);
-        for entity in &slots {
-            if let Some(shape) = shapes.shapes.get(entity) {
-                contours.extend(
-                    shape
-                        .points
-                        .iter()
-                        .zip(&shape.normals)
-                        .map(|(p, n)| Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32)),
-                );
-            }
-        }
-        if contours.is_empty() {
-            contours.push(Vec4::ZERO);
-        }
-        buffers.contours.set(contours);
+        buffers.contours.set(contour_samples(&gpu.slots, &shapes));
         buffers.contours.write_buffer(&device, &queue);
         rebind = true;
     }
     if geometry_changed || buffers.constraint_points.get().is_empty() {
-        // Per sample: (point, normal) and (reach², strength, first sample of
-        // its curve, 4 × its sample count + kind), the curve for the closed
-        // curves' inside test.
-        let (mut points, mut info) = (Vec::new(), Vec::new());
-        for entity in &slots {
-            let Some(shape) = shapes.shapes.get(entity) else {
-                continue;
-            };
-            for c in &shape.constraints {
-                let start = points.len() as f32;
-                let kind = match c.effect {
-                    ConstraintEffect::Ridge => constraint_kind::RIDGE,
-                    ConstraintEffect::Valley => constraint_kind::VALLEY,
-                    ConstraintEffect::Bump => constraint_kind::BUMP,
-                    ConstraintEffect::Dent => constraint_kind::DENT,
-                } as f32;
-                for (p, n) in c.points.iter().zip(&c.normals) {
-                    points.push(Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32));
-                    let count_and_kind =
-                        constraint_kind::KINDS as f32 * c.points.len() as f32 + kind;
-                    info.push(Vec4::new(
-                        (c.reach * c.reach) as f32,
-                        c.strength as f32,
-                        start,
-                        count_and_kind,
-                    ));
-                }
-            }
-        }
-        if points.is_empty() {
-            points.push(Vec4::ZERO);
-            info.push(Vec4::ZERO);
-        }
+        let (points, info) = constraint_samples(&gpu.slots, &shapes);
         buffers.constraint_points.set(points);
         buffers.constraint_points.write_buffer(&device, &queue);
         buffers.constraint_info.set(info);
         buffers.constraint_info.write_buffer(&device, &queue);
         rebind = true;
     }
-    // Grids: a new layout re-evaluates everything; otherwise only moved contours.
-    if layout != buffers.layout || buffers.fields.is_none() {
-        let size = u64::from(field_count.max(1)) * 16;
+    schedule_fields(buffers, &gpu, &records, &device);
+    if records.records.is_empty() {
+        records.records.push(GpuShapeRecord::default());
+    }
+    if records.records != buffers.drawn_records {
+        buffers.records.set(records.records.clone());
+        buffers.records.write_buffer(&device, &queue);
+        buffers.drawn_records = records.records;
+        rebind = true;
+    }
+    gpu.slots_changed = false;
+    if rebind || buffers.bind_group.is_none() {
+        bind_shared_group(buffers, &device, &pipeline_cache);
+    }
+}
+
+/// Grids: a new layout makes a new field buffer and re-evaluates every
+/// grid; otherwise only the grids of moved contours. Lists the grids to
+/// evaluate (shaded shapes whose field is stale) for the normal-field pass.
+fn schedule_fields(
+    buffers: &mut ShadingBuffers,
+    gpu: &GpuShapes,
+    records: &ShapeRecords,
+    device: &RenderDevice,
+) {
+    if records.layout != buffers.layout || buffers.fields.is_none() {
+        let size = u64::from(records.field_count.max(1)) * 16;
         buffers.fields = Some(device.create_buffer(&BufferDescriptor {
             label: Some("relief_normal_fields"),
             size,
@@ -266,8 +159,8 @@ pub fn prepare_shading(
             usage: BufferUsages::STORAGE | BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         }));
-        buffers.evaluated = vec![false; layout.len()];
-        buffers.layout = layout;
+        buffers.evaluated = vec![false; records.layout.len()];
+        buffers.layout = records.layout.clone();
         buffers.pending.clear();
     } else {
         for entity in &gpu.changed_contours {
@@ -278,7 +171,7 @@ pub fn prepare_shading(
             }
         }
     }
-    for (slot, needs) in needs_field.iter().enumerate() {
+    for (slot, needs) in records.needs_field.iter().enumerate() {
         if *needs && !buffers.evaluated[slot] {
             buffers.evaluated[slot] = true;
             if !buffers.pending.contains(&(slot as u32)) {
@@ -286,30 +179,26 @@ pub fn prepare_shading(
             }
         }
     }
-    if records.is_empty() {
-        records.push(GpuShapeRecord::default());
-    }
-    if records != buffers.drawn_records {
-        buffers.records.set(records.clone());
-        buffers.records.write_buffer(&device, &queue);
-        buffers.drawn_records = records;
-        rebind = true;
-    }
-    gpu.slots_changed = false;
-    if rebind || buffers.bind_group.is_none() {
-        let (Some(a), Some(b), Some(c), Some(d)) = (
-            buffers.records.binding(),
-            buffers.contours.binding(),
-            buffers.constraint_points.binding(),
-            buffers.constraint_info.binding(),
-        ) else {
-            return;
-        };
-        let layout = pipeline_cache.get_bind_group_layout(&buffers.shared_layout);
-        buffers.bind_group = Some(device.create_bind_group(
-            "relief_shading_shared",
-            &layout,
-            &BindGroupEntries::sequential((a, b, c, d)),
-        ));
-    }
+}
+
+/// Group 1 over the current buffers (once all four exist).
+fn bind_shared_group(
+    buffers: &mut ShadingBuffers,
+    device: &RenderDevice,
+    pipeline_cache: &PipelineCache,
+) {
+    let (Some(a), Some(b), Some(c), Some(d)) = (
+        buffers.records.binding(),
+        buffers.contours.binding(),
+        buffers.constraint_points.binding(),
+        buffers.constraint_info.binding(),
+    ) else {
+        return;
+    };
+    let layout = pipeline_cache.get_bind_group_layout(&buffers.shared_layout);
+    buffers.bind_group = Some(device.create_bind_group(
+        "relief_shading_shared",
+        &layout,
+        &BindGroupEntries::sequential((a, b, c, d)),
+    ));
 }
