@@ -49,8 +49,7 @@ fn every_bad_scene_is_reported_with_its_expected_message() {
 #[test]
 fn a_bad_scene_never_panics() {
     // Garbage of several kinds: each must be a clean error, not a crash.
-    let folder = std::env::temp_dir().join(format!("relief-garbage-{}", std::process::id()));
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = super::support::temp_folder("garbage");
     let cases: [(&str, &[u8]); 4] = [
         ("empty", b""),
         ("binary", &[0xff, 0xfe, 0x00, 0x41]),

@@ -25,8 +25,7 @@ const VIEWS: [&str; 3] = [
 
 /// Imports the head (with `extra` options) and returns the scene file and what was printed on stderr.
 fn import_head(extra: &[&str], name: &str) -> (PathBuf, String) {
-    let folder = std::env::temp_dir().join(format!("relief-head-{}", std::process::id()));
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = super::support::temp_folder("head");
     let out = folder.join(name);
     let mut args = vec!["import-svg"];
     for view in VIEWS {

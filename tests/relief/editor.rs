@@ -175,8 +175,7 @@ fn a_refused_edit_changes_nothing_and_says_why() {
 
 #[test]
 fn save_and_reopen_through_the_editor_keeps_everything() {
-    let dir = std::env::temp_dir().join(format!("relief-editor-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = super::support::temp_folder("editor");
     let file = dir.join("turtle copy.scene.ron");
     let mut document = Document::open(&bundled_scene("turtle")).unwrap();
     let mut view = String::new();

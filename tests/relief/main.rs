@@ -32,30 +32,8 @@ mod render_fur;
 mod render_shading;
 mod scene_files;
 mod shaders;
+mod support;
 mod svg_import;
 mod timeline;
 
-use std::path::{Path, PathBuf};
-
-/// The crate root (where `assets/` and `tests/` are).
-pub fn crate_root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// A bundled scene, by file stem (`turtle`, `chair`).
-pub fn bundled_scene(stem: &str) -> PathBuf {
-    crate_root()
-        .join("assets/scenes")
-        .join(format!("{stem}.scene.ron"))
-}
-
-/// The bundled sample scenes.
-pub const BUNDLED_SCENES: [&str; 2] = ["turtle", "chair"];
-
-/// Why this machine cannot render (no GPU adapter), if it cannot; probed once.
-pub fn gpu_problem() -> Option<&'static str> {
-    static PROBE: std::sync::OnceLock<Option<String>> = std::sync::OnceLock::new();
-    PROBE
-        .get_or_init(|| relief::render::adapter::probe_adapter().err())
-        .as_deref()
-}
+pub use support::{BUNDLED_SCENES, bundled_scene, crate_root, gpu_problem};

@@ -20,13 +20,7 @@ fn render_scene(name: &str) -> PathBuf {
         .join(format!("{name}.scene.ron"))
 }
 
-/// A fresh folder for one test's files.
-pub(super) fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("relief-render-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+pub use super::support::scratch;
 
 /// Runs `relief render SCENE --out OUT ARGS…`, which must succeed.
 pub(super) fn render(scene: &Path, out: &Path, args: &[&str]) {

@@ -15,12 +15,7 @@ use std::path::{Path, PathBuf};
 
 pub const SIZE: u32 = 96;
 
-pub fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("relief-shading-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+pub use super::support::scratch;
 
 /// The test circle (radius 1, front view) with its material's effect set.
 fn circle_with(dir: &Path, effect: Effect) -> PathBuf {

@@ -18,8 +18,7 @@ fn load_save_load_is_value_identical() {
 
 #[test]
 fn saving_is_atomic_and_leaves_no_temporary_file() {
-    let folder = std::env::temp_dir().join(format!("relief-save-{}", std::process::id()));
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = super::support::temp_folder("save");
     let path = folder.join("model.scene.ron");
     std::fs::write(&path, "previous contents").unwrap();
     let scene = load_scene_file(&bundled_scene("chair")).unwrap();

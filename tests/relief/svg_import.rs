@@ -16,8 +16,7 @@ const SIDE: &str = "side=0,90:tests/svg/snowman_side.svg";
 const TOP: &str = "top=90,0:tests/svg/snowman_top.svg";
 
 fn output(name: &str) -> PathBuf {
-    let folder = std::env::temp_dir().join(format!("relief-import-{}", std::process::id()));
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = super::support::temp_folder("import");
     folder.join(name)
 }
 

@@ -144,8 +144,7 @@ fn frame(dir: &std::path::Path, n: u32) -> image::RgbImage {
 #[test]
 fn a_frame_rendered_alone_equals_the_same_frame_of_a_range() {
     require_gpu!();
-    let dir = std::env::temp_dir().join(format!("relief-timeline-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = super::support::scratch("timeline");
     let (range, alone) = (dir.join("range"), dir.join("alone"));
     let turtle = bundled_scene("turtle");
     let turtle = turtle.to_str().unwrap();
