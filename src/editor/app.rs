@@ -117,7 +117,7 @@ fn spawn_editor_scene(
     let scene = match state.document.loaded() {
         Ok(s) => s,
         Err(e) => {
-            state.message = e;
+            state.message = e.to_string();
             match crate::editor::document::checked(&empty_scene(), "new scene") {
                 Ok(s) => s,
                 Err(_) => return,
@@ -227,7 +227,7 @@ fn show_document(
             }
             state.shown.revision = Some(revision);
         }
-        Err(e) => state.message = e,
+        Err(e) => state.message = e.to_string(),
     }
 }
 

@@ -5,6 +5,7 @@
 //! nothing. Saving is atomic ([`save_scene_file`]).
 
 use super::history::History;
+use crate::editor::edit_error::EditError;
 use crate::scene::{
     LoadedScene, SceneDef, load_scene_file, parse_scene, save_scene_file, scene_to_ron,
 };
@@ -66,7 +67,7 @@ impl Document {
 
     /// The scene parsed and validated, for the model systems (kept from the
     /// edit that made it, parsed again only after undo or redo).
-    pub fn loaded(&mut self) -> Result<LoadedScene, String> {
+    pub fn loaded(&mut self) -> Result<LoadedScene, EditError> {
         if let Some(loaded) = &self.validated {
             return Ok(loaded.clone());
         }
@@ -85,8 +86,8 @@ impl Document {
     /// edit fails or leaves the scene invalid.
     pub fn apply(
         &mut self,
-        edit: impl FnOnce(&mut SceneDef) -> Result<(), String>,
-    ) -> Result<(), String> {
+        edit: impl FnOnce(&mut SceneDef) -> Result<(), EditError>,
+    ) -> Result<(), EditError> {
         let mut next = self.scene.clone();
         edit(&mut next)?;
         let loaded = checked(&next, &self.file_name())?;
@@ -174,8 +175,9 @@ impl Document {
 }
 
 /// `scene` validated as if read from a file called `file`.
-pub fn checked(scene: &SceneDef, file: &str) -> Result<LoadedScene, String> {
-    let text =
-        scene_to_ron(scene).map_err(|e| format!("{file}: cannot serialise the scene: {e}"))?;
-    parse_scene(&text, file).map_err(|e| e.to_string())
+pub fn checked(scene: &SceneDef, file: &str) -> Result<LoadedScene, EditError> {
+    let invalid = |message: String| EditError::Invalid(message);
+    let text = scene_to_ron(scene)
+        .map_err(|e| invalid(format!("{file}: cannot serialise the scene: {e}")))?;
+    parse_scene(&text, file).map_err(|e| invalid(e.to_string()))
 }

@@ -11,6 +11,7 @@ pub mod actions;
 pub mod app;
 pub mod commands;
 pub mod document;
+pub mod edit_error;
 pub mod files;
 pub mod history;
 pub mod live_update;

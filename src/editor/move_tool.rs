@@ -3,6 +3,7 @@
 //! the pointer). One drag is one undo step.
 
 use super::commands::{contour, set_contour};
+use super::edit_error::EditError;
 use super::path_edit::{Grip, move_handle, pick_grip, translate};
 use super::select::shape_at;
 use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
@@ -61,7 +62,8 @@ impl EditingTool for MoveTool {
                 Some(Drag::Grip { shape, grip }) => {
                     let (shape, grip) = (shape.clone(), *grip);
                     let _ = cx.document.apply(|scene| {
-                        let mut path = contour(scene, &shape, view).ok_or("no drawing")?;
+                        let mut path = contour(scene, &shape, view)
+                            .ok_or(EditError::no_such("drawing", &shape))?;
                         move_handle(&mut path, grip, at);
                         set_contour(scene, &shape, view, &path)
                     });

@@ -11,6 +11,7 @@ use super::files::{recent_files, recovery, remember_recent, remove_autosave};
 use super::move_tool::MoveTool;
 use super::pen::PenTool;
 use super::select::SelectTool;
+use crate::editor::edit_error::EditError;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ModelOrientation;
@@ -238,7 +239,7 @@ impl EditorState {
     }
 
     /// Applies an edit, reporting a refusal in the status bar.
-    pub fn edit(&mut self, what: &str, edit: impl FnOnce(&mut SceneDef) -> Result<(), String>) {
+    pub fn edit(&mut self, what: &str, edit: impl FnOnce(&mut SceneDef) -> Result<(), EditError>) {
         match self.document.apply(edit) {
             Ok(()) => self.message = what.to_string(),
             Err(e) => self.message = format!("{what}: {e}"),

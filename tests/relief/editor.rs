@@ -5,6 +5,7 @@ use relief::editor::commands::{
     add_key_view, add_shape, contour, delete_key_view, rename_shape, set_contour,
 };
 use relief::editor::document::Document;
+use relief::editor::edit_error::EditError;
 use relief::editor::move_tool::MoveTool;
 use relief::editor::path_edit::{Grip, grip_position};
 use relief::editor::pen::PenTool;
@@ -155,7 +156,11 @@ fn a_refused_edit_changes_nothing_and_says_why() {
     let error = document
         .apply(|scene| rename_shape(scene, "shell", "head"))
         .unwrap_err();
-    assert!(error.contains("already a shape called `head`"), "{error}");
+    assert_eq!(error, EditError::taken("shape", "head"));
+    assert!(
+        error.to_string().contains("already a shape called `head`"),
+        "{error}"
+    );
     // A drawing flattened to a line is rejected by the scene's own validation.
     let flat = relief::math::contour_path::ContourPath {
         segments: vec![
@@ -167,7 +172,8 @@ fn a_refused_edit_changes_nothing_and_says_why() {
     let error = document
         .apply(|scene| set_contour(scene, "shell", "front", &flat))
         .unwrap_err();
-    assert!(error.contains("shell"), "{error}");
+    assert!(matches!(error, EditError::Invalid(_)), "{error:?}");
+    assert!(error.to_string().contains("shell"), "{error}");
     assert_eq!(*document.scene(), before);
     assert_eq!(document.history_depth(), (0, 0));
     assert!(!document.is_modified());
@@ -254,6 +260,7 @@ fn a_new_key_view_is_prefilled_with_the_interpolated_drawing() {
     assert!(
         delete_key_view(&mut one, &only)
             .unwrap_err()
+            .to_string()
             .contains("only view")
     );
 }

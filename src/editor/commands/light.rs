@@ -2,6 +2,7 @@
 //! seen from the front), in front of the model or behind it, and its
 //! intensity.
 
+use crate::editor::edit_error::EditError;
 use crate::scene::SceneDef;
 
 /// The smallest |z| of a light picked in front of the model: straight from
@@ -27,26 +28,28 @@ pub fn set_light_from_disc(
     x: f64,
     y: f64,
     behind: bool,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     if !(x.is_finite() && y.is_finite()) {
-        return Err(format!("the light cannot point through ({x}, {y})"));
+        return Err(EditError::BadValue(format!(
+            "the light cannot point through ({x}, {y})"
+        )));
     }
     scene.light.direction = light_from_disc(x, y, behind);
     Ok(())
 }
 
 /// Moves the light to the other side of the model (z → −z).
-pub fn flip_light(scene: &mut SceneDef) -> Result<(), String> {
+pub fn flip_light(scene: &mut SceneDef) -> Result<(), EditError> {
     scene.light.direction.2 = -scene.light.direction.2;
     Ok(())
 }
 
 /// Sets the light's intensity (finite, ≥ 0).
-pub fn set_light_intensity(scene: &mut SceneDef, intensity: f64) -> Result<(), String> {
+pub fn set_light_intensity(scene: &mut SceneDef, intensity: f64) -> Result<(), EditError> {
     if !(intensity.is_finite() && intensity >= 0.0) {
-        return Err(format!(
+        return Err(EditError::BadValue(format!(
             "a light intensity is a number ≥ 0, not {intensity}"
-        ));
+        )));
     }
     scene.light.intensity = intensity;
     Ok(())

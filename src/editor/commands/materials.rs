@@ -2,20 +2,21 @@
 //! shapes, change its colour and its effect.
 
 use super::{shape_mut, unique_name};
+use crate::editor::edit_error::EditError;
 use crate::scene::SceneDef;
 use crate::scene::format::{Effect, MaterialDef};
 
-fn material_mut<'a>(scene: &'a mut SceneDef, name: &str) -> Result<&'a mut MaterialDef, String> {
+fn material_mut<'a>(scene: &'a mut SceneDef, name: &str) -> Result<&'a mut MaterialDef, EditError> {
     scene
         .materials
         .iter_mut()
         .find(|m| m.name == name)
-        .ok_or_else(|| format!("there is no material called `{name}`"))
+        .ok_or_else(|| EditError::no_such("material", name))
 }
 
 /// Adds a copy of `preset` to the scene, renamed `NAME 2`, `NAME 3`, … when
 /// its name is taken; returns the name it got.
-pub fn add_material(scene: &mut SceneDef, preset: &MaterialDef) -> Result<String, String> {
+pub fn add_material(scene: &mut SceneDef, preset: &MaterialDef) -> Result<String, EditError> {
     let name = unique_name(
         &preset.name,
         scene.materials.iter().map(|m| m.name.as_str()),
@@ -32,7 +33,7 @@ pub fn assign_material(
     scene: &mut SceneDef,
     names: &[String],
     material: &str,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     material_mut(scene, material)?;
     for n in names {
         shape_mut(scene, n)?.material = material.to_string();
@@ -41,14 +42,14 @@ pub fn assign_material(
 }
 
 /// Sets `material`'s base colour (sRGB, 0–255); its alpha stays.
-pub fn set_base_color(scene: &mut SceneDef, material: &str, rgb: [u8; 3]) -> Result<(), String> {
+pub fn set_base_color(scene: &mut SceneDef, material: &str, rgb: [u8; 3]) -> Result<(), EditError> {
     let c = &mut material_mut(scene, material)?.base_color;
     (c.r, c.g, c.b) = (rgb[0], rgb[1], rgb[2]);
     Ok(())
 }
 
 /// Sets `material`'s effect.
-pub fn set_effect(scene: &mut SceneDef, material: &str, effect: Effect) -> Result<(), String> {
+pub fn set_effect(scene: &mut SceneDef, material: &str, effect: Effect) -> Result<(), EditError> {
     material_mut(scene, material)?.effect = effect;
     Ok(())
 }
@@ -75,9 +76,8 @@ mod tests {
         set_effect(&mut s, "clay 3", Effect::Solid).unwrap();
         assert_eq!(s.materials[2].effect, Effect::Solid);
         assert!(
-            set_base_color(&mut s, "wood", [0, 0, 0])
-                .unwrap_err()
-                .contains("`wood`")
+            set_base_color(&mut s, "wood", [0, 0, 0]).unwrap_err()
+                == EditError::no_such("material", "wood")
         );
         assert!(assign_material(&mut s, &[], "wood").is_err());
         assert!(crate::editor::document::checked(&s, "t").is_ok());

@@ -5,6 +5,7 @@
 //! [`crate::editor::document::Document::apply`] runs each as one undo step
 //! and validates the result.
 
+use crate::editor::edit_error::EditError;
 use crate::math::contour_path::ContourPath;
 use crate::math::orientation::Orientation;
 use crate::model::Model;
@@ -27,19 +28,19 @@ use crate::editor::path_edit::smooth_contour_through;
 /// Anchors of a drawing made from the interpolated model (see [`add_key_view`]).
 pub const PREFILL_NODES: usize = 24;
 
-fn shape_mut<'a>(scene: &'a mut SceneDef, name: &str) -> Result<&'a mut ShapeDef, String> {
+fn shape_mut<'a>(scene: &'a mut SceneDef, name: &str) -> Result<&'a mut ShapeDef, EditError> {
     scene
         .shapes
         .iter_mut()
         .find(|s| s.name == name)
-        .ok_or_else(|| format!("there is no shape called `{name}`"))
+        .ok_or_else(|| EditError::no_such("shape", name))
 }
 
-fn require_view(scene: &SceneDef, view: &str) -> Result<(), String> {
+fn require_view(scene: &SceneDef, view: &str) -> Result<(), EditError> {
     if scene.views.iter().any(|v| v.name == view) {
         Ok(())
     } else {
-        Err(format!("there is no view called `{view}`"))
+        Err(EditError::no_such("view", view))
     }
 }
 
@@ -62,7 +63,7 @@ pub fn add_shape(
     view: &str,
     path: &ContourPath,
     material: Option<&str>,
-) -> Result<String, String> {
+) -> Result<String, EditError> {
     require_view(scene, view)?;
     let material = match material {
         Some(m) => m.to_string(),
@@ -70,7 +71,9 @@ pub fn add_shape(
             .materials
             .first()
             .map(|m| m.name.clone())
-            .ok_or("the scene has no material to give the shape")?,
+            .ok_or_else(|| {
+                EditError::Refused("the scene has no material to give the shape".into())
+            })?,
     };
     let name = unique_name("shape", scene.shapes.iter().map(|s| s.name.as_str()));
     scene.shapes.push(ShapeDef {
@@ -99,14 +102,14 @@ pub fn set_contour(
     shape: &str,
     view: &str,
     path: &ContourPath,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     require_view(scene, view)?;
     let s = shape_mut(scene, shape)?;
     if s.closed != path.closed {
-        return Err(format!(
+        return Err(EditError::Refused(format!(
             "shape `{shape}` is {}: its drawing in `{view}` must be too",
             if s.closed { "closed" } else { "open" }
-        ));
+        )));
     }
     let data = path.to_svg();
     match s.contours.0.iter_mut().find(|(v, _)| v == view) {
@@ -126,7 +129,7 @@ pub fn contour(scene: &SceneDef, shape: &str, view: &str) -> Option<ContourPath>
 }
 
 /// Deletes the shapes named in `names`.
-pub fn delete_shapes(scene: &mut SceneDef, names: &[String]) -> Result<(), String> {
+pub fn delete_shapes(scene: &mut SceneDef, names: &[String]) -> Result<(), EditError> {
     for n in names {
         shape_mut(scene, n)?;
     }
@@ -136,13 +139,13 @@ pub fn delete_shapes(scene: &mut SceneDef, names: &[String]) -> Result<(), Strin
 }
 
 /// Renames a shape; the new name must be free and not empty.
-pub fn rename_shape(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), String> {
+pub fn rename_shape(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), EditError> {
     let new = new.trim();
     if new.is_empty() {
-        return Err("a shape needs a name".into());
+        return Err(EditError::Refused("a shape needs a name".into()));
     }
     if new != old && scene.shapes.iter().any(|s| s.name == new) {
-        return Err(format!("there is already a shape called `{new}`"));
+        return Err(EditError::taken("shape", new));
     }
     shape_mut(scene, old)?.name = new.to_string();
     rename_in_orders(scene, old, new);
@@ -151,12 +154,12 @@ pub fn rename_shape(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), St
 
 /// Moves `shape` one place nearer the front (`+1`) or the back (`-1`) in
 /// file order — the order that breaks depth ties (later is in front).
-pub fn reorder_shape(scene: &mut SceneDef, shape: &str, step: i32) -> Result<(), String> {
+pub fn reorder_shape(scene: &mut SceneDef, shape: &str, step: i32) -> Result<(), EditError> {
     let i = scene
         .shapes
         .iter()
         .position(|s| s.name == shape)
-        .ok_or_else(|| format!("there is no shape called `{shape}`"))?;
+        .ok_or_else(|| EditError::no_such("shape", shape))?;
     let j = (i as i64 + i64::from(step)).clamp(0, scene.shapes.len() as i64 - 1) as usize;
     let s = scene.shapes.remove(i);
     scene.shapes.insert(j, s);
@@ -170,7 +173,7 @@ pub fn set_hidden(
     shape: &str,
     view: &str,
     hidden: bool,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     require_view(scene, view)?;
     let s = shape_mut(scene, shape)?;
     s.hidden.retain(|v| v != view);
@@ -187,14 +190,14 @@ pub fn add_constraint(
     view: &str,
     kind: ConstraintKind,
     path: &ContourPath,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     require_view(scene, view)?;
     let closed_kind = matches!(kind, ConstraintKind::Bump | ConstraintKind::Dent);
     if closed_kind != path.closed {
-        return Err(format!(
+        return Err(EditError::Refused(format!(
             "a {kind:?} constraint is drawn as {} curve",
             if closed_kind { "a closed" } else { "an open" }
-        ));
+        )));
     }
     shape_mut(scene, shape)?.constraints.push(ConstraintDef {
         view: view.to_string(),
@@ -209,11 +212,11 @@ pub fn add_constraint(
 /// pre-filled with its interpolated drawing ([`PREFILL_NODES`] smooth
 /// anchors through the posed contour), so the artist reshapes rather than
 /// redraws. Returns the view's name (`view`, `view 2`, …).
-pub fn add_key_view(scene: &mut SceneDef, orientation: Orientation) -> Result<String, String> {
+pub fn add_key_view(scene: &mut SceneDef, orientation: Orientation) -> Result<String, EditError> {
     let o = orientation.normalized();
     let (pitch, yaw) = (o.pitch.to_degrees(), o.yaw.to_degrees());
     let loaded = crate::editor::document::checked(scene, "scene")?;
-    let model = Model::build(&loaded).map_err(|e| e.to_string())?;
+    let model = Model::build(&loaded).map_err(|e| EditError::Invalid(e.to_string()))?;
     let pose = model.pose(o);
     let name = unique_name("view", scene.views.iter().map(|v| v.name.as_str()));
     // The new view paints in the order the interpolation drew there.
@@ -241,10 +244,12 @@ pub fn add_key_view(scene: &mut SceneDef, orientation: Orientation) -> Result<St
 }
 
 /// Deletes a key view and every drawing and constraint made in it.
-pub fn delete_key_view(scene: &mut SceneDef, view: &str) -> Result<(), String> {
+pub fn delete_key_view(scene: &mut SceneDef, view: &str) -> Result<(), EditError> {
     require_view(scene, view)?;
     if scene.views.len() == 1 {
-        return Err(format!("`{view}` is the only view: a model needs one"));
+        return Err(EditError::Refused(format!(
+            "`{view}` is the only view: a model needs one"
+        )));
     }
     scene.views.retain(|v| v.name != view);
     for s in &mut scene.shapes {

@@ -4,6 +4,7 @@
 //! deleted. Like the rest of [`super`], each is a function of the scene
 //! definition, run as one undo step by the document.
 
+use crate::editor::edit_error::EditError;
 use crate::math::orientation::Orientation;
 use crate::math::paint_order::{Unit, drawings_overlap};
 use crate::model::Model;
@@ -52,14 +53,14 @@ pub fn restack_in_view(
     view: &str,
     shape: &str,
     step: i32,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     let v = scene
         .views
         .iter()
         .position(|v| v.name == view)
-        .ok_or_else(|| format!("there is no view called `{view}`"))?;
+        .ok_or_else(|| EditError::no_such("view", view))?;
     let loaded = crate::editor::document::checked(scene, "scene")?;
-    let model = Model::build(&loaded).map_err(|e| e.to_string())?;
+    let model = Model::build(&loaded).map_err(|e| EditError::Invalid(e.to_string()))?;
     let def = &scene.views[v];
     let pose = model.pose(Orientation::from_degrees(def.pitch, def.yaw));
     let index = |name: &str| scene.shapes.iter().position(|s| s.name == name);
@@ -72,7 +73,7 @@ pub fn restack_in_view(
         def.order.clone()
     };
     let Some(s) = index(shape) else {
-        return Err(format!("there is no shape called `{shape}`"));
+        return Err(EditError::no_such("shape", shape));
     };
     if !scene.shapes[s]
         .contours
@@ -80,7 +81,9 @@ pub fn restack_in_view(
         .iter()
         .any(|(name, _)| name == view)
     {
-        return Err(format!("`{shape}` is not drawn in `{view}`"));
+        return Err(EditError::Refused(format!(
+            "`{shape}` is not drawn in `{view}`"
+        )));
     }
     let i = match order.iter().position(|n| n == shape) {
         Some(i) => i,
@@ -161,13 +164,19 @@ pub fn free_group_name(scene: &SceneDef, base: &str) -> String {
 /// Puts the shapes `names` into a new group `name`, inside the innermost
 /// group they all share, and makes it a part (they then turn as one and
 /// keep their order). Returns the new group's path.
-pub fn group_shapes(scene: &mut SceneDef, names: &[String], name: &str) -> Result<String, String> {
+pub fn group_shapes(
+    scene: &mut SceneDef,
+    names: &[String],
+    name: &str,
+) -> Result<String, EditError> {
     let name = name.trim();
     if name.is_empty() || name.contains('/') {
-        return Err("a group needs a name without `/`".into());
+        return Err(EditError::Refused(
+            "a group needs a name without `/`".into(),
+        ));
     }
     if names.is_empty() {
-        return Err("select the shapes to group".into());
+        return Err(EditError::Refused("select the shapes to group".into()));
     }
     let chosen: Vec<usize> = names
         .iter()
@@ -176,7 +185,7 @@ pub fn group_shapes(scene: &mut SceneDef, names: &[String], name: &str) -> Resul
                 .shapes
                 .iter()
                 .position(|s| s.name == *n)
-                .ok_or_else(|| format!("there is no shape called `{n}`"))
+                .ok_or_else(|| EditError::no_such("shape", n))
         })
         .collect::<Result<_, _>>()?;
     // The longest group path they all start with.
@@ -194,7 +203,7 @@ pub fn group_shapes(scene: &mut SceneDef, names: &[String], name: &str) -> Resul
     path_groups.push(name.to_string());
     let path = group_path(&path_groups, path_groups.len());
     if group_paths(&scene.shapes).contains(&path) {
-        return Err(format!("there is already a group `{path}`"));
+        return Err(EditError::taken("group", path));
     }
     // Parts inside the moved groups move with them.
     let moved_parts: Vec<String> = scene
@@ -242,7 +251,7 @@ pub fn shared_group(scene: &SceneDef, names: &[String]) -> Option<String> {
 
 /// Dissolves the group `path`: its shapes and groups move into its parent,
 /// and it is no longer a part (the parts inside it stay parts).
-pub fn ungroup(scene: &mut SceneDef, path: &str) -> Result<(), String> {
+pub fn ungroup(scene: &mut SceneDef, path: &str) -> Result<(), EditError> {
     let depth = path.split('/').count();
     let mut found = false;
     for shape in &mut scene.shapes {
@@ -252,7 +261,7 @@ pub fn ungroup(scene: &mut SceneDef, path: &str) -> Result<(), String> {
         }
     }
     if !found {
-        return Err(format!("there is no group `{path}`"));
+        return Err(EditError::no_such("group", path));
     }
     let parent = path.rsplit_once('/').map(|(p, _)| p.to_string());
     let mut parts = Vec::new();

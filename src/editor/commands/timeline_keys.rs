@@ -1,6 +1,7 @@
 //! Edits of the timeline's keys: key the current orientation (and light)
 //! at a time, move a key, delete it, set how it moves on to the next.
 
+use crate::editor::edit_error::EditError;
 use crate::math::orientation::Orientation;
 use crate::scene::SceneDef;
 
@@ -55,10 +56,10 @@ pub fn key_at(
     time: f64,
     orientation: Orientation,
     light: Option<(f64, f64, f64)>,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     use crate::scene::format::{KeyDef, LightKeyDef};
     if !time.is_finite() || time < 0.0 {
-        return Err(format!("cannot key at time {time}"));
+        return Err(EditError::BadValue(format!("cannot key at time {time}")));
     }
     let o = orientation.normalized();
     let key = |value| KeyDef {
@@ -117,10 +118,15 @@ pub fn key_at(
 }
 
 /// Moves key `index` of `track` to `time`, kept strictly between its neighbours.
-pub fn move_key(scene: &mut SceneDef, track: Track, index: usize, time: f64) -> Result<(), String> {
+pub fn move_key(
+    scene: &mut SceneDef,
+    track: Track,
+    index: usize,
+    time: f64,
+) -> Result<(), EditError> {
     let times = track.times(scene);
     if index >= times.len() {
-        return Err(format!("{track:?} has no key {index}"));
+        return Err(EditError::no_such("key", format!("{track:?} {index}")));
     }
     let gap = 1e-3;
     let lo = if index > 0 {
@@ -140,9 +146,9 @@ pub fn move_key(scene: &mut SceneDef, track: Track, index: usize, time: f64) -> 
 }
 
 /// Deletes key `index` of `track`.
-pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), String> {
+pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), EditError> {
     if index >= track.times(scene).len() {
-        return Err(format!("{track:?} has no key {index}"));
+        return Err(EditError::no_such("key", format!("{track:?} {index}")));
     }
     let t = &mut scene.timeline;
     match track {
@@ -159,32 +165,34 @@ pub fn set_key_interpolation(
     track: Track,
     index: usize,
     interpolation: crate::scene::format::Interpolation,
-) -> Result<(), String> {
+) -> Result<(), EditError> {
     let t = &mut scene.timeline;
     let slot = match track {
         Track::Pitch => t.pitch.get_mut(index).map(|k| &mut k.interpolation),
         Track::Yaw => t.yaw.get_mut(index).map(|k| &mut k.interpolation),
         Track::Light => t.light.get_mut(index).map(|k| &mut k.interpolation),
     };
-    *slot.ok_or_else(|| format!("{track:?} has no key {index}"))? = interpolation;
+    *slot.ok_or_else(|| EditError::no_such("key", format!("{track:?} {index}")))? = interpolation;
     Ok(())
 }
 
 /// Sets the timeline's frames per second (finite, > 0).
-pub fn set_fps(scene: &mut SceneDef, fps: f64) -> Result<(), String> {
+pub fn set_fps(scene: &mut SceneDef, fps: f64) -> Result<(), EditError> {
     if !(fps.is_finite() && fps > 0.0) {
-        return Err(format!("frames per second is a number > 0, not {fps}"));
+        return Err(EditError::BadValue(format!(
+            "frames per second is a number > 0, not {fps}"
+        )));
     }
     scene.timeline.fps = fps;
     Ok(())
 }
 
 /// Sets the timeline's duration in seconds (finite, ≥ 0).
-pub fn set_duration(scene: &mut SceneDef, seconds: f64) -> Result<(), String> {
+pub fn set_duration(scene: &mut SceneDef, seconds: f64) -> Result<(), EditError> {
     if !(seconds.is_finite() && seconds >= 0.0) {
-        return Err(format!(
+        return Err(EditError::BadValue(format!(
             "a duration is a number of seconds ≥ 0, not {seconds}"
-        ));
+        )));
     }
     scene.timeline.duration = seconds;
     Ok(())
