@@ -111,7 +111,7 @@ fn delete_selection(state: &mut EditorState) {
 mod tests {
     use super::*;
     use crate::editor::document::Document;
-    use crate::editor::state::empty_scene;
+    use crate::editor::document::empty_scene;
     use crate::editor::tool_input::PointerEvent;
     use crate::editor::tools::ToolInput;
     use crate::math::DVec2;

@@ -181,3 +181,15 @@ pub fn checked(scene: &SceneDef, file: &str) -> Result<LoadedScene, EditError> {
         .map_err(|e| invalid(format!("{file}: cannot serialise the scene: {e}")))?;
     parse_scene(&text, file).map_err(|e| invalid(e.to_string()))
 }
+
+/// A scene with one front view, one material and nothing drawn yet.
+pub fn empty_scene() -> SceneDef {
+    let text = r##"(
+    version: 1,
+    views: [(name: "front", pitch: 0.0, yaw: 0.0)],
+    materials: [(name: "clay", base_color: "#c8845a", effect: Phong())],
+)"##;
+    crate::scene::parse_scene(text, "new scene")
+        .map(|l| l.def)
+        .unwrap_or_else(|e| panic!("the built-in empty scene is valid: {e}"))
+}

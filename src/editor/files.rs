@@ -178,7 +178,7 @@ mod tests {
     #[test]
     fn a_written_preset_is_read_back_by_the_library() {
         let dir = std::env::temp_dir().join(format!("relief-presets-{}", std::process::id()));
-        let scene = super::super::state::empty_scene();
+        let scene = crate::editor::document::empty_scene();
         let mut clay = scene.materials[0].clone();
         clay.name = "my clay".into();
         let path = dir.join("nested").join("my_clay.material.ron");

@@ -4,23 +4,13 @@
 //! a box selecting every shape drawn entirely inside it (Shift adds them).
 
 use super::commands::contour;
+pub use super::tool_input::PickShape;
 use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
 use crate::math::DVec2;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::polygon::{bounding_box, distance_to_polyline, winding_number};
 use crate::scene::SceneDef;
 use std::collections::BTreeSet;
-
-/// A shape as the selection sees it: its name and its drawing as a polyline.
-#[derive(Clone, Debug)]
-pub struct PickShape {
-    /// The shape's name.
-    pub name: String,
-    /// Its drawing in the edited view, sampled.
-    pub points: Vec<DVec2>,
-    /// Closed (pickable inside) or an open curve.
-    pub closed: bool,
-}
 
 /// Points per drawing sampled for picking.
 pub const PICK_SAMPLES: usize = 96;
@@ -160,7 +150,7 @@ mod tests {
         ];
         let mut tool = SelectTool::default();
         let mut selection = BTreeSet::new();
-        let mut document = Document::new(crate::editor::state::empty_scene(), None);
+        let mut document = Document::new(crate::editor::document::empty_scene(), None);
         let mut feed = |tool: &mut SelectTool, event| {
             let mut cx = ToolContext {
                 document: &mut document,
@@ -194,7 +184,7 @@ mod tests {
         feed(&mut tool, down(20.0, 20.0, false));
         assert!(tool.busy());
         let mut cx_selection = one("small");
-        let mut document = Document::new(crate::editor::state::empty_scene(), None);
+        let mut document = Document::new(crate::editor::document::empty_scene(), None);
         let mut cx = ToolContext {
             document: &mut document,
             view: "front",

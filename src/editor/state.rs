@@ -7,6 +7,7 @@
 
 use super::commands::Track;
 use super::document::Document;
+pub use super::document::empty_scene;
 use super::files::{recent_files, recovery, remember_recent, remove_autosave};
 use super::move_tool::MoveTool;
 use super::pen::PenTool;
@@ -254,18 +255,6 @@ impl EditorState {
             current.0 = o.normalized();
         }
     }
-}
-
-/// A scene with one front view, one material and nothing drawn yet.
-pub fn empty_scene() -> SceneDef {
-    let text = r##"(
-    version: 1,
-    views: [(name: "front", pitch: 0.0, yaw: 0.0)],
-    materials: [(name: "clay", base_color: "#c8845a", effect: Phong())],
-)"##;
-    crate::scene::parse_scene(text, "new scene")
-        .map(|l| l.def)
-        .unwrap_or_else(|e| panic!("the built-in empty scene is valid: {e}"))
 }
 
 /// The key selected in the panel.

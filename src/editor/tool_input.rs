@@ -4,7 +4,6 @@
 //! [`EditingTool`] trait with its [`ToolContext`].
 
 use super::document::Document;
-use super::select::PickShape;
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use std::collections::BTreeSet;
@@ -40,6 +39,17 @@ pub enum ToolKey {
     Cancel,
     /// Delete / Backspace: delete the selection.
     Delete,
+}
+
+/// A shape as the selection sees it: its name and its drawing as a polyline.
+#[derive(Clone, Debug)]
+pub struct PickShape {
+    /// The shape's name.
+    pub name: String,
+    /// Its drawing in the edited view, sampled.
+    pub points: Vec<DVec2>,
+    /// Closed (pickable inside) or an open curve.
+    pub closed: bool,
 }
 
 /// What a tool works on while it is fed: the document, the edited view,
@@ -97,7 +107,7 @@ pub trait EditingTool {
 /// do not edit the document, in tests).
 #[cfg(test)]
 pub(crate) fn with_empty_context<R>(reach: f64, f: impl FnOnce(&mut ToolContext) -> R) -> R {
-    let mut document = Document::new(super::state::empty_scene(), None);
+    let mut document = Document::new(super::document::empty_scene(), None);
     let mut selection = BTreeSet::new();
     f(&mut ToolContext {
         document: &mut document,

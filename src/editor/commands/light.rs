@@ -58,7 +58,7 @@ pub fn set_light_intensity(scene: &mut SceneDef, intensity: f64) -> Result<(), E
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::editor::state::empty_scene;
+    use crate::editor::document::empty_scene;
 
     #[test]
     fn the_disc_gives_unit_directions_in_front_or_behind() {

@@ -57,7 +57,7 @@ pub fn set_effect(scene: &mut SceneDef, material: &str, effect: Effect) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::editor::state::empty_scene;
+    use crate::editor::document::empty_scene;
 
     #[test]
     fn a_library_material_is_added_under_a_free_name_and_edited_by_name() {

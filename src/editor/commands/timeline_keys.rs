@@ -203,7 +203,7 @@ mod tests {
     use super::*;
 
     fn scene() -> SceneDef {
-        crate::editor::state::empty_scene()
+        crate::editor::document::empty_scene()
     }
 
     #[test]
