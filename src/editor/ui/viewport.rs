@@ -101,7 +101,9 @@ pub fn viewport_input(
     let mut events = Vec::new();
     if pressed && response.hovered() {
         events.push(PointerEvent::Down { at, shift });
-    } else if ctx.input(|i| i.pointer.is_moving()) {
+    } else if ctx.input(|i| i.pointer.delta() != Vec2::ZERO) {
+        // Moved since the last frame (egui's `is_moving` is a smoothed
+        // velocity, zero at a low frame rate: drags would not show live).
         events.push(PointerEvent::Move { at });
     }
     if released {
