@@ -15,6 +15,17 @@ pub(super) struct Scanner<'a> {
 }
 
 impl Scanner<'_> {
+    /// The bytes from the position on (empty at the end).
+    pub(super) fn rest(&self) -> &[u8] {
+        self.bytes.get(self.pos..).unwrap_or(&[])
+    }
+
+    /// Moves on by `n` bytes, never past the end: every slice the scanner
+    /// takes then stays inside the document, whatever its bytes.
+    pub(super) fn advance(&mut self, n: usize) {
+        self.pos = self.pos.saturating_add(n).min(self.bytes.len());
+    }
+
     pub(super) fn peek(&self) -> Option<u8> {
         self.bytes.get(self.pos).copied()
     }
@@ -22,26 +33,26 @@ impl Scanner<'_> {
     pub(super) fn skip_trivia(&mut self) {
         loop {
             match (self.peek(), self.bytes.get(self.pos + 1).copied()) {
-                (Some(b), _) if b.is_ascii_whitespace() => self.pos += 1,
+                (Some(b), _) if b.is_ascii_whitespace() => self.advance(1),
                 (Some(b'/'), Some(b'/')) => {
                     while self.peek().is_some_and(|b| b != b'\n') {
-                        self.pos += 1;
+                        self.advance(1);
                     }
                 }
                 (Some(b'/'), Some(b'*')) => {
                     let mut depth = 0usize;
                     while self.pos < self.bytes.len() {
-                        if self.bytes[self.pos..].starts_with(b"/*") {
+                        if self.rest().starts_with(b"/*") {
                             depth += 1;
-                            self.pos += 2;
-                        } else if self.bytes[self.pos..].starts_with(b"*/") {
-                            depth -= 1;
-                            self.pos += 2;
+                            self.advance(2);
+                        } else if self.rest().starts_with(b"*/") {
+                            depth = depth.saturating_sub(1);
+                            self.advance(2);
                             if depth == 0 {
                                 break;
                             }
                         } else {
-                            self.pos += 1;
+                            self.advance(1);
                         }
                     }
                 }
@@ -54,20 +65,20 @@ impl Scanner<'_> {
     pub(super) fn skip_attributes(&mut self) {
         loop {
             self.skip_trivia();
-            if !self.bytes[self.pos..].starts_with(b"#!") {
+            if !self.rest().starts_with(b"#!") {
                 return;
             }
             while self.peek().is_some_and(|b| b != b']') {
-                self.pos += 1;
+                self.advance(1);
             }
-            self.pos += 1;
+            self.advance(1);
         }
     }
 
     pub(super) fn eat(&mut self, byte: u8) -> bool {
         self.skip_trivia();
         if self.peek() == Some(byte) {
-            self.pos += 1;
+            self.advance(1);
             true
         } else {
             false
@@ -80,7 +91,7 @@ impl Scanner<'_> {
             .peek()
             .is_some_and(|b| b.is_ascii_alphanumeric() || b == b'_')
         {
-            self.pos += 1;
+            self.advance(1);
         }
         (self.pos > start)
             .then(|| String::from_utf8_lossy(&self.bytes[start..self.pos]).into_owned())
@@ -89,35 +100,35 @@ impl Scanner<'_> {
     /// A string literal's contents (the scanner is at its opening quote or `r`).
     pub(super) fn string(&mut self) -> Option<String> {
         if self.peek() == Some(b'r') {
-            self.pos += 1;
+            self.advance(1);
             let mut hashes = 0;
             while self.peek() == Some(b'#') {
                 hashes += 1;
-                self.pos += 1;
+                self.advance(1);
             }
             if self.peek() != Some(b'"') {
                 return None;
             }
-            self.pos += 1;
+            self.advance(1);
             let start = self.pos;
             let mut close = vec![b'"'];
             close.extend(std::iter::repeat_n(b'#', hashes));
-            while self.pos < self.bytes.len() && !self.bytes[self.pos..].starts_with(&close) {
-                self.pos += 1;
+            while self.pos < self.bytes.len() && !self.rest().starts_with(&close) {
+                self.advance(1);
             }
             let contents = String::from_utf8_lossy(&self.bytes[start..self.pos]).into_owned();
-            self.pos += close.len();
+            self.advance(close.len());
             return Some(contents);
         }
-        self.pos += 1; // opening quote
+        self.advance(1); // opening quote
         let mut out = Vec::new();
         while let Some(b) = self.peek() {
-            self.pos += 1;
+            self.advance(1);
             match b {
                 b'"' => return Some(String::from_utf8_lossy(&out).into_owned()),
                 b'\\' => {
                     if let Some(escaped) = self.peek() {
-                        self.pos += 1;
+                        self.advance(1);
                         out.push(match escaped {
                             b'n' => b'\n',
                             b't' => b'\t',
@@ -146,7 +157,7 @@ impl Scanner<'_> {
         let start = self.pos;
         match self.peek()? {
             b'(' => {
-                self.pos += 1;
+                self.advance(1);
                 let children = self.parenthesised()?;
                 Some(Node {
                     start,
@@ -155,7 +166,7 @@ impl Scanner<'_> {
                 })
             }
             b'[' => {
-                self.pos += 1;
+                self.advance(1);
                 let children = self.sequence(b']')?;
                 Some(Node {
                     start,
@@ -164,7 +175,7 @@ impl Scanner<'_> {
                 })
             }
             b'{' => {
-                self.pos += 1;
+                self.advance(1);
                 let children = self.map()?;
                 Some(Node {
                     start,
@@ -189,14 +200,14 @@ impl Scanner<'_> {
                 })
             }
             b'\'' => {
-                self.pos += 1;
+                self.advance(1);
                 while self.peek().is_some_and(|b| b != b'\'') {
                     if self.peek() == Some(b'\\') {
-                        self.pos += 1;
+                        self.advance(1);
                     }
-                    self.pos += 1;
+                    self.advance(1);
                 }
-                self.pos += 1;
+                self.advance(1);
                 Some(Node {
                     start,
                     end: self.pos,
@@ -207,7 +218,7 @@ impl Scanner<'_> {
                 self.identifier();
                 self.skip_trivia();
                 if self.peek() == Some(b'(') {
-                    self.pos += 1;
+                    self.advance(1);
                     let children = self.parenthesised()?;
                     return Some(Node {
                         start,
@@ -227,7 +238,7 @@ impl Scanner<'_> {
                     .peek()
                     .is_some_and(|b| !b",)]}:".contains(&b) && !b.is_ascii_whitespace())
                 {
-                    self.pos += 1;
+                    self.advance(1);
                 }
                 (self.pos > start).then_some(Node {
                     start,

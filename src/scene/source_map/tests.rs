@@ -96,3 +96,26 @@ fn describe_path_reads_like_an_accessor() {
     ];
     assert_eq!(describe_path(&path), "shapes[3].contours[\"top\"]");
 }
+
+#[test]
+fn no_cut_of_a_document_makes_the_scanner_fail() {
+    // A file cut anywhere (a sync tool, a full disk): `#![en` used to index
+    // past the end. Every prefix, at every character boundary.
+    let text = include_str!("../../../assets/scenes/turtle.scene.ron");
+    for end in (0..=text.len()).filter(|&e| text.is_char_boundary(e)) {
+        let map = SourceMap::new(&text[..end]);
+        let _ = map.path_at(1, 1);
+        let _ = map.position(&[PathKey::Field("shapes"), PathKey::Index(0)]);
+    }
+    for cut in [
+        "#![en",
+        "#!",
+        "#![enable(",
+        "r#\"",
+        "\"\\",
+        "/*",
+        "(a: r##\"x\"#",
+    ] {
+        let _ = SourceMap::new(cut).path_at(1, 1);
+    }
+}
