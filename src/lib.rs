@@ -7,6 +7,7 @@
 
 pub mod cli;
 pub mod editor;
+pub mod fuzz;
 pub mod logging;
 pub mod math;
 pub mod model;

@@ -61,6 +61,10 @@ pub fn run(args: &ImportSvgArgs) -> CliResult {
             Ok(parts) => parts,
             Err(message) => return fail(format!("relief import-svg: {message}")),
         };
+        let size = std::fs::metadata(&file).map(|m| m.len()).unwrap_or(0);
+        if let Some(message) = crate::scene::file::too_large(size) {
+            return fail(format!("{file}: {message}"));
+        }
         let text = match std::fs::read(&file) {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(text) => text,

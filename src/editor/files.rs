@@ -119,9 +119,16 @@ fn recent_file() -> PathBuf {
 /// The recent files, most recent first.
 pub fn recent_files() -> Vec<PathBuf> {
     std::fs::read_to_string(recent_file())
-        .ok()
-        .and_then(|t| ron::from_str::<Vec<PathBuf>>(&t).ok())
+        .map(|t| parse_recent(&t))
         .unwrap_or_default()
+}
+
+/// The recent-files list in `text`; empty when it is not one (a damaged
+/// list is forgotten, never an error).
+pub fn parse_recent(text: &str) -> Vec<PathBuf> {
+    let mut list: Vec<PathBuf> = ron::from_str(text).unwrap_or_default();
+    list.truncate(RECENT_FILES);
+    list
 }
 
 /// `list` with `path` moved to the front, without repeats, at most [`RECENT_FILES`].

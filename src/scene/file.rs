@@ -25,6 +25,9 @@ pub struct LoadedScene {
 
 /// Parses and validates scene text; `file` names it in messages.
 pub fn parse_scene(text: &str, file: &str) -> Result<LoadedScene, SceneErrors> {
+    if let Some(message) = too_large(text.len() as u64) {
+        return Err(SceneErrors::single(file, message));
+    }
     let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
     let source = SourceMap::new(text);
     let def: SceneDef = options.from_str(text).map_err(|e| {
@@ -50,9 +53,31 @@ pub fn parse_scene(text: &str, file: &str) -> Result<LoadedScene, SceneErrors> {
     })
 }
 
+/// The largest scene or SVG file Relief reads: 64 MiB. A drawn scene is
+/// kilobytes to a few megabytes; a larger file is refused before it is read
+/// rather than filling memory.
+pub const MAX_INPUT_BYTES: u64 = 64 << 20;
+
+/// Why a file of `len` bytes is not read, if it is too large.
+pub fn too_large(len: u64) -> Option<String> {
+    (len > MAX_INPUT_BYTES).then(|| {
+        format!(
+            "the file is {:.1} MiB, more than the {} MiB Relief reads",
+            len as f64 / f64::from(1 << 20),
+            MAX_INPUT_BYTES >> 20
+        )
+    })
+}
+
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene_file(path: &Path) -> Result<LoadedScene, SceneErrors> {
     let file = path.display().to_string();
+    if let Some(message) = std::fs::metadata(path)
+        .ok()
+        .and_then(|m| too_large(m.len()))
+    {
+        return Err(SceneErrors::single(&file, message));
+    }
     let bytes = std::fs::read(path)
         .map_err(|e| SceneErrors::single(&file, format!("cannot read the file: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|e| {

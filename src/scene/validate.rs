@@ -15,6 +15,13 @@ use crate::math::paint_order::PaintOrder;
 /// Fewest and most samples per contour a scene may ask for.
 pub const SAMPLE_RANGE: std::ops::RangeInclusive<usize> = 3..=100_000;
 
+/// The most correspondence work a scene may ask for: Σ over shapes of
+/// samples² × the views it is drawn in (the cyclic-start search compares
+/// every sample with every other, once per drawing). 10¹⁰ is 10 000 shapes
+/// of 500 samples in two views twice over; a scene above it would take
+/// minutes to hours to build, so it is refused before any work starts.
+pub const MAX_CORRESPONDENCE_WORK: f64 = 1e10;
+
 /// One shape's contour in one view, parsed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewContour {
@@ -234,6 +241,34 @@ fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<ParsedShape
             constraints,
             samples: shape.sample_count(scene),
         });
+    }
+    let work: f64 = shapes
+        .iter()
+        .map(|s| (s.samples as f64).powi(2) * s.contours.iter().flatten().count() as f64)
+        .sum();
+    if work > MAX_CORRESPONDENCE_WORK {
+        // The first shape with the most samples: where to lower them.
+        let heaviest = (0..shapes.len()).fold(0, |best, i| {
+            if shapes[i].samples > shapes[best].samples {
+                i
+            } else {
+                best
+            }
+        });
+        let at = match scene.shapes[heaviest].samples {
+            Some(_) => vec![Field("shapes"), Index(heaviest), Field("samples")],
+            None => vec![Field("samples")],
+        };
+        problems.report(
+            at,
+            format!(
+                "the scene asks for {work:.1e} sample comparisons to match its drawings \
+                 (samples² per drawing, summed), more than the {MAX_CORRESPONDENCE_WORK:.0e} \
+                 Relief builds (minutes of work at that size): use fewer samples; the \
+                 largest is shape {:?} with {}",
+                scene.shapes[heaviest].name, shapes[heaviest].samples
+            ),
+        );
     }
     shapes
 }

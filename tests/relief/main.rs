@@ -25,6 +25,7 @@ mod cli;
 mod editor;
 mod editor_app;
 mod fidelity;
+mod fuzz;
 mod model_stages;
 mod render;
 mod render_app;

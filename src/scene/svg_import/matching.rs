@@ -28,7 +28,30 @@ pub(super) fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
         .collect();
     // Qualified names built once, not once per compared pair.
     let qualified: Vec<Option<String>> = all.iter().map(|(_, e)| e.qualified_name()).collect();
+    // The elements that share a key with each element: buckets by id,
+    // qualified name and plain name (unique in its view), so the pairs
+    // compared are those that can match, not all of them (10⁵ elements).
+    let mut buckets: HashMap<(u8, &str), Vec<usize>> = HashMap::new();
+    for (i, (v, e)) in all.iter().enumerate() {
+        if !e.id.is_empty() {
+            buckets.entry((0, e.id.as_str())).or_default().push(i);
+        }
+        if let Some(q) = &qualified[i] {
+            buckets.entry((1, q.as_str())).or_default().push(i);
+        }
+        if let Some(name) = e.display_name().filter(|n| unique_in_view(*v, n)) {
+            buckets.entry((2, name)).or_default().push(i);
+        }
+    }
+    let mut partners: Vec<Vec<usize>> = vec![Vec::new(); all.len()];
+    for members in buckets.values() {
+        for (k, &a) in members.iter().enumerate() {
+            partners[a].extend(members[k + 1..].iter().filter(|&&b| all[b].0 != all[a].0));
+        }
+    }
     let mut parent: Vec<usize> = (0..all.len()).collect();
+    // The views each root's group holds.
+    let mut views_of: Vec<Vec<usize>> = all.iter().map(|(v, _)| vec![*v]).collect();
     fn root(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {
             parent[i] = parent[parent[i]];
@@ -36,33 +59,19 @@ pub(super) fn match_elements(views: &[&[Element]]) -> Vec<Vec<usize>> {
         }
         i
     }
-    for a in 0..all.len() {
-        for b in a + 1..all.len() {
-            let ((va, ea), (vb, eb)) = (all[a], all[b]);
-            let same_id = !ea.id.is_empty() && ea.id == eb.id;
-            let same_qualified = qualified[a].is_some() && qualified[a] == qualified[b];
-            let same_name = match (ea.display_name(), eb.display_name()) {
-                (Some(a), Some(b)) => a == b && unique_in_view(va, a) && unique_in_view(vb, b),
-                _ => false,
-            };
-            if va == vb || !(same_id || same_qualified || same_name) {
-                continue;
-            }
+    // In the order of the pairs (a, b), a < b, as every pair was once
+    // compared: the first match a group can take wins.
+    for (a, mut bs) in partners.into_iter().enumerate() {
+        bs.sort_unstable();
+        bs.dedup();
+        for b in bs {
             let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-            if ra == rb {
-                continue;
-            }
-            let views_of = |r: usize, parent: &mut [usize]| -> Vec<usize> {
-                (0..all.len())
-                    .filter(|&i| root(parent, i) == r)
-                    .map(|i| all[i].0)
-                    .collect()
-            };
-            let (in_a, in_b) = (views_of(ra, &mut parent), views_of(rb, &mut parent));
-            if in_a.iter().any(|v| in_b.contains(v)) {
+            if ra == rb || views_of[ra].iter().any(|v| views_of[rb].contains(v)) {
                 continue;
             }
             parent[rb] = ra;
+            let moved = std::mem::take(&mut views_of[rb]);
+            views_of[ra].extend(moved);
         }
     }
     let mut keys = Vec::with_capacity(views.len());

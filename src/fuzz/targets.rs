@@ -1,0 +1,120 @@
+//! What the fuzzer feeds: every input Relief reads, each run as the program
+//! runs it. A target returns normally whether the input is accepted or
+//! refused; a panic is the only failure.
+
+use super::rng::Rng;
+use crate::math::orientation::Orientation;
+use crate::model::Model;
+use crate::scene::format::MaterialDef;
+use crate::scene::fur::FurDef;
+use crate::scene::svg_export::pose_to_svg;
+use crate::scene::svg_import::{ImportOptions, SvgView, import_svg_views};
+use crate::scene::{parse_scene, scene_to_ron};
+use clap::Parser;
+
+/// An input kind and how it is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Target {
+    /// A scene file (and the editor's autosave copy, read the same way):
+    /// parse, validate, build the model, pose it at random orientations,
+    /// write the pose as SVG.
+    Scene,
+    /// An SVG key view: import, then build the imported scene.
+    Svg,
+    /// A material preset file (the library's).
+    Material,
+    /// A fur preset file.
+    Fur,
+    /// The editor's list of recent files.
+    Recent,
+    /// The command line, one argument per line: parsed (with every value
+    /// parser), not run.
+    Arguments,
+}
+
+impl Target {
+    /// Every target.
+    pub const ALL: [Target; 6] = [
+        Target::Scene,
+        Target::Svg,
+        Target::Material,
+        Target::Fur,
+        Target::Recent,
+        Target::Arguments,
+    ];
+
+    /// Its name on the command line and in crash files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Scene => "scene",
+            Target::Svg => "svg",
+            Target::Material => "material",
+            Target::Fur => "fur",
+            Target::Recent => "recent",
+            Target::Arguments => "args",
+        }
+    }
+
+    /// Runs `input`; `rng` picks the orientations posed.
+    pub fn run(self, input: &[u8], rng: &mut Rng) {
+        let Ok(text) = std::str::from_utf8(input) else {
+            // Every reader refuses non-UTF-8 before parsing.
+            return;
+        };
+        match self {
+            Target::Scene => scene(text, rng),
+            Target::Svg => svg(text, rng),
+            Target::Material => {
+                if let Ok(m) = ron::from_str::<MaterialDef>(text) {
+                    let _ = m.effect.problems();
+                }
+            }
+            Target::Fur => {
+                if let Ok(f) = ron::from_str::<FurDef>(text) {
+                    let _ = f.problems();
+                }
+            }
+            Target::Recent => {
+                let _ = crate::editor::files::parse_recent(text);
+            }
+            Target::Arguments => {
+                let args = std::iter::once("relief").chain(text.lines());
+                let _ = crate::cli::Cli::try_parse_from(args);
+            }
+        }
+    }
+}
+
+/// A scene's whole path, as `relief check`, `pose` and the renderer's main
+/// world take it.
+fn scene(text: &str, rng: &mut Rng) {
+    let Ok(loaded) = parse_scene(text, "fuzz.scene.ron") else {
+        return;
+    };
+    let Ok(model) = Model::build(&loaded) else {
+        return;
+    };
+    for _ in 0..3 {
+        let o = Orientation::from_degrees(180.0 * rng.unit() - 90.0, 720.0 * rng.unit() - 360.0);
+        let pose = model.pose(o);
+        let _ = pose_to_svg(&loaded.def, &pose, 64, None);
+    }
+}
+
+/// An SVG key view imported alone, then built as `relief import-svg` checks it.
+fn svg(text: &str, rng: &mut Rng) {
+    let view = SvgView {
+        name: "front".into(),
+        pitch: 0.0,
+        yaw: 0.0,
+        file: "fuzz.svg".into(),
+        text: text.to_string(),
+    };
+    let Ok(imported) = import_svg_views(&[view], &ImportOptions::default()) else {
+        return;
+    };
+    let Ok(ron) = scene_to_ron(&imported.scene) else {
+        return;
+    };
+    scene(&ron, rng);
+}
