@@ -77,13 +77,19 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
             innermost(&groups, groups.len() - 1)
         })
         .collect();
-    // Orders: known shapes, each once per view.
+    // Orders: known shapes, each once per view (looked up by name, so a
+    // view of 10⁵ shapes is not 10¹⁰ comparisons).
+    let mut index_of: std::collections::HashMap<&str, usize> = Default::default();
+    for (s, shape) in scene.shapes.iter().enumerate() {
+        index_of.entry(shape.name.as_str()).or_insert(s);
+    }
     let mut views = Vec::with_capacity(scene.views.len());
     for (v, view) in scene.views.iter().enumerate() {
         let mut order = Vec::with_capacity(view.order.len());
+        let mut listed = vec![false; scene.shapes.len()];
         for (i, name) in view.order.iter().enumerate() {
             let at = vec![Field("views"), Index(v), Field("order"), Index(i)];
-            match scene.shapes.iter().position(|s| s.name == *name) {
+            match index_of.get(name.as_str()).copied() {
                 None => report(
                     at,
                     format!(
@@ -91,11 +97,14 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
                         view.name
                     ),
                 ),
-                Some(s) if order.contains(&s) => report(
+                Some(s) if listed[s] => report(
                     at,
                     format!("view {:?}: order lists {name:?} twice", view.name),
                 ),
-                Some(s) => order.push(s),
+                Some(s) => {
+                    listed[s] = true;
+                    order.push(s);
+                }
             }
         }
         views.push(order);

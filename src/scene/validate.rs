@@ -11,6 +11,7 @@ use super::source_map::PathKey::{self, Field, Index, Key};
 use crate::math::contour_path::{ContourPath, ContourPathError};
 use crate::math::orientation::Orientation;
 use crate::math::paint_order::PaintOrder;
+use std::collections::HashMap;
 
 /// Fewest and most samples per contour a scene may ask for.
 pub const SAMPLE_RANGE: std::ops::RangeInclusive<usize> = 3..=100_000;
@@ -128,10 +129,10 @@ fn validate_views(scene: &SceneDef, problems: &mut Problems) {
             "the scene has no views; add one, e.g. (name: \"front\", pitch: 0.0, yaw: 0.0)".into(),
         );
     }
+    let first_views = first_indices(scene.views.iter().map(|v| v.name.as_str()));
     for (i, view) in scene.views.iter().enumerate() {
         let at = |field| vec![Field("views"), Index(i), Field(field)];
-        let earlier = scene.views[..i].iter().map(|v| v.name.as_str());
-        if let Some(problem) = name_problem("view", i, &view.name, earlier) {
+        if let Some(problem) = name_problem("view", i, &view.name, &first_views) {
             report(at("name"), problem);
         }
         if let Some(problem) = not_finite(view.pitch) {
@@ -197,9 +198,9 @@ fn validate_shading(scene: &SceneDef, problems: &mut Problems) {
 /// The materials: named once, effects with sound parameters.
 fn validate_materials(scene: &SceneDef, problems: &mut Problems) {
     let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    let first_materials = first_indices(scene.materials.iter().map(|m| m.name.as_str()));
     for (i, material) in scene.materials.iter().enumerate() {
-        let earlier = scene.materials[..i].iter().map(|m| m.name.as_str());
-        if let Some(problem) = name_problem("material", i, &material.name, earlier) {
+        if let Some(problem) = name_problem("material", i, &material.name, &first_materials) {
             report(vec![Field("materials"), Index(i), Field("name")], problem);
         }
         for (field, problem) in material.effect.problems() {
@@ -223,6 +224,7 @@ fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<ParsedShape
         .map(|v| v.name.as_str())
         .collect::<Vec<_>>()
         .join(", ");
+    let first_names = first_indices(scene.shapes.iter().map(|s| s.name.as_str()));
     let mut shapes = Vec::with_capacity(scene.shapes.len());
     for (index, shape) in scene.shapes.iter().enumerate() {
         let cx = ShapeCheck {
@@ -231,6 +233,7 @@ fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<ParsedShape
             shape,
             label: format!("shape {:?}", shape.name),
             view_names: &view_names,
+            first_names: &first_names,
         };
         let material = validate_shape_properties(&cx, problems);
         let contours = parse_shape_contours(&cx, problems);
@@ -282,6 +285,8 @@ struct ShapeCheck<'a> {
     label: String,
     /// The scene's views, for messages about unknown ones.
     view_names: &'a str,
+    /// Where each shape name first occurs.
+    first_names: &'a HashMap<&'a str, usize>,
 }
 
 impl ShapeCheck<'_> {
@@ -316,8 +321,7 @@ fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems) -> Option
             );
         }
     }
-    let earlier = scene.shapes[..cx.index].iter().map(|o| o.name.as_str());
-    if let Some(problem) = name_problem("shape", cx.index, &shape.name, earlier) {
+    if let Some(problem) = name_problem("shape", cx.index, &shape.name, cx.first_names) {
         report(at(&[Field("name")]), problem);
     }
     let material = scene
@@ -602,17 +606,28 @@ fn validate_timeline(scene: &SceneDef, problems: &mut Problems) {
     }
 }
 
-/// What is wrong with the name of the `index`-th `kind` (empty, or among the
-/// `earlier` names of its list), if anything.
-fn name_problem<'a>(
+/// Where each name first occurs in a list (one pass, so that checking
+/// 10⁵ names for repeats is not 10¹⁰ comparisons).
+fn first_indices<'a>(names: impl Iterator<Item = &'a str>) -> HashMap<&'a str, usize> {
+    let mut first = HashMap::new();
+    for (i, name) in names.enumerate() {
+        first.entry(name).or_insert(i);
+    }
+    first
+}
+
+/// What is wrong with the name of the `index`-th `kind` (empty, or used by
+/// an earlier one of its list: `first` holds where each name first occurs),
+/// if anything.
+fn name_problem(
     kind: &str,
     index: usize,
     name: &str,
-    mut earlier: impl Iterator<Item = &'a str>,
+    first: &HashMap<&str, usize>,
 ) -> Option<String> {
     if name.trim().is_empty() {
         Some(format!("{kind} {index} has an empty name"))
-    } else if earlier.any(|e| e == name) {
+    } else if first.get(name).is_some_and(|&f| f < index) {
         Some(format!("{kind} name {name:?} is used twice"))
     } else {
         None

@@ -326,7 +326,7 @@ fn build_shapes(
     let mut shapes: Vec<ShapeDef> = Vec::new();
     let mut shape_index: HashMap<(usize, usize), usize> = HashMap::new();
     let mut materials: Vec<MaterialDef> = Vec::new();
-    let mut used_names: Vec<String> = Vec::new();
+    let mut used_names = std::collections::HashSet::new();
     let mut orders: Vec<Vec<usize>> = vec![Vec::new(); views.len()];
     for (v, view_elements) in elements.iter().enumerate() {
         for (e, element) in view_elements.iter().enumerate() {

@@ -2,6 +2,7 @@
 //! their materials and names.
 
 use super::*;
+use std::collections::HashSet;
 
 /// The bounding box of elements' control points, in page pixels.
 pub(super) fn drawing_bounds<'a>(elements: impl Iterator<Item = &'a Element>) -> (DVec2, DVec2) {
@@ -107,7 +108,7 @@ pub(super) fn material_for(color: Color, materials: &mut Vec<MaterialDef>) -> St
         return m.name.clone();
     }
     let base = nearest_color_name(color);
-    let mut names: Vec<String> = materials.iter().map(|m| m.name.clone()).collect();
+    let mut names: HashSet<String> = materials.iter().map(|m| m.name.clone()).collect();
     let name = unique_name(base.to_string(), &mut names);
     materials.push(MaterialDef {
         name: name.clone(),
@@ -118,7 +119,7 @@ pub(super) fn material_for(color: Color, materials: &mut Vec<MaterialDef>) -> St
 }
 
 /// `base`, or `base_2`, `base_3`, … so that it is not in `used`; records it.
-pub(super) fn unique_name(base: String, used: &mut Vec<String>) -> String {
+pub(super) fn unique_name(base: String, used: &mut HashSet<String>) -> String {
     let mut name = base.clone();
     let mut n = 1;
     while used.contains(&name) {
@@ -129,7 +130,7 @@ pub(super) fn unique_name(base: String, used: &mut Vec<String>) -> String {
             format!("{base}_{n}")
         };
     }
-    used.push(name.clone());
+    used.insert(name.clone());
     name
 }
 
