@@ -264,3 +264,31 @@ fn a_new_key_view_is_prefilled_with_the_interpolated_drawing() {
             .contains("only view")
     );
 }
+
+#[test]
+fn two_thousand_edits_keep_the_undo_history_at_its_limit() {
+    // The soak of the editor's memory: every step is a snapshot, so memory
+    // is bounded only if the history is.
+    let mut document = Document::open(&bundled_scene("turtle")).unwrap();
+    for k in 0..2000 {
+        let name = format!("shell {k}");
+        let old = if k == 0 {
+            "shell".to_string()
+        } else {
+            format!("shell {}", k - 1)
+        };
+        document
+            .apply(|scene| rename_shape(scene, &old, &name))
+            .unwrap();
+        if k % 10 == 9 {
+            assert!(document.undo() && document.redo());
+        }
+    }
+    let limit = relief::editor::history::HISTORY_LIMIT;
+    assert_eq!(document.history_depth(), (limit, 0));
+    for _ in 0..limit {
+        assert!(document.undo());
+    }
+    assert!(!document.undo(), "no step beyond the limit is kept");
+    assert!(contour(document.scene(), "shell 1799", "front").is_some());
+}

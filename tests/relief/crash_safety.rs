@@ -1,0 +1,103 @@
+//! Saves survive `kill -9`: a child writing a file is killed at random
+//! moments, and the file is then always either the old complete file or the
+//! new complete one (every write goes to a temporary file renamed over the
+//! target). Covered: `relief import-svg -o` (the scene writer the editor's
+//! save and autosave use too) and `relief render --out` (the PNG writer).
+
+use super::crate_root;
+use relief::fuzz::Rng;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+/// Runs `args` to the end once (the new file's bytes and the time it
+/// takes), then `kills` times again from the old file, each killed after a
+/// random part of that time; after each, `target` must hold the old or the
+/// new bytes. Returns how many kills landed before the new file was in place.
+fn kill_while_writing(args: &[&str], target: &Path, old: &[u8], kills: usize, seed: u64) -> usize {
+    let relief = env!("CARGO_BIN_EXE_relief");
+    std::fs::write(target, old).unwrap();
+    let start = Instant::now();
+    let status = Command::new(relief)
+        .args(args)
+        .current_dir(crate_root())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success(), "relief {args:?} failed");
+    let full = start.elapsed();
+    let new = std::fs::read(target).unwrap();
+    assert_ne!(new, old, "the run wrote nothing new");
+    let mut rng = Rng::new(seed);
+    let mut before = 0;
+    for k in 0..kills {
+        std::fs::write(target, old).unwrap();
+        let mut child = Command::new(relief)
+            .args(args)
+            .current_dir(crate_root())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        // Anywhere from the start to a little after the usual end.
+        std::thread::sleep(full.mul_f64(1.2 * rng.unit()));
+        let _ = child.kill(); // SIGKILL
+        let _ = child.wait();
+        let now = std::fs::read(target).unwrap();
+        assert!(
+            now == old || now == new,
+            "kill {k}: {} holds {} bytes, neither the old {} nor the new {}",
+            target.display(),
+            now.len(),
+            old.len(),
+            new.len()
+        );
+        before += usize::from(now == old);
+    }
+    before
+}
+
+#[test]
+fn a_scene_written_by_import_svg_is_old_or_new_after_a_kill() {
+    let folder = super::support::scratch("kill-import");
+    let target = folder.join("head.scene.ron");
+    let old = b"(version: 1, views: [(name: \"front\", pitch: 0, yaw: 0)], materials: [])\n";
+    let out = target.to_str().unwrap();
+    let args = [
+        "import-svg",
+        "--view",
+        "front=0,0:tests/svg/head/front.svg",
+        "--view",
+        "side=0,90:tests/svg/head/side.svg",
+        "--view",
+        "top=90,0:tests/svg/head/top.svg",
+        "-o",
+        out,
+    ];
+    let before = kill_while_writing(&args, &target, old, 25, 17);
+    // Some kills must land before the rename and some after, or the test
+    // did not test the moment that matters.
+    assert!(
+        before > 0 && before < 25,
+        "{before} of 25 kills left the old file"
+    );
+}
+
+#[test]
+fn a_frame_written_by_render_is_old_or_new_after_a_kill() {
+    require_gpu!();
+    let folder = super::support::scratch("kill-render");
+    let target = folder.join("frame.png");
+    let out = target.to_str().unwrap();
+    let args = [
+        "render",
+        "assets/scenes/turtle.scene.ron",
+        "--out",
+        out,
+        "--size",
+        "96x72",
+    ];
+    let before = kill_while_writing(&args, &target, b"not a picture yet", 12, 23);
+    assert!(before > 0, "every kill came after the frame was written");
+}
