@@ -136,7 +136,8 @@ impl SourceMap {
 }
 
 /// Field names of the scene format, as `&'static str` for [`PathKey::Field`];
-/// other names (only in documents that fail to deserialise anyway) are leaked once.
+/// other names (only in documents that fail to deserialise anyway) are leaked
+/// once each, up to 512 of them (then shown as `…`).
 fn leak_field(name: &str) -> &'static str {
     const KNOWN: &[&str] = &[
         "version",
@@ -179,11 +180,25 @@ fn leak_field(name: &str) -> &'static str {
         "open_fill",
         "units",
     ];
-    KNOWN
-        .iter()
-        .find(|k| **k == name)
-        .copied()
-        .unwrap_or_else(|| Box::leak(name.to_string().into_boxed_str()))
+    if let Some(known) = KNOWN.iter().find(|k| **k == name) {
+        return known;
+    }
+    // Each other name is leaked once, and at most a few hundred of them: a
+    // long-running editor or fuzzer reading damaged files does not grow.
+    static OTHERS: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
+    const MAX_OTHERS: usize = 512;
+    let Ok(mut others) = OTHERS.lock() else {
+        return "…";
+    };
+    if let Some(other) = others.iter().find(|o| **o == name) {
+        return other;
+    }
+    if others.len() >= MAX_OTHERS {
+        return "…";
+    }
+    let leaked: &'static str = Box::leak(name.to_string().into_boxed_str());
+    others.push(leaked);
+    leaked
 }
 
 fn find_child<'a>(node: &'a Node, key: &PathKey) -> Option<&'a Node> {
