@@ -1,6 +1,7 @@
 //! `relief`: the command line (see `relief --help`).
 
 fn main() -> std::process::ExitCode {
+    relief::cli::install_panic_message();
     let runtime_dir = give_graphics_libraries_a_runtime_dir();
     let code = relief::cli::run(std::env::args_os());
     if let Some(dir) = runtime_dir {

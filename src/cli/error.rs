@@ -64,6 +64,32 @@ pub fn exit(result: CliResult) -> ExitCode {
     }
 }
 
+/// Replaces Rust's panic report with a short one: a panic is a bug in
+/// Relief, not something the user did, and a backtrace is for its
+/// developers (printed only when `RUST_BACKTRACE` asks for it).
+pub fn install_panic_message() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("no message");
+        let place = info
+            .location()
+            .map_or_else(String::new, |l| format!(" at {}:{}", l.file(), l.line()));
+        eprintln!(
+            "relief: internal error (a bug in Relief, not in your files): {message}{place}\n\
+             Files are written atomically, so none was left half written. Please report \
+             this with the command and its input."
+        );
+        let wanted = std::env::var_os("RUST_BACKTRACE").is_some_and(|v| v != "0");
+        if wanted {
+            eprintln!("{}", std::backtrace::Backtrace::force_capture());
+        }
+    }));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

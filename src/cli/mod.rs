@@ -22,6 +22,8 @@ mod render;
 mod view;
 mod window;
 
+pub use error::install_panic_message;
+
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;
 use std::process::ExitCode;
