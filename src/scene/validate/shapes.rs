@@ -1,0 +1,289 @@
+//! The shapes' checks: each shape's own settings, its contours (one per
+//! view it is drawn in, parsed, `hidden` applied) and its constraint curves,
+//! and the correspondence work the scene asks for.
+
+use super::*;
+
+/// The shapes, each with its contours and constraints parsed.
+pub(super) fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<ParsedShape> {
+    let view_names = scene
+        .views
+        .iter()
+        .map(|v| v.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let first_names = first_indices(scene.shapes.iter().map(|s| s.name.as_str()));
+    let mut shapes = Vec::with_capacity(scene.shapes.len());
+    for (index, shape) in scene.shapes.iter().enumerate() {
+        let cx = ShapeCheck {
+            scene,
+            index,
+            shape,
+            label: format!("shape {:?}", shape.name),
+            view_names: &view_names,
+            first_names: &first_names,
+        };
+        let material = validate_shape_properties(&cx, problems);
+        let contours = parse_shape_contours(&cx, problems);
+        let constraints = parse_shape_constraints(&cx, problems);
+        shapes.push(ParsedShape {
+            material: material.unwrap_or(0),
+            contours,
+            constraints,
+            samples: shape.sample_count(scene),
+        });
+    }
+    let work: f64 = shapes
+        .iter()
+        .map(|s| (s.samples as f64).powi(2) * s.contours.iter().flatten().count() as f64)
+        .sum();
+    if work > MAX_CORRESPONDENCE_WORK {
+        // The first shape with the most samples: where to lower them.
+        let heaviest = (0..shapes.len()).fold(0, |best, i| {
+            if shapes[i].samples > shapes[best].samples {
+                i
+            } else {
+                best
+            }
+        });
+        let at = match scene.shapes[heaviest].samples {
+            Some(_) => vec![Field("shapes"), Index(heaviest), Field("samples")],
+            None => vec![Field("samples")],
+        };
+        problems.report(
+            at,
+            format!(
+                "the scene asks for {work:.1e} sample comparisons to match its drawings \
+                 (samples² per drawing, summed), more than the {MAX_CORRESPONDENCE_WORK:.0e} \
+                 Relief builds (minutes of work at that size): use fewer samples; the \
+                 largest is shape {:?} with {}",
+                scene.shapes[heaviest].name, shapes[heaviest].samples
+            ),
+        );
+    }
+    shapes
+}
+
+/// One shape being checked, and what its messages need.
+pub(super) struct ShapeCheck<'a> {
+    pub(super) scene: &'a SceneDef,
+    pub(super) index: usize,
+    pub(super) shape: &'a ShapeDef,
+    /// `shape "NAME"`, the start of its messages.
+    pub(super) label: String,
+    /// The scene's views, for messages about unknown ones.
+    pub(super) view_names: &'a str,
+    /// Where each shape name first occurs.
+    pub(super) first_names: &'a HashMap<&'a str, usize>,
+}
+
+impl ShapeCheck<'_> {
+    /// The path of `rest` inside this shape.
+    pub(super) fn at(&self, rest: &[PathKey]) -> Vec<PathKey> {
+        let mut path = vec![Field("shapes"), Index(self.index)];
+        path.extend_from_slice(rest);
+        path
+    }
+
+    pub(super) fn view_index(&self, name: &str) -> Option<usize> {
+        self.scene.views.iter().position(|v| v.name == name)
+    }
+}
+
+/// A shape's own settings: fur, name, material (its index, if known),
+/// samples, outline, and fill that can show; the material's index.
+pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems) -> Option<usize> {
+    let ShapeCheck {
+        scene,
+        shape,
+        label,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    if let Some(fur) = &shape.fur {
+        for (field, problem) in fur.problems() {
+            report(
+                at(&[Field("fur"), Field(field)]),
+                format!("{label}: {problem}"),
+            );
+        }
+    }
+    if let Some(problem) = name_problem("shape", cx.index, &shape.name, cx.first_names) {
+        report(at(&[Field("name")]), problem);
+    }
+    let material = scene
+        .materials
+        .iter()
+        .position(|m| m.name == shape.material);
+    if material.is_none() {
+        let known = scene
+            .materials
+            .iter()
+            .map(|m| m.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ");
+        let known = if known.is_empty() {
+            "none".to_string()
+        } else {
+            known
+        };
+        report(
+            at(&[Field("material")]),
+            format!(
+                "{label}: unknown material {:?} (the scene's materials: {known})",
+                shape.material
+            ),
+        );
+    }
+    if let Some(n) = shape.samples.filter(|n| !SAMPLE_RANGE.contains(n)) {
+        report(
+            at(&[Field("samples")]),
+            format!("{label}: samples must be between 3 and 100000, got {n}"),
+        );
+    }
+    if let Some(outline) = &shape.outline
+        && (not_finite(outline.width).is_some() || outline.width <= 0.0)
+    {
+        report(
+            at(&[Field("outline"), Field("width")]),
+            format!(
+                "{label}: outline width must be a positive number, got {}",
+                outline.width
+            ),
+        );
+    }
+    if shape.closed && shape.open_fill {
+        report(
+            at(&[Field("open_fill")]),
+            format!(
+                "{label} is closed: open_fill is for open shapes (closed: false), which it fills to their chord"
+            ),
+        );
+    }
+    if shape.closed && !shape.filled && shape.outline.is_none() {
+        report(
+            at(&[Field("filled")]),
+            format!("{label} is not filled and has no outline: it would be invisible"),
+        );
+    }
+    if shape.contours.is_empty() {
+        report(
+            at(&[Field("contours")]),
+            format!("{label} has no contour in any view"),
+        );
+    }
+    material
+}
+
+/// A shape's contours, one per view it is drawn in, parsed, with `hidden`
+/// applied.
+pub(super) fn parse_shape_contours(
+    cx: &ShapeCheck,
+    problems: &mut Problems,
+) -> Vec<Option<ViewContour>> {
+    let ShapeCheck {
+        scene,
+        shape,
+        label,
+        view_names,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let view_index = |name: &str| cx.view_index(name);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    let mut contours: Vec<Option<ViewContour>> = vec![None; scene.views.len()];
+    for (view_name, data) in shape.contours.iter() {
+        let here = at(&[Field("contours"), Key(view_name.to_string())]);
+        let Some(v) = view_index(view_name) else {
+            report(
+                here,
+                format!("{label}: unknown view {view_name:?} (the scene's views: {view_names})"),
+            );
+            continue;
+        };
+        match ContourPath::parse_svg(data, shape.closed) {
+            Ok(path) => {
+                contours[v] = Some(ViewContour {
+                    path,
+                    hidden: false,
+                })
+            }
+            Err(e) => report(here, format!("{label}, view {view_name:?}: {e}")),
+        }
+    }
+    for (h, view_name) in shape.hidden.iter().enumerate() {
+        match view_index(view_name) {
+            Some(v) => {
+                if let Some(c) = contours[v].as_mut() {
+                    c.hidden = true;
+                }
+            }
+            None => report(
+                at(&[Field("hidden"), Index(h)]),
+                format!(
+                    "{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"
+                ),
+            ),
+        }
+    }
+    contours
+}
+
+/// A shape's shading-constraint curves, parsed.
+pub(super) fn parse_shape_constraints(
+    cx: &ShapeCheck,
+    problems: &mut Problems,
+) -> Vec<ParsedConstraint> {
+    let ShapeCheck {
+        shape,
+        label,
+        view_names,
+        ..
+    } = cx;
+    let at = |rest: &[PathKey]| cx.at(rest);
+    let view_index = |name: &str| cx.view_index(name);
+    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
+    let mut constraints = Vec::new();
+    for (c, constraint) in shape.constraints.iter().enumerate() {
+        let here = |field| at(&[Field("constraints"), Index(c), Field(field)]);
+        let view = view_index(&constraint.view);
+        if view.is_none() {
+            report(
+                here("view"),
+                format!(
+                    "{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})",
+                    constraint.view
+                ),
+            );
+        }
+        if let Some(problem) = not_finite(constraint.strength) {
+            report(
+                here("strength"),
+                format!("{label}: constraint {c} strength is {problem}"),
+            );
+        }
+        let closed = matches!(constraint.kind, ConstraintKind::Bump | ConstraintKind::Dent);
+        match ContourPath::parse_svg(&constraint.path, closed) {
+            Ok(path) => {
+                if let Some(view) = view {
+                    constraints.push(ParsedConstraint {
+                        view,
+                        kind: constraint.kind,
+                        path,
+                        strength: constraint.strength,
+                    });
+                }
+            }
+            Err(ContourPathError::ClosedButShapeIsOpen) => report(
+                here("path"),
+                format!(
+                    "{label}: constraint {c} is a {:?}, an open curve, but its path closes with Z",
+                    constraint.kind
+                ),
+            ),
+            Err(e) => report(here("path"), format!("{label}: constraint {c}: {e}")),
+        }
+    }
+    constraints
+}
