@@ -72,8 +72,8 @@ pub fn run_one(target: Target, input: &[u8], rng: &mut Rng) -> Result<(), String
 
 /// Runs every seed as it is, then `iterations` mutants, each of a seed
 /// picked at random; `on_progress` is called every `every` executions.
-/// Panics are caught (the default hook, which prints them, is silenced
-/// meanwhile).
+/// Panics are caught; this thread's are not printed meanwhile (other
+/// threads' still are).
 pub fn campaign(
     seeds: &[Seed],
     iterations: u64,
@@ -85,8 +85,16 @@ pub fn campaign(
     if seeds.is_empty() {
         return report;
     }
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
+    // Silence the panics of this thread only: other threads (other tests
+    // of the same binary) keep their reports.
+    let fuzzing = std::thread::current().id();
+    let previous = std::sync::Arc::new(std::panic::take_hook());
+    let others = previous.clone();
+    std::panic::set_hook(Box::new(move |info| {
+        if std::thread::current().id() != fuzzing {
+            others(info);
+        }
+    }));
     let start = Instant::now();
     let mut rng = Rng::new(seed);
     let run = |target: Target, input: Vec<u8>, rng: &mut Rng, report: &mut Report| {
@@ -118,7 +126,8 @@ pub fn campaign(
         }
     }
     report.elapsed = start.elapsed();
-    std::panic::set_hook(hook);
+    drop(std::panic::take_hook());
+    std::panic::set_hook(Box::new(move |info| previous(info)));
     report
 }
 
