@@ -64,17 +64,22 @@ pub fn exit(result: CliResult) -> ExitCode {
     }
 }
 
+/// The message a panic carries (`panic!("…")` gives a `String` or a
+/// `&str`), or "no message".
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
+    payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or("no message")
+}
+
 /// Replaces Rust's panic report with a short one: a panic is a bug in
 /// Relief, not something the user did, and a backtrace is for its
 /// developers (printed only when `RUST_BACKTRACE` asks for it).
 pub fn install_panic_message() {
     std::panic::set_hook(Box::new(|info| {
-        let message = info
-            .payload()
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| info.payload().downcast_ref::<&str>().copied())
-            .unwrap_or("no message");
+        let message = panic_message(info.payload());
         let place = info
             .location()
             .map_or_else(String::new, |l| format!(" at {}:{}", l.file(), l.line()));
@@ -107,5 +112,18 @@ mod tests {
             ExitCode::FAILURE
         );
         assert_eq!(exit(Ok(())), ExitCode::SUCCESS);
+    }
+
+    #[test]
+    fn a_panics_message_is_read_whether_formatted_or_literal() {
+        let quiet = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let formatted = std::panic::catch_unwind(|| panic!("boom {}", 1)).unwrap_err();
+        let literal = std::panic::catch_unwind(|| panic!("plain")).unwrap_err();
+        let other = std::panic::catch_unwind(|| std::panic::panic_any(7u8)).unwrap_err();
+        std::panic::set_hook(quiet);
+        assert_eq!(panic_message(&*formatted), "boom 1");
+        assert_eq!(panic_message(&*literal), "plain");
+        assert_eq!(panic_message(&*other), "no message");
     }
 }

@@ -22,7 +22,7 @@ mod render;
 mod view;
 mod window;
 
-pub use error::install_panic_message;
+pub use error::{install_panic_message, panic_message};
 
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;

@@ -61,13 +61,8 @@ impl Report {
 
 /// Runs `input` on `target`, catching a panic (its message is the error).
 pub fn run_one(target: Target, input: &[u8], rng: &mut Rng) -> Result<(), String> {
-    catch_unwind(AssertUnwindSafe(|| target.run(input, rng))).map_err(|payload| {
-        payload
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "a panic without a message".into())
-    })
+    catch_unwind(AssertUnwindSafe(|| target.run(input, rng)))
+        .map_err(|payload| crate::cli::panic_message(&*payload).to_string())
 }
 
 /// Runs every seed as it is, then `iterations` mutants, each of a seed
@@ -217,10 +212,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_panicking_input_is_caught_and_reported() {
-        // A target that panics is not in Relief: check the catching alone.
-        let result = catch_unwind(AssertUnwindSafe(|| panic!("boom {}", 1)));
-        assert!(result.is_err());
+    fn inputs_a_reader_refuses_run_to_the_end() {
+        // (How a panic's message is read is tested in `cli::error`.)
         let mut rng = Rng::new(1);
         assert_eq!(run_one(Target::Recent, b"[\"a\"]", &mut rng), Ok(()));
         assert_eq!(run_one(Target::Scene, &[0xff, 0xfe], &mut rng), Ok(()));
