@@ -6,7 +6,7 @@
 //! (instead of every shape and the whole orientation space).
 
 use crate::model::{SceneLight, SceneShading, SceneTimeline};
-use crate::model::{ScenePaintOrder, ShadingMaterial, Shape, ShapeContour};
+use crate::model::{ScenePaintOrder, SceneViewRules, ShadingMaterial, Shape, ShapeContour};
 use crate::scene::LoadedScene;
 use crate::scene::format::{Effect, SceneDef};
 use bevy::prelude::*;
@@ -47,6 +47,7 @@ pub type RootParts<'a> = (
     &'a mut SceneTimeline,
     &'a mut SceneShading,
     &'a mut ScenePaintOrder,
+    &'a mut SceneViewRules,
     &'a Children,
 );
 
@@ -61,12 +62,16 @@ pub fn update_in_place(
     contours: &mut Query<&mut ShapeContour>,
     materials: &mut Query<&mut ShadingMaterial>,
 ) {
-    let Ok((mut light, mut timeline, mut shading, mut paint, children)) = roots.get_mut(root)
+    let Ok((mut light, mut timeline, mut shading, mut paint, mut rules, children)) =
+        roots.get_mut(root)
     else {
         return;
     };
     if paint.0 != scene.parsed.paint {
         paint.0 = scene.parsed.paint.clone();
+    }
+    if rules.0 != scene.parsed.rules {
+        rules.0 = scene.parsed.rules.clone();
     }
     let def = &scene.def;
     if light.0 != def.light {

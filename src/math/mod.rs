@@ -20,6 +20,7 @@ pub mod framing;
 pub mod index_map;
 pub mod normal_field;
 pub mod orientation;
+pub mod orientation_region;
 pub mod orientation_space;
 pub mod paint_order;
 pub mod polygon;
@@ -27,5 +28,6 @@ pub mod pose;
 pub mod stroke;
 pub mod timeline;
 pub mod triangulation;
+pub mod view_rules;
 
 pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

@@ -8,7 +8,8 @@ use crate::math::contour_sampling::{SampledContour, sample_contour};
 use crate::math::correspondence::{best_index_map, remap};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::{KeyDrawing, OrientationSpace, ShapeViews};
-use crate::math::pose::{ModelPose, pose_model};
+use crate::math::pose::{ModelPose, pose_model_with_rules_into};
+use crate::math::view_rules::ViewRules;
 use crate::scene::diagnostic::{Diagnostic, SceneErrors};
 use crate::scene::file::LoadedScene;
 use crate::scene::source_map::PathKey::{Field, Index, Key};
@@ -83,6 +84,8 @@ pub struct Model {
     pub names: Vec<String>,
     /// The largest extent of any key drawing from the origin (model units).
     pub size: f64,
+    /// The scene's overlap and visibility rules.
+    pub rules: ViewRules,
 }
 
 impl Model {
@@ -151,12 +154,15 @@ impl Model {
             space,
             names: def.shapes.iter().map(|s| s.name.clone()).collect(),
             size,
+            rules: loaded.parsed.rules.clone(),
         })
     }
 
-    /// The model at `orientation`.
+    /// The model at `orientation`, under its view rules.
     pub fn pose(&self, orientation: Orientation) -> ModelPose {
-        pose_model(&self.space, orientation)
+        let mut pose = ModelPose::default();
+        pose_model_with_rules_into(&self.space, &self.rules, orientation, &mut pose);
+        pose
     }
 }
 

@@ -120,6 +120,8 @@ pub struct ModelSpace {
     pub space: OrientationSpace,
     /// Shape entity of each space shape index.
     pub shapes: Vec<Entity>,
+    /// The scene's view rules, by space shape index.
+    pub rules: crate::math::view_rules::ViewRules,
 }
 
 /// A shape at the current orientation.
@@ -154,3 +156,7 @@ pub struct PlacedConstraints(pub Vec<FieldConstraint>);
 /// The model's parts and its key views' drawn orders, by shape index (on the root).
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct ScenePaintOrder(pub crate::math::paint_order::PaintOrder);
+
+/// The model's overlap and visibility rules, by shape index (on the root).
+#[derive(Component, Clone, Debug, Default, PartialEq)]
+pub struct SceneViewRules(pub crate::math::view_rules::ViewRules);

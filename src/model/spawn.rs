@@ -6,8 +6,8 @@
 //! so a reload never leaks entities.
 
 use super::{
-    Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, ShadingConstraint, ShadingMaterial, Shape,
-    ShapeContour, ShapeMaterial,
+    Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneViewRules, ShadingConstraint,
+    ShadingMaterial, Shape, ShapeContour, ShapeMaterial,
 };
 use crate::math::orientation::Orientation;
 use crate::scene::SceneAsset;
@@ -74,6 +74,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         SceneShading(def.shading.clone()),
         SceneTimeline(def.timeline.clone()),
         ScenePaintOrder(parsed.paint.clone()),
+        SceneViewRules(parsed.rules.clone()),
     ));
     for (index, view) in def.views.iter().enumerate() {
         commands.spawn((

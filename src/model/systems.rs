@@ -8,7 +8,10 @@ use crate::math::orientation::Orientation;
 use crate::math::orientation_space::OrientationSpace;
 use crate::math::paint_order::PaintOrder;
 use crate::math::polygon::bounding_box;
-use crate::math::pose::{ModelPose, polyline_normals, polyline_normals_into, pose_model_into};
+use crate::math::pose::{
+    ModelPose, polyline_normals, polyline_normals_into, pose_model_with_rules_into,
+};
+use crate::math::view_rules::ViewRules;
 use crate::scene::format::ConstraintKind;
 use bevy::prelude::*;
 
@@ -89,6 +92,7 @@ pub fn rebuild_orientation_spaces(
             Option<&Name>,
             Option<&mut ModelSpace>,
             Option<Ref<ScenePaintOrder>>,
+            Option<Ref<SceneViewRules>>,
         ),
         With<ModelRoot>,
     >,
@@ -98,7 +102,7 @@ pub fn rebuild_orientation_spaces(
     mut removed_samples: RemovedComponents<SampledContours>,
 ) {
     let removed: Vec<Entity> = removed_samples.read().collect();
-    for (root, children, name, existing, paint) in &mut roots {
+    for (root, children, name, existing, paint, rules) in &mut roots {
         let mut key_views: Vec<Ref<KeyView>> = Vec::new();
         let mut members = Vec::new();
         let mut structure_changed = false;
@@ -118,11 +122,25 @@ pub fn rebuild_orientation_spaces(
             .collect();
         let views_changed = key_views.iter().any(|v| v.is_changed());
         let order_changed = paint.as_ref().is_some_and(|p| p.is_changed());
-        if changed.is_empty() && !views_changed && !structure_changed && !order_changed {
+        let rules_changed = rules.as_ref().is_some_and(|r| r.is_changed());
+        if changed.is_empty()
+            && !views_changed
+            && !structure_changed
+            && !order_changed
+            && !rules_changed
+        {
             continue;
         }
         // The order by file index, for the shapes that made it into the model.
         let kept: Vec<usize> = members.iter().map(|(_, shape, _, _)| shape.index).collect();
+        let rules = rules.map_or_else(ViewRules::default, |r| r.0.restricted(&kept));
+        if changed.is_empty() && !views_changed && !structure_changed && !order_changed {
+            // Only the rules changed: the space stands, the poses follow.
+            if let Some(mut model) = existing {
+                model.rules = rules;
+            }
+            continue;
+        }
         let paint = paint.map_or_else(PaintOrder::default, |p| p.0.restricted(&kept));
         let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
         let inputs: Vec<_> = members
@@ -142,12 +160,16 @@ pub fn rebuild_orientation_spaces(
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();
         let result = match existing {
             Some(mut model) if model.shapes == entities => {
+                if model.rules != rules {
+                    model.rules = rules;
+                }
                 model.space.update(&orientations, &inputs, &paint, &changed)
             }
             _ => OrientationSpace::build_ordered(&orientations, &inputs, &paint).map(|space| {
                 commands.entity(root).insert(ModelSpace {
                     space,
                     shapes: entities,
+                    rules,
                 });
             }),
         };
@@ -185,7 +207,7 @@ pub fn pose_shapes(
         if !orientation.is_changed() && !model.is_changed() {
             continue;
         }
-        pose_model_into(&model.space, orientation.0, &mut pose);
+        pose_model_with_rules_into(&model.space, &model.rules, orientation.0, &mut pose);
         for posed in &pose.shapes {
             let entity = model.shapes[posed.shape];
             let Ok((shape, current)) = shapes.get_mut(entity) else {

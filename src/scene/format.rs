@@ -46,6 +46,18 @@ pub struct SceneDef {
     /// inside it. Groups not listed only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parts: Vec<String>,
+    /// "A above B" over a region of orientations, honoured over the anchors
+    /// and the drawn orders. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub overlaps: Vec<OverlapDef>,
+    /// Shapes or groups shown or hidden over a region of orientations.
+    /// Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub visibility: Vec<VisibilityDef>,
+    /// Sets of shapes or groups of which exactly one is shown at every
+    /// orientation (checked against the visibility rules). Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub complementary: Vec<Vec<String>>,
     /// The light. Default: see [`LightDef`].
     #[serde(default)]
     pub light: LightDef,
@@ -138,6 +150,56 @@ pub struct ShapeDef {
     /// their other shapes; the others only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub groups: Vec<String>,
+}
+
+/// A region of orientation space, drawn on the pitch–yaw map.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub enum RegionDef {
+    /// Every orientation.
+    #[default]
+    Everywhere,
+    /// Inside a polygon of `(yaw, pitch)` vertices in degrees; an edge goes
+    /// the short way round in yaw, so a polygon may cross the ±180° seam.
+    Polygon(Vec<(f64, f64)>),
+}
+
+impl RegionDef {
+    fn is_everywhere(&self) -> bool {
+        *self == RegionDef::Everywhere
+    }
+}
+
+/// "`above` is drawn over `below`" wherever `region` holds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OverlapDef {
+    /// The shape (or group) drawn over.
+    pub above: String,
+    /// The shape (or group) drawn under.
+    pub below: String,
+    /// Where the rule holds. Default: `Everywhere`.
+    #[serde(default, skip_serializing_if = "RegionDef::is_everywhere")]
+    pub region: RegionDef,
+}
+
+/// A visibility rule.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum VisibilityDef {
+    /// `target` (a shape, or every shape of a group) is shown exactly where
+    /// its `Shown` regions hold, whatever its drawings say.
+    Shown {
+        /// Shape name or group path.
+        target: String,
+        /// Where it shows.
+        region: RegionDef,
+    },
+    /// `target` is hidden wherever `region` holds (over any `Shown`).
+    Hidden {
+        /// Shape name or group path.
+        target: String,
+        /// Where it hides.
+        region: RegionDef,
+    },
 }
 
 /// The fill rule of a closed contour (as in SVG's `fill-rule`).

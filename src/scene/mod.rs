@@ -16,6 +16,7 @@ pub mod svg_export;
 pub mod svg_import;
 pub mod timeline_format;
 pub mod validate;
+pub mod view_rules;
 
 pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
 pub use file::{LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron};

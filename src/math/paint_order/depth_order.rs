@@ -2,6 +2,7 @@
 //! derived views' depths) and sorting a pose back to front, level by level.
 
 use super::*;
+use crate::math::view_rules::LevelConstraint;
 
 impl DepthOrder {
     /// Node depths for every unit. `anchors` holds each unit's anchor,
@@ -122,7 +123,16 @@ impl DepthOrder {
             depths,
             levels,
             first_shape,
+            parts: PaintOrder {
+                views: Vec::new(),
+                ..order.clone()
+            },
         }
+    }
+
+    /// The tree of parts the units come from (without drawn orders).
+    pub fn parts(&self) -> &PaintOrder {
+        &self.parts
     }
 
     /// Number of units: shapes, then parts.
@@ -151,13 +161,16 @@ impl DepthOrder {
     }
 
     /// The visible shapes back to front: each level sorted by depth (ties:
-    /// file order), parts expanded in place. `depths` from
-    /// [`Self::blended_depths_into`]; nothing is allocated once `scratch`
-    /// and `out` have held this model.
+    /// file order), then reordered as little as the `rules` ask (each
+    /// constraint's front unit after its behind unit; the depth order kept
+    /// wherever they are silent), parts expanded in place. `depths` from
+    /// [`Self::blended_depths_into`]; without active rules nothing is
+    /// allocated once `scratch` and `out` have held this model.
     pub fn draw_order_into(
         &self,
         depths: &[f64],
         visible: impl Fn(usize) -> bool,
+        rules: &[(LevelConstraint, usize)],
         scratch: &mut SortScratch,
         out: &mut Vec<usize>,
     ) {
@@ -180,6 +193,24 @@ impl DepthOrder {
         for (sorted, level) in scratch.levels.iter_mut().zip(&self.levels) {
             sorted.clone_from(level);
             sorted.sort_unstable_by_key(|&u| key(u));
+        }
+        for level in 0..scratch.levels.len() {
+            if !rules.iter().any(|(c, _)| c.level == level) {
+                continue;
+            }
+            let sorted = &mut scratch.levels[level];
+            scratch.before.clear();
+            for (c, _) in rules.iter().filter(|(c, _)| c.level == level) {
+                let at = |u: Unit| sorted.iter().position(|&x| x == u);
+                if let (Some(b), Some(f)) = (at(c.behind), at(c.front)) {
+                    scratch.before.push((b, f));
+                }
+            }
+            scratch.ranks.clear();
+            scratch.ranks.extend((0..sorted.len()).map(|i| i as f64));
+            let chain = linear_extension(&scratch.ranks, &scratch.before);
+            let reordered: Vec<Unit> = chain.iter().map(|&i| sorted[i]).collect();
+            *sorted = reordered;
         }
         scratch.stack.clear();
         scratch.stack.push((0, 0));

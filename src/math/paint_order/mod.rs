@@ -272,6 +272,8 @@ pub struct DepthOrder {
     levels: Vec<Vec<Unit>>,
     /// Smallest shape index in each unit (the tie-break), shapes then parts.
     first_shape: Vec<usize>,
+    /// The tree of parts (no drawn orders): where overlap rules act.
+    parts: PaintOrder,
 }
 
 /// Reusable buffers of [`DepthOrder::draw_order_into`].
@@ -279,4 +281,6 @@ pub struct DepthOrder {
 pub struct SortScratch {
     levels: Vec<Vec<Unit>>,
     stack: Vec<(usize, usize)>,
+    ranks: Vec<f64>,
+    before: Vec<(usize, usize)>,
 }

@@ -157,9 +157,9 @@ fn parts_sort_as_units_and_keep_their_members_together() {
     let mut scratch = SortScratch::default();
     let mut out = Vec::new();
     // Shape 2 (depth 0.2) is behind the part (0.5); the part's members keep file order.
-    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![2, 0, 1]);
-    depth_order.draw_order_into(&depths, |s| s != 0, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |s| s != 0, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![2, 1]);
 }
 
@@ -179,7 +179,13 @@ fn near_equal_depths_keep_file_order() {
     depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
     let mut out = Vec::new();
     // Shape 3 is hidden; 0 and 1 tie despite the noise, so file order holds.
-    depth_order.draw_order_into(&depths, |s| s != 3, &mut SortScratch::default(), &mut out);
+    depth_order.draw_order_into(
+        &depths,
+        |s| s != 3,
+        &[],
+        &mut SortScratch::default(),
+        &mut out,
+    );
     assert_eq!(out, vec![2, 0, 1]);
 }
 
@@ -218,11 +224,11 @@ fn a_key_view_paints_overlapping_shapes_in_its_drawn_order_and_leaves_the_rest()
     );
     let mut out = Vec::new();
     let mut scratch = SortScratch::default();
-    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![0, 1, 2]);
     // The reverse view (a seam copy's index too) paints in the reverse order.
     depth_order.blended_depths_into(&[(1 + 2, 1.0)], &mut depths);
-    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![2, 1, 0]);
 }
 
@@ -252,9 +258,9 @@ fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
     let depth_order = DepthOrder::build(&order, &[Orientation::FRONT], &shown, &anchors, &nodes);
     let (mut depths, mut out, mut scratch) = (Vec::new(), Vec::new(), SortScratch::default());
     depth_order.blended_depths_into(&[(0, 1.0)], &mut depths);
-    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![2, 0, 1]);
     depth_order.blended_depths_into(&[(1, 1.0)], &mut depths);
-    depth_order.draw_order_into(&depths, |_| true, &mut scratch, &mut out);
+    depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![0, 1, 2], "the part behind, its stacking kept");
 }

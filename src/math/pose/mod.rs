@@ -5,6 +5,7 @@ use super::orientation::Orientation;
 use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
 pub use super::paint_order::DEPTH_TIE_TOLERANCE;
 use super::paint_order::SortScratch;
+use super::view_rules::{LevelConstraint, RuleVisibility, ViewRules};
 
 #[cfg(test)]
 mod tests;
@@ -46,6 +47,10 @@ pub struct ModelPose {
     pub unit_depths: Vec<f64>,
     /// Buffers of the sort, kept so that posing again allocates nothing.
     pub sort_scratch: SortScratch,
+    /// What the view rules say of each shape here (buffer).
+    pub rule_visibility: Vec<RuleVisibility>,
+    /// The overlap rules active here, as level constraints (buffer).
+    pub active_overlaps: Vec<(LevelConstraint, usize)>,
 }
 
 /// Poses every shape of `space` at `orientation`.
@@ -61,6 +66,18 @@ pub fn pose_model(space: &OrientationSpace, orientation: Orientation) -> ModelPo
 /// [`pose_model`] written into `pose`, reusing its vectors: once they have
 /// held this model, posing it again allocates nothing.
 pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose: &mut ModelPose) {
+    pose_model_with_rules_into(space, &ViewRules::default(), orientation, pose);
+}
+
+/// [`pose_model_into`] under the artist's view `rules` (shape indices of
+/// `space`): visibility rules override the blended visibility (to 1 or 0),
+/// active overlap rules reorder the sort (see [`super::view_rules`]).
+pub fn pose_model_with_rules_into(
+    space: &OrientationSpace,
+    rules: &ViewRules,
+    orientation: Orientation,
+    pose: &mut ModelPose,
+) {
     let orientation = orientation.normalized();
     let blend = space.blend_at(orientation);
     pose.orientation = orientation;
@@ -85,6 +102,15 @@ pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose:
         posed.visibility = blended.visibility;
     }
     let order = space.depth_order();
+    rules.visibility_into(orientation, space.shape_count(), &mut pose.rule_visibility);
+    for (posed, said) in pose.shapes.iter_mut().zip(&pose.rule_visibility) {
+        match said {
+            RuleVisibility::Drawn => {}
+            RuleVisibility::Shown => posed.visibility = 1.0,
+            RuleVisibility::Hidden => posed.visibility = 0.0,
+        }
+    }
+    rules.active_constraints_into(order.parts(), orientation, &mut pose.active_overlaps);
     order.blended_depths_into(&blend.0, &mut pose.unit_depths);
     for posed in &mut pose.shapes {
         posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
@@ -93,6 +119,7 @@ pub fn pose_model_into(space: &OrientationSpace, orientation: Orientation, pose:
     order.draw_order_into(
         &pose.unit_depths,
         |s| shapes[s].visible(),
+        &pose.active_overlaps,
         &mut pose.sort_scratch,
         &mut pose.draw_order,
     );

@@ -8,9 +8,11 @@ use super::diagnostic::Diagnostic;
 use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef, ShapeDef};
 use super::parts::resolve_paint_order;
 use super::source_map::PathKey::{self, Field, Index, Key};
+use super::view_rules::resolve_view_rules;
 use crate::math::contour_path::{ContourPath, ContourPathError};
 use crate::math::orientation::Orientation;
 use crate::math::paint_order::PaintOrder;
+use crate::math::view_rules::ViewRules;
 use std::collections::HashMap;
 
 mod shapes;
@@ -69,6 +71,8 @@ pub struct ParsedScene {
     pub shapes: Vec<ParsedShape>,
     /// The parts and every view's drawn order, by index.
     pub paint: PaintOrder,
+    /// The overlap and visibility rules, by index.
+    pub rules: ViewRules,
 }
 
 /// The problems found so far, each at its place in the file.
@@ -92,8 +96,14 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     validate_timeline(scene, &mut problems);
     let (paint, order_problems) = resolve_paint_order(scene);
     problems.0.extend(order_problems);
+    let (rules, rule_problems) = resolve_view_rules(scene, &paint);
+    problems.0.extend(rule_problems);
     if problems.0.is_empty() {
-        Ok(ParsedScene { shapes, paint })
+        Ok(ParsedScene {
+            shapes,
+            paint,
+            rules,
+        })
     } else {
         Err(problems.0)
     }
