@@ -169,7 +169,15 @@ fn stages(c: &mut Criterion) {
     let inputs: Vec<_> = sampled
         .iter()
         .zip(&loaded.def.shapes)
-        .map(|(s, def)| shape_views(s, &vec![false; views.len()], def.symmetric, def.closed))
+        .map(|(s, def)| {
+            shape_views(
+                s,
+                &vec![false; views.len()],
+                def.symmetric,
+                def.closed,
+                def.anchored,
+            )
+        })
         .collect();
     c.bench_function("orientation space: build (anchors included)", |b| {
         b.iter(|| black_box(OrientationSpace::build(&views, &inputs).unwrap()))

@@ -30,6 +30,9 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         s.timeline = Default::default();
         s.shading = Default::default();
         s.parts.clear();
+        s.overlaps.clear();
+        s.visibility.clear();
+        s.complementary.clear();
         for view in &mut s.views {
             view.order.clear();
         }

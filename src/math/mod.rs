@@ -12,6 +12,7 @@
 //! it through a stencil and [`stroke`] outlines it.
 
 pub mod anchor;
+pub mod boolean_region;
 pub mod contour_path;
 pub mod contour_sampling;
 pub mod correspondence;

@@ -58,6 +58,7 @@ pub fn shape_views(
     hidden: &[bool],
     symmetric: bool,
     closed: bool,
+    anchored: bool,
 ) -> ShapeViews {
     ShapeViews {
         drawings: sampled
@@ -72,6 +73,7 @@ pub fn shape_views(
             .collect(),
         symmetric,
         closed,
+        anchored,
     }
 }
 
@@ -119,6 +121,7 @@ impl Model {
                         &hidden,
                         shape.symmetric,
                         shape.closed,
+                        shape.anchored,
                     ));
                 }
                 Err((view, e)) => {

@@ -49,9 +49,15 @@ pub struct Shape {
     pub fill_rule: FillRule,
     /// Left/right symmetric (gains mirrored views).
     pub symmetric: bool,
+    /// Has a 3D anchor (false: placed by 2D interpolation only).
+    pub anchored: bool,
     /// Samples per contour.
     pub samples: usize,
 }
+
+/// The region a shape shows, as a boolean expression of shapes by file index.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct ShapeBoolean(pub crate::math::boolean_region::BooleanExpr);
 
 /// Fur over a shape (its parameters as in the scene file).
 #[derive(Component, Clone, Debug, PartialEq)]
@@ -137,6 +143,16 @@ pub struct ShapePose {
     pub depth: f64,
     /// Shown at this orientation.
     pub visible: bool,
+}
+
+/// A boolean shape's region at the current orientation (computed).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct BooleanFill {
+    /// Closed contours, non-zero rule (outer counter-clockwise, holes clockwise).
+    pub region: crate::math::boolean_region::Region,
+    /// The shape keeps its own normal field, masked (intersection,
+    /// difference); else the region shades as one (union).
+    pub masks: bool,
 }
 
 /// The visible shapes of a scene, back (drawn first) to front (on the scene root).

@@ -1,6 +1,7 @@
 //! The 2.5D model in the ECS: components, and the systems that run the pure
 //! stages of [`crate::math`] when their inputs change.
 
+pub mod boolean_shapes;
 pub mod build;
 pub mod components;
 pub mod spawn;
@@ -38,6 +39,7 @@ impl Plugin for ModelPlugin {
                 systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
                 systems::pose_shapes.in_set(ModelSystems::Pose),
                 systems::place_shading_constraints.in_set(ModelSystems::PlaceConstraints),
+                boolean_shapes::evaluate_boolean_shapes.in_set(ModelSystems::PlaceConstraints),
             ),
         );
     }

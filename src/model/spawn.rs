@@ -7,7 +7,7 @@
 
 use super::{
     Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneViewRules, ShadingConstraint,
-    ShadingMaterial, Shape, ShapeContour, ShapeMaterial,
+    ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
 };
 use crate::math::orientation::Orientation;
 use crate::scene::SceneAsset;
@@ -112,6 +112,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
                 open_fill: shape.open_fill,
                 fill_rule: shape.fill_rule,
                 symmetric: shape.symmetric,
+                anchored: shape.anchored,
                 samples: parsed.samples,
             },
             ChildOf(root),
@@ -121,6 +122,9 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         }
         if let Some(fur) = &shape.fur {
             entity.insert(Fur(fur.clone()));
+        }
+        if let Some(boolean) = &parsed.boolean {
+            entity.insert(ShapeBoolean(boolean.clone()));
         }
         if let Some(outline) = &shape.outline {
             entity.insert(Outline {

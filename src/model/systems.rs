@@ -154,7 +154,13 @@ pub fn rebuild_orientation_spaces(
                         *h = contour.hidden;
                     }
                 }
-                shape_views(&sampled.0, &hidden, shape.symmetric, shape.closed)
+                shape_views(
+                    &sampled.0,
+                    &hidden,
+                    shape.symmetric,
+                    shape.closed,
+                    shape.anchored,
+                )
             })
             .collect();
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();

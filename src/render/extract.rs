@@ -10,9 +10,10 @@ use crate::math::DVec2;
 use crate::math::framing::Framing;
 use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
+use crate::math::pose::polyline_normals;
 use crate::model::{
-    DrawOrder, Fur, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial, Shape,
-    ShapeMaterial, ShapePose,
+    BooleanFill, DrawOrder, Fur, ModelOrientation, Outline, PlacedConstraints, ShadingMaterial,
+    Shape, ShapeMaterial, ShapePose,
 };
 use crate::model::{SceneLight, SceneShading};
 use crate::scene::color::Color as SceneColor;
@@ -75,6 +76,10 @@ pub struct ExtractedShape {
     pub points: Vec<DVec2>,
     /// Its unit outward normals.
     pub normals: Vec<DVec2>,
+    /// A boolean shape's region (closed contours, non-zero): filled and
+    /// outlined instead of `points`, which then hold the contour the normal
+    /// field reads (the shape's own when it masks, the region's for a union).
+    pub region: Option<Vec<Vec<DVec2>>>,
     /// Its shading constraints, placed on the pose.
     pub constraints: Vec<FieldConstraint>,
     /// Its fur, if any.
@@ -122,12 +127,13 @@ pub fn extract_shapes(
             &ChildOf,
             Option<Ref<PlacedConstraints>>,
             Option<&Fur>,
+            Option<Ref<BooleanFill>>,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline, parent, placed, fur) in &shapes {
+    for (entity, shape, pose, material, outline, parent, placed, fur, boolean) in &shapes {
         let base = materials
             .get(material.0)
             .map_or(SceneColor::BLACK, |m| m.base_color);
@@ -137,10 +143,15 @@ pub fn extract_shapes(
             Some(current) => {
                 let width = |s: &ShapeStyle| s.stroke.map(|(w, units, _)| (w, units));
                 let width_changed = width(&current.style) != width(&style);
-                if pose.is_changed() || shape.is_changed() {
+                let boolean_changed = boolean.as_ref().is_some_and(|b| b.is_changed());
+                if pose.is_changed() || shape.is_changed() || boolean_changed {
                     current.points.clone_from(&pose.points);
                     current.normals.clone_from(&pose.normals);
                     current.closed = shape.closed;
+                    current.region = None;
+                    if let Some(b) = &boolean {
+                        apply_region(current, b);
+                    }
                     current.contour_changed = true;
                 }
                 if let Some(placed) = placed.as_ref().filter(|p| p.is_changed()) {
@@ -153,27 +164,43 @@ pub fn extract_shapes(
                 current.fur = fur.map(|f| f.0.clone());
             }
             None => {
-                extracted.shapes.insert(
-                    entity,
-                    ExtractedShape {
-                        style,
-                        closed: shape.closed,
-                        points: pose.points.clone(),
-                        normals: pose.normals.clone(),
-                        constraints: placed.map_or(Vec::new(), |p| p.0.clone()),
-                        fur: fur.map(|f| f.0.clone()),
-                        material: material.0,
-                        root: parent.parent(),
-                        geometry_changed: true,
-                        contour_changed: true,
-                    },
-                );
+                let mut new = ExtractedShape {
+                    style,
+                    closed: shape.closed,
+                    points: pose.points.clone(),
+                    normals: pose.normals.clone(),
+                    region: None,
+                    constraints: placed.map_or(Vec::new(), |p| p.0.clone()),
+                    fur: fur.map(|f| f.0.clone()),
+                    material: material.0,
+                    root: parent.parent(),
+                    geometry_changed: true,
+                    contour_changed: true,
+                };
+                if let Some(b) = &boolean {
+                    apply_region(&mut new, b);
+                }
+                extracted.shapes.insert(entity, new);
             }
         }
     }
     if seen != extracted.shapes.len() {
         extracted.shapes.retain(|e, _| shapes.contains(*e));
         extracted.removed = true;
+    }
+}
+
+/// Gives `shape` its boolean region; a union also becomes the contour the
+/// normal field reads (its contours one after another, with their normals).
+fn apply_region(shape: &mut ExtractedShape, fill: &BooleanFill) {
+    shape.region = Some(fill.region.clone());
+    if !fill.masks {
+        shape.points = fill.region.concat();
+        shape.normals = fill
+            .region
+            .iter()
+            .flat_map(|c| polyline_normals(c, true))
+            .collect();
     }
 }
 

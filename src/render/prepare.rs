@@ -164,26 +164,40 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     let mut stroke = 0..0;
     let mut stroke_clear = 0..0;
     let mut fill_rule = FillRule::NonZero;
-    let bounds = bounding_box(&shape.points);
-    if let (Some((_, rule)), Some((lo, hi)), true) =
-        (shape.style.fill, bounds, shape.points.len() >= 3)
-    {
-        fill_rule = rule;
+    // The outline: the shape's contour, or a boolean shape's region (closed
+    // contours, always non-zero).
+    let own = [shape.points.as_slice()];
+    let region: Vec<&[DVec2]> = shape
+        .region
+        .as_ref()
+        .map(|r| r.iter().map(Vec::as_slice).collect())
+        .unwrap_or_default();
+    let (outline, closed): (&[&[DVec2]], bool) = match &shape.region {
+        Some(_) => (&region, true),
+        None => (&own, shape.closed),
+    };
+    let bounds = bounding_box_of_all(outline);
+    if let (Some((_, rule)), Some((lo, hi))) = (shape.style.fill, bounds) {
+        fill_rule = if shape.region.is_some() {
+            FillRule::NonZero
+        } else {
+            rule
+        };
         fan_points.clear();
-        fan_triangles_into(&shape.points, fan_points);
-        fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
-        cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
+        for contour in outline.iter().filter(|c| c.len() >= 3) {
+            fan_triangles_into(contour, fan_points);
+        }
+        if !fan_points.is_empty() {
+            fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
+            cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
+        }
     }
     if let (Some((half_width, units, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
         let half_width = f64::from(half_width);
         stroke_points.clear();
-        stroke_triangles_into(
-            &shape.points,
-            shape.closed,
-            half_width,
-            stroke_memory,
-            stroke_points,
-        );
+        for contour in outline {
+            stroke_triangles_into(contour, closed, half_width, stroke_memory, stroke_points);
+        }
         // Stroke vertices lie within MITER_LIMIT half-widths of a contour point.
         let reach = MITER_LIMIT * half_width + 1.0;
         let corners = box_triangles(lo, hi);
@@ -216,6 +230,14 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
         fill_rule,
         slot: 0,
     }
+}
+
+/// The box around every point of `contours`.
+fn bounding_box_of_all(contours: &[&[DVec2]]) -> Option<(DVec2, DVec2)> {
+    contours
+        .iter()
+        .filter_map(|c| bounding_box(c))
+        .reduce(|(lo, hi), (l, h)| (lo.min(l), hi.max(h)))
 }
 
 /// A growing vertex list.

@@ -127,6 +127,12 @@ pub struct ShapeDef {
     /// Left/right symmetric: its drawing at yaw −ψ is the mirror of yaw ψ. Default: false.
     #[serde(default, skip_serializing_if = "is_false")]
     pub symmetric: bool,
+    /// Has a 3D anchor (true), or moves by 2D interpolation of its drawn
+    /// centres only, like ears that always face the camera (false). Its
+    /// depth then comes from its part or from overlap rules; a part whose
+    /// shapes are all anchorless is anchorless. Default: true.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub anchored: bool,
     /// Samples per contour, overriding the scene's. Default: the scene's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub samples: Option<usize>,
@@ -145,6 +151,16 @@ pub struct ShapeDef {
     /// Optional: fur drawn over the shape's effect. Default: none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fur: Option<FurDef>,
+    /// The region shown, as a boolean expression of closed shapes posed at
+    /// the current orientation (usually naming this shape itself, e.g.
+    /// `Intersection([Shape("Tongue"), Shape("Mouth")])` keeps a tongue in
+    /// its mouth). An `Intersection` or `Difference` masks the shape: it
+    /// keeps its own normal field, cut to the region; a `Union` shades as
+    /// one new region, its field and outline taken from the union's
+    /// boundary, with no seam or outline inside. Default: none (the shape's
+    /// own contour).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub boolean: Option<BooleanDef>,
     /// The groups the shape belongs to, outermost first (e.g. from SVG `<g>`
     /// elements). Those listed in the scene's `parts` hold it together with
     /// their other shapes; the others only organise. Default: none.
@@ -200,6 +216,19 @@ pub enum VisibilityDef {
         /// Where it hides.
         region: RegionDef,
     },
+}
+
+/// A region built from named shapes (see [`ShapeDef::boolean`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum BooleanDef {
+    /// The region of a closed shape, by name.
+    Shape(String),
+    /// Where every operand is (at least one operand).
+    Intersection(Vec<BooleanDef>),
+    /// Where any operand is (at least one operand).
+    Union(Vec<BooleanDef>),
+    /// The first without the second.
+    Difference(Box<BooleanDef>, Box<BooleanDef>),
 }
 
 /// The fill rule of a closed contour (as in SVG's `fill-rule`).

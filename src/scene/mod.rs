@@ -1,6 +1,7 @@
 //! Scene files: the versioned RON format, its validation, the Bevy asset
 //! loader, the atomic saver, and spawning a scene as entities.
 
+pub mod boolean_shapes;
 pub mod color;
 pub mod diagnostic;
 pub mod effect;

@@ -84,12 +84,14 @@ pub fn add_shape(
         open_fill: false,
         fill_rule: Default::default(),
         symmetric: false,
+        anchored: true,
         samples: None,
         outline: None,
         contours: OrderedMap(vec![(view.to_string(), path.to_svg())]),
         hidden: Vec::new(),
         constraints: Vec::new(),
         fur: None,
+        boolean: None,
         groups: Vec::new(),
     });
     put_on_top(scene, view, &name);

@@ -99,6 +99,10 @@ pub struct ShapeViews {
     pub symmetric: bool,
     /// Closed contour (cyclic correspondence) or open stroke.
     pub closed: bool,
+    /// Has a 3D anchor (true), or is placed by 2D interpolation of its
+    /// drawn centres alone, at depth 0 before the drawn order's correction
+    /// (false; Rivers et al. §5.2's anchorless strokes).
+    pub anchored: bool,
 }
 
 /// How a node came to be (for display and tests).

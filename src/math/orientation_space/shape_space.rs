@@ -125,11 +125,19 @@ pub(super) fn own_anchor(
     if observations.is_empty() {
         return Err(SpaceError::ShapeNotDrawn(index));
     }
+    if !shape.anchored {
+        // At the origin, P(o)·0 = 0: the centre is the blended drawn centre.
+        return Ok(Anchor {
+            position: DVec3::ZERO,
+            depth_seen: false,
+        });
+    }
     Ok(solve_anchor(&observations))
 }
 
 /// The anchor every shape moves on: its own, or, in a part, the mean of the
-/// own anchors of all shapes of its outermost part (Rivers et al. §5.2).
+/// own anchors of the anchored shapes of its outermost part (Rivers et al.
+/// §5.2); a part without an anchored shape is anchorless (the origin).
 pub(super) fn placement_anchors(
     keys: &[Orientation],
     shapes: &[ShapeViews],
@@ -142,16 +150,22 @@ pub(super) fn placement_anchors(
         .collect::<Result<_, _>>()?;
     let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
     for (s, anchor) in own.iter().enumerate() {
-        if let Some(p) = paint.outermost_part(s) {
+        if let Some(p) = paint.outermost_part(s)
+            && shapes[s].anchored
+        {
             sums[p].0 += anchor.position;
             sums[p].1 += 1;
         }
     }
     Ok((0..shapes.len())
         .map(|s| match paint.outermost_part(s) {
-            Some(p) => Anchor {
+            Some(p) if sums[p].1 > 0 => Anchor {
                 position: sums[p].0 / sums[p].1 as f64,
                 ..own[s]
+            },
+            Some(_) => Anchor {
+                position: DVec3::ZERO,
+                depth_seen: false,
             },
             None => own[s],
         })

@@ -41,6 +41,7 @@ fn shape(drawings: Vec<Option<KeyDrawing>>) -> ShapeViews {
     ShapeViews {
         drawings,
         symmetric: false,
+        anchored: true,
         closed: true,
     }
 }
@@ -202,6 +203,7 @@ fn a_side_view_is_reversed_rather_than_mirrored() {
             drawn(blob(DVec2::ZERO)),
         ],
         symmetric: true,
+        anchored: true,
         closed: true,
     };
     let space = OrientationSpace::build(&views, &[s]).unwrap();
@@ -215,6 +217,7 @@ fn symmetric_shapes_gain_mirrored_views() {
     let s = ShapeViews {
         drawings: vec![drawn(ellipse(0.6, 0.6, DVec2::ZERO)), drawn(side.clone())],
         symmetric: true,
+        anchored: true,
         closed: true,
     };
     let space = OrientationSpace::build(&views, &[s]).unwrap();
@@ -337,6 +340,7 @@ fn updating_one_shape_equals_building_everything_again() {
     // A change of layout (a symmetric shape adds mirrored views) rebuilds it all.
     let symmetric = ShapeViews {
         symmetric: true,
+        anchored: true,
         ..edited
     };
     space
@@ -518,4 +522,106 @@ fn normals_of_a_ccw_square_point_outward() {
     for (p, n) in square.iter().zip(&normals) {
         assert!(n.dot(*p - DVec2::splat(0.5)) > 0.0);
     }
+}
+
+#[test]
+fn an_anchorless_shape_moves_by_its_drawn_centres_alone() {
+    // Drawn at x = 1 from the front and x = 0.5 from the side: an anchored
+    // shape would solve a 3D point (x = 1, z = −0.5) and swing out between
+    // the views; an anchorless one slides linearly from one centre to the other.
+    let views = vec![
+        Orientation::from_degrees(0.0, 0.0),
+        Orientation::from_degrees(0.0, 90.0),
+    ];
+    let mut ear = shape(vec![
+        drawn(ellipse(0.2, 0.4, DVec2::new(1.0, 1.0))),
+        drawn(ellipse(0.2, 0.4, DVec2::new(0.5, 1.0))),
+    ]);
+    ear.anchored = false;
+    let space = OrientationSpace::build(&views, &[ear]).unwrap();
+    assert_eq!(space.anchor(0).position, crate::math::DVec3::ZERO);
+    for (yaw, x) in [(0.0, 1.0), (90.0, 0.5)] {
+        let pose = pose_model(&space, Orientation::from_degrees(0.0, yaw));
+        assert!((pose.shapes[0].center - DVec2::new(x, 1.0)).length() < TOLERANCE);
+        assert!(
+            pose.shapes[0].depth.abs() < TOLERANCE,
+            "depth 0 without an anchor"
+        );
+    }
+    // Half-way, the centre is the weighted mean of the two drawn centres
+    // (the blend there reads the two key nodes only).
+    let at = Orientation::from_degrees(0.0, 45.0);
+    let nodes = space.nodes();
+    let mut expected = DVec2::ZERO;
+    for (n, w) in space.blend_at(at).entries() {
+        match nodes[n % nodes.len()].kind {
+            NodeKind::Key(0) => expected += w * DVec2::new(1.0, 1.0),
+            NodeKind::Key(1) => expected += w * DVec2::new(0.5, 1.0),
+            kind => assert!(w < 1e-12, "weight {w} on a {kind:?} node"),
+        }
+    }
+    let pose = pose_model(&space, at);
+    assert!(
+        (pose.shapes[0].center - expected).length() < 1e-9,
+        "{:?} vs {expected:?}",
+        pose.shapes[0].center
+    );
+    assert!(expected.x > 0.5 && expected.x < 1.0);
+}
+
+#[test]
+fn an_overlap_rule_flips_the_order_only_inside_its_region() {
+    use crate::math::orientation_region::OrientationRegion;
+    use crate::math::view_rules::{OverlapRule, ViewRules};
+    // Two overlapping discs; drawn 0.3 right of the first in both views, the
+    // second's anchor lies at z = −0.3, behind the first from the front.
+    let views = vec![
+        Orientation::from_degrees(0.0, 0.0),
+        Orientation::from_degrees(0.0, 90.0),
+    ];
+    let back = shape(vec![
+        drawn(ellipse(0.5, 0.5, DVec2::ZERO)),
+        drawn(ellipse(0.5, 0.5, DVec2::ZERO)),
+    ]);
+    let front = shape(vec![
+        drawn(ellipse(0.5, 0.5, DVec2::new(0.3, 0.0))),
+        drawn(ellipse(0.5, 0.5, DVec2::new(0.3, 0.0))),
+    ]);
+    let space = OrientationSpace::build(&views, &[back, front]).unwrap();
+    let region = OrientationRegion::polygon(&[
+        DVec2::new(-20.0, -30.0),
+        DVec2::new(20.0, -30.0),
+        DVec2::new(20.0, 30.0),
+        DVec2::new(-20.0, 30.0),
+    ]);
+    let rules = ViewRules {
+        overlaps: vec![OverlapRule {
+            front: 1,
+            behind: 0,
+            region,
+        }],
+        ..ViewRules::default()
+    };
+    let order_at = |yaw: f64, rules: &ViewRules| {
+        let mut pose = ModelPose::default();
+        pose_model_with_rules_into(
+            &space,
+            rules,
+            Orientation::from_degrees(0.0, yaw),
+            &mut pose,
+        );
+        pose.draw_order
+    };
+    let plain = ViewRules::default();
+    for yaw in [0.0, 10.0, 45.0, 80.0] {
+        let unruled = order_at(yaw, &plain);
+        let ruled = order_at(yaw, &rules);
+        if yaw < 20.0 {
+            assert_eq!(ruled, vec![0, 1], "inside the region at yaw {yaw}");
+        } else {
+            assert_eq!(ruled, unruled, "outside the region at yaw {yaw}");
+        }
+    }
+    // Without the rule the anchors put shape 1 behind at yaw 0.
+    assert_eq!(order_at(0.0, &plain), vec![1, 0]);
 }

@@ -88,6 +88,7 @@ pub(super) fn new_shape(
         open_fill: kind == SubpathKind::OpenFilled,
         fill_rule: style.fill_rule,
         symmetric: false,
+        anchored: true,
         samples: None,
         outline: style.stroke.map(|(color, width)| OutlineDef {
             width: if width > 0.0 { width * scale } else { scale },
@@ -98,6 +99,7 @@ pub(super) fn new_shape(
         hidden: Vec::new(),
         constraints: Vec::new(),
         fur: None,
+        boolean: None,
         groups: element.groups.clone(),
     }
 }

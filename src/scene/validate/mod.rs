@@ -4,6 +4,7 @@
 //! [`Diagnostic`] naming the culprit: unknown names, duplicates, NaN or
 //! infinite numbers, angles out of range, bad or degenerate path data.
 
+use super::boolean_shapes::resolve_booleans;
 use super::diagnostic::Diagnostic;
 use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef, ShapeDef};
 use super::parts::resolve_paint_order;
@@ -62,6 +63,8 @@ pub struct ParsedShape {
     pub constraints: Vec<ParsedConstraint>,
     /// Samples per contour.
     pub samples: usize,
+    /// The region shown, when it is a boolean expression.
+    pub boolean: Option<crate::math::boolean_region::BooleanExpr>,
 }
 
 /// A scene that passed every check, with its contours parsed.
@@ -91,7 +94,12 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     validate_views(scene, &mut problems);
     validate_shading(scene, &mut problems);
     validate_materials(scene, &mut problems);
-    let shapes = validate_shapes(scene, &mut problems);
+    let mut shapes = validate_shapes(scene, &mut problems);
+    let (booleans, boolean_problems) = resolve_booleans(scene);
+    problems.0.extend(boolean_problems);
+    for (shape, boolean) in shapes.iter_mut().zip(booleans) {
+        shape.boolean = boolean;
+    }
     validate_light(scene, &mut problems);
     validate_timeline(scene, &mut problems);
     let (paint, order_problems) = resolve_paint_order(scene);

@@ -31,6 +31,7 @@ pub(super) fn validate_shapes(scene: &SceneDef, problems: &mut Problems) -> Vec<
             contours,
             constraints,
             samples: shape.sample_count(scene),
+            boolean: None,
         });
     }
     let work: f64 = shapes
