@@ -91,8 +91,14 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     })
 }
 
-/// Bad input when `--pitch`/`--yaw` of `command` are not an orientation.
-fn check_orientation(command: &str, pitch: f64, yaw: f64) -> error::CliResult {
+/// Bad input when `--pitch`/`--yaw`/`--roll` of `command` are not an orientation.
+fn check_orientation(command: &str, pitch: f64, yaw: f64, roll: f64) -> error::CliResult {
+    if !roll.is_finite() {
+        return Err(error::CliError::usage(
+            command,
+            format!("--roll {roll} is not a finite number"),
+        ));
+    }
     if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
         return Err(error::CliError::usage(
             command,

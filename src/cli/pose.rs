@@ -1,4 +1,4 @@
-//! `relief pose SCENE --pitch P --yaw Y [--json]`.
+//! `relief pose SCENE --pitch P --yaw Y [--roll R] [--json]`.
 
 use super::error::{CliError, CliResult};
 use crate::math::orientation::Orientation;
@@ -19,8 +19,13 @@ pub struct PoseArgs {
     /// Yaw in degrees; 0 is the front, 90 looks from +x.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     yaw: f64,
+    /// Roll in degrees: the points are turned counter-clockwise by R about
+    /// the view axis through the model origin, as the camera's roll turns
+    /// the picture.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    roll: f64,
     /// Print one JSON object instead of a table:
-    /// {"pitch":P,"yaw":Y,"shapes":[{"name","groups","part","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
+    /// {"pitch":P,"yaw":Y,"roll":R,"shapes":[{"name","groups","part","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
     #[arg(long)]
     json: bool,
     /// Also write the pose as an SVG picture (shapes in their base colours, back to front).
@@ -32,10 +37,17 @@ pub struct PoseArgs {
 }
 
 pub fn run(args: &PoseArgs) -> CliResult {
-    super::check_orientation("pose", args.pitch, args.yaw)?;
+    super::check_orientation("pose", args.pitch, args.yaw, args.roll)?;
     let loaded = load_scene_file(&args.scene)?;
     let model = Model::build(&loaded)?;
-    let pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
+    let mut pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
+    let turn = crate::math::DMat2::from_angle(args.roll.to_radians());
+    for shape in &mut pose.shapes {
+        shape.center = turn * shape.center;
+        for p in &mut shape.points {
+            *p = turn * *p;
+        }
+    }
     if let Some(path) = &args.svg {
         let svg = pose_to_svg(&loaded.def, &pose, args.svg_width.max(1), None);
         if let Err(e) = write_atomically(path, svg.as_bytes()) {
@@ -67,7 +79,7 @@ pub fn run(args: &PoseArgs) -> CliResult {
                 })
             })
             .collect();
-        let out = serde_json::json!({ "pitch": args.pitch, "yaw": args.yaw, "shapes": shapes, "hidden": hidden });
+        let out = serde_json::json!({ "pitch": args.pitch, "yaw": args.yaw, "roll": args.roll, "shapes": shapes, "hidden": hidden });
         say!("{out}");
     } else {
         say!(

@@ -37,6 +37,10 @@ pub struct RenderArgs {
     /// Yaw in degrees (with --orbit, the yaw of the first frame).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     yaw: f64,
+    /// Roll in degrees: the camera turns about its view axis and the picture
+    /// turns counter-clockwise by R (a head tilting to its right).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    roll: f64,
     /// Background colour, #RRGGBB or #RRGGBBAA.
     #[arg(long, default_value = "#FFFFFF", value_name = "#RRGGBB", value_parser = parse_color)]
     background: Color,
@@ -76,7 +80,7 @@ pub struct RenderArgs {
     )]
     time: f64,
     /// Render the scene's timeline into the folder --out: frame N (time N / fps)
-    /// to DIR/frame_NNNN.png; keyed pitch, yaw and light override the options.
+    /// to DIR/frame_NNNN.png; keyed pitch, yaw, roll and light override the options.
     #[arg(long, conflicts_with_all = ["orbit", "time"])]
     timeline: bool,
     /// With --timeline, only frames A to B (both included), or one frame N.
@@ -172,7 +176,7 @@ fn parse_color(text: &str) -> Result<Color, String> {
 }
 
 pub fn run(args: &RenderArgs) -> CliResult {
-    super::check_orientation("render", args.pitch, args.yaw)?;
+    super::check_orientation("render", args.pitch, args.yaw, args.roll)?;
     let mut frames = planned_frames(args)?;
     if !args.time.is_finite() {
         return Err(CliError::usage(
@@ -246,6 +250,7 @@ fn frame_file(args: &RenderArgs, k: u32) -> PathBuf {
 fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
     let at = |orientation, path| FrameSpec {
         orientation,
+        roll: args.roll.to_radians(),
         time: args.time,
         path,
     };
@@ -322,6 +327,7 @@ fn timeline_frames_of(
     Ok((first..=last)
         .map(|n| FrameSpec {
             orientation,
+            roll: args.roll.to_radians(),
             time: frame_time(n, timeline.fps),
             path: frame_file(args, n),
         })

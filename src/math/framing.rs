@@ -5,14 +5,17 @@
 //! side less a margin, `s = (1 − m)·min(w, h) / 2R` pixels per unit, so a
 //! turning model never jitters in size and never leaves the image. The view
 //! centre follows the sphere centre's image `P(o)·c`. A model point `p`
-//! (y up) lands at pixel `(w/2 + s(pₓ − cₓ), h/2 − s(p_y − c_y))` (y down,
-//! pixel centres at half-integers).
+//! (y up) lands at pixel `(w/2 + s(qₓ − cₓ), h/2 − s(q_y − c_y))` (y down,
+//! pixel centres at half-integers), where `q = R(ρ)·p` is the image point
+//! turned by the camera's roll ρ (counter-clockwise on screen, about the
+//! view axis through the model origin) and `c = R(ρ)·P(o)·c_sphere`: a
+//! rolled frame is the unrolled frame turned by ρ about the image centre.
 //!
 //! [`OrientationSpace::bounding_sphere`]: super::orientation_space::OrientationSpace::bounding_sphere
 
-use super::DVec2;
 use super::orientation::Orientation;
 use super::orientation_space::BoundingSphere;
+use super::{DMat2, DVec2};
 
 /// Fraction of the image's half-size left free around the bounding sphere.
 pub const FRAME_MARGIN: f64 = 0.04;
@@ -26,6 +29,8 @@ pub struct Framing {
     pub pixels_per_unit: f64,
     /// Image size in pixels.
     pub size: DVec2,
+    /// The camera's roll ρ, radians: the image turns counter-clockwise by ρ.
+    pub roll: f64,
 }
 
 impl Framing {
@@ -42,7 +47,24 @@ impl Framing {
             center: orientation.normalized().basis().project(sphere.center),
             pixels_per_unit: half / radius,
             size,
+            roll: 0.0,
         }
+    }
+
+    /// The same framing with the camera rolled by `roll` radians (the
+    /// image turned counter-clockwise about its centre).
+    pub fn rolled(self, roll: f64) -> Self {
+        let turn = DMat2::from_angle(roll - self.roll);
+        Self {
+            center: turn * self.center,
+            roll,
+            ..self
+        }
+    }
+
+    /// The image-plane rotation R(ρ) of the roll.
+    pub fn roll_matrix(&self) -> DMat2 {
+        DMat2::from_angle(self.roll)
     }
 
     /// Magnified by `zoom` about the image centre, then moved by `pan`
@@ -52,20 +74,20 @@ impl Framing {
         Self {
             center: self.center - pan / pixels_per_unit,
             pixels_per_unit,
-            size: self.size,
+            ..self
         }
     }
 
     /// Pixel position of model point `p` (x right, y down, from the top-left corner).
     pub fn to_pixel(&self, p: DVec2) -> DVec2 {
-        let d = (p - self.center) * self.pixels_per_unit;
+        let d = (self.roll_matrix() * p - self.center) * self.pixels_per_unit;
         DVec2::new(0.5 * self.size.x + d.x, 0.5 * self.size.y - d.y)
     }
 
     /// Model point at pixel position `q` (the inverse of [`Self::to_pixel`]).
     pub fn to_model(&self, q: DVec2) -> DVec2 {
         let d = DVec2::new(q.x - 0.5 * self.size.x, 0.5 * self.size.y - q.y);
-        self.center + d / self.pixels_per_unit
+        self.roll_matrix().transpose() * (self.center + d / self.pixels_per_unit)
     }
 }
 
@@ -129,6 +151,30 @@ mod tests {
             .to_pixel(DVec2::new(0.2, 0.1));
         let after = moved.to_pixel(DVec2::new(0.2, 0.1));
         assert!((after - before - DVec2::new(10.0, -4.0)).length() < 1e-9);
+    }
+
+    #[test]
+    fn a_rolled_frame_is_the_unrolled_frame_turned_about_the_image_centre() {
+        let size = DVec2::new(80.0, 60.0);
+        let f = Framing::fit(
+            sphere(DVec3::new(1.0, 0.5, 0.0), 3.0),
+            Orientation::from_degrees(10.0, 40.0),
+            size,
+        );
+        let rolled = f.rolled(std::f64::consts::FRAC_PI_2);
+        let middle = 0.5 * size;
+        for p in [DVec2::new(0.3, -1.0), DVec2::new(2.0, 1.5)] {
+            // Pixels are y down: a counter-clockwise quarter turn maps the
+            // offset (dx, dy) from the centre to (dy, −dx).
+            let d = f.to_pixel(p) - middle;
+            let expected = middle + DVec2::new(d.y, -d.x);
+            assert!((rolled.to_pixel(p) - expected).length() < 1e-9);
+            assert!((rolled.to_model(rolled.to_pixel(p)) - p).length() < 1e-12);
+        }
+        // Panning a rolled frame still moves it by screen pixels.
+        let panned = rolled.zoomed_and_panned(1.0, DVec2::new(5.0, 0.0));
+        let p = DVec2::new(0.3, -1.0);
+        assert!((panned.to_pixel(p) - rolled.to_pixel(p) - DVec2::new(5.0, 0.0)).length() < 1e-9);
     }
 
     #[test]

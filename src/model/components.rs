@@ -112,6 +112,12 @@ impl Default for ModelOrientation {
     }
 }
 
+/// The camera's roll about the view axis, radians, counter-clockwise on
+/// screen (on the scene root): the third orientation channel, which turns
+/// the whole image and leaves the 2.5D pose alone. Default: 0.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModelRoll(pub f64);
+
 // ---- computed ----
 
 /// A shape's contours sampled and in correspondence, one slot per key view.

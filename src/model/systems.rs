@@ -18,7 +18,7 @@ use bevy::prelude::*;
 /// Marks the root entity of one model; its children are the model's views,
 /// materials and shapes.
 #[derive(Component, Clone, Copy, Debug, Default)]
-#[require(ModelOrientation, DrawOrder)]
+#[require(ModelOrientation, ModelRoll, DrawOrder)]
 pub struct ModelRoot;
 
 /// The model's systems, in the order they run in `Update`.

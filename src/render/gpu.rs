@@ -4,7 +4,8 @@ use bevy::math::{Vec2, Vec4};
 use bevy::render::mesh::VertexBufferLayout;
 use bevy::render::render_resource::{ShaderType, VertexFormat, VertexStepMode};
 
-/// The view's map from model units to clip space: `clip = (p − center)·scale + offset·pixel`.
+/// The view's map from model units to clip space:
+/// `clip = (R(ρ)·(p·ppu + offset) − center·ppu)·pixel`, ppu = scale / pixel.
 #[derive(Clone, Copy, Debug, Default, ShaderType)]
 #[repr(C)]
 pub struct GpuViewTransform {
@@ -16,8 +17,13 @@ pub struct GpuViewTransform {
     pub pixel: Vec2,
     /// 1 when the target stores sRGB-encoded values and the shader must encode.
     pub encode_srgb: f32,
-    /// Keeps the struct 16-byte aligned.
+    /// Keeps the next field 8-byte aligned.
     pub padding: f32,
+    /// The roll ρ as (cos ρ, sin ρ).
+    pub roll: Vec2,
+    /// The viewport's centre in framebuffer pixels (y down): what the roll
+    /// turns the image about.
+    pub viewport_center: Vec2,
 }
 
 /// Flag of [`GpuShapeRecord::flags`]: evaluate eq. 1–3 per fragment.

@@ -16,7 +16,7 @@ use crate::logging::log_plugin;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ReliefScene;
-use crate::model::{ModelBounds, ModelOrientation, ModelSystems};
+use crate::model::{ModelBounds, ModelOrientation, ModelRoll, ModelSystems};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, SceneAsset};
@@ -47,6 +47,8 @@ pub struct FrameSpec {
     /// The model's orientation (the timeline's keyed channels override it
     /// when [`FrameJob::timeline`] is set).
     pub orientation: Orientation,
+    /// The camera's roll, radians (the timeline's roll keys override it).
+    pub roll: f64,
     /// Scene time in seconds: animated effects, and the timeline.
     pub time: f64,
     /// The PNG to write.
@@ -287,7 +289,7 @@ fn drive(
     mut driver: ResMut<Driver>,
     stage: Res<Stage>,
     progress: Res<ShapePassProgress>,
-    mut roots: Query<(&mut ModelOrientation, Option<&ModelBounds>)>,
+    mut roots: Query<(&mut ModelOrientation, &mut ModelRoll, Option<&ModelBounds>)>,
     mut cameras: Query<(&mut FrameTag, Option<&ModelFraming>)>,
     mut time: ResMut<SceneTime>,
     mut exit: MessageWriter<AppExit>,
@@ -317,7 +319,7 @@ fn drive(
         exit.write(AppExit::error());
         return;
     }
-    let (Ok((mut orientation, bounds)), Ok((mut tag, framing))) =
+    let (Ok((mut orientation, mut roll, bounds)), Ok((mut tag, framing))) =
         (roots.get_mut(stage.root), cameras.get_mut(stage.camera))
     else {
         return;
@@ -333,6 +335,7 @@ fn drive(
             };
             let spec = &driver.job.frames[first];
             orientation.0 = spec.orientation;
+            roll.0 = spec.roll;
             time.0 = spec.time;
             tag.0 += 1;
             driver.state = State::WarmingUp(tag.0);
@@ -382,6 +385,7 @@ fn drive(
         // orientation set for the first frame holds the unkeyed ones.
         if !driver.job.timeline {
             orientation.0 = spec.orientation;
+            roll.0 = spec.roll;
         }
         time.0 = spec.time;
         tag.0 += 1;

@@ -64,6 +64,9 @@ pub fn prepare_shape_views(
             .and_then(|c| c.physical_viewport_size)
             .unwrap_or(UVec2::new(size.width, size.height));
         let (w, h) = (viewport.x.max(1) as f32, viewport.y.max(1) as f32);
+        let origin = camera
+            .and_then(|c| c.viewport.as_ref())
+            .map_or(Vec2::ZERO, |v| v.physical_position.as_vec2());
         let ppu = view.framing.pixels_per_unit as f32;
         let format = target.main_texture_format();
         let mut transform = UniformBuffer::from(GpuViewTransform {
@@ -72,6 +75,11 @@ pub fn prepare_shape_views(
             pixel: Vec2::new(2.0 / w, 2.0 / h),
             encode_srgb: if format.is_srgb() { 0.0 } else { 1.0 },
             padding: 0.0,
+            roll: Vec2::new(
+                view.framing.roll.cos() as f32,
+                view.framing.roll.sin() as f32,
+            ),
+            viewport_center: origin + 0.5 * Vec2::new(w, h),
         });
         transform.write_buffer(&device, &queue);
         let Some(transform) = transform.binding() else {

@@ -343,6 +343,11 @@ pub struct TimelineDef {
     /// along the shortest arc unless the key says `path: Unwrapped`.
     #[serde(default, with = "key_list", skip_serializing_if = "Vec::is_empty")]
     pub yaw: Vec<KeyDef>,
+    /// Roll keys, degrees (the camera about its view axis, counter-clockwise
+    /// on screen), in increasing time; interpolated as plain numbers, so a
+    /// roll may wind past ±180°.
+    #[serde(default, with = "key_list", skip_serializing_if = "Vec::is_empty")]
+    pub roll: Vec<KeyDef>,
     /// Keys of the light's direction (model space), in increasing time.
     #[serde(
         default,
@@ -359,6 +364,7 @@ impl Default for TimelineDef {
             duration: 0.0,
             pitch: Vec::new(),
             yaw: Vec::new(),
+            roll: Vec::new(),
             light: Vec::new(),
         }
     }

@@ -4,13 +4,13 @@
 //! Whoever owns the clock sets [`SceneTime`]: playback (wall-clock seconds
 //! while [`Playback::playing`]), a scrub, or the headless renderer (frame n
 //! at n / fps). Whenever the time or the keys change, [`apply_timeline`]
-//! writes the keyed channels (pitch, yaw, light direction) into the model;
+//! writes the keyed channels (pitch, yaw, roll, light direction) into the model;
 //! channels without keys keep what the user set. The same systems run in
 //! the viewer, the editor and headless, so a frame depends on its time only.
 
 use crate::math::orientation::Orientation;
 use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_track, sample_yaw};
-use crate::model::{ModelOrientation, ModelSystems};
+use crate::model::{ModelOrientation, ModelRoll, ModelSystems};
 use crate::model::{SceneLight, SceneTimeline};
 use crate::scene::format::TimelineDef;
 use crate::view::SceneTime;
@@ -25,6 +25,8 @@ pub struct TimelineSample {
     pub pitch: Option<f64>,
     /// Yaw, degrees (unwrapped), when the yaw track has keys.
     pub yaw: Option<f64>,
+    /// Roll, degrees, when the roll track has keys.
+    pub roll: Option<f64>,
     /// Unit light direction, when the light track has keys.
     pub light: Option<DVec3>,
 }
@@ -34,13 +36,17 @@ pub fn sample_timeline(timeline: &TimelineDef, t: f64) -> TimelineSample {
     TimelineSample {
         pitch: sample_track(&timeline.pitch, t),
         yaw: sample_yaw(&timeline.yaw, t),
+        roll: sample_track(&timeline.roll, t),
         light: sample_direction(&timeline.light, t),
     }
 }
 
 /// Whether `timeline` keys anything.
 pub fn is_animated(timeline: &TimelineDef) -> bool {
-    !(timeline.pitch.is_empty() && timeline.yaw.is_empty() && timeline.light.is_empty())
+    !(timeline.pitch.is_empty()
+        && timeline.yaw.is_empty()
+        && timeline.roll.is_empty()
+        && timeline.light.is_empty())
 }
 
 /// Frames of `timeline` (see [`frame_count`]).
@@ -167,6 +173,7 @@ pub fn apply_timeline(
         Entity,
         Ref<SceneTimeline>,
         &mut ModelOrientation,
+        &mut ModelRoll,
         &mut SceneLight,
     )>,
     mut applied: Local<HashMap<Entity, TimelineDef>>,
@@ -174,7 +181,7 @@ pub fn apply_timeline(
     if !playback.drives_model {
         return;
     }
-    for (root, timeline, mut orientation, mut light) in &mut roots {
+    for (root, timeline, mut orientation, mut roll, mut light) in &mut roots {
         // Keys re-inserted unchanged (a respawn) are no reason to pose the model.
         let keys_changed =
             timeline.is_changed() && applied.get(&root).is_none_or(|keys| *keys != timeline.0);
@@ -189,6 +196,11 @@ pub fn apply_timeline(
         let keyed = Orientation::from_degrees(pitch, yaw);
         if (sample.pitch.is_some() || sample.yaw.is_some()) && keyed != current {
             orientation.0 = keyed;
+        }
+        if let Some(r) = sample.roll.map(f64::to_radians)
+            && roll.0 != r
+        {
+            roll.0 = r;
         }
         if let Some(d) = sample.light {
             let direction = (d.x, d.y, d.z);

@@ -4,7 +4,7 @@ use crate::math::DVec2;
 use crate::math::framing::Framing;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
-use crate::model::{ModelBounds, ModelOrientation};
+use crate::model::{ModelBounds, ModelOrientation, ModelRoll};
 use bevy::prelude::*;
 
 /// A 2D camera that draws the model under scene root `root`.
@@ -39,6 +39,52 @@ pub fn orbit(o: Orientation, drag: DVec2) -> Orientation {
         .clamp(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
     let yaw = o.yaw - (drag.x * DEGREES_PER_PIXEL).to_radians();
     Orientation { pitch, yaw }.normalized()
+}
+
+/// Share of the view's shorter half-side inside which a drag turns the
+/// model; a drag that starts outside it rolls (the virtual trackball).
+pub const TRACKBALL_RADIUS: f64 = 0.9;
+
+/// What a drag does, from where it starts (pixels, y down, in a view of `size`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DragKind {
+    /// Inside the ball: pitch and yaw ([`orbit`]).
+    Turn,
+    /// Outside the ball: roll about the view axis ([`roll_by_drag`]).
+    Roll,
+}
+
+/// A drag starting at `press` turns inside the ball of radius
+/// [`TRACKBALL_RADIUS`]·min(w, h)/2 about the view's centre, rolls outside.
+pub fn drag_kind(press: DVec2, size: DVec2) -> DragKind {
+    let radius = TRACKBALL_RADIUS * 0.5 * size.x.min(size.y);
+    if (press - 0.5 * size).length() <= radius {
+        DragKind::Turn
+    } else {
+        DragKind::Roll
+    }
+}
+
+/// The roll (radians) after the pointer moved from `from` to `to` (pixels,
+/// y down) about the view's centre: the signed angle it swept,
+/// counter-clockwise on screen positive, so the picture follows the pointer.
+pub fn roll_by_drag(roll: f64, from: DVec2, to: DVec2, size: DVec2) -> f64 {
+    let up = |p: DVec2| {
+        let d = p - 0.5 * size;
+        DVec2::new(d.x, -d.y)
+    };
+    let (a, b) = (up(from), up(to));
+    if a.length_squared() == 0.0 || b.length_squared() == 0.0 {
+        return roll;
+    }
+    crate::math::orientation::wrap_angle(roll + a.perp_dot(b).atan2(a.dot(b)))
+}
+
+/// A drag of `drag` pixels (y down) on a picture rolled by `roll`, as the
+/// drag on the unrolled picture: turning follows the pointer at any roll.
+pub fn unrolled_drag(drag: DVec2, roll: f64) -> DVec2 {
+    let up = crate::math::DMat2::from_angle(-roll) * DVec2::new(drag.x, -drag.y);
+    DVec2::new(up.x, -up.y)
 }
 
 impl ModelCamera {
@@ -76,10 +122,10 @@ pub struct FrameTag(pub u64);
 pub fn frame_model_cameras(
     mut commands: Commands,
     cameras: Query<(Entity, &ModelCamera, &Camera, Option<&ModelFraming>)>,
-    roots: Query<(&ModelOrientation, Option<&ModelBounds>)>,
+    roots: Query<(&ModelOrientation, Option<&ModelRoll>, Option<&ModelBounds>)>,
 ) {
     for (entity, view, camera, current) in &cameras {
-        let (Ok((orientation, bounds)), Some(size)) =
+        let (Ok((orientation, roll, bounds)), Some(size)) =
             (roots.get(view.root), camera.physical_viewport_size())
         else {
             continue;
@@ -89,7 +135,9 @@ pub fn frame_model_cameras(
         };
         let size = DVec2::new(f64::from(size.x), f64::from(size.y));
         let framing = ModelFraming(
-            Framing::fit(sphere, orientation.0, size).zoomed_and_panned(view.zoom, view.pan),
+            Framing::fit(sphere, orientation.0, size)
+                .rolled(roll.map_or(0.0, |r| r.0))
+                .zoomed_and_panned(view.zoom, view.pan),
         );
         if current != Some(&framing) {
             commands.entity(entity).insert(framing);
@@ -108,6 +156,20 @@ mod tests {
         assert!((o.pitch.to_degrees() - 20.0).abs() < 1e-9);
         let top = orbit(Orientation::FRONT, DVec2::new(0.0, 1000.0));
         assert!((top.pitch - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_trackball_turns_inside_and_rolls_outside() {
+        let size = DVec2::new(200.0, 100.0);
+        assert_eq!(drag_kind(DVec2::new(100.0, 50.0), size), DragKind::Turn);
+        assert_eq!(drag_kind(DVec2::new(140.0, 50.0), size), DragKind::Turn);
+        assert_eq!(drag_kind(DVec2::new(190.0, 50.0), size), DragKind::Roll);
+        // From right of the centre to above it: a quarter turn counter-clockwise.
+        let roll = roll_by_drag(0.0, DVec2::new(190.0, 50.0), DVec2::new(100.0, 5.0), size);
+        assert!((roll - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "{roll}");
+        // Rolled a quarter turn, dragging up the screen turns as dragging right did.
+        let d = unrolled_drag(DVec2::new(0.0, -10.0), std::f64::consts::FRAC_PI_2);
+        assert!((d - DVec2::new(10.0, 0.0)).length() < 1e-12, "{d:?}");
     }
 
     #[test]

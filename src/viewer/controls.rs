@@ -4,9 +4,10 @@ use super::ViewerBenchmark;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::SceneTimeline;
-use crate::model::{ModelOrientation, ModelSystems};
+use crate::model::{ModelOrientation, ModelRoll, ModelSystems};
 use crate::timeline::{Playback, TimelineSystems, is_animated, stepped_time, timeline_frames};
 use crate::view::camera::PIXELS_PER_LINE;
+use crate::view::camera::{DragKind, drag_kind, roll_by_drag, unrolled_drag};
 use crate::view::{ModelCamera, SceneTime, orbit};
 use bevy::app::AppExit;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
@@ -73,22 +74,51 @@ impl Plugin for ViewerControlsPlugin {
     }
 }
 
-/// Turns the model (left drag, keys 1–6), zooms (wheel) and pans (right drag).
+/// Turns the model (left drag inside the trackball, keys 1–6), rolls it
+/// (left drag that starts outside the ball; R resets), zooms (wheel) and
+/// pans (right drag).
+#[allow(clippy::too_many_arguments)]
 pub fn turn_with_mouse_and_keys(
     buttons: Res<ButtonInput<MouseButton>>,
     keys: Res<ButtonInput<KeyCode>>,
     motion: Res<AccumulatedMouseMotion>,
     scroll: Res<AccumulatedMouseScroll>,
-    mut cameras: Query<&mut ModelCamera>,
-    mut roots: Query<&mut ModelOrientation>,
+    windows: Query<&Window, With<PrimaryWindow>>,
+    mut cameras: Query<(&mut ModelCamera, &Camera)>,
+    mut roots: Query<(&mut ModelOrientation, &mut ModelRoll)>,
+    mut drag: Local<Option<DragKind>>,
 ) {
-    for mut camera in &mut cameras {
-        let Ok(mut orientation) = roots.get_mut(camera.root) else {
+    let cursor = windows
+        .single()
+        .ok()
+        .and_then(|w| w.physical_cursor_position())
+        .map(|p| DVec2::new(f64::from(p.x), f64::from(p.y)));
+    if !buttons.pressed(MouseButton::Left) {
+        *drag = None;
+    }
+    for (mut camera, view) in &mut cameras {
+        let Ok((mut orientation, mut roll)) = roots.get_mut(camera.root) else {
             continue;
         };
+        let size = view
+            .physical_viewport_size()
+            .map_or(DVec2::ONE, |s| DVec2::new(f64::from(s.x), f64::from(s.y)));
         let delta = DVec2::new(f64::from(motion.delta.x), f64::from(motion.delta.y));
+        if buttons.just_pressed(MouseButton::Left)
+            && let Some(at) = cursor
+        {
+            *drag = Some(drag_kind(at, size));
+        }
         if buttons.pressed(MouseButton::Left) && delta != DVec2::ZERO {
-            orientation.0 = orbit(orientation.0, delta);
+            match (*drag, cursor) {
+                (Some(DragKind::Roll), Some(at)) => {
+                    roll.0 = roll_by_drag(roll.0, at - delta, at, size);
+                }
+                _ => orientation.0 = orbit(orientation.0, unrolled_drag(delta, roll.0)),
+            }
+        }
+        if keys.just_pressed(KeyCode::KeyR) && roll.0 != 0.0 {
+            roll.0 = 0.0;
         }
         if buttons.pressed(MouseButton::Right) && delta != DVec2::ZERO {
             camera.pan += DVec2::new(delta.x, -delta.y);
@@ -145,7 +175,7 @@ pub fn play_with_keys(
 pub fn show_orientation_in_title(
     title: Res<ViewerTitle>,
     cameras: Query<&ModelCamera>,
-    roots: Query<(Ref<ModelOrientation>, &SceneTimeline)>,
+    roots: Query<(Ref<ModelOrientation>, Option<&ModelRoll>, &SceneTimeline)>,
     playback: Res<Playback>,
     time: Res<SceneTime>,
     mut windows: Query<&mut Window, With<PrimaryWindow>>,
@@ -153,17 +183,20 @@ pub fn show_orientation_in_title(
     let (Some(camera), Ok(mut window)) = (cameras.iter().next(), windows.single_mut()) else {
         return;
     };
-    let Ok((orientation, timeline)) = roots.get(camera.root) else {
+    let Ok((orientation, roll, timeline)) = roots.get(camera.root) else {
         return;
     };
     let o = orientation.0.normalized();
     let mut text = format!(
-        "Relief — {} — pitch {:.0}°, yaw {:.0}°, zoom {:.2}×",
+        "Relief — {} — pitch {:.0}°, yaw {:.0}°",
         title.0,
         o.pitch.to_degrees(),
         o.yaw.to_degrees(),
-        camera.zoom
     );
+    if let Some(r) = roll.filter(|r| r.0 != 0.0) {
+        text += &format!(", roll {:.0}°", r.0.to_degrees());
+    }
+    text += &format!(", zoom {:.2}×", camera.zoom);
     if is_animated(&timeline.0) {
         let frame = (time.0 * timeline.0.fps).round();
         let state = if playback.playing {

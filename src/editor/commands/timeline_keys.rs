@@ -12,13 +12,15 @@ pub enum Track {
     Pitch,
     /// Yaw keys.
     Yaw,
+    /// Roll keys.
+    Roll,
     /// Light-direction keys.
     Light,
 }
 
 impl Track {
     /// All tracks, top to bottom in the panel.
-    pub const ALL: [Track; 3] = [Track::Pitch, Track::Yaw, Track::Light];
+    pub const ALL: [Track; 4] = [Track::Pitch, Track::Yaw, Track::Roll, Track::Light];
 
     /// The times of the track's keys.
     pub fn times(self, scene: &SceneDef) -> Vec<f64> {
@@ -26,6 +28,7 @@ impl Track {
         match self {
             Track::Pitch => t.pitch.iter().map(|k| k.time).collect(),
             Track::Yaw => t.yaw.iter().map(|k| k.time).collect(),
+            Track::Roll => t.roll.iter().map(|k| k.time).collect(),
             Track::Light => t.light.iter().map(|k| k.time).collect(),
         }
     }
@@ -40,6 +43,7 @@ impl Track {
         match self {
             Track::Pitch => t.pitch.get(index).map(|k| k.interpolation),
             Track::Yaw => t.yaw.get(index).map(|k| k.interpolation),
+            Track::Roll => t.roll.get(index).map(|k| k.interpolation),
             Track::Light => t.light.get(index).map(|k| k.interpolation),
         }
     }
@@ -48,13 +52,15 @@ impl Track {
 /// Keys closer in time than this are the same key.
 pub const SAME_KEY_TIME: f64 = 1e-6;
 
-/// Sets the keys at `time` from the current orientation (degrees) and light:
-/// pitch and yaw always, the light when `light` is set; a key already at
-/// that time takes the new value, else one is inserted in time order.
+/// Sets the keys at `time` from the current orientation (degrees), roll
+/// and light: pitch and yaw always, the roll (degrees) and the light when
+/// set; a key already at that time takes the new value, else one is
+/// inserted in time order.
 pub fn key_at(
     scene: &mut SceneDef,
     time: f64,
     orientation: Orientation,
+    roll: Option<f64>,
     light: Option<(f64, f64, f64)>,
 ) -> Result<(), EditError> {
     use crate::scene::format::{KeyDef, LightKeyDef};
@@ -96,6 +102,12 @@ pub fn key_at(
     let t = &mut scene.timeline;
     put(&mut t.pitch, |k| k.time, key(o.pitch.to_degrees()), keep);
     put(&mut t.yaw, |k| k.time, key(o.yaw.to_degrees()), keep);
+    if let Some(roll) = roll {
+        if !roll.is_finite() {
+            return Err(EditError::BadValue(format!("cannot key a roll of {roll}")));
+        }
+        put(&mut t.roll, |k| k.time, key(roll), keep);
+    }
     if let Some(direction) = light {
         let light_key = LightKeyDef {
             time,
@@ -140,6 +152,7 @@ pub fn move_key(
     match track {
         Track::Pitch => t.pitch[index].time = time,
         Track::Yaw => t.yaw[index].time = time,
+        Track::Roll => t.roll[index].time = time,
         Track::Light => t.light[index].time = time,
     }
     Ok(())
@@ -154,6 +167,7 @@ pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<()
     match track {
         Track::Pitch => drop(t.pitch.remove(index)),
         Track::Yaw => drop(t.yaw.remove(index)),
+        Track::Roll => drop(t.roll.remove(index)),
         Track::Light => drop(t.light.remove(index)),
     }
     Ok(())
@@ -170,6 +184,7 @@ pub fn set_key_interpolation(
     let slot = match track {
         Track::Pitch => t.pitch.get_mut(index).map(|k| &mut k.interpolation),
         Track::Yaw => t.yaw.get_mut(index).map(|k| &mut k.interpolation),
+        Track::Roll => t.roll.get_mut(index).map(|k| &mut k.interpolation),
         Track::Light => t.light.get_mut(index).map(|k| &mut k.interpolation),
     };
     *slot.ok_or_else(|| EditError::no_such("key", format!("{track:?} {index}")))? = interpolation;
@@ -209,15 +224,32 @@ mod tests {
     #[test]
     fn keys_go_in_time_order_and_a_key_at_the_same_time_is_replaced() {
         let mut s = scene();
-        key_at(&mut s, 2.0, Orientation::from_degrees(10.0, 30.0), None).unwrap();
+        key_at(
+            &mut s,
+            2.0,
+            Orientation::from_degrees(10.0, 30.0),
+            None,
+            None,
+        )
+        .unwrap();
         key_at(
             &mut s,
             1.0,
             Orientation::from_degrees(0.0, -20.0),
+            Some(12.0),
             Some((0.0, 1.0, 0.0)),
         )
         .unwrap();
-        key_at(&mut s, 2.0, Orientation::from_degrees(15.0, 40.0), None).unwrap();
+        key_at(
+            &mut s,
+            2.0,
+            Orientation::from_degrees(15.0, 40.0),
+            None,
+            None,
+        )
+        .unwrap();
+        assert_eq!(Track::Roll.times(&s), vec![1.0]);
+        assert_eq!(s.timeline.roll[0].value, 12.0);
         assert_eq!(Track::Pitch.times(&s), vec![1.0, 2.0]);
         assert!((s.timeline.pitch[1].value - 15.0).abs() < 1e-9);
         assert!((s.timeline.yaw[0].value + 20.0).abs() < 1e-9);

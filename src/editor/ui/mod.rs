@@ -25,7 +25,7 @@ use super::state::{EditorState, camera_framing};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::math::{DVec2, DVec3};
-use crate::model::{ModelBounds, ModelOrientation, ModelSpace};
+use crate::model::{ModelBounds, ModelOrientation, ModelRoll, ModelSpace};
 use crate::timeline::Playback;
 use crate::view::{ModelCamera, ModelFraming, SceneTime};
 use bevy::prelude::*;
@@ -37,6 +37,7 @@ pub fn editor_ui(
     mut contexts: EguiContexts,
     mut state: ResMut<EditorState>,
     mut orientations: Query<&mut ModelOrientation>,
+    mut rolls: Query<&mut ModelRoll>,
     framings: Query<&ModelFraming>,
     spaces: Query<&ModelSpace>,
     mut cameras: Query<&mut ModelCamera>,
@@ -53,13 +54,18 @@ pub fn editor_ui(
         .root
         .and_then(|r| orientations.get(r).ok())
         .map_or(Orientation::FRONT, |o| o.0);
+    let roll = state
+        .shown
+        .root
+        .and_then(|r| rolls.get(r).ok())
+        .map_or(0.0, |r| r.0.to_degrees());
 
     // Copies, written back only when they change (a write marks them changed).
     let mut playback = *playback_resource;
     let mut time = *time_resource;
     for action in keys::pressed_actions(&ctx) {
         if action.is_timeline() {
-            timeline::timeline_action(action, state, &mut playback, &mut time, current);
+            timeline::timeline_action(action, state, &mut playback, &mut time, current, roll);
         } else {
             perform(state, action);
         }
@@ -76,13 +82,30 @@ pub fn editor_ui(
     egui::Panel::top("menu").show(&mut root, |ui| menu::menu_bar(ui, state));
     egui::Panel::bottom("status").show(&mut root, |ui| status::status_bar(ui, state, current));
     egui::Panel::bottom("timeline").show(&mut root, |ui| {
-        timeline::timeline_panel(ui, state, &mut playback, &mut time, current);
+        timeline::timeline_panel(ui, state, &mut playback, &mut time, current, roll);
     });
     egui::Panel::bottom("map")
         .resizable(false)
         .show(&mut root, |ui| {
             let space = state.shown.root.and_then(|r| spaces.get(r).ok());
             map::map_panel(ui, state, space, current, &mut orientations);
+            ui.horizontal(|ui| {
+                let mut degrees = roll;
+                let handle = ui
+                    .add(
+                        egui::Slider::new(&mut degrees, -180.0..=180.0)
+                            .text("Roll °")
+                            .fixed_decimals(0),
+                    )
+                    .on_hover_text(
+                        "The camera's roll about the view axis: the picture turns counter-clockwise; K keys it",
+                    );
+                if (handle.changed() || handle.double_clicked())
+                    && let Some(mut r) = state.shown.root.and_then(|r| rolls.get_mut(r).ok())
+                {
+                    r.0 = if handle.double_clicked() { 0.0 } else { degrees.to_radians() };
+                }
+            });
         });
     egui::Panel::left("tools")
         .resizable(false)

@@ -1,5 +1,5 @@
 //! The timeline panel: play, pause, loop, the frame counter, fps and
-//! duration, and a track area with the keys of pitch, yaw and light as
+//! duration, and a track area with the keys of pitch, yaw, roll and light as
 //! markers — click one to select it, drag it to move it in time (one undo
 //! step), click or drag elsewhere to scrub. Keys: Space plays or pauses,
 //! ← and → step a frame, K keys the current orientation at the playhead.
@@ -25,6 +25,7 @@ pub fn timeline_action(
     playback: &mut Playback,
     time: &mut SceneTime,
     current: Orientation,
+    roll: f64,
 ) {
     let timeline = &state.document.scene().timeline;
     match action {
@@ -38,17 +39,20 @@ pub fn timeline_action(
             playback.playing = false;
             time.0 = stepped_time(timeline, time.0, step);
         }
-        Action::AddKey => add_key(state, time.0, current),
+        Action::AddKey => add_key(state, time.0, current, roll),
         _ => {}
     }
 }
 
-fn add_key(state: &mut EditorState, t: f64, current: Orientation) {
+/// Keys the orientation at `t`; the roll (degrees) too once it is used
+/// (not zero, or already keyed).
+fn add_key(state: &mut EditorState, t: f64, current: Orientation, roll: f64) {
     let light = state
         .key_light
         .then(|| state.document.scene().light.direction);
+    let roll = (roll != 0.0 || !state.document.scene().timeline.roll.is_empty()).then_some(roll);
     state.edit(&format!("keyed at {t:.2} s"), |scene| {
-        key_at(scene, t, current, light)
+        key_at(scene, t, current, roll, light)
     });
 }
 
@@ -59,6 +63,7 @@ pub fn timeline_panel(
     playback: &mut Playback,
     time: &mut SceneTime,
     current: Orientation,
+    roll: f64,
 ) {
     let (fps, duration) = {
         let t = &state.document.scene().timeline;
@@ -76,7 +81,7 @@ pub fn timeline_panel(
             .on_hover_text(shortcut(Action::PlayPause))
             .clicked()
         {
-            timeline_action(Action::PlayPause, state, playback, time, current);
+            timeline_action(Action::PlayPause, state, playback, time, current, roll);
         }
         ui.checkbox(&mut playback.looping, "Loop");
         let frame = (time.0 * fps).round() as u32;
@@ -111,7 +116,7 @@ pub fn timeline_panel(
             ))
             .clicked()
         {
-            add_key(state, time.0, current);
+            add_key(state, time.0, current, roll);
         }
         ui.checkbox(&mut state.key_light, "key the light");
         if let Some(sel) = state.timeline_key {
@@ -158,8 +163,10 @@ fn track_area(
     let width = ui.available_width().max(100.0);
     let row = 18.0;
     let label = 46.0;
-    let (response, painter) =
-        ui.allocate_painter(Vec2::new(width, row * 3.0 + 4.0), Sense::click_and_drag());
+    let (response, painter) = ui.allocate_painter(
+        Vec2::new(width, row * Track::ALL.len() as f32 + 4.0),
+        Sense::click_and_drag(),
+    );
     let rect = response.rect;
     let area = Rect::from_min_max(Pos2::new(rect.left() + label, rect.top()), rect.max);
     painter.rect_filled(area, 2.0, Color32::from_gray(35));

@@ -80,8 +80,11 @@ pub fn viewport_input(
             && let Some(mut o) = state.shown.root.and_then(|r| orientations.get_mut(r).ok())
         {
             let d = response.drag_delta();
-            // Points, as before: a drag turns as far at any window scale.
-            o.0 = orbit(o.0, DVec2::new(f64::from(d.x), f64::from(d.y)));
+            // Points, as before: a drag turns as far at any window scale;
+            // on a rolled picture, along the picture's own axes.
+            let drag = DVec2::new(f64::from(d.x), f64::from(d.y));
+            let roll = area.framing.map_or(0.0, |f| f.roll);
+            o.0 = orbit(o.0, crate::view::camera::unrolled_drag(drag, roll));
         }
         return;
     };

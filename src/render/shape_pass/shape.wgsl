@@ -4,8 +4,10 @@
 // offset in pixels.
 //
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
-// view maps the point to clip space, clip = (p − centre) · scale, and the
-// offset by 2 / viewport size. The instance index selects the shape.
+// view maps both to pixels, turns them by the camera's roll ρ and maps
+// pixels to clip space: clip = (R(ρ)·(p·ppu + offset) − centre·ppu) · 2 /
+// viewport size (the centre is already rolled). The instance index selects
+// the shape.
 
 #import relief::shading_common::{
     ShapeRecord, shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate
@@ -23,6 +25,10 @@ struct ViewTransform {
     // so the fragment encodes; 0: the target encodes by itself.
     encode_srgb: f32,
     _padding: f32,
+    // The roll as (cos ρ, sin ρ).
+    roll: vec2<f32>,
+    // The viewport's centre in framebuffer pixels (y down).
+    viewport_center: vec2<f32>,
 }
 
 @group(0) @binding(0) var<uniform> view: ViewTransform;
@@ -46,9 +52,19 @@ struct Varyings {
     @location(2) @interpolate(flat) shape: u32,
 }
 
+// The counter-clockwise rotation by the roll.
+fn rolled(q: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(view.roll.x * q.x - view.roll.y * q.y, view.roll.y * q.x + view.roll.x * q.y);
+}
+
+// Clip position of a model point plus a pixel offset.
+fn clip_of(position: vec2<f32>, offset: vec2<f32>) -> vec2<f32> {
+    let ppu = view.scale / view.pixel;
+    return (rolled(position * ppu + offset) - view.center * ppu) * view.pixel;
+}
+
 fn place(v: Vertex) -> vec4<f32> {
-    let xy = (v.position - view.center) * view.scale + v.offset * view.pixel;
-    return vec4<f32>(xy, 0.0, 1.0);
+    return vec4<f32>(clip_of(v.position, v.offset), 0.0, 1.0);
 }
 
 @vertex
@@ -98,9 +114,15 @@ fn normal_at(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
 }
 
 // Screen-space hatching: strokes fixed in the image, shifted by the
-// orientation, over a tone read from the sphere.
+// orientation and turned with the roll (so a rolled frame is the unrolled
+// one turned), over a tone read from the sphere.
 fn screen_hatch(shape: ShapeRecord, frag: vec2<f32>, tone: f32) -> vec3<f32> {
-    let coord = (frag + shape.hatch.xy) / 250.0;
+    // Framebuffer pixels are y down: turn by −ρ there as +ρ in y-up terms.
+    let d = frag - view.viewport_center;
+    let up = vec2<f32>(d.x, -d.y);
+    let back = vec2<f32>(view.roll.x * up.x + view.roll.y * up.y, -view.roll.y * up.x + view.roll.x * up.y);
+    let unrolled = view.viewport_center + vec2<f32>(back.x, -back.y);
+    let coord = (unrolled + shape.hatch.xy) / 250.0;
     let ink = hatch(coord, tone, shape.hatch.z);
     return mix(shape.fill.rgb, shape.ink.rgb, ink);
 }
@@ -148,7 +170,7 @@ struct FurOut {
 @vertex
 fn fur_vertex(v: FurIn) -> FurOut {
     let shape = shapes[v.shape];
-    let xy = (v.position - view.center) * view.scale + v.offset * view.pixel;
+    let xy = clip_of(v.position, v.offset);
     var color = shape.fill;
     if shape.layer >= 0 {
         let uv = vec2<f32>(v.normal.x * 0.5 + 0.5, 0.5 - v.normal.y * 0.5);

@@ -305,6 +305,7 @@ fn validate_timeline(scene: &SceneDef, problems: &mut Problems) {
     };
     key_times("pitch", timeline.pitch.iter().map(|k| k.time).collect());
     key_times("yaw", timeline.yaw.iter().map(|k| k.time).collect());
+    key_times("roll", timeline.roll.iter().map(|k| k.time).collect());
     key_times("light", timeline.light.iter().map(|k| k.time).collect());
     for (k, key) in timeline.light.iter().enumerate() {
         let (x, y, z) = key.direction;
@@ -326,13 +327,17 @@ fn validate_timeline(scene: &SceneDef, problems: &mut Problems) {
             );
         }
     }
-    for (track, keys) in [("pitch", &timeline.pitch), ("yaw", &timeline.yaw)] {
+    for (track, keys) in [
+        ("pitch", &timeline.pitch),
+        ("yaw", &timeline.yaw),
+        ("roll", &timeline.roll),
+    ] {
         for (k, key) in keys.iter().enumerate() {
             let here = |field| vec![Field("timeline"), Field(track), Index(k), Field(field)];
-            if track == "pitch" && !key.path.is_shortest() {
+            if track != "yaw" && !key.path.is_shortest() {
                 report(
                     here("path"),
-                    format!("pitch key {k}: `path` is for yaw keys only"),
+                    format!("{track} key {k}: `path` is for yaw keys only"),
                 );
             }
             if let Some(problem) = not_finite(key.value) {
