@@ -22,6 +22,7 @@ mod app;
 mod bad_input;
 mod character_head;
 mod cli;
+mod controls;
 mod crash_safety;
 mod editor;
 mod editor_app;

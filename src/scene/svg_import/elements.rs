@@ -69,6 +69,11 @@ pub(super) struct Element {
     pub(super) group_nodes: Vec<(roxmltree::NodeId, Option<String>)>,
     pub(super) style: Style,
     pub(super) subpaths: Vec<Subpath>,
+    /// The ids of the clip paths (and masks) around it, outermost first:
+    /// it shows only inside all of them.
+    pub(super) clips: Vec<String>,
+    /// A clip path's (or mask's) region itself: never shown.
+    pub(super) is_clip: bool,
 }
 
 impl Element {

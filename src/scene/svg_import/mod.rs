@@ -331,6 +331,8 @@ fn build_shapes(
     let mut materials: Vec<MaterialDef> = Vec::new();
     let mut used_names = std::collections::HashSet::new();
     let mut orders: Vec<Vec<usize>> = vec![Vec::new(); views.len()];
+    // (view, element) → its shapes, for clip paths to be found by.
+    let mut element_shapes: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
     for (v, view_elements) in elements.iter().enumerate() {
         for (e, element) in view_elements.iter().enumerate() {
             let base_name = element
@@ -369,10 +371,88 @@ fn build_shapes(
                 }
                 if shape.contours.get(&views[v].name).is_none() {
                     shape.contours.0.push((views[v].name.clone(), data));
+                    if element.is_clip {
+                        shape.hidden.push(views[v].name.clone());
+                    }
                     orders[v].push(index);
+                }
+                element_shapes.entry((v, e)).or_default().push(index);
+            }
+        }
+    }
+    clip_shapes(elements, &element_shapes, &mut shapes);
+    (shapes, materials, orders)
+}
+
+/// Gives every clipped shape its region: itself intersected with each clip
+/// path around it (a clip of several subpaths is their union). The first
+/// view that clips a shape decides. A clip's shapes join the groups of the
+/// first shape they clip and take its material, so that they move on its
+/// part's anchor and add no colour of their own.
+fn clip_shapes(
+    elements: &[&[Element]],
+    element_shapes: &HashMap<(usize, usize), Vec<usize>>,
+    shapes: &mut [ShapeDef],
+) {
+    use super::format::BooleanDef;
+    for (v, view_elements) in elements.iter().enumerate() {
+        for (e, element) in view_elements.iter().enumerate() {
+            if element.clips.is_empty() {
+                continue;
+            }
+            let mut operands = Vec::new();
+            for clip in &element.clips {
+                let region = view_elements
+                    .iter()
+                    .position(|c| c.is_clip && c.id == *clip);
+                let names: Vec<BooleanDef> = region
+                    .and_then(|c| element_shapes.get(&(v, c)))
+                    .into_iter()
+                    .flatten()
+                    .map(|&s| BooleanDef::Shape(shapes[s].name.clone()))
+                    .collect();
+                match names.len() {
+                    0 => {}
+                    1 => operands.extend(names),
+                    _ => operands.push(BooleanDef::Union(names)),
+                }
+            }
+            if operands.is_empty() {
+                continue;
+            }
+            let clip_shapes: Vec<usize> = element
+                .clips
+                .iter()
+                .filter_map(|clip| {
+                    view_elements
+                        .iter()
+                        .position(|c| c.is_clip && c.id == *clip)
+                })
+                .filter_map(|c| element_shapes.get(&(v, c)))
+                .flatten()
+                .copied()
+                .collect();
+            let clipped = element_shapes.get(&(v, e)).into_iter().flatten();
+            if let Some(&first) = element_shapes.get(&(v, e)).and_then(|s| s.first()) {
+                let (groups, material) =
+                    (shapes[first].groups.clone(), shapes[first].material.clone());
+                for &c in &clip_shapes {
+                    if shapes[c].groups.is_empty() && !groups.is_empty() {
+                        shapes[c].groups = groups.clone();
+                    }
+                    if !shapes[c].contours.is_empty() && shapes[c].material != material {
+                        shapes[c].material = material.clone();
+                    }
+                }
+            }
+            for &s in clipped {
+                let shape = &mut shapes[s];
+                if shape.boolean.is_none() && shape.closed {
+                    let mut all = vec![BooleanDef::Shape(shape.name.clone())];
+                    all.extend(operands.iter().cloned());
+                    shape.boolean = Some(BooleanDef::Intersection(all));
                 }
             }
         }
     }
-    (shapes, materials, orders)
 }

@@ -37,6 +37,7 @@ pub(super) fn read_view(
     let context = PaintContext {
         opacity: 1.0,
         used_as: None,
+        clips: Vec::new(),
     };
     collect_paths(tree.root(), &info, view, context, &mut elements, warnings);
     if elements.is_empty() {
@@ -48,16 +49,23 @@ pub(super) fn read_view(
     }
     // A group around every element is the drawing itself (Illustrator's
     // `Layer_1`, Inkscape's "Layer 1"), not a part of it.
-    let whole: Vec<roxmltree::NodeId> = elements[0]
-        .group_nodes
-        .iter()
-        .map(|(node, _)| *node)
-        .filter(|node| {
-            elements
+    // Clip regions have no groups of their own and do not count.
+    let drawn: Vec<&Element> = elements.iter().filter(|e| !e.is_clip).collect();
+    let whole: Vec<roxmltree::NodeId> = drawn
+        .first()
+        .map(|first| {
+            first
+                .group_nodes
                 .iter()
-                .all(|e| e.group_nodes.iter().any(|(n, _)| n == node))
+                .map(|(node, _)| *node)
+                .filter(|node| {
+                    drawn
+                        .iter()
+                        .all(|e| e.group_nodes.iter().any(|(n, _)| n == node))
+                })
+                .collect()
         })
-        .collect();
+        .unwrap_or_default();
     for element in &mut elements {
         element.groups = element
             .group_nodes
@@ -176,12 +184,14 @@ pub(super) fn xml_info(
 }
 
 /// What the groups above a path pass down to it.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 pub(super) struct PaintContext<'a> {
     /// The product of the groups' opacities.
     pub(super) opacity: f32,
     /// The `<use>` element whose copy this is, and how many paths it holds.
     pub(super) used_as: Option<(&'a str, usize)>,
+    /// The clip paths and masks around it (their ids), outermost first.
+    pub(super) clips: Vec<String>,
 }
 
 pub(super) fn count_paths(group: &usvg::Group) -> usize {
@@ -213,9 +223,27 @@ pub(super) fn collect_paths<'a>(
                     }
                     _ => context.used_as,
                 };
+                let mut clips = context.clips.clone();
+                // A clip path, or a mask taken as its shape, in the group's
+                // user space (after the group's own transform).
+                let regions = [
+                    g.clip_path().map(|c| (c.id(), c.transform(), c.root())),
+                    g.mask()
+                        .map(|m| (m.id(), usvg::Transform::default(), m.root())),
+                ];
+                for (id, transform, root) in regions.into_iter().flatten() {
+                    let key = format!("clip:{id}");
+                    if !out.iter().any(|e| e.is_clip && e.id == key) {
+                        let to_page = g.abs_transform().pre_concat(transform);
+                        let label = info.get(id).and_then(|i| i.label.clone());
+                        out.push(clip_region(key.clone(), id, label, root, to_page));
+                    }
+                    clips.push(key);
+                }
                 let inner = PaintContext {
                     opacity: context.opacity * g.opacity().get(),
                     used_as,
+                    clips,
                 };
                 collect_paths(g, info, view, inner, out, warnings)
             }
@@ -272,6 +300,8 @@ pub(super) fn collect_paths<'a>(
                     group_nodes: extra.groups,
                     style,
                     subpaths: split_subpaths(&data),
+                    clips: context.clips.clone(),
+                    is_clip: false,
                 });
             }
             usvg::Node::Image(_) => warnings.push(format!(
@@ -283,6 +313,51 @@ pub(super) fn collect_paths<'a>(
                 view.file
             )),
         }
+    }
+}
+
+/// A clip path's (or mask's) region as an element of its own: every
+/// subpath of the paths under `root`, mapped to the page by `to_page`,
+/// named by the clip's label or id.
+pub(super) fn clip_region(
+    key: String,
+    id: &str,
+    label: Option<String>,
+    root: &usvg::Group,
+    to_page: usvg::Transform,
+) -> Element {
+    fn paths(group: &usvg::Group, to_page: usvg::Transform, out: &mut Vec<Subpath>) {
+        for node in group.children() {
+            match node {
+                usvg::Node::Group(g) => paths(g, to_page, out),
+                usvg::Node::Path(path) => {
+                    let ts = to_page.pre_concat(path.abs_transform());
+                    if let Some(data) = path.data().clone().transform(ts) {
+                        out.extend(split_subpaths(&data).into_iter().map(|mut s| {
+                            s.closed = true;
+                            s
+                        }));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut subpaths = Vec::new();
+    paths(root, to_page, &mut subpaths);
+    Element {
+        id: key,
+        label: Some(label.unwrap_or_else(|| id.to_string())),
+        groups: Vec::new(),
+        group_nodes: Vec::new(),
+        style: Style {
+            fill: Some(Color::BLACK),
+            fill_rule: FillRule::NonZero,
+            stroke: None,
+        },
+        subpaths,
+        clips: Vec::new(),
+        is_clip: true,
     }
 }
 
