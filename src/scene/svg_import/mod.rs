@@ -23,6 +23,11 @@
 //! SVG page. An element with a stroke and no fill becomes an outline-only
 //! shape when closed, an open stroke otherwise.
 //!
+//! **Clips.** A clip path (or a mask, taken as its shape) around an element
+//! becomes a hidden shape of its own, named by its id and matched across
+//! views like any element; the clipped shapes show its intersection with
+//! their own region (`boolean`).
+//!
 //! **Placement.** A view's page is mapped into model space, y up: the origin
 //! is the centre of the bounding box of the view's drawing
 //! ([`Origin::BoundingBox`]; only the shapes it shares with other views
