@@ -129,6 +129,8 @@ pub struct EditorState {
     pub refit: bool,
     /// The material library (built-in and saved presets); `None`: read it again.
     pub library: Option<Vec<crate::scene::format::MaterialDef>>,
+    /// The rule whose region the pitch–yaw map shows and edits.
+    pub rule: Option<super::commands::RuleRef>,
 }
 
 impl EditorState {
@@ -156,6 +158,7 @@ impl EditorState {
             key_light: false,
             refit: false,
             library: None,
+            rule: None,
         }
     }
 
@@ -173,6 +176,7 @@ impl EditorState {
         self.timeline_key = None;
         self.dragging_key = None;
         self.shown.picks = None;
+        self.rule = None;
         self.refit = true;
     }
 

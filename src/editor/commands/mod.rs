@@ -16,11 +16,13 @@ use crate::scene::ordered_map::OrderedMap;
 pub mod light;
 pub mod materials;
 pub mod order;
+pub mod rules;
 pub mod timeline_keys;
 
 pub use light::*;
 pub use materials::*;
 pub use order::*;
+pub use rules::*;
 pub use timeline_keys::*;
 
 use crate::editor::path_edit::smooth_contour_through;
@@ -151,6 +153,7 @@ pub fn rename_shape(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), Ed
     }
     shape_mut(scene, old)?.name = new.to_string();
     rename_in_orders(scene, old, new);
+    rename_in_rules(scene, old, new);
     Ok(())
 }
 

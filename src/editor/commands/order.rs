@@ -11,8 +11,9 @@ use crate::model::Model;
 use crate::scene::SceneDef;
 use crate::scene::parts::{group_path, group_paths};
 
-/// Drops from the views' orders the shapes that no longer exist, and from
-/// the parts the groups no shape is in any more.
+/// Drops from the views' orders the shapes that no longer exist, from
+/// the parts the groups no shape is in any more, and the rules and
+/// expressions that name either ([`super::rules::prune_rules`]).
 pub fn prune_order(scene: &mut SceneDef) {
     let shapes: Vec<String> = scene.shapes.iter().map(|s| s.name.clone()).collect();
     for view in &mut scene.views {
@@ -20,6 +21,7 @@ pub fn prune_order(scene: &mut SceneDef) {
     }
     let groups = group_paths(&scene.shapes);
     scene.parts.retain(|p| groups.contains(p));
+    super::rules::prune_rules(scene);
 }
 
 /// Renames shape `old` to `new` in every view's order.

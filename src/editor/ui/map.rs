@@ -1,13 +1,17 @@
 //! The pitch–yaw map panel: the key views and the orientation space's
 //! nodes (its triangulation on demand) around the current orientation;
 //! click to turn there, click a key to edit it, and add a key view
-//! at the current orientation.
+//! at the current orientation; the region of the rule selected in the
+//! Rules section, its vertices dragged, added and deleted there.
 
 use super::widgets::{MapAction, MapContent, orientation_map};
-use crate::editor::commands::add_key_view;
+use crate::editor::commands::{
+    add_key_view, delete_region_vertex, insert_region_vertex, move_region_vertex, region_of,
+};
 use crate::editor::state::EditorState;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSpace};
+use crate::scene::format::RegionDef;
 use bevy::prelude::*;
 use bevy_egui::egui;
 
@@ -26,6 +30,13 @@ pub fn map_panel(
         .iter()
         .map(|v| (v.name.clone(), Orientation::from_degrees(v.pitch, v.yaw)))
         .collect();
+    let region: Option<Vec<(f64, f64)>> = state
+        .rule
+        .and_then(|r| region_of(state.document.scene(), r))
+        .and_then(|r| match r {
+            RegionDef::Polygon(v) => Some(v.clone()),
+            RegionDef::Everywhere => None,
+        });
     ui.horizontal(|ui| {
         let content = MapContent {
             keys: &keys,
@@ -36,15 +47,35 @@ pub fn map_panel(
                 .flatten(),
             current,
             editing: state.editing_view.as_deref(),
+            region: region.as_deref(),
         };
-        match orientation_map(ui, 360.0, &content) {
-            Some(MapAction::GoTo(o)) => state.look(o, orientations),
-            Some(MapAction::EditKey(k)) => {
+        let rule = state.rule;
+        match (orientation_map(ui, 360.0, &content), rule) {
+            (Some(MapAction::GoTo(o)), _) => state.look(o, orientations),
+            (Some(MapAction::EditKey(k)), _) => {
                 let (name, o) = keys[k].clone();
                 state.look(o, orientations);
                 state.editing_view = Some(name);
             }
-            None => {}
+            // A vertex drag is one undo step.
+            (Some(MapAction::GrabVertex(_)), Some(_)) => state.document.begin_gesture(),
+            (Some(MapAction::MoveVertex(k, to)), Some(rule)) => {
+                state.edit("region vertex moved", |scene| {
+                    move_region_vertex(scene, rule, k, to)
+                });
+            }
+            (Some(MapAction::ReleaseVertex), Some(_)) => state.document.end_gesture(),
+            (Some(MapAction::InsertVertex(k, at)), Some(rule)) => {
+                state.edit("region vertex added", |scene| {
+                    insert_region_vertex(scene, rule, k, at)
+                });
+            }
+            (Some(MapAction::DeleteVertex(k)), Some(rule)) => {
+                state.edit("region vertex deleted", |scene| {
+                    delete_region_vertex(scene, rule, k)
+                });
+            }
+            _ => {}
         }
         ui.vertical(|ui| {
             ui.checkbox(&mut state.show_triangulation, "Show the triangulation");

@@ -2,13 +2,13 @@
 //! as a tree of their groups (a part marked), each row selecting (Shift
 //! adds), showing or hiding in the edited view, raising and lowering in its
 //! paint order (or, with no view edited, in file order); Group, Ungroup,
-//! rename, delete.
+//! rename, the boolean expression, the 3D anchor on or off, delete.
 
 use super::keys::shortcut;
 use crate::editor::actions::{Action, perform};
 use crate::editor::commands::{
-    free_group_name, group_shapes, rename_shape, reorder_shape, restack_in_view, set_hidden,
-    shared_group, ungroup,
+    boolean_text, free_group_name, group_shapes, rename_shape, reorder_shape, restack_in_view,
+    set_anchored, set_boolean, set_hidden, shared_group, ungroup,
 };
 use crate::editor::select::click_select;
 use crate::editor::state::EditorState;
@@ -120,6 +120,47 @@ fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &
     });
 }
 
+/// The selected shape's boolean expression as one line of RON, applied
+/// when the field loses focus (empty: none); a bad one is refused with the
+/// checks' message in the status bar.
+fn boolean_field(ui: &mut egui::Ui, state: &mut EditorState, shape: &str) {
+    let current = state
+        .document
+        .scene()
+        .shapes
+        .iter()
+        .find(|s| s.name == shape)
+        .map(|s| boolean_text(&s.boolean))
+        .unwrap_or_default();
+    let id = ui.id().with(("boolean", shape));
+    let mut text = ui
+        .data_mut(|d| d.get_temp::<String>(id))
+        .unwrap_or_else(|| current.clone());
+    ui.horizontal(|ui| {
+        ui.label("Boolean");
+        let field = ui.text_edit_singleline(&mut text).on_hover_text(
+            "The region shown, e.g. Intersection([Shape(\"tongue\"), Shape(\"mouth\")]); \
+             Union shades as one region, Intersection and Difference mask; empty: the shape itself",
+        );
+        if field.lost_focus() && text != current {
+            let (name, value) = (shape.to_string(), text.clone());
+            state.edit("boolean", |scene| set_boolean(scene, &name, &value));
+            // Show what the scene holds (the old expression when refused).
+            text = state
+                .document
+                .scene()
+                .shapes
+                .iter()
+                .find(|s| s.name == shape)
+                .map(|s| boolean_text(&s.boolean))
+                .unwrap_or_default();
+        } else if !field.has_focus() {
+            text = current.clone();
+        }
+    });
+    ui.data_mut(|d| d.insert_temp(id, text));
+}
+
 /// One shape as the Shapes panel lists it.
 struct ShapeRow {
     name: String,
@@ -192,6 +233,29 @@ pub fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
                 }
             });
             ui.data_mut(|d| d.insert_temp(id, name));
+            boolean_field(ui, state, &old);
+        }
+        if !state.selection.is_empty() {
+            let names: Vec<String> = state.selection.iter().cloned().collect();
+            let scene = state.document.scene();
+            let anchored = scene
+                .shapes
+                .iter()
+                .filter(|s| names.contains(&s.name))
+                .all(|s| s.anchored);
+            let mut on = anchored;
+            if ui
+                .checkbox(&mut on, "3D anchor")
+                .on_hover_text(
+                    "Off: the selected shapes move by 2D interpolation of their drawn places only \
+                     (ears that always face the viewer); select a group's shapes for the group",
+                )
+                .changed()
+            {
+                state.edit(if on { "anchored" } else { "anchorless" }, |scene| {
+                    set_anchored(scene, &names, on)
+                });
+            }
         }
         if ui
             .button("Delete selected")

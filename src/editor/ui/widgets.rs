@@ -20,6 +20,9 @@ pub struct MapContent<'a> {
     pub current: Orientation,
     /// The key view being edited, if any.
     pub editing: Option<&'a str>,
+    /// The selected rule's region: (yaw°, pitch°) vertices as stored
+    /// (unwrapped), editable; `None`: no region shown.
+    pub region: Option<&'a [(f64, f64)]>,
 }
 
 /// What the user did on the map.
@@ -28,6 +31,120 @@ pub enum MapAction {
     GoTo(Orientation),
     /// Clicked a key view: edit it.
     EditKey(usize),
+    /// Started dragging region vertex k.
+    GrabVertex(usize),
+    /// Dragged region vertex k to (yaw°, pitch°) (yaw kept near its old value).
+    MoveVertex(usize, (f64, f64)),
+    /// Let go of the dragged vertex.
+    ReleaseVertex,
+    /// Double-clicked near the region's edge from vertex k: a vertex there.
+    InsertVertex(usize, (f64, f64)),
+    /// Right-clicked region vertex k: delete it.
+    DeleteVertex(usize),
+}
+
+/// Pixels from a region vertex within which the pointer takes it.
+const VERTEX_GRAB: f32 = 7.0;
+
+/// Map position of (yaw°, pitch°), yaw not wrapped (it may lie off the map).
+fn map_degrees(rect: Rect, (yaw, pitch): (f64, f64)) -> Pos2 {
+    Pos2::new(
+        rect.left() + rect.width() * ((yaw + 180.0) / 360.0) as f32,
+        rect.top() + rect.height() * ((90.0 - pitch) / 180.0) as f32,
+    )
+}
+
+/// (yaw°, pitch°) at a map position, yaw moved by whole turns to lie
+/// within 180° of `near`.
+fn degrees_at(rect: Rect, p: Pos2, near: f64) -> (f64, f64) {
+    let yaw = -180.0 + 360.0 * f64::from((p.x - rect.left()) / rect.width());
+    let pitch = 90.0 - 180.0 * f64::from((p.y - rect.top()) / rect.height());
+    let yaw = yaw + 360.0 * ((near - yaw) / 360.0).round();
+    (yaw, pitch.clamp(-90.0, 90.0))
+}
+
+/// The region drawn on the map (and its copies a turn to each side, so a
+/// polygon across the seam shows on both edges), and what the pointer did
+/// to its vertices.
+fn region_on_map(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    response: &egui::Response,
+    rect: Rect,
+    region: &[(f64, f64)],
+) -> Option<MapAction> {
+    let clipped = painter.with_clip_rect(rect);
+    let fill = Color32::from_rgba_unmultiplied(255, 170, 60, 40);
+    let edge = Stroke::new(1.5, Color32::from_rgb(255, 170, 60));
+    for turn in [-360.0, 0.0, 360.0] {
+        let points: Vec<Pos2> = region
+            .iter()
+            .map(|&(y, p)| map_degrees(rect, (y + turn, p)))
+            .collect();
+        clipped.add(egui::Shape::closed_line(points.clone(), edge));
+        // egui fills convex polygons only; the outline is exact, the tint a hint.
+        clipped.add(egui::Shape::convex_polygon(points, fill, Stroke::NONE));
+    }
+    // The vertices, at the copy nearest the map.
+    let shown: Vec<Pos2> = region
+        .iter()
+        .map(|&(y, p)| {
+            let wrapped = (y + 180.0).rem_euclid(360.0) - 180.0;
+            map_degrees(rect, (wrapped, p))
+        })
+        .collect();
+    for p in &shown {
+        painter.circle_filled(*p, 4.0, Color32::from_rgb(255, 170, 60));
+    }
+    let id = response.id.with("dragged_vertex");
+    let pointer = response.interact_pointer_pos().or(response.hover_pos());
+    let near = |q: Pos2| {
+        shown
+            .iter()
+            .enumerate()
+            .map(|(k, p)| (k, p.distance(q)))
+            .filter(|(_, d)| *d < VERTEX_GRAB)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(k, _)| k)
+    };
+    let dragged: Option<usize> = ui.data(|d| d.get_temp(id));
+    // A drag starts a few pixels after the press: take the vertex pressed on.
+    let pressed_at = ui.input(|i| i.pointer.press_origin()).or(pointer);
+    if response.drag_started()
+        && let Some(k) = pressed_at.and_then(near)
+    {
+        ui.data_mut(|d| d.insert_temp(id, k));
+        return Some(MapAction::GrabVertex(k));
+    }
+    if let Some(k) = dragged {
+        if response.drag_stopped() || !response.dragged() {
+            ui.data_mut(|d| d.remove::<usize>(id));
+            return Some(MapAction::ReleaseVertex);
+        }
+        if let Some(q) = pointer {
+            return Some(MapAction::MoveVertex(k, degrees_at(rect, q, region[k].0)));
+        }
+    }
+    if response.secondary_clicked()
+        && let Some(k) = pointer.and_then(near)
+    {
+        return Some(MapAction::DeleteVertex(k));
+    }
+    if response.double_clicked()
+        && let Some(q) = pointer
+    {
+        // After the vertex starting the nearest edge (edges at their shown copies).
+        let n = shown.len();
+        let distance = |k: usize| {
+            let (a, b) = (shown[k], shown[(k + 1) % n]);
+            let ab = b - a;
+            let t = ((q - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+            (a + ab * t).distance(q)
+        };
+        let k = (0..n).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))?;
+        return Some(MapAction::InsertVertex(k, degrees_at(rect, q, region[k].0)));
+    }
+    None
 }
 
 /// Yaw −180…180 left to right, pitch 90…−90 top to bottom.
@@ -48,7 +165,8 @@ fn map_orientation(rect: Rect, p: Pos2) -> Orientation {
 
 /// Draws the pitch–yaw map `width` wide; returns what was clicked.
 pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> Option<MapAction> {
-    let (response, painter) = ui.allocate_painter(Vec2::new(width, width / 2.0), Sense::click());
+    let (response, painter) =
+        ui.allocate_painter(Vec2::new(width, width / 2.0), Sense::click_and_drag());
     painter.rect_filled(response.rect, 2.0, Color32::from_gray(30));
     // Inset, so that the poles' and the seam's markers are not cut.
     let rect = response.rect.shrink(7.0);
@@ -117,9 +235,15 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
     }
     let now = map_point(rect, content.current.normalized());
     painter.circle_stroke(now, 6.0, Stroke::new(2.0, Color32::from_rgb(255, 90, 90)));
+    if let Some(region) = content.region.filter(|r| r.len() >= 3)
+        && let Some(action) = region_on_map(ui, &painter, &response, rect, region)
+    {
+        return Some(action);
+    }
     let response = response.on_hover_text(
         "Orientation space: key views (green; click to edit), derived views (grey), \
-         now (red). Click anywhere to go there.",
+         now (red). Click anywhere to go there. The selected rule's region (orange): \
+         drag a vertex, double-click an edge to add one, right-click one to delete it.",
     );
     if response.clicked() {
         return match (hovered_key, response.interact_pointer_pos()) {
