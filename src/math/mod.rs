@@ -27,6 +27,7 @@ pub mod paint_order;
 pub mod polygon;
 pub mod pose;
 pub mod stroke;
+pub mod swap_placement;
 pub mod timeline;
 pub mod triangulation;
 pub mod view_rules;

@@ -87,6 +87,21 @@ impl OrientationTriangulation {
         &self.triangles
     }
 
+    /// Every edge once, (smaller index, larger): the triangles' and, for a
+    /// collinear set, the segments between consecutive nodes.
+    pub fn edges(&self) -> Vec<[usize; 2]> {
+        let mut edges: Vec<[usize; 2]> = self
+            .triangles
+            .iter()
+            .flat_map(|&[a, b, c]| [[a, b], [b, c], [c, a]])
+            .chain(self.boundary.iter().copied())
+            .map(|[a, b]| [a.min(b), a.max(b)])
+            .collect();
+        edges.sort_unstable();
+        edges.dedup();
+        edges
+    }
+
     /// The weights that blend the nodes at `query` (see the module docs).
     pub fn blend(&self, query: DVec2) -> Blend {
         match self.positions.len() {

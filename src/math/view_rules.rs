@@ -443,6 +443,7 @@ mod tests {
     fn a_rule_between_parts_orders_the_parts_at_the_level_they_part() {
         // Parts: 0 = Head, 1 = Head/Eye (in Head). Shapes: 0 in Eye, 1 in Head, 2 top level.
         let paint = PaintOrder {
+            least_overlap_swaps: false,
             part_parents: vec![None, Some(0)],
             shape_parts: vec![Some(1), Some(0), None],
             views: Vec::new(),

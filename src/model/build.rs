@@ -9,6 +9,7 @@ use crate::math::correspondence::{best_index_map, remap};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::{KeyDrawing, OrientationSpace, ShapeViews};
 use crate::math::pose::{ModelPose, pose_model_with_rules_into};
+use crate::math::swap_placement::place_swaps;
 use crate::math::view_rules::ViewRules;
 use crate::scene::diagnostic::{Diagnostic, SceneErrors};
 use crate::scene::file::LoadedScene;
@@ -146,13 +147,17 @@ impl Model {
             .iter()
             .map(|v| Orientation::from_degrees(v.pitch, v.yaw))
             .collect();
-        let space = OrientationSpace::build_ordered(&views, &inputs, &loaded.parsed.paint)
+        let mut space = OrientationSpace::build_ordered(&views, &inputs, &loaded.parsed.paint)
             .map_err(|e| {
                 SceneErrors::single(
                     &loaded.file,
                     format!("cannot build the orientation space: {e}"),
                 )
             })?;
+        if loaded.parsed.paint.least_overlap_swaps {
+            let bumps = place_swaps(&space);
+            space.set_depth_bumps(bumps);
+        }
         Ok(Self {
             space,
             names: def.shapes.iter().map(|s| s.name.clone()).collect(),

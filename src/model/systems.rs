@@ -11,6 +11,7 @@ use crate::math::polygon::bounding_box;
 use crate::math::pose::{
     ModelPose, polyline_normals, polyline_normals_into, pose_model_with_rules_into,
 };
+use crate::math::swap_placement::place_swaps;
 use crate::math::view_rules::ViewRules;
 use crate::scene::format::ConstraintKind;
 use bevy::prelude::*;
@@ -169,15 +170,31 @@ pub fn rebuild_orientation_spaces(
                 if model.rules != rules {
                     model.rules = rules;
                 }
-                model.space.update(&orientations, &inputs, &paint, &changed)
+                model
+                    .space
+                    .update(&orientations, &inputs, &paint, &changed)
+                    .map(|()| {
+                        let bumps = if paint.least_overlap_swaps {
+                            place_swaps(&model.space)
+                        } else {
+                            Vec::new()
+                        };
+                        model.space.set_depth_bumps(bumps);
+                    })
             }
-            _ => OrientationSpace::build_ordered(&orientations, &inputs, &paint).map(|space| {
-                commands.entity(root).insert(ModelSpace {
-                    space,
-                    shapes: entities,
-                    rules,
-                });
-            }),
+            _ => {
+                OrientationSpace::build_ordered(&orientations, &inputs, &paint).map(|mut space| {
+                    if paint.least_overlap_swaps {
+                        let bumps = place_swaps(&space);
+                        space.set_depth_bumps(bumps);
+                    }
+                    commands.entity(root).insert(ModelSpace {
+                        space,
+                        shapes: entities,
+                        rules,
+                    });
+                })
+            }
         };
         if let Err(e) = result {
             let name = name.map_or("model", |n| n.as_str());

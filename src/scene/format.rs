@@ -58,6 +58,11 @@ pub struct SceneDef {
     /// orientation (checked against the visibility rules). Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub complementary: Vec<Vec<String>>,
+    /// Where two overlapping units that swap order between two views swap:
+    /// where their depths cross (default), or where they overlap least
+    /// along the way (experimental; see `math::swap_placement`).
+    #[serde(default, skip_serializing_if = "SwapPlacement::is_crossing")]
+    pub swap_placement: SwapPlacement,
     /// The light. Default: see [`LightDef`].
     #[serde(default)]
     pub light: LightDef,
@@ -166,6 +171,22 @@ pub struct ShapeDef {
     /// their other shapes; the others only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub groups: Vec<String>,
+}
+
+/// Where order swaps between views happen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SwapPlacement {
+    /// Where the blended depths cross.
+    #[default]
+    Crossing,
+    /// Where the two overlap least along the edge of the orientation space.
+    LeastOverlap,
+}
+
+impl SwapPlacement {
+    fn is_crossing(&self) -> bool {
+        *self == SwapPlacement::Crossing
+    }
 }
 
 /// A region of orientation space, drawn on the pitch–yaw map.

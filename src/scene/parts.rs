@@ -7,7 +7,7 @@
 //! its path, and a part in the innermost part on its own path's prefixes.
 
 use super::diagnostic::Diagnostic;
-use super::format::{SceneDef, ShapeDef};
+use super::format::{SceneDef, ShapeDef, SwapPlacement};
 use super::source_map::PathKey::{self, Field, Index};
 use crate::math::paint_order::PaintOrder;
 
@@ -111,6 +111,7 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
     }
     (
         PaintOrder {
+            least_overlap_swaps: scene.swap_placement == SwapPlacement::LeastOverlap,
             part_parents,
             shape_parts,
             views,

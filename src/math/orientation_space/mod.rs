@@ -334,6 +334,11 @@ impl OrientationSpace {
         &self.order
     }
 
+    /// Sets the depth bumps that place swaps ([`crate::math::swap_placement`]).
+    pub fn set_depth_bumps(&mut self, bumps: Vec<crate::math::paint_order::DepthBump>) {
+        self.order.set_depth_bumps(bumps);
+    }
+
     /// All nodes, seam copies included, in triangulation order.
     pub fn nodes(&self) -> &[Node] {
         &self.layout.nodes

@@ -127,7 +127,73 @@ impl DepthOrder {
                 views: Vec::new(),
                 ..order.clone()
             },
+            bumps: Vec::new(),
         }
+    }
+
+    /// Number of base nodes (seam copies map onto them modulo this).
+    pub fn base_nodes(&self) -> usize {
+        self.base_nodes
+    }
+
+    /// The units sorted against each other at each level (0: the top).
+    pub fn levels(&self) -> &[Vec<Unit>] {
+        &self.levels
+    }
+
+    /// Index of a unit in the depth rows: shapes, then parts.
+    pub fn unit_index(&self, u: Unit) -> usize {
+        match u {
+            Unit::Shape(s) => s,
+            Unit::Part(p) => self.shape_count + p,
+        }
+    }
+
+    /// Depth of unit `u` at base node `n`.
+    pub fn node_depth(&self, u: Unit, n: usize) -> f64 {
+        self.depths
+            .get(self.unit_index(u) * self.base_nodes + n % self.base_nodes.max(1))
+            .copied()
+            .unwrap_or(0.0)
+    }
+
+    /// The shapes of unit `u` (itself, or every shape in the part).
+    pub fn members(&self, u: Unit) -> Vec<usize> {
+        match u {
+            Unit::Shape(s) => vec![s],
+            Unit::Part(p) => (0..self.shape_count)
+                .filter(|&s| {
+                    let mut part = self.parts.part_of(s);
+                    for _ in 0..=self.parts.part_parents.len() {
+                        match part {
+                            Some(q) if q == p => return true,
+                            Some(q) => part = self.parts.part_parents[q],
+                            None => return false,
+                        }
+                    }
+                    false
+                })
+                .collect(),
+        }
+    }
+
+    /// Sets the depth bumps (see [`DepthBump`]).
+    pub fn set_depth_bumps(&mut self, bumps: Vec<DepthBump>) {
+        self.bumps = bumps;
+    }
+
+    /// The depth bumps.
+    pub fn depth_bumps(&self) -> &[DepthBump] {
+        &self.bumps
+    }
+
+    /// The blend's weight on base node `n` (seam copies included).
+    fn node_weight(&self, entries: &[(usize, f64)], n: usize) -> f64 {
+        entries
+            .iter()
+            .filter(|(m, _)| m % self.base_nodes == n)
+            .map(|(_, w)| w)
+            .sum()
     }
 
     /// The tree of parts the units come from (without drawn orders).
@@ -140,8 +206,8 @@ impl DepthOrder {
         self.first_shape.len()
     }
 
-    /// Every unit's blended depth Σ wₙ Dₙ, written into `out` (shapes, then
-    /// parts). `entries` are (node, weight) pairs; a node index past the base
+    /// Every unit's blended depth Σ wₙ Dₙ (plus its depth bumps, Σ cₑ wᵢ wⱼ),
+    /// written into `out` (shapes, then parts). `entries` are (node, weight) pairs; a node index past the base
     /// nodes is a seam copy of node `index % base_nodes`.
     pub fn blended_depths_into(&self, entries: &[(usize, f64)], out: &mut Vec<f64>) {
         out.clear();
@@ -157,6 +223,15 @@ impl DepthOrder {
                     .map(|&(node, w)| w * row[node % self.base_nodes])
                     .sum(),
             );
+        }
+        for bump in &self.bumps {
+            let w =
+                self.node_weight(entries, bump.nodes.0) * self.node_weight(entries, bump.nodes.1);
+            if w > 0.0
+                && let Some(d) = out.get_mut(self.unit_index(bump.unit))
+            {
+                *d += bump.bump * w;
+            }
         }
     }
 

@@ -191,6 +191,9 @@ pub struct PaintOrder {
     /// Per key view: shapes back to front as drawn there. Empty (or missing):
     /// the view imposes no order.
     pub views: Vec<Vec<usize>>,
+    /// Place swaps where the pairs overlap least
+    /// ([`crate::math::swap_placement`]) instead of where their depths cross.
+    pub least_overlap_swaps: bool,
 }
 
 impl PaintOrder {
@@ -204,6 +207,7 @@ impl PaintOrder {
     pub fn restricted(&self, kept: &[usize]) -> PaintOrder {
         let new_index = |s: usize| kept.iter().position(|&k| k == s);
         PaintOrder {
+            least_overlap_swaps: self.least_overlap_swaps,
             part_parents: self.part_parents.clone(),
             shape_parts: kept.iter().map(|&s| self.part_of(s)).collect(),
             views: self
@@ -274,6 +278,24 @@ pub struct DepthOrder {
     first_shape: Vec<usize>,
     /// The tree of parts (no drawn orders): where overlap rules act.
     parts: PaintOrder,
+    /// Bumps that move swaps to where pairs overlap least (see
+    /// [`crate::math::swap_placement`]); empty until placed.
+    bumps: Vec<DepthBump>,
+}
+
+/// A bump in one unit's depth over one edge (i, j) of the triangulation:
+/// the unit's blended depth gains `bump`·wᵢ·wⱼ, which vanishes at both
+/// nodes (every node, and so every key view, keeps its depths) and on the
+/// other edges of the edge's two triangles, and shifts where the unit
+/// crosses others along the edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthBump {
+    /// The unit.
+    pub unit: Unit,
+    /// The edge's two base nodes.
+    pub nodes: (usize, usize),
+    /// The bump's height at the edge's middle, times 4 (wᵢ·wⱼ ≤ ¼).
+    pub bump: f64,
 }
 
 /// Reusable buffers of [`DepthOrder::draw_order_into`].

@@ -110,11 +110,11 @@ pub fn pose_model_with_rules_into(
             RuleVisibility::Hidden => posed.visibility = 0.0,
         }
     }
-    rules.active_constraints_into(order.parts(), orientation, &mut pose.active_overlaps);
     order.blended_depths_into(&blend.0, &mut pose.unit_depths);
     for posed in &mut pose.shapes {
         posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
     }
+    rules.active_constraints_into(order.parts(), orientation, &mut pose.active_overlaps);
     let shapes = &pose.shapes;
     order.draw_order_into(
         &pose.unit_depths,

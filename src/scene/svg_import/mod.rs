@@ -213,6 +213,7 @@ pub fn import_svg_views(
         overlaps: Vec::new(),
         visibility: Vec::new(),
         complementary: Vec::new(),
+        swap_placement: Default::default(),
         light: LightDef::default(),
         timeline: TimelineDef::default(),
         shading: Default::default(),
