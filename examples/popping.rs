@@ -63,13 +63,17 @@ fn swaps(model: &Model, pitch: f64, step: f64) -> Vec<Swap> {
 }
 
 fn summary(label: &str, swaps: &[Swap]) {
-    let shares: Vec<f64> = swaps.iter().map(|s| s.share).collect();
+    let mut shares: Vec<f64> = swaps.iter().map(|s| s.share).collect();
+    shares.sort_by(f64::total_cmp);
     let mean = shares.iter().sum::<f64>() / shares.len().max(1) as f64;
-    let max = shares.iter().copied().fold(0.0, f64::max);
+    let median = shares.get(shares.len() / 2).copied().unwrap_or(0.0);
+    let max = shares.last().copied().unwrap_or(0.0);
+    let large = shares.iter().filter(|&&s| s >= 0.5).count();
     println!(
-        "  {label}: {} swaps of overlapping shapes, overlap at the swap: mean {:.1} %, max {:.1} %",
+        "  {label}: {} swaps of overlapping shapes; overlap at the swap: mean {:.1} %, median {:.1} %, max {:.1} %; {large} at ≥ 50 %",
         swaps.len(),
         100.0 * mean,
+        100.0 * median,
         100.0 * max
     );
 }
