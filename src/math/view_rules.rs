@@ -114,14 +114,17 @@ pub struct ComplementFailure {
 }
 
 /// The grid of orientations the checks visit: every `step` degrees of yaw
-/// in [−180, 180) and of pitch in [−90, 90].
+/// in [−180, 180) and of pitch in [−90, 90], the equator first and then
+/// rows further from it (so a problem is reported where it is easiest to
+/// look at), yaw 0 outwards within a row.
 pub fn check_orientations(step: f64) -> impl Iterator<Item = Orientation> {
-    let yaws = (360.0 / step).round() as usize;
-    let pitches = (180.0 / step).round() as usize + 1;
-    (0..pitches).flat_map(move |j| {
-        (0..yaws).map(move |i| {
-            Orientation::from_degrees(-90.0 + j as f64 * step, -180.0 + i as f64 * step)
-        })
+    let half_yaws = (180.0 / step).round() as i64;
+    let half_pitches = (90.0 / step).round() as i64;
+    let outwards = |half: i64| (0..=half).flat_map(|k| if k == 0 { vec![0] } else { vec![k, -k] });
+    outwards(half_pitches).flat_map(move |j| {
+        outwards(half_yaws)
+            .filter(move |&i| i != half_yaws)
+            .map(move |i| Orientation::from_degrees(j as f64 * step, i as f64 * step))
     })
 }
 

@@ -299,7 +299,7 @@ mod tests {
         .unwrap_err();
         assert_eq!(problems.len(), 1, "{problems:?}");
         assert!(
-            problems[0].contains("no member is shown there") && problems[0].contains("yaw -50°"),
+            problems[0].contains("no member is shown there") && problems[0].contains("yaw 45°"),
             "{}",
             problems[0]
         );
