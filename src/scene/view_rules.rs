@@ -20,6 +20,14 @@ use crate::math::view_rules::{
 };
 use std::collections::HashMap;
 
+/// Most vertices a region polygon may have (the checks test every rule's
+/// region at 65 160 orientations).
+pub const MAX_REGION_VERTICES: usize = 1024;
+
+/// Most shape pairs the overlap rules may expand to (a rule between two
+/// groups holds for every pair of their shapes), and most visibility rules.
+pub const MAX_RULES: usize = 4096;
+
 /// The resolved rules of `scene`, with a problem for each unknown target,
 /// bad region, overlap cycle or failing complementary set. `paint` is the
 /// scene's resolved parts (where overlap rules act).
@@ -99,6 +107,24 @@ pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, V
         }
         rules.complementary.push(members);
     }
+    if rules.overlaps.len() > MAX_RULES {
+        problems.push(Diagnostic::new(
+            vec![Field("overlaps")],
+            format!(
+                "the overlap rules hold for {} pairs of shapes, more than {MAX_RULES}: name smaller groups",
+                rules.overlaps.len()
+            ),
+        ));
+    }
+    if scene.visibility.len() > MAX_RULES {
+        problems.push(Diagnostic::new(
+            vec![Field("visibility")],
+            format!(
+                "{} visibility rules, more than {MAX_RULES}",
+                scene.visibility.len()
+            ),
+        ));
+    }
     if !problems.is_empty() {
         return (rules, problems);
     }
@@ -165,6 +191,12 @@ pub fn region(def: &RegionDef) -> Result<OrientationRegion, String> {
             if vertices.len() < 3 {
                 return Err(format!(
                     "a region polygon needs at least three (yaw, pitch) vertices, has {}",
+                    vertices.len()
+                ));
+            }
+            if vertices.len() > MAX_REGION_VERTICES {
+                return Err(format!(
+                    "a region polygon has {} vertices, more than {MAX_REGION_VERTICES}",
                     vertices.len()
                 ));
             }
