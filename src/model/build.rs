@@ -3,6 +3,7 @@
 //! space at a time) and by the command line (a whole scene at once).
 
 use crate::math::DMat2;
+use crate::math::boolean_region::BooleanExpr;
 use crate::math::contour_path::{ContourPath, ContourPathError};
 use crate::math::contour_sampling::{SampledContour, sample_contour};
 use crate::math::correspondence::{best_index_map, remap};
@@ -89,6 +90,8 @@ pub struct Model {
     pub size: f64,
     /// The scene's overlap and visibility rules.
     pub rules: ViewRules,
+    /// Each shape's boolean expression, if it has one.
+    pub booleans: Vec<Option<BooleanExpr>>,
 }
 
 impl Model {
@@ -163,13 +166,29 @@ impl Model {
             names: def.shapes.iter().map(|s| s.name.clone()).collect(),
             size,
             rules: loaded.parsed.rules.clone(),
+            booleans: loaded
+                .parsed
+                .shapes
+                .iter()
+                .map(|s| s.boolean.clone())
+                .collect(),
         })
     }
 
-    /// The model at `orientation`, under its view rules.
+    /// The model at `orientation`, under its view rules, with the regions
+    /// of its boolean shapes.
     pub fn pose(&self, orientation: Orientation) -> ModelPose {
         let mut pose = ModelPose::default();
         pose_model_with_rules_into(&self.space, &self.rules, orientation, &mut pose);
+        if self.booleans.iter().any(Option::is_some) {
+            let operand = |s: usize| pose.shapes.get(s).map(|p| (p.points.as_slice(), false));
+            let regions = self
+                .booleans
+                .iter()
+                .map(|b| b.as_ref().map(|b| b.evaluate(&operand)))
+                .collect();
+            pose.regions = regions;
+        }
         pose
     }
 }

@@ -1,6 +1,6 @@
 //! A posed model as an SVG picture: each visible shape a filled path (open
-//! strokes as lines) in its material's base colour, back to front, with its
-//! outline. Model units, y up, mapped to a `width`-pixel-wide image.
+//! strokes as lines; a boolean shape its region, one subpath per contour)
+//! in its material's base colour, back to front, with its outline. Model units, y up, mapped to a `width`-pixel-wide image.
 
 use super::format::{FillRule, SceneDef};
 use crate::math::DVec2;
@@ -59,14 +59,22 @@ pub fn pose_to_svg(
             .find(|m| m.name == shape.material)
             .map_or("#808080".to_string(), |m| m.base_color.to_string());
         let mut d = String::new();
-        for (i, p) in pose.shapes[s].points.iter().enumerate() {
-            let _ = write!(
-                d,
-                "{}{} {} ",
-                if i == 0 { "M" } else { "L" },
-                fmt(p.x),
-                fmt(-p.y)
-            );
+        let region = pose.regions.get(s).and_then(Option::as_ref);
+        let own = [pose.shapes[s].points.clone()];
+        let contours: &[Vec<DVec2>] = region.map_or(&own, |r| r.as_slice());
+        for (k, contour) in contours.iter().enumerate() {
+            for (i, p) in contour.iter().enumerate() {
+                let _ = write!(
+                    d,
+                    "{}{} {} ",
+                    if i == 0 { "M" } else { "L" },
+                    fmt(p.x),
+                    fmt(-p.y)
+                );
+            }
+            if region.is_some() && k + 1 < contours.len() {
+                d.push_str("Z ");
+            }
         }
         let (fill, mut stroke) = if shape.closed {
             d.push('Z');
@@ -92,7 +100,7 @@ pub fn pose_to_svg(
                 fmt(outline.width * units_per_pixel)
             );
         }
-        if shape.fill_rule == FillRule::EvenOdd {
+        if shape.fill_rule == FillRule::EvenOdd && region.is_none() {
             stroke.push_str(r#" fill-rule="evenodd""#);
         }
         let _ = writeln!(

@@ -365,3 +365,57 @@ fn a_clip_path_shared_by_three_views_imports_and_clips_at_every_orientation() {
         }
     }
 }
+
+#[test]
+fn the_pose_and_its_svg_carry_the_tongue_clipped_to_its_mouth() {
+    let (_, model) = model_of(&bundled_scene("controls"));
+    let (tongue, mouth) = (index(&model, "Tongue"), index(&model, "MouthFront"));
+    for yaw in [0.0, 30.0] {
+        let pose = model.pose(Orientation::from_degrees(0.0, yaw));
+        let region = pose.regions[tongue].as_ref().expect("the tongue's region");
+        let mouth_points = &pose.shapes[mouth].points;
+        for p in region.iter().flatten() {
+            assert!(
+                winding_number(mouth_points, *p) != 0
+                    || distance_to_polyline(mouth_points, true, *p) < 1e-6,
+                "yaw {yaw}: {p:?}"
+            );
+        }
+        assert!(pose.regions[mouth].is_none(), "the mouth is not boolean");
+    }
+    let out = super::support::temp_folder("pose_svg").join("controls.svg");
+    let result = relief(&[
+        "pose",
+        bundled_scene("controls").to_str().unwrap(),
+        "--svg",
+        out.to_str().unwrap(),
+    ]);
+    assert!(result.status.success());
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let tongue_path = svg.lines().find(|l| l.contains(r#"id="Tongue""#)).unwrap();
+    // The clipped tongue ends where the mouth does: no point below the mouth.
+    let pose = model.pose(Orientation::FRONT);
+    let lowest_mouth = pose.shapes[mouth]
+        .points
+        .iter()
+        .map(|p| p.y)
+        .fold(f64::INFINITY, f64::min);
+    let d = tongue_path
+        .split(" d=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap();
+    let ys: Vec<f64> = d
+        .split(['M', 'L', 'Z'])
+        .filter_map(|xy| {
+            xy.split_whitespace()
+                .nth(1)
+                .and_then(|y| y.parse::<f64>().ok())
+        })
+        .collect();
+    assert!(!ys.is_empty());
+    // SVG is y down: −y is the model's y.
+    assert!(ys.iter().all(|&y| -y >= lowest_mouth - 2e-3), "{d}");
+}

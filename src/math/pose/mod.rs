@@ -51,6 +51,10 @@ pub struct ModelPose {
     pub rule_visibility: Vec<RuleVisibility>,
     /// The overlap rules active here, as level constraints (buffer).
     pub active_overlaps: Vec<(LevelConstraint, usize)>,
+    /// Per shape, the region a boolean shape shows (closed contours,
+    /// non-zero), when the caller evaluated it (see
+    /// [`super::boolean_region`]); empty or `None`: the shape's own contour.
+    pub regions: Vec<Option<super::boolean_region::Region>>,
 }
 
 /// Poses every shape of `space` at `orientation`.
