@@ -238,14 +238,18 @@ impl ViewRules {
         if self.overlaps.is_empty() {
             return None;
         }
+        // Rules expanded from one group rule share their region: test each
+        // distinct region once per orientation.
+        let mut regions: Vec<&OrientationRegion> = Vec::new();
+        for rule in &self.overlaps {
+            if !regions.contains(&&rule.region) {
+                regions.push(&rule.region);
+            }
+        }
         let mut seen: HashSet<Vec<bool>> = HashSet::new();
         let mut active = Vec::new();
         for orientation in check_orientations(step) {
-            let mask: Vec<bool> = self
-                .overlaps
-                .iter()
-                .map(|r| r.region.contains(orientation))
-                .collect();
+            let mask: Vec<bool> = regions.iter().map(|r| r.contains(orientation)).collect();
             if !seen.insert(mask) {
                 continue;
             }
