@@ -66,14 +66,12 @@ impl BooleanExpr {
     pub fn evaluate<'a>(&self, operand: &impl Fn(usize) -> Option<Operand<'a>>) -> Region {
         match self {
             Self::Shape(s) => match operand(*s) {
-                Some((points, even_odd)) if points.len() >= 3 => {
-                    let rule = if even_odd {
-                        OverlayFill::EvenOdd
-                    } else {
-                        OverlayFill::NonZero
-                    };
+                // A non-zero contour is read as it is by the overlays (which
+                // read non-zero); an even-odd one is resolved first.
+                Some((points, false)) if points.len() >= 3 => vec![points.to_vec()],
+                Some((points, true)) if points.len() >= 3 => {
                     let contour: Vec<[f64; 2]> = points.iter().map(|p| [p.x, p.y]).collect();
-                    from_shapes(contour.simplify_shape(rule))
+                    from_shapes(contour.simplify_shape(OverlayFill::EvenOdd))
                 }
                 _ => Vec::new(),
             },
