@@ -30,24 +30,11 @@ fn index(model: &Model, name: &str) -> usize {
         .unwrap_or_else(|| panic!("no shape {name:?}"))
 }
 
-/// A small deterministic generator (64-bit LCG, top bits).
-struct Lcg(u64);
-
-impl Lcg {
-    fn unit(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn complementary_mouths_show_exactly_one_at_1000_random_orientations() {
     let (_, model) = model_of(&bundled_scene("controls"));
     let (front, profile) = (index(&model, "MouthFront"), index(&model, "MouthProfile"));
-    let mut rng = Lcg(7);
+    let mut rng = relief::fuzz::rng::Rng::new(7);
     let (mut fronts, mut profiles) = (0, 0);
     for _ in 0..1000 {
         let pitch = -90.0 + 180.0 * rng.unit();

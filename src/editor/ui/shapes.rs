@@ -124,14 +124,17 @@ fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &
 /// when the field loses focus (empty: none); a bad one is refused with the
 /// checks' message in the status bar.
 fn boolean_field(ui: &mut egui::Ui, state: &mut EditorState, shape: &str) {
-    let current = state
-        .document
-        .scene()
-        .shapes
-        .iter()
-        .find(|s| s.name == shape)
-        .map(|s| boolean_text(&s.boolean))
-        .unwrap_or_default();
+    let held = |state: &EditorState| {
+        state
+            .document
+            .scene()
+            .shapes
+            .iter()
+            .find(|s| s.name == shape)
+            .map(|s| boolean_text(&s.boolean))
+            .unwrap_or_default()
+    };
+    let current = held(state);
     let id = ui.id().with(("boolean", shape));
     let mut text = ui
         .data_mut(|d| d.get_temp::<String>(id))
@@ -146,14 +149,7 @@ fn boolean_field(ui: &mut egui::Ui, state: &mut EditorState, shape: &str) {
             let (name, value) = (shape.to_string(), text.clone());
             state.edit("boolean", |scene| set_boolean(scene, &name, &value));
             // Show what the scene holds (the old expression when refused).
-            text = state
-                .document
-                .scene()
-                .shapes
-                .iter()
-                .find(|s| s.name == shape)
-                .map(|s| boolean_text(&s.boolean))
-                .unwrap_or_default();
+            text = held(state);
         } else if !field.has_focus() {
             text = current.clone();
         }
