@@ -2,7 +2,8 @@
 //! moments, and the file is then always either the old complete file or the
 //! new complete one (every write goes to a temporary file renamed over the
 //! target). Covered: `relief import-svg -o` (the scene writer the editor's
-//! save and autosave use too) and `relief render --out` (the PNG writer).
+//! save and autosave use too), `relief render --out` (the PNG writer) and
+//! `relief render --timeline` (frames whole or absent, never cut).
 
 use super::crate_root;
 use relief::fuzz::Rng;
@@ -100,4 +101,67 @@ fn a_frame_written_by_render_is_old_or_new_after_a_kill() {
     ];
     let before = kill_while_writing(&args, &target, b"not a picture yet", 12, 23);
     assert!(before > 0, "every kill came after the frame was written");
+}
+
+#[test]
+fn timeline_frames_are_whole_or_absent_after_a_kill() {
+    require_gpu!();
+    let relief = env!("CARGO_BIN_EXE_relief");
+    let folder = super::support::scratch("kill-timeline");
+    let out = folder.join("frames");
+    let args = [
+        "render",
+        "assets/scenes/turtle.scene.ron",
+        "--timeline",
+        "--frames",
+        "0..7",
+        "--size",
+        "64x48",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let run = || {
+        let mut command = Command::new(relief);
+        command
+            .args(args)
+            .current_dir(crate_root())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null());
+        command
+    };
+    let start = Instant::now();
+    assert!(run().status().unwrap().success());
+    let full = start.elapsed();
+    let mut rng = Rng::new(29);
+    let mut partial = 0;
+    for k in 0..10 {
+        let _ = std::fs::remove_dir_all(&out);
+        let mut child = run().spawn().unwrap();
+        std::thread::sleep(full.mul_f64(1.1 * rng.unit()));
+        let _ = child.kill(); // SIGKILL
+        let _ = child.wait();
+        let frames: Vec<_> = std::fs::read_dir(&out)
+            .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+            .unwrap_or_default();
+        let mut whole = 0;
+        for path in frames {
+            let name = path.file_name().unwrap().to_string_lossy().to_string();
+            if !(name.starts_with("frame_") && name.ends_with(".png")) {
+                continue; // a writer's temporary file, never a frame's name
+            }
+            let image = image::open(&path)
+                .unwrap_or_else(|e| panic!("kill {k}: {name} is not a whole PNG: {e}"));
+            assert_eq!(
+                (image.width(), image.height()),
+                (64, 48),
+                "kill {k}: {name}"
+            );
+            whole += 1;
+        }
+        partial += usize::from(whole > 0 && whole < 8);
+    }
+    assert!(
+        partial > 0,
+        "no kill landed while the frames were being written"
+    );
 }
