@@ -114,7 +114,7 @@ fn timeline_frames_are_whole_or_absent_after_a_kill() {
         "assets/scenes/turtle.scene.ron",
         "--timeline",
         "--frames",
-        "0..7",
+        "0..15",
         "--size",
         "64x48",
         "--out",
@@ -129,15 +129,28 @@ fn timeline_frames_are_whole_or_absent_after_a_kill() {
             .stderr(Stdio::null());
         command
     };
-    let start = Instant::now();
     assert!(run().status().unwrap().success());
-    let full = start.elapsed();
+    let count = |dir: &Path| {
+        std::fs::read_dir(dir).map_or(0, |d| {
+            d.filter_map(Result::ok)
+                .filter(|e| e.file_name().to_string_lossy().starts_with("frame_"))
+                .count()
+        })
+    };
     let mut rng = Rng::new(29);
     let mut partial = 0;
     for k in 0..10 {
         let _ = std::fs::remove_dir_all(&out);
         let mut child = run().spawn().unwrap();
-        std::thread::sleep(full.mul_f64(1.1 * rng.unit()));
+        // The frames come in a burst after the start-up: kill just after
+        // the first one lands, or after a random few milliseconds more.
+        let deadline = Instant::now() + std::time::Duration::from_secs(60);
+        while count(&out) == 0 && Instant::now() < deadline {
+            std::thread::sleep(std::time::Duration::from_micros(200));
+        }
+        std::thread::sleep(std::time::Duration::from_micros(
+            (3000.0 * rng.unit()) as u64,
+        ));
         let _ = child.kill(); // SIGKILL
         let _ = child.wait();
         let frames: Vec<_> = std::fs::read_dir(&out)
@@ -158,7 +171,7 @@ fn timeline_frames_are_whole_or_absent_after_a_kill() {
             );
             whole += 1;
         }
-        partial += usize::from(whole > 0 && whole < 8);
+        partial += usize::from(whole > 0 && whole < 16);
     }
     assert!(
         partial > 0,
