@@ -141,6 +141,7 @@ pub fn editor_ui(
         &area,
         state,
         &mut orientations,
+        &mut rolls,
         &mut cameras,
     );
     if let Some(framing) = framing {

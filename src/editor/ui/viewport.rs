@@ -12,8 +12,9 @@ use crate::editor::tools::ToolInput;
 use crate::math::DVec2;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::framing::Framing;
-use crate::model::ModelOrientation;
+use crate::model::{ModelOrientation, ModelRoll};
 use crate::view::camera::PIXELS_PER_LINE;
+use crate::view::camera::{DragKind, drag_kind, roll_by_drag, unrolled_drag};
 use crate::view::{ModelCamera, orbit};
 use bevy::prelude::*;
 use bevy_egui::egui;
@@ -49,14 +50,16 @@ fn to_screen(framing: &Framing, area: &Viewport, p: DVec2) -> Pos2 {
 }
 
 /// The pointer in the viewport: the wheel zooms, the right or middle
-/// button pans; a left drag turns the model, or, while a key view is
-/// edited, feeds the tool in use.
+/// button pans; a left drag turns the model (a virtual trackball: a drag
+/// that starts outside the ball rolls it), or, while a key view is edited,
+/// feeds the tool in use.
 pub fn viewport_input(
     ctx: &egui::Context,
     response: &egui::Response,
     area: &Viewport,
     state: &mut EditorState,
     orientations: &mut Query<&mut ModelOrientation>,
+    rolls: &mut Query<&mut ModelRoll>,
     cameras: &mut Query<&mut ModelCamera>,
 ) {
     let camera = state.shown.camera.and_then(|c| cameras.get_mut(c).ok());
@@ -75,16 +78,34 @@ pub fn viewport_input(
         }
     }
     let (Some(view), Some(framing)) = (state.editing_view.clone(), area.framing) else {
-        // Not drawing: a left drag turns the model.
-        if response.dragged_by(egui::PointerButton::Primary)
-            && let Some(mut o) = state.shown.root.and_then(|r| orientations.get_mut(r).ok())
-        {
+        // Not drawing: a left drag turns the model, or rolls it when it
+        // started outside the trackball.
+        if response.dragged_by(egui::PointerButton::Primary) {
+            let local = |p: egui::Pos2| {
+                DVec2::new(
+                    f64::from(p.x - area.rect.left()),
+                    f64::from(p.y - area.rect.top()),
+                )
+            };
+            let size = DVec2::new(f64::from(area.rect.width()), f64::from(area.rect.height()));
+            let press = ctx.input(|i| i.pointer.press_origin()).map(local);
             let d = response.drag_delta();
-            // Points, as before: a drag turns as far at any window scale;
-            // on a rolled picture, along the picture's own axes.
             let drag = DVec2::new(f64::from(d.x), f64::from(d.y));
-            let roll = area.framing.map_or(0.0, |f| f.roll);
-            o.0 = orbit(o.0, crate::view::camera::unrolled_drag(drag, roll));
+            let rolling = press.is_some_and(|p| drag_kind(p, size) == DragKind::Roll);
+            let root = state.shown.root;
+            if rolling {
+                if let (Some(at), Some(mut roll)) = (
+                    response.interact_pointer_pos().map(local),
+                    root.and_then(|r| rolls.get_mut(r).ok()),
+                ) {
+                    roll.0 = roll_by_drag(roll.0, at - drag, at, size);
+                }
+            } else if let Some(mut o) = root.and_then(|r| orientations.get_mut(r).ok()) {
+                // Points, as before: a drag turns as far at any window scale;
+                // on a rolled picture, along the picture's own axes.
+                let roll = area.framing.map_or(0.0, |f| f.roll);
+                o.0 = orbit(o.0, unrolled_drag(drag, roll));
+            }
         }
         return;
     };
