@@ -406,3 +406,85 @@ fn the_pose_and_its_svg_carry_the_tongue_clipped_to_its_mouth() {
     // SVG is y down: −y is the model's y.
     assert!(ys.iter().all(|&y| -y >= lowest_mouth - 2e-3), "{d}");
 }
+
+#[test]
+fn an_overlap_region_flips_the_rendered_order_only_inside_it() {
+    require_gpu!();
+    let dir = scratch("overlap_region");
+    let scene = bundled_scene("controls");
+    let (_, ruled) = model_of(&scene);
+    // The same scene without the region's rule.
+    let mut loaded = load_scene_file(&scene).unwrap();
+    loaded.def.overlaps.retain(|o| o.above != "Hair");
+    let plain_scene = dir.join("plain.scene.ron");
+    relief::scene::save_scene_file(&plain_scene, &loaded.def).unwrap();
+    let (_, plain) = model_of(&plain_scene);
+    let (hair, ear) = (index(&ruled, "Hair"), index(&ruled, "EarRight"));
+    let rank = |m: &Model, yaw: f64, s: usize| {
+        m.pose(Orientation::from_degrees(0.0, yaw))
+            .draw_order
+            .iter()
+            .position(|&t| t == s)
+    };
+    // A yaw inside the region where, unruled, the ear is drawn over the hair.
+    let yaw = [120.0, 150.0, 180.0, -150.0, -120.0]
+        .into_iter()
+        .find(|&y| rank(&plain, y, ear) > rank(&plain, y, hair))
+        .expect("a yaw where the rule matters");
+    let frame = |path: &Path, yaw: f64, name: &str| {
+        let out = dir.join(name);
+        let y = yaw.to_string();
+        render(
+            path,
+            &out,
+            &["--size", "160x160", "--yaw", &y, "--effect", "solid"],
+        );
+        image::open(&out).unwrap().to_rgb8()
+    };
+    // Outside the region the two scenes render the same picture.
+    assert_eq!(
+        frame(&scene, 0.0, "ruled_front.png"),
+        frame(&plain_scene, 0.0, "plain_front.png")
+    );
+    // Inside, where ear and hair overlap, the hair shows only with the rule.
+    let (with, without) = (
+        frame(&scene, yaw, "ruled.png"),
+        frame(&plain_scene, yaw, "plain.png"),
+    );
+    let o = Orientation::from_degrees(0.0, yaw);
+    let f = framing(&ruled, o, &with);
+    let pose = ruled.pose(o);
+    let to_pixels = |s: usize| -> Vec<DVec2> {
+        pose.shapes[s]
+            .points
+            .iter()
+            .map(|&p| f.to_pixel(p))
+            .collect()
+    };
+    let (hair_px, ear_px) = (to_pixels(hair), to_pixels(ear));
+    let inside = |poly: &[DVec2], q: DVec2| {
+        winding_number(poly, q) != 0 && distance_to_polyline(poly, true, q) > 2.0
+    };
+    let mut compared = 0;
+    for (x, y, p) in with.enumerate_pixels() {
+        let q = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+        if inside(&hair_px, q) && inside(&ear_px, q) {
+            let hair_colour = [0x6a, 0x3d, 0x22];
+            assert!(
+                (0..3).all(|c| p.0[c].abs_diff(hair_colour[c]) <= 2),
+                "yaw {yaw}: ({x}, {y}) is {:?}, not the hair",
+                p.0
+            );
+            assert_ne!(
+                without.get_pixel(x, y).0,
+                p.0,
+                "yaw {yaw}: ({x}, {y}) unruled"
+            );
+            compared += 1;
+        }
+    }
+    assert!(
+        compared > 5,
+        "only {compared} pixels where ear and hair overlap"
+    );
+}
