@@ -107,6 +107,25 @@ fn anchorless_ears_slide_between_their_drawn_centres() {
     }
 }
 
+/// The posed contours of `shapes` at `o`, in the pixels of `image` as the
+/// renderer frames it.
+fn contours_in_pixels<const N: usize>(
+    model: &Model,
+    o: Orientation,
+    image: &RgbImage,
+    shapes: [usize; N],
+) -> [Vec<DVec2>; N] {
+    let f = framing(model, o, image);
+    let pose = model.pose(o);
+    shapes.map(|s| {
+        pose.shapes[s]
+            .points
+            .iter()
+            .map(|&p| f.to_pixel(p))
+            .collect()
+    })
+}
+
 /// Pixels of `image` within `tolerance` of `color` in every channel.
 fn pixels_of(image: &RgbImage, color: [u8; 3], tolerance: u8) -> Vec<(u32, u32)> {
     image
@@ -140,17 +159,12 @@ fn the_clipped_tongue_never_shows_outside_its_mouth_over_a_yaw_sweep() {
             &["--size", "160x160", "--yaw", &y, "--effect", "solid"],
         );
         let image = image::open(&out).unwrap().to_rgb8();
-        let o = Orientation::from_degrees(0.0, yaw);
-        let f = framing(&model, o, &image);
-        let pose = model.pose(o);
-        let to_pixels = |s: usize| -> Vec<DVec2> {
-            pose.shapes[s]
-                .points
-                .iter()
-                .map(|&p| f.to_pixel(p))
-                .collect()
-        };
-        let (mouth_px, tongue_px) = (to_pixels(mouth), to_pixels(tongue));
+        let [mouth_px, tongue_px] = contours_in_pixels(
+            &model,
+            Orientation::from_degrees(0.0, yaw),
+            &image,
+            [mouth, tongue],
+        );
         let centre = |(x, y): (u32, u32)| DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
         let tongue_pixels = pixels_of(&image, [c.r, c.g, c.b], 2);
         assert!(tongue_pixels.len() > 20, "yaw {yaw}: the tongue shows");
@@ -451,17 +465,12 @@ fn an_overlap_region_flips_the_rendered_order_only_inside_it() {
         frame(&scene, yaw, "ruled.png"),
         frame(&plain_scene, yaw, "plain.png"),
     );
-    let o = Orientation::from_degrees(0.0, yaw);
-    let f = framing(&ruled, o, &with);
-    let pose = ruled.pose(o);
-    let to_pixels = |s: usize| -> Vec<DVec2> {
-        pose.shapes[s]
-            .points
-            .iter()
-            .map(|&p| f.to_pixel(p))
-            .collect()
-    };
-    let (hair_px, ear_px) = (to_pixels(hair), to_pixels(ear));
+    let [hair_px, ear_px] = contours_in_pixels(
+        &ruled,
+        Orientation::from_degrees(0.0, yaw),
+        &with,
+        [hair, ear],
+    );
     let inside = |poly: &[DVec2], q: DVec2| {
         winding_number(poly, q) != 0 && distance_to_polyline(poly, true, q) > 2.0
     };
