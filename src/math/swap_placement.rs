@@ -213,7 +213,8 @@ pub fn place_swaps(space: &OrientationSpace) -> Vec<DepthBump> {
             if units.len() > MAX_SWAP_UNITS {
                 continue;
             }
-            let members: Vec<Vec<usize>> = units.iter().map(|&u| order.members(u)).collect();
+            let members: Vec<Vec<usize>> =
+                units.iter().map(|&u| order.members(u).to_vec()).collect();
             let n = units.len();
             let mut touching = vec![vec![false; n]; n];
             let mut pairs = Vec::new();

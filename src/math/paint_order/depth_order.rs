@@ -123,6 +123,7 @@ impl DepthOrder {
             depths,
             levels,
             first_shape,
+            members,
             parts: PaintOrder {
                 views: Vec::new(),
                 ..order.clone()
@@ -158,23 +159,10 @@ impl DepthOrder {
     }
 
     /// The shapes of unit `u` (itself, or every shape in the part).
-    pub fn members(&self, u: Unit) -> Vec<usize> {
-        match u {
-            Unit::Shape(s) => vec![s],
-            Unit::Part(p) => (0..self.shape_count)
-                .filter(|&s| {
-                    let mut part = self.parts.part_of(s);
-                    for _ in 0..=self.parts.part_parents.len() {
-                        match part {
-                            Some(q) if q == p => return true,
-                            Some(q) => part = self.parts.part_parents[q],
-                            None => return false,
-                        }
-                    }
-                    false
-                })
-                .collect(),
-        }
+    pub fn members(&self, u: Unit) -> &[usize] {
+        self.members
+            .get(self.unit_index(u))
+            .map_or(&[], Vec::as_slice)
     }
 
     /// Sets the depth bumps (see [`DepthBump`]).
@@ -206,9 +194,10 @@ impl DepthOrder {
         self.first_shape.len()
     }
 
-    /// Every unit's blended depth Σ wₙ Dₙ (plus its depth bumps, Σ cₑ wᵢ wⱼ),
-    /// written into `out` (shapes, then parts). `entries` are (node, weight) pairs; a node index past the base
-    /// nodes is a seam copy of node `index % base_nodes`.
+    /// Every unit's blended depth Σ wₙ Dₙ (plus its depth bumps,
+    /// Σ cₑ wᵢ wⱼ), written into `out` (shapes, then parts). `entries` are
+    /// (node, weight) pairs; a node index past the base nodes is a seam copy
+    /// of node `index % base_nodes`.
     pub fn blended_depths_into(&self, entries: &[(usize, f64)], out: &mut Vec<f64>) {
         out.clear();
         if self.base_nodes == 0 {

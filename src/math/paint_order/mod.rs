@@ -276,6 +276,8 @@ pub struct DepthOrder {
     levels: Vec<Vec<Unit>>,
     /// Smallest shape index in each unit (the tie-break), shapes then parts.
     first_shape: Vec<usize>,
+    /// The shapes of each unit, shapes then parts.
+    members: Vec<Vec<usize>>,
     /// The tree of parts (no drawn orders): where overlap rules act.
     parts: PaintOrder,
     /// Bumps that move swaps to where pairs overlap least (see
