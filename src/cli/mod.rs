@@ -11,6 +11,7 @@ macro_rules! say {
     }};
 }
 
+mod animation;
 mod bench;
 mod check;
 mod edit;

@@ -1,6 +1,7 @@
 //! `relief render SCENE --out FILE.png | --out DIR --orbit N | --out DIR
 //! --timeline [--frames A..B]`: frames rendered without a window.
 
+use super::animation::{self, AnimatedFormat};
 use super::error::{CliError, CliResult};
 use super::progress::Progress;
 use crate::math::DVec2;
@@ -11,6 +12,7 @@ use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
 use crate::render::headless::{FrameJob, FrameSpec, render_frames};
 use crate::scene::color::Color;
+use crate::scene::file::write_atomically;
 use crate::scene::format::{NormalFieldMode, TimelineDef};
 use crate::scene::{LoadedScene, load_scene_file};
 use crate::timeline::timeline_frames;
@@ -25,7 +27,10 @@ const MAX_SIDE: u32 = 8192;
 pub struct RenderArgs {
     /// The scene file (*.scene.ron).
     scene: PathBuf,
-    /// The PNG file to write; with --orbit, the folder for frame_0000.png, frame_0001.png, ….
+    /// The PNG file to write; with --orbit or --timeline, the folder for
+    /// frame_0000.png, frame_0001.png, …, or one animated file: FILE.gif or
+    /// FILE.apng (looping, at the timeline's fps), FILE.mp4 or FILE.webm
+    /// (through ffmpeg).
     #[arg(long, value_name = "FILE.png|DIR")]
     out: PathBuf,
     /// Image size in pixels.
@@ -188,9 +193,20 @@ pub fn run(args: &RenderArgs) -> CliResult {
     if args.timeline {
         frames = timeline_frames_of(args, &loaded.def.timeline)?;
     }
+    if animated(args) == Some(AnimatedFormat::Video) {
+        // Before any frame is rendered.
+        animation::require_ffmpeg(&args.out).map_err(|m| CliError::failed("render", m))?;
+    }
     create_output_folder(args)?;
     probe_adapter().map_err(|message| CliError::failed("render", message))?;
     let count = frames.len();
+    let fps = loaded.def.timeline.fps;
+    let paths: Vec<PathBuf> = frames.iter().map(|f| f.path.clone()).collect();
+    let first = if args.timeline {
+        args.frames.map_or(0, |(a, _)| a)
+    } else {
+        0
+    };
     let mut progress = (count > 1).then(|| Progress::new(count));
     let report = render_frames(
         loaded,
@@ -221,6 +237,9 @@ pub fn run(args: &RenderArgs) -> CliResult {
             ),
         ));
     }
+    if let Some(format) = animated(args) {
+        write_animation(args, format, &paths, first, fps)?;
+    }
     let seconds = report.frames_time.as_secs_f64();
     let rate = if count > 1 && seconds > 0.0 {
         format!(", {:.1} frames/s", count as f64 / seconds)
@@ -241,7 +260,50 @@ pub fn run(args: &RenderArgs) -> CliResult {
 
 /// `DIR/frame_NNNN.png`.
 fn frame_file(args: &RenderArgs, k: u32) -> PathBuf {
-    args.out.join(format!("frame_{k:04}.png"))
+    frames_folder(args).join(format!("frame_{k:04}.png"))
+}
+
+/// The animated file `--out` asks for (with `--orbit` or `--timeline`), if any.
+fn animated(args: &RenderArgs) -> Option<AnimatedFormat> {
+    (args.orbit.is_some() || args.timeline)
+        .then(|| AnimatedFormat::of(&args.out))
+        .flatten()
+}
+
+/// Where the frames go: `--out` itself, or for an animated file a hidden
+/// folder beside it (`.NAME.frames`), removed once the file is written.
+fn frames_folder(args: &RenderArgs) -> PathBuf {
+    match animated(args) {
+        Some(_) => {
+            let name = args.out.file_name().map_or_else(
+                || "animation".to_string(),
+                |n| n.to_string_lossy().to_string(),
+            );
+            args.out.with_file_name(format!(".{name}.frames"))
+        }
+        None => args.out.clone(),
+    }
+}
+
+/// Encodes the rendered `frames` into the animated file `--out` (atomically;
+/// a video through ffmpeg) at `fps`, and removes the frames' folder.
+fn write_animation(
+    args: &RenderArgs,
+    format: AnimatedFormat,
+    frames: &[PathBuf],
+    first: u32,
+    fps: f64,
+) -> CliResult {
+    let folder = frames_folder(args);
+    let result = match format {
+        AnimatedFormat::Video => animation::video(&folder, first, fps, &args.out),
+        _ => animation::encode(format, frames, fps).and_then(|bytes| {
+            write_atomically(&args.out, &bytes)
+                .map_err(|e| format!("{}: cannot write the animation: {e}", args.out.display()))
+        }),
+    };
+    let _ = std::fs::remove_dir_all(&folder);
+    result.map_err(|message| CliError::failed("render", message))
 }
 
 /// The frames the options ask for: one picture, or an orbit of N frames
@@ -334,11 +396,12 @@ fn timeline_frames_of(
         .collect())
 }
 
-/// The folder the frames go in (`--out` for a folder of frames, else the
-/// picture's folder), made if need be.
+/// The folder the frames go in (`--out` for a folder of frames, the hidden
+/// folder beside an animated file, else the picture's folder), made if need be.
 fn create_output_folder(args: &RenderArgs) -> CliResult {
+    let frames = frames_folder(args);
     let folder = if args.orbit.is_some() || args.timeline {
-        Some(args.out.as_path())
+        Some(frames.as_path())
     } else {
         args.out.parent().filter(|p| !p.as_os_str().is_empty())
     };

@@ -196,3 +196,74 @@ fn a_frame_rendered_alone_equals_the_same_frame_of_a_range() {
     assert_eq!(lone.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn an_animated_gif_and_apng_hold_the_timelines_frames_and_delays() {
+    require_gpu!();
+    use image::AnimationDecoder;
+    let folder = super::support::scratch("animated");
+    let scene = super::bundled_scene("turtle");
+    for name in ["turntable.gif", "turntable.apng"] {
+        let out = folder.join(name);
+        super::render::render(
+            &scene,
+            &out,
+            &["--timeline", "--frames", "0..9", "--size", "64x48"],
+        );
+        let bytes = std::fs::read(&out).unwrap();
+        if name.ends_with(".gif") {
+            let decoder =
+                image::codecs::gif::GifDecoder::new(std::io::Cursor::new(&bytes)).unwrap();
+            let frames = decoder.into_frames().collect_frames().unwrap();
+            assert_eq!(frames.len(), 10);
+            for f in &frames {
+                // 1/24 s in GIF's centiseconds: 4.
+                assert_eq!(f.delay().numer_denom_ms(), (40, 1));
+                assert_eq!(f.buffer().dimensions(), (64, 48));
+            }
+        } else {
+            let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+                .read_info()
+                .unwrap();
+            let control = reader.info().animation_control.unwrap();
+            assert_eq!((control.num_frames, control.num_plays), (10, 0), "looping");
+            let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+            let mut count = 0;
+            while reader.next_frame(&mut buffer).is_ok() {
+                let fc = reader.info().frame_control.unwrap();
+                assert_eq!((fc.delay_num, fc.delay_den), (1, 24));
+                count += 1;
+            }
+            assert_eq!(count, 10);
+        }
+        // The frames' folder is gone.
+        let left: Vec<_> = std::fs::read_dir(&folder)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".frames"))
+            .collect();
+        assert!(left.is_empty(), "{left:?}");
+    }
+    // A video without ffmpeg is refused before rendering, saying what to do.
+    if std::process::Command::new("ffmpeg")
+        .arg("-version")
+        .output()
+        .is_err()
+    {
+        let out = folder.join("turntable.mp4");
+        let result = super::cli::relief(&[
+            "render",
+            scene.to_str().unwrap(),
+            "--timeline",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(result.status.code(), Some(1));
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(
+            stderr.contains("needs ffmpeg, which is not installed"),
+            "{stderr}"
+        );
+        assert!(!out.exists());
+    }
+}
