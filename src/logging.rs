@@ -15,3 +15,11 @@ pub fn log_plugin() -> LogPlugin {
         ..Default::default()
     }
 }
+
+/// Whether this is the process's first app to log: the global logger can
+/// be installed once, so a later app in the same process (a normal map
+/// rendered after its picture) leaves Bevy's log plugin out.
+pub fn first_logging_app() -> bool {
+    static INSTALLED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+    !INSTALLED.swap(true, std::sync::atomic::Ordering::SeqCst)
+}

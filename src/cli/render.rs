@@ -16,6 +16,7 @@ use crate::scene::file::write_atomically;
 use crate::scene::format::{NormalFieldMode, TimelineDef};
 use crate::scene::{LoadedScene, load_scene_file};
 use crate::timeline::timeline_frames;
+use crate::view::ViewOutput;
 use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
@@ -46,6 +47,13 @@ pub struct RenderArgs {
     /// turns counter-clockwise by R (a head tilting to its right).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     roll: f64,
+    /// Also write the frame's normal map to this PNG: every visible shape's
+    /// normal field in screen space, RGB = n·½+½, alpha = coverage, as drawn.
+    #[arg(long, value_name = "FILE.png")]
+    normals: Option<PathBuf>,
+    /// The normal map's green channel: up (OpenGL, Godot) or down (DirectX, Unity).
+    #[arg(long, default_value = "up", value_name = "up|down", value_parser = parse_normal_y)]
+    normal_y: NormalY,
     /// Background colour, #RRGGBB or #RRGGBBAA.
     #[arg(long, default_value = "#FFFFFF", value_name = "#RRGGBB", value_parser = parse_color)]
     background: Color,
@@ -91,6 +99,23 @@ pub struct RenderArgs {
     /// With --timeline, only frames A to B (both included), or one frame N.
     #[arg(long, value_name = "A..B", value_parser = parse_frames, requires = "timeline")]
     frames: Option<(u32, u32)>,
+}
+
+/// Which way a normal map's green channel grows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NormalY {
+    /// Up the image (OpenGL, Godot).
+    Up,
+    /// Down the image (DirectX, Unity).
+    Down,
+}
+
+fn parse_normal_y(text: &str) -> Result<NormalY, String> {
+    match text {
+        "up" => Ok(NormalY::Up),
+        "down" => Ok(NormalY::Down),
+        _ => Err(format!("`{text}` is not up or down")),
+    }
 }
 
 /// `A..B` (both included) or `N`.
@@ -189,7 +214,28 @@ pub fn run(args: &RenderArgs) -> CliResult {
             format!("--time {} is not a finite number", args.time),
         ));
     }
+    if let Some(normals) = &args.normals {
+        if args.orbit.is_some() || args.timeline {
+            return Err(CliError::usage(
+                "render",
+                "--normals writes the normal map of one frame; with --orbit or --timeline it is not done yet",
+            ));
+        }
+        if !normals
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+        {
+            return Err(CliError::usage(
+                "render",
+                format!("--normals {} must end in .png", normals.display()),
+            ));
+        }
+    }
     let loaded = load_with_overrides(args)?;
+    let normal_job = args
+        .normals
+        .as_ref()
+        .map(|path| (path.clone(), loaded.clone()));
     if args.timeline {
         frames = timeline_frames_of(args, &loaded.def.timeline)?;
     }
@@ -218,6 +264,7 @@ pub fn run(args: &RenderArgs) -> CliResult {
             zoom: args.zoom,
             pan: args.pan,
             timeline: args.timeline,
+            output: ViewOutput::Color,
         },
         move |written, _| {
             if let Some(p) = progress.as_mut() {
@@ -240,6 +287,9 @@ pub fn run(args: &RenderArgs) -> CliResult {
     if let Some(format) = animated(args) {
         write_animation(args, format, &paths, first, fps)?;
     }
+    if let Some((path, loaded)) = normal_job {
+        write_normal_map(args, loaded, path)?;
+    }
     let seconds = report.frames_time.as_secs_f64();
     let rate = if count > 1 && seconds > 0.0 {
         format!(", {:.1} frames/s", count as f64 / seconds)
@@ -256,6 +306,55 @@ pub fn run(args: &RenderArgs) -> CliResult {
         report.startup_time.as_secs_f64(),
     );
     Ok(())
+}
+
+/// Renders the one frame's normal map into `path` (a second headless run,
+/// on a transparent background).
+fn write_normal_map(args: &RenderArgs, loaded: LoadedScene, path: PathBuf) -> CliResult {
+    if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty())
+        && let Err(e) = std::fs::create_dir_all(folder)
+    {
+        let message = format!("{}: cannot create the folder: {e}", folder.display());
+        return Err(CliError::Failed(message));
+    }
+    let report = render_frames(
+        loaded,
+        FrameJob {
+            size: args.size,
+            background: Color {
+                r: 0,
+                g: 0,
+                b: 0,
+                a: 0,
+            },
+            frames: vec![FrameSpec {
+                orientation: Orientation::from_degrees(args.pitch, args.yaw),
+                roll: args.roll.to_radians(),
+                time: args.time,
+                path: path.clone(),
+            }],
+            msaa: args.msaa,
+            zoom: args.zoom,
+            pan: args.pan,
+            timeline: false,
+            output: ViewOutput::Normals {
+                y_down: args.normal_y == NormalY::Down,
+            },
+        },
+        |_, _| {},
+    );
+    match (report.error, report.written) {
+        (Some(error), _) => Err(CliError::failed("render", error)),
+        (None, 1) => {
+            say!(
+                "{}: wrote the normal map to {}",
+                args.scene.display(),
+                path.display()
+            );
+            Ok(())
+        }
+        (None, _) => Err(CliError::failed("render", "the normal map was not written")),
+    }
 }
 
 /// `DIR/frame_NNNN.png`.

@@ -18,7 +18,7 @@ use crate::model::{
 use crate::model::{SceneLight, SceneShading};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::format::{Effect, FillRule, FurDef, LightDef, ShadingDef, StrokeUnits};
-use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
+use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime, ViewOutput};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec4;
 use bevy::prelude::*;
@@ -112,6 +112,8 @@ pub struct ExtractedModelView {
     pub framing: Framing,
     /// The camera's [`FrameTag`].
     pub tag: u64,
+    /// The picture or its normal map.
+    pub output: ViewOutput,
 }
 
 /// Brings [`ExtractedShapes`] up to date.
@@ -216,6 +218,7 @@ pub fn extract_model_views(
             draw_order,
             framing: framing.0,
             tag: tag.map_or(0, |t| t.0),
+            output: camera.output,
         });
     }
 }

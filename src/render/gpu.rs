@@ -17,8 +17,9 @@ pub struct GpuViewTransform {
     pub pixel: Vec2,
     /// 1 when the target stores sRGB-encoded values and the shader must encode.
     pub encode_srgb: f32,
-    /// Keeps the next field 8-byte aligned.
-    pub padding: f32,
+    /// What the pass writes: 0 the picture, 1 the normal map (green up),
+    /// 2 the normal map (green down).
+    pub mode: f32,
     /// The roll ρ as (cos ρ, sin ρ).
     pub roll: Vec2,
     /// The viewport's centre in framebuffer pixels (y down): what the roll

@@ -12,7 +12,7 @@
 
 use super::{ShapePassProgress, ShapeRenderPlugin};
 use crate::ReliefPlugin;
-use crate::logging::log_plugin;
+use crate::logging::{first_logging_app, log_plugin};
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ReliefScene;
@@ -21,7 +21,7 @@ use crate::scene::color::Color as SceneColor;
 use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::timeline::{Playback, TimelineSystems};
-use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime};
+use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime, ViewOutput};
 use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::camera::RenderTarget;
 use bevy::core_pipeline::tonemapping::DebandDither;
@@ -72,6 +72,8 @@ pub struct FrameJob {
     pub pan: DVec2,
     /// Let the scene's timeline pose the model at each frame's time.
     pub timeline: bool,
+    /// The pictures, or their normal maps.
+    pub output: ViewOutput,
 }
 
 /// How it went.
@@ -111,9 +113,11 @@ pub fn render_frames(
     let (to_writer, from_driver) = channel::<(Image, PathBuf)>();
     let writer_report = report.clone();
     let total = job.frames.len();
+    // A normal map keeps its alpha (coverage); pictures are written as RGB.
+    let alpha = job.output != ViewOutput::Color;
     let writer = std::thread::spawn(move || {
         for (image, path) in from_driver {
-            let result = write_png(&image, &path);
+            let result = write_png(&image, &path, alpha);
             let Ok(mut r) = writer_report.lock() else {
                 return;
             };
@@ -131,7 +135,12 @@ pub fn render_frames(
         }
     });
     let mut app = App::new();
-    app.add_plugins(windowless_plugins().set(log_plugin()))
+    let plugins = if first_logging_app() {
+        windowless_plugins().set(log_plugin())
+    } else {
+        windowless_plugins().disable::<bevy::log::LogPlugin>()
+    };
+    app.add_plugins(plugins)
         .add_plugins((
             ScheduleRunnerPlugin::run_loop(Duration::ZERO),
             ReliefPlugin,
@@ -278,6 +287,7 @@ fn set_up_stage(
     commands.entity(stage.camera).insert(ModelCamera {
         zoom: job.zoom,
         pan: job.pan,
+        output: job.output,
         ..ModelCamera::new(stage.root)
     });
     commands.insert_resource(stage);
@@ -422,19 +432,24 @@ fn request_capture(
     driver.last_progress = Instant::now();
 }
 
-/// Writes `image` as an 8-bit RGB PNG, atomically.
-fn write_png(image: &Image, path: &std::path::Path) -> Result<(), String> {
-    let rgb = image
+/// Writes `image` as an 8-bit RGB PNG (RGBA with `alpha`), atomically.
+fn write_png(image: &Image, path: &std::path::Path, alpha: bool) -> Result<(), String> {
+    let dynamic = image
         .clone()
         .try_into_dynamic()
-        .map_err(|e| format!("{}: cannot convert the frame: {e}", path.display()))?
-        .to_rgb8();
+        .map_err(|e| format!("{}: cannot convert the frame: {e}", path.display()))?;
+    let picture = if alpha {
+        image::DynamicImage::ImageRgba8(dynamic.to_rgba8())
+    } else {
+        image::DynamicImage::ImageRgb8(dynamic.to_rgb8())
+    };
     let mut bytes = Vec::new();
-    rgb.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| format!("{}: cannot encode the PNG: {e}", path.display()))?;
+    picture
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
+        .map_err(|e| format!("{}: cannot encode the PNG: {e}", path.display()))?;
     write_atomically(path, &bytes)
         .map_err(|e| format!("{}: cannot write the picture: {e}", path.display()))
 }

@@ -7,6 +7,7 @@ use super::gpu::GpuViewTransform;
 use super::pipelines::{PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
+use crate::view::ViewOutput;
 use bevy::math::Vec2;
 use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
@@ -74,7 +75,11 @@ pub fn prepare_shape_views(
             scale: Vec2::new(2.0 * ppu / w, 2.0 * ppu / h),
             pixel: Vec2::new(2.0 / w, 2.0 / h),
             encode_srgb: if format.is_srgb() { 0.0 } else { 1.0 },
-            padding: 0.0,
+            mode: match view.output {
+                ViewOutput::Color => 0.0,
+                ViewOutput::Normals { y_down: false } => 1.0,
+                ViewOutput::Normals { y_down: true } => 2.0,
+            },
             roll: Vec2::new(
                 view.framing.roll.cos() as f32,
                 view.framing.roll.sin() as f32,

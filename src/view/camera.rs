@@ -20,6 +20,24 @@ pub struct ModelCamera {
     /// Fit this sphere instead of the model's bounds: the editor holds its
     /// view still while edits change the model (`None`: follow the model).
     pub fit: Option<BoundingSphere>,
+    /// What the camera draws: the shaded picture, or its normal map.
+    pub output: ViewOutput,
+}
+
+/// What a model camera draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ViewOutput {
+    /// The shaded picture.
+    #[default]
+    Color,
+    /// The normal map: every visible shape's normal field in screen space,
+    /// RGB = n·½ + ½ (raw, not sRGB-encoded), alpha = coverage; with
+    /// `y_down` the green channel points down the image (DirectX, Unity)
+    /// instead of up (OpenGL, Godot).
+    Normals {
+        /// Green grows downwards.
+        y_down: bool,
+    },
 }
 
 /// Degrees the model turns per pixel dragged (viewer and editor alike).
@@ -103,6 +121,7 @@ impl ModelCamera {
             zoom: 1.0,
             pan: DVec2::ZERO,
             fit: None,
+            output: ViewOutput::Color,
         }
     }
 }

@@ -5,7 +5,7 @@
 
 pub mod camera;
 
-pub use camera::{FrameTag, ModelCamera, ModelFraming, frame_model_cameras, orbit};
+pub use camera::{FrameTag, ModelCamera, ModelFraming, ViewOutput, frame_model_cameras, orbit};
 
 use bevy::prelude::*;
 

@@ -477,3 +477,74 @@ fn bench_times_every_effect_and_prints_json() {
     let turning = run("effect phong")["grids_evaluated"].as_u64().unwrap();
     assert!(turning > 2, "{turning}");
 }
+
+/// Renders the circle's normal map (`--normals`), with `extra` options.
+fn circle_normals(dir: &Path, name: &str, extra: &[&str]) -> image::RgbaImage {
+    let scene = render_scene("circle");
+    let normals = dir.join(name);
+    let mut args = vec!["--size", "64x64", "--normals", normals.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    render(&scene, &dir.join(format!("{name}.colour.png")), &args);
+    image::open(&normals).unwrap().to_rgba8()
+}
+
+#[test]
+fn the_circles_normal_map_is_the_hemisphere_and_its_green_can_point_down() {
+    require_gpu!();
+    let dir = scratch("normal_map");
+    let up = circle_normals(&dir, "up.png", &[]);
+    let down = circle_normals(&dir, "down.png", &["--normal-y", "down"]);
+    let model = model(&render_scene("circle"));
+    let rgb = RgbImage::from_raw(64, 64, vec![0; 64 * 64 * 3]).unwrap();
+    let f = framing(&model, Orientation::FRONT, &rgb);
+    let (c, r) = (f.to_pixel(DVec2::ZERO), f.pixels_per_unit);
+    let byte = |v: f64| (v * 0.5 + 0.5) * 255.0;
+    let (mut inside, mut worst) = (0, 0.0_f64);
+    for (x, y, p) in up.enumerate_pixels() {
+        let q = centre(x, y);
+        let d = (q - c) / r;
+        let length = d.length();
+        if length > 1.0 + 1.0 / r {
+            assert_eq!(p.0[3], 0, "({x}, {y}) outside is transparent");
+            continue;
+        }
+        if length > 1.0 - 2.0 / r {
+            continue; // the antialiased rim
+        }
+        // Image y is down; the normal's y is up.
+        let n = [d.x, -d.y, (1.0 - length * length).sqrt()];
+        for (channel, expected) in p.0.iter().zip(n) {
+            worst = worst.max((f64::from(*channel) - byte(expected)).abs());
+        }
+        assert_eq!(p.0[3], 255);
+        let g_down = down.get_pixel(x, y).0[1];
+        assert!(
+            (f64::from(g_down) - byte(-n[1])).abs() <= 2.0,
+            "({x}, {y}): green down {g_down}"
+        );
+        inside += 1;
+    }
+    assert!(inside > 2000, "{inside} pixels inside");
+    assert!(worst <= 2.0, "worst channel error {worst}/255");
+}
+
+#[test]
+fn a_rolled_normal_map_turns_its_normals_with_the_picture() {
+    require_gpu!();
+    let dir = scratch("normal_map_roll");
+    let flat = circle_normals(&dir, "flat.png", &[]);
+    let rolled = circle_normals(&dir, "rolled.png", &["--roll", "90"]);
+    // Right of the centre the unrolled normal points right (red high,
+    // green middle); turned a quarter counter-clockwise that point is
+    // above the centre and its normal points up (green high).
+    let right = flat.get_pixel(48, 32).0;
+    let above = rolled.get_pixel(32, 15).0;
+    assert!(
+        right[0] > 180 && (i32::from(right[1]) - 128).abs() < 8,
+        "{right:?}"
+    );
+    assert!(
+        above[1] > 180 && (i32::from(above[0]) - 128).abs() < 8,
+        "{above:?}"
+    );
+}

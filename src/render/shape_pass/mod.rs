@@ -117,7 +117,10 @@ pub fn shape_pass(
             pass.set_render_pipeline(pipelines.stroke_clear);
             pass.draw(shape.stroke_clear.clone(), instance.clone());
         }
-        if let (Some(range), Some(strands)) = (fur.ranges.get(entity), fur.vertices.as_ref()) {
+        let normals = model_view.output != crate::view::ViewOutput::Color;
+        if let (Some(range), Some(strands), false) =
+            (fur.ranges.get(entity), fur.vertices.as_ref(), normals)
+        {
             pass.set_render_pipeline(pipelines.fur);
             pass.set_vertex_buffer(0, strands.slice(..));
             pass.draw(range.clone(), instance);

@@ -24,7 +24,8 @@ struct ViewTransform {
     // 1: the target stores sRGB-encoded values (gamma-space compositing),
     // so the fragment encodes; 0: the target encodes by itself.
     encode_srgb: f32,
-    _padding: f32,
+    // 0: the picture; 1: the normal map, green up; 2: green down.
+    mode: f32,
     // The roll as (cos ρ, sin ρ).
     roll: vec2<f32>,
     // The viewport's centre in framebuffer pixels (y down).
@@ -91,8 +92,36 @@ fn output(c: vec4<f32>) -> vec4<f32> {
     return c;
 }
 
+// The sRGB transfer function's inverse, encoded → linear.
+fn decode_srgb(c: vec3<f32>) -> vec3<f32> {
+    let low = c / 12.92;
+    let high = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(high, low, c <= vec3<f32>(0.04045));
+}
+
+// A value stored as it is (a normal map's bytes): an sRGB target encodes
+// what it is given, so it is given the decoded value.
+fn raw(c: vec4<f32>) -> vec4<f32> {
+    if view.encode_srgb > 0.5 {
+        return c;
+    }
+    return vec4<f32>(decode_srgb(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), c.a);
+}
+
+// A normal as a normal map's colour, n·½ + ½: in screen space (turned
+// with the roll), green down in mode 2.
+fn normal_colour(n: vec3<f32>, alpha: f32) -> vec4<f32> {
+    let xy = rolled(n.xy);
+    let y = select(xy.y, -xy.y, view.mode > 1.5);
+    return raw(vec4<f32>(vec3<f32>(xy.x, y, n.z) * 0.5 + 0.5, alpha));
+}
+
 @fragment
 fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
+    if view.mode > 0.5 {
+        // Strokes face the viewer in the normal map.
+        return normal_colour(vec3<f32>(0.0, 0.0, 1.0), in.color.a);
+    }
     return output(in.color);
 }
 
@@ -130,6 +159,16 @@ fn screen_hatch(shape: ShapeRecord, frag: vec2<f32>, tone: f32) -> vec3<f32> {
 @fragment
 fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
     let shape = shapes[in.shape];
+    if view.mode > 0.5 {
+        // The normal field as shaded: the grid where there is one, else eq. 1-3 here.
+        var n: vec3<f32>;
+        if shape.layer < 0 {
+            n = propagate(shape, in.model);
+        } else {
+            n = normal_at(shape, in.model);
+        }
+        return normal_colour(n, shape.fill.a);
+    }
     if shape.layer < 0 {
         return output(shape.fill);
     }
