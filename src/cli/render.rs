@@ -287,9 +287,6 @@ pub fn run(args: &RenderArgs) -> CliResult {
     if let Some(format) = animated(args) {
         write_animation(args, format, &paths, first, fps)?;
     }
-    if let Some((path, loaded)) = normal_job {
-        write_normal_map(args, loaded, path)?;
-    }
     let seconds = report.frames_time.as_secs_f64();
     let rate = if count > 1 && seconds > 0.0 {
         format!(", {:.1} frames/s", count as f64 / seconds)
@@ -305,6 +302,9 @@ pub fn run(args: &RenderArgs) -> CliResult {
         args.out.display(),
         report.startup_time.as_secs_f64(),
     );
+    if let Some((path, loaded)) = normal_job {
+        write_normal_map(args, loaded, path)?;
+    }
     Ok(())
 }
 
