@@ -272,6 +272,10 @@ pub fn run(args: &RenderArgs) -> CliResult {
             }
         },
     );
+    if (report.error.is_some() || report.written != count) && animated(args).is_some() {
+        // No animation comes of it: leave no frames' folder behind.
+        let _ = std::fs::remove_dir_all(frames_folder(args));
+    }
     if let Some(error) = report.error {
         return Err(CliError::failed("render", error));
     }
