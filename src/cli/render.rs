@@ -315,12 +315,7 @@ pub fn run(args: &RenderArgs) -> CliResult {
 /// Renders the one frame's normal map into `path` (a second headless run,
 /// on a transparent background).
 fn write_normal_map(args: &RenderArgs, loaded: LoadedScene, path: PathBuf) -> CliResult {
-    if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty())
-        && let Err(e) = std::fs::create_dir_all(folder)
-    {
-        let message = format!("{}: cannot create the folder: {e}", folder.display());
-        return Err(CliError::Failed(message));
-    }
+    create_folder(path.parent().filter(|p| !p.as_os_str().is_empty()))?;
     let report = render_frames(
         loaded,
         FrameJob {
@@ -508,6 +503,11 @@ fn create_output_folder(args: &RenderArgs) -> CliResult {
     } else {
         args.out.parent().filter(|p| !p.as_os_str().is_empty())
     };
+    create_folder(folder)
+}
+
+/// Makes `folder` (and its parents) if given.
+fn create_folder(folder: Option<&std::path::Path>) -> CliResult {
     if let Some(folder) = folder
         && let Err(e) = std::fs::create_dir_all(folder)
     {
