@@ -28,6 +28,10 @@ pub struct BenchArgs {
     /// Print one JSON object instead of tables.
     #[arg(long)]
     json: bool,
+    /// Time only the runs whose label contains this text (e.g. "effect phong");
+    /// repeat for several.
+    #[arg(long, value_name = "TEXT")]
+    only: Vec<String>,
 }
 
 /// Effects of Table 1, by preset name, and fur over Phong.
@@ -142,8 +146,23 @@ pub fn run(args: &BenchArgs) -> CliResult {
         gpu_timestamps: adapter.timestamp_queries,
         spin: Spin::Model,
     };
+    let mut plan = bench_plan(&loaded.def)?;
+    if !args.only.is_empty() {
+        let labels: Vec<String> = plan.iter().map(|(l, _, _)| l.clone()).collect();
+        plan.retain(|(label, _, _)| args.only.iter().any(|o| label.contains(o.as_str())));
+        if plan.is_empty() {
+            return Err(CliError::usage(
+                "bench",
+                format!(
+                    "no run's label contains {}; the runs are: {}",
+                    args.only.join(" or "),
+                    labels.join(", ")
+                ),
+            ));
+        }
+    }
     let mut runs = Vec::new();
-    for (label, scene, spin) in bench_plan(&loaded.def)? {
+    for (label, scene, spin) in plan {
         let loaded = reparsed(&scene, &file)
             .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
         if !args.json {

@@ -10,6 +10,7 @@ use crate::math::DVec2;
 use crate::math::framing::Framing;
 use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
+use crate::math::polygon::bounding_box;
 use crate::math::pose::polyline_normals;
 use crate::model::{
     BooleanFill, DrawOrder, Fur, ModelBounds, ModelOrientation, Outline, PlacedConstraints,
@@ -76,6 +77,8 @@ pub struct ExtractedShape {
     pub points: Vec<DVec2>,
     /// Its unit outward normals.
     pub normals: Vec<DVec2>,
+    /// The bounding box of `points` (model units): min, max.
+    pub bounds: (DVec2, DVec2),
     /// Its depth in the model's depth order (model units, larger is nearer).
     pub depth: f64,
     /// A boolean shape's region (closed contours, non-zero): filled and
@@ -162,6 +165,7 @@ pub fn extract_shapes(
                     if let Some(b) = &boolean {
                         apply_region(current, b);
                     }
+                    current.bounds = points_bounds(&current.points);
                     current.contour_changed = true;
                 }
                 if let Some(placed) = placed.as_ref().filter(|p| p.is_changed()) {
@@ -179,6 +183,7 @@ pub fn extract_shapes(
                     closed: shape.closed,
                     points: pose.points.clone(),
                     normals: pose.normals.clone(),
+                    bounds: points_bounds(&pose.points),
                     depth: pose.depth,
                     region: None,
                     constraints: placed.map_or(Vec::new(), |p| p.0.clone()),
@@ -212,7 +217,13 @@ fn apply_region(shape: &mut ExtractedShape, fill: &BooleanFill) {
             .iter()
             .flat_map(|c| polyline_normals(c, true))
             .collect();
+        shape.bounds = points_bounds(&shape.points);
     }
+}
+
+/// The bounding box of `points`; the unit square when there are none.
+fn points_bounds(points: &[DVec2]) -> (DVec2, DVec2) {
+    bounding_box(points).unwrap_or((DVec2::ZERO, DVec2::ONE))
 }
 
 /// Copies each model camera's framing, draw order and tag to its render entity.

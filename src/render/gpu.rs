@@ -57,6 +57,9 @@ pub struct GpuShapeRecord {
     /// Depth map: the shape's depth z (larger nearer), its height ρ (half
     /// the shorter side of its box: a sphere's front is z + ρ·n_z), unused, unused.
     pub depth: Vec4,
+    /// Where the sphere is in its layer: `s/S` (its drawn side over the
+    /// array's), the lowest and highest `uv` half a texel inside it, unused.
+    pub sphere: Vec4,
     /// First contour sample.
     pub contour_offset: u32,
     /// Contour samples.

@@ -448,7 +448,8 @@ pub struct ShadingDef {
     /// the paper's).
     #[serde(default = "default_cell_pixels")]
     pub grid_cell_pixels: f64,
-    /// Side of each material's reference-sphere texture in pixels, 16 to 2048.
+    /// Largest side of a material's reference sphere in texels, 16 to 2048
+    /// (each is drawn only as large as its shapes are seen, at least 32).
     /// Default: 256.
     #[serde(default = "default_sphere_size")]
     pub sphere_size: u32,

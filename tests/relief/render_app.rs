@@ -350,3 +350,83 @@ fn fur_grows_again_when_the_shape_changes_not_when_the_view_zooms() {
     frames(&mut app, 3);
     assert_eq!(growths(&app), 2);
 }
+
+/// Each material's sphere side as the rule gives it for the shapes now on
+/// screen (the longest side of each filled shape's box at the camera's zoom).
+fn wanted_sphere_sides(app: &mut App) -> Vec<(Entity, u32)> {
+    use relief::model::{ShapeMaterial, ShapePose};
+    use relief::render::reference_sphere::sphere_side;
+    use relief::view::ModelFraming;
+    let world = app.world_mut();
+    let ppu = world
+        .query::<&ModelFraming>()
+        .single(world)
+        .unwrap()
+        .0
+        .pixels_per_unit;
+    let mut need: std::collections::HashMap<Entity, f64> = Default::default();
+    for (shape, pose, material) in world
+        .query::<(&Shape, &ShapePose, &ShapeMaterial)>()
+        .iter(world)
+    {
+        if !(shape.closed && shape.filled) {
+            continue;
+        }
+        let (lo, hi) = relief::math::polygon::bounding_box(&pose.points).unwrap();
+        let entry = need.entry(material.0).or_default();
+        *entry = entry.max((hi - lo).max_element() * ppu);
+    }
+    let mut sides: Vec<(Entity, u32)> = need
+        .into_iter()
+        .map(|(m, n)| (m, sphere_side(n, 0, 256)))
+        .collect();
+    sides.sort();
+    sides
+}
+
+/// Each material's sphere side as the render world drew it.
+fn drawn_sphere_sides(app: &App) -> Vec<(Entity, u32)> {
+    let spheres = app.sub_app(RenderApp).world().resource::<ReferenceSpheres>();
+    let mut sides: Vec<(Entity, u32)> = spheres
+        .layer_of
+        .iter()
+        .map(|(m, layer)| (*m, spheres.layer_side(*layer)))
+        .collect();
+    sides.sort();
+    sides
+}
+
+#[test]
+fn each_sphere_is_drawn_as_large_as_the_largest_shape_that_reads_it() {
+    require_gpu!();
+    let (mut app, _) = turtle_app();
+    for _ in 0..500 {
+        app.update();
+        if uploads(&app).3 >= 5 {
+            break;
+        }
+    }
+    frames(&mut app, 3);
+    // 64×48 pixels: every shape is small, every sphere the smallest.
+    let drawn = drawn_sphere_sides(&app);
+    assert_eq!(drawn, wanted_sphere_sides(&mut app));
+    assert!(drawn.iter().all(|(_, s)| *s == 32), "{drawn:?}");
+    let before = uploads(&app).3;
+
+    // Zoomed in 12×, the shell's sphere is the largest allowed and the
+    // eyes' stays small; every grown sphere is drawn again, once.
+    let mut cameras = app.world_mut().query::<&mut ModelCamera>();
+    cameras.single_mut(app.world_mut()).unwrap().zoom = 12.0;
+    frames(&mut app, 3);
+    let drawn = drawn_sphere_sides(&app);
+    assert_eq!(drawn, wanted_sphere_sides(&mut app));
+    let sides: Vec<u32> = drawn.iter().map(|(_, s)| *s).collect();
+    assert_eq!(sides.iter().max(), Some(&256), "{sides:?}");
+    assert_eq!(sides.iter().min(), Some(&32), "{sides:?}");
+    let grown = sides.iter().filter(|s| **s > 32).count() as u64;
+    assert_eq!(uploads(&app).3, before + grown);
+
+    // Nothing changes: nothing is drawn again.
+    frames(&mut app, 3);
+    assert_eq!(uploads(&app).3, before + grown);
+}

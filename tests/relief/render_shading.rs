@@ -36,8 +36,13 @@ pub fn circle_in(dir: &Path, effect: Effect, base: Option<&str>) -> PathBuf {
 }
 
 pub fn render(scene: &Path, name: &str, args: &[&str]) -> RgbImage {
+    render_sized(scene, name, SIZE, args)
+}
+
+/// `relief render` of `scene` at `side`×`side` pixels.
+pub fn render_sized(scene: &Path, name: &str, side: u32, args: &[&str]) -> RgbImage {
     let out = scene.with_file_name(format!("{name}.png"));
-    let size = format!("{SIZE}x{SIZE}");
+    let size = format!("{side}x{side}");
     let mut all = vec![
         "render",
         scene.to_str().unwrap(),
@@ -310,4 +315,80 @@ fn a_ridge_changes_the_shading_near_it_and_not_far_away() {
     let far = change(&|at| at.y < -0.6);
     assert!(near > 8.0, "near the ridge the shading changed by {near}");
     assert!(far < 1.5, "far from it by {far}");
+}
+
+/// `image` at pixel position `q` (y down, pixel centres at +½), bilinear.
+fn bilinear(image: &RgbImage, q: DVec2) -> [f64; 3] {
+    let (x, y) = (q.x - 0.5, q.y - 0.5);
+    let (x0, y0) = (x.floor(), y.floor());
+    let (fx, fy) = (x - x0, y - y0);
+    let at = |dx: f64, dy: f64, c: usize| {
+        let px = (x0 + dx).clamp(0.0, f64::from(image.width() - 1)) as u32;
+        let py = (y0 + dy).clamp(0.0, f64::from(image.height() - 1)) as u32;
+        f64::from(image.get_pixel(px, py).0[c])
+    };
+    std::array::from_fn(|c| {
+        let top = at(0.0, 0.0, c) * (1.0 - fx) + at(1.0, 0.0, c) * fx;
+        let bottom = at(0.0, 1.0, c) * (1.0 - fx) + at(1.0, 1.0, c) * fx;
+        top * (1.0 - fy) + bottom * fy
+    })
+}
+
+#[test]
+fn a_small_shape_reads_a_small_sphere_and_shades_as_a_large_one() {
+    require_gpu!();
+    // The circle at 256² reads a full 256-texel sphere, at 48² one of 48
+    // texels (96 for the sharp effects) in a 256-texel array: the small picture
+    // must be the large one seen smaller, away from the rim (where the
+    // normals turn within a pixel and resampling the large one misleads).
+    let dir = scratch("sphere_side");
+    // Limits on the mean and the worst difference (of 255) inside: the
+    // environment's horizon and the cel bands' edges are sharp, so a pixel
+    // there may differ between any two resolutions.
+    let cel = Effect::Cel {
+        bands: 3,
+        thresholds: Vec::new(),
+        colors: Vec::new(),
+    };
+    for (name, effect, mean_limit, worst_limit) in [
+        ("phong", phong(), 1.0, 10.0),
+        ("cel", cel, 1.0, 64.0),
+        ("environment", Effect::Environment { reflectivity: 0.9 }, 2.0, 40.0),
+    ] {
+        let scene = circle_with(&dir, effect);
+        let light = ["--light", "-1,1,1"];
+        let large = render_sized(&scene, &format!("{name}_large"), 256, &light);
+        let small = render_sized(&scene, &format!("{name}_small"), 48, &light);
+        let model = Model::build(&load_scene_file(&scene).unwrap()).unwrap();
+        let fit = |side: f64| {
+            Framing::fit(
+                model.space.bounding_sphere(),
+                Orientation::FRONT,
+                DVec2::splat(side),
+            )
+        };
+        let (fs, fl) = (fit(48.0), fit(256.0));
+        let (centre, radius) = (fs.to_pixel(DVec2::ZERO), fs.pixels_per_unit);
+        let (mut sum, mut worst, mut count) = (0.0, 0.0f64, 0);
+        for (x, y, p) in small.enumerate_pixels() {
+            let q = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+            if (q - centre).length() > radius - 4.0 {
+                continue;
+            }
+            let expected = bilinear(&large, fl.to_pixel(fs.to_model(q)));
+            for c in 0..3 {
+                let d = (f64::from(p.0[c]) - expected[c]).abs();
+                sum += d;
+                worst = worst.max(d);
+            }
+            count += 3;
+        }
+        let mean = sum / f64::from(count);
+        assert!(count > 3 * 900, "{name}: {count} samples");
+        assert!(
+            mean < mean_limit && worst < worst_limit,
+            "{name}: mean {mean:.2}, worst {worst:.1}"
+        );
+        eprintln!("{name}: mean {mean:.2}, worst {worst:.1}");
+    }
 }

@@ -1,11 +1,18 @@
 //! Reference spheres (paper §4.4): every material's effect rendered on a unit
 //! sphere turned to its model's orientation and lit by its light, one layer
 //! of a texture array per material. A layer is drawn again only when its
-//! material, its model's orientation or light, or (for lava) the scene time
-//! changed.
+//! material, its model's orientation or light, its size, or (for lava) the
+//! scene time changed.
+//!
+//! A layer's sphere is drawn no larger than it is seen: into the top-left
+//! `s`×`s` texels of its layer, `s` the largest on-screen side of the shapes
+//! that read it (one texel per pixel, see [`sphere_side`]), at most the
+//! scene's `sphere_size`. The shapes read the layer through
+//! `uv·s/S` (`S` the array's side), clamped half a texel inside the square.
 
 use super::extract::{
-    ExtractedMaterial, ExtractedMaterials, ExtractedRoots, ExtractedTime, linear,
+    ExtractedMaterial, ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes,
+    ExtractedTime, linear,
 };
 use super::gpu::{GpuMaterial, GpuSphereJob, effect_kind};
 use crate::math::DVec3;
@@ -41,7 +48,10 @@ pub struct ReferenceSpheres {
     /// All layers, for sampling.
     pub array_view: Option<TextureView>,
     layer_views: Vec<TextureView>,
+    /// The array's side `S` (the largest `sphere_size` of the scenes).
     size: u32,
+    /// Each layer's drawn side `s` ≤ `S`, by layer.
+    layer_sides: Vec<u32>,
     /// Bilinear sampling (smooth effects).
     pub smooth_sampler: Sampler,
     /// Nearest sampling (cel bands stay exact).
@@ -117,6 +127,7 @@ impl ReferenceSpheres {
             array_view: None,
             layer_views: Vec::new(),
             size: 0,
+            layer_sides: Vec::new(),
             smooth_sampler: make_sampler(FilterMode::Linear),
             nearest_sampler: make_sampler(FilterMode::Nearest),
             layer_of: EntityHashMap::default(),
@@ -131,6 +142,45 @@ impl ReferenceSpheres {
             renders: 0,
         }
     }
+}
+
+impl ReferenceSpheres {
+    /// The array's side in texels.
+    pub fn side(&self) -> u32 {
+        self.size
+    }
+
+    /// The side of the sphere drawn in `layer` (0 before it is laid out).
+    pub fn layer_side(&self, layer: u32) -> u32 {
+        self.layer_sides.get(layer as usize).copied().unwrap_or(0)
+    }
+
+    /// How a shape reads `layer`: (`s/S`, the lowest and highest `uv` half a
+    /// texel inside the drawn square), so `uv' = clamp(uv, lo, hi)·s/S`.
+    pub fn uv_window(&self, layer: u32) -> (f32, f32, f32) {
+        let (s, side) = (self.layer_side(layer), self.size);
+        if s == 0 || side == 0 {
+            return (1.0, 0.0, 1.0);
+        }
+        let half = 0.5 / s as f32;
+        (s as f32 / side as f32, half, 1.0 - half)
+    }
+}
+
+/// Smallest side a sphere is drawn at, in texels.
+pub const MIN_SPHERE_SIDE: u32 = 32;
+
+/// The side to draw a sphere at for shapes at most `need` pixels on their
+/// longest on-screen side, now drawn at `current` (0: not yet): `need`
+/// rounded up to 16 texels, within [[`MIN_SPHERE_SIDE`], `max`]. A sphere
+/// grows at once and shrinks only when that saves a quarter of its side,
+/// so a turning shape whose size wavers does not redraw it for that.
+pub fn sphere_side(need: f64, current: u32, max: u32) -> u32 {
+    let min = MIN_SPHERE_SIDE.min(max);
+    let need = if need.is_finite() { need.max(0.0) } else { 0.0 };
+    let wanted = ((need / 16.0).ceil() as u32).saturating_mul(16).clamp(min, max);
+    let keep = current != 0 && current <= max && wanted <= current && 4 * wanted > 3 * current;
+    if keep { current } else { wanted }
 }
 
 /// The sphere shader's record of a material.
@@ -264,32 +314,22 @@ fn vec4(v: DVec3, w: f32) -> Vec4 {
     Vec4::new(v.x as f32, v.y as f32, v.z as f32, w)
 }
 
-/// Lays out the layers, rebuilds the texture when their number or size
-/// changed, and lists the layers whose sphere changed.
+/// Lays out the layers, sizes each to the shapes that read it, rebuilds the
+/// texture when the number of layers or the array's side changed, and lists
+/// the layers whose sphere changed.
+#[allow(clippy::too_many_arguments)]
 pub fn prepare_reference_spheres(
     mut spheres: ResMut<ReferenceSpheres>,
     mut materials: ResMut<ExtractedMaterials>,
     mut roots: ResMut<ExtractedRoots>,
     mut time: ResMut<ExtractedTime>,
+    shapes: Res<ExtractedShapes>,
+    views: Query<&ExtractedModelView>,
     device: Res<RenderDevice>,
     queue: Res<RenderQueue>,
     pipeline_cache: Res<PipelineCache>,
 ) {
     let spheres = &mut *spheres;
-    let anything = materials.changed || roots.changed || time.changed || spheres.texture.is_none();
-    if !anything {
-        return;
-    }
-    materials.changed = false;
-    roots.changed = false;
-    time.changed = false;
-    let mut entities: Vec<Entity> = materials.materials.keys().copied().collect();
-    entities.sort();
-    spheres.layer_of = entities
-        .iter()
-        .enumerate()
-        .map(|(i, e)| (*e, i as u32))
-        .collect();
     let size = roots
         .roots
         .values()
@@ -297,6 +337,30 @@ pub fn prepare_reference_spheres(
         .max()
         .unwrap_or(256)
         .clamp(16, 2048);
+    let mut entities: Vec<Entity> = materials.materials.keys().copied().collect();
+    entities.sort();
+    let detail: Vec<f64> = entities
+        .iter()
+        .map(|e| texels_per_pixel(&materials.materials[e].effect))
+        .collect();
+    let sides = layer_sides(&entities, &detail, &shapes, &views, &spheres.layer_sides, size);
+    let resized = sides != spheres.layer_sides;
+    let anything = materials.changed
+        || roots.changed
+        || time.changed
+        || resized
+        || spheres.texture.is_none();
+    if !anything {
+        return;
+    }
+    materials.changed = false;
+    roots.changed = false;
+    time.changed = false;
+    spheres.layer_of = entities
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (*e, i as u32))
+        .collect();
     let layers = (entities.len() as u32).max(1);
     let mut all_dirty = false;
     if spheres.texture.is_none()
@@ -377,12 +441,14 @@ pub fn prepare_reference_spheres(
         .collect();
     for layer in 0..entities.len() {
         let changed = all_dirty
+            || spheres.layer_sides.get(layer) != sides.get(layer)
             || spheres.drawn_jobs.get(layer) != Some(&jobs[layer])
             || spheres.drawn_materials.get(layer) != Some(&gpu_materials[layer]);
         if changed && !spheres.dirty.contains(&(layer as u32)) {
             spheres.dirty.push(layer as u32);
         }
     }
+    spheres.layer_sides = sides;
     if gpu_materials.is_empty() {
         return;
     }
@@ -407,6 +473,62 @@ pub fn prepare_reference_spheres(
             &spheres.smooth_sampler,
         )),
     ));
+}
+
+/// Sphere texels per on-screen pixel an effect needs. A sphere's `uv` is
+/// linear in screen position across a round shape (`n_x = x/r`), so one
+/// texel per pixel reads smooth shading (Phong, Gooch) as a full-size
+/// sphere does; effects with sharp detail of their own (cel bands' edges,
+/// the environment map, patterns, lava, object-space hatching) get two, so
+/// that the read neither softens nor moves it by a pixel. No shape reads a
+/// solid material's sphere: 0 keeps it the smallest, never resized.
+pub fn texels_per_pixel(effect: &Effect) -> f64 {
+    match effect {
+        Effect::Solid => 0.0,
+        Effect::Phong { .. } | Effect::Gooch { .. } => 1.0,
+        Effect::Cel { .. }
+        | Effect::Environment { .. }
+        | Effect::Texture { .. }
+        | Effect::Lava { .. }
+        | Effect::Hatching { .. } => 2.0,
+    }
+}
+
+/// Each material's sphere side, in the order of `entities` (its layers):
+/// [`sphere_side`] of the longest on-screen side of the filled shapes that
+/// use it, at the largest zoom of any view, times `detail` (texels per
+/// pixel, by layer).
+fn layer_sides(
+    entities: &[Entity],
+    detail: &[f64],
+    shapes: &ExtractedShapes,
+    views: &Query<&ExtractedModelView>,
+    current: &[u32],
+    max: u32,
+) -> Vec<u32> {
+    let ppu = views
+        .iter()
+        .map(|v| v.framing.pixels_per_unit)
+        .fold(0.0, f64::max);
+    let mut need: EntityHashMap<f64> = EntityHashMap::default();
+    for shape in shapes.shapes.values() {
+        if shape.style.fill.is_none() {
+            continue;
+        }
+        let (lo, hi) = shape.bounds;
+        let side = (hi - lo).max_element() * ppu;
+        let entry = need.entry(shape.material).or_default();
+        *entry = entry.max(side);
+    }
+    entities
+        .iter()
+        .enumerate()
+        .map(|(layer, e)| {
+            let now = current.get(layer).copied().unwrap_or(0);
+            let need = need.get(e).copied().unwrap_or(0.0) * detail[layer];
+            sphere_side(need, now, max)
+        })
+        .collect()
 }
 
 /// Draws the dirty layers (before the cameras, in the render graph).
@@ -448,6 +570,8 @@ pub fn draw_reference_spheres(
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        let side = spheres.layer_side(layer).max(1) as f32;
+        pass.set_viewport(0.0, 0.0, side, side, 0.0, 1.0);
         pass.set_pipeline(pipeline);
         pass.set_bind_group(0, bind_group, &[]);
         pass.draw(0..3, layer..layer + 1);
@@ -456,4 +580,37 @@ pub fn draw_reference_spheres(
     let drawn = spheres.dirty.len() as u64;
     spheres.renders += drawn;
     spheres.dirty.clear();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sphere_is_as_large_as_its_largest_shape_in_steps_of_16_texels() {
+        assert_eq!(sphere_side(100.0, 0, 256), 112);
+        assert_eq!(sphere_side(112.0, 0, 256), 112);
+        assert_eq!(sphere_side(112.5, 0, 256), 128);
+        // Within [32, the scene's sphere_size].
+        assert_eq!(sphere_side(3.0, 0, 256), MIN_SPHERE_SIDE);
+        assert_eq!(sphere_side(0.0, 0, 256), MIN_SPHERE_SIDE);
+        assert_eq!(sphere_side(900.0, 0, 256), 256);
+        assert_eq!(sphere_side(20.0, 0, 16), 16);
+        assert_eq!(sphere_side(f64::NAN, 0, 256), MIN_SPHERE_SIDE);
+        assert_eq!(sphere_side(f64::INFINITY, 0, 256), MIN_SPHERE_SIDE);
+    }
+
+    #[test]
+    fn a_sphere_grows_at_once_and_shrinks_only_by_a_quarter_or_more() {
+        // Grows to what is needed.
+        assert_eq!(sphere_side(130.0, 128, 256), 144);
+        // Wavering below its side keeps it while the saving is under 1/4.
+        assert_eq!(sphere_side(120.0, 128, 256), 128);
+        assert_eq!(sphere_side(97.0, 128, 256), 128);
+        // 96 is three quarters of 128: shrinks.
+        assert_eq!(sphere_side(96.0, 128, 256), 96);
+        assert_eq!(sphere_side(10.0, 128, 256), 32);
+        // A smaller sphere_size than the current side shrinks it at once.
+        assert_eq!(sphere_side(200.0, 256, 128), 128);
+    }
 }

@@ -6,7 +6,6 @@
 use crate::math::DVec2;
 use crate::math::normal_field::{ConstraintEffect, constrained_grid_cells, grid_cells};
 use crate::math::orientation::Orientation;
-use crate::math::polygon::bounding_box;
 use crate::render::extract::{
     ExtractedMaterials, ExtractedRoots, ExtractedShape, ExtractedShapes, linear,
 };
@@ -81,7 +80,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
     let shading = root.map(|r| r.shading.clone()).unwrap_or_default();
     let material = inputs.materials.materials.get(&shape.material);
     let effect = material.map_or(&Effect::Solid, |m| &m.effect);
-    let (lo, hi) = bounding_box(&shape.points).unwrap_or((DVec2::ZERO, DVec2::ONE));
+    let (lo, hi) = shape.bounds;
     let height = 0.5 * (hi - lo).min_element();
     // Half a pixel of margin: antialiased edge samples stay on the grid.
     let margin = DVec2::splat(0.5 / ppu);
@@ -125,6 +124,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
         (true, Some(&layer)) => layer as i32,
         _ => -1,
     };
+    let (scale, lo_uv, hi_uv) = inputs.spheres.uv_window(layer.max(0) as u32);
     let record = GpuShapeRecord {
         fill: shape.style.fill.map_or(Vec4::ZERO, |f| f.0),
         stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.2),
@@ -135,6 +135,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
             Vec4::new(f.width as f32, f.tip_fade as f32, 0.0, 0.0)
         }),
         depth: Vec4::new(shape.depth as f32, height as f32, 0.0, 0.0),
+        sphere: Vec4::new(scale, lo_uv, hi_uv, 0.0),
         contour_offset: 0,
         contour_count: shape.points.len() as u32,
         constraint_offset: 0,

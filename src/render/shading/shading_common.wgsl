@@ -29,6 +29,9 @@ struct ShapeRecord {
     // Depth map: the shape's depth z (larger nearer), its height ρ (a
     // sphere's front is z + ρ·n_z), unused, unused.
     depth: vec4<f32>,
+    // The sphere's square in its layer: s/S (drawn side over the array's),
+    // the lowest and highest uv half a texel inside it, unused.
+    sphere: vec4<f32>,
     // Contour samples (point.xy, outward normal.xy) in `contours`.
     contour_offset: u32,
     contour_count: u32,
@@ -58,6 +61,14 @@ struct ShapeRecord {
 const FLAG_PER_PIXEL: u32 = 1u;
 const FLAG_NEAREST: u32 = 2u;
 const FLAG_SCREEN_HATCH: u32 = 4u;
+
+// Where a shape reads its material's sphere for the view-space normal n:
+// texel (u, v) of a sphere holds the normal (2u − 1, 1 − 2v, ·); the sphere
+// fills the top-left s×s texels of its layer, read half a texel inside.
+fn sphere_uv(shape: ShapeRecord, n: vec2<f32>) -> vec2<f32> {
+    let uv = vec2<f32>(n.x * 0.5 + 0.5, 0.5 - n.y * 0.5);
+    return clamp(uv, vec2<f32>(shape.sphere.y), vec2<f32>(shape.sphere.z)) * shape.sphere.x;
+}
 
 // The edge a→b's share of the winding number about p: +1 crossing the ray
 // towards +x upwards with p on its left, −1 downwards with p on its right.

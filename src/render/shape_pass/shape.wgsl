@@ -10,7 +10,8 @@
 // the shape.
 
 #import relief::shading_common::{
-    ShapeRecord, shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate
+    ShapeRecord, shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
+    sphere_uv
 }
 #import relief::hatching::hatch
 
@@ -189,7 +190,7 @@ fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
         return output(shape.fill);
     }
     let n = normal_at(shape, in.model);
-    let uv = vec2<f32>(n.x * 0.5 + 0.5, 0.5 - n.y * 0.5);
+    let uv = sphere_uv(shape, n.xy);
     var c: vec4<f32>;
     if (shape.flags & FLAG_NEAREST) != 0u {
         c = textureSampleLevel(spheres, nearest_sampler, uv, shape.layer, 0.0);
@@ -228,7 +229,7 @@ fn fur_vertex(v: FurIn) -> FurOut {
     let xy = clip_of(v.position, v.offset);
     var color = shape.fill;
     if shape.layer >= 0 {
-        let uv = vec2<f32>(v.normal.x * 0.5 + 0.5, 0.5 - v.normal.y * 0.5);
+        let uv = sphere_uv(shape, v.normal);
         color = vec4<f32>(textureSampleLevel(spheres, smooth_sampler, uv, shape.layer, 0.0).rgb, shape.fill.a);
     }
     return FurOut(vec4<f32>(xy, 0.0, 1.0), color, v.along_across, v.shape);
