@@ -77,8 +77,7 @@ fn grow(@builtin(global_invocation_id) id: vec3<u32>) {
     }
     let jitter = vec2<f32>(random(f.seed, cell, slot, 1u), random(f.seed, cell, slot, 2u));
     let root = f.origin + (vec2<f32>(f32(i), f32(j)) + jitter) * f.cell;
-    let shape = shapes[f.shape];
-    grows = grows && contour_winding(shape, root) != 0;
+    grows = grows && contour_winding(f.shape, root) != 0;
     roots[strand] = vec4<f32>(root, select(0.0, 1.0, grows), 0.0);
     if !grows {
         for (var k = 0u; k < SEGMENTS * 6u; k++) {
@@ -86,7 +85,7 @@ fn grow(@builtin(global_invocation_id) id: vec3<u32>) {
         }
         return;
     }
-    let n = propagate(shape, root);
+    let n = propagate(f.shape, root);
     // Along the normal's image, foreshortened where the surface faces the
     // viewer, but never below a third of the length, so that the middle
     // of a shape is furry too (the paper's strands follow the 2D normals).
@@ -100,7 +99,7 @@ fn grow(@builtin(global_invocation_id) id: vec3<u32>) {
     let direction = rotated * (0.35 + 0.65 * flat_len);
     let length = f.length * (1.0 + (random(f.seed, cell, slot, 4u) - 0.5) * f.randomness);
     let sag = vec2<f32>(0.0, -f.gravity * length);
-    let half = shape.fur.x * 0.5 + 1.0; // one pixel more, for antialiasing
+    let half = shapes[f.shape].fur.x * 0.5 + 1.0; // one pixel more, for antialiasing
     for (var k = 0u; k < SEGMENTS; k++) {
         let t0 = f32(k) / f32(SEGMENTS);
         let t1 = f32(k + 1u) / f32(SEGMENTS);

@@ -10,10 +10,11 @@
 @compute @workgroup_size(64)
 fn evaluate_grid(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.y >= arrayLength(&jobs) { return; }
-    let shape = shapes[jobs[id.y]];
-    let n = shape.field_cells;
+    let shape = jobs[id.y];
+    let n = shapes[shape].field_cells;
     if id.x >= (n + 1u) * (n + 1u) { return; }
     let ij = vec2<f32>(f32(id.x % (n + 1u)), f32(id.x / (n + 1u)));
-    let p = shape.bounds.xy + (shape.bounds.zw - shape.bounds.xy) * ij / f32(n);
-    fields[shape.field_offset + id.x] = vec4<f32>(propagate(shape, p), 0.0);
+    let bounds = shapes[shape].bounds;
+    let p = bounds.xy + (bounds.zw - bounds.xy) * ij / f32(n);
+    fields[shapes[shape].field_offset + id.x] = vec4<f32>(propagate(shape, p), 0.0);
 }

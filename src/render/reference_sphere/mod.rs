@@ -178,7 +178,9 @@ pub const MIN_SPHERE_SIDE: u32 = 32;
 pub fn sphere_side(need: f64, current: u32, max: u32) -> u32 {
     let min = MIN_SPHERE_SIDE.min(max);
     let need = if need.is_finite() { need.max(0.0) } else { 0.0 };
-    let wanted = ((need / 16.0).ceil() as u32).saturating_mul(16).clamp(min, max);
+    let wanted = ((need / 16.0).ceil() as u32)
+        .saturating_mul(16)
+        .clamp(min, max);
     let keep = current != 0 && current <= max && wanted <= current && 4 * wanted > 3 * current;
     if keep { current } else { wanted }
 }
@@ -317,7 +319,6 @@ fn vec4(v: DVec3, w: f32) -> Vec4 {
 /// Lays out the layers, sizes each to the shapes that read it, rebuilds the
 /// texture when the number of layers or the array's side changed, and lists
 /// the layers whose sphere changed.
-#[allow(clippy::too_many_arguments)]
 pub fn prepare_reference_spheres(
     mut spheres: ResMut<ReferenceSpheres>,
     mut materials: ResMut<ExtractedMaterials>,
@@ -343,13 +344,17 @@ pub fn prepare_reference_spheres(
         .iter()
         .map(|e| texels_per_pixel(&materials.materials[e].effect))
         .collect();
-    let sides = layer_sides(&entities, &detail, &shapes, &views, &spheres.layer_sides, size);
+    let sides = layer_sides(
+        &entities,
+        &detail,
+        &shapes,
+        &views,
+        &spheres.layer_sides,
+        size,
+    );
     let resized = sides != spheres.layer_sides;
-    let anything = materials.changed
-        || roots.changed
-        || time.changed
-        || resized
-        || spheres.texture.is_none();
+    let anything =
+        materials.changed || roots.changed || time.changed || resized || spheres.texture.is_none();
     if !anything {
         return;
     }

@@ -96,14 +96,16 @@ fn noise3(p: vec3<f32>) -> f32 {
     return mix(mix(x00, x10, u.y), mix(x01, x11, u.y), u.z);
 }
 
-fn threshold(m: Material, k: u32) -> f32 {
-    return m.thresholds[k / 4u][k % 4u];
+fn threshold(material: u32, k: u32) -> f32 {
+    return materials[material].thresholds[k / 4u][k % 4u];
 }
 
 @fragment
 fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
-    let job = jobs[in.job];
-    let m = materials[job.material];
+    // Pointers, not copies: a software rasteriser copies a whole record
+    // (the material's is 23 vec4s) per fragment for a `let` of it.
+    let job = &jobs[in.job];
+    let m = &materials[job.material];
     var xy = vec2<f32>(in.uv.x * 2.0 - 1.0, 1.0 - in.uv.y * 2.0);
     if dot(xy, xy) > 1.0 { xy = normalize(xy); }
     let n = vec3<f32>(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
@@ -135,7 +137,7 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
             let d = diffuse * intensity;
             var k = 0u;
             for (var i = 0u; i + 1u < m.bands; i++) {
-                if d >= threshold(m, i) { k = i + 1u; }
+                if d >= threshold(job.material, i) { k = i + 1u; }
             }
             color = m.colors[k].rgb;
         }

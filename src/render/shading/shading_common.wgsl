@@ -65,9 +65,10 @@ const FLAG_SCREEN_HATCH: u32 = 4u;
 // Where a shape reads its material's sphere for the view-space normal n:
 // texel (u, v) of a sphere holds the normal (2u − 1, 1 − 2v, ·); the sphere
 // fills the top-left s×s texels of its layer, read half a texel inside.
-fn sphere_uv(shape: ShapeRecord, n: vec2<f32>) -> vec2<f32> {
+fn sphere_uv(shape: u32, n: vec2<f32>) -> vec2<f32> {
+    let window = shapes[shape].sphere;
     let uv = vec2<f32>(n.x * 0.5 + 0.5, 0.5 - n.y * 0.5);
-    return clamp(uv, vec2<f32>(shape.sphere.y), vec2<f32>(shape.sphere.z)) * shape.sphere.x;
+    return clamp(uv, vec2<f32>(window.y), vec2<f32>(window.z)) * window.x;
 }
 
 // The edge a→b's share of the winding number about p: +1 crossing the ray
@@ -82,13 +83,14 @@ fn winding_step(a: vec2<f32>, b: vec2<f32>, p: vec2<f32>) -> i32 {
     return 0;
 }
 
-// Winding number of the shape's contour about p.
-fn contour_winding(shape: ShapeRecord, p: vec2<f32>) -> i32 {
+// Winding number of shape's contour about p.
+fn contour_winding(shape: u32, p: vec2<f32>) -> i32 {
     var w = 0;
-    let n = shape.contour_count;
+    let n = shapes[shape].contour_count;
+    let first = shapes[shape].contour_offset;
     for (var k = 0u; k < n; k++) {
-        let a = contours[shape.contour_offset + k].xy;
-        let b = contours[shape.contour_offset + (k + 1u) % n].xy;
+        let a = contours[first + k].xy;
+        let b = contours[first + (k + 1u) % n].xy;
         w += winding_step(a, b, p);
     }
     return w;
@@ -132,11 +134,15 @@ fn lift(xy: vec2<f32>) -> vec3<f32> {
 
 // Paper eq. 1-3 at p, with the shape's shading constraints (see
 // src/math/normal_field.rs for the rules; this is the same sum in f32).
-fn propagate(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
+fn propagate(shape: u32, p: vec2<f32>) -> vec3<f32> {
     var sum = vec2<f32>(0.0);
     var weight = 0.0;
-    for (var k = 0u; k < shape.contour_count; k++) {
-        let s = contours[shape.contour_offset + k];
+    let contour_offset = shapes[shape].contour_offset;
+    let contour_count = shapes[shape].contour_count;
+    let constraint_offset = shapes[shape].constraint_offset;
+    let constraint_count = shapes[shape].constraint_count;
+    for (var k = 0u; k < contour_count; k++) {
+        let s = contours[contour_offset + k];
         let d = p - s.xy;
         let d2 = dot(d, d);
         if d2 < 1e-20 { return vec3<f32>(s.zw, 0.0); }
@@ -146,9 +152,9 @@ fn propagate(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
     // Per curve (its samples are consecutive): the sign its normals take at p.
     var sign = 0.0;
     var curve = 0xffffffffu;
-    for (var k = 0u; k < shape.constraint_count; k++) {
-        let s = constraint_points[shape.constraint_offset + k];
-        let info = constraint_info[shape.constraint_offset + k];
+    for (var k = 0u; k < constraint_count; k++) {
+        let s = constraint_points[constraint_offset + k];
+        let info = constraint_info[constraint_offset + k];
         let packed = u32(info.w);
         let kind = packed % CONSTRAINT_KINDS;
         let strength = info.y;

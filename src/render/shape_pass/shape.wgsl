@@ -10,7 +10,7 @@
 // the shape.
 
 #import relief::shading_common::{
-    ShapeRecord, shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
+    shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
     sphere_uv
 }
 #import relief::hatching::hatch
@@ -140,17 +140,18 @@ fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
 }
 
 // The shape's normal at model point p: bilinear in its grid, or eq. 1-3 here.
-fn normal_at(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
-    if (shape.flags & FLAG_PER_PIXEL) != 0u {
+fn normal_at(shape: u32, p: vec2<f32>) -> vec3<f32> {
+    if (shapes[shape].flags & FLAG_PER_PIXEL) != 0u {
         return propagate(shape, p);
     }
-    let n = shape.field_cells;
-    let extent = max(shape.bounds.zw - shape.bounds.xy, vec2<f32>(1e-20));
-    let t = clamp((p - shape.bounds.xy) / extent * f32(n), vec2<f32>(0.0), vec2<f32>(f32(n)));
+    let n = shapes[shape].field_cells;
+    let bounds = shapes[shape].bounds;
+    let extent = max(bounds.zw - bounds.xy, vec2<f32>(1e-20));
+    let t = clamp((p - bounds.xy) / extent * f32(n), vec2<f32>(0.0), vec2<f32>(f32(n)));
     let ij = min(vec2<u32>(floor(t)), vec2<u32>(n - 1u));
     let f = t - vec2<f32>(ij);
     let row = n + 1u;
-    let base = shape.field_offset + ij.y * row + ij.x;
+    let base = shapes[shape].field_offset + ij.y * row + ij.x;
     let bottom = mix(fields[base].xy, fields[base + 1u].xy, f.x);
     let top = mix(fields[base + row].xy, fields[base + row + 1u].xy, f.x);
     return lift(mix(bottom, top, f.y));
@@ -159,48 +160,55 @@ fn normal_at(shape: ShapeRecord, p: vec2<f32>) -> vec3<f32> {
 // Screen-space hatching: strokes fixed in the image, shifted by the
 // orientation and turned with the roll (so a rolled frame is the unrolled
 // one turned), over a tone read from the sphere.
-fn screen_hatch(shape: ShapeRecord, frag: vec2<f32>, tone: f32) -> vec3<f32> {
+fn screen_hatch(shape: u32, frag: vec2<f32>, tone: f32) -> vec3<f32> {
     // Framebuffer pixels are y down: turn by −ρ there as +ρ in y-up terms.
     let d = frag - view.viewport_center;
     let up = vec2<f32>(d.x, -d.y);
     let back = vec2<f32>(view.roll.x * up.x + view.roll.y * up.y, -view.roll.y * up.x + view.roll.x * up.y);
     let unrolled = view.viewport_center + vec2<f32>(back.x, -back.y);
-    let coord = (unrolled + shape.hatch.xy) / 250.0;
-    let ink = hatch(coord, tone, shape.hatch.z);
-    return mix(shape.fill.rgb, shape.ink.rgb, ink);
+    let hatching = shapes[shape].hatch;
+    let coord = (unrolled + hatching.xy) / 250.0;
+    let ink = hatch(coord, tone, hatching.z);
+    return mix(shapes[shape].fill.rgb, shapes[shape].ink.rgb, ink);
 }
 
 @fragment
 fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
-    let shape = shapes[in.shape];
+    // The record is read field by field: a copy of the whole of it per
+    // fragment is what a software rasteriser would do.
+    let shape = in.shape;
+    let layer = shapes[shape].layer;
+    let alpha = shapes[shape].fill.a;
     if view.mode > 0.5 {
         // The normal field as shaded: the grid where there is one, else eq. 1-3 here.
         var n: vec3<f32>;
-        if shape.layer < 0 {
+        if layer < 0 {
             n = propagate(shape, in.model);
         } else {
             n = normal_at(shape, in.model);
         }
         if view.mode > 2.5 {
-            return depth_colour(shape.depth.x + shape.depth.y * n.z, shape.fill.a);
+            let depth = shapes[shape].depth;
+            return depth_colour(depth.x + depth.y * n.z, alpha);
         }
-        return normal_colour(n, shape.fill.a);
+        return normal_colour(n, alpha);
     }
-    if shape.layer < 0 {
-        return output(shape.fill);
+    if layer < 0 {
+        return output(shapes[shape].fill);
     }
     let n = normal_at(shape, in.model);
     let uv = sphere_uv(shape, n.xy);
+    let flags = shapes[shape].flags;
     var c: vec4<f32>;
-    if (shape.flags & FLAG_NEAREST) != 0u {
-        c = textureSampleLevel(spheres, nearest_sampler, uv, shape.layer, 0.0);
+    if (flags & FLAG_NEAREST) != 0u {
+        c = textureSampleLevel(spheres, nearest_sampler, uv, layer, 0.0);
     } else {
-        c = textureSampleLevel(spheres, smooth_sampler, uv, shape.layer, 0.0);
+        c = textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0);
     }
-    if (shape.flags & FLAG_SCREEN_HATCH) != 0u {
-        return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), shape.fill.a));
+    if (flags & FLAG_SCREEN_HATCH) != 0u {
+        return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), alpha));
     }
-    return output(vec4<f32>(c.rgb, shape.fill.a));
+    return output(vec4<f32>(c.rgb, alpha));
 }
 
 // Fur strands (vertices from fur/fur.wgsl): coloured by the shape's
@@ -225,12 +233,12 @@ struct FurOut {
 
 @vertex
 fn fur_vertex(v: FurIn) -> FurOut {
-    let shape = shapes[v.shape];
     let xy = clip_of(v.position, v.offset);
-    var color = shape.fill;
-    if shape.layer >= 0 {
-        let uv = sphere_uv(shape, v.normal);
-        color = vec4<f32>(textureSampleLevel(spheres, smooth_sampler, uv, shape.layer, 0.0).rgb, shape.fill.a);
+    var color = shapes[v.shape].fill;
+    let layer = shapes[v.shape].layer;
+    if layer >= 0 {
+        let uv = sphere_uv(v.shape, v.normal);
+        color = vec4<f32>(textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0).rgb, color.a);
     }
     return FurOut(vec4<f32>(xy, 0.0, 1.0), color, v.along_across, v.shape);
 }
