@@ -59,7 +59,7 @@ use super::anchor::{Anchor, solve_anchor};
 use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
-use super::paint_order::{DepthOrder, NodeDepths, PaintOrder, ShownDrawing};
+use super::paint_order::{DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing};
 use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
 use super::{DMat2, DVec2, DVec3};
@@ -220,6 +220,8 @@ pub struct OrientationSpace {
     layout: NodeLayout,
     shapes: Vec<ShapeSpace>,
     order: DepthOrder,
+    /// The drawings' overlaps at the key views, kept for [`Self::update`].
+    overlaps: OverlapMemo,
 }
 
 impl OrientationSpace {
@@ -248,6 +250,7 @@ impl OrientationSpace {
             layout,
             shapes: built,
             order: DepthOrder::default(),
+            overlaps: OverlapMemo::default(),
         };
         space.order = space.depth_order_of(shapes, paint);
         Ok(space)
@@ -258,7 +261,9 @@ impl OrientationSpace {
     /// any is symmetric are as before, only those shapes (and the other
     /// shapes of their parts, whose shared anchor moved) are rebuilt — the
     /// nodes and their triangulation do not depend on the drawings;
-    /// otherwise everything is. The depth order is always computed anew.
+    /// otherwise everything is. The depth order is always computed anew,
+    /// from the overlaps at the key views of the shapes that did not change
+    /// as they were and those of the changed ones tested again.
     /// The result equals [`Self::build_ordered`]'s.
     pub fn update(
         &mut self,
@@ -281,12 +286,15 @@ impl OrientationSpace {
                 self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s], anchors[s])?;
             }
         }
+        for &s in changed {
+            self.overlaps.forget(s);
+        }
         self.order = self.depth_order_of(shapes, paint);
         Ok(())
     }
 
     /// Every unit's depth at every node (see [`super::paint_order`]).
-    fn depth_order_of(&self, shapes: &[ShapeViews], paint: &PaintOrder) -> DepthOrder {
+    fn depth_order_of(&mut self, shapes: &[ShapeViews], paint: &PaintOrder) -> DepthOrder {
         let nodes: Vec<(Orientation, NodeDepths)> = self
             .layout
             .base
@@ -309,10 +317,9 @@ impl OrientationSpace {
                     .drawings
                     .iter()
                     .map(|d| {
-                        d.as_ref().filter(|d| !d.hidden).map(|d| ShownDrawing {
-                            points: &d.points,
-                            closed: shape.closed,
-                        })
+                        d.as_ref()
+                            .filter(|d| !d.hidden)
+                            .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
                     })
                     .collect()
             })
@@ -326,7 +333,14 @@ impl OrientationSpace {
                 .map_or(DVec3::ZERO, |s| self.shapes[s].anchor.position);
             unit_anchors.push(anchor);
         }
-        DepthOrder::build(paint, &self.layout.keys, &shown, &unit_anchors, &nodes)
+        DepthOrder::build_remembering(
+            paint,
+            &self.layout.keys,
+            &shown,
+            &unit_anchors,
+            &nodes,
+            &mut self.overlaps,
+        )
     }
 
     /// The depths and levels the pose sorts with.

@@ -16,7 +16,24 @@ impl DepthOrder {
         anchors: &[DVec3],
         nodes: &[(Orientation, NodeDepths)],
     ) -> Self {
+        let mut memo = OverlapMemo::new(shown.len(), keys.len());
+        Self::build_remembering(order, keys, shown, anchors, nodes, &mut memo)
+    }
+
+    /// [`Self::build`], reading and filling `memo` for the drawings'
+    /// overlaps (laid out anew when it does not fit these shapes and views).
+    pub fn build_remembering(
+        order: &PaintOrder,
+        keys: &[Orientation],
+        shown: &[Vec<Option<ShownDrawing>>],
+        anchors: &[DVec3],
+        nodes: &[(Orientation, NodeDepths)],
+        memo: &mut OverlapMemo,
+    ) -> Self {
         let shape_count = shown.len();
+        if !memo.fits(shape_count, keys.len()) {
+            *memo = OverlapMemo::new(shape_count, keys.len());
+        }
         let part_count = order.part_parents.len();
         let units = shape_count + part_count;
         let unit_index = |u: Unit| match u {
@@ -61,7 +78,6 @@ impl DepthOrder {
                     let ranks = view_ranks(order.views.get(k), shape_count, |s| {
                         shown[s].get(k).copied().flatten().is_some()
                     });
-                    let mut overlaps = OverlapCache::new(shape_count);
                     for level in &levels {
                         let level_units: Vec<usize> =
                             level.iter().map(|&u| unit_index(u)).collect();
@@ -71,10 +87,10 @@ impl DepthOrder {
                             .collect();
                         let constraints =
                             level_constraints(&level_units, &members, &ranks, |a, b| {
-                                overlaps.get(a, b, || match (shown[a][k], shown[b][k]) {
-                                    (Some(x), Some(y)) => {
-                                        drawings_overlap(x.points, x.closed, y.points, y.closed)
-                                    }
+                                memo.get(k, a, b, || match (shown[a][k], shown[b][k]) {
+                                    (Some(x), Some(y)) => boxed_drawings_overlap(
+                                        x.points, x.closed, x.bounds, y.points, y.closed, y.bounds,
+                                    ),
                                     _ => false,
                                 })
                             });
@@ -391,23 +407,60 @@ pub(super) fn components(
     out
 }
 
-/// Overlap of two shapes in one view, computed once per pair.
-pub(super) struct OverlapCache {
-    pub(super) count: usize,
-    pub(super) known: Vec<Option<bool>>,
+/// Whether two shapes' drawings overlap in each key view, computed once per
+/// pair and kept between builds: an edit forgets only the edited shape's
+/// pairs ([`Self::forget`]), so rebuilding the depth order after it tests
+/// N − 1 pairs per view, not N²/2. One byte per pair and view (0 unknown,
+/// 1 apart, 2 overlapping), the pairs of a view as a triangle.
+#[derive(Clone, Debug, Default)]
+pub struct OverlapMemo {
+    shapes: usize,
+    views: Vec<Vec<u8>>,
 }
 
-impl OverlapCache {
-    pub(super) fn new(count: usize) -> Self {
+impl OverlapMemo {
+    /// Nothing known, for `shapes` shapes in `views` key views.
+    pub fn new(shapes: usize, views: usize) -> Self {
         Self {
-            count,
-            known: vec![None; count * count],
+            shapes,
+            views: vec![vec![0; shapes * shapes.saturating_sub(1) / 2]; views],
         }
     }
 
-    pub(super) fn get(&mut self, a: usize, b: usize, compute: impl FnOnce() -> bool) -> bool {
+    /// Whether it is laid out for `shapes` shapes in `views` views.
+    pub fn fits(&self, shapes: usize, views: usize) -> bool {
+        self.shapes == shapes && self.views.len() == views
+    }
+
+    /// Forgets every pair of `shape` (its drawings changed).
+    pub fn forget(&mut self, shape: usize) {
+        for known in &mut self.views {
+            for other in 0..self.shapes {
+                if other != shape {
+                    known[Self::slot(shape, other)] = 0;
+                }
+            }
+        }
+    }
+
+    /// Index of the pair {a, b}, a ≠ b: row max(a, b) of the triangle.
+    fn slot(a: usize, b: usize) -> usize {
         let (i, j) = (a.min(b), a.max(b));
-        let slot = &mut self.known[i * self.count + j];
-        *slot.get_or_insert_with(compute)
+        j * (j - 1) / 2 + i
+    }
+
+    /// The overlap of a ≠ b in `view`, from `compute` the first time.
+    pub(super) fn get(
+        &mut self,
+        view: usize,
+        a: usize,
+        b: usize,
+        compute: impl FnOnce() -> bool,
+    ) -> bool {
+        let slot = &mut self.views[view][Self::slot(a, b)];
+        if *slot == 0 {
+            *slot = if compute() { 2 } else { 1 };
+        }
+        *slot == 2
     }
 }

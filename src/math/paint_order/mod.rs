@@ -45,6 +45,7 @@ use super::polygon::{bounding_box, winding_number};
 use super::{DVec2, DVec3};
 
 mod depth_order;
+pub use depth_order::OverlapMemo;
 #[cfg(test)]
 mod tests;
 
@@ -137,9 +138,26 @@ pub fn linear_extension(keys: &[f64], before: &[(usize, usize)]) -> Vec<usize> {
 /// looks only at segment pairs that share a cell of a grid over the two
 /// boxes' overlap.
 pub fn drawings_overlap(a: &[DVec2], a_closed: bool, b: &[DVec2], b_closed: bool) -> bool {
-    let (Some((a_lo, a_hi)), Some((b_lo, b_hi))) = (bounding_box(a), bounding_box(b)) else {
+    let (Some(a_box), Some(b_box)) = (bounding_box(a), bounding_box(b)) else {
         return false;
     };
+    boxed_drawings_overlap(a, a_closed, a_box, b, b_closed, b_box)
+}
+
+/// [`drawings_overlap`] of drawings whose bounding boxes (min, max) are
+/// known: O(1) when the boxes are apart, which most pairs of a many-part
+/// drawing are.
+pub fn boxed_drawings_overlap(
+    a: &[DVec2],
+    a_closed: bool,
+    (a_lo, a_hi): (DVec2, DVec2),
+    b: &[DVec2],
+    b_closed: bool,
+    (b_lo, b_hi): (DVec2, DVec2),
+) -> bool {
+    if a.is_empty() || b.is_empty() {
+        return false;
+    }
     if a_hi.x < b_lo.x || b_hi.x < a_lo.x || a_hi.y < b_lo.y || b_hi.y < a_lo.y {
         return false;
     }
@@ -305,6 +323,19 @@ pub struct ShownDrawing<'a> {
     pub points: &'a [DVec2],
     /// Closed region or open stroke.
     pub closed: bool,
+    /// The samples' bounding box (min, max).
+    pub bounds: (DVec2, DVec2),
+}
+
+impl<'a> ShownDrawing<'a> {
+    /// A drawing of `points`, its bounding box computed; `None` when empty.
+    pub fn new(points: &'a [DVec2], closed: bool) -> Option<Self> {
+        Some(Self {
+            points,
+            closed,
+            bounds: bounding_box(points)?,
+        })
+    }
 }
 
 /// Every unit's depth at every base node, and the levels to sort.

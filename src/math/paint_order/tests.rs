@@ -103,12 +103,7 @@ fn square(x: f64, y: f64, side: f64) -> Vec<DVec2> {
 fn shown_in_one_view(drawings: &[Vec<DVec2>]) -> Vec<Vec<Option<ShownDrawing<'_>>>> {
     drawings
         .iter()
-        .map(|d| {
-            vec![Some(ShownDrawing {
-                points: d,
-                closed: true,
-            })]
-        })
+        .map(|d| vec![ShownDrawing::new(d, true)])
         .collect()
 }
 
@@ -323,4 +318,29 @@ fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
     depth_order.blended_depths_into(&[(1, 1.0)], &mut depths);
     depth_order.draw_order_into(&depths, |_| true, &[], &mut scratch, &mut out);
     assert_eq!(out, vec![0, 1, 2], "the part behind, its stacking kept");
+}
+
+#[test]
+fn the_overlap_memo_computes_each_pair_once_and_forgets_only_an_edited_shapes() {
+    let mut memo = OverlapMemo::new(4, 2);
+    let mut computed = 0;
+    let mut ask = |memo: &mut OverlapMemo, view, a, b, answer| {
+        memo.get(view, a, b, || {
+            computed += 1;
+            answer
+        })
+    };
+    assert!(ask(&mut memo, 0, 1, 3, true));
+    assert!(
+        ask(&mut memo, 0, 3, 1, false),
+        "{{1, 3}} is one pair, known"
+    );
+    assert!(!ask(&mut memo, 1, 1, 3, false), "views are apart");
+    assert!(!ask(&mut memo, 0, 0, 2, false));
+    memo.forget(3);
+    assert!(!ask(&mut memo, 0, 1, 3, false), "3's pairs are asked again");
+    assert!(!ask(&mut memo, 0, 0, 2, true), "0 and 2 are kept");
+    drop(ask);
+    assert_eq!(computed, 4);
+    assert!(memo.fits(4, 2) && !memo.fits(5, 2) && !memo.fits(4, 3));
 }
