@@ -3,16 +3,18 @@
 //!
 //! `cargo bench --bench cpu_stages` (see BENCHMARKS.md for the figures).
 
+#[path = "support/frame_stages.rs"]
+mod frame_stages;
+
 use criterion::{Criterion, criterion_group, criterion_main};
+use frame_stages::{Kept, pose_frame, upload_preparation};
 use relief::math::DVec2;
 use relief::math::anchor::solve_anchor;
 use relief::math::contour_sampling::sample_contour;
 use relief::math::correspondence::best_index_map;
 use relief::math::orientation::Orientation;
 use relief::math::orientation_space::OrientationSpace;
-use relief::math::polygon::fan_triangles_into;
-use relief::math::pose::{ModelPose, polyline_normals_into, pose_model, pose_model_into};
-use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
+use relief::math::pose::pose_model;
 use relief::model::Model;
 use relief::model::build::{sample_shape, shape_views};
 use relief::scene::{LoadedScene, load_scene_file};
@@ -47,62 +49,6 @@ fn turtle() -> LoadedScene {
         "/assets/scenes/turtle.scene.ron"
     )))
     .unwrap()
-}
-
-/// What the per-frame stages keep between frames, as the ECS and the
-/// render world do.
-#[derive(Default)]
-struct Kept {
-    pose: ModelPose,
-    normals: Vec<Vec<DVec2>>,
-    fan: Vec<DVec2>,
-    stroke: Vec<StrokeVertex>,
-    stroke_memory: StrokeScratch,
-    vertices: Vec<[f32; 4]>,
-}
-
-/// One frame of the pose stage as the ECS runs it: blend, place, sort, normals.
-fn pose_frame(space: &OrientationSpace, orientation: Orientation, kept: &mut Kept) -> usize {
-    pose_model_into(space, orientation, &mut kept.pose);
-    kept.normals.resize_with(kept.pose.shapes.len(), Vec::new);
-    let mut n = 0;
-    for (shape, normals) in kept.pose.shapes.iter().zip(&mut kept.normals) {
-        polyline_normals_into(&shape.points, true, normals);
-        n += normals.len();
-    }
-    n + kept.pose.draw_order.len()
-}
-
-/// The CPU half of a frame's upload preparation: fan and stroke of every
-/// shape into one vertex list (the render world writes each shape's list
-/// into its buffer).
-fn upload_preparation(shapes: &[Vec<DVec2>], kept: &mut Kept) -> usize {
-    let mut total = 0;
-    for points in shapes {
-        kept.vertices.clear();
-        kept.fan.clear();
-        fan_triangles_into(points, &mut kept.fan);
-        let fan = kept.fan.iter().map(|p| [p.x as f32, p.y as f32, 0.0, 0.0]);
-        kept.vertices.extend(fan);
-        kept.stroke.clear();
-        stroke_triangles_into(
-            points,
-            true,
-            0.75,
-            &mut kept.stroke_memory,
-            &mut kept.stroke,
-        );
-        kept.vertices.extend(kept.stroke.iter().map(|v| {
-            [
-                v.position.x as f32,
-                v.position.y as f32,
-                v.offset.x as f32,
-                v.offset.y as f32,
-            ]
-        }));
-        total += kept.vertices.len();
-    }
-    total
 }
 
 fn stages(c: &mut Criterion) {

@@ -7,7 +7,7 @@
 //! per second and writes every crashing input to a file for the corpus.
 
 pub mod mutate;
-pub mod rng;
+pub use crate::math::rng;
 pub mod targets;
 
 pub use rng::Rng;

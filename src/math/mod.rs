@@ -26,6 +26,7 @@ pub mod orientation_space;
 pub mod paint_order;
 pub mod polygon;
 pub mod pose;
+pub mod rng;
 pub mod shelf_packing;
 pub mod stroke;
 pub mod swap_placement;

@@ -1,5 +1,6 @@
 //! A small seeded generator (xorshift64*): the same seed gives the same
-//! campaign on every machine, so a crash is reproduced by its seed.
+//! numbers on every machine — the fuzzing campaign (a crash is reproduced
+//! by its seed) and the generated benchmark scenes.
 
 /// A xorshift64* generator.
 #[derive(Clone, Debug)]

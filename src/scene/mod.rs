@@ -8,6 +8,7 @@ pub mod effect;
 pub mod file;
 pub mod format;
 pub mod fur;
+pub mod generated;
 pub mod loader;
 pub mod ordered_map;
 pub mod parts;

@@ -6,8 +6,10 @@ use relief::math::contour_sampling::sample_contour;
 use relief::math::correspondence::{best_index_map, direct_search, normalized};
 use relief::math::orientation::MIRROR_X;
 use relief::math::orientation::Orientation;
+use relief::math::paint_order::drawings_overlap;
 use relief::model::Model;
-use relief::scene::load_scene_file;
+use relief::scene::generated::generated_character;
+use relief::scene::{LoadedScene, load_scene_file, parse_scene};
 
 /// Allowed error at a key view, as a fraction of the model size.
 const KEY_VIEW_TOLERANCE: f64 = 1e-4;
@@ -17,41 +19,81 @@ fn key_views_reproduce_the_sampled_drawings() {
     for stem in BUNDLED_SCENES {
         let scene = load_scene_file(&bundled_scene(stem)).unwrap();
         let model = Model::build(&scene).unwrap();
-        for (v, view) in scene.def.views.iter().enumerate() {
-            let pose = model.pose(Orientation::from_degrees(view.pitch, view.yaw));
-            for (s, shape) in scene.parsed.shapes.iter().enumerate() {
-                let Some(contour) = &shape.contours[v] else {
-                    continue;
-                };
-                let sampled = sample_contour(&contour.path, shape.samples).unwrap();
-                let posed = &pose.shapes[s].points;
-                // The pose may start elsewhere on the loop: compare from the best offset.
-                let map = best_index_map(
-                    posed,
-                    DMat2::IDENTITY,
-                    false,
-                    &sampled.points,
-                    contour.path.closed,
-                );
-                let error = (0..posed.len())
-                    .map(|i| posed[map.map(i)].distance(sampled.points[i]))
-                    .fold(0.0, f64::max);
-                assert!(
-                    error <= KEY_VIEW_TOLERANCE * model.size,
-                    "{stem}: shape {} in view {}: error {error}",
-                    model.names[s],
-                    view.name
-                );
-                assert_eq!(
-                    pose.shapes[s].visible(),
-                    !contour.hidden,
-                    "{stem}: {} in {}",
-                    model.names[s],
-                    view.name
-                );
+        assert_reproduces_key_views(stem, &scene, &model);
+    }
+}
+
+/// At every key view each drawn shape's pose is its sampled drawing and it
+/// shows exactly where it is not hidden.
+fn assert_reproduces_key_views(label: &str, scene: &LoadedScene, model: &Model) {
+    for (v, view) in scene.def.views.iter().enumerate() {
+        let pose = model.pose(Orientation::from_degrees(view.pitch, view.yaw));
+        for (s, shape) in scene.parsed.shapes.iter().enumerate() {
+            let Some(contour) = &shape.contours[v] else {
+                continue;
+            };
+            let sampled = sample_contour(&contour.path, shape.samples).unwrap();
+            let posed = &pose.shapes[s].points;
+            // The pose may start elsewhere on the loop: compare from the best offset.
+            let map = best_index_map(
+                posed,
+                DMat2::IDENTITY,
+                false,
+                &sampled.points,
+                contour.path.closed,
+            );
+            let error = (0..posed.len())
+                .map(|i| posed[map.map(i)].distance(sampled.points[i]))
+                .fold(0.0, f64::max);
+            assert!(
+                error <= KEY_VIEW_TOLERANCE * model.size,
+                "{label}: shape {} in view {}: error {error}",
+                model.names[s],
+                view.name
+            );
+            assert_eq!(
+                pose.shapes[s].visible(),
+                !contour.hidden,
+                "{label}: {} in {}",
+                model.names[s],
+                view.name
+            );
+        }
+    }
+}
+
+#[test]
+fn a_generated_character_reproduces_its_views_and_paints_in_their_order() {
+    // The scale benchmark's scenes (examples/scale.rs): ellipsoids whose
+    // drawings are their exact outlines in each view, ordered by depth.
+    let text = generated_character(40, 9, 200, 7);
+    let scene = parse_scene(&text, "generated").unwrap();
+    let model = Model::build(&scene).unwrap();
+    assert_reproduces_key_views("generated", &scene, &model);
+    let def = &scene.def;
+    let mut checked = 0;
+    for view in &def.views {
+        let pose = model.pose(Orientation::from_degrees(view.pitch, view.yaw));
+        let mut at = vec![usize::MAX; def.shapes.len()];
+        for (i, &s) in pose.draw_order.iter().enumerate() {
+            at[s] = i;
+        }
+        let rank: Vec<usize> = def
+            .shapes
+            .iter()
+            .map(|s| view.order.iter().position(|n| *n == s.name).unwrap())
+            .collect();
+        for a in 0..def.shapes.len() {
+            for b in 0..def.shapes.len() {
+                let (pa, pb) = (&pose.shapes[a].points, &pose.shapes[b].points);
+                if rank[a] < rank[b] && drawings_overlap(pa, true, pb, true) {
+                    checked += 1;
+                    assert!(at[a] < at[b], "{}: {a} must be behind {b}", view.name);
+                }
             }
         }
     }
+    assert!(checked > 200, "{checked} overlapping pairs");
 }
 
 #[test]
@@ -228,4 +270,80 @@ fn random_scenes_build_and_pose_finite_contours_everywhere() {
         }
     }
     assert!(built > 40, "only {built} of 60 random scenes were valid");
+}
+
+/// Every shape's views as the model builds them from `scene`.
+fn shape_inputs(scene: &LoadedScene) -> Vec<relief::math::orientation_space::ShapeViews> {
+    use relief::model::build::{sample_shape, shape_views};
+    scene
+        .parsed
+        .shapes
+        .iter()
+        .zip(&scene.def.shapes)
+        .map(|(parsed, def)| {
+            let paths: Vec<_> = parsed
+                .contours
+                .iter()
+                .map(|c| c.as_ref().map(|c| &c.path))
+                .collect();
+            let hidden: Vec<bool> = parsed
+                .contours
+                .iter()
+                .map(|c| c.as_ref().is_some_and(|c| c.hidden))
+                .collect();
+            let sampled = sample_shape(&paths, parsed.samples).unwrap();
+            shape_views(&sampled, &hidden, def.symmetric, def.closed, def.anchored)
+        })
+        .collect()
+}
+
+#[test]
+fn an_update_after_editing_shapes_equals_a_build_from_scratch() {
+    // The ECS rebuilds a model after an edit with `OrientationSpace::update`,
+    // which keeps the overlaps of the shapes that did not change.
+    use relief::math::orientation_space::OrientationSpace;
+    use relief::math::pose::pose_model;
+    let scene = parse_scene(&generated_character(30, 9, 120, 11), "generated").unwrap();
+    let views: Vec<Orientation> = scene
+        .def
+        .views
+        .iter()
+        .map(|v| Orientation::from_degrees(v.pitch, v.yaw))
+        .collect();
+    let paint = &scene.parsed.paint;
+    let mut space = OrientationSpace::build_ordered(&views, &shape_inputs(&scene), paint).unwrap();
+    let mut edited = scene.clone();
+    let mut changed = Vec::new();
+    for (round, (shape, dx)) in [(5, 0.35), (17, -0.5), (5, -0.2)].into_iter().enumerate() {
+        // Moved across its neighbours in the first two views: overlaps change.
+        for view in 0..2 {
+            let contour = edited.parsed.shapes[shape].contours[view].as_mut().unwrap();
+            for segment in &mut contour.path.segments {
+                *segment = kurbo::Affine::translate((dx, 0.0)) * *segment;
+            }
+        }
+        changed.clear();
+        changed.push(shape);
+        space
+            .update(&views, &shape_inputs(&edited), paint, &changed)
+            .unwrap();
+        let rebuilt = Model::build(&edited).unwrap();
+        for (pitch, yaw) in [
+            (0.0, 0.0),
+            (0.0, 45.0),
+            (20.0, 70.0),
+            (45.0, 180.0),
+            (-25.0, -100.0),
+        ] {
+            let o = Orientation::from_degrees(pitch, yaw);
+            let (a, b) = (pose_model(&space, o), pose_model(&rebuilt.space, o));
+            assert_eq!(
+                a.draw_order, b.draw_order,
+                "round {round} at ({pitch}, {yaw})"
+            );
+            for (x, y) in a.shapes.iter().zip(&b.shapes) {
+                assert_eq!(x.points, y.points, "round {round} at ({pitch}, {yaw})");
+            }
+        }
+    }
 }

@@ -386,7 +386,10 @@ fn wanted_sphere_sides(app: &mut App) -> Vec<(Entity, u32)> {
 
 /// Each material's sphere side as the render world drew it.
 fn drawn_sphere_sides(app: &App) -> Vec<(Entity, u32)> {
-    let spheres = app.sub_app(RenderApp).world().resource::<ReferenceSpheres>();
+    let spheres = app
+        .sub_app(RenderApp)
+        .world()
+        .resource::<ReferenceSpheres>();
     let mut sides: Vec<(Entity, u32)> = spheres
         .layer_of
         .iter()

@@ -353,7 +353,12 @@ fn a_small_shape_reads_a_small_sphere_and_shades_as_a_large_one() {
     for (name, effect, mean_limit, worst_limit) in [
         ("phong", phong(), 1.0, 10.0),
         ("cel", cel, 1.0, 64.0),
-        ("environment", Effect::Environment { reflectivity: 0.9 }, 2.0, 40.0),
+        (
+            "environment",
+            Effect::Environment { reflectivity: 0.9 },
+            2.0,
+            40.0,
+        ),
     ] {
         let scene = circle_with(&dir, effect);
         let light = ["--light", "-1,1,1"];
