@@ -76,7 +76,7 @@ impl DepthOrder {
                 NodeDepths::Key(k) => {
                     let key_basis = keys[k].normalized().basis();
                     let ranks = view_ranks(order.views.get(k), shape_count, |s| {
-                        shown[s].get(k).copied().flatten().is_some()
+                        shown[s].get(k).is_some_and(Option::is_some)
                     });
                     for level in &levels {
                         let level_units: Vec<usize> =
@@ -87,10 +87,8 @@ impl DepthOrder {
                             .collect();
                         let constraints =
                             level_constraints(&level_units, &members, &ranks, |a, b| {
-                                memo.get(k, a, b, || match (shown[a][k], shown[b][k]) {
-                                    (Some(x), Some(y)) => boxed_drawings_overlap(
-                                        x.points, x.closed, x.bounds, y.points, y.closed, y.bounds,
-                                    ),
+                                memo.get(k, a, b, || match (&shown[a][k], &shown[b][k]) {
+                                    (Some(x), Some(y)) => shown_drawings_overlap(x, y),
                                     _ => false,
                                 })
                             });

@@ -40,12 +40,13 @@
 //! members are drawn together, in their own order, wherever the part goes.
 //! Depths within [`DEPTH_TIE_TOLERANCE`] keep file order (earlier behind).
 
+use super::DVec3;
 use super::orientation::Orientation;
-use super::polygon::{bounding_box, winding_number};
-use super::{DVec2, DVec3};
 
 mod depth_order;
+mod drawing_overlap;
 pub use depth_order::OverlapMemo;
+pub use drawing_overlap::{ShownDrawing, drawings_overlap, shown_drawings_overlap};
 #[cfg(test)]
 mod tests;
 
@@ -129,117 +130,6 @@ pub fn linear_extension(keys: &[f64], before: &[(usize, usize)]) -> Vec<usize> {
     order
 }
 
-/// Whether two drawings share any area or cross: a closed one is a polygon
-/// (non-zero rule), an open one a polyline. They do when their segments
-/// cross or touch; when they do not, each lies wholly in one region of the
-/// other's complement (a polyline that meets no segment of a boundary
-/// keeps its winding number about it), so one sample of each tells whether
-/// it lies inside the other. O(N + M) for dense samples: the crossing test
-/// looks only at segment pairs that share a cell of a grid over the two
-/// boxes' overlap.
-pub fn drawings_overlap(a: &[DVec2], a_closed: bool, b: &[DVec2], b_closed: bool) -> bool {
-    let (Some(a_box), Some(b_box)) = (bounding_box(a), bounding_box(b)) else {
-        return false;
-    };
-    boxed_drawings_overlap(a, a_closed, a_box, b, b_closed, b_box)
-}
-
-/// [`drawings_overlap`] of drawings whose bounding boxes (min, max) are
-/// known: O(1) when the boxes are apart, which most pairs of a many-part
-/// drawing are.
-pub fn boxed_drawings_overlap(
-    a: &[DVec2],
-    a_closed: bool,
-    (a_lo, a_hi): (DVec2, DVec2),
-    b: &[DVec2],
-    b_closed: bool,
-    (b_lo, b_hi): (DVec2, DVec2),
-) -> bool {
-    if a.is_empty() || b.is_empty() {
-        return false;
-    }
-    if a_hi.x < b_lo.x || b_hi.x < a_lo.x || a_hi.y < b_lo.y || b_hi.y < a_lo.y {
-        return false;
-    }
-    polylines_cross(a, a_closed, b, b_closed, a_lo.max(b_lo), a_hi.min(b_hi))
-        || (b_closed && winding_number(b, a[0]) != 0)
-        || (a_closed && winding_number(a, b[0]) != 0)
-}
-
-/// The segments of a polyline (closed: the last point joins the first).
-fn segments(p: &[DVec2], closed: bool) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
-    let n = p.len();
-    let count = if closed { n } else { n.saturating_sub(1) };
-    (0..count).map(move |i| (p[i], p[(i + 1) % n]))
-}
-
-/// Whether segments pq and rs cross or touch (not both on one line).
-fn segments_touch(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
-    if p.x.max(q.x) < r.x.min(s.x)
-        || r.x.max(s.x) < p.x.min(q.x)
-        || p.y.max(q.y) < r.y.min(s.y)
-        || r.y.max(s.y) < p.y.min(q.y)
-    {
-        return false;
-    }
-    let d1 = (q - p).perp_dot(r - p);
-    let d2 = (q - p).perp_dot(s - p);
-    let d3 = (s - r).perp_dot(p - r);
-    let d4 = (s - r).perp_dot(q - r);
-    d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0)
-}
-
-/// Whether any segment of one polyline crosses or touches a segment of the
-/// other, both met only inside the box `lo`–`hi`: b's segments there are
-/// binned into a grid of about √M × √M cells, and each of a's segments is
-/// tested against those in the cells its box covers.
-fn polylines_cross(
-    a: &[DVec2],
-    a_closed: bool,
-    b: &[DVec2],
-    b_closed: bool,
-    lo: DVec2,
-    hi: DVec2,
-) -> bool {
-    let meets = |(p, q): &(DVec2, DVec2)| {
-        p.x.max(q.x) >= lo.x && p.x.min(q.x) <= hi.x && p.y.max(q.y) >= lo.y && p.y.min(q.y) <= hi.y
-    };
-    let b_segments: Vec<(DVec2, DVec2)> = segments(b, b_closed).filter(meets).collect();
-    if b_segments.is_empty() {
-        return false;
-    }
-    let side = ((b_segments.len() as f64).sqrt().ceil() as usize).clamp(1, 256);
-    let extent = (hi - lo).max(DVec2::splat(f64::MIN_POSITIVE));
-    let cell = |v: f64, lo: f64, extent: f64| {
-        (((v - lo) / extent * side as f64).floor().max(0.0) as usize).min(side - 1)
-    };
-    let cells = |(p, q): &(DVec2, DVec2)| {
-        let (x0, x1) = (
-            cell(p.x.min(q.x), lo.x, extent.x),
-            cell(p.x.max(q.x), lo.x, extent.x),
-        );
-        let (y0, y1) = (
-            cell(p.y.min(q.y), lo.y, extent.y),
-            cell(p.y.max(q.y), lo.y, extent.y),
-        );
-        (x0..=x1).flat_map(move |x| (y0..=y1).map(move |y| y * side + x))
-    };
-    let mut grid: Vec<Vec<u32>> = vec![Vec::new(); side * side];
-    for (k, segment) in b_segments.iter().enumerate() {
-        for c in cells(segment) {
-            grid[c].push(k as u32);
-        }
-    }
-    segments(a, a_closed).filter(meets).any(|(p, q)| {
-        cells(&(p, q)).any(|c| {
-            grid[c].iter().any(|&k| {
-                let (r, s) = b_segments[k as usize];
-                segments_touch(p, q, r, s)
-            })
-        })
-    })
-}
-
 /// The shapes' tree of parts and each key view's drawn order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PaintOrder {
@@ -314,28 +204,6 @@ pub enum NodeDepths {
     Corrected(usize),
     /// The negated depths of an earlier node (a reverse view).
     Negated(usize),
-}
-
-/// One key drawing as the order sees it: shown, with its samples.
-#[derive(Clone, Copy, Debug)]
-pub struct ShownDrawing<'a> {
-    /// Samples in the view.
-    pub points: &'a [DVec2],
-    /// Closed region or open stroke.
-    pub closed: bool,
-    /// The samples' bounding box (min, max).
-    pub bounds: (DVec2, DVec2),
-}
-
-impl<'a> ShownDrawing<'a> {
-    /// A drawing of `points`, its bounding box computed; `None` when empty.
-    pub fn new(points: &'a [DVec2], closed: bool) -> Option<Self> {
-        Some(Self {
-            points,
-            closed,
-            bounds: bounding_box(points)?,
-        })
-    }
 }
 
 /// Every unit's depth at every base node, and the levels to sort.

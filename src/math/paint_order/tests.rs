@@ -1,6 +1,9 @@
 //! The drawn order's unit tests, against hand-computed orders and depths.
 
+use super::drawing_overlap::segments_touch;
 use super::*;
+use crate::math::DVec2;
+use crate::math::polygon::winding_number;
 
 const TOLERANCE: f64 = 1e-12;
 
@@ -128,6 +131,13 @@ fn overlap_is_shared_area_or_a_crossing() {
     assert!(drawings_overlap(&a, true, &bar, false), "a stroke across");
     let beside = [DVec2::new(1.5, 0.0), DVec2::new(1.5, 1.0)];
     assert!(!drawings_overlap(&a, true, &beside, false));
+}
+
+/// The segments of a polyline (closed: the last point joins the first).
+fn segments(p: &[DVec2], closed: bool) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
+    let n = p.len();
+    let count = if closed { n } else { n.saturating_sub(1) };
+    (0..count).map(move |i| (p[i], p[(i + 1) % n]))
 }
 
 /// The overlap test as it was, every sample and every segment pair: the
