@@ -340,6 +340,30 @@ fn table(rows: &[Row]) -> String {
     out
 }
 
+/// The part counts measured: the x axis's ticks.
+fn parts_ticks(rows: &[Row]) -> Vec<f64> {
+    let mut parts: Vec<usize> = rows.iter().map(|r| r.parts).collect();
+    parts.sort_unstable();
+    parts.dedup();
+    parts.into_iter().map(|p| p as f64).collect()
+}
+
+/// 1, 2 and 5 times the powers of ten within [lo, hi]: a log axis's ticks.
+fn decade_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut ticks = Vec::new();
+    let mut decade = 10f64.powf(lo.log10().floor());
+    while decade <= hi {
+        for m in [1.0, 2.0, 5.0] {
+            let t = m * decade;
+            if (lo..=hi).contains(&t) {
+                ticks.push(t);
+            }
+        }
+        decade *= 10.0;
+    }
+    ticks
+}
+
 /// One panel: `value` of each row against its parts, a line per view count.
 fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -370,15 +394,28 @@ where
         .x_label_area_size(36)
         .y_label_area_size(56)
         .build_cartesian_2d(
-            (x_lo as f64 * 0.8..x_hi as f64 * 1.25).log_scale(),
-            (y_lo * 0.7..y_hi * 1.5).log_scale(),
+            (x_lo as f64 * 0.8..x_hi as f64 * 1.25)
+                .log_scale()
+                .with_key_points(parts_ticks(rows)),
+            (y_lo * 0.7..y_hi * 1.5)
+                .log_scale()
+                .with_key_points(decade_ticks(y_lo * 0.7, y_hi * 1.5)),
         )
         .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("parts")
+        .light_line_style(RGBColor(235, 235, 235))
         .x_label_formatter(&|x| format!("{x:.0}"))
-        .y_label_formatter(&|y| format!("{y:.3}"))
+        .y_label_formatter(&|y| {
+            if *y >= 10.0 {
+                format!("{y:.0}")
+            } else if *y >= 1.0 {
+                format!("{y:.1}")
+            } else {
+                format!("{y:.2}")
+            }
+        })
         .draw()
         .map_err(err)?;
     let mut view_counts: Vec<usize> = rows.iter().map(|r| r.views).collect();
@@ -397,8 +434,13 @@ where
             .filter(|r| r.views == *views)
             .filter_map(|r| value(r).map(|v| (r.parts as f64, v.max(1e-3))))
             .collect();
+        // Segment by segment: two-point paths read the same in every SVG
+        // renderer (some fill an open polyline).
         chart
-            .draw_series(LineSeries::new(line.clone(), color.stroke_width(2)))
+            .draw_series(
+                line.windows(2)
+                    .map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(2))),
+            )
             .map_err(err)?
             .label(format!("{views} key views"))
             .legend(move |(x, y)| {

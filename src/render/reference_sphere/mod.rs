@@ -145,11 +145,6 @@ impl ReferenceSpheres {
 }
 
 impl ReferenceSpheres {
-    /// The array's side in texels.
-    pub fn side(&self) -> u32 {
-        self.size
-    }
-
     /// The side of the sphere drawn in `layer` (0 before it is laid out).
     pub fn layer_side(&self, layer: u32) -> u32 {
         self.layer_sides.get(layer as usize).copied().unwrap_or(0)
@@ -172,7 +167,7 @@ pub const MIN_SPHERE_SIDE: u32 = 32;
 
 /// The side to draw a sphere at for shapes at most `need` pixels on their
 /// longest on-screen side, now drawn at `current` (0: not yet): `need`
-/// rounded up to 16 texels, within [[`MIN_SPHERE_SIDE`], `max`]. A sphere
+/// rounded up to 16 texels, between [`MIN_SPHERE_SIDE`] and `max`. A sphere
 /// grows at once and shrinks only when that saves a quarter of its side,
 /// so a turning shape whose size wavers does not redraw it for that.
 pub fn sphere_side(need: f64, current: u32, max: u32) -> u32 {
