@@ -381,8 +381,8 @@ fn a_small_shape_reads_a_small_sphere_and_shades_as_a_large_one() {
                 continue;
             }
             let expected = bilinear(&large, fl.to_pixel(fs.to_model(q)));
-            for c in 0..3 {
-                let d = (f64::from(p.0[c]) - expected[c]).abs();
+            for (&got, want) in p.0.iter().zip(expected) {
+                let d = (f64::from(got) - want).abs();
                 sum += d;
                 worst = worst.max(d);
             }

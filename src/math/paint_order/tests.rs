@@ -333,10 +333,10 @@ fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
 #[test]
 fn the_overlap_memo_computes_each_pair_once_and_forgets_only_an_edited_shapes() {
     let mut memo = OverlapMemo::new(4, 2);
-    let mut computed = 0;
-    let mut ask = |memo: &mut OverlapMemo, view, a, b, answer| {
+    let computed = std::cell::Cell::new(0);
+    let ask = |memo: &mut OverlapMemo, view, a, b, answer| {
         memo.get(view, a, b, || {
-            computed += 1;
+            computed.set(computed.get() + 1);
             answer
         })
     };
@@ -350,7 +350,6 @@ fn the_overlap_memo_computes_each_pair_once_and_forgets_only_an_edited_shapes() 
     memo.forget(3);
     assert!(!ask(&mut memo, 0, 1, 3, false), "3's pairs are asked again");
     assert!(!ask(&mut memo, 0, 0, 2, true), "0 and 2 are kept");
-    drop(ask);
-    assert_eq!(computed, 4);
+    assert_eq!(computed.get(), 4);
     assert!(memo.fits(4, 2) && !memo.fits(5, 2) && !memo.fits(4, 3));
 }
