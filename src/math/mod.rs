@@ -24,6 +24,7 @@ pub mod orientation;
 pub mod orientation_region;
 pub mod orientation_space;
 pub mod paint_order;
+pub mod parallel;
 pub mod polygon;
 pub mod pose;
 pub mod rng;

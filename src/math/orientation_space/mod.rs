@@ -60,6 +60,7 @@ use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::paint_order::{DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing};
+use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
 use super::{DMat2, DVec2, DVec3};
@@ -241,11 +242,12 @@ impl OrientationSpace {
     ) -> Result<Self, SpaceError> {
         let layout = NodeLayout::build(views, shapes.iter().any(|s| s.symmetric))?;
         let anchors = placement_anchors(&layout.keys, shapes, paint)?;
-        let built = shapes
-            .iter()
-            .enumerate()
-            .map(|(s, shape)| ShapeSpace::build(&layout, s, shape, anchors[s]))
-            .collect::<Result<_, _>>()?;
+        // Each shape's space on its own, the shapes across the cores.
+        let built = parallel_map(shapes.iter().enumerate().collect(), |(s, shape)| {
+            ShapeSpace::build(&layout, s, shape, anchors[s])
+        })
+        .into_iter()
+        .collect::<Result<_, _>>()?;
         let mut space = Self {
             layout,
             shapes: built,

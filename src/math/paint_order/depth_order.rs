@@ -2,6 +2,7 @@
 //! derived views' depths) and sorting a pose back to front, level by level.
 
 use super::*;
+use crate::math::parallel::parallel_map;
 use crate::math::view_rules::LevelConstraint;
 
 impl DepthOrder {
@@ -68,45 +69,67 @@ impl DepthOrder {
             top_level[unit_index(u)] = true;
         }
         let base_nodes = nodes.len();
+        // The key views' corrections, each view on its own and the views
+        // across the cores: its drawn order's pairs tested (or remembered)
+        // and chained level by level.
+        let triangle = shape_count * shape_count.saturating_sub(1) / 2;
+        let mut memo_views: Vec<Option<&mut Vec<u8>>> =
+            memo.views_mut().iter_mut().map(Some).collect();
+        let jobs: Vec<(usize, usize, Option<&mut Vec<u8>>)> = nodes
+            .iter()
+            .enumerate()
+            .filter_map(|(n, (_, how))| match *how {
+                NodeDepths::Key(k) => Some((n, k, memo_views.get_mut(k).and_then(Option::take))),
+                _ => None,
+            })
+            .collect();
+        let key_corrections: Vec<(usize, Vec<f64>)> = parallel_map(jobs, |(n, k, known)| {
+            let mut fresh = Vec::new();
+            let known = known.unwrap_or_else(|| {
+                fresh = vec![0; triangle];
+                &mut fresh
+            });
+            let key_basis = keys[k].normalized().basis();
+            let ranks = view_ranks(order.views.get(k), shape_count, |s| {
+                shown[s].get(k).is_some_and(Option::is_some)
+            });
+            let mut corrections = vec![0.0; units];
+            for level in &levels {
+                let level_units: Vec<usize> = level.iter().map(|&u| unit_index(u)).collect();
+                let anchor_depths: Vec<f64> = level_units
+                    .iter()
+                    .map(|&u| key_basis.depth(anchors[u]))
+                    .collect();
+                let constraints = level_constraints(&level_units, &members, &ranks, |a, b| {
+                    OverlapMemo::remembered(known, a, b, || match (&shown[a][k], &shown[b][k]) {
+                        (Some(x), Some(y)) => shown_drawings_overlap(x, y),
+                        _ => false,
+                    })
+                });
+                for (component, before) in components(level_units.len(), &constraints) {
+                    let keys: Vec<f64> = component.iter().map(|&i| anchor_depths[i]).collect();
+                    let chain = linear_extension(&keys, &before);
+                    let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
+                    for (&i, delta) in chain.iter().zip(order_corrections(&chained, ORDER_MARGIN)) {
+                        corrections[level_units[component[i]]] = delta;
+                    }
+                }
+            }
+            (n, corrections)
+        });
+        let mut key_corrections = key_corrections.into_iter().peekable();
         let mut corrections = vec![0.0; units * base_nodes];
         let mut depths = vec![0.0; units * base_nodes];
         for (n, &(orientation, how)) in nodes.iter().enumerate() {
             let basis = orientation.normalized().basis();
             match how {
-                NodeDepths::Key(k) => {
-                    let key_basis = keys[k].normalized().basis();
-                    let ranks = view_ranks(order.views.get(k), shape_count, |s| {
-                        shown[s].get(k).is_some_and(Option::is_some)
-                    });
-                    for level in &levels {
-                        let level_units: Vec<usize> =
-                            level.iter().map(|&u| unit_index(u)).collect();
-                        let anchor_depths: Vec<f64> = level_units
-                            .iter()
-                            .map(|&u| key_basis.depth(anchors[u]))
-                            .collect();
-                        let constraints =
-                            level_constraints(&level_units, &members, &ranks, |a, b| {
-                                memo.get(k, a, b, || match (&shown[a][k], &shown[b][k]) {
-                                    (Some(x), Some(y)) => shown_drawings_overlap(x, y),
-                                    _ => false,
-                                })
-                            });
-                        for (component, before) in components(level_units.len(), &constraints) {
-                            let keys: Vec<f64> =
-                                component.iter().map(|&i| anchor_depths[i]).collect();
-                            let chain = linear_extension(&keys, &before);
-                            let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
-                            for (&i, delta) in
-                                chain.iter().zip(order_corrections(&chained, ORDER_MARGIN))
-                            {
-                                corrections[level_units[component[i]] * base_nodes + n] = delta;
-                            }
-                        }
-                    }
-                    for u in 0..units {
-                        depths[u * base_nodes + n] =
-                            basis.depth(anchors[u]) + corrections[u * base_nodes + n];
+                NodeDepths::Key(_) => {
+                    let at_key = key_corrections
+                        .next_if(|(m, _)| *m == n)
+                        .map_or_else(|| vec![0.0; units], |(_, c)| c);
+                    for (u, delta) in at_key.into_iter().enumerate() {
+                        corrections[u * base_nodes + n] = delta;
+                        depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
                     }
                 }
                 NodeDepths::Corrected(source) => {
@@ -447,7 +470,28 @@ impl OverlapMemo {
         j * (j - 1) / 2 + i
     }
 
+    /// Each view's pairs, to hand to [`Self::remembered`] view by view.
+    pub(super) fn views_mut(&mut self) -> &mut [Vec<u8>] {
+        &mut self.views
+    }
+
+    /// The overlap of a ≠ b in one view's pairs `known`, from `compute` the
+    /// first time.
+    pub(super) fn remembered(
+        known: &mut [u8],
+        a: usize,
+        b: usize,
+        compute: impl FnOnce() -> bool,
+    ) -> bool {
+        let slot = &mut known[Self::slot(a, b)];
+        if *slot == 0 {
+            *slot = if compute() { 2 } else { 1 };
+        }
+        *slot == 2
+    }
+
     /// The overlap of a ≠ b in `view`, from `compute` the first time.
+    #[cfg(test)]
     pub(super) fn get(
         &mut self,
         view: usize,
@@ -455,10 +499,6 @@ impl OverlapMemo {
         b: usize,
         compute: impl FnOnce() -> bool,
     ) -> bool {
-        let slot = &mut self.views[view][Self::slot(a, b)];
-        if *slot == 0 {
-            *slot = if compute() { 2 } else { 1 };
-        }
-        *slot == 2
+        Self::remembered(&mut self.views[view], a, b, compute)
     }
 }
