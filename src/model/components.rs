@@ -134,6 +134,10 @@ pub struct ModelSpace {
     pub shapes: Vec<Entity>,
     /// The scene's view rules, by space shape index.
     pub rules: crate::math::view_rules::ViewRules,
+    /// The drawings the space was built from, by space shape index: an
+    /// edit copies only the edited shapes' drawings again, not every one
+    /// (the price: the samples are held twice, here and in the space).
+    pub inputs: Vec<crate::math::orientation_space::ShapeViews>,
 }
 
 /// A shape at the current orientation.

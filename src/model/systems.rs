@@ -156,35 +156,38 @@ pub fn rebuild_orientation_spaces(
         }
         let paint = paint.map_or_else(PaintOrder::default, |p| p.0.restricted(&kept));
         let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
-        let inputs: Vec<_> = members
-            .iter()
-            .map(|(_, shape, sampled, shape_children)| {
-                let mut hidden = vec![false; orientations.len()];
-                for &c in *shape_children {
-                    if let Ok(contour) = contours.get(c)
-                        && let Some(h) = hidden.get_mut(contour.view)
-                    {
-                        *h = contour.hidden;
-                    }
+        let views_of = |i: usize| {
+            let (_, shape, sampled, shape_children) = &members[i];
+            let mut hidden = vec![false; orientations.len()];
+            for &c in *shape_children {
+                if let Ok(contour) = contours.get(c)
+                    && let Some(h) = hidden.get_mut(contour.view)
+                {
+                    *h = contour.hidden;
                 }
-                shape_views(
-                    &sampled.0,
-                    &hidden,
-                    shape.symmetric,
-                    shape.closed,
-                    shape.anchored,
-                )
-            })
-            .collect();
+            }
+            shape_views(
+                &sampled.0,
+                &hidden,
+                shape.symmetric,
+                shape.closed,
+                shape.anchored,
+            )
+        };
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();
         let result = match existing {
             Some(mut model) if model.shapes == entities => {
                 if model.rules != rules {
                     model.rules = rules;
                 }
+                // Only the changed shapes' drawings are copied again.
+                let model = &mut *model;
+                for &i in &changed {
+                    model.inputs[i] = views_of(i);
+                }
                 model
                     .space
-                    .update(&orientations, &inputs, &paint, &changed)
+                    .update(&orientations, &model.inputs, &paint, &changed)
                     .map(|()| {
                         let bumps = if paint.least_overlap_swaps {
                             place_swaps(&model.space)
@@ -195,6 +198,7 @@ pub fn rebuild_orientation_spaces(
                     })
             }
             _ => {
+                let inputs: Vec<_> = (0..members.len()).map(views_of).collect();
                 OrientationSpace::build_ordered(&orientations, &inputs, &paint).map(|mut space| {
                     if paint.least_overlap_swaps {
                         let bumps = place_swaps(&space);
@@ -204,6 +208,7 @@ pub fn rebuild_orientation_spaces(
                         space,
                         shapes: entities,
                         rules,
+                        inputs,
                     });
                 })
             }
