@@ -60,20 +60,21 @@ pub fn polyline_length(points: &[DVec2], closed: bool) -> f64 {
 /// from `p` towards +x. Non-zero rule: inside when ≠ 0; even-odd: when odd.
 pub fn winding_number(points: &[DVec2], p: DVec2) -> i32 {
     let n = points.len();
-    let mut winding = 0;
-    for i in 0..n {
-        let a = points[i];
-        let b = points[(i + 1) % n];
-        let side = (b - a).perp_dot(p - a);
-        if a.y <= p.y {
-            if b.y > p.y && side > 0.0 {
-                winding += 1;
-            }
-        } else if b.y <= p.y && side < 0.0 {
-            winding -= 1;
-        }
+    (0..n)
+        .map(|i| winding_step(points[i], points[(i + 1) % n], p))
+        .sum()
+}
+
+/// The edge a→b's share of the winding number about `p`: +1 when it
+/// crosses the ray from `p` towards +x upwards with `p` on its left, −1
+/// downwards with `p` on its right, else 0.
+pub fn winding_step(a: DVec2, b: DVec2, p: DVec2) -> i32 {
+    let side = (b - a).perp_dot(p - a);
+    if a.y <= p.y {
+        i32::from(b.y > p.y && side > 0.0)
+    } else {
+        -i32::from(b.y <= p.y && side < 0.0)
     }
-    winding
 }
 
 /// The fan (p₀, pᵢ, pᵢ₊₁), i = 1 … n−2, as a triangle list. Each triangle

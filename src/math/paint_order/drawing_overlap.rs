@@ -15,7 +15,7 @@
 //! costs O(1), one that overlaps a little O(M/CHUNK + the segments there).
 
 use crate::math::DVec2;
-use crate::math::polygon::bounding_box;
+use crate::math::polygon::{bounding_box, winding_step};
 
 /// Segments per run whose box a drawing keeps.
 pub const CHUNK: usize = 32;
@@ -86,15 +86,7 @@ impl<'a> ShownDrawing<'a> {
                 continue;
             }
             for i in r * CHUNK..((r + 1) * CHUNK).min(count) {
-                let (a, b) = (self.points[i], self.points[(i + 1) % n]);
-                let side = (b - a).perp_dot(p - a);
-                if a.y <= p.y {
-                    if b.y > p.y && side > 0.0 {
-                        winding += 1;
-                    }
-                } else if b.y <= p.y && side < 0.0 {
-                    winding -= 1;
-                }
+                winding += winding_step(self.points[i], self.points[(i + 1) % n], p);
             }
         }
         winding
