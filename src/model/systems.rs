@@ -180,10 +180,15 @@ pub fn rebuild_orientation_spaces(
                 if model.rules != rules {
                     model.rules = rules;
                 }
-                // Only the changed shapes' drawings are copied again.
+                // Only the changed shapes' drawings are copied again (all
+                // of them when the views changed: their hidden flags may).
                 let model = &mut *model;
-                for &i in &changed {
-                    model.inputs[i] = views_of(i);
+                if views_changed {
+                    model.inputs = (0..members.len()).map(views_of).collect();
+                } else {
+                    for &i in &changed {
+                        model.inputs[i] = views_of(i);
+                    }
                 }
                 model
                     .space
