@@ -5,7 +5,7 @@
 use relief::math::DVec2;
 use relief::math::orientation::Orientation;
 use relief::math::orientation_space::OrientationSpace;
-use relief::math::polygon::fan_triangles_into;
+use relief::math::polygon::bounding_box;
 use relief::math::pose::{ModelPose, polyline_normals_into, pose_model_into};
 use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 
@@ -15,7 +15,6 @@ use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 pub struct Kept {
     pub pose: ModelPose,
     normals: Vec<Vec<DVec2>>,
-    fan: Vec<DVec2>,
     stroke: Vec<StrokeVertex>,
     stroke_memory: StrokeScratch,
     vertices: Vec<[f32; 4]>,
@@ -33,17 +32,19 @@ pub fn pose_frame(space: &OrientationSpace, orientation: Orientation, kept: &mut
     n + kept.pose.draw_order.len()
 }
 
-/// The CPU half of a frame's upload preparation: fan and stroke of every
-/// shape into one vertex list (the render world writes each shape's list
-/// into its buffer). Returns the vertices built.
+/// The CPU half of a frame's upload preparation: the cover box and the
+/// stroke of every shape into one vertex list (the render world writes each
+/// shape's list into its buffer; the fill's fan is read by the shader from
+/// the contour buffer). Returns the vertices built.
 pub fn upload_preparation(shapes: &[Vec<DVec2>], kept: &mut Kept) -> usize {
     let mut total = 0;
     for points in shapes {
         kept.vertices.clear();
-        kept.fan.clear();
-        fan_triangles_into(points, &mut kept.fan);
-        let fan = kept.fan.iter().map(|p| [p.x as f32, p.y as f32, 0.0, 0.0]);
-        kept.vertices.extend(fan);
+        if let Some((lo, hi)) = bounding_box(points) {
+            let (a, b, c, d) = (lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y));
+            let cover = [a, b, c, a, c, d].map(|p| [p.x as f32, p.y as f32, 0.0, 0.0]);
+            kept.vertices.extend(cover);
+        }
         kept.stroke.clear();
         stroke_triangles_into(
             points,

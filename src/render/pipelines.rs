@@ -1,4 +1,4 @@
-//! The five pipelines of the shape pass, one set per (target format, sample count).
+//! The pipelines of the shape pass, one set per (target format, sample count).
 //!
 //! Fills are drawn stencil-then-cover: the contour's triangle fan is drawn
 //! into the stencil only, incrementing on counter-clockwise and decrementing
@@ -10,7 +10,10 @@
 //! once even where stroke triangles overlap; a quad over the stroke then
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
 //! fills and strokes come out antialiased. The cover's fragments are shaded
-//! (normal field → reference sphere, `shade_fragment`).
+//! (normal field → reference sphere, `shade_fragment`). A shape's fan is
+//! read by the vertex shader from its samples in the contour buffer
+//! (`fan_vertex`, no vertex buffer); a boolean shape's region, which is not
+//! in that buffer, is fanned on the CPU.
 
 use super::gpu::{GpuViewTransform, fur_vertex_layout, vertex_layout};
 use super::shading::shared_layout;
@@ -46,6 +49,10 @@ pub struct ShapePipelineIds {
     pub stencil_non_zero: CachedRenderPipelineId,
     /// Fan into the stencil, even-odd rule.
     pub stencil_even_odd: CachedRenderPipelineId,
+    /// Fan pulled from the contour buffer into the stencil, non-zero rule.
+    pub pulled_non_zero: CachedRenderPipelineId,
+    /// Fan pulled from the contour buffer into the stencil, even-odd rule.
+    pub pulled_even_odd: CachedRenderPipelineId,
     /// Fill colour where the stencil is set; clears it.
     pub cover: CachedRenderPipelineId,
     /// Stroke colour where the stencil is clear; sets it.
@@ -114,6 +121,11 @@ impl ShapePipelines {
             Some("fur_fragment"),
         );
         fur.vertex.buffers = vec![fur_vertex_layout()];
+        let pulled = |label, front, back| {
+            let mut d = self.descriptor(key, label, "fan_vertex", front, back, None);
+            d.vertex.buffers = Vec::new();
+            cache.queue_render_pipeline(d)
+        };
         let ids = ShapePipelineIds {
             stencil_non_zero: queue(
                 "relief_stencil_non_zero",
@@ -128,6 +140,16 @@ impl ShapePipelines {
                 face(always, StencilOperation::Invert),
                 face(always, StencilOperation::Invert),
                 None,
+            ),
+            pulled_non_zero: pulled(
+                "relief_pulled_fan_non_zero",
+                face(always, StencilOperation::IncrementWrap),
+                face(always, StencilOperation::DecrementWrap),
+            ),
+            pulled_even_odd: pulled(
+                "relief_pulled_fan_even_odd",
+                face(always, StencilOperation::Invert),
+                face(always, StencilOperation::Invert),
             ),
             cover: queue(
                 "relief_cover",

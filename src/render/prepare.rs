@@ -20,8 +20,14 @@ pub struct GpuShape {
     /// All the shape's vertices (the buffer may be larger); `None` when it
     /// draws nothing.
     pub buffer: Option<Buffer>,
-    /// Fan into the stencil.
+    /// Fan into the stencil: vertices of the buffer, or with `pulled_fan`
+    /// the vertex indices of the fan the shader reads from the contour
+    /// buffer (3 per triangle).
     pub fan: Range<u32>,
+    /// The fan is read from the shape's samples in the contour buffer
+    /// (`fan_vertex`): every shape but a boolean one, whose fill is its
+    /// region's.
+    pub pulled_fan: bool,
     /// Bounding box of the fill.
     pub cover: Range<u32>,
     /// Stroke triangles.
@@ -164,6 +170,7 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     let mut stroke = 0..0;
     let mut stroke_clear = 0..0;
     let mut fill_rule = FillRule::NonZero;
+    let mut pulled_fan = false;
     // The outline: the shape's contour, or a boolean shape's region (closed
     // contours, always non-zero).
     let own = [shape.points.as_slice()];
@@ -183,12 +190,23 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
         } else {
             rule
         };
-        fan_points.clear();
-        for contour in outline.iter().filter(|c| c.len() >= 3) {
-            fan_triangles_into(contour, fan_points);
+        if shape.region.is_none() {
+            // The shader pulls the fan (p₀, pᵢ, pᵢ₊₁) from the contour buffer.
+            let n = shape.points.len() as u32;
+            if n >= 3 {
+                fan = 0..3 * (n - 2);
+                pulled_fan = true;
+            }
+        } else {
+            fan_points.clear();
+            for contour in outline.iter().filter(|c| c.len() >= 3) {
+                fan_triangles_into(contour, fan_points);
+            }
+            if !fan_points.is_empty() {
+                fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
+            }
         }
-        if !fan_points.is_empty() {
-            fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
+        if !fan.is_empty() {
             cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
         }
     }
@@ -224,6 +242,7 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     GpuShape {
         buffer: None,
         fan,
+        pulled_fan,
         cover,
         stroke,
         stroke_clear,

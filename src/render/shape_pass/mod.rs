@@ -25,6 +25,8 @@ use bevy::render::view::ViewTarget;
 struct Pipelines<'a> {
     stencil_non_zero: &'a RenderPipeline,
     stencil_even_odd: &'a RenderPipeline,
+    pulled_non_zero: &'a RenderPipeline,
+    pulled_even_odd: &'a RenderPipeline,
     cover: &'a RenderPipeline,
     stroke: &'a RenderPipeline,
     stroke_clear: &'a RenderPipeline,
@@ -36,6 +38,8 @@ impl<'a> Pipelines<'a> {
         Some(Self {
             stencil_non_zero: cache.get_render_pipeline(ids.stencil_non_zero)?,
             stencil_even_odd: cache.get_render_pipeline(ids.stencil_even_odd)?,
+            pulled_non_zero: cache.get_render_pipeline(ids.pulled_non_zero)?,
+            pulled_even_odd: cache.get_render_pipeline(ids.pulled_even_odd)?,
             cover: cache.get_render_pipeline(ids.cover)?,
             stroke: cache.get_render_pipeline(ids.stroke)?,
             stroke_clear: cache.get_render_pipeline(ids.stroke_clear)?,
@@ -109,9 +113,11 @@ pub fn shape_pass(
         let instance = shape.slot..shape.slot + 1;
         pass.set_vertex_buffer(0, buffer.slice(..));
         if !shape.fan.is_empty() {
-            pass.set_render_pipeline(match shape.fill_rule {
-                FillRule::NonZero => pipelines.stencil_non_zero,
-                FillRule::EvenOdd => pipelines.stencil_even_odd,
+            pass.set_render_pipeline(match (shape.pulled_fan, shape.fill_rule) {
+                (false, FillRule::NonZero) => pipelines.stencil_non_zero,
+                (false, FillRule::EvenOdd) => pipelines.stencil_even_odd,
+                (true, FillRule::NonZero) => pipelines.pulled_non_zero,
+                (true, FillRule::EvenOdd) => pipelines.pulled_even_odd,
             });
             pass.draw(shape.fan.clone(), instance.clone());
             pass.set_render_pipeline(pipelines.cover);

@@ -10,7 +10,7 @@
 // the shape.
 
 #import relief::shading_common::{
-    shapes, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
+    shapes, contours, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
     sphere_uv
 }
 #import relief::hatching::hatch
@@ -74,6 +74,18 @@ fn place(v: Vertex) -> vec4<f32> {
 @vertex
 fn fill_vertex(v: Vertex) -> Varyings {
     return Varyings(place(v), shapes[v.shape].fill, v.position, v.shape);
+}
+
+// Corner v % 3 of fan triangle t = v / 3, (p₀, p_{t+1}, p_{t+2}), read from
+// the shape's samples in the contour buffer: a shape's fill needs no
+// vertices of its own.
+@vertex
+fn fan_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
+    let t = v / 3u;
+    let corner = v % 3u;
+    let k = select(0u, t + corner, corner > 0u);
+    let p = contours[shapes[shape].contour_offset + k].xy;
+    return Varyings(vec4<f32>(clip_of(p, vec2<f32>(0.0)), 0.0, 1.0), shapes[shape].fill, p, shape);
 }
 
 @vertex
