@@ -148,12 +148,16 @@ fn stages(c: &mut Criterion) {
         .into_iter()
         .map(|s| s.points)
         .collect();
-    c.bench_function("frame: upload preparation (fans and strokes)", |b| {
+    c.bench_function("frame: upload preparation (cover boxes and strokes)", |b| {
         b.iter(|| black_box(upload_preparation(&posed, &mut kept)))
     });
 
     // Allocations of one steady-state frame of each per-frame stage (the
     // kept vectors have seen a frame at this orientation already).
+    // One frame of each first, so that a filtered run (which skipped the
+    // timed frames) counts a steady state too.
+    pose_frame(&model.space, orientation, &mut kept);
+    upload_preparation(&posed, &mut kept);
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     black_box(pose_frame(&model.space, orientation, &mut kept));
     let pose_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
