@@ -159,13 +159,13 @@ pub fn extract_shapes(
                 if pose.is_changed() || shape.is_changed() || boolean_changed {
                     current.points.clone_from(&pose.points);
                     current.normals.clone_from(&pose.normals);
+                    current.bounds = points_bounds(&current.points);
                     current.depth = pose.depth;
                     current.closed = shape.closed;
                     current.region = None;
                     if let Some(b) = &boolean {
                         apply_region(current, b);
                     }
-                    current.bounds = points_bounds(&current.points);
                     current.contour_changed = true;
                 }
                 if let Some(placed) = placed.as_ref().filter(|p| p.is_changed()) {
@@ -207,7 +207,8 @@ pub fn extract_shapes(
 }
 
 /// Gives `shape` its boolean region; a union also becomes the contour the
-/// normal field reads (its contours one after another, with their normals).
+/// normal field reads (its contours one after another, with their normals
+/// and box).
 fn apply_region(shape: &mut ExtractedShape, fill: &BooleanFill) {
     shape.region = Some(fill.region.clone());
     if !fill.masks {

@@ -72,7 +72,6 @@ impl DepthOrder {
         // The key views' corrections, each view on its own and the views
         // across the cores: its drawn order's pairs tested (or remembered)
         // and chained level by level.
-        let triangle = shape_count * shape_count.saturating_sub(1) / 2;
         let mut memo_views: Vec<Option<&mut Vec<u8>>> =
             memo.views_mut().iter_mut().map(Some).collect();
         let jobs: Vec<(usize, usize, Option<&mut Vec<u8>>)> = nodes
@@ -86,7 +85,7 @@ impl DepthOrder {
         let key_corrections: Vec<(usize, Vec<f64>)> = parallel_map(jobs, |(n, k, known)| {
             let mut fresh = Vec::new();
             let known = known.unwrap_or_else(|| {
-                fresh = vec![0; triangle];
+                fresh = vec![0; OverlapMemo::pairs(shape_count)];
                 &mut fresh
             });
             let key_basis = keys[k].normalized().basis();
@@ -444,7 +443,7 @@ impl OverlapMemo {
     pub fn new(shapes: usize, views: usize) -> Self {
         Self {
             shapes,
-            views: vec![vec![0; shapes * shapes.saturating_sub(1) / 2]; views],
+            views: vec![vec![0; Self::pairs(shapes)]; views],
         }
     }
 
@@ -462,6 +461,11 @@ impl OverlapMemo {
                 }
             }
         }
+    }
+
+    /// Pairs of `shapes` shapes: one view's triangle.
+    fn pairs(shapes: usize) -> usize {
+        shapes * shapes.saturating_sub(1) / 2
     }
 
     /// Index of the pair {a, b}, a ≠ b: row max(a, b) of the triangle.
