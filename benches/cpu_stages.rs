@@ -14,7 +14,6 @@ use relief::math::contour_sampling::sample_contour;
 use relief::math::correspondence::best_index_map;
 use relief::math::orientation::Orientation;
 use relief::math::orientation_space::OrientationSpace;
-use relief::math::pose::pose_model;
 use relief::model::Model;
 use relief::model::build::{sample_shape, shape_views};
 use relief::scene::{LoadedScene, load_scene_file};
@@ -143,13 +142,9 @@ fn stages(c: &mut Criterion) {
         b.iter(|| black_box(pose_frame(&model.space, black_box(orientation), &mut kept)))
     });
 
-    let posed: Vec<Vec<DVec2>> = pose_model(&model.space, orientation)
-        .shapes
-        .into_iter()
-        .map(|s| s.points)
-        .collect();
-    c.bench_function("frame: upload preparation (cover boxes and strokes)", |b| {
-        b.iter(|| black_box(upload_preparation(&posed, &mut kept)))
+    pose_frame(&model.space, orientation, &mut kept);
+    c.bench_function("frame: upload preparation (contour samples)", |b| {
+        b.iter(|| black_box(upload_preparation(&mut kept)))
     });
 
     // Allocations of one steady-state frame of each per-frame stage (the
@@ -157,15 +152,15 @@ fn stages(c: &mut Criterion) {
     // One frame of each first, so that a filtered run (which skipped the
     // timed frames) counts a steady state too.
     pose_frame(&model.space, orientation, &mut kept);
-    upload_preparation(&posed, &mut kept);
+    upload_preparation(&mut kept);
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     black_box(pose_frame(&model.space, orientation, &mut kept));
     let pose_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let vertices = black_box(upload_preparation(&posed, &mut kept));
+    let samples = black_box(upload_preparation(&mut kept));
     let upload_allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
     println!(
-        "allocations per frame: pose {pose_allocations}, upload preparation {upload_allocations} ({vertices} vertices)"
+        "allocations per frame: pose {pose_allocations}, upload preparation {upload_allocations} ({samples} contour samples)"
     );
 }
 

@@ -2,7 +2,7 @@
 //! many key views (`relief::scene::generated`), and for each: the scene's
 //! load (RON parse and validation) and model build, its heap, the rebuild
 //! after an edit of one shape in the ECS (what the editor does), the pose
-//! and the vertices of one frame on the CPU, and a headless frame on the
+//! and the upload preparation (contour samples) of one frame on the CPU, and a headless frame on the
 //! GPU (every part Phong, 800×600, MSAA 4, the model turning 5° a frame).
 //!
 //! ```sh
@@ -25,7 +25,6 @@ use bevy::math::UVec2;
 use frame_stages::{Kept, pose_frame, upload_preparation};
 use plotters::prelude::*;
 use relief::ReliefPlugin;
-use relief::math::DVec2;
 use relief::math::orientation::Orientation;
 use relief::model::{DrawOrder, Model, ModelSpace, ReliefScene, ShapeContour, ShapePose};
 use relief::render::adapter::probe_adapter;
@@ -139,8 +138,8 @@ struct Row {
     rebuild_ms: f64,
     shown_after_one_update: bool,
     pose_us: f64,
-    vertices_us: f64,
-    vertices: usize,
+    upload_us: f64,
+    samples: usize,
     frame_ms: Option<f64>,
     gpu_ms: Option<f64>,
 }
@@ -274,14 +273,13 @@ fn measure(
         pose_frame(&model.space, *o, &mut kept);
     }
     row.pose_us = ms(start) * 1e3 / orientations.len() as f64;
-    let shapes: Vec<Vec<DVec2>> = kept.pose.shapes.iter().map(|s| s.points.clone()).collect();
-    upload_preparation(&shapes, &mut kept);
+    upload_preparation(&mut kept);
     let start = Instant::now();
     let rounds = 5;
     for _ in 0..rounds {
-        row.vertices = upload_preparation(&shapes, &mut kept);
+        row.samples = upload_preparation(&mut kept);
     }
-    row.vertices_us = ms(start) * 1e3 / f64::from(rounds);
+    row.upload_us = ms(start) * 1e3 / f64::from(rounds);
     drop(model);
 
     let (rebuild, shown) = one_shape_rebuild(loaded.clone(), 5)?;
@@ -311,7 +309,7 @@ fn measure(
 
 fn table(rows: &[Row]) -> String {
     let mut out = String::from(
-        "| parts | views | file MB | load ms | build ms | model MB | build peak MB | one-shape rebuild ms | pose µs | vertices µs (count) | frame ms | GPU ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| parts | views | file MB | load ms | build ms | model MB | build peak MB | one-shape rebuild ms | pose µs | upload µs (samples) | frame ms | GPU ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let opt = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{v:.0}"));
     for r in rows {
@@ -331,8 +329,8 @@ fn table(rows: &[Row]) -> String {
                 " (not shown after one update)"
             },
             r.pose_us,
-            r.vertices_us,
-            r.vertices,
+            r.upload_us,
+            r.samples,
             opt(r.frame_ms),
             opt(r.gpu_ms),
         );
@@ -476,12 +474,9 @@ fn plot(rows: &[Row], path: &str, samples: usize) -> Result<(), String> {
     panel(&panels[1], "one-shape rebuild in the ECS (ms)", rows, |r| {
         Some(r.rebuild_ms)
     })?;
-    panel(
-        &panels[2],
-        "CPU per frame: pose + vertices (ms)",
-        rows,
-        |r| Some((r.pose_us + r.vertices_us) / 1e3),
-    )?;
+    panel(&panels[2], "CPU per frame: pose + upload (ms)", rows, |r| {
+        Some((r.pose_us + r.upload_us) / 1e3)
+    })?;
     panel(
         &panels[3],
         "frame, 800×600 headless (ms, wall)",

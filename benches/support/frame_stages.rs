@@ -2,12 +2,12 @@
 //! shared by the Criterion bench (`benches/cpu_stages.rs`) and the scale
 //! benchmark (`examples/scale.rs`).
 
+use bevy::math::Vec4;
 use relief::math::DVec2;
 use relief::math::orientation::Orientation;
 use relief::math::orientation_space::OrientationSpace;
-use relief::math::polygon::bounding_box;
 use relief::math::pose::{ModelPose, polyline_normals_into, pose_model_into};
-use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
+use relief::render::shading::records::contour_samples_into;
 
 /// What the per-frame stages keep between frames, as the ECS and the
 /// render world do.
@@ -15,9 +15,7 @@ use relief::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 pub struct Kept {
     pub pose: ModelPose,
     normals: Vec<Vec<DVec2>>,
-    stroke: Vec<StrokeVertex>,
-    stroke_memory: StrokeScratch,
-    vertices: Vec<[f32; 4]>,
+    samples: Vec<Vec4>,
 }
 
 /// One frame of the pose stage as the ECS runs it: blend, place, sort, normals.
@@ -32,36 +30,18 @@ pub fn pose_frame(space: &OrientationSpace, orientation: Orientation, kept: &mut
     n + kept.pose.draw_order.len()
 }
 
-/// The CPU half of a frame's upload preparation: the cover box and the
-/// stroke of every shape into one vertex list (the render world writes each
-/// shape's list into its buffer; the fill's fan is read by the shader from
-/// the contour buffer). Returns the vertices built.
-pub fn upload_preparation(shapes: &[Vec<DVec2>], kept: &mut Kept) -> usize {
-    let mut total = 0;
-    for points in shapes {
-        kept.vertices.clear();
-        if let Some((lo, hi)) = bounding_box(points) {
-            let (a, b, c, d) = (lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y));
-            let cover = [a, b, c, a, c, d].map(|p| [p.x as f32, p.y as f32, 0.0, 0.0]);
-            kept.vertices.extend(cover);
-        }
-        kept.stroke.clear();
-        stroke_triangles_into(
-            points,
-            true,
-            0.75,
-            &mut kept.stroke_memory,
-            &mut kept.stroke,
-        );
-        kept.vertices.extend(kept.stroke.iter().map(|v| {
-            [
-                v.position.x as f32,
-                v.position.y as f32,
-                v.offset.x as f32,
-                v.offset.y as f32,
-            ]
-        }));
-        total += kept.vertices.len();
-    }
-    total
+/// The CPU half of a frame's upload preparation, as the render world
+/// runs it: every shape's samples and normals (as [`pose_frame`] left them
+/// in `kept`) packed into the contour buffer's data; the shaders read the
+/// fans, strokes and boxes from it and the records. Returns the samples
+/// packed.
+pub fn upload_preparation(kept: &mut Kept) -> usize {
+    let contours = kept
+        .pose
+        .shapes
+        .iter()
+        .zip(&kept.normals)
+        .map(|(shape, normals)| (shape.points.as_slice(), normals.as_slice()));
+    contour_samples_into(contours, &mut kept.samples);
+    kept.samples.len()
 }

@@ -60,6 +60,9 @@ pub struct GpuShapeRecord {
     /// Where the sphere is in its layer: `s/S` (its drawn side over the
     /// array's), the lowest and highest `uv` half a texel inside it, unused.
     pub sphere: Vec4,
+    /// The stroke: half-width (pixels or model units), 1 when in model
+    /// units, 1 when the contour is closed, unused.
+    pub outline: Vec4,
     /// First contour sample.
     pub contour_offset: u32,
     /// Contour samples.

@@ -10,10 +10,11 @@
 //! once even where stroke triangles overlap; a quad over the stroke then
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
 //! fills and strokes come out antialiased. The cover's fragments are shaded
-//! (normal field → reference sphere, `shade_fragment`). A shape's fan is
-//! read by the vertex shader from its samples in the contour buffer
-//! (`fan_vertex`, no vertex buffer); a boolean shape's region, which is not
-//! in that buffer, is fanned on the CPU.
+//! (normal field → reference sphere, `shade_fragment`). A shape's fan and
+//! stroke are read by the vertex shader from its samples in the contour
+//! buffer (`fan_vertex`, `stroke_segment_vertex`, `stroke_join_vertex`), its boxes from its record
+//! (no vertex buffer); a boolean shape's region, which is not in that
+//! buffer, is fanned and stroked on the CPU.
 
 use super::gpu::{GpuViewTransform, fur_vertex_layout, vertex_layout};
 use super::shading::shared_layout;
@@ -53,11 +54,18 @@ pub struct ShapePipelineIds {
     pub pulled_non_zero: CachedRenderPipelineId,
     /// Fan pulled from the contour buffer into the stencil, even-odd rule.
     pub pulled_even_odd: CachedRenderPipelineId,
-    /// Fill colour where the stencil is set; clears it.
+    /// Fill colour where the stencil is set, over the record's box; clears it.
     pub cover: CachedRenderPipelineId,
-    /// Stroke colour where the stencil is clear; sets it.
+    /// Stroke colour where the stencil is clear; sets it (a boolean
+    /// region's stroke, from its vertex buffer).
     pub stroke: CachedRenderPipelineId,
-    /// Clears the stencil under a stroke.
+    /// The same, the stroke's segments read from the contour buffer.
+    pub stroke_segments: CachedRenderPipelineId,
+    /// The same, its round joins and caps (one triangle per sample, cut
+    /// to the disc per MSAA sample).
+    pub stroke_joins: CachedRenderPipelineId,
+    /// Clears the stencil under a stroke (the record's box grown by the
+    /// stroke's reach).
     pub stroke_clear: CachedRenderPipelineId,
     /// Fur strands, blended, the stencil untouched.
     pub fur: CachedRenderPipelineId,
@@ -121,8 +129,9 @@ impl ShapePipelines {
             Some("fur_fragment"),
         );
         fur.vertex.buffers = vec![fur_vertex_layout()];
-        let pulled = |label, front, back| {
-            let mut d = self.descriptor(key, label, "fan_vertex", front, back, None);
+        // Vertices read from the contour buffer and the records: no vertex buffer.
+        let pulled = |label, vertex, front, back, fragment| {
+            let mut d = self.descriptor(key, label, vertex, front, back, fragment);
             d.vertex.buffers = Vec::new();
             cache.queue_render_pipeline(d)
         };
@@ -143,17 +152,21 @@ impl ShapePipelines {
             ),
             pulled_non_zero: pulled(
                 "relief_pulled_fan_non_zero",
+                "fan_vertex",
                 face(always, StencilOperation::IncrementWrap),
                 face(always, StencilOperation::DecrementWrap),
+                None,
             ),
             pulled_even_odd: pulled(
                 "relief_pulled_fan_even_odd",
+                "fan_vertex",
                 face(always, StencilOperation::Invert),
                 face(always, StencilOperation::Invert),
+                None,
             ),
-            cover: queue(
+            cover: pulled(
                 "relief_cover",
-                "fill_vertex",
+                "cover_vertex",
                 face(set, StencilOperation::Zero),
                 face(set, StencilOperation::Zero),
                 Some("shade_fragment"),
@@ -165,9 +178,23 @@ impl ShapePipelines {
                 face(clear, StencilOperation::IncrementClamp),
                 Some("color_fragment"),
             ),
-            stroke_clear: queue(
+            stroke_segments: pulled(
+                "relief_stroke_segments",
+                "stroke_segment_vertex",
+                face(clear, StencilOperation::IncrementClamp),
+                face(clear, StencilOperation::IncrementClamp),
+                Some("color_fragment"),
+            ),
+            stroke_joins: pulled(
+                "relief_stroke_joins",
+                "stroke_join_vertex",
+                face(clear, StencilOperation::IncrementClamp),
+                face(clear, StencilOperation::IncrementClamp),
+                Some("join_fragment"),
+            ),
+            stroke_clear: pulled(
                 "relief_stroke_clear",
-                "stroke_vertex",
+                "stroke_clear_vertex",
                 face(set, StencilOperation::Zero),
                 face(set, StencilOperation::Zero),
                 None,

@@ -1,13 +1,15 @@
-//! The shapes on the GPU: per-shape vertex buffers, rebuilt only when a
-//! shape's geometry changed, and each shape's slot. The per-view resources
+//! The shapes on the GPU: each shape's draws (their vertex ranges), the
+//! vertex buffers of boolean regions, rebuilt only when a shape's geometry
+//! changed, and each shape's slot. Every other vertex is read by the
+//! shaders from the contour buffer and the shape records. The per-view resources
 //! are in [`super::shape_views`], the shading data (records, contours,
 //! normal fields) in [`super::shading`].
 
 use super::extract::{ExtractedShape, ExtractedShapes};
 use super::gpu::GpuVertex;
 use crate::math::DVec2;
-use crate::math::polygon::{bounding_box, fan_triangles_into};
-use crate::math::stroke::{MITER_LIMIT, StrokeScratch, StrokeVertex, stroke_triangles_into};
+use crate::math::polygon::fan_triangles_into;
+use crate::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 use crate::scene::format::{FillRule, StrokeUnits};
 use bevy::ecs::entity::EntityHashMap;
 use bevy::prelude::*;
@@ -17,22 +19,28 @@ use std::ops::Range;
 
 /// A shape's vertex buffer and the vertex ranges of its four draws.
 pub struct GpuShape {
-    /// All the shape's vertices (the buffer may be larger); `None` when it
-    /// draws nothing.
+    /// A boolean shape's fan and stroke (the buffer may be larger); `None`
+    /// for every other shape, whose vertices are all read from the contour
+    /// buffer and its record.
     pub buffer: Option<Buffer>,
-    /// Fan into the stencil: vertices of the buffer, or with `pulled_fan`
-    /// the vertex indices of the fan the shader reads from the contour
-    /// buffer (3 per triangle).
+    /// Fan into the stencil: vertices of the buffer, or when `pulled` the
+    /// vertex indices of the fan the shader reads from the contour buffer
+    /// (`fan_vertex`, 3 per triangle).
     pub fan: Range<u32>,
-    /// The fan is read from the shape's samples in the contour buffer
-    /// (`fan_vertex`): every shape but a boolean one, whose fill is its
-    /// region's.
-    pub pulled_fan: bool,
-    /// Bounding box of the fill.
+    /// The fan and stroke are read from the shape's samples in the contour
+    /// buffer: every shape but a boolean one, whose outline is its region.
+    pub pulled: bool,
+    /// Bounding box of the fill (`cover_vertex`: the record's box).
     pub cover: Range<u32>,
-    /// Stroke triangles.
+    /// Stroke triangles: vertices of the buffer, or when `pulled` the
+    /// vertex indices of `stroke_segment_vertex` (6 per segment).
     pub stroke: Range<u32>,
-    /// Bounding box of the stroke.
+    /// When `pulled`: the vertex indices of the stroke's round joins and
+    /// caps, `stroke_join_vertex` (3 per sample; a boolean region's are in
+    /// `stroke`).
+    pub joins: Range<u32>,
+    /// Bounding box of the stroke (`stroke_clear_vertex`: the record's
+    /// box grown by the stroke's reach).
     pub stroke_clear: Range<u32>,
     /// Which stencil pipeline fills it.
     pub fill_rule: FillRule,
@@ -51,7 +59,8 @@ pub struct GpuShapes {
     pub slots_changed: bool,
     /// Shapes whose contour changed this frame (their fields are stale).
     pub changed_contours: Vec<Entity>,
-    /// Vertex buffers uploaded so far (a measure of re-uploads).
+    /// Vertex buffers written so far (boolean shapes' only: a measure of
+    /// re-uploads).
     pub geometry_uploads: u64,
     /// Vertex buffers created so far (an upload that fits the shape's
     /// buffer writes into it instead).
@@ -104,8 +113,8 @@ pub fn prepare_shapes(
         let (buffer, created) = upload(&device, &queue, built.buffer.take(), vertices);
         built.buffer = buffer;
         gpu.buffers_created += u64::from(created);
+        gpu.geometry_uploads += u64::from(!vertices.is_empty());
         gpu.shapes.insert(entity, built);
-        gpu.geometry_uploads += 1;
     }
     if reslot {
         let mut entities: Vec<Entity> = gpu.shapes.keys().copied().collect();
@@ -155,108 +164,88 @@ fn upload(
     (Some(buffer), created)
 }
 
-/// The vertices of one shape into `scratch.vertices`: fan, cover box,
-/// stroke, stroke box. The returned shape has no buffer and slot 0.
+/// The draws of one shape, and the vertices a boolean shape's region needs
+/// in `scratch.vertices`: its fan and stroke. Every other shape's fan and
+/// stroke, and every cover box, are read by the shaders from the contour
+/// buffer and the shape's record. The returned shape has no buffer and
+/// slot 0.
 fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
-    let ShapeScratch {
-        vertices,
-        fan: fan_points,
-        stroke: stroke_points,
-        stroke_memory,
-    } = scratch;
-    vertices.0.clear();
-    let mut fan = 0..0;
-    let mut cover = 0..0;
-    let mut stroke = 0..0;
-    let mut stroke_clear = 0..0;
-    let mut fill_rule = FillRule::NonZero;
-    let mut pulled_fan = false;
-    // The outline: the shape's contour, or a boolean shape's region (closed
-    // contours, always non-zero).
-    let own = [shape.points.as_slice()];
-    let region: Vec<&[DVec2]> = shape
-        .region
-        .as_ref()
-        .map(|r| r.iter().map(Vec::as_slice).collect())
-        .unwrap_or_default();
-    let (outline, closed): (&[&[DVec2]], bool) = match &shape.region {
-        Some(_) => (&region, true),
-        None => (&own, shape.closed),
-    };
-    let bounds = bounding_box_of_all(outline);
-    if let (Some((_, rule)), Some((lo, hi))) = (shape.style.fill, bounds) {
-        fill_rule = if shape.region.is_some() {
-            FillRule::NonZero
-        } else {
-            rule
-        };
-        if shape.region.is_none() {
-            // The shader pulls the fan (p₀, pᵢ, pᵢ₊₁) from the contour buffer.
-            let n = shape.points.len() as u32;
-            if n >= 3 {
-                fan = 0..3 * (n - 2);
-                pulled_fan = true;
-            }
-        } else {
-            fan_points.clear();
-            for contour in outline.iter().filter(|c| c.len() >= 3) {
-                fan_triangles_into(contour, fan_points);
-            }
-            if !fan_points.is_empty() {
-                fan = vertices.extend(fan_points.iter().map(|&p| (p, DVec2::ZERO)));
-            }
-        }
-        if !fan.is_empty() {
-            cover = vertices.extend(box_triangles(lo, hi).map(|p| (p, DVec2::ZERO)));
-        }
-    }
-    if let (Some((half_width, units, _)), Some((lo, hi))) = (shape.style.stroke, bounds) {
-        let half_width = f64::from(half_width);
-        stroke_points.clear();
-        for contour in outline {
-            stroke_triangles_into(contour, closed, half_width, stroke_memory, stroke_points);
-        }
-        // Stroke vertices lie within MITER_LIMIT half-widths of a contour point.
-        let reach = MITER_LIMIT * half_width + 1.0;
-        let corners = box_triangles(lo, hi);
-        match units {
-            // Offsets in pixels, placed by the shader: the width holds at any zoom.
-            StrokeUnits::Pixels => {
-                stroke = vertices.extend(stroke_points.iter().map(|v| (v.position, v.offset)));
-                let offsets = box_triangles(DVec2::splat(-reach), DVec2::splat(reach));
-                stroke_clear = vertices.extend(corners.into_iter().zip(offsets));
-            }
-            // Offsets in model units: the stroke scales with the drawing.
-            StrokeUnits::Model => {
-                stroke = vertices.extend(
-                    stroke_points
-                        .iter()
-                        .map(|v| (v.position + v.offset, DVec2::ZERO)),
-                );
-                let reach = DVec2::splat(1.01 * MITER_LIMIT * half_width);
-                let grown = box_triangles(lo - reach, hi + reach);
-                stroke_clear = vertices.extend(grown.map(|p| (p, DVec2::ZERO)));
-            }
-        }
-    }
-    GpuShape {
+    scratch.vertices.0.clear();
+    let mut built = GpuShape {
         buffer: None,
-        fan,
-        pulled_fan,
-        cover,
-        stroke,
-        stroke_clear,
-        fill_rule,
+        fan: 0..0,
+        pulled: shape.region.is_none(),
+        cover: 0..0,
+        stroke: 0..0,
+        joins: 0..0,
+        stroke_clear: 0..0,
+        fill_rule: FillRule::NonZero,
         slot: 0,
+    };
+    let n = shape.points.len() as u32;
+    if let Some((_, rule)) = shape.style.fill {
+        match &shape.region {
+            // The shader pulls the fan (p₀, pᵢ, pᵢ₊₁) from the contour buffer.
+            None if n >= 3 => {
+                built.fan = 0..3 * (n - 2);
+                built.fill_rule = rule;
+            }
+            None => {}
+            // A boolean region: closed contours, always non-zero.
+            Some(region) => {
+                scratch.fan.clear();
+                for contour in region.iter().filter(|c| c.len() >= 3) {
+                    fan_triangles_into(contour, &mut scratch.fan);
+                }
+                let points = scratch.fan.iter().map(|&p| (p, DVec2::ZERO));
+                built.fan = scratch.vertices.extend(points);
+            }
+        }
+        if !built.fan.is_empty() {
+            built.cover = 0..6;
+        }
     }
-}
-
-/// The box around every point of `contours`.
-fn bounding_box_of_all(contours: &[&[DVec2]]) -> Option<(DVec2, DVec2)> {
-    contours
-        .iter()
-        .filter_map(|c| bounding_box(c))
-        .reduce(|(lo, hi), (l, h)| (lo.min(l), hi.max(h)))
+    if let Some((half_width, units, _)) = shape.style.stroke {
+        match &shape.region {
+            None if n >= 1 => {
+                let segments = match (shape.closed, n) {
+                    (true, 1) => 0,
+                    (true, _) => n,
+                    (false, _) => n - 1,
+                };
+                built.stroke = 0..6 * segments;
+                built.joins = 0..3 * n;
+            }
+            None => {}
+            Some(region) => {
+                let ShapeScratch {
+                    vertices,
+                    stroke,
+                    stroke_memory,
+                    ..
+                } = scratch;
+                stroke.clear();
+                for contour in region {
+                    let h = f64::from(half_width);
+                    stroke_triangles_into(contour, true, h, stroke_memory, stroke);
+                }
+                built.stroke = match units {
+                    // Offsets in pixels, placed by the shader: the width holds at any zoom.
+                    StrokeUnits::Pixels => {
+                        vertices.extend(stroke.iter().map(|v| (v.position, v.offset)))
+                    }
+                    // Offsets in model units: the stroke scales with the drawing.
+                    StrokeUnits::Model => {
+                        vertices.extend(stroke.iter().map(|v| (v.position + v.offset, DVec2::ZERO)))
+                    }
+                };
+            }
+        }
+        if !built.stroke.is_empty() || !built.joins.is_empty() {
+            built.stroke_clear = 0..6;
+        }
+    }
+    built
 }
 
 /// A growing vertex list.
@@ -274,10 +263,4 @@ impl Vertices {
         );
         start..self.0.len() as u32
     }
-}
-
-/// The box `lo`–`hi` as two triangles.
-fn box_triangles(lo: DVec2, hi: DVec2) -> [DVec2; 6] {
-    let (a, b, c, d) = (lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y));
-    [a, b, c, a, c, d]
 }

@@ -391,6 +391,36 @@ fn an_open_curve_is_stroked_not_filled() {
 }
 
 #[test]
+fn a_translucent_stroke_covers_its_width_once_round_its_sharp_corners_and_ends() {
+    require_gpu!();
+    let (image, _, curve) = render_front_of_first_shape("sharp_strokes");
+    let half_width = 4.0;
+    let reach = relief::math::stroke::MITER_LIMIT * half_width + 1.0;
+    let mut stroke = Vec::new();
+    for (x, y, p) in image.enumerate_pixels() {
+        let d = distance_to_polyline(&curve, false, centre(x, y));
+        if d < half_width - 1.0 {
+            stroke.push(((x, y), p.0));
+        } else if d > reach {
+            assert_eq!(p.0, WHITE, "pixel ({x}, {y}) {d} px from the zigzag");
+        }
+    }
+    assert!(stroke.len() > 300, "{} pixels on the stroke", stroke.len());
+    // Translucent blue over white, the same everywhere: painted once
+    // where quads and joins overlap, and nowhere left out (the outer side
+    // of each sharp corner is its round join's alone).
+    let (_, first) = stroke[0];
+    assert!(
+        first[0] > 60 && first[0] < 200 && first[2] > 240,
+        "{first:?}"
+    );
+    for ((x, y), p) in &stroke {
+        let off = (0..3).map(|i| p[i].abs_diff(first[i])).max().unwrap();
+        assert!(off <= 1, "stroke pixel ({x}, {y}) is {p:?}, not {first:?}");
+    }
+}
+
+#[test]
 fn an_open_path_with_open_fill_is_filled_to_its_chord_and_stroked_open() {
     require_gpu!();
     let (image, f, curve) = render_front_of_first_shape("open_fill");

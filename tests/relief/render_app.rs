@@ -89,21 +89,26 @@ fn turtle_app() -> (App, Entity) {
     app_with(reparsed(&scene.def), 64, 48)
 }
 
-/// (shapes on the GPU, vertex buffers built, grids evaluated, spheres drawn).
+/// (shapes on the GPU, contour buffer writes, grids evaluated, spheres drawn).
 fn uploads(app: &App) -> (usize, u64, u64, u64) {
     let world = app.sub_app(RenderApp).world();
     let gpu = world.resource::<GpuShapes>();
-    let fields = world.resource::<ShadingBuffers>().field_evaluations;
+    let shading = world.resource::<ShadingBuffers>();
     let spheres = world.resource::<ReferenceSpheres>().renders;
-    (gpu.shapes.len(), gpu.geometry_uploads, fields, spheres)
+    (
+        gpu.shapes.len(),
+        shading.contour_uploads,
+        shading.field_evaluations,
+        spheres,
+    )
 }
 
-/// Vertex buffers created so far.
-fn buffers_created(app: &App) -> u64 {
-    app.sub_app(RenderApp)
-        .world()
-        .resource::<GpuShapes>()
-        .buffers_created
+/// (record writes, vertex buffers written, vertex buffers created).
+fn buffer_writes(app: &App) -> (u64, u64, u64) {
+    let world = app.sub_app(RenderApp).world();
+    let gpu = world.resource::<GpuShapes>();
+    let records = world.resource::<ShadingBuffers>().record_uploads;
+    (records, gpu.geometry_uploads, gpu.buffers_created)
 }
 
 fn frames(app: &mut App, n: usize) {
@@ -112,33 +117,44 @@ fn frames(app: &mut App, n: usize) {
     }
 }
 
+/// Updates `app` until its `shapes` shapes are on the GPU and its
+/// `spheres` spheres drawn, then three frames more.
+fn settle(app: &mut App, shapes: usize, spheres: u64) {
+    for _ in 0..500 {
+        app.update();
+        if uploads(app).0 == shapes && uploads(app).3 == spheres {
+            break;
+        }
+    }
+    frames(app, 3);
+}
+
 #[test]
 fn shapes_go_to_the_gpu_only_when_they_change() {
     require_gpu!();
     let (mut app, root) = turtle_app();
-    for _ in 0..500 {
-        app.update();
-        if uploads(&app).0 == 15 && uploads(&app).3 == 5 {
-            break;
-        }
-    }
-    frames(&mut app, 3);
-    let (shapes, geometry, fields, spheres) = uploads(&app);
+    settle(&mut app, 15, 5);
+    let (shapes, contours, fields, spheres) = uploads(&app);
     assert_eq!(shapes, 15);
-    assert_eq!(geometry, 15, "each shape uploaded once");
+    assert_eq!(contours, 1, "every shape's samples in one upload");
     assert_eq!(fields, 15, "each shape's grid evaluated once");
     assert_eq!(spheres, 5, "one sphere per material");
+    // Fans, strokes and boxes are read from the contour buffer and the
+    // records: the turtle has no boolean shape, so no vertex buffer.
+    let (records, geometry, created) = buffer_writes(&app);
+    assert_eq!((geometry, created), (0, 0));
 
     // Nothing changes: nothing is uploaded, evaluated or drawn again.
     frames(&mut app, 5);
-    assert_eq!(uploads(&app), (15, 15, 15, 5));
+    assert_eq!(uploads(&app), (15, 1, 15, 5));
+    assert_eq!(buffer_writes(&app).0, records);
 
     // A new colour redraws that material's sphere only.
     let mut materials = app.world_mut().query::<&mut ShadingMaterial>();
     let mut first = materials.iter_mut(app.world_mut()).next().unwrap();
     first.base_color.r = first.base_color.r.wrapping_add(40);
     frames(&mut app, 2);
-    assert_eq!(uploads(&app), (15, 15, 15, 6));
+    assert_eq!(uploads(&app), (15, 1, 15, 6));
 
     // A new light redraws every sphere but evaluates no grid.
     app.world_mut()
@@ -147,26 +163,27 @@ fn shapes_go_to_the_gpu_only_when_they_change() {
         .0
         .direction = (1.0, 0.2, 0.5);
     frames(&mut app, 2);
-    assert_eq!(uploads(&app), (15, 15, 15, 11));
+    assert_eq!(uploads(&app), (15, 1, 15, 11));
 
-    // A wider outline rebuilds that shape's stroke, not its field.
+    // A wider outline is its record's half-width: no contour, field or
+    // vertex buffer is written.
+    let records = buffer_writes(&app).0;
     let mut outlines = app.world_mut().query::<&mut Outline>();
     outlines.iter_mut(app.world_mut()).next().unwrap().width += 2.0;
     frames(&mut app, 2);
-    assert_eq!(uploads(&app), (15, 16, 15, 11));
+    assert_eq!(uploads(&app), (15, 1, 15, 11));
+    assert_eq!(buffer_writes(&app), (records + 1, 0, 0));
 
-    // Turning the model moves every contour and turns every sphere; the
-    // new vertices are written into the shapes' buffers, none is created.
-    let created = buffers_created(&app);
-    assert_eq!(created, 15, "one vertex buffer per shape");
+    // Turning the model moves every contour (one upload) and turns every
+    // sphere.
     app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
         Orientation::from_degrees(20.0, 30.0);
     frames(&mut app, 2);
-    let (_, geometry, fields, spheres) = uploads(&app);
-    assert_eq!(geometry, 16 + 15);
-    assert_eq!(buffers_created(&app), created);
+    let (_, contours, fields, spheres) = uploads(&app);
+    assert_eq!(contours, 2);
     assert!(fields >= 15 + 15, "{fields} grid evaluations");
     assert_eq!(spheres, 11 + 5);
+    assert_eq!(buffer_writes(&app).1, 0);
 
     // A despawned shape leaves the GPU.
     let mut shapes = app.world_mut().query_filtered::<Entity, With<Shape>>();
@@ -174,6 +191,26 @@ fn shapes_go_to_the_gpu_only_when_they_change() {
     app.world_mut().entity_mut(gone).despawn();
     frames(&mut app, 2);
     assert_eq!(uploads(&app).0, 14);
+}
+
+#[test]
+fn a_boolean_region_has_a_vertex_buffer_rewritten_as_it_turns() {
+    require_gpu!();
+    let path = super::crate_root().join("tests/render_scenes/union.scene.ron");
+    let (mut app, root) = app_with(load_scene_file(&path).unwrap(), 64, 48);
+    settle(&mut app, 2, 0);
+    // The union's region is fanned and stroked on the CPU; the hidden
+    // shape it absorbs draws nothing of its own.
+    let (_, geometry, created) = buffer_writes(&app);
+    assert_eq!((geometry, created), (1, 1));
+    frames(&mut app, 3);
+    assert_eq!(buffer_writes(&app).1, 1, "nothing moved, nothing written");
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
+        Orientation::from_degrees(10.0, 20.0);
+    frames(&mut app, 2);
+    let (_, geometry, created) = buffer_writes(&app);
+    assert_eq!(geometry, 2, "the region's new vertices written");
+    assert_eq!(created, 1, "into the buffer it had");
 }
 
 /// Copies `buffer` (COPY_SRC) back from the GPU as f32s.

@@ -7,7 +7,7 @@
 //! contour moved or the cell count changed — never for a new light or
 //! material parameter, which only redraw the reference spheres.
 
-mod records;
+pub mod records;
 
 use super::extract::{ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes};
 use super::gpu::GpuShapeRecord;
@@ -21,7 +21,9 @@ use bevy::render::render_resource::{
     BufferDescriptor, BufferUsages, PipelineCache, ShaderStages, StorageBuffer,
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
-use records::{RecordInputs, ShapeRecords, constraint_samples, contour_samples, shape_records};
+use records::{
+    RecordInputs, ShapeRecords, constraint_samples, contour_samples_into, shape_records,
+};
 
 /// Group 1 of the shape and normal-field pipelines.
 pub fn shared_layout() -> BindGroupLayoutDescriptor {
@@ -61,6 +63,11 @@ pub struct ShadingBuffers {
     pub drawn_records: Vec<GpuShapeRecord>,
     /// Grid evaluations so far, one per shape (a measure of recomputation).
     pub field_evaluations: u64,
+    /// Times the contour buffer was written (it holds every shape's
+    /// samples, and so its fan and stroke).
+    pub contour_uploads: u64,
+    /// Times the records were written.
+    pub record_uploads: u64,
 }
 
 impl Default for ShadingBuffers {
@@ -78,6 +85,8 @@ impl Default for ShadingBuffers {
             shared_layout: shared_layout(),
             drawn_records: Vec::new(),
             field_evaluations: 0,
+            contour_uploads: 0,
+            record_uploads: 0,
         }
     }
 }
@@ -113,8 +122,14 @@ pub fn prepare_shading(
     let geometry_changed = !gpu.changed_contours.is_empty() || gpu.slots_changed;
     let mut rebind = false;
     if geometry_changed || buffers.contours.get().is_empty() {
-        buffers.contours.set(contour_samples(&gpu.slots, &shapes));
+        let contours = gpu
+            .slots
+            .iter()
+            .filter_map(|e| shapes.shapes.get(e))
+            .map(|s| (s.points.as_slice(), s.normals.as_slice()));
+        contour_samples_into(contours, buffers.contours.get_mut());
         buffers.contours.write_buffer(&device, &queue);
+        buffers.contour_uploads += 1;
         rebind = true;
     }
     if geometry_changed || buffers.constraint_points.get().is_empty() {
@@ -132,6 +147,7 @@ pub fn prepare_shading(
     if records.records != buffers.drawn_records {
         buffers.records.set(records.records.clone());
         buffers.records.write_buffer(&device, &queue);
+        buffers.record_uploads += 1;
         buffers.drawn_records = records.records;
         rebind = true;
     }

@@ -13,7 +13,7 @@ use crate::render::gpu::{
     FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, constraint_kind,
 };
 use crate::render::reference_sphere::ReferenceSpheres;
-use crate::scene::format::{Effect, HatchSpace, NormalFieldMode};
+use crate::scene::format::{Effect, HatchSpace, NormalFieldMode, StrokeUnits};
 use bevy::math::Vec4;
 use bevy::prelude::Entity;
 
@@ -136,6 +136,18 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
         }),
         depth: Vec4::new(shape.depth as f32, height as f32, 0.0, 0.0),
         sphere: Vec4::new(scale, lo_uv, hi_uv, 0.0),
+        outline: shape
+            .style
+            .stroke
+            .map_or(Vec4::ZERO, |(half_width, units, _)| {
+                let model_units = f32::from(u8::from(units == StrokeUnits::Model));
+                Vec4::new(
+                    half_width,
+                    model_units,
+                    f32::from(u8::from(shape.closed)),
+                    0.0,
+                )
+            }),
         contour_offset: 0,
         contour_count: shape.points.len() as u32,
         constraint_offset: 0,
@@ -152,24 +164,26 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
     (record, cells, needs_field)
 }
 
-/// Every slot's contour samples as (point, normal), in slot order (one
-/// zero sample when there are none: a buffer is never empty).
-pub fn contour_samples(slots: &[Entity], shapes: &ExtractedShapes) -> Vec<Vec4> {
-    let mut contours: Vec<Vec4> = slots
-        .iter()
-        .filter_map(|e| shapes.shapes.get(e))
-        .flat_map(|shape| {
-            shape
-                .points
+/// Every slot's contour samples as (point, normal), in slot order, into
+/// `out` (one zero sample when there are none: a buffer is never empty).
+/// The shaders read each shape's fan and stroke from them, so this is all
+/// the vertex data a frame that moved the contours writes.
+pub fn contour_samples_into<'a>(
+    contours: impl IntoIterator<Item = (&'a [DVec2], &'a [DVec2])>,
+    out: &mut Vec<Vec4>,
+) {
+    out.clear();
+    for (points, normals) in contours {
+        out.extend(
+            points
                 .iter()
-                .zip(&shape.normals)
-                .map(|(p, n)| Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32))
-        })
-        .collect();
-    if contours.is_empty() {
-        contours.push(Vec4::ZERO);
+                .zip(normals)
+                .map(|(p, n)| Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32)),
+        );
     }
-    contours
+    if out.is_empty() {
+        out.push(Vec4::ZERO);
+    }
 }
 
 /// Every constraint sample, in slot order: (point, normal), and (reach²,

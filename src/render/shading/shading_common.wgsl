@@ -32,6 +32,9 @@ struct ShapeRecord {
     // The sphere's square in its layer: s/S (drawn side over the array's),
     // the lowest and highest uv half a texel inside it, unused.
     sphere: vec4<f32>,
+    // The stroke: half-width (pixels or model units), 1 when in model
+    // units, 1 when the contour is closed, unused.
+    outline: vec4<f32>,
     // Contour samples (point.xy, outward normal.xy) in `contours`.
     contour_offset: u32,
     contour_count: u32,

@@ -21,7 +21,7 @@ use bevy::render::render_resource::{
 use bevy::render::renderer::{RenderContext, ViewQuery};
 use bevy::render::view::ViewTarget;
 
-/// The five pipelines, once all are compiled.
+/// The shape pass's pipelines, once all are compiled.
 struct Pipelines<'a> {
     stencil_non_zero: &'a RenderPipeline,
     stencil_even_odd: &'a RenderPipeline,
@@ -29,6 +29,8 @@ struct Pipelines<'a> {
     pulled_even_odd: &'a RenderPipeline,
     cover: &'a RenderPipeline,
     stroke: &'a RenderPipeline,
+    stroke_segments: &'a RenderPipeline,
+    stroke_joins: &'a RenderPipeline,
     stroke_clear: &'a RenderPipeline,
     fur: &'a RenderPipeline,
 }
@@ -42,6 +44,8 @@ impl<'a> Pipelines<'a> {
             pulled_even_odd: cache.get_render_pipeline(ids.pulled_even_odd)?,
             cover: cache.get_render_pipeline(ids.cover)?,
             stroke: cache.get_render_pipeline(ids.stroke)?,
+            stroke_segments: cache.get_render_pipeline(ids.stroke_segments)?,
+            stroke_joins: cache.get_render_pipeline(ids.stroke_joins)?,
             stroke_clear: cache.get_render_pipeline(ids.stroke_clear)?,
             fur: cache.get_render_pipeline(ids.fur)?,
         })
@@ -107,13 +111,13 @@ pub fn shape_pass(
             complete = false;
             continue;
         };
-        let Some(buffer) = &shape.buffer else {
-            continue;
-        };
         let instance = shape.slot..shape.slot + 1;
-        pass.set_vertex_buffer(0, buffer.slice(..));
+        // A boolean region's fan and stroke are in its vertex buffer.
+        if let Some(buffer) = &shape.buffer {
+            pass.set_vertex_buffer(0, buffer.slice(..));
+        }
         if !shape.fan.is_empty() {
-            pass.set_render_pipeline(match (shape.pulled_fan, shape.fill_rule) {
+            pass.set_render_pipeline(match (shape.pulled, shape.fill_rule) {
                 (false, FillRule::NonZero) => pipelines.stencil_non_zero,
                 (false, FillRule::EvenOdd) => pipelines.stencil_even_odd,
                 (true, FillRule::NonZero) => pipelines.pulled_non_zero,
@@ -123,9 +127,19 @@ pub fn shape_pass(
             pass.set_render_pipeline(pipelines.cover);
             pass.draw(shape.cover.clone(), instance.clone());
         }
-        if !shape.stroke.is_empty() {
-            pass.set_render_pipeline(pipelines.stroke);
-            pass.draw(shape.stroke.clone(), instance.clone());
+        if !shape.stroke_clear.is_empty() {
+            if !shape.stroke.is_empty() {
+                pass.set_render_pipeline(if shape.pulled {
+                    pipelines.stroke_segments
+                } else {
+                    pipelines.stroke
+                });
+                pass.draw(shape.stroke.clone(), instance.clone());
+            }
+            if !shape.joins.is_empty() {
+                pass.set_render_pipeline(pipelines.stroke_joins);
+                pass.draw(shape.joins.clone(), instance.clone());
+            }
             pass.set_render_pipeline(pipelines.stroke_clear);
             pass.draw(shape.stroke_clear.clone(), instance.clone());
         }

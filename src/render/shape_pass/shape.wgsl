@@ -1,7 +1,9 @@
 // Relief's shape pass: fills drawn through
 // a stencil (stencil-then-cover), shaded from the normal field and the
 // material's reference sphere; strokes as triangles whose corners are
-// offset in pixels.
+// offset in pixels. Fans, strokes and boxes are read from the contour
+// buffer and the records; only a boolean region's fan and stroke come in
+// a vertex buffer (`fill_vertex`, `stroke_vertex`).
 //
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
 // view maps both to pixels, turns them by the camera's roll ρ and maps
@@ -93,6 +95,170 @@ fn stroke_vertex(v: Vertex) -> Varyings {
     return Varyings(place(v), shapes[v.shape].stroke, v.position, v.shape);
 }
 
+// Strokes read from the contour buffer, as src/math/stroke.rs builds them
+// on the CPU (which still strokes boolean regions): a quad per segment
+// whose ends are offset along the miter m̂·h/(m̂·n) where that stays within
+// MITER_LIMIT half-widths, else end square; and a round join where they
+// end square and at open ends: there the CPU fans a 16-gon, here one
+// triangle around the disc of radius h cut to it per MSAA sample
+// (`join_fragment`), degenerate where a miter joins. Two draws: 6 vertices
+// per segment, 3 per sample. Repeated samples end their neighbours square
+// with a join, where the CPU merges them first.
+const MITER_LIMIT: f32 = 2.0;
+
+fn contour_point(shape: u32, k: u32) -> vec2<f32> {
+    return contours[shapes[shape].contour_offset + k].xy;
+}
+
+// The unit normal (−d.y, d.x) of the segment from sample s to s + 1 (mod
+// n); zero where the two samples coincide.
+fn segment_normal(shape: u32, s: u32, n: u32) -> vec2<f32> {
+    let d = contour_point(shape, (s + 1u) % n) - contour_point(shape, s);
+    let length_d = length(d);
+    if length_d == 0.0 {
+        return vec2<f32>(0.0);
+    }
+    return vec2<f32>(-d.y, d.x) / length_d;
+}
+
+// The miter offset at sample k for half-width h (z = 1), or z = 0 where
+// the sample needs a disc: an open end, a corner sharper than the limit,
+// a repeated sample.
+fn miter(shape: u32, k: u32, n: u32, segments: u32, closed: bool, h: f32) -> vec3<f32> {
+    if segments == 0u || (!closed && (k == 0u || k == n - 1u)) {
+        return vec3<f32>(0.0);
+    }
+    let before = segment_normal(shape, (k + segments - 1u) % segments, n);
+    let after = segment_normal(shape, k % segments, n);
+    let sum = before + after;
+    let length_sum = length(sum);
+    if dot(before, before) == 0.0 || dot(after, after) == 0.0 || length_sum < 1e-6 {
+        return vec3<f32>(0.0);
+    }
+    let bisector = sum / length_sum;
+    let cosine = dot(bisector, after);
+    if cosine * MITER_LIMIT < 1.0 {
+        return vec3<f32>(0.0);
+    }
+    return vec3<f32>(bisector * (h / cosine), 1.0);
+}
+
+// The stroke's half-width, its sample and segment counts, and whether it is closed.
+struct StrokeShape {
+    h: f32,
+    n: u32,
+    segments: u32,
+    closed: bool,
+}
+
+fn stroke_shape(shape: u32) -> StrokeShape {
+    let n = shapes[shape].contour_count;
+    let outline = shapes[shape].outline;
+    let closed = outline.z > 0.5;
+    var segments = n - 1u;
+    if closed {
+        segments = select(0u, n, n >= 2u);
+    }
+    return StrokeShape(outline.x, n, segments, closed);
+}
+
+// A stroke vertex: sample p moved by `offset` pixels, or model units when
+// the stroke scales with the drawing (the record's outline.y).
+fn stroke_clip(shape: u32, p: vec2<f32>, offset: vec2<f32>) -> vec4<f32> {
+    if shapes[shape].outline.y > 0.5 {
+        return vec4<f32>(clip_of(p + offset, vec2<f32>(0.0)), 0.0, 1.0);
+    }
+    return vec4<f32>(clip_of(p, offset), 0.0, 1.0);
+}
+
+// Corner v % 6 of segment s = v / 6 from sample a to b: (a, +), (a, −),
+// (b, +), (a, −), (b, −), (b, +), each end at its miter or square.
+@vertex
+fn stroke_segment_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
+    let stroke = stroke_shape(shape);
+    let s = v / 6u;
+    let corner = v % 6u;
+    let at_b = corner == 2u || corner == 4u || corner == 5u;
+    let side = select(1.0, -1.0, corner == 1u || corner == 3u || corner == 4u);
+    let k = select(s, (s + 1u) % stroke.n, at_b);
+    let p = contour_point(shape, k);
+    let m = miter(shape, k, stroke.n, stroke.segments, stroke.closed, stroke.h);
+    let square = segment_normal(shape, s, stroke.n) * stroke.h;
+    let offset = side * select(square, m.xy, m.z > 0.5);
+    return Varyings(stroke_clip(shape, p, offset), shapes[shape].stroke, p, shape);
+}
+
+struct JoinVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) @interpolate(flat) color: vec4<f32>,
+    // Where in the disc, in half-widths: outside beyond 1. Per sample, so
+    // that MSAA smooths the circle's edge.
+    @location(1) @interpolate(linear, sample) disc: vec2<f32>,
+    @location(2) @interpolate(flat) shape: u32,
+}
+
+// Corner v % 3 of the triangle around the disc at sample k = v / 3: the
+// equilateral triangle of inradius 1.1 h (its corners 2.2 h away), or
+// all three at the sample where a miter joins there.
+@vertex
+fn stroke_join_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> JoinVaryings {
+    let stroke = stroke_shape(shape);
+    let k = v / 3u;
+    let p = contour_point(shape, k);
+    var disc = vec2<f32>(0.0);
+    if miter(shape, k, stroke.n, stroke.segments, stroke.closed, stroke.h).z < 0.5 {
+        let angle = 1.5707963 + 2.0943951 * f32(v % 3u);
+        disc = 2.2 * vec2<f32>(cos(angle), sin(angle));
+    }
+    let clip = stroke_clip(shape, p, disc * stroke.h);
+    return JoinVaryings(clip, shapes[shape].stroke, disc, shape);
+}
+
+@fragment
+fn join_fragment(in: JoinVaryings) -> @location(0) vec4<f32> {
+    if dot(in.disc, in.disc) > 1.0 {
+        discard;
+    }
+    return stroke_colour(in.shape, in.color);
+}
+
+// The corner (±1, ±1) of a box drawn as the two triangles (lo, (hi.x,
+// lo.y), hi) and (lo, hi, (lo.x, hi.y)) that vertex v is.
+fn box_sign(v: u32) -> vec2<f32> {
+    let c = v % 6u;
+    let right = c == 1u || c == 2u || c == 4u;
+    let top = c == 2u || c == 4u || c == 5u;
+    return vec2<f32>(select(-1.0, 1.0, right), select(-1.0, 1.0, top));
+}
+
+// That corner of the shape's record box (the grid's, which holds the fill).
+fn box_point(shape: u32, v: u32) -> vec2<f32> {
+    let b = shapes[shape].bounds;
+    return select(b.xy, b.zw, box_sign(v) > vec2<f32>(0.0));
+}
+
+// The cover: the record's box, painted where the stencil is set.
+@vertex
+fn cover_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
+    let p = box_point(shape, v);
+    return Varyings(vec4<f32>(clip_of(p, vec2<f32>(0.0)), 0.0, 1.0), shapes[shape].fill, p, shape);
+}
+
+// The box that holds the stroke: the record's box grown by the stroke's
+// reach, MITER_LIMIT half-widths (and a pixel more when in pixels).
+@vertex
+fn stroke_clear_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
+    let outline = shapes[shape].outline;
+    let sign = box_sign(v);
+    var p = box_point(shape, v);
+    var offset = sign * (MITER_LIMIT * outline.x + 1.0);
+    if outline.y > 0.5 {
+        p = p + sign * (1.01 * MITER_LIMIT * outline.x);
+        offset = vec2<f32>(0.0);
+    }
+    return Varyings(vec4<f32>(clip_of(p, offset), 0.0, 1.0), shapes[shape].stroke, p, shape);
+}
+
 // The sRGB transfer function, linear → encoded.
 fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
     let low = c * 12.92;
@@ -138,17 +304,22 @@ fn depth_colour(z: f32, alpha: f32) -> vec4<f32> {
     return raw(vec4<f32>(vec3<f32>(grey), alpha));
 }
 
-@fragment
-fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
+// A stroke's (or flat fill's) colour in the view's mode.
+fn stroke_colour(shape: u32, color: vec4<f32>) -> vec4<f32> {
     if view.mode > 2.5 {
         // Strokes lie on the rim, at the shape's own depth.
-        return depth_colour(shapes[in.shape].depth.x, in.color.a);
+        return depth_colour(shapes[shape].depth.x, color.a);
     }
     if view.mode > 0.5 {
         // Strokes face the viewer in the normal map.
-        return normal_colour(vec3<f32>(0.0, 0.0, 1.0), in.color.a);
+        return normal_colour(vec3<f32>(0.0, 0.0, 1.0), color.a);
     }
-    return output(in.color);
+    return output(color);
+}
+
+@fragment
+fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
+    return stroke_colour(in.shape, in.color);
 }
 
 // The shape's normal at model point p: bilinear in its grid, or eq. 1-3 here.
