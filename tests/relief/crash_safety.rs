@@ -2,11 +2,18 @@
 //! moments, and the file is then always either the old complete file or the
 //! new complete one (every write goes to a temporary file renamed over the
 //! target). Covered: `relief import-svg -o` (the scene writer the editor's
-//! save and autosave use too), `relief render --out` (the PNG writer) and
-//! `relief render --timeline` (frames whole or absent, never cut).
+//! save and autosave use too), `relief render --out` (the PNG writer),
+//! `relief render --timeline` (frames whole or absent, never cut), and the
+//! editor's own save and autosave in a process of their own, after which
+//! the editor offers the autosaved copy.
 
-use super::crate_root;
+use super::{bundled_scene, crate_root};
+use relief::editor::app::{EditorState, offer_recovery};
+use relief::editor::document::Document;
+use relief::editor::files::{autosave_path, write_autosave};
+use relief::editor::state::Dialog;
 use relief::fuzz::Rng;
+use relief::scene::load_scene_file;
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Instant;
@@ -176,5 +183,119 @@ fn timeline_frames_are_whole_or_absent_after_a_kill() {
     assert!(
         partial > 0,
         "no kill landed while the frames were being written"
+    );
+}
+
+/// Where the editor child works; unset, the child test does nothing.
+const EDITOR_CHILD_DIR: &str = "RELIEF_EDITOR_KILL_DIR";
+
+/// The child of [`the_editor_saves_and_autosaves_whole_files_and_offers_recovery_after_a_kill`]:
+/// the editor's state opens the scene and, round after round until it is
+/// killed, renames it `round N`, writes the autosave copy (the call the
+/// autosave system makes) and every third round saves it as the File
+/// menu does (`EditorState::save`: the scene, the autosave removed, the
+/// recent-files list).
+#[test]
+#[ignore = "the child process of the editor kill test"]
+fn editor_saving_until_killed() {
+    let Some(dir) = std::env::var_os(EDITOR_CHILD_DIR) else {
+        return;
+    };
+    let dir = Path::new(&dir);
+    let mut state = EditorState::new(Document::open(&dir.join("turtle.scene.ron")).unwrap());
+    std::fs::write(dir.join("ready"), b"").unwrap();
+    for round in 1u64.. {
+        state.edit("rename", |scene| {
+            scene.name = format!("round {round}");
+            Ok(())
+        });
+        write_autosave(state.document.path(), state.document.scene()).unwrap();
+        if round % 3 == 0 {
+            state.save();
+            assert!(!state.document.is_modified(), "{}", state.message);
+        }
+    }
+}
+
+/// The round a scene's name gives (`None`: the name it was opened with).
+fn round_of(name: &str) -> Option<u64> {
+    name.strip_prefix("round ").map(|n| n.parse().unwrap())
+}
+
+#[test]
+fn the_editor_saves_and_autosaves_whole_files_and_offers_recovery_after_a_kill() {
+    let dir = super::support::scratch("kill-editor");
+    let scene = dir.join("turtle.scene.ron");
+    std::fs::copy(bundled_scene("turtle"), &scene).unwrap();
+    let copy = autosave_path(Some(&scene));
+    let mut rng = Rng::new(29);
+    let kills = 12;
+    let (mut recovered, mut saved) = (0, 0);
+    for k in 0..kills {
+        let _ = std::fs::remove_file(dir.join("ready"));
+        let mut child = Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "crash_safety::editor_saving_until_killed"])
+            .args(["--ignored", "--nocapture", "--test-threads", "1"])
+            .env(EDITOR_CHILD_DIR, &dir)
+            .env("XDG_CONFIG_HOME", dir.join("config"))
+            .env("XDG_STATE_HOME", dir.join("state"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let start = Instant::now();
+        while !dir.join("ready").exists() {
+            assert!(
+                start.elapsed().as_secs() < 60,
+                "kill {k}: the child never started"
+            );
+            assert!(
+                child.try_wait().unwrap().is_none(),
+                "kill {k}: the child ended"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        std::thread::sleep(std::time::Duration::from_secs_f64(0.3 * rng.unit()));
+        let _ = child.kill(); // SIGKILL
+        let _ = child.wait();
+
+        // The scene is whole: the one opened or one the editor saved.
+        let file = load_scene_file(&scene)
+            .unwrap_or_else(|e| panic!("kill {k}: the scene does not load: {e}"))
+            .def;
+        let file_round = round_of(&file.name);
+        assert!(
+            file_round.is_none_or(|r| r % 3 == 0),
+            "kill {k}: the scene is {:?}, which was never saved",
+            file.name
+        );
+        saved = saved.max(file_round.unwrap_or(0));
+        // The autosave copy is whole, where there is one, and the editor
+        // opening the scene offers it when it differs from the file.
+        let autosaved = copy.exists().then(|| {
+            load_scene_file(&copy)
+                .unwrap_or_else(|e| panic!("kill {k}: the autosave does not load: {e}"))
+                .def
+        });
+        let state = offer_recovery(EditorState::new(Document::open(&scene).unwrap()));
+        match (&autosaved, &state.dialog) {
+            (Some(a), Some(Dialog::Recover(offered))) => {
+                assert_ne!(a.name, file.name, "kill {k}: the same scene offered");
+                assert_eq!(**offered, *a, "kill {k}: not the autosaved copy offered");
+                recovered += 1;
+            }
+            (Some(a), _) => assert_eq!(a.name, file.name, "kill {k}: no recovery offered"),
+            (None, dialog) => assert!(dialog.is_none(), "kill {k}: {dialog:?}"),
+        }
+    }
+    // Kills must have landed between an autosave and the next save, and
+    // the editor must have saved at all, or nothing was tested.
+    assert!(recovered > 0, "no kill left a copy to recover");
+    assert!(saved > 0, "the editor never saved");
+    let recent = dir.join("config/relief/recent.ron");
+    let list = std::fs::read_to_string(&recent).unwrap();
+    assert!(
+        relief::editor::files::parse_recent(&list).len() == 1,
+        "the recent-files list is {list:?}"
     );
 }
