@@ -266,6 +266,32 @@ fn a_new_key_view_is_prefilled_with_the_interpolated_drawing() {
 }
 
 #[test]
+fn an_edit_past_a_resource_limit_is_refused_before_the_model_rebuilds() {
+    // The editor rebuilds the model after every accepted edit; one that
+    // asks for more work than Relief builds is refused by the scene's own
+    // limits first, with the limit and the shape to change, and the
+    // document stays as it was.
+    let mut document = Document::open(&bundled_scene("turtle")).unwrap();
+    let before = document.scene().clone();
+    let error = document
+        .apply(|scene| {
+            for shape in &mut scene.shapes {
+                shape.samples = Some(100_000);
+            }
+            Ok(())
+        })
+        .unwrap_err();
+    let message = error.to_string();
+    assert!(matches!(error, EditError::Invalid(_)), "{error:?}");
+    assert!(message.contains("sample comparisons"), "{message}");
+    assert!(message.contains("use fewer samples"), "{message}");
+    let first = format!("{:?}", before.shapes[0].name);
+    assert!(message.contains(&first), "{message}");
+    assert_eq!(*document.scene(), before);
+    assert_eq!(document.history_depth(), (0, 0));
+}
+
+#[test]
 fn two_thousand_edits_keep_the_undo_history_at_its_limit() {
     // The soak of the editor's memory: every step is a snapshot, so memory
     // is bounded only if the history is.

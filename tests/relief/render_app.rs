@@ -13,8 +13,9 @@ use relief::ReliefPlugin;
 use relief::math::orientation::Orientation;
 use relief::model::ReliefScene;
 use relief::model::SceneLight;
-use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape};
+use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape, ShapePose};
 use relief::render::ShapeRenderPlugin;
+use relief::render::extract::ExtractedShapes;
 use relief::render::headless::windowless_plugins;
 use relief::render::prepare::GpuShapes;
 use relief::render::reference_sphere::ReferenceSpheres;
@@ -211,6 +212,57 @@ fn a_boolean_region_has_a_vertex_buffer_rewritten_as_it_turns() {
     let (_, geometry, created) = buffer_writes(&app);
     assert_eq!(geometry, 2, "the region's new vertices written");
     assert_eq!(created, 1, "into the buffer it had");
+}
+
+#[test]
+fn a_moved_shape_writes_only_its_own_samples_into_the_contour_buffer() {
+    require_gpu!();
+    let (mut app, root) = turtle_app();
+    settle(&mut app, 15, 5);
+    let written = |app: &App| {
+        let world = app.sub_app(RenderApp).world();
+        world.resource::<ShadingBuffers>().contour_samples_written
+    };
+    let samples: u64 = {
+        let world = app.sub_app(RenderApp).world();
+        let shapes = world.resource::<ExtractedShapes>();
+        shapes.shapes.values().map(|s| s.points.len() as u64).sum()
+    };
+    // Turning moves every contour: every sample is written.
+    let before = written(&app);
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 =
+        Orientation::from_degrees(15.0, 25.0);
+    frames(&mut app, 2);
+    assert_eq!(written(&app) - before, samples);
+
+    // One shape's pose moves (as after an edit of its drawing): only its
+    // samples are written, in place.
+    let before = written(&app);
+    let mut poses = app.world_mut().query::<&mut ShapePose>();
+    let mut pose = poses.iter_mut(app.world_mut()).nth(3).unwrap();
+    let moved = pose.points.len() as u64;
+    for p in &mut pose.points {
+        p.x += 0.05;
+    }
+    frames(&mut app, 2);
+    assert_eq!(written(&app) - before, moved);
+
+    // The buffer holds every shape's samples where its record says.
+    let world = app.sub_app(RenderApp).world();
+    let shading = world.resource::<ShadingBuffers>();
+    let gpu = world.resource::<GpuShapes>();
+    let shapes = world.resource::<ExtractedShapes>();
+    let data = read_back(&app, shading.contour_buffer().unwrap());
+    for (slot, entity) in gpu.slots.iter().enumerate() {
+        let record = &shading.drawn_records[slot];
+        let shape = &shapes.shapes[entity];
+        assert_eq!(record.contour_count as usize, shape.points.len());
+        for (k, (p, n)) in shape.points.iter().zip(&shape.normals).enumerate() {
+            let at = 4 * (record.contour_offset as usize + k);
+            let expected = [p.x as f32, p.y as f32, n.x as f32, n.y as f32];
+            assert_eq!(data[at..at + 4], expected, "slot {slot}, sample {k}");
+        }
+    }
 }
 
 /// Copies `buffer` (COPY_SRC) back from the GPU as f32s.

@@ -63,18 +63,24 @@ pub struct ShadingBuffers {
     pub drawn_records: Vec<GpuShapeRecord>,
     /// Grid evaluations so far, one per shape (a measure of recomputation).
     pub field_evaluations: u64,
-    /// Times the contour buffer was written (it holds every shape's
-    /// samples, and so its fan and stroke).
+    /// Frames that wrote the contour buffer (it holds every shape's
+    /// samples, and so its fan and stroke): whole, or only the moved
+    /// shapes' samples when the others stay where they were.
     pub contour_uploads: u64,
+    /// Contour samples written so far.
+    pub contour_samples_written: u64,
     /// Times the records were written.
     pub record_uploads: u64,
 }
 
 impl Default for ShadingBuffers {
     fn default() -> Self {
+        let mut contours = StorageBuffer::default();
+        // Tests read the samples back.
+        contours.add_usages(BufferUsages::COPY_SRC);
         Self {
             records: StorageBuffer::default(),
-            contours: StorageBuffer::default(),
+            contours,
             constraint_points: StorageBuffer::default(),
             constraint_info: StorageBuffer::default(),
             fields: None,
@@ -86,8 +92,16 @@ impl Default for ShadingBuffers {
             drawn_records: Vec::new(),
             field_evaluations: 0,
             contour_uploads: 0,
+            contour_samples_written: 0,
             record_uploads: 0,
         }
+    }
+}
+
+impl ShadingBuffers {
+    /// The contour buffer, once written (tests read it back).
+    pub fn contour_buffer(&self) -> Option<&Buffer> {
+        self.contours.buffer()
     }
 }
 
@@ -122,15 +136,18 @@ pub fn prepare_shading(
     let geometry_changed = !gpu.changed_contours.is_empty() || gpu.slots_changed;
     let mut rebind = false;
     if geometry_changed || buffers.contours.get().is_empty() {
-        let contours = gpu
-            .slots
-            .iter()
-            .filter_map(|e| shapes.shapes.get(e))
-            .map(|s| (s.points.as_slice(), s.normals.as_slice()));
-        contour_samples_into(contours, buffers.contours.get_mut());
-        buffers.contours.write_buffer(&device, &queue);
         buffers.contour_uploads += 1;
-        rebind = true;
+        if gpu.slots_changed || !write_moved_contours(buffers, &gpu, &shapes, &records, &queue) {
+            let contours = gpu
+                .slots
+                .iter()
+                .filter_map(|e| shapes.shapes.get(e))
+                .map(|s| (s.points.as_slice(), s.normals.as_slice()));
+            contour_samples_into(contours, buffers.contours.get_mut());
+            buffers.contours.write_buffer(&device, &queue);
+            buffers.contour_samples_written += buffers.contours.get().len() as u64;
+            rebind = true;
+        }
     }
     if geometry_changed || buffers.constraint_points.get().is_empty() {
         let (points, info) = constraint_samples(&gpu.slots, &shapes);
@@ -155,6 +172,56 @@ pub fn prepare_shading(
     if rebind || buffers.bind_group.is_none() {
         bind_shared_group(buffers, &device, &pipeline_cache);
     }
+}
+
+/// Writes only the samples of the shapes whose contour changed, in place,
+/// when every shape's samples are where they were (same slots, offsets and
+/// counts as the records last written); `false` (nothing written) when
+/// the whole buffer must be written instead.
+fn write_moved_contours(
+    buffers: &mut ShadingBuffers,
+    gpu: &GpuShapes,
+    shapes: &ExtractedShapes,
+    records: &ShapeRecords,
+    queue: &RenderQueue,
+) -> bool {
+    let place = |r: &GpuShapeRecord| (r.contour_offset, r.contour_count);
+    let same_layout = records.records.len() == buffers.drawn_records.len()
+        && records
+            .records
+            .iter()
+            .zip(&buffers.drawn_records)
+            .all(|(new, old)| place(new) == place(old));
+    let Some(buffer) = buffers.contours.buffer().cloned() else {
+        return false;
+    };
+    if !same_layout {
+        return false;
+    }
+    for entity in &gpu.changed_contours {
+        let (Some(shape), Some(slot)) = (shapes.shapes.get(entity), gpu.shapes.get(entity)) else {
+            continue;
+        };
+        let Some(record) = records.records.get(slot.slot as usize) else {
+            continue;
+        };
+        let (offset, count) = (
+            record.contour_offset as usize,
+            record.contour_count as usize,
+        );
+        let Some(samples) = buffers.contours.get_mut().get_mut(offset..offset + count) else {
+            return false;
+        };
+        for (sample, (p, n)) in samples
+            .iter_mut()
+            .zip(shape.points.iter().zip(&shape.normals))
+        {
+            *sample = Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32);
+        }
+        queue.write_buffer(&buffer, 16 * offset as u64, bytemuck::cast_slice(samples));
+        buffers.contour_samples_written += count as u64;
+    }
+    true
 }
 
 /// Grids: a new layout makes a new field buffer and re-evaluates every
