@@ -8,7 +8,7 @@
 //! pitch/yaw plane, triangulated by [`triangulation`], with the depths of
 //! [`paint_order`] at every node) → [`pose`] (barycentric blend + depth
 //! order at one orientation). For drawing,
-//! [`framing`] places the pose in an image, [`polygon::fan_triangles`] fills
+//! [`framing`] places the pose in an image, [`polygon::halving_triangles`] fills
 //! it through a stencil and [`stroke`] outlines it.
 
 pub mod anchor;

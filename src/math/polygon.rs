@@ -77,23 +77,48 @@ pub fn winding_step(a: DVec2, b: DVec2, p: DVec2) -> i32 {
     }
 }
 
-/// The fan (p₀, pᵢ, pᵢ₊₁), i = 1 … n−2, as a triangle list. Each triangle
-/// counts +1 where it winds counter-clockwise and −1 where clockwise; their
-/// sum at any point not on an edge is the polygon's winding number there,
-/// which is what a stencil buffer accumulates when the fan is drawn with
-/// increment on front faces and decrement on back faces.
-pub fn fan_triangles(points: &[DVec2]) -> Vec<DVec2> {
+/// Corner indices of triangle `t` (0 ≤ t < n − 2) of the halving
+/// decomposition of an n-gon. Level L keeps every 2^L-th point,
+/// Q = (p₀, p_s, p_2s, …), s = 2^L, m = ⌈n / s⌉ of them, and cuts off every
+/// odd one with the triangle (Q[j−1], Q[j], Q[(j+1) mod m]), j = 1, 3, …
+/// (⌊m/2⌋ triangles), leaving the ⌈m/2⌉ points of level L + 1, until two
+/// remain: n − 2 triangles in all. Each triangle's edge Q[j+1] → Q[j−1]
+/// cancels the next level's edge Q[j−1] → Q[j+1], so the triangles'
+/// signed counts (+1 counter-clockwise, −1 clockwise) sum to the polygon's
+/// winding number at any point off their edges — what a stencil buffer
+/// accumulates with increment on front faces and decrement on back faces.
+/// Unlike the fan from p₀, whose n − 2 slivers all cross the shape, most
+/// of these triangles are small and lie along the outline, which is what
+/// rasterisers bin and cover fastest. Mirrored by `halving_triangle` in
+/// `shape_pass/shape.wgsl`.
+pub fn halving_triangle(t: usize, n: usize) -> [usize; 3] {
+    let (mut t, mut m, mut s) = (t, n, 1);
+    while m >= 3 && t >= m / 2 {
+        t -= m / 2;
+        m -= m / 2;
+        s *= 2;
+    }
+    let j = 2 * t + 1;
+    [(j - 1) * s, j * s, (j + 1) % m * s]
+}
+
+/// The halving decomposition of `points` ([`halving_triangle`]) as a
+/// triangle list.
+pub fn halving_triangles(points: &[DVec2]) -> Vec<DVec2> {
     let mut out = Vec::new();
-    fan_triangles_into(points, &mut out);
+    halving_triangles_into(points, &mut out);
     out
 }
 
-/// [`fan_triangles`] appended to `out` (no allocation once `out` is large enough).
-pub fn fan_triangles_into(points: &[DVec2], out: &mut Vec<DVec2>) {
-    let Some(&first) = points.first() else {
-        return;
-    };
-    out.extend(points.windows(2).skip(1).flat_map(|w| [first, w[0], w[1]]));
+/// [`halving_triangles`] appended to `out` (no allocation once `out` is
+/// large enough).
+pub fn halving_triangles_into(points: &[DVec2], out: &mut Vec<DVec2>) {
+    let n = points.len();
+    out.extend(
+        (0..n.saturating_sub(2))
+            .flat_map(|t| halving_triangle(t, n))
+            .map(|k| points[k]),
+    );
 }
 
 /// Distance from `p` to the polyline through `points` (closed: with the
@@ -175,7 +200,7 @@ mod tests {
     }
 
     #[test]
-    fn the_signed_fan_counts_the_winding_number() {
+    fn the_signed_halving_triangles_count_the_winding_number() {
         let polygons = [
             star(),
             vec![
@@ -187,16 +212,64 @@ mod tests {
             ],
         ];
         for polygon in &polygons {
-            let fan = fan_triangles(polygon);
-            assert_eq!(fan.len(), 3 * (polygon.len() - 2));
+            let triangles = halving_triangles(polygon);
+            assert_eq!(triangles.len(), 3 * (polygon.len() - 2));
             for i in 0..40 {
                 for j in 0..40 {
                     let p = DVec2::new(-1.13 + i as f64 * 0.131, -1.07 + j as f64 * 0.117);
-                    let sum: i32 = fan.chunks(3).map(|t| triangle_winding(t, p)).sum();
+                    let sum: i32 = triangles.chunks(3).map(|t| triangle_winding(t, p)).sum();
                     assert_eq!(sum, winding_number(polygon, p), "at {p}");
                 }
             }
         }
+    }
+
+    #[test]
+    fn halving_triangles_use_every_point_once_as_the_cut_corner_and_count_any_polygon() {
+        let mut rng = crate::math::rng::Rng::new(7);
+        for n in (3..70).chain([255, 256, 257, 500]) {
+            // Each point but p₀ and the last level's second is cut off once.
+            let mut cut = vec![0; n];
+            for t in 0..n - 2 {
+                let [a, b, c] = halving_triangle(t, n);
+                assert!(
+                    a < n && b < n && c < n && a != b && b != c && a != c,
+                    "{n}: {t}"
+                );
+                cut[b] += 1;
+            }
+            assert!(cut.iter().all(|&c| c <= 1), "n = {n}: a point cut twice");
+            assert_eq!(cut.iter().sum::<usize>(), n - 2, "n = {n}");
+            // A random, self-intersecting polygon: the same winding numbers.
+            let polygon: Vec<DVec2> = (0..n)
+                .map(|_| DVec2::new(rng.unit() * 2.0 - 1.0, rng.unit() * 2.0 - 1.0))
+                .collect();
+            let triangles = halving_triangles(&polygon);
+            for _ in 0..60 {
+                let p = DVec2::new(rng.unit() * 2.2 - 1.1, rng.unit() * 2.2 - 1.1);
+                let sum: i32 = triangles.chunks(3).map(|t| triangle_winding(t, p)).sum();
+                assert_eq!(sum, winding_number(&polygon, p), "n = {n}, at {p}");
+            }
+        }
+        // A convex polygon is covered once: the triangles' areas add up to its own.
+        let circle: Vec<DVec2> = (0..500)
+            .map(|k| DVec2::from_angle(std::f64::consts::TAU * k as f64 / 500.0))
+            .collect();
+        let area: f64 = halving_triangles(&circle)
+            .chunks(3)
+            .map(|t| 0.5 * (t[1] - t[0]).perp_dot(t[2] - t[0]))
+            .sum();
+        let polygon_area = 0.5 * 500.0 * (std::f64::consts::TAU / 500.0).sin();
+        assert!(
+            (area - polygon_area).abs() < 1e-9,
+            "{area} vs {polygon_area}"
+        );
+        assert!(
+            halving_triangles(&circle)
+                .chunks(3)
+                .all(|t| 0.5 * (t[1] - t[0]).perp_dot(t[2] - t[0]) > 0.0),
+            "a convex polygon's triangles all wind one way"
+        );
     }
 
     #[test]

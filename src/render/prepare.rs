@@ -8,7 +8,7 @@
 use super::extract::{ExtractedShape, ExtractedShapes};
 use super::gpu::GpuVertex;
 use crate::math::DVec2;
-use crate::math::polygon::fan_triangles_into;
+use crate::math::polygon::halving_triangles_into;
 use crate::math::stroke::{StrokeScratch, StrokeVertex, stroke_triangles_into};
 use crate::scene::format::{FillRule, StrokeUnits};
 use bevy::ecs::entity::EntityHashMap;
@@ -195,7 +195,7 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
             Some(region) => {
                 scratch.fan.clear();
                 for contour in region.iter().filter(|c| c.len() >= 3) {
-                    fan_triangles_into(contour, &mut scratch.fan);
+                    halving_triangles_into(contour, &mut scratch.fan);
                 }
                 let points = scratch.fan.iter().map(|&p| (p, DVec2::ZERO));
                 built.fan = scratch.vertices.extend(points);

@@ -78,14 +78,32 @@ fn fill_vertex(v: Vertex) -> Varyings {
     return Varyings(place(v), shapes[v.shape].fill, v.position, v.shape);
 }
 
-// Corner v % 3 of fan triangle t = v / 3, (p₀, p_{t+1}, p_{t+2}), read from
-// the shape's samples in the contour buffer: a shape's fill needs no
-// vertices of its own.
+// Corner indices of triangle t of the halving decomposition of an n-gon
+// (`math::polygon::halving_triangle`): level L keeps every s = 2^L-th
+// sample, m of them, and cuts off every odd one j with (Q[j−1], Q[j],
+// Q[(j+1) mod m]); its signed triangles sum to the winding number like a
+// fan's, but most are small and along the outline instead of n − 2
+// slivers across the shape.
+fn halving_triangle(triangle: u32, n: u32) -> vec3<u32> {
+    var t = triangle;
+    var m = n;
+    var s = 1u;
+    for (var level = 0u; level < 32u && m >= 3u && t >= m / 2u; level++) {
+        t -= m / 2u;
+        m -= m / 2u;
+        s *= 2u;
+    }
+    let j = 2u * t + 1u;
+    return vec3<u32>((j - 1u) * s, j * s, (j + 1u) % m * s);
+}
+
+// Corner v % 3 of triangle v / 3 of the shape's fill, read from its
+// samples in the contour buffer: a shape's fill needs no vertices of its
+// own.
 @vertex
 fn fan_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
-    let t = v / 3u;
-    let corner = v % 3u;
-    let k = select(0u, t + corner, corner > 0u);
+    let corners = halving_triangle(v / 3u, shapes[shape].contour_count);
+    let k = corners[v % 3u];
     let p = contours[shapes[shape].contour_offset + k].xy;
     return Varyings(vec4<f32>(clip_of(p, vec2<f32>(0.0)), 0.0, 1.0), shapes[shape].fill, p, shape);
 }
