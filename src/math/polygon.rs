@@ -1,5 +1,5 @@
 //! Closed polylines: signed area, bounding box, centre, winding number, and
-//! the triangle fan that fills them through a stencil.
+//! the triangles that fill them through a stencil.
 
 use super::DVec2;
 

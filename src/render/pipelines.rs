@@ -1,6 +1,7 @@
 //! The pipelines of the shape pass, one set per (target format, sample count).
 //!
-//! Fills are drawn stencil-then-cover: the contour's triangle fan is drawn
+//! Fills are drawn stencil-then-cover: the contour's triangles (the halving
+//! decomposition, `math::polygon::halving_triangle`) are drawn
 //! into the stencil only, incrementing on counter-clockwise and decrementing
 //! on clockwise triangles (non-zero rule: the stencil ends as the winding
 //! number, mod 256) or inverting (even-odd rule: non-zero where the winding
@@ -10,9 +11,9 @@
 //! once even where stroke triangles overlap; a quad over the stroke then
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
 //! fills and strokes come out antialiased. The cover's fragments are shaded
-//! (normal field → reference sphere, `shade_fragment`). A shape's fan and
-//! stroke are read by the vertex shader from its samples in the contour
-//! buffer (`fan_vertex`, `stroke_segment_vertex`, `stroke_join_vertex`), its boxes from its record
+//! (normal field → reference sphere, `shade_fragment`). A shape's fill
+//! triangles and stroke are read by the vertex shader from its samples in the contour
+//! buffer (`fill_vertex_pulled`, `stroke_segment_vertex`, `stroke_join_vertex`), its boxes from its record
 //! (no vertex buffer); a boolean shape's region, which is not in that
 //! buffer, is fanned and stroked on the CPU.
 
@@ -50,9 +51,9 @@ pub struct ShapePipelineIds {
     pub stencil_non_zero: CachedRenderPipelineId,
     /// Fan into the stencil, even-odd rule.
     pub stencil_even_odd: CachedRenderPipelineId,
-    /// Fan pulled from the contour buffer into the stencil, non-zero rule.
+    /// Fill triangles pulled from the contour buffer into the stencil, non-zero rule.
     pub pulled_non_zero: CachedRenderPipelineId,
-    /// Fan pulled from the contour buffer into the stencil, even-odd rule.
+    /// Fill triangles pulled from the contour buffer into the stencil, even-odd rule.
     pub pulled_even_odd: CachedRenderPipelineId,
     /// Fill colour where the stencil is set, over the record's box; clears it.
     pub cover: CachedRenderPipelineId,
@@ -152,14 +153,14 @@ impl ShapePipelines {
             ),
             pulled_non_zero: pulled(
                 "relief_pulled_fan_non_zero",
-                "fan_vertex",
+                "fill_vertex_pulled",
                 face(always, StencilOperation::IncrementWrap),
                 face(always, StencilOperation::DecrementWrap),
                 None,
             ),
             pulled_even_odd: pulled(
                 "relief_pulled_fan_even_odd",
-                "fan_vertex",
+                "fill_vertex_pulled",
                 face(always, StencilOperation::Invert),
                 face(always, StencilOperation::Invert),
                 None,
@@ -226,7 +227,7 @@ impl ShapePipelines {
                 entry_point: Some(vertex_entry.into()),
                 buffers: vec![vertex_layout()],
             },
-            // No culling: clockwise fan triangles count too.
+            // No culling: clockwise fill triangles count too.
             primitive: PrimitiveState::default(),
             depth_stencil: Some(DepthStencilState {
                 format: STENCIL_FORMAT,

@@ -19,15 +19,15 @@ use std::ops::Range;
 
 /// A shape's vertex buffer and the vertex ranges of its four draws.
 pub struct GpuShape {
-    /// A boolean shape's fan and stroke (the buffer may be larger); `None`
+    /// A boolean shape's fill triangles and stroke (the buffer may be larger); `None`
     /// for every other shape, whose vertices are all read from the contour
     /// buffer and its record.
     pub buffer: Option<Buffer>,
-    /// Fan into the stencil: vertices of the buffer, or when `pulled` the
-    /// vertex indices of the fan the shader reads from the contour buffer
-    /// (`fan_vertex`, 3 per triangle).
-    pub fan: Range<u32>,
-    /// The fan and stroke are read from the shape's samples in the contour
+    /// Fill triangles into the stencil: vertices of the buffer, or when
+    /// `pulled` the vertex indices of the triangles the shader reads from
+    /// the contour buffer (`fill_vertex_pulled`, 3 per triangle).
+    pub fill: Range<u32>,
+    /// The fill triangles and stroke are read from the shape's samples in the contour
     /// buffer: every shape but a boolean one, whose outline is its region.
     pub pulled: bool,
     /// Bounding box of the fill (`cover_vertex`: the record's box).
@@ -74,7 +74,7 @@ pub struct GpuShapes {
 #[derive(Default)]
 struct ShapeScratch {
     vertices: Vertices,
-    fan: Vec<DVec2>,
+    fill: Vec<DVec2>,
     stroke: Vec<StrokeVertex>,
     stroke_memory: StrokeScratch,
 }
@@ -165,7 +165,8 @@ fn upload(
 }
 
 /// The draws of one shape, and the vertices a boolean shape's region needs
-/// in `scratch.vertices`: its fan and stroke. Every other shape's fan and
+/// in `scratch.vertices`: its fill triangles and stroke. Every other
+/// shape's fill triangles and
 /// stroke, and every cover box, are read by the shaders from the contour
 /// buffer and the shape's record. The returned shape has no buffer and
 /// slot 0.
@@ -173,7 +174,7 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     scratch.vertices.0.clear();
     let mut built = GpuShape {
         buffer: None,
-        fan: 0..0,
+        fill: 0..0,
         pulled: shape.region.is_none(),
         cover: 0..0,
         stroke: 0..0,
@@ -185,23 +186,23 @@ fn build_shape(scratch: &mut ShapeScratch, shape: &ExtractedShape) -> GpuShape {
     let n = shape.points.len() as u32;
     if let Some((_, rule)) = shape.style.fill {
         match &shape.region {
-            // The shader pulls the fan (p₀, pᵢ, pᵢ₊₁) from the contour buffer.
+            // The shader pulls the halving triangles from the contour buffer.
             None if n >= 3 => {
-                built.fan = 0..3 * (n - 2);
+                built.fill = 0..3 * (n - 2);
                 built.fill_rule = rule;
             }
             None => {}
             // A boolean region: closed contours, always non-zero.
             Some(region) => {
-                scratch.fan.clear();
+                scratch.fill.clear();
                 for contour in region.iter().filter(|c| c.len() >= 3) {
-                    halving_triangles_into(contour, &mut scratch.fan);
+                    halving_triangles_into(contour, &mut scratch.fill);
                 }
-                let points = scratch.fan.iter().map(|&p| (p, DVec2::ZERO));
-                built.fan = scratch.vertices.extend(points);
+                let points = scratch.fill.iter().map(|&p| (p, DVec2::ZERO));
+                built.fill = scratch.vertices.extend(points);
             }
         }
-        if !built.fan.is_empty() {
+        if !built.fill.is_empty() {
             built.cover = 0..6;
         }
     }

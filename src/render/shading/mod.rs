@@ -64,7 +64,7 @@ pub struct ShadingBuffers {
     /// Grid evaluations so far, one per shape (a measure of recomputation).
     pub field_evaluations: u64,
     /// Frames that wrote the contour buffer (it holds every shape's
-    /// samples, and so its fan and stroke): whole, or only the moved
+    /// samples, and so its fill triangles and stroke): whole, or only the moved
     /// shapes' samples when the others stay where they were.
     pub contour_uploads: u64,
     /// Contour samples written so far.

@@ -166,7 +166,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
 
 /// Every slot's contour samples as (point, normal), in slot order, into
 /// `out` (one zero sample when there are none: a buffer is never empty).
-/// The shaders read each shape's fan and stroke from them, so this is all
+/// The shaders read each shape's fill triangles and stroke from them, so this is all
 /// the vertex data a frame that moved the contours writes.
 pub fn contour_samples_into<'a>(
     contours: impl IntoIterator<Item = (&'a [DVec2], &'a [DVec2])>,

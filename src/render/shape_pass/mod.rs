@@ -112,18 +112,18 @@ pub fn shape_pass(
             continue;
         };
         let instance = shape.slot..shape.slot + 1;
-        // A boolean region's fan and stroke are in its vertex buffer.
+        // A boolean region's fill triangles and stroke are in its vertex buffer.
         if let Some(buffer) = &shape.buffer {
             pass.set_vertex_buffer(0, buffer.slice(..));
         }
-        if !shape.fan.is_empty() {
+        if !shape.fill.is_empty() {
             pass.set_render_pipeline(match (shape.pulled, shape.fill_rule) {
                 (false, FillRule::NonZero) => pipelines.stencil_non_zero,
                 (false, FillRule::EvenOdd) => pipelines.stencil_even_odd,
                 (true, FillRule::NonZero) => pipelines.pulled_non_zero,
                 (true, FillRule::EvenOdd) => pipelines.pulled_even_odd,
             });
-            pass.draw(shape.fan.clone(), instance.clone());
+            pass.draw(shape.fill.clone(), instance.clone());
             pass.set_render_pipeline(pipelines.cover);
             pass.draw(shape.cover.clone(), instance.clone());
         }

@@ -2,7 +2,7 @@
 // a stencil (stencil-then-cover), shaded from the normal field and the
 // material's reference sphere; strokes as triangles whose corners are
 // offset in pixels. Fans, strokes and boxes are read from the contour
-// buffer and the records; only a boolean region's fan and stroke come in
+// buffer and the records; only a boolean region's fill triangles and stroke come in
 // a vertex buffer (`fill_vertex`, `stroke_vertex`).
 //
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
@@ -101,7 +101,7 @@ fn halving_triangle(triangle: u32, n: u32) -> vec3<u32> {
 // samples in the contour buffer: a shape's fill needs no vertices of its
 // own.
 @vertex
-fn fan_vertex(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
+fn fill_vertex_pulled(@builtin(vertex_index) v: u32, @builtin(instance_index) shape: u32) -> Varyings {
     let corners = halving_triangle(v / 3u, shapes[shape].contour_count);
     let k = corners[v % 3u];
     let p = contours[shapes[shape].contour_offset + k].xy;
