@@ -22,7 +22,8 @@ use bevy::render::render_resource::{
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
 use records::{
-    RecordInputs, ShapeRecords, constraint_samples, contour_samples_into, shape_records,
+    RecordInputs, ShapeRecords, constraint_samples, contour_samples_into, packed_sample,
+    shape_records,
 };
 
 /// Group 1 of the shape and normal-field pipelines.
@@ -216,7 +217,7 @@ fn write_moved_contours(
             .iter_mut()
             .zip(shape.points.iter().zip(&shape.normals))
         {
-            *sample = Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32);
+            *sample = packed_sample(*p, *n);
         }
         queue.write_buffer(&buffer, 16 * offset as u64, bytemuck::cast_slice(samples));
         buffers.contour_samples_written += count as u64;

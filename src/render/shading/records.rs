@@ -178,12 +178,22 @@ pub fn contour_samples_into<'a>(
             points
                 .iter()
                 .zip(normals)
-                .map(|(p, n)| Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32)),
+                .map(|(&p, &n)| packed_sample(p, n)),
         );
     }
     if out.is_empty() {
         out.push(Vec4::ZERO);
     }
+}
+
+/// A sample as the contour and constraint buffers hold it: (point.xy, normal.xy).
+pub fn packed_sample(point: DVec2, normal: DVec2) -> Vec4 {
+    Vec4::new(
+        point.x as f32,
+        point.y as f32,
+        normal.x as f32,
+        normal.y as f32,
+    )
 }
 
 /// Every constraint sample, in slot order: (point, normal), and (reach²,
@@ -202,7 +212,7 @@ pub fn constraint_samples(slots: &[Entity], shapes: &ExtractedShapes) -> (Vec<Ve
             } as f32;
             let count_and_kind = constraint_kind::KINDS as f32 * c.points.len() as f32 + kind;
             for (p, n) in c.points.iter().zip(&c.normals) {
-                points.push(Vec4::new(p.x as f32, p.y as f32, n.x as f32, n.y as f32));
+                points.push(packed_sample(*p, *n));
                 info.push(Vec4::new(
                     (c.reach * c.reach) as f32,
                     c.strength as f32,
