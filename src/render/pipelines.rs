@@ -12,10 +12,11 @@
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
 //! fills and strokes come out antialiased. The cover's fragments are shaded
 //! (normal field → reference sphere, `shade_fragment`). A shape's fill
-//! triangles and stroke are read by the vertex shader from its samples in the contour
-//! buffer (`fill_vertex_pulled`, `stroke_segment_vertex`, `stroke_join_vertex`), its boxes from its record
-//! (no vertex buffer); a boolean shape's region, which is not in that
-//! buffer, is fanned and stroked on the CPU.
+//! triangles and stroke are read by the vertex shader from its samples in
+//! the contour buffer (`fill_vertex_pulled`, `stroke_segment_vertex`,
+//! `stroke_join_vertex`), its boxes from its record (no vertex buffer); a
+//! boolean shape's region, which is not in that buffer, is triangulated
+//! and stroked on the CPU.
 
 use super::gpu::{GpuViewTransform, fur_vertex_layout, vertex_layout};
 use super::shading::shared_layout;

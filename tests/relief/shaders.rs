@@ -8,7 +8,7 @@ use naga_oil::compose::{
 };
 use relief::render::gpu::{constraint_kind, effect_kind};
 use relief::render::shader_sources::{
-    PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHARED_MODULES, ShaderSource,
+    PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHAPE, SHARED_MODULES, ShaderSource,
 };
 
 /// A composer that knows the shared modules, as Bevy's does.
@@ -109,4 +109,18 @@ fn effect_and_constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
             assert_eq!(wgsl, Some(*value), "{name}");
         }
     }
+}
+
+#[test]
+fn the_stroke_miter_limit_is_the_same_in_rust_and_wgsl() {
+    // The shape pass strokes shapes on the GPU, math/stroke.rs boolean
+    // regions on the CPU: both must join their corners alike.
+    let module = composed(&mut composer(), SHAPE);
+    let limit = module.constants.iter().find_map(|(_, c)| {
+        match (c.name.as_deref(), &module.global_expressions[c.init]) {
+            (Some("MITER_LIMIT"), naga::Expression::Literal(naga::Literal::F32(v))) => Some(*v),
+            _ => None,
+        }
+    });
+    assert_eq!(limit, Some(relief::math::stroke::MITER_LIMIT as f32));
 }

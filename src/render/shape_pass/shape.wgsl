@@ -1,9 +1,9 @@
 // Relief's shape pass: fills drawn through
 // a stencil (stencil-then-cover), shaded from the normal field and the
 // material's reference sphere; strokes as triangles whose corners are
-// offset in pixels. Fans, strokes and boxes are read from the contour
-// buffer and the records; only a boolean region's fill triangles and stroke come in
-// a vertex buffer (`fill_vertex`, `stroke_vertex`).
+// offset in pixels. Fill triangles, strokes and boxes are read from the
+// contour buffer and the records; only a boolean region's fill triangles
+// and stroke come in a vertex buffer (`fill_vertex`, `stroke_vertex`).
 //
 // Every vertex is a model-space point (y up) plus an offset in pixels; the
 // view maps both to pixels, turns them by the camera's roll ρ and maps
@@ -122,6 +122,7 @@ fn stroke_vertex(v: Vertex) -> Varyings {
 // (`join_fragment`), degenerate where a miter joins. Two draws: 6 vertices
 // per segment, 3 per sample. Repeated samples end their neighbours square
 // with a join, where the CPU merges them first.
+// As math::stroke::MITER_LIMIT (a test checks that both agree).
 const MITER_LIMIT: f32 = 2.0;
 
 fn contour_point(shape: u32, k: u32) -> vec2<f32> {
