@@ -15,11 +15,10 @@ pub struct GpuViewTransform {
     pub scale: Vec2,
     /// Clip units per pixel (`2 / size`).
     pub pixel: Vec2,
-    /// 1 when the target stores sRGB-encoded values and the shader must encode.
-    pub encode_srgb: f32,
-    /// What the pass writes: 0 the picture, 1 the normal map (green up),
-    /// 2 the normal map (green down), 3 the depth map.
-    pub mode: f32,
+    /// The normal map's green: 1 up the image, −1 down it. (What the pass
+    /// writes, and whether it encodes sRGB, are shader defs: see
+    /// [`super::pipelines::PipelineKey::shader_defs`].)
+    pub green: f32,
     /// The roll ρ as (cos ρ, sin ρ).
     pub roll: Vec2,
     /// The viewport's centre in framebuffer pixels (y down): what the roll
@@ -77,7 +76,8 @@ pub struct GpuShapeRecord {
     pub field_cells: u32,
     /// Reference-sphere layer; −1: flat colour.
     pub layer: i32,
-    /// `FLAG_*` bits.
+    /// `FLAG_*` bits (read on the CPU: they pick the shape's cover
+    /// pipeline, [`super::pipelines::CoverKind`]).
     pub flags: u32,
 }
 

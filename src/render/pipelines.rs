@@ -11,15 +11,20 @@
 //! once even where stroke triangles overlap; a quad over the stroke then
 //! zeroes the stencil again. With MSAA the stencil is per sample, so both
 //! fills and strokes come out antialiased. The cover's fragments are shaded
-//! (normal field → reference sphere, `shade_fragment`). A shape's fill
+//! (normal field → reference sphere, `shade_fragment`), by one of several
+//! cover pipelines, each compiled for one kind of shape ([`CoverKind`]). A shape's fill
 //! triangles and stroke are read by the vertex shader from its samples in
 //! the contour buffer (`fill_vertex_pulled`, `stroke_segment_vertex`,
 //! `stroke_join_vertex`), its boxes from its record (no vertex buffer); a
 //! boolean shape's region, which is not in that buffer, is triangulated
 //! and stroked on the CPU.
 
-use super::gpu::{GpuViewTransform, fur_vertex_layout, vertex_layout};
+use super::gpu::{
+    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, GpuViewTransform,
+    fur_vertex_layout, vertex_layout,
+};
 use super::shading::shared_layout;
+use crate::view::ViewOutput;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::{
@@ -32,6 +37,7 @@ use bevy::render::render_resource::{
     ShaderStages, StencilFaceState, StencilOperation, StencilState, TextureFormat,
     TextureSampleType, VertexState,
 };
+use bevy::shader::ShaderDefVal;
 
 /// The stencil buffer's format.
 pub const STENCIL_FORMAT: TextureFormat = TextureFormat::Stencil8;
@@ -43,6 +49,105 @@ pub struct PipelineKey {
     pub format: TextureFormat,
     /// MSAA samples per pixel.
     pub samples: u32,
+    /// What the view draws: the picture, its normal map or its depth map.
+    pub output: ViewOutput,
+}
+
+impl PipelineKey {
+    /// The shader defs of what the view draws (a branch on the view's
+    /// uniform would make a software rasteriser run every output's path):
+    /// `OUTPUT_NORMALS`, `OUTPUT_DEPTH`, and `ENCODE_SRGB` where the
+    /// target stores sRGB-encoded values and does not encode them itself.
+    pub fn shader_defs(self) -> Vec<&'static str> {
+        let mut defs = Vec::new();
+        if !self.format.is_srgb() {
+            defs.push("ENCODE_SRGB");
+        }
+        match self.output {
+            ViewOutput::Color => {}
+            ViewOutput::Normals { .. } => defs.push("OUTPUT_NORMALS"),
+            ViewOutput::Depth => defs.push("OUTPUT_DEPTH"),
+        }
+        defs
+    }
+}
+
+/// Which cover pipeline paints a shape: `shade_fragment` compiled with only
+/// the path this kind of shape takes. A branch on per-shape data is
+/// divergent to the shader compiler; a software rasteriser (lavapipe) then
+/// runs every side of it for every fragment, so one general cover made a
+/// solid fill pay for the grid lookup, two sphere reads and the hatching.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct CoverKind {
+    /// No sphere: the fill colour (its normals, in a normal or depth map,
+    /// by eq. 1–3 per fragment).
+    pub flat: bool,
+    /// Normals by eq. 1–3 per fragment, not from the grid.
+    pub per_pixel: bool,
+    /// The sphere read with nearest sampling (cel).
+    pub nearest: bool,
+    /// Screen-space hatching over the sphere's tone.
+    pub screen_hatch: bool,
+}
+
+impl CoverKind {
+    /// The kind of the shape with this record in a view drawing `output`.
+    /// A normal or depth map reads no sphere: only where its normals come
+    /// from counts.
+    pub fn of(record: &GpuShapeRecord, output: ViewOutput) -> Self {
+        if output != ViewOutput::Color {
+            return Self {
+                flat: false,
+                per_pixel: record.layer < 0 || record.flags & FLAG_PER_PIXEL != 0,
+                nearest: false,
+                screen_hatch: false,
+            };
+        }
+        if record.layer < 0 {
+            return Self {
+                flat: true,
+                per_pixel: true,
+                nearest: false,
+                screen_hatch: false,
+            };
+        }
+        Self {
+            flat: false,
+            per_pixel: record.flags & FLAG_PER_PIXEL != 0,
+            nearest: record.flags & FLAG_NEAREST != 0,
+            screen_hatch: record.flags & FLAG_SCREEN_HATCH != 0,
+        }
+    }
+
+    /// Every kind a record can have in a view drawing `output`.
+    pub fn all(output: ViewOutput) -> Vec<Self> {
+        let mut kinds: Vec<Self> = Vec::new();
+        for (layer, flags) in std::iter::once((-1, 0)).chain((0..8).map(|f| (0, f))) {
+            let record = GpuShapeRecord {
+                layer,
+                flags,
+                ..default()
+            };
+            let kind = Self::of(&record, output);
+            if !kinds.contains(&kind) {
+                kinds.push(kind);
+            }
+        }
+        kinds
+    }
+
+    /// The shader defs that select this kind's path in `shade_fragment`.
+    pub fn shader_defs(self) -> Vec<&'static str> {
+        [
+            (self.flat, "COVER_FLAT"),
+            (self.per_pixel, "COVER_PER_PIXEL"),
+            (self.nearest, "COVER_NEAREST"),
+            (self.screen_hatch, "COVER_SCREEN_HATCH"),
+        ]
+        .into_iter()
+        .filter_map(|(on, name)| on.then_some(name))
+        .collect()
+    }
 }
 
 /// The pipeline ids for one key.
@@ -56,8 +161,6 @@ pub struct ShapePipelineIds {
     pub pulled_non_zero: CachedRenderPipelineId,
     /// Fill triangles pulled from the contour buffer into the stencil, even-odd rule.
     pub pulled_even_odd: CachedRenderPipelineId,
-    /// Fill colour where the stencil is set, over the record's box; clears it.
-    pub cover: CachedRenderPipelineId,
     /// Stroke colour where the stencil is clear; sets it (a boolean
     /// region's stroke, from its vertex buffer).
     pub stroke: CachedRenderPipelineId,
@@ -80,6 +183,7 @@ pub struct ShapePipelines {
     pub view_layout: BindGroupLayoutDescriptor,
     shader: Handle<Shader>,
     ids: HashMap<PipelineKey, ShapePipelineIds>,
+    covers: HashMap<(PipelineKey, CoverKind), CachedRenderPipelineId>,
 }
 
 impl ShapePipelines {
@@ -102,6 +206,7 @@ impl ShapePipelines {
             view_layout,
             shader,
             ids: HashMap::default(),
+            covers: HashMap::default(),
         }
     }
 
@@ -166,13 +271,6 @@ impl ShapePipelines {
                 face(always, StencilOperation::Invert),
                 None,
             ),
-            cover: pulled(
-                "relief_cover",
-                "cover_vertex",
-                face(set, StencilOperation::Zero),
-                face(set, StencilOperation::Zero),
-                Some("shade_fragment"),
-            ),
             stroke: queue(
                 "relief_stroke",
                 "stroke_vertex",
@@ -207,6 +305,43 @@ impl ShapePipelines {
         ids
     }
 
+    /// The cover pipeline of `kind` for `key`, queued on first use: the
+    /// fill colour where the stencil is set, over the record's box; clears
+    /// the stencil.
+    pub fn cover(
+        &mut self,
+        cache: &PipelineCache,
+        key: PipelineKey,
+        kind: CoverKind,
+    ) -> CachedRenderPipelineId {
+        if let Some(id) = self.covers.get(&(key, kind)) {
+            return *id;
+        }
+        let set = StencilFaceState {
+            compare: CompareFunction::NotEqual,
+            fail_op: StencilOperation::Keep,
+            depth_fail_op: StencilOperation::Keep,
+            pass_op: StencilOperation::Zero,
+        };
+        let mut d = self.descriptor(
+            key,
+            "relief_cover",
+            "cover_vertex",
+            set,
+            set,
+            Some("shade_fragment"),
+        );
+        d.vertex.buffers = Vec::new();
+        let kind_defs = kind.shader_defs().into_iter().map(ShaderDefVal::from);
+        d.vertex.shader_defs.extend(kind_defs.clone());
+        if let Some(fragment) = d.fragment.as_mut() {
+            fragment.shader_defs.extend(kind_defs);
+        }
+        let id = cache.queue_render_pipeline(d);
+        self.covers.insert((key, kind), id);
+        id
+    }
+
     /// A pipeline drawing triangles with stencil faces `front`/`back`
     /// (reference 0), painting with fragment entry point `paint` (none:
     /// stencil only).
@@ -219,12 +354,13 @@ impl ShapePipelines {
         back: StencilFaceState,
         paint: Option<&'static str>,
     ) -> RenderPipelineDescriptor {
+        let defs: Vec<ShaderDefVal> = key.shader_defs().into_iter().map(Into::into).collect();
         RenderPipelineDescriptor {
             label: Some(label.into()),
             layout: vec![self.view_layout.clone(), shared_layout()],
             vertex: VertexState {
                 shader: self.shader.clone(),
-                shader_defs: Vec::new(),
+                shader_defs: defs.clone(),
                 entry_point: Some(vertex_entry.into()),
                 buffers: vec![vertex_layout()],
             },
@@ -249,7 +385,7 @@ impl ShapePipelines {
             },
             fragment: Some(FragmentState {
                 shader: self.shader.clone(),
-                shader_defs: Vec::new(),
+                shader_defs: defs,
                 entry_point: Some(paint.unwrap_or("color_fragment").into()),
                 targets: vec![Some(ColorTargetState {
                     format: key.format,

@@ -4,7 +4,7 @@
 
 use super::extract::ExtractedModelView;
 use super::gpu::GpuViewTransform;
-use super::pipelines::{PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
+use super::pipelines::{CoverKind, PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
 use super::straight_alpha::StraightAlphaPipelines;
@@ -31,6 +31,9 @@ pub struct ShapeViewResources {
     pub stencil: CachedTexture,
     /// The pipelines for this view's target.
     pub pipelines: ShapePipelineIds,
+    /// The cover pipelines of the kinds of shape drawn (queued as a kind
+    /// first appears).
+    pub covers: Vec<(CoverKind, CachedRenderPipelineId)>,
     /// The straight-alpha pass's pipeline, for views that ask for it.
     pub straight_alpha: Option<CachedRenderPipelineId>,
 }
@@ -78,12 +81,9 @@ pub fn prepare_shape_views(
             center: Vec2::new(view.framing.center.x as f32, view.framing.center.y as f32),
             scale: Vec2::new(2.0 * ppu / w, 2.0 * ppu / h),
             pixel: Vec2::new(2.0 / w, 2.0 / h),
-            encode_srgb: if format.is_srgb() { 0.0 } else { 1.0 },
-            mode: match view.output {
-                ViewOutput::Color => 0.0,
-                ViewOutput::Normals { y_down: false } => 1.0,
-                ViewOutput::Normals { y_down: true } => 2.0,
-                ViewOutput::Depth => 3.0,
+            green: match view.output {
+                ViewOutput::Normals { y_down: true } => -1.0,
+                _ => 1.0,
             },
             roll: Vec2::new(
                 view.framing.roll.cos() as f32,
@@ -131,12 +131,21 @@ pub fn prepare_shape_views(
         let key = PipelineKey {
             format,
             samples: msaa.samples(),
+            output: view.output,
         };
+        let mut covers: Vec<(CoverKind, CachedRenderPipelineId)> = Vec::new();
+        for record in &shading.drawn_records {
+            let kind = CoverKind::of(record, view.output);
+            if !covers.iter().any(|(k, _)| *k == kind) {
+                covers.push((kind, pipelines.cover(&pipeline_cache, key, kind)));
+            }
+        }
         commands.entity(entity).insert(ShapeViewResources {
             bind_group,
             shared: shared.clone(),
             stencil,
             pipelines: pipelines.ids(&pipeline_cache, key),
+            covers,
             straight_alpha: view
                 .straight_alpha
                 .then(|| straight.id(&pipeline_cache, format)),

@@ -29,7 +29,7 @@ pub struct ModelCamera {
 }
 
 /// What a model camera draws.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ViewOutput {
     /// The shaded picture.
     #[default]

@@ -3,13 +3,17 @@
 //! CPU: a shader error fails `cargo test` on any
 //! machine, with or without a GPU (as bevy_hanabi checks its shaders).
 
+use bevy::render::render_resource::TextureFormat;
+use naga_oil::compose::ShaderDefValue;
 use naga_oil::compose::{
     ComposableModuleDescriptor, Composer, NagaModuleDescriptor, ShaderLanguage,
 };
 use relief::render::gpu::{constraint_kind, effect_kind};
+use relief::render::pipelines::{CoverKind, PipelineKey};
 use relief::render::shader_sources::{
     PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHAPE, SHARED_MODULES, ShaderSource,
 };
+use relief::view::ViewOutput;
 
 /// A composer that knows the shared modules, as Bevy's does.
 fn composer() -> Composer {
@@ -30,13 +34,75 @@ fn composer() -> Composer {
 
 /// `file` with its imports resolved, as one naga module.
 fn composed(composer: &mut Composer, file: ShaderSource) -> naga::Module {
+    composed_with(composer, file, &[])
+}
+
+/// `file` with the shader defs `defs` set, its imports resolved.
+fn composed_with(composer: &mut Composer, file: ShaderSource, defs: &[&str]) -> naga::Module {
     composer
         .make_naga_module(NagaModuleDescriptor {
             source: file.source,
             file_path: file.path,
+            shader_defs: defs
+                .iter()
+                .map(|d| (d.to_string(), ShaderDefValue::Bool(true)))
+                .collect(),
             ..Default::default()
         })
-        .unwrap_or_else(|e| panic!("{}:\n{}", file.path, e.emit_to_string(composer)))
+        .unwrap_or_else(|e| panic!("{} {defs:?}:\n{}", file.path, e.emit_to_string(composer)))
+}
+
+/// Texture reads (`textureSampleLevel`) in the body of entry point `name`.
+fn texture_reads(module: &naga::Module, name: &str) -> usize {
+    let entry = module.entry_points.iter().find(|e| e.name == name);
+    let entry = entry.unwrap_or_else(|| panic!("no entry point {name}"));
+    entry
+        .function
+        .expressions
+        .iter()
+        .filter(|(_, e)| matches!(e, naga::Expression::ImageSample { .. }))
+        .count()
+}
+
+#[test]
+fn every_variant_of_the_shape_pass_composes_validates_and_holds_only_its_own_path() {
+    let mut composer = composer();
+    for format in [TextureFormat::Rgba8UnormSrgb, TextureFormat::Rgba8Unorm] {
+        for output in [
+            ViewOutput::Color,
+            ViewOutput::Normals { y_down: true },
+            ViewOutput::Depth,
+        ] {
+            let key = PipelineKey {
+                format,
+                samples: 4,
+                output,
+            };
+            let kinds = CoverKind::all(output);
+            // Colour: flat, and every combination of the three flags; a
+            // data map: normals from the grid or per fragment.
+            assert_eq!(kinds.len(), if output == ViewOutput::Color { 9 } else { 2 });
+            for kind in kinds {
+                let defs: Vec<&str> = key
+                    .shader_defs()
+                    .into_iter()
+                    .chain(kind.shader_defs())
+                    .collect();
+                let module = composed_with(&mut composer, SHAPE, &defs);
+                let mut validator = naga::valid::Validator::new(
+                    naga::valid::ValidationFlags::all(),
+                    naga::valid::Capabilities::default(),
+                );
+                if let Err(e) = validator.validate(&module) {
+                    panic!("{defs:?}: {e:?}");
+                }
+                // A shaded colour cover reads the sphere once (nearest or
+                // smooth, not both); a flat one and a data map not at all.
+                let reads = usize::from(output == ViewOutput::Color && !kind.flat);
+                assert_eq!(texture_reads(&module, "shade_fragment"), reads, "{defs:?}");
+            }
+        }
+    }
 }
 
 #[test]

@@ -61,10 +61,6 @@ struct ShapeRecord {
 // curve's sample count + its kind (0 ridge, 1 valley, 2 bump, 3 dent).
 @group(1) @binding(3) var<storage, read> constraint_info: array<vec4<f32>>;
 
-const FLAG_PER_PIXEL: u32 = 1u;
-const FLAG_NEAREST: u32 = 2u;
-const FLAG_SCREEN_HATCH: u32 = 4u;
-
 // Where a shape reads its material's sphere for the view-space normal n:
 // texel (u, v) of a sphere holds the normal (2u − 1, 1 − 2v, ·); the sphere
 // fills the top-left s×s texels of its layer, read half a texel inside.

@@ -5,7 +5,7 @@
 use super::ShapePassProgress;
 use super::extract::ExtractedModelView;
 use super::fur::FurBuffers;
-use super::pipelines::ShapePipelineIds;
+use super::pipelines::{CoverKind, ShapePipelineIds};
 use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
@@ -27,7 +27,6 @@ struct Pipelines<'a> {
     stencil_even_odd: &'a RenderPipeline,
     pulled_non_zero: &'a RenderPipeline,
     pulled_even_odd: &'a RenderPipeline,
-    cover: &'a RenderPipeline,
     stroke: &'a RenderPipeline,
     stroke_segments: &'a RenderPipeline,
     stroke_joins: &'a RenderPipeline,
@@ -42,7 +41,6 @@ impl<'a> Pipelines<'a> {
             stencil_even_odd: cache.get_render_pipeline(ids.stencil_even_odd)?,
             pulled_non_zero: cache.get_render_pipeline(ids.pulled_non_zero)?,
             pulled_even_odd: cache.get_render_pipeline(ids.pulled_even_odd)?,
-            cover: cache.get_render_pipeline(ids.cover)?,
             stroke: cache.get_render_pipeline(ids.stroke)?,
             stroke_segments: cache.get_render_pipeline(ids.stroke_segments)?,
             stroke_joins: cache.get_render_pipeline(ids.stroke_joins)?,
@@ -116,7 +114,18 @@ pub fn shape_pass(
         if let Some(buffer) = &shape.buffer {
             pass.set_vertex_buffer(0, buffer.slice(..));
         }
-        if !shape.fill.is_empty() {
+        // The cover pipeline of the shape's kind, compiled when the kind
+        // first appeared: until then the fill is left out.
+        let cover = shading
+            .drawn_records
+            .get(shape.slot as usize)
+            .map(|record| CoverKind::of(record, model_view.output))
+            .and_then(|kind| resources.covers.iter().find(|(k, _)| *k == kind))
+            .and_then(|(_, id)| pipeline_cache.get_render_pipeline(*id));
+        if cover.is_none() && !shape.fill.is_empty() {
+            complete = false;
+        }
+        if let (false, Some(cover)) = (shape.fill.is_empty(), cover) {
             pass.set_render_pipeline(match (shape.pulled, shape.fill_rule) {
                 (false, FillRule::NonZero) => pipelines.stencil_non_zero,
                 (false, FillRule::EvenOdd) => pipelines.stencil_even_odd,
@@ -124,7 +133,7 @@ pub fn shape_pass(
                 (true, FillRule::EvenOdd) => pipelines.pulled_even_odd,
             });
             pass.draw(shape.fill.clone(), instance.clone());
-            pass.set_render_pipeline(pipelines.cover);
+            pass.set_render_pipeline(cover);
             pass.draw(shape.cover.clone(), instance.clone());
         }
         if !shape.stroke_clear.is_empty() {

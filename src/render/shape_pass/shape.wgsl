@@ -12,8 +12,7 @@
 // the shape.
 
 #import relief::shading_common::{
-    shapes, contours, FLAG_PER_PIXEL, FLAG_NEAREST, FLAG_SCREEN_HATCH, lift, propagate,
-    sphere_uv
+    shapes, contours, lift, propagate, sphere_uv
 }
 #import relief::hatching::hatch
 
@@ -24,11 +23,8 @@ struct ViewTransform {
     scale: vec2<f32>,
     // Clip units per pixel, x and y.
     pixel: vec2<f32>,
-    // 1: the target stores sRGB-encoded values (gamma-space compositing),
-    // so the fragment encodes; 0: the target encodes by itself.
-    encode_srgb: f32,
-    // 0: the picture; 1: the normal map, green up; 2: green down; 3: the depth map.
-    mode: f32,
+    // The normal map's green: 1 up the image, −1 down it.
+    green: f32,
     // The roll as (cos ρ, sin ρ).
     roll: vec2<f32>,
     // The viewport's centre in framebuffer pixels (y down).
@@ -285,11 +281,14 @@ fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
     return select(high, low, c <= vec3<f32>(0.0031308));
 }
 
+// A colour for the target: ENCODE_SRGB where the target stores
+// sRGB-encoded values (gamma-space compositing); else the target encodes.
 fn output(c: vec4<f32>) -> vec4<f32> {
-    if view.encode_srgb > 0.5 {
-        return vec4<f32>(encode_srgb(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), c.a);
-    }
+#ifdef ENCODE_SRGB
+    return vec4<f32>(encode_srgb(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), c.a);
+#else
     return c;
+#endif
 }
 
 // The sRGB transfer function's inverse, encoded → linear.
@@ -302,18 +301,18 @@ fn decode_srgb(c: vec3<f32>) -> vec3<f32> {
 // A value stored as it is (a normal map's bytes): an sRGB target encodes
 // what it is given, so it is given the decoded value.
 fn raw(c: vec4<f32>) -> vec4<f32> {
-    if view.encode_srgb > 0.5 {
-        return c;
-    }
+#ifdef ENCODE_SRGB
+    return c;
+#else
     return vec4<f32>(decode_srgb(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0))), c.a);
+#endif
 }
 
 // A normal as a normal map's colour, n·½ + ½: in screen space (turned
-// with the roll), green down in mode 2.
+// with the roll), green up or down as the view asks.
 fn normal_colour(n: vec3<f32>, alpha: f32) -> vec4<f32> {
     let xy = rolled(n.xy);
-    let y = select(xy.y, -xy.y, view.mode > 1.5);
-    return raw(vec4<f32>(vec3<f32>(xy.x, y, n.z) * 0.5 + 0.5, alpha));
+    return raw(vec4<f32>(vec3<f32>(xy.x, xy.y * view.green, n.z) * 0.5 + 0.5, alpha));
 }
 
 // A depth z (model units, larger nearer) as the depth map's grey,
@@ -323,17 +322,20 @@ fn depth_colour(z: f32, alpha: f32) -> vec4<f32> {
     return raw(vec4<f32>(vec3<f32>(grey), alpha));
 }
 
-// A stroke's (or flat fill's) colour in the view's mode.
+// A stroke's colour in what the view draws: the picture, the normal map
+// (OUTPUT_NORMALS) or the depth map (OUTPUT_DEPTH). Shader defs, not a
+// branch on the view's uniform: a software rasteriser runs every side of
+// a branch.
 fn stroke_colour(shape: u32, color: vec4<f32>) -> vec4<f32> {
-    if view.mode > 2.5 {
-        // Strokes lie on the rim, at the shape's own depth.
-        return depth_colour(shapes[shape].depth.x, color.a);
-    }
-    if view.mode > 0.5 {
-        // Strokes face the viewer in the normal map.
-        return normal_colour(vec3<f32>(0.0, 0.0, 1.0), color.a);
-    }
+#ifdef OUTPUT_DEPTH
+    // Strokes lie on the rim, at the shape's own depth.
+    return depth_colour(shapes[shape].depth.x, color.a);
+#else ifdef OUTPUT_NORMALS
+    // Strokes face the viewer in the normal map.
+    return normal_colour(vec3<f32>(0.0, 0.0, 1.0), color.a);
+#else
     return output(color);
+#endif
 }
 
 @fragment
@@ -341,11 +343,12 @@ fn color_fragment(in: Varyings) -> @location(0) vec4<f32> {
     return stroke_colour(in.shape, in.color);
 }
 
-// The shape's normal at model point p: bilinear in its grid, or eq. 1-3 here.
+// The shape's normal at model point p: eq. 1-3 here for a flat fill (its
+// normal and depth maps) and a per-pixel field, else bilinear in its grid.
 fn normal_at(shape: u32, p: vec2<f32>) -> vec3<f32> {
-    if (shapes[shape].flags & FLAG_PER_PIXEL) != 0u {
-        return propagate(shape, p);
-    }
+#ifdef COVER_PER_PIXEL
+    return propagate(shape, p);
+#else
     let n = shapes[shape].field_cells;
     let bounds = shapes[shape].bounds;
     let extent = max(bounds.zw - bounds.xy, vec2<f32>(1e-20));
@@ -357,8 +360,10 @@ fn normal_at(shape: u32, p: vec2<f32>) -> vec3<f32> {
     let bottom = mix(fields[base].xy, fields[base + 1u].xy, f.x);
     let top = mix(fields[base + row].xy, fields[base + row + 1u].xy, f.x);
     return lift(mix(bottom, top, f.y));
+#endif
 }
 
+#ifndef COVER_FLAT
 // Screen-space hatching: strokes fixed in the image, shifted by the
 // orientation and turned with the roll (so a rolled frame is the unrolled
 // one turned), over a tone read from the sphere.
@@ -373,44 +378,42 @@ fn screen_hatch(shape: u32, frag: vec2<f32>, tone: f32) -> vec3<f32> {
     let ink = hatch(coord, tone, hatching.z);
     return mix(shapes[shape].fill.rgb, shapes[shape].ink.rgb, ink);
 }
+#endif
 
+// The cover's fragment, one variant per kind of shape (shader defs, see
+// `pipelines::CoverKind`): COVER_FLAT (no sphere), COVER_PER_PIXEL (eq.
+// 1-3 per fragment), COVER_NEAREST (cel), COVER_SCREEN_HATCH. A software
+// rasteriser runs both sides of a branch on per-shape data, so each
+// variant holds only its own path.
 @fragment
 fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
     // The record is read field by field: a copy of the whole of it per
     // fragment is what a software rasteriser would do.
     let shape = in.shape;
+    // The fill colour, read once per vertex by `cover_vertex`.
+    let alpha = in.color.a;
+#ifdef OUTPUT_DEPTH
+    let depth = shapes[shape].depth;
+    return depth_colour(depth.x + depth.y * normal_at(shape, in.model).z, alpha);
+#else ifdef OUTPUT_NORMALS
+    // The normal field as shaded: the grid where there is one, else eq. 1-3 here.
+    return normal_colour(normal_at(shape, in.model), alpha);
+#else ifdef COVER_FLAT
+    return output(in.color);
+#else
     let layer = shapes[shape].layer;
-    let alpha = shapes[shape].fill.a;
-    if view.mode > 0.5 {
-        // The normal field as shaded: the grid where there is one, else eq. 1-3 here.
-        var n: vec3<f32>;
-        if layer < 0 {
-            n = propagate(shape, in.model);
-        } else {
-            n = normal_at(shape, in.model);
-        }
-        if view.mode > 2.5 {
-            let depth = shapes[shape].depth;
-            return depth_colour(depth.x + depth.y * n.z, alpha);
-        }
-        return normal_colour(n, alpha);
-    }
-    if layer < 0 {
-        return output(shapes[shape].fill);
-    }
-    let n = normal_at(shape, in.model);
-    let uv = sphere_uv(shape, n.xy);
-    let flags = shapes[shape].flags;
-    var c: vec4<f32>;
-    if (flags & FLAG_NEAREST) != 0u {
-        c = textureSampleLevel(spheres, nearest_sampler, uv, layer, 0.0);
-    } else {
-        c = textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0);
-    }
-    if (flags & FLAG_SCREEN_HATCH) != 0u {
-        return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), alpha));
-    }
+    let uv = sphere_uv(shape, normal_at(shape, in.model).xy);
+#ifdef COVER_NEAREST
+    let c = textureSampleLevel(spheres, nearest_sampler, uv, layer, 0.0);
+#else
+    let c = textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0);
+#endif
+#ifdef COVER_SCREEN_HATCH
+    return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), alpha));
+#else
     return output(vec4<f32>(c.rgb, alpha));
+#endif
+#endif
 }
 
 // Fur strands (vertices from fur/fur.wgsl): coloured by the shape's
