@@ -9,11 +9,12 @@
 //! normal-field grids to evaluate, [`fur`] lays out the strands to grow →
 //! render graph, before the cameras: spheres drawn, grids evaluated
 //! ([`normal_field`]) and strands grown, each only where its inputs changed →
-//! [`shape_pass`] (a render system in the [`Core2d`] camera schedule, after
-//! the main pass) draws the shapes back to front, stencil-then-cover with
-//! MSAA (see [`pipelines`]), shading each fill and adding its fur; views on
-//! a transparent background then get [`straight_alpha`] (premultiplied
-//! pixels to straight colour).
+//! each model camera's own render schedule, [`ModelViewGraph`]:
+//! [`shape_pass`] clears the view and draws the shapes back to front,
+//! stencil-then-cover with MSAA (see [`pipelines`]), shading each fill and
+//! adding its fur; views on a transparent background then get
+//! [`straight_alpha`] (premultiplied pixels to straight colour); Bevy's
+//! upscaling copies the picture to the camera's target.
 //! [`headless`] renders frames to PNG files without a window; [`adapter`]
 //! checks for a GPU before anything starts.
 //!
@@ -41,11 +42,13 @@ pub mod shape_pass;
 pub mod shape_views;
 pub mod straight_alpha;
 
-use bevy::core_pipeline::core_2d::main_transparent_pass_2d;
-use bevy::core_pipeline::schedule::Core2d;
+use crate::view::ModelCamera;
+use bevy::core_pipeline::FullscreenShader;
 use bevy::core_pipeline::schedule::camera_driver;
-use bevy::core_pipeline::{Core2dSystems, FullscreenShader};
+use bevy::core_pipeline::upscaling::upscaling;
+use bevy::ecs::schedule::{ScheduleBuildSettings, ScheduleLabel};
 use bevy::prelude::*;
+use bevy::render::camera::CameraRenderGraph;
 use bevy::render::renderer::{RenderGraph, RenderGraphSystems};
 use bevy::render::{ExtractSchedule, Render, RenderApp, RenderStartup, RenderSystems};
 use std::collections::HashSet;
@@ -93,6 +96,36 @@ pub fn antialiasing(samples: u32) -> impl Bundle {
     })
 }
 
+/// The render schedule of a model camera's view, in place of Bevy's 2D one
+/// ([`bevy::core_pipeline::schedule::Core2d`]): the shape pass, the
+/// straight-alpha pass, the upscaling copy to the target. A model camera
+/// draws nothing but its model, so Bevy's 2D main pass only cleared the
+/// view and resolved its MSAA samples, a second time before the shape
+/// pass's own resolve: with a software rasteriser that was a whole
+/// multisampled frame's work, every frame.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash, Default)]
+pub struct ModelViewGraph;
+
+impl ModelViewGraph {
+    /// The schedule, its systems added.
+    fn schedule() -> Schedule {
+        let mut schedule = Schedule::new(Self);
+        schedule.set_build_settings(ScheduleBuildSettings {
+            auto_insert_apply_deferred: false,
+            ..default()
+        });
+        schedule.add_systems(
+            (
+                shape_pass::shape_pass,
+                straight_alpha::straight_alpha_pass,
+                upscaling,
+            )
+                .chain(),
+        );
+        schedule
+    }
+}
+
 /// The WGSL modules the passes `#import`, held so they stay loaded.
 #[derive(Resource)]
 pub struct SharedShaderModules(pub Vec<Handle<Shader>>);
@@ -114,6 +147,10 @@ impl Plugin for ShapeRenderPlugin {
         let sphere = add(shader_sources::REFERENCE_SPHERE);
         let straight = add(shader_sources::STRAIGHT_ALPHA);
         app.insert_resource(SharedShaderModules(modules.to_vec()));
+        // A model camera is a 2D camera drawn by its own schedule.
+        app.register_required_components_with::<ModelCamera, CameraRenderGraph>(|| {
+            CameraRenderGraph::new(ModelViewGraph)
+        });
         let progress = ShapePassProgress::default();
         app.insert_resource(progress.clone());
         let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
@@ -168,15 +205,7 @@ impl Plugin for ShapeRenderPlugin {
                     .in_set(RenderGraphSystems::Render)
                     .before(camera_driver),
             )
-            .add_systems(
-                Core2d,
-                (
-                    shape_pass::shape_pass
-                        .after(main_transparent_pass_2d)
-                        .in_set(Core2dSystems::MainPass),
-                    straight_alpha::straight_alpha_pass.in_set(Core2dSystems::EarlyPostProcess),
-                ),
-            );
+            .add_schedule(ModelViewGraph::schedule());
     }
 }
 
