@@ -49,7 +49,7 @@ use bevy::core_pipeline::upscaling::upscaling;
 use bevy::ecs::schedule::{ScheduleBuildSettings, ScheduleLabel};
 use bevy::prelude::*;
 use bevy::render::camera::CameraRenderGraph;
-use bevy::render::renderer::{RenderGraph, RenderGraphSystems};
+use bevy::render::renderer::{RenderGraph, RenderGraphSystems, ViewQuery};
 use bevy::render::{ExtractSchedule, Render, RenderApp, RenderStartup, RenderSystems};
 use std::collections::HashSet;
 use std::sync::{Arc, Mutex};
@@ -118,12 +118,18 @@ impl ModelViewGraph {
             (
                 shape_pass::shape_pass,
                 straight_alpha::straight_alpha_pass,
-                upscaling,
+                upscaling.run_if(copies_to_target),
             )
                 .chain(),
         );
         schedule
     }
+}
+
+/// Whether the view's picture is copied to its camera's target (Bevy's
+/// upscaling pass): unless the shape pass drew straight into the target.
+fn copies_to_target(view: ViewQuery<Option<&shape_views::ShapeViewResources>>) -> bool {
+    view.into_inner().is_none_or(|r| r.direct.is_none())
 }
 
 /// The WGSL modules the passes `#import`, held so they stay loaded.

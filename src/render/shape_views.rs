@@ -9,6 +9,8 @@ use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
 use super::straight_alpha::StraightAlphaPipelines;
 use crate::view::ViewOutput;
+use bevy::camera::CameraOutputMode;
+use bevy::camera::CompositingSpace;
 use bevy::math::Vec2;
 use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
@@ -36,6 +38,45 @@ pub struct ShapeViewResources {
     pub covers: Vec<(CoverKind, CachedRenderPipelineId)>,
     /// The straight-alpha pass's pipeline, for views that ask for it.
     pub straight_alpha: Option<CachedRenderPipelineId>,
+    /// Where the view can be drawn straight into its camera's target, the
+    /// colour that target is cleared to (see [`direct_output`]).
+    pub direct: Option<Color>,
+}
+
+/// The clear colour of a view the shape pass can draw (resolve, with MSAA)
+/// straight into its camera's target, with no copy after it: the view is
+/// the whole picture of that target (no viewport, the first camera on it,
+/// nothing blended onto it, a clear colour), in the main texture's format,
+/// and no pass comes after the shape pass (no straight alpha). `None`:
+/// the view is drawn into its main texture and copied to the target.
+pub fn direct_output(
+    camera: Option<&ExtractedCamera>,
+    target: &ViewTarget,
+    straight_alpha: bool,
+    global_clear: Color,
+) -> Option<Color> {
+    let camera = camera?;
+    let whole = camera.viewport.is_none() && camera.sorted_camera_index_for_target == 0;
+    let replaces = matches!(
+        camera.output_mode,
+        CameraOutputMode::Write {
+            blend_state: None,
+            ..
+        }
+    );
+    let same_format = target.out_texture_view_format() == Some(target.main_texture_format());
+    let linear = matches!(
+        camera.compositing_space,
+        None | Some(CompositingSpace::Linear)
+    );
+    if !(whole && replaces && same_format && linear) || straight_alpha {
+        return None;
+    }
+    match camera.clear_color {
+        ClearColorConfig::Custom(c) => Some(c),
+        ClearColorConfig::Default => Some(global_clear),
+        ClearColorConfig::None => None,
+    }
 }
 
 /// Per view: the transform, the bind group, the stencil texture and the pipelines.
@@ -53,6 +94,7 @@ pub fn prepare_shape_views(
     mut pipelines: ResMut<ShapePipelines>,
     mut straight: ResMut<StraightAlphaPipelines>,
     pipeline_cache: Res<PipelineCache>,
+    global_clear: Res<ClearColor>,
     mut texture_cache: ResMut<TextureCache>,
     device: Res<RenderDevice>,
     queue: Res<RenderQueue>,
@@ -133,6 +175,7 @@ pub fn prepare_shape_views(
             samples: msaa.samples(),
             output: view.output,
         };
+        let direct = direct_output(camera, target, view.straight_alpha, global_clear.0);
         let mut covers: Vec<(CoverKind, CachedRenderPipelineId)> = Vec::new();
         for record in &shading.drawn_records {
             let kind = CoverKind::of(record, view.output);
@@ -149,6 +192,7 @@ pub fn prepare_shape_views(
             straight_alpha: view
                 .straight_alpha
                 .then(|| straight.id(&pipeline_cache, format)),
+            direct,
         });
     }
 }

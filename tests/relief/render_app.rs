@@ -7,6 +7,7 @@ use bevy::camera::RenderTarget;
 use bevy::log::LogPlugin;
 use bevy::prelude::*;
 use bevy::render::RenderApp;
+use bevy::render::camera::ExtractedCamera;
 use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use relief::ReliefPlugin;
@@ -15,11 +16,12 @@ use relief::model::ReliefScene;
 use relief::model::SceneLight;
 use relief::model::{ModelOrientation, Outline, ShadingMaterial, Shape, ShapePose};
 use relief::render::ShapeRenderPlugin;
-use relief::render::extract::ExtractedShapes;
+use relief::render::extract::{ExtractedModelView, ExtractedShapes};
 use relief::render::headless::windowless_plugins;
 use relief::render::prepare::GpuShapes;
 use relief::render::reference_sphere::ReferenceSpheres;
 use relief::render::shading::ShadingBuffers;
+use relief::render::shape_views::ShapeViewResources;
 use relief::scene::format::{ConstraintDef, ConstraintKind, Effect};
 use relief::scene::{SceneAsset, load_scene_file};
 use relief::view::ModelCamera;
@@ -293,9 +295,10 @@ fn read_back(app: &App, buffer: &bevy::render::render_resource::Buffer) -> Vec<f
 #[test]
 fn the_gpu_normal_field_matches_the_cpu_reference() {
     require_gpu!();
+    use bevy::render::camera::ExtractedCamera;
     use relief::math::DVec2;
     use relief::math::normal_field::NormalGrid;
-    use relief::render::extract::ExtractedShapes;
+    use relief::render::extract::{ExtractedModelView, ExtractedShapes};
     let (mut app, _) = turtle_app();
     for _ in 0..500 {
         app.update();
@@ -354,8 +357,9 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
 #[test]
 fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
     require_gpu!();
+    use bevy::render::camera::ExtractedCamera;
     use relief::math::polygon::{signed_area, winding_number};
-    use relief::render::extract::ExtractedShapes;
+    use relief::render::extract::{ExtractedModelView, ExtractedShapes};
     use relief::render::fur::{FurBuffers, fur_layout};
     use relief::scene::format::FurDef;
     let mut scene =
@@ -521,4 +525,64 @@ fn each_sphere_is_drawn_as_large_as_the_largest_shape_that_reads_it() {
     // Nothing changes: nothing is drawn again.
     frames(&mut app, 3);
     assert_eq!(uploads(&app).3, before + grown);
+}
+
+#[test]
+fn a_model_camera_draws_straight_into_its_image_unless_a_pass_or_a_camera_view_comes_between() {
+    require_gpu!();
+    let (mut app, root) = turtle_app();
+    let world = app.world_mut();
+    // Beside the plain camera: one on a transparent background (the
+    // straight-alpha pass comes after the shape pass) and one drawing on
+    // part of its image only (a viewport, as the editor's).
+    let mut image_target = |world: &mut World| {
+        let mut image = Image::new_target_texture(64, 48, TextureFormat::Rgba8UnormSrgb, None);
+        image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+        RenderTarget::Image(world.resource_mut::<Assets<Image>>().add(image).into())
+    };
+    let target = image_target(world);
+    world.spawn((
+        ModelCamera {
+            straight_alpha: true,
+            ..ModelCamera::new(root)
+        },
+        target,
+    ));
+    let target = image_target(world);
+    world.spawn((
+        ModelCamera::new(root),
+        Camera {
+            viewport: Some(bevy::camera::Viewport {
+                physical_position: UVec2::new(16, 0),
+                physical_size: UVec2::new(48, 48),
+                ..default()
+            }),
+            clear_color: ClearColorConfig::Custom(Color::srgb(0.2, 0.4, 0.6)),
+            ..default()
+        },
+        target,
+    ));
+    settle(&mut app, 15, 5);
+    let global_clear = app.world().resource::<ClearColor>().0;
+    let world = app.sub_app_mut(RenderApp).world_mut();
+    let mut views = world.query::<(&ExtractedModelView, &ExtractedCamera, &ShapeViewResources)>();
+    let mut seen: Vec<(bool, bool, Option<Color>)> = views
+        .iter(world)
+        .map(|(view, camera, resources)| {
+            (
+                view.straight_alpha,
+                camera.viewport.is_some(),
+                resources.direct,
+            )
+        })
+        .collect();
+    seen.sort_by_key(|(straight, viewport, _)| (*straight, *viewport));
+    assert_eq!(
+        seen,
+        vec![
+            (false, false, Some(global_clear)),
+            (false, true, None),
+            (true, false, None),
+        ]
+    );
 }

@@ -16,8 +16,8 @@ use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
 use bevy::render::diagnostic::RecordDiagnostics;
 use bevy::render::render_resource::{
-    LoadOp, Operations, PipelineCache, RenderPassDepthStencilAttachment, RenderPassDescriptor,
-    RenderPipeline, StoreOp,
+    LoadOp, Operations, PipelineCache, RenderPassColorAttachment, RenderPassDepthStencilAttachment,
+    RenderPassDescriptor, RenderPipeline, StoreOp,
 };
 use bevy::render::renderer::{RenderContext, ViewQuery};
 use bevy::render::view::ViewTarget;
@@ -51,6 +51,37 @@ impl<'a> Pipelines<'a> {
     }
 }
 
+/// Where the shape pass draws: the view's main texture (resolved into it
+/// with MSAA), or with `direct` (the clear colour, see
+/// [`super::shape_views::direct_output`]) the camera's target itself,
+/// cleared to that colour; the MSAA samples are then not kept.
+fn colour_attachment(target: &ViewTarget, direct: Option<Color>) -> RenderPassColorAttachment<'_> {
+    let (Some(clear), Some(out)) = (direct, target.out_texture()) else {
+        return target.get_color_attachment();
+    };
+    let load = LoadOp::Clear(LinearRgba::from(clear).into());
+    match target.sampled_main_texture_view() {
+        Some(samples) => RenderPassColorAttachment {
+            view: samples,
+            depth_slice: None,
+            resolve_target: Some(out),
+            ops: Operations {
+                load,
+                store: StoreOp::Discard,
+            },
+        },
+        None => RenderPassColorAttachment {
+            view: out,
+            depth_slice: None,
+            resolve_target: None,
+            ops: Operations {
+                load,
+                store: StoreOp::Store,
+            },
+        },
+    }
+}
+
 /// Clears the view's main colour target and draws its shapes into it.
 pub fn shape_pass(
     view: ViewQuery<(
@@ -68,6 +99,7 @@ pub fn shape_pass(
     mut ctx: RenderContext,
 ) {
     let (camera, target, model_view, resources) = view.into_inner();
+    let direct = resources.and_then(|r| r.direct);
     let ready = model_view
         .zip(resources)
         .and_then(|(model_view, resources)| {
@@ -79,7 +111,7 @@ pub fn shape_pass(
         // is still cleared, as no other pass of its schedule clears it.
         ctx.begin_tracked_render_pass(RenderPassDescriptor {
             label: Some("relief_shape_pass"),
-            color_attachments: &[Some(target.get_color_attachment())],
+            color_attachments: &[Some(colour_attachment(target, direct))],
             depth_stencil_attachment: None,
             timestamp_writes: None,
             occlusion_query_set: None,
@@ -89,7 +121,7 @@ pub fn shape_pass(
     };
     let diagnostics = ctx.diagnostic_recorder();
     let diagnostics = diagnostics.as_deref();
-    let color = target.get_color_attachment();
+    let color = colour_attachment(target, direct);
     let mut pass = ctx.begin_tracked_render_pass(RenderPassDescriptor {
         label: Some("relief_shape_pass"),
         color_attachments: &[Some(color)],
