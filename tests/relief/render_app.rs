@@ -295,10 +295,9 @@ fn read_back(app: &App, buffer: &bevy::render::render_resource::Buffer) -> Vec<f
 #[test]
 fn the_gpu_normal_field_matches_the_cpu_reference() {
     require_gpu!();
-    use bevy::render::camera::ExtractedCamera;
     use relief::math::DVec2;
     use relief::math::normal_field::NormalGrid;
-    use relief::render::extract::{ExtractedModelView, ExtractedShapes};
+    use relief::render::extract::ExtractedShapes;
     let (mut app, _) = turtle_app();
     for _ in 0..500 {
         app.update();
@@ -357,9 +356,8 @@ fn the_gpu_normal_field_matches_the_cpu_reference() {
 #[test]
 fn fur_roots_lie_inside_the_shape_at_the_asked_density() {
     require_gpu!();
-    use bevy::render::camera::ExtractedCamera;
     use relief::math::polygon::{signed_area, winding_number};
-    use relief::render::extract::{ExtractedModelView, ExtractedShapes};
+    use relief::render::extract::ExtractedShapes;
     use relief::render::fur::{FurBuffers, fur_layout};
     use relief::scene::format::FurDef;
     let mut scene =
@@ -535,7 +533,7 @@ fn a_model_camera_draws_straight_into_its_image_unless_a_pass_or_a_camera_view_c
     // Beside the plain camera: one on a transparent background (the
     // straight-alpha pass comes after the shape pass) and one drawing on
     // part of its image only (a viewport, as the editor's).
-    let mut image_target = |world: &mut World| {
+    let image_target = |world: &mut World| {
         let mut image = Image::new_target_texture(64, 48, TextureFormat::Rgba8UnormSrgb, None);
         image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
         RenderTarget::Image(world.resource_mut::<Assets<Image>>().add(image).into())
