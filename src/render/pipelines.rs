@@ -150,6 +150,17 @@ impl CoverKind {
     }
 }
 
+/// A stencil face that compares with `compare` against the reference (0)
+/// and does `pass_op` where it passes.
+fn face(compare: CompareFunction, pass_op: StencilOperation) -> StencilFaceState {
+    StencilFaceState {
+        compare,
+        fail_op: StencilOperation::Keep,
+        depth_fail_op: StencilOperation::Keep,
+        pass_op,
+    }
+}
+
 /// The pipeline ids for one key.
 #[derive(Clone, Copy, Debug)]
 pub struct ShapePipelineIds {
@@ -215,12 +226,6 @@ impl ShapePipelines {
         if let Some(ids) = self.ids.get(&key) {
             return *ids;
         }
-        let face = |compare, pass_op| StencilFaceState {
-            compare,
-            fail_op: StencilOperation::Keep,
-            depth_fail_op: StencilOperation::Keep,
-            pass_op,
-        };
         let always = CompareFunction::Always;
         let set = CompareFunction::NotEqual;
         let clear = CompareFunction::Equal;
@@ -317,12 +322,7 @@ impl ShapePipelines {
         if let Some(id) = self.covers.get(&(key, kind)) {
             return *id;
         }
-        let set = StencilFaceState {
-            compare: CompareFunction::NotEqual,
-            fail_op: StencilOperation::Keep,
-            depth_fail_op: StencilOperation::Keep,
-            pass_op: StencilOperation::Zero,
-        };
+        let set = face(CompareFunction::NotEqual, StencilOperation::Zero);
         let mut d = self.descriptor(
             key,
             "relief_cover",
