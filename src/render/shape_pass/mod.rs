@@ -153,8 +153,7 @@ pub fn shape_pass(
         && spheres.dirty.is_empty()
         && fur.pending.is_empty()
         && straight_ready;
-    let skip_all = std::env::var("XSKIPALL").is_ok();
-    for entity in model_view.draw_order.iter().filter(|_| !skip_all) {
+    for entity in &model_view.draw_order {
         let Some(shape) = gpu.shapes.get(entity) else {
             complete = false;
             continue;
