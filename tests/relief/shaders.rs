@@ -52,6 +52,17 @@ fn composed_with(composer: &mut Composer, file: ShaderSource, defs: &[&str]) -> 
         .unwrap_or_else(|e| panic!("{} {defs:?}:\n{}", file.path, e.emit_to_string(composer)))
 }
 
+/// Panics with naga's error, naming `what`, unless `module` validates.
+fn validate(module: &naga::Module, what: &str) {
+    let mut validator = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    );
+    if let Err(e) = validator.validate(module) {
+        panic!("{what}: {e:?}");
+    }
+}
+
 /// Texture reads (`textureSampleLevel`) in the body of entry point `name`.
 fn texture_reads(module: &naga::Module, name: &str) -> usize {
     let entry = module.entry_points.iter().find(|e| e.name == name);
@@ -89,13 +100,7 @@ fn every_variant_of_the_shape_pass_composes_validates_and_holds_only_its_own_pat
                     .chain(kind.shader_defs())
                     .collect();
                 let module = composed_with(&mut composer, SHAPE, &defs);
-                let mut validator = naga::valid::Validator::new(
-                    naga::valid::ValidationFlags::all(),
-                    naga::valid::Capabilities::default(),
-                );
-                if let Err(e) = validator.validate(&module) {
-                    panic!("{defs:?}: {e:?}");
-                }
+                validate(&module, &format!("{} {defs:?}", SHAPE.path));
                 // A shaded colour cover reads the sphere once (nearest or
                 // smooth, not both); a flat one and a data map not at all.
                 let reads = usize::from(output == ViewOutput::Color && !kind.flat);
@@ -110,13 +115,7 @@ fn every_shader_composes_and_validates_without_a_gpu() {
     let mut composer = composer();
     for pass in PASSES {
         let module = composed(&mut composer, pass);
-        let mut validator = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::default(),
-        );
-        if let Err(e) = validator.validate(&module) {
-            panic!("{}: {e:?}", pass.path);
-        }
+        validate(&module, pass.path);
         assert!(
             !module.entry_points.is_empty(),
             "{} has no entry point",
