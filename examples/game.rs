@@ -1,13 +1,22 @@
 //! Relief inside a Bevy game: two scenes loaded through the AssetServer
 //! (the turtle twice, Coconut Head once), each drawn by Relief into an image
-//! of its own and shown as an ordinary sprite among Bevy's own sprites and
-//! text in one 2D camera, layered by `z`. Every character turns to face the
+//! of its own and shown as an ordinary sprite among Bevy's own sprites in
+//! one 2D camera, layered by `z`. Every character turns to face the
 //! pointer; the arrow keys move the light; the two turtles are one scene
 //! shaded two ways (an [`EffectOverride`] on one of them).
 //!
-//! `cargo run --release --example game`
+//! The captions are drawn with egui, whose fonts Relief already builds for
+//! its editor, rather than with Bevy's text stack (`bevy_text`: parley,
+//! swash, the ICU data crates), which Relief would otherwise build for this
+//! example alone — the tests and the binary share one Bevy build.
+//!
+//! `cargo run --example game` (the dev profile optimises the dependencies,
+//! and reuses the build of `cargo run`; `--release` would build them again)
 
 use bevy::prelude::*;
+use bevy_egui::{
+    EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
+};
 use relief::math::orientation::Orientation;
 use relief::model::{EffectOverride, LightOverride, ModelOrientation};
 use relief::render::model_image::spawn_model_image;
@@ -27,7 +36,13 @@ fn main() {
                 ..default()
             }),
             relief::ReliefPlugins,
+            EguiPlugin::default(),
         ))
+        // egui draws on the game's camera, not on a character's image.
+        .insert_resource(EguiGlobalSettings {
+            auto_create_primary_context: false,
+            ..default()
+        })
         .insert_resource(ClearColor(Color::srgb(0.55, 0.75, 0.95)))
         .init_resource::<Light>()
         // The game turns the characters, not the scenes' timelines.
@@ -37,6 +52,7 @@ fn main() {
         })
         .add_systems(Startup, setup)
         .add_systems(Update, (face_the_pointer, move_the_light, label_the_light))
+        .add_systems(EguiPrimaryContextPass, draw_captions)
         .run();
 }
 
@@ -62,15 +78,34 @@ impl Default for Light {
     }
 }
 
-/// The text that shows the light's angles.
+/// The caption that shows the light's angles.
 #[derive(Component)]
 struct LightLabel;
+
+/// A line of text centred on its entity's place in the game's world.
+#[derive(Component)]
+struct Caption {
+    text: String,
+    /// Height of the font, logical pixels.
+    size: f32,
+    color: egui::Color32,
+}
+
+impl Caption {
+    fn new(text: &str, size: f32, color: egui::Color32) -> Self {
+        Self {
+            text: text.to_string(),
+            size,
+            color,
+        }
+    }
+}
 
 /// Pixels of the images the characters are drawn into.
 const CHARACTER_SIZE: u32 = 300;
 
 fn setup(mut commands: Commands, assets: Res<AssetServer>, mut images: ResMut<Assets<Image>>) {
-    commands.spawn(Camera2d);
+    commands.spawn((Camera2d, PrimaryEguiContext));
     // Ordinary Bevy sprites: the ground behind everything, a signpost
     // behind the left turtle, a bush in front of it.
     commands.spawn((
@@ -112,25 +147,51 @@ fn setup(mut commands: Commands, assets: Res<AssetServer>, mut images: ResMut<As
             Character { root: model.root },
         ));
         commands.spawn((
-            Text2d::new(name),
-            TextFont::from_font_size(18.0),
-            TextColor(Color::BLACK),
+            Caption::new(name, 18.0, egui::Color32::BLACK),
             Transform::from_xyz(x, 130.0, 3.0),
         ));
     }
     commands.spawn((
-        Text2d::new("Move the pointer: the characters face it. Arrow keys: move the light."),
-        TextFont::from_font_size(20.0),
-        TextColor(Color::WHITE),
+        Caption::new(
+            "Move the pointer: the characters face it. Arrow keys: move the light.",
+            20.0,
+            egui::Color32::WHITE,
+        ),
         Transform::from_xyz(0.0, -270.0, 3.0),
     ));
     commands.spawn((
-        Text2d::new(""),
-        TextFont::from_font_size(16.0),
-        TextColor(Color::BLACK),
+        Caption::new("", 16.0, egui::Color32::BLACK),
         Transform::from_xyz(0.0, 270.0, 3.0),
         LightLabel,
     ));
+}
+
+/// Draws every caption where its place in the world is on the screen.
+fn draw_captions(
+    mut contexts: EguiContexts,
+    cameras: Query<(&Camera, &GlobalTransform), With<PrimaryEguiContext>>,
+    captions: Query<(&Caption, &GlobalTransform)>,
+) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    let Ok((camera, at)) = cameras.single() else {
+        return Ok(());
+    };
+    let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::new("captions"));
+    let painter = ctx.layer_painter(layer);
+    for (caption, place) in &captions {
+        // Logical pixels from the top left, which egui's points are.
+        let Ok(p) = camera.world_to_viewport(at, place.translation()) else {
+            continue;
+        };
+        painter.text(
+            egui::pos2(p.x, p.y),
+            egui::Align2::CENTER_CENTER,
+            &caption.text,
+            egui::FontId::proportional(caption.size),
+            caption.color,
+        );
+    }
+    Ok(())
 }
 
 /// Turns each character towards the pointer: right of it, its front turns
@@ -203,12 +264,12 @@ fn move_the_light(
     }
 }
 
-fn label_the_light(light: Res<Light>, mut labels: Query<&mut Text2d, With<LightLabel>>) {
+fn label_the_light(light: Res<Light>, mut labels: Query<&mut Caption, With<LightLabel>>) {
     if !light.is_changed() {
         return;
     }
-    for mut text in &mut labels {
-        text.0 = format!(
+    for mut caption in &mut labels {
+        caption.text = format!(
             "light: azimuth {:.0} deg, elevation {:.0} deg",
             light.azimuth, light.elevation
         );

@@ -1,5 +1,5 @@
 //! Relief inside a Bevy app, as `examples/game.rs` uses it: Bevy's default
-//! plugins (sprites and text included) and [`relief::ReliefPlugins`], two
+//! plugins (sprites included) and [`relief::ReliefPlugins`], two
 //! instances of one scene loaded through the AssetServer, each drawn into
 //! its own image and shown as a sprite in the app's 2D camera.
 
@@ -12,10 +12,10 @@ use bevy::prelude::*;
 use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
+use relief::headless::windowless_plugins;
 use relief::math::orientation::Orientation;
 use relief::model::ModelOrientation;
 use relief::render::ShapePassProgress;
-use relief::render::headless::windowless_plugins;
 use relief::render::model_image::spawn_model_image;
 use relief::timeline::Playback;
 use relief::view::FrameTag;
