@@ -1,5 +1,5 @@
 //! Fur (paper §4.6, Fig. 10): strands grown by a compute pass
-//! (`fur.wgsl`) over every shape with [`FurDef`], drawn by the shape
+//! (`shaders/fur/fur.wgsl`) over every shape with [`FurDef`], drawn by the shape
 //! pass right after the shape's fill and outline.
 //!
 //! Roots lie on a lattice of `cell`-sized squares over the shape's bounding
@@ -7,6 +7,8 @@
 //! count per unit of area does not change with the zoom; a shape with more
 //! than [`MAX_STRANDS_PER_SHAPE`] strand slots gets larger cells. Strands are
 //! grown again only when the shape's contour or its fur changed.
+//!
+//! Shader: `shaders/fur/fur.wgsl` (the compute pass and the strands' drawing).
 
 use super::compute_jobs::ComputeJobs;
 use super::extract::ExtractedShapes;

@@ -1,6 +1,8 @@
 //! The normal-field pass: a compute shader evaluating eq. 1–3 at the grid
 //! vertices of the shapes listed in [`ShadingBuffers::pending`], before the
 //! cameras draw.
+//!
+//! Shader: `shaders/normal_field/normal_field.wgsl`.
 
 use super::compute_jobs::ComputeJobs;
 use super::shading::{ShadingBuffers, shared_layout};

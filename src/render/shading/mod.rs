@@ -6,6 +6,10 @@
 //! constraints, [`constrained_grid_cells`]). The grid is evaluated again only when the
 //! contour moved or the cell count changed — never for a new light or
 //! material parameter, which only redraw the reference spheres.
+//!
+//! Shaders: `shaders/shading/shading_common.wgsl` (`relief::shading_common`,
+//! the records, contours and eq. 1–3) and `shaders/shading/hatching.wgsl`
+//! (`relief::hatching`), imported by the passes.
 
 pub mod records;
 
