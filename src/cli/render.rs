@@ -4,13 +4,13 @@
 use super::animation::{self, AnimatedFormat};
 use super::error::{CliError, CliResult};
 use super::progress::Progress;
+use crate::headless::{FrameJob, FrameSpec, render_frames};
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::math::timeline::frame_time;
 use crate::model::Model;
 use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
-use crate::render::headless::{FrameJob, FrameSpec, render_frames};
 use crate::scene::color::Color;
 use crate::scene::file::write_atomically;
 use crate::scene::format::{NormalFieldMode, TimelineDef};
@@ -478,11 +478,22 @@ pub(super) struct SceneOptions {
     /// Give every closed shape the fur of this preset (assets/fur/NAME.fur.ron): soft, shaggy.
     #[arg(long, value_name = "NAME")]
     fur: Option<String>,
-    /// Shade every material with this preset's effect (assets/materials/NAME.material.ron),
-    /// keeping the base colours: solid, phong, gooch, cel, environment, texture, lava,
-    /// hatching, screen_hatching.
-    #[arg(long, value_name = "NAME")]
+    /// Shade every material with this preset's effect, keeping the base
+    /// colours (the help lists the effect table's presets).
+    #[arg(long, value_name = "NAME", help = effect_help(false), long_help = effect_help(true))]
     effect: Option<String>,
+}
+
+/// The help of `--effect`, listing the presets of the effect table (the
+/// long help with a line on each).
+fn effect_help(long: bool) -> String {
+    let head = "Shade every material with this preset's effect \
+        (assets/materials/NAME.material.ron), keeping the base colours";
+    if long {
+        format!("{head}:\n{}", crate::scene::effect_table::described())
+    } else {
+        format!("{head}: {}", crate::scene::effect_table::names())
+    }
 }
 
 impl SceneOptions {

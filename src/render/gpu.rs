@@ -97,28 +97,10 @@ pub mod constraint_kind {
     pub const KINDS: u32 = 4;
 }
 
-/// Effect kinds as the sphere shader numbers them (`EFFECT_*` in
-/// `reference_sphere/reference_sphere.wgsl`; a test checks that both agree).
-pub mod effect_kind {
-    /// Flat colour.
-    pub const SOLID: u32 = 0;
-    /// Phong.
-    pub const PHONG: u32 = 1;
-    /// Gooch.
-    pub const GOOCH: u32 = 2;
-    /// Cel.
-    pub const CEL: u32 = 3;
-    /// Environment map.
-    pub const ENVIRONMENT: u32 = 4;
-    /// Static texture.
-    pub const TEXTURE: u32 = 5;
-    /// Lava.
-    pub const LAVA: u32 = 6;
-    /// Object-space hatching.
-    pub const HATCH_OBJECT: u32 = 7;
-    /// Screen-space hatching (the sphere holds the tone).
-    pub const HATCH_SCREEN: u32 = 8;
-}
+/// Effect kinds as the sphere shader numbers them: the kinds of the effect
+/// table, which hands them to `reference_sphere/reference_sphere.wgsl` as
+/// the shader defs `EFFECT_*` (see [`crate::scene::effect_table`]).
+pub use crate::scene::effect_table::kind as effect_kind;
 
 /// A material for the sphere shader. Parameters by kind:
 /// Phong a = (ambient, diffuse, specular, shininess); Gooch a = (α, β),

@@ -5,6 +5,7 @@ pub mod boolean_shapes;
 pub mod color;
 pub mod diagnostic;
 pub mod effect;
+pub mod effect_table;
 pub mod file;
 pub mod format;
 pub mod fur;
@@ -21,7 +22,10 @@ pub mod validate;
 pub mod view_rules;
 
 pub use diagnostic::{Diagnostic, SceneError, SceneErrors};
-pub use file::{LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron};
+pub use file::{
+    LoadedScene, load_scene_file, parse_scene, save_scene_file, scene_to_ron, validate_edit,
+    validate_scene,
+};
 pub use format::SceneDef;
 pub use loader::{SceneAsset, SceneAssetLoader};
 

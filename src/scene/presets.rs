@@ -1,7 +1,9 @@
-//! The material presets in `assets/materials/` (one per effect) and the fur
-//! presets in `assets/fur/`, built into the binary so that `--effect NAME`
-//! and `--fur NAME` work from any folder.
+//! The material presets in `assets/materials/` (one per entry of the effect
+//! table, [`super::effect_table::EFFECTS`]) and the fur presets in
+//! `assets/fur/`, built into the binary so that `--effect NAME` and
+//! `--fur NAME` work from any folder.
 
+use super::effect_table::EFFECTS;
 use super::format::{Effect, FurDef, MaterialDef};
 
 /// (name, text) of every fur preset.
@@ -26,54 +28,15 @@ pub fn fur_preset(name: &str) -> Result<FurDef, String> {
     }
 }
 
-/// (file, text) of every preset.
-const PRESET_FILES: [(&str, &str); 9] = [
-    (
-        "solid.material.ron",
-        include_str!("../../assets/materials/solid.material.ron"),
-    ),
-    (
-        "phong.material.ron",
-        include_str!("../../assets/materials/phong.material.ron"),
-    ),
-    (
-        "gooch.material.ron",
-        include_str!("../../assets/materials/gooch.material.ron"),
-    ),
-    (
-        "cel.material.ron",
-        include_str!("../../assets/materials/cel.material.ron"),
-    ),
-    (
-        "environment.material.ron",
-        include_str!("../../assets/materials/environment.material.ron"),
-    ),
-    (
-        "texture.material.ron",
-        include_str!("../../assets/materials/texture.material.ron"),
-    ),
-    (
-        "lava.material.ron",
-        include_str!("../../assets/materials/lava.material.ron"),
-    ),
-    (
-        "hatching.material.ron",
-        include_str!("../../assets/materials/hatching.material.ron"),
-    ),
-    (
-        "screen_hatching.material.ron",
-        include_str!("../../assets/materials/screen_hatching.material.ron"),
-    ),
-];
-
-/// Every preset, parsed; an error names the file (a broken preset is a bug
-/// of this build, caught by its tests).
+/// Every preset, parsed, in the order of the effect table; an error names
+/// the file (a broken preset is a bug of this build, caught by its tests).
 pub fn presets() -> Result<Vec<MaterialDef>, String> {
-    PRESET_FILES
+    EFFECTS
         .iter()
-        .map(|(file, text)| {
+        .map(|entry| {
+            let file = entry.preset_file;
             let material: MaterialDef =
-                ron::from_str(text).map_err(|e| format!("assets/materials/{file}: {e}"))?;
+                ron::from_str(entry.preset).map_err(|e| format!("assets/materials/{file}: {e}"))?;
             if let Some((field, problem)) = material.effect.problems().into_iter().next() {
                 return Err(format!("assets/materials/{file}: {field}: {problem}"));
             }
@@ -159,9 +122,10 @@ mod tests {
     #[test]
     fn every_preset_parses_validates_and_is_named_after_its_file() {
         let all = presets().unwrap();
-        assert_eq!(all.len(), PRESET_FILES.len());
-        for (material, (file, _)) in all.iter().zip(PRESET_FILES) {
-            assert_eq!(format!("{}.material.ron", material.name), file);
+        assert_eq!(all.len(), EFFECTS.len());
+        for (material, entry) in all.iter().zip(EFFECTS) {
+            assert_eq!(material.name, entry.name);
+            assert_eq!(format!("{}.material.ron", material.name), entry.preset_file);
         }
         let names: Vec<&str> = all.iter().map(|m| m.effect.name()).collect();
         for effect in [
@@ -205,7 +169,7 @@ mod tests {
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
         files.sort();
-        let mut built_in: Vec<String> = PRESET_FILES.iter().map(|(f, _)| f.to_string()).collect();
+        let mut built_in: Vec<String> = EFFECTS.iter().map(|e| e.preset_file.to_string()).collect();
         built_in.sort();
         assert_eq!(files, built_in);
     }

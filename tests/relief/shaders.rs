@@ -4,15 +4,18 @@
 //! machine, with or without a GPU (as bevy_hanabi checks its shaders).
 
 use bevy::render::render_resource::TextureFormat;
+use bevy::shader::ShaderDefVal;
 use naga_oil::compose::ShaderDefValue;
 use naga_oil::compose::{
     ComposableModuleDescriptor, Composer, NagaModuleDescriptor, ShaderLanguage,
 };
-use relief::render::gpu::{constraint_kind, effect_kind};
+use relief::render::gpu::constraint_kind;
 use relief::render::pipelines::{CoverKind, PipelineKey};
+use relief::render::reference_sphere::effect_shader_defs;
 use relief::render::shader_sources::{
     PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHAPE, SHARED_MODULES, ShaderSource,
 };
+use relief::scene::effect_table::EFFECTS;
 use relief::view::ViewOutput;
 
 /// A composer that knows the shared modules, as Bevy's does.
@@ -37,7 +40,24 @@ fn composed(composer: &mut Composer, file: ShaderSource) -> naga::Module {
     composed_with(composer, file, &[])
 }
 
-/// `file` with the shader defs `defs` set, its imports resolved.
+/// The shader defs the renderer always gives `file`: the effect table's
+/// kinds for the reference spheres (the renderer's own function).
+fn fixed_defs(file: ShaderSource) -> Vec<(String, ShaderDefValue)> {
+    if file.path != REFERENCE_SPHERE.path {
+        return Vec::new();
+    }
+    effect_shader_defs()
+        .into_iter()
+        .map(|def| match def {
+            ShaderDefVal::Bool(name, v) => (name, ShaderDefValue::Bool(v)),
+            ShaderDefVal::Int(name, v) => (name, ShaderDefValue::Int(v)),
+            ShaderDefVal::UInt(name, v) => (name, ShaderDefValue::UInt(v)),
+        })
+        .collect()
+}
+
+/// `file` with the shader defs `defs` set (and its [`fixed_defs`]), its
+/// imports resolved.
 fn composed_with(composer: &mut Composer, file: ShaderSource, defs: &[&str]) -> naga::Module {
     composer
         .make_naga_module(NagaModuleDescriptor {
@@ -46,6 +66,7 @@ fn composed_with(composer: &mut Composer, file: ShaderSource, defs: &[&str]) -> 
             shader_defs: defs
                 .iter()
                 .map(|d| (d.to_string(), ShaderDefValue::Bool(true)))
+                .chain(fixed_defs(file))
                 .collect(),
             ..Default::default()
         })
@@ -124,6 +145,52 @@ fn every_shader_composes_and_validates_without_a_gpu() {
     }
 }
 
+/// Every `.wgsl` file below `dir`, as paths relative to `dir` with `/`.
+fn wgsl_files(dir: &std::path::Path, prefix: &str, found: &mut Vec<String>) {
+    let entries = std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    for entry in entries {
+        let path = entry.expect("a directory entry").path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if path.is_dir() {
+            wgsl_files(&path, &format!("{prefix}{name}/"), found);
+        } else if name.ends_with(".wgsl") {
+            found.push(format!("{prefix}{name}"));
+        }
+    }
+}
+
+#[test]
+fn every_file_in_shaders_is_embedded_and_validated_and_none_lies_under_src() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut on_disk = Vec::new();
+    wgsl_files(&root.join("shaders"), "", &mut on_disk);
+    on_disk.sort();
+    let mut embedded: Vec<String> = SHARED_MODULES
+        .iter()
+        .chain(PASSES.iter())
+        .map(|s| {
+            s.path
+                .strip_prefix("relief/")
+                .expect("asset paths start relief/")
+                .to_string()
+        })
+        .collect();
+    embedded.sort();
+    // The lists the validation tests walk are exactly the files in `shaders/`,
+    // and each embedded source is that file as it is now.
+    assert_eq!(on_disk, embedded);
+    for shader in SHARED_MODULES.iter().chain(PASSES.iter()) {
+        let file = root
+            .join("shaders")
+            .join(shader.path.strip_prefix("relief/").unwrap());
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert_eq!(text, shader.source, "{}", file.display());
+    }
+    let mut under_src = Vec::new();
+    wgsl_files(&root.join("src"), "src/", &mut under_src);
+    assert!(under_src.is_empty(), "WGSL under src/: {under_src:?}");
+}
+
 /// The `u32` constants a module declares, by name (a module composed on
 /// its own keeps its names).
 fn u32_constants(file: ShaderSource) -> Vec<(String, u32)> {
@@ -139,19 +206,7 @@ fn u32_constants(file: ShaderSource) -> Vec<(String, u32)> {
 }
 
 #[test]
-fn effect_and_constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
-    let sphere = u32_constants(REFERENCE_SPHERE);
-    let effects = [
-        ("EFFECT_SOLID", effect_kind::SOLID),
-        ("EFFECT_PHONG", effect_kind::PHONG),
-        ("EFFECT_GOOCH", effect_kind::GOOCH),
-        ("EFFECT_CEL", effect_kind::CEL),
-        ("EFFECT_ENVIRONMENT", effect_kind::ENVIRONMENT),
-        ("EFFECT_TEXTURE", effect_kind::TEXTURE),
-        ("EFFECT_LAVA", effect_kind::LAVA),
-        ("EFFECT_HATCH_OBJECT", effect_kind::HATCH_OBJECT),
-        ("EFFECT_HATCH_SCREEN", effect_kind::HATCH_SCREEN),
-    ];
+fn constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
     let field = u32_constants(SHADING_COMMON);
     let constraints = [
         ("CONSTRAINT_RIDGE", constraint_kind::RIDGE),
@@ -160,20 +215,63 @@ fn effect_and_constraint_kinds_are_numbered_alike_in_rust_and_wgsl() {
         ("CONSTRAINT_DENT", constraint_kind::DENT),
         ("CONSTRAINT_KINDS", constraint_kind::KINDS),
     ];
-    for (constants, expected, prefix) in [
-        (&sphere, &effects[..], "EFFECT_"),
-        (&field, &constraints[..], "CONSTRAINT_"),
-    ] {
-        let declared: Vec<&(String, u32)> = constants
-            .iter()
-            .filter(|(n, _)| n.starts_with(prefix))
-            .collect();
-        assert_eq!(declared.len(), expected.len(), "{declared:?}");
-        for (name, value) in expected {
-            let wgsl = constants.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
-            assert_eq!(wgsl, Some(*value), "{name}");
+    let declared: Vec<&(String, u32)> = field
+        .iter()
+        .filter(|(n, _)| n.starts_with("CONSTRAINT_"))
+        .collect();
+    assert_eq!(declared.len(), constraints.len(), "{declared:?}");
+    for (name, value) in constraints {
+        let wgsl = field.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
+        assert_eq!(wgsl, Some(value), "{name}");
+    }
+}
+
+/// The `u32` values of the cases of every `switch` in `block`, nested ones
+/// included.
+fn switch_cases(block: &naga::Block, found: &mut Vec<u32>) {
+    for statement in block.iter() {
+        match statement {
+            naga::Statement::Switch { cases, .. } => {
+                for case in cases {
+                    if let naga::SwitchValue::U32(v) = case.value {
+                        found.push(v);
+                    }
+                    switch_cases(&case.body, found);
+                }
+            }
+            naga::Statement::Block(inner) => switch_cases(inner, found),
+            naga::Statement::If { accept, reject, .. } => {
+                switch_cases(accept, found);
+                switch_cases(reject, found);
+            }
+            naga::Statement::Loop {
+                body, continuing, ..
+            } => {
+                switch_cases(body, found);
+                switch_cases(continuing, found);
+            }
+            _ => {}
         }
     }
+}
+
+#[test]
+fn every_entry_of_the_effect_table_has_one_case_in_the_sphere_shader() {
+    // Composed with the renderer's defs (a `#{EFFECT_…}` the table lacks
+    // fails here), the sphere's switch on the kind has exactly one case
+    // per entry: none missing, none left over from a removed effect.
+    let module = composed(&mut composer(), REFERENCE_SPHERE);
+    let entry = module
+        .entry_points
+        .iter()
+        .find(|e| e.name == "sphere_fragment");
+    let entry = entry.expect("the sphere shader's fragment entry point");
+    let mut cases = Vec::new();
+    switch_cases(&entry.function.body, &mut cases);
+    cases.sort_unstable();
+    let mut kinds: Vec<u32> = EFFECTS.iter().map(|e| e.kind).collect();
+    kinds.sort_unstable();
+    assert_eq!(cases, kinds, "the switch's cases against the table's kinds");
 }
 
 #[test]

@@ -9,15 +9,21 @@
 //! that read it (one texel per pixel, see [`sphere_side`]), at most the
 //! scene's `sphere_size`. The shapes read the layer through
 //! `uv·s/S` (`S` the array's side), clamped half a texel inside the square.
+//!
+//! Shader: `shaders/reference_sphere/reference_sphere.wgsl`, composed with
+//! the effect table's kinds as shader defs ([`effect_shader_defs`]).
+
+mod material;
+
+pub use material::{effect_shader_defs, gpu_material, texels_per_pixel};
 
 use super::extract::{
-    ExtractedMaterial, ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes,
-    ExtractedTime, linear,
+    ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes, ExtractedTime,
 };
-use super::gpu::{GpuMaterial, GpuSphereJob, effect_kind};
+use super::gpu::{GpuMaterial, GpuSphereJob};
 use crate::math::DVec3;
 use crate::math::environment::{CUBE_FACE_SIZE, environment_cube};
-use crate::scene::format::{Effect, HatchSpace, Pattern};
+use crate::scene::format::Effect;
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::{UVec2, Vec4};
 use bevy::prelude::*;
@@ -104,13 +110,13 @@ impl ReferenceSpheres {
             layout: vec![layout.clone()],
             vertex: VertexState {
                 shader: shader.clone(),
-                shader_defs: Vec::new(),
+                shader_defs: effect_shader_defs(),
                 entry_point: Some("sphere_vertex".into()),
                 buffers: Vec::new(),
             },
             fragment: Some(FragmentState {
                 shader,
-                shader_defs: Vec::new(),
+                shader_defs: effect_shader_defs(),
                 entry_point: Some("sphere_fragment".into()),
                 targets: vec![Some(ColorTargetState {
                     format: SPHERE_FORMAT,
@@ -178,100 +184,6 @@ pub fn sphere_side(need: f64, current: u32, max: u32) -> u32 {
         .clamp(min, max);
     let keep = current != 0 && current <= max && wanted <= current && 4 * wanted > 3 * current;
     if keep { current } else { wanted }
-}
-
-/// The sphere shader's record of a material.
-pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
-    let base = linear(m.base);
-    let rgb = |c| linear(c);
-    let mut g = GpuMaterial { base, ..default() };
-    match &m.effect {
-        Effect::Solid => g.kind = effect_kind::SOLID,
-        Effect::Phong {
-            ambient,
-            diffuse,
-            specular,
-            shininess,
-        } => {
-            g.kind = effect_kind::PHONG;
-            g.a = Vec4::new(
-                *ambient as f32,
-                *diffuse as f32,
-                *specular as f32,
-                *shininess as f32,
-            );
-        }
-        Effect::Gooch {
-            warm,
-            cool,
-            alpha,
-            beta,
-        } => {
-            g.kind = effect_kind::GOOCH;
-            g.a = Vec4::new(*alpha as f32, *beta as f32, 0.0, 0.0);
-            g.b = rgb(*cool);
-            g.c = rgb(*warm);
-        }
-        Effect::Cel {
-            bands,
-            thresholds,
-            colors,
-        } => {
-            g.kind = effect_kind::CEL;
-            let n = (*bands).clamp(2, 16);
-            g.bands = n;
-            for k in 0..n as usize {
-                g.colors[k] = match colors.get(k) {
-                    Some(c) => rgb(*c),
-                    None => {
-                        let level = 0.35 + 0.65 * k as f32 / (n - 1) as f32;
-                        Vec4::new(base.x * level, base.y * level, base.z * level, base.w)
-                    }
-                };
-            }
-            for k in 0..(n - 1) as usize {
-                let t = thresholds
-                    .get(k)
-                    .map_or((k + 1) as f32 / n as f32, |t| *t as f32);
-                g.thresholds[k / 4][k % 4] = t;
-            }
-        }
-        Effect::Environment { reflectivity } => {
-            g.kind = effect_kind::ENVIRONMENT;
-            g.a.x = *reflectivity as f32;
-        }
-        Effect::Texture {
-            pattern,
-            scale,
-            color,
-        } => {
-            g.kind = effect_kind::TEXTURE;
-            g.a.x = *scale as f32;
-            g.b = rgb(*color);
-            g.pattern = match pattern {
-                Pattern::Checker => 0,
-                Pattern::Stripes => 1,
-                Pattern::Dots => 2,
-            };
-        }
-        Effect::Lava { speed, scale } => {
-            g.kind = effect_kind::LAVA;
-            g.a = Vec4::new(*speed as f32, *scale as f32, 0.0, 0.0);
-        }
-        Effect::Hatching {
-            space,
-            density,
-            ink,
-        } => {
-            g.kind = match space {
-                HatchSpace::Object => effect_kind::HATCH_OBJECT,
-                HatchSpace::Screen => effect_kind::HATCH_SCREEN,
-            };
-            g.a.x = *density as f32;
-            g.b = rgb(*ink);
-        }
-    }
-    g
 }
 
 /// Bakes the procedural environment into a cube texture (sRGB texels).
@@ -473,25 +385,6 @@ pub fn prepare_reference_spheres(
             &spheres.smooth_sampler,
         )),
     ));
-}
-
-/// Sphere texels per on-screen pixel an effect needs. A sphere's `uv` is
-/// linear in screen position across a round shape (`n_x = x/r`), so one
-/// texel per pixel reads smooth shading (Phong, Gooch) as a full-size
-/// sphere does; effects with sharp detail of their own (cel bands' edges,
-/// the environment map, patterns, lava, object-space hatching) get two, so
-/// that the read neither softens nor moves it by a pixel. No shape reads a
-/// solid material's sphere: 0 keeps it the smallest, never resized.
-pub fn texels_per_pixel(effect: &Effect) -> f64 {
-    match effect {
-        Effect::Solid => 0.0,
-        Effect::Phong { .. } | Effect::Gooch { .. } => 1.0,
-        Effect::Cel { .. }
-        | Effect::Environment { .. }
-        | Effect::Texture { .. }
-        | Effect::Lava { .. }
-        | Effect::Hatching { .. } => 2.0,
-    }
 }
 
 /// Each material's sphere side, in the order of `entities` (its layers):
