@@ -4,7 +4,13 @@
 //! written to DIR (default `fuzz-crashes/`) as `TARGET-K.bin`, to be added
 //! to `tests/fuzz/TARGET/` once fixed. Exits 1 when anything crashed.
 
-use relief::fuzz::{Target, campaign, seed_corpus};
+// The harness lives with the tests; the test binary uses the parts this
+// run does not.
+#[allow(dead_code)]
+#[path = "../tests/relief/fuzz_harness/mod.rs"]
+mod fuzz_harness;
+
+use fuzz_harness::{Target, campaign, seed_corpus};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -77,9 +83,10 @@ fn main() -> ExitCode {
         let file = crashes.join(format!("{}-{k}.bin", crash.target.name()));
         let _ = std::fs::write(&file, &crash.input);
         println!(
-            "crash: {} {}: {}",
+            "crash: {} {} (a mutant of {}): {}",
             crash.target.name(),
             file.display(),
+            crash.seed,
             crash.message
         );
     }

@@ -2,12 +2,12 @@
 //!
 //! An artist draws a few key views of an object as filled cubic-spline
 //! shapes; Relief interpolates them into a 2.5D model that turns to any
-//! pitch/yaw with a plausible depth order. See the README's architecture
-//! section for how data flows through the modules.
+//! pitch/yaw with a plausible depth order. See `docs/architecture.md`
+//! for how data flows through the modules.
 
 pub mod cli;
 pub mod editor;
-pub mod fuzz;
+pub mod headless;
 pub mod logging;
 pub mod math;
 pub mod model;

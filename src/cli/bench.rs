@@ -3,8 +3,8 @@
 //! the rest solid (Table 2), and the grid against the per-pixel normal field.
 
 use super::error::{CliError, CliResult};
+use crate::headless::benchmark::{BenchJob, FrameTimes, Spin, time_frames};
 use crate::render::adapter::probe_adapter;
-use crate::render::benchmark::{BenchJob, FrameTimes, Spin, time_frames};
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
 use crate::scene::presets::{fur_preset, preset_effect};
 use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};

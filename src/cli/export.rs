@@ -8,6 +8,7 @@ use super::render::{
     parse_zoom,
 };
 use super::sprite_sheet::{SheetFrame, SheetNames, build_sheet};
+use crate::headless::{FrameJob, FrameSpec, render_frames};
 use crate::math::DVec2;
 use crate::math::framing::Framing;
 use crate::math::orientation::Orientation;
@@ -15,7 +16,6 @@ use crate::math::orientation_space::BoundingSphere;
 use crate::math::shelf_packing::pack_in_rows;
 use crate::math::timeline::frame_time;
 use crate::render::adapter::probe_adapter;
-use crate::render::headless::{FrameJob, FrameSpec, render_frames};
 use crate::scene::LoadedScene;
 use crate::scene::color::Color;
 use crate::scene::file::write_atomically;

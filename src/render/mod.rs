@@ -15,22 +15,26 @@
 //! adding its fur; views on a transparent background then get
 //! [`straight_alpha`] (premultiplied pixels to straight colour); Bevy's
 //! upscaling copies the picture to the camera's target.
-//! [`headless`] renders frames to PNG files without a window; [`adapter`]
-//! checks for a GPU before anything starts.
+//! [`capture`] reads a rendered image back for the headless renders
+//! (`crate::headless`, which assembles the apps), [`frame_diagnostics`]
+//! the work counters and GPU timings for benchmarks; [`adapter`] checks for
+//! a GPU before anything starts.
 //!
 //! One folder per feature, as Bevy's own crates have (`bevy_pbr`'s
-//! `atmosphere/`): the feature's Rust beside its WGSL — [`shading`] (the
-//! shape records, contours and the shared WGSL modules), [`normal_field`],
-//! [`fur`], [`reference_sphere`], [`shape_pass`]; [`shader_sources`] lists
-//! the WGSL, whose passes `#import` the shared modules.
+//! `atmosphere/`) — [`shading`] (the shape records, contours and the
+//! shared WGSL modules), [`normal_field`], [`fur`], [`reference_sphere`],
+//! [`shape_pass`], [`straight_alpha`] — each binding the WGSL of the same
+//! name in the top-level `shaders/` folder (`shaders/fur/fur.wgsl` for
+//! [`fur`]); [`shader_sources`] embeds and lists the WGSL, whose passes
+//! `#import` the shared modules.
 
 pub mod adapter;
-pub mod benchmark;
+pub mod capture;
 pub mod compute_jobs;
 pub mod extract;
+pub mod frame_diagnostics;
 pub mod fur;
 pub mod gpu;
-pub mod headless;
 pub mod model_image;
 pub mod normal_field;
 pub mod pipelines;
@@ -198,7 +202,11 @@ impl Plugin for ShapeRenderPlugin {
                     )
                         .chain()
                         .in_set(RenderSystems::PrepareResources),
-                    shape_views::prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
+                    (
+                        shape_views::prepare_shape_views,
+                        straight_alpha::prepare_straight_alpha_views,
+                    )
+                        .in_set(RenderSystems::PrepareBindGroups),
                 ),
             )
             .add_systems(

@@ -7,7 +7,6 @@ use super::gpu::GpuViewTransform;
 use super::pipelines::{CoverKind, PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
-use super::straight_alpha::StraightAlphaPipelines;
 use crate::view::ViewOutput;
 use bevy::camera::CameraOutputMode;
 use bevy::camera::CompositingSpace;
@@ -36,8 +35,6 @@ pub struct ShapeViewResources {
     /// The cover pipelines of the kinds of shape drawn (queued as a kind
     /// first appears).
     pub covers: Vec<(CoverKind, CachedRenderPipelineId)>,
-    /// The straight-alpha pass's pipeline, for views that ask for it.
-    pub straight_alpha: Option<CachedRenderPipelineId>,
     /// Where the view can be drawn straight into its camera's target, the
     /// colour that target is cleared to (see [`direct_output`]).
     pub direct: Option<Color>,
@@ -92,7 +89,6 @@ pub fn prepare_shape_views(
     shading: Res<ShadingBuffers>,
     spheres: Res<ReferenceSpheres>,
     mut pipelines: ResMut<ShapePipelines>,
-    mut straight: ResMut<StraightAlphaPipelines>,
     pipeline_cache: Res<PipelineCache>,
     global_clear: Res<ClearColor>,
     mut texture_cache: ResMut<TextureCache>,
@@ -189,9 +185,6 @@ pub fn prepare_shape_views(
             stencil,
             pipelines: pipelines.ids(&pipeline_cache, key),
             covers,
-            straight_alpha: view
-                .straight_alpha
-                .then(|| straight.id(&pipeline_cache, format)),
             direct,
         });
     }

@@ -34,7 +34,7 @@ fn index(model: &Model, name: &str) -> usize {
 fn complementary_mouths_show_exactly_one_at_1000_random_orientations() {
     let (_, model) = model_of(&bundled_scene("controls"));
     let (front, profile) = (index(&model, "MouthFront"), index(&model, "MouthProfile"));
-    let mut rng = relief::fuzz::rng::Rng::new(7);
+    let mut rng = crate::fuzz_harness::rng::Rng::new(7);
     let (mut fronts, mut profiles) = (0, 0);
     for _ in 0..1000 {
         let pitch = -90.0 + 180.0 * rng.unit();

@@ -8,11 +8,11 @@
 //! the editor offers the autosaved copy.
 
 use super::{bundled_scene, crate_root};
+use crate::fuzz_harness::Rng;
 use relief::editor::app::{EditorState, offer_recovery};
 use relief::editor::document::Document;
 use relief::editor::files::{autosave_path, write_autosave};
 use relief::editor::state::Dialog;
-use relief::fuzz::Rng;
 use relief::scene::load_scene_file;
 use std::path::Path;
 use std::process::{Command, Stdio};

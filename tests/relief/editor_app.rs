@@ -12,10 +12,10 @@ use relief::ReliefPlugin;
 use relief::editor::app::{EditorPlugin, EditorState};
 use relief::editor::commands::{add_shape, set_contour};
 use relief::editor::document::Document;
+use relief::headless::windowless_plugins;
 use relief::math::contour_path::ContourPath;
 use relief::model::{Shape, ShapePose};
 use relief::render::ShapeRenderPlugin;
-use relief::render::headless::windowless_plugins;
 
 #[test]
 fn the_editor_runs_headless_and_an_edit_reaches_the_model() {

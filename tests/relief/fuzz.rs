@@ -1,11 +1,11 @@
-//! The fast, deterministic slice of the fuzzing harness (`relief::fuzz`):
+//! The fast, deterministic slice of the fuzzing harness (`fuzz_harness`, shared with `examples/fuzz.rs`):
 //! every seed and a few thousand mutants of them, through every reader,
 //! with no panic; and the regression cases of `tests/fuzz/` refused by the
 //! command line with exit 2 and a message. The long run is
 //! `cargo run --example fuzz -- --iterations N`.
 
 use super::crate_root;
-use relief::fuzz::{Target, campaign, seed_corpus};
+use crate::fuzz_harness::{Target, campaign, seed_corpus};
 
 #[test]
 fn a_fixed_slice_of_mutants_crashes_no_reader() {
@@ -23,8 +23,9 @@ fn a_fixed_slice_of_mutants_crashes_no_reader() {
         .iter()
         .map(|c| {
             format!(
-                "{}: {} on {:?}",
+                "{} (from {}): {} on {:?}",
                 c.target.name(),
+                c.seed,
                 c.message,
                 String::from_utf8_lossy(&c.input)
             )

@@ -29,11 +29,14 @@ mod editor_app;
 mod export;
 mod fidelity;
 mod fuzz;
+// The fuzzing harness, shared with `examples/fuzz.rs` (not part of the library).
+mod fuzz_harness;
 mod game;
 mod model_stages;
 mod render;
 mod render_app;
 mod render_fur;
+mod render_maps;
 mod render_shading;
 mod scene_files;
 mod shaders;

@@ -2,6 +2,9 @@
 //! ([`super::ModelViewGraph`]), clearing the view and drawing its shapes
 //! back to front (see [`super::pipelines`] for how fills and strokes use
 //! the stencil).
+//!
+//! Shader: `shaders/shape_pass/shape.wgsl` (stencil fills, shaded covers,
+//! strokes, fur strands), importing `relief::shading_common`.
 
 use super::ShapePassProgress;
 use super::extract::ExtractedModelView;
@@ -11,6 +14,7 @@ use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
 use super::shading::ShadingBuffers;
 use super::shape_views::ShapeViewResources;
+use super::straight_alpha::StraightAlphaView;
 use crate::scene::format::FillRule;
 use bevy::prelude::*;
 use bevy::render::camera::ExtractedCamera;
@@ -89,6 +93,7 @@ pub fn shape_pass(
         &ViewTarget,
         Option<&ExtractedModelView>,
         Option<&ShapeViewResources>,
+        Option<&StraightAlphaView>,
     )>,
     gpu: Res<GpuShapes>,
     shading: Res<ShadingBuffers>,
@@ -98,7 +103,7 @@ pub fn shape_pass(
     progress: Res<ShapePassProgress>,
     mut ctx: RenderContext,
 ) {
-    let (camera, target, model_view, resources) = view.into_inner();
+    let (camera, target, model_view, resources, straight) = view.into_inner();
     let direct = resources.and_then(|r| r.direct);
     let ready = model_view
         .zip(resources)
@@ -146,9 +151,8 @@ pub fn shape_pass(
     pass.set_stencil_reference(0);
     // Complete only when every grid and sphere this frame reads is up to date.
     // and the straight-alpha pass after it can run.
-    let straight_ready = resources
-        .straight_alpha
-        .is_none_or(|id| pipeline_cache.get_render_pipeline(id).is_some());
+    let straight_ready =
+        straight.is_none_or(|s| pipeline_cache.get_render_pipeline(s.pipeline).is_some());
     let mut complete = shading.pending.is_empty()
         && spheres.dirty.is_empty()
         && fur.pending.is_empty()

@@ -1,9 +1,11 @@
 //! The straight-alpha pass: turns a view's premultiplied pixels into
 //! straight colour (c = (c·a) / a) after the shapes, for views drawn on a
 //! transparent background that others composite — sprites in a game's
-//! camera, RGBA PNG frames and sprite sheets (see `straight_alpha.wgsl`).
+//! camera, RGBA PNG frames and sprite sheets.
+//!
+//! Shader: `shaders/straight_alpha/straight_alpha.wgsl`.
 
-use super::shape_views::ShapeViewResources;
+use super::extract::ExtractedModelView;
 use bevy::core_pipeline::FullscreenShader;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -71,19 +73,43 @@ impl StraightAlphaPipelines {
     }
 }
 
-/// Straightens the view's pixels (views whose [`ShapeViewResources`] carry
-/// the pass's pipeline), reading the main texture and writing its twin.
+/// A view's straight-alpha pipeline, on the views that ask for the pass
+/// ([`ExtractedModelView::straight_alpha`]); the pass skips the others.
+#[derive(Component)]
+pub struct StraightAlphaView {
+    /// The pipeline writing the view's main texture format.
+    pub pipeline: CachedRenderPipelineId,
+}
+
+/// Gives each model view that asks for straight alpha its pipeline (and
+/// takes it from one that no longer asks).
+pub fn prepare_straight_alpha_views(
+    mut commands: Commands,
+    views: Query<(Entity, &ExtractedModelView, &ViewTarget)>,
+    mut pipelines: ResMut<StraightAlphaPipelines>,
+    pipeline_cache: Res<PipelineCache>,
+) {
+    for (entity, view, target) in &views {
+        let mut entity = commands.entity(entity);
+        if view.straight_alpha {
+            let pipeline = pipelines.id(&pipeline_cache, target.main_texture_format());
+            entity.insert(StraightAlphaView { pipeline });
+        } else {
+            entity.remove::<StraightAlphaView>();
+        }
+    }
+}
+
+/// Straightens the view's pixels (views with a [`StraightAlphaView`]),
+/// reading the main texture and writing its twin.
 pub fn straight_alpha_pass(
-    view: ViewQuery<(&ViewTarget, &ShapeViewResources)>,
+    view: ViewQuery<(&ViewTarget, &StraightAlphaView)>,
     pipelines: Res<StraightAlphaPipelines>,
     pipeline_cache: Res<PipelineCache>,
     mut ctx: RenderContext,
 ) {
-    let (target, resources) = view.into_inner();
-    let Some(pipeline) = resources
-        .straight_alpha
-        .and_then(|id| pipeline_cache.get_render_pipeline(id))
-    else {
+    let (target, straight) = view.into_inner();
+    let Some(pipeline) = pipeline_cache.get_render_pipeline(straight.pipeline) else {
         return;
     };
     let post = target.post_process_write();

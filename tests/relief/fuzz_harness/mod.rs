@@ -1,5 +1,6 @@
 //! A fuzzing harness on stable Rust, for every input Relief reads (see
-//! [`Target`]): structure-aware mutants ([`mutate`]) of a seed corpus (the
+//! [`Target`]), built into the test binary and `examples/fuzz.rs` (which
+//! includes these files by path), not into the library: structure-aware mutants ([`mutate`]) of a seed corpus (the
 //! bundled scenes and presets, `tests/bad_scenes/`, `tests/svg/`, the
 //! fuzz regression cases), from a fixed seed, each run with panics caught.
 //! A fast slice runs in `cargo test`; the long run is
@@ -7,7 +8,7 @@
 //! per second and writes every crashing input to a file for the corpus.
 
 pub mod mutate;
-pub use crate::math::rng;
+pub use relief::math::rng;
 pub mod targets;
 
 pub use rng::Rng;
@@ -33,6 +34,8 @@ pub struct Seed {
 pub struct Crash {
     /// The target.
     pub target: Target,
+    /// The seed the input was made from (its [`Seed::name`]).
+    pub seed: String,
     /// The input.
     pub input: Vec<u8>,
     /// The panic's message.
@@ -62,7 +65,7 @@ impl Report {
 /// Runs `input` on `target`, catching a panic (its message is the error).
 pub fn run_one(target: Target, input: &[u8], rng: &mut Rng) -> Result<(), String> {
     catch_unwind(AssertUnwindSafe(|| target.run(input, rng)))
-        .map_err(|payload| crate::cli::panic_message(&*payload).to_string())
+        .map_err(|payload| relief::cli::panic_message(&*payload).to_string())
 }
 
 /// Runs every seed as it is, then `iterations` mutants, each of a seed
@@ -92,7 +95,8 @@ pub fn campaign(
     }));
     let start = Instant::now();
     let mut rng = Rng::new(seed);
-    let run = |target: Target, input: Vec<u8>, rng: &mut Rng, report: &mut Report| {
+    let run = |from: &Seed, input: Vec<u8>, rng: &mut Rng, report: &mut Report| {
+        let target = from.target;
         let t0 = Instant::now();
         let result = run_one(target, &input, rng);
         let took = t0.elapsed();
@@ -103,18 +107,19 @@ pub fn campaign(
         if let Err(message) = result {
             report.crashes.push(Crash {
                 target,
+                seed: from.name.clone(),
                 input,
                 message,
             });
         }
     };
     for s in seeds {
-        run(s.target, s.bytes.clone(), &mut rng, &mut report);
+        run(s, s.bytes.clone(), &mut rng, &mut report);
     }
     for k in 0..iterations {
         let s = rng.pick(seeds).clone();
         let mutant = mutate::mutate(&s.bytes, &mut rng);
-        run(s.target, mutant, &mut rng, &mut report);
+        run(&s, mutant, &mut rng, &mut report);
         if every > 0 && (k + 1) % every == 0 {
             report.elapsed = start.elapsed();
             on_progress(&report);

@@ -2,7 +2,7 @@
 //!
 //! A Bevy app with no window and no event loop (the schedule runner) draws
 //! into an image. Every app frame that shows a new orientation raises the
-//! camera's [`FrameTag`] and asks for a [`Screenshot`] of that very frame;
+//! camera's [`FrameTag`] and asks for a capture of that very frame;
 //! the shape pass reports which tags it drew completely (every pipeline
 //! compiled, every shape on the GPU), and a capture whose frame was not
 //! complete is rendered again, as is a capture that came back blank. Once
@@ -12,13 +12,17 @@
 //! to [`MAX_IN_FLIGHT`] captures overlap, and a writer thread encodes the
 //! PNGs and writes them atomically while the next frames render.
 
-use super::{ShapePassProgress, ShapeRenderPlugin};
+pub mod benchmark;
+
 use crate::ReliefPlugin;
 use crate::logging::{first_logging_app, log_plugin};
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ReliefScene;
 use crate::model::{ModelBounds, ModelOrientation, ModelRoll, ModelSystems};
+use crate::render::capture::capture_image;
+use crate::render::model_image::new_target_image;
+use crate::render::{ShapePassProgress, ShapeRenderPlugin, antialiasing};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, SceneAsset};
@@ -28,7 +32,6 @@ use bevy::app::{AppExit, ScheduleRunnerPlugin};
 use bevy::camera::RenderTarget;
 use bevy::core_pipeline::tonemapping::DebandDither;
 use bevy::prelude::*;
-use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
 use bevy::window::ExitCondition;
 use bevy::winit::WinitPlugin;
 use std::path::PathBuf;
@@ -69,7 +72,7 @@ pub struct FrameJob {
     pub background: SceneColor,
     /// The pictures, in order.
     pub frames: Vec<FrameSpec>,
-    /// MSAA samples per pixel (see [`super::MSAA_SAMPLES`]).
+    /// MSAA samples per pixel (see [`crate::render::MSAA_SAMPLES`]).
     pub msaa: u32,
     /// Magnification over the fitted framing (see [`ModelCamera::zoom`]).
     pub zoom: f64,
@@ -249,7 +252,7 @@ pub(super) fn spawn_stage(
     let root = commands
         .spawn(ReliefScene(scenes.add(SceneAsset { scene })))
         .id();
-    let target = super::model_image::new_target_image(images, size);
+    let target = new_target_image(images, size);
     let c = background;
     let camera = commands
         .spawn((
@@ -260,7 +263,7 @@ pub(super) fn spawn_stage(
             },
             RenderTarget::Image(target.clone().into()),
             DebandDither::Disabled,
-            super::antialiasing(msaa),
+            antialiasing(msaa),
             FrameTag(0),
         ))
         .id();
@@ -453,13 +456,11 @@ fn request_capture(
     tag: u64,
 ) {
     let slot = driver.captured.clone();
-    commands
-        .spawn(Screenshot::image(stage.target.clone()))
-        .observe(move |captured: On<ScreenshotCaptured>| {
-            if let Ok(mut s) = slot.lock() {
-                s.push((frame, tag, captured.image.clone()));
-            }
-        });
+    capture_image(commands, stage.target.clone(), move |image| {
+        if let Ok(mut s) = slot.lock() {
+            s.push((frame, tag, image));
+        }
+    });
     driver.in_flight += 1;
     driver.last_progress = Instant::now();
 }

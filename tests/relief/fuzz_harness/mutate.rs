@@ -269,7 +269,7 @@ mod tests {
 
     #[test]
     fn mutants_are_reproducible_and_differ_from_the_seed() {
-        let seed = include_bytes!("../../assets/scenes/turtle.scene.ron");
+        let seed = include_bytes!("../../../assets/scenes/turtle.scene.ron");
         let (mut a, mut b) = (Rng::new(3), Rng::new(3));
         let changed = (0..50)
             .filter(|_| {

@@ -3,14 +3,14 @@
 //! refused; a panic is the only failure.
 
 use super::rng::Rng;
-use crate::math::orientation::Orientation;
-use crate::model::Model;
-use crate::scene::format::MaterialDef;
-use crate::scene::fur::FurDef;
-use crate::scene::svg_export::pose_to_svg;
-use crate::scene::svg_import::{ImportOptions, SvgView, import_svg_views};
-use crate::scene::{parse_scene, scene_to_ron};
 use clap::Parser;
+use relief::math::orientation::Orientation;
+use relief::model::Model;
+use relief::scene::format::MaterialDef;
+use relief::scene::fur::FurDef;
+use relief::scene::svg_export::pose_to_svg;
+use relief::scene::svg_import::{ImportOptions, SvgView, import_svg_views};
+use relief::scene::{parse_scene, scene_to_ron};
 
 /// An input kind and how it is read.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -75,11 +75,11 @@ impl Target {
                 }
             }
             Target::Recent => {
-                let _ = crate::editor::files::parse_recent(text);
+                let _ = relief::editor::files::parse_recent(text);
             }
             Target::Arguments => {
                 let args = std::iter::once("relief").chain(text.lines());
-                let _ = crate::cli::Cli::try_parse_from(args);
+                let _ = relief::cli::Cli::try_parse_from(args);
             }
         }
     }

@@ -10,15 +10,14 @@
 //! diagnostics time every pass that opens a span (Relief's four passes and
 //! Bevy's own), summed per frame.
 
-use super::headless::windowless_plugins;
-use super::reference_sphere::ReferenceSpheres;
-use super::shading::ShadingBuffers;
-use super::{ShapePassProgress, ShapeRenderPlugin};
+use super::windowless_plugins;
 use crate::ReliefPlugin;
 use crate::logging::log_plugin;
 use crate::math::orientation::Orientation;
 use crate::model::SceneLight;
 use crate::model::{ModelOrientation, ModelSystems};
+use crate::render::frame_diagnostics::{GpuPassTimingPlugin, RenderWorkCounters, RenderWorkPlugin};
+use crate::render::{ShapePassProgress, ShapeRenderPlugin};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::timeline::Playback;
@@ -29,8 +28,6 @@ use bevy::log::LogPlugin;
 use bevy::platform::collections::HashMap;
 use bevy::platform::time::Instant;
 use bevy::prelude::*;
-use bevy::render::diagnostic::RenderDiagnosticsPlugin;
-use bevy::render::{Render, RenderApp, RenderSystems};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -129,49 +126,29 @@ pub fn time_frames(scene: LoadedScene, job: BenchJob) -> Result<FrameTimes, Stri
         })
         .add_systems(Update, time_a_frame.before(ModelSystems::Pose));
     if job.gpu_timestamps {
-        app.add_plugins(RenderDiagnosticsPlugin);
+        app.add_plugins(GpuPassTimingPlugin);
     }
-    let counters = RenderCounters::default();
-    if let Some(render) = app.get_sub_app_mut(RenderApp) {
-        render
-            .insert_resource(counters.clone())
-            .add_systems(Render, copy_counters.in_set(RenderSystems::Cleanup));
-    }
+    let counters = RenderWorkCounters::default();
+    app.add_plugins(RenderWorkPlugin(counters.clone()));
     app.run();
     drop(app);
-    let (grids, spheres) = counters.0.lock().map_or((0, 0), |c| *c);
+    let work = counters.read();
     let mut result = result
         .lock()
         .map(|r| r.clone())
         .unwrap_or_else(|_| Err("poisoned".into()));
     if let Ok(times) = &mut result {
-        times.grids_evaluated = grids;
-        times.spheres_drawn = spheres;
+        times.grids_evaluated = work.grids_evaluated;
+        times.spheres_drawn = work.spheres_drawn;
     }
     result
-}
-
-/// The render world's work counters (grids evaluated, spheres drawn), copied
-/// out every frame: with pipelined rendering the render world lives on its
-/// own thread and is gone when the app ends.
-#[derive(Resource, Clone, Default)]
-struct RenderCounters(Arc<Mutex<(u64, u64)>>);
-
-fn copy_counters(
-    counters: Res<RenderCounters>,
-    shading: Res<ShadingBuffers>,
-    spheres: Res<ReferenceSpheres>,
-) {
-    if let Ok(mut c) = counters.0.lock() {
-        *c = (shading.field_evaluations, spheres.renders);
-    }
 }
 
 #[derive(Resource)]
 struct FrameTimer {
     job: BenchJob,
     scene: Option<LoadedScene>,
-    stage: Option<super::headless::Stage>,
+    stage: Option<super::Stage>,
     started: Instant,
     first_tag: Option<u64>,
     drawn: usize,
@@ -239,7 +216,7 @@ fn time_a_frame(
     if let Some(scene) = timer.scene.take() {
         let white = SceneColor::rgb(255, 255, 255);
         let (size, msaa) = (timer.job.size, timer.job.msaa);
-        timer.stage = Some(super::headless::spawn_stage(
+        timer.stage = Some(super::spawn_stage(
             &mut commands,
             &mut scenes,
             &mut images,
