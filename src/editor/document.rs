@@ -1,13 +1,17 @@
 //! The scene being edited: its definition, where it is saved, what changed
 //! since, and the undo history. Every edit is checked as a whole scene
-//! (the same validation as loading a file); an edit that would make the
-//! scene invalid is refused with the validator's message and changes
-//! nothing. Saving is atomic ([`save_scene_file`]).
+//! (the checks of loading a file, made on the typed scene, with no text
+//! round trip; an edit that only moves drawings has only those parsed
+//! again); an edit that would make the scene invalid is refused with the
+//! validator's message and changes nothing. Saving is atomic
+//! ([`save_scene_file`]).
 
 use super::history::History;
 use crate::editor::edit_error::EditError;
+use crate::scene::validate::ParsedScene;
 use crate::scene::{
-    LoadedScene, SceneDef, load_scene_file, parse_scene, save_scene_file, scene_to_ron,
+    LoadedScene, SceneDef, SceneErrors, load_scene_file, save_scene_file, validate_edit,
+    validate_scene,
 };
 use std::path::{Path, PathBuf};
 
@@ -19,9 +23,10 @@ pub struct Document {
     saved: Option<SceneDef>,
     history: History<SceneDef>,
     revision: u64,
-    /// The current scene as validated by the last edit (so that showing it
-    /// does not parse it again); `None` after undo, redo or a new document.
-    validated: Option<LoadedScene>,
+    /// The current scene's drawings as parsed by the checks of the last
+    /// edit (so that showing it, or checking the next edit, does not parse
+    /// them again); `None` after undo, redo or a new document.
+    validated: Option<ParsedScene>,
 }
 
 impl Document {
@@ -65,14 +70,20 @@ impl Document {
         self.revision
     }
 
-    /// The scene parsed and validated, for the model systems (kept from the
-    /// edit that made it, parsed again only after undo or redo).
+    /// The scene validated, with its drawings parsed, for the model systems
+    /// (kept from the edit that made it, checked again only after undo or
+    /// redo).
     pub fn loaded(&mut self) -> Result<LoadedScene, EditError> {
-        if let Some(loaded) = &self.validated {
-            return Ok(loaded.clone());
+        let file = self.file_name();
+        if let Some(parsed) = &self.validated {
+            return Ok(LoadedScene::without_text(
+                &file,
+                self.scene.clone(),
+                parsed.clone(),
+            ));
         }
-        let loaded = checked(&self.scene, &self.file_name())?;
-        self.validated = Some(loaded.clone());
+        let loaded = checked(&self.scene, &file)?;
+        self.validated = Some(loaded.parsed.clone());
         Ok(loaded)
     }
 
@@ -90,9 +101,16 @@ impl Document {
     ) -> Result<(), EditError> {
         let mut next = self.scene.clone();
         edit(&mut next)?;
-        let loaded = checked(&next, &self.file_name())?;
-        if next != self.scene {
-            self.validated = Some(loaded);
+        let unchanged = next == self.scene;
+        if unchanged && self.validated.is_some() {
+            return Ok(());
+        }
+        let file = self.file_name();
+        match &mut self.validated {
+            Some(parsed) => validate_edit(&self.scene, parsed, &next, &file).map_err(invalid)?,
+            None => self.validated = Some(checked(&next, &file)?.parsed),
+        }
+        if !unchanged {
             let before = std::mem::replace(&mut self.scene, next);
             if self.history.in_gesture() {
                 // Part of a gesture: its one step is recorded when it ends.
@@ -164,22 +182,21 @@ impl Document {
     pub fn save_as(&mut self, path: &Path) -> Result<(), String> {
         save_scene_file(path, &self.scene)
             .map_err(|e| format!("{}: cannot save: {e}", path.display()))?;
-        if self.path.as_deref() != Some(path) {
-            // The validated scene names its file.
-            self.validated = None;
-        }
         self.path = Some(path.to_path_buf());
         self.saved = Some(self.scene.clone());
         Ok(())
     }
 }
 
-/// `scene` validated as if read from a file called `file`.
+/// `scene` validated as if read from a file called `file` (its messages
+/// name the value at fault by its path in the scene, not by a line).
 pub fn checked(scene: &SceneDef, file: &str) -> Result<LoadedScene, EditError> {
-    let invalid = |message: String| EditError::Invalid(message);
-    let text = scene_to_ron(scene)
-        .map_err(|e| invalid(format!("{file}: cannot serialise the scene: {e}")))?;
-    parse_scene(&text, file).map_err(|e| invalid(e.to_string()))
+    validate_scene(scene.clone(), file).map_err(invalid)
+}
+
+/// The validator's messages as the refusal of an edit.
+fn invalid(errors: SceneErrors) -> EditError {
+    EditError::Invalid(errors.to_string())
 }
 
 /// A scene with one front view, one material and nothing drawn yet.

@@ -8,40 +8,104 @@
 use crate::model::{SceneLight, SceneShading, SceneTimeline};
 use crate::model::{ScenePaintOrder, SceneViewRules, ShadingMaterial, Shape, ShapeContour};
 use crate::scene::LoadedScene;
-use crate::scene::format::{Effect, SceneDef};
+use crate::scene::format::{MaterialDef, SceneDef, ShapeDef, ViewDef};
 use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
 /// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings, paint orders, groups and parts.
+/// shading settings, paint orders, groups and parts. Compared field by
+/// field, without copying either scene (a drag asks once per pointer event).
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
-    let blank = |scene: &SceneDef| {
-        let mut s = scene.clone();
-        for shape in &mut s.shapes {
-            for (_, data) in &mut shape.contours.0 {
-                data.clear();
-            }
-        }
-        for m in &mut s.materials {
-            m.base_color = crate::scene::color::Color::BLACK;
-            m.effect = Effect::Solid;
-        }
-        s.light = Default::default();
-        s.timeline = Default::default();
-        s.shading = Default::default();
-        s.parts.clear();
-        s.overlaps.clear();
-        s.visibility.clear();
-        s.complementary.clear();
-        for view in &mut s.views {
-            view.order.clear();
-        }
-        for shape in &mut s.shapes {
-            shape.groups.clear();
-        }
-        s
-    };
-    blank(old) == blank(new)
+    // Every field named, so that a new one cannot be forgotten here.
+    let SceneDef {
+        version,
+        name,
+        samples,
+        views,
+        materials,
+        shapes,
+        parts: _,
+        overlaps: _,
+        visibility: _,
+        complementary: _,
+        swap_placement,
+        light: _,
+        timeline: _,
+        shading: _,
+    } = new;
+    let same_views = views.len() == old.views.len()
+        && views.iter().zip(&old.views).all(|(view, was)| {
+            let ViewDef {
+                name,
+                pitch,
+                yaw,
+                order: _,
+            } = view;
+            *name == was.name && *pitch == was.pitch && *yaw == was.yaw
+        });
+    let same_materials = materials.len() == old.materials.len()
+        && materials.iter().zip(&old.materials).all(|(material, was)| {
+            let MaterialDef {
+                name,
+                base_color: _,
+                effect: _,
+            } = material;
+            *name == was.name
+        });
+    let same_shapes = shapes.len() == old.shapes.len()
+        && shapes
+            .iter()
+            .zip(&old.shapes)
+            .all(|(shape, was)| same_but_drawings(shape, was));
+    *version == old.version
+        && *name == old.name
+        && *samples == old.samples
+        && *swap_placement == old.swap_placement
+        && same_views
+        && same_materials
+        && same_shapes
+}
+
+/// Whether two shapes differ only in their drawings' path data (drawn in
+/// the same views) and their groups.
+fn same_but_drawings(shape: &ShapeDef, was: &ShapeDef) -> bool {
+    let ShapeDef {
+        name,
+        material,
+        closed,
+        filled,
+        open_fill,
+        fill_rule,
+        symmetric,
+        anchored,
+        samples,
+        outline,
+        contours,
+        hidden,
+        constraints,
+        fur,
+        boolean,
+        groups: _,
+    } = shape;
+    *name == was.name
+        && *material == was.material
+        && *closed == was.closed
+        && *filled == was.filled
+        && *open_fill == was.open_fill
+        && *fill_rule == was.fill_rule
+        && *symmetric == was.symmetric
+        && *anchored == was.anchored
+        && *samples == was.samples
+        && *outline == was.outline
+        && contours.len() == was.contours.len()
+        && contours
+            .iter()
+            .zip(was.contours.iter())
+            .all(|((v, _), (w, _))| v == w)
+        && *hidden == was.hidden
+        && *constraints == was.constraints
+        && *fur == was.fur
+        && *boolean == was.boolean
 }
 
 /// The model's parts the in-place update writes.
@@ -117,6 +181,7 @@ pub fn update_in_place(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::format::Effect;
 
     #[test]
     fn drawings_materials_and_light_update_in_place_and_shapes_do_not() {
@@ -142,5 +207,26 @@ mod tests {
         super::super::commands::group_shapes(&mut grouped, &["shape".into()], "Part").unwrap();
         grouped.views[0].order = vec!["shape".into()];
         assert!(updatable_in_place(&moved, &grouped));
+    }
+
+    #[test]
+    fn views_materials_and_shapes_that_change_otherwise_need_a_respawn() {
+        let mut old = super::super::app::empty_scene();
+        let square =
+            crate::math::contour_path::ContourPath::parse_svg("M 0 0 L 1 0 L 1 1 Z", true).unwrap();
+        super::super::commands::add_shape(&mut old, "front", &square, None).unwrap();
+        assert!(updatable_in_place(&old, &old.clone()));
+        let changes: [fn(&mut SceneDef); 5] = [
+            |s| s.views[0].pitch = 10.0,
+            |s| s.materials[0].name = "wood".into(),
+            |s| s.shapes[0].filled = false,
+            |s| s.shapes[0].contours.0[0].0 = "side".into(),
+            |s| s.samples = 100,
+        ];
+        for (k, change) in changes.iter().enumerate() {
+            let mut new = old.clone();
+            change(&mut new);
+            assert!(!updatable_in_place(&old, &new), "change {k}");
+        }
     }
 }

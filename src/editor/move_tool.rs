@@ -3,19 +3,28 @@
 //! the pointer). One drag is one undo step.
 
 use super::commands::{contour, set_contour};
-use super::edit_error::EditError;
 use super::path_edit::{Grip, move_handle, pick_grip, translate};
 use super::select::shape_at;
 use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
 use crate::math::DVec2;
+use crate::math::contour_path::ContourPath;
 
-/// What a drag moves.
+/// What a drag moves. The drawings are parsed once, when it starts, and
+/// moved in memory; each pointer event writes them back as path data.
 #[derive(Clone, Debug, PartialEq)]
 enum Drag {
     /// One grip of one shape's drawing.
-    Grip { shape: String, grip: Grip },
-    /// Whole drawings, from where the pointer was last.
-    Shapes { names: Vec<String>, last: DVec2 },
+    Grip {
+        shape: String,
+        grip: Grip,
+        path: ContourPath,
+    },
+    /// The selected shapes' drawings in the view, from where the pointer
+    /// was last.
+    Shapes {
+        paths: Vec<(String, ContourPath)>,
+        last: DVec2,
+    },
 }
 
 /// The move tool's state.
@@ -36,10 +45,11 @@ impl EditingTool for MoveTool {
             PointerEvent::Down { at, shift } => {
                 let grip = cx.selection.iter().find_map(|name| {
                     let path = contour(cx.document.scene(), name, view)?;
-                    pick_grip(&path, at, cx.reach).map(|g| (name.clone(), g))
+                    let grip = pick_grip(&path, at, cx.reach)?;
+                    Some((name.clone(), grip, path))
                 });
                 self.drag = match (grip, shape_at(cx.shapes, at, cx.reach)) {
-                    (Some((shape, grip)), _) => Some(Drag::Grip { shape, grip }),
+                    (Some((shape, grip, path)), _) => Some(Drag::Grip { shape, grip, path }),
                     (None, Some(name)) => {
                         if !cx.selection.contains(name) {
                             if !shift {
@@ -47,10 +57,13 @@ impl EditingTool for MoveTool {
                             }
                             cx.selection.insert(name.to_string());
                         }
-                        Some(Drag::Shapes {
-                            names: cx.selection.iter().cloned().collect(),
-                            last: at,
-                        })
+                        let scene = cx.document.scene();
+                        let paths = cx
+                            .selection
+                            .iter()
+                            .filter_map(|name| Some((name.clone(), contour(scene, name, view)?)))
+                            .collect();
+                        Some(Drag::Shapes { paths, last: at })
                     }
                     (None, None) => None,
                 };
@@ -59,25 +72,21 @@ impl EditingTool for MoveTool {
                 }
             }
             PointerEvent::Move { at } => match &mut self.drag {
-                Some(Drag::Grip { shape, grip }) => {
-                    let (shape, grip) = (shape.clone(), *grip);
-                    let _ = cx.document.apply(|scene| {
-                        let mut path = contour(scene, &shape, view)
-                            .ok_or(EditError::no_such("drawing", &shape))?;
-                        move_handle(&mut path, grip, at);
-                        set_contour(scene, &shape, view, &path)
-                    });
+                Some(Drag::Grip { shape, grip, path }) => {
+                    move_handle(path, *grip, at);
+                    let _ = cx
+                        .document
+                        .apply(|scene| set_contour(scene, shape, view, path));
                 }
-                Some(Drag::Shapes { names, last }) => {
+                Some(Drag::Shapes { paths, last }) => {
                     let d = at - *last;
                     *last = at;
-                    let names = names.clone();
+                    for (_, path) in paths.iter_mut() {
+                        translate(path, d);
+                    }
                     let _ = cx.document.apply(|scene| {
-                        for name in &names {
-                            if let Some(mut path) = contour(scene, name, view) {
-                                translate(&mut path, d);
-                                set_contour(scene, name, view, &path)?;
-                            }
+                        for (name, path) in paths.iter() {
+                            set_contour(scene, name, view, path)?;
                         }
                         Ok(())
                     });

@@ -1,16 +1,17 @@
 //! Reading and writing scene files: RON parsing with positions, validation,
 //! and atomic saves.
 
-use super::diagnostic::{SceneError, SceneErrors};
+use super::diagnostic::{Diagnostic, SceneError, SceneErrors};
 use super::format::SceneDef;
 use super::source_map::{SourceMap, describe_path};
-use super::validate::{ParsedScene, validate};
+use super::validate::{ParsedScene, revalidate, validate};
 use ron::extensions::Extensions;
 use std::io::Write;
 use std::path::Path;
 
-/// A scene read from text: the typed values, their parsed contours, and where
-/// each value was in the text (for errors found later).
+/// A scene read from text (or validated without any: [`validate_scene`]):
+/// the typed values, their parsed contours, and where each value was in the
+/// text (for errors found later).
 #[derive(Clone, Debug)]
 pub struct LoadedScene {
     /// The file as the user named it.
@@ -19,8 +20,21 @@ pub struct LoadedScene {
     pub def: SceneDef,
     /// Its contours, parsed.
     pub parsed: ParsedScene,
-    /// Positions of its values.
+    /// Positions of its values (none for a scene without text).
     pub source: SourceMap,
+}
+
+impl LoadedScene {
+    /// A typed scene that passed [`validate_scene`] (or [`validate_edit`])
+    /// as `parsed`, with no text behind it.
+    pub fn without_text(file: &str, def: SceneDef, parsed: ParsedScene) -> Self {
+        Self {
+            file: file.to_string(),
+            def,
+            parsed,
+            source: SourceMap::new(""),
+        }
+    }
 }
 
 /// Parses and validates scene text; `file` names it in messages.
@@ -51,6 +65,35 @@ pub fn parse_scene(text: &str, file: &str) -> Result<LoadedScene, SceneErrors> {
         parsed,
         source,
     })
+}
+
+/// Validates a scene held as typed values (one made in memory, e.g. by an
+/// edit) without writing it as text and reading it back: the checks that
+/// [`parse_scene`] makes after reading, with the same messages. There is no
+/// text, so no line: each message names the value at fault by its path,
+/// `FILE: shape "nose", view "front": … (at shapes[3].contours["front"])`.
+pub fn validate_scene(def: SceneDef, file: &str) -> Result<LoadedScene, SceneErrors> {
+    let parsed = validate(&def).map_err(|problems| without_text(file, problems))?;
+    Ok(LoadedScene::without_text(file, def, parsed))
+}
+
+/// [`validate_scene`] for `def`, an edit of `before`, which passed as
+/// `parsed`: on success `parsed` becomes `def`'s, on failure it is left as
+/// it was. When the edit changed only drawings' path data, only those
+/// drawings are parsed again (see [`revalidate`]); the outcome and the
+/// messages are the same as [`validate_scene`]'s.
+pub fn validate_edit(
+    before: &SceneDef,
+    parsed: &mut ParsedScene,
+    def: &SceneDef,
+    file: &str,
+) -> Result<(), SceneErrors> {
+    revalidate(before, parsed, def).map_err(|problems| without_text(file, problems))
+}
+
+/// `problems` of a scene that has no text, each named by its path.
+fn without_text(file: &str, problems: Vec<Diagnostic>) -> SceneErrors {
+    SceneErrors::locate(file, &SourceMap::new(""), problems)
 }
 
 /// The largest scene or SVG file Relief reads: 64 MiB. A drawn scene is
@@ -136,4 +179,37 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         let _ = std::fs::remove_file(&temporary);
     }
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r##"(
+        version: 1,
+        views: [(name: "front", pitch: 0.0, yaw: 0.0)],
+        materials: [(name: "m", base_color: "#808080")],
+        shapes: [(name: "nose", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z"})],
+    )"##;
+
+    #[test]
+    fn a_typed_scene_is_validated_as_its_text_would_be() {
+        let read = parse_scene(SCENE, "t").unwrap();
+        let typed = validate_scene(read.def.clone(), "t").unwrap();
+        assert_eq!((typed.def, typed.parsed), (read.def, read.parsed));
+    }
+
+    #[test]
+    fn a_typed_scene_s_errors_name_the_culprit_without_a_line() {
+        let mut def = parse_scene(SCENE, "t").unwrap().def;
+        def.shapes[0].material = "wood".into();
+        let errors = validate_scene(def, "untitled").unwrap_err();
+        assert_eq!(errors.0.len(), 1);
+        assert_eq!(errors.0[0].position, None);
+        assert_eq!(
+            errors.to_string(),
+            "untitled: shape \"nose\": unknown material \"wood\" (the scene's materials: m) \
+             (at shapes[0].material)"
+        );
+    }
 }

@@ -405,6 +405,31 @@ pub use crate::math::timeline::Key as KeyDef;
 pub use crate::math::timeline::{Interpolation, YawPath};
 
 impl ShapeDef {
+    /// A shape called `name` of `material`, drawn in no view yet, every
+    /// other field at the default a file that omits it gets (closed, filled,
+    /// anchored, no outline, …): the value of
+    /// `(name: NAME, material: MATERIAL, contours: {})`.
+    pub fn new(name: impl Into<String>, material: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            material: material.into(),
+            closed: yes(),
+            filled: yes(),
+            open_fill: false,
+            fill_rule: FillRule::default(),
+            symmetric: false,
+            anchored: yes(),
+            samples: None,
+            outline: None,
+            contours: OrderedMap::default(),
+            hidden: Vec::new(),
+            constraints: Vec::new(),
+            fur: None,
+            boolean: None,
+            groups: Vec::new(),
+        }
+    }
+
     /// The number of samples per contour for this shape in `scene`.
     pub fn sample_count(&self, scene: &SceneDef) -> usize {
         self.samples.unwrap_or(scene.samples)
@@ -487,4 +512,19 @@ fn default_cell_pixels() -> f64 {
 
 fn default_sphere_size() -> u32 {
     256
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_shape_holds_the_defaults_of_a_file_that_names_only_the_required_fields() {
+        let options = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+        let read: ShapeDef = options
+            .from_str(r#"(name: "x", material: "clay", contours: {})"#)
+            .unwrap();
+        assert_eq!(ShapeDef::new("x", "clay"), read);
+    }
 }

@@ -318,3 +318,70 @@ fn two_thousand_edits_keep_the_undo_history_at_its_limit() {
     assert!(!document.undo(), "no step beyond the limit is kept");
     assert!(contour(document.scene(), "shell 1799", "front").is_some());
 }
+
+#[test]
+fn a_dragged_scene_is_checked_as_its_file_would_be() {
+    // Edits are validated on the typed scene, a drag's drawings parsed
+    // again one by one: the result must be what reading the saved text gives.
+    let file = bundled_scene("turtle");
+    let mut document = Document::open(&file).unwrap();
+    let shapes = pick_shapes(document.scene(), "front");
+    let shell = shapes.iter().find(|s| s.name == "shell").unwrap();
+    let inside = shell.points.iter().copied().sum::<DVec2>() / shell.points.len() as f64;
+    let mut selection = BTreeSet::new();
+    let mut tool = MoveTool::default();
+    let mut cx = ToolContext {
+        document: &mut document,
+        view: "front",
+        selection: &mut selection,
+        shapes: &shapes,
+        reach: 0.01,
+    };
+    let down = PointerEvent::Down {
+        at: inside,
+        shift: false,
+    };
+    tool.pointer(down, &mut cx);
+    for k in 1..=5 {
+        let at = inside + DVec2::new(0.05, -0.02) * f64::from(k);
+        tool.pointer(PointerEvent::Move { at }, &mut cx);
+    }
+    tool.pointer(PointerEvent::Up { at: inside }, &mut cx);
+    assert_eq!(document.history_depth(), (1, 0), "the drag is one step");
+    let text = relief::scene::scene_to_ron(document.scene()).unwrap();
+    let read = parse_scene(&text, "copy").unwrap();
+    let checked = document.loaded().unwrap();
+    assert_eq!(checked.def, read.def);
+    assert_eq!(checked.parsed, read.parsed);
+
+    // A refused edit names the file, the shape, the view and the value at
+    // fault (by its path in the scene: there is no text, so no line).
+    let flat = relief::math::contour_path::ContourPath {
+        segments: vec![
+            kurbo::CubicBez::new((0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0)),
+            kurbo::CubicBez::new((3.0, 0.0), (2.0, 0.0), (1.0, 0.0), (0.0, 0.0)),
+        ],
+        closed: true,
+    };
+    let message = document
+        .apply(|scene| set_contour(scene, "shell", "front", &flat))
+        .unwrap_err()
+        .to_string();
+    let index = document
+        .scene()
+        .shapes
+        .iter()
+        .position(|s| s.name == "shell")
+        .unwrap();
+    assert!(
+        message.starts_with(&format!(
+            "{}: shape \"shell\", view \"front\": ",
+            file.display()
+        )),
+        "{message}"
+    );
+    assert!(
+        message.ends_with(&format!("(at shapes[{index}].contours[\"front\"])")),
+        "{message}"
+    );
+}

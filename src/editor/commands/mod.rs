@@ -79,22 +79,9 @@ pub fn add_shape(
     };
     let name = unique_name("shape", scene.shapes.iter().map(|s| s.name.as_str()));
     scene.shapes.push(ShapeDef {
-        name: name.clone(),
-        material,
         closed: path.closed,
-        filled: true,
-        open_fill: false,
-        fill_rule: Default::default(),
-        symmetric: false,
-        anchored: true,
-        samples: None,
-        outline: None,
         contours: OrderedMap(vec![(view.to_string(), path.to_svg())]),
-        hidden: Vec::new(),
-        constraints: Vec::new(),
-        fur: None,
-        boolean: None,
-        groups: Vec::new(),
+        ..ShapeDef::new(name.clone(), material)
     });
     put_on_top(scene, view, &name);
     Ok(name)

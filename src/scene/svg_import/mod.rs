@@ -40,7 +40,6 @@ use super::format::{
     DEFAULT_SAMPLES, FillRule, LightDef, MaterialDef, OutlineDef, SCENE_FORMAT_VERSION, SceneDef,
     ShapeDef, StrokeUnits, TimelineDef, ViewDef,
 };
-use super::ordered_map::OrderedMap;
 use super::parts::group_paths;
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;

@@ -81,26 +81,17 @@ pub(super) fn new_shape(
     let material = material_for(base, materials);
     let closed = kind == SubpathKind::Region;
     ShapeDef {
-        name,
-        material,
         closed,
         filled: style.fill.is_some() || !closed,
         open_fill: kind == SubpathKind::OpenFilled,
         fill_rule: style.fill_rule,
-        symmetric: false,
-        anchored: true,
-        samples: None,
         outline: style.stroke.map(|(color, width)| OutlineDef {
             width: if width > 0.0 { width * scale } else { scale },
             color,
             units: StrokeUnits::Model,
         }),
-        contours: OrderedMap::default(),
-        hidden: Vec::new(),
-        constraints: Vec::new(),
-        fur: None,
-        boolean: None,
         groups: element.groups.clone(),
+        ..ShapeDef::new(name, material)
     }
 }
 

@@ -16,7 +16,10 @@ use crate::math::paint_order::PaintOrder;
 use crate::math::view_rules::ViewRules;
 use std::collections::HashMap;
 
+mod edit;
 mod shapes;
+
+pub use edit::revalidate;
 
 use shapes::*;
 
@@ -94,6 +97,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     validate_views(scene, &mut problems);
     validate_shading(scene, &mut problems);
     validate_materials(scene, &mut problems);
+    validate_contour_keys(scene, &mut problems);
     let mut shapes = validate_shapes(scene, &mut problems);
     let (booleans, boolean_problems) = resolve_booleans(scene);
     problems.0.extend(boolean_problems);
@@ -114,6 +118,30 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         })
     } else {
         Err(problems.0)
+    }
+}
+
+/// One drawing per view and shape. A file cannot say otherwise (its reader
+/// refuses a repeated key); a scene made in memory, e.g. by an edit, could.
+fn validate_contour_keys(scene: &SceneDef, problems: &mut Problems) {
+    for (i, shape) in scene.shapes.iter().enumerate() {
+        let first = first_indices(shape.contours.0.iter().map(|(v, _)| v.as_str()));
+        for (k, (view, _)) in shape.contours.0.iter().enumerate() {
+            if first.get(view.as_str()).is_some_and(|&f| f < k) {
+                problems.report(
+                    vec![
+                        Field("shapes"),
+                        Index(i),
+                        Field("contours"),
+                        Key(view.clone()),
+                    ],
+                    format!(
+                        "shape {:?} is drawn twice in view {view:?}: one drawing per view",
+                        shape.name
+                    ),
+                );
+            }
+        }
     }
 }
 
@@ -391,5 +419,103 @@ fn not_finite(x: f64) -> Option<&'static str> {
         Some("infinite")
     } else {
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r##"(
+        version: 1,
+        views: [(name: "front", pitch: 0.0, yaw: 0.0), (name: "side", pitch: 0.0, yaw: 90.0)],
+        materials: [(name: "m", base_color: "#808080")],
+        shapes: [
+            (name: "a", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z", "side": "M0 0 L2 0 L0 1 Z"}),
+            (name: "b", material: "m", contours: {"side": "M0 0 L1 0 L1 1 Z"}, hidden: ["side"]),
+        ],
+    )"##;
+
+    fn scene() -> (SceneDef, ParsedScene) {
+        let loaded = crate::scene::parse_scene(SCENE, "t").unwrap();
+        (loaded.def, loaded.parsed)
+    }
+
+    fn redraw(scene: &mut SceneDef, shape: usize, view: &str, data: &str) {
+        let drawn = &mut scene.shapes[shape].contours.0;
+        drawn.iter_mut().find(|(v, _)| v == view).unwrap().1 = data.to_string();
+    }
+
+    #[test]
+    fn moved_drawings_are_checked_again_as_the_whole_scene_would_be() {
+        let (before, parsed) = scene();
+        let mut after = before.clone();
+        redraw(&mut after, 0, "side", "M0 0 L3 0 L0 2 Z");
+        redraw(&mut after, 1, "side", "M0 0 L1 0 L2 2 Z");
+        let mut again = parsed.clone();
+        revalidate(&before, &mut again, &after).unwrap();
+        assert_ne!(again, parsed);
+        assert_eq!(again, validate(&after).unwrap());
+        // Nothing changed: the same parse.
+        let mut same = parsed.clone();
+        revalidate(&before, &mut same, &before).unwrap();
+        assert_eq!(same, parsed);
+    }
+
+    #[test]
+    fn a_moved_drawing_that_is_refused_gets_the_whole_checks_messages() {
+        let (before, parsed) = scene();
+        let mut after = before.clone();
+        redraw(&mut after, 0, "front", "M0 0 L1 0 L2 0 Z");
+        let mut kept = parsed.clone();
+        let problems = revalidate(&before, &mut kept, &after).unwrap_err();
+        assert_eq!(problems, validate(&after).unwrap_err());
+        assert!(problems[0].message.contains("shape \"a\""), "{problems:?}");
+        assert_eq!(kept, parsed, "a refused edit leaves the parse as it was");
+    }
+
+    #[test]
+    fn any_other_change_is_checked_whole() {
+        let (before, parsed) = scene();
+        let mut renamed = before.clone();
+        renamed.shapes[1].name = "a".into();
+        redraw(&mut renamed, 0, "front", "M0 0 L3 0 L0 3 Z");
+        let mut kept = parsed.clone();
+        let problems = revalidate(&before, &mut kept, &renamed).unwrap_err();
+        assert_eq!(problems, validate(&renamed).unwrap_err());
+        assert!(problems[0].message.contains("used twice"), "{problems:?}");
+        assert_eq!(kept, parsed);
+        let mut shown = before.clone();
+        shown.shapes[1].hidden.clear();
+        let mut again = parsed.clone();
+        revalidate(&before, &mut again, &shown).unwrap();
+        assert_eq!(again, validate(&shown).unwrap());
+        assert_ne!(again, parsed, "b shows in the side view now");
+    }
+
+    #[test]
+    fn a_shape_drawn_twice_in_one_view_is_refused() {
+        // A file cannot say it (its reader refuses the repeated key); an
+        // edit in memory could.
+        let (before, _) = scene();
+        let mut twice = before.clone();
+        let drawn = twice.shapes[0].contours.0[0].clone();
+        twice.shapes[0].contours.0.push(drawn);
+        let problems = validate(&twice).unwrap_err();
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert_eq!(
+            problems[0].path,
+            vec![
+                Field("shapes"),
+                Index(0),
+                Field("contours"),
+                Key("front".into())
+            ]
+        );
+        assert!(
+            problems[0]
+                .message
+                .contains("drawn twice in view \"front\"")
+        );
     }
 }
