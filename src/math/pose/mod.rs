@@ -9,6 +9,8 @@ use super::view_rules::{LevelConstraint, RuleVisibility, ViewRules};
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_order;
 
 /// One shape of a posed model.
 #[derive(Clone, Debug, PartialEq)]
