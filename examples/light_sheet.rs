@@ -5,7 +5,7 @@
 //! with the default parameters, `n` read from `sheet_normals.png` (green
 //! up or down as `sheet.json` says), `v = (0, 0, 1)`, in linear RGB, over a
 //! grey background. A check that the maps light correctly before they go
-//! into Godot or Unity, and the README's picture of a lit sheet.
+//! into Godot or Unity, and the picture of a lit sheet in docs/cli.md.
 //!
 //! `cargo run --example light_sheet -- DIR [X,Y,Z] OUT.png`
 
