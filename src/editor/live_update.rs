@@ -8,7 +8,7 @@
 use crate::model::{SceneLight, SceneShading, SceneTimeline};
 use crate::model::{ScenePaintOrder, SceneViewRules, ShadingMaterial, Shape, ShapeContour};
 use crate::scene::LoadedScene;
-use crate::scene::format::{MaterialDef, SceneDef, ShapeDef, ViewDef};
+use crate::scene::format::{MaterialDef, SceneDef, ViewDef};
 use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
@@ -56,7 +56,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && shapes
             .iter()
             .zip(&old.shapes)
-            .all(|(shape, was)| same_but_drawings(shape, was));
+            .all(|(shape, was)| shape.same_but_path_data_and_groups(was));
     *version == old.version
         && *name == old.name
         && *samples == old.samples
@@ -64,48 +64,6 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && same_views
         && same_materials
         && same_shapes
-}
-
-/// Whether two shapes differ only in their drawings' path data (drawn in
-/// the same views) and their groups.
-fn same_but_drawings(shape: &ShapeDef, was: &ShapeDef) -> bool {
-    let ShapeDef {
-        name,
-        material,
-        closed,
-        filled,
-        open_fill,
-        fill_rule,
-        symmetric,
-        anchored,
-        samples,
-        outline,
-        contours,
-        hidden,
-        constraints,
-        fur,
-        boolean,
-        groups: _,
-    } = shape;
-    *name == was.name
-        && *material == was.material
-        && *closed == was.closed
-        && *filled == was.filled
-        && *open_fill == was.open_fill
-        && *fill_rule == was.fill_rule
-        && *symmetric == was.symmetric
-        && *anchored == was.anchored
-        && *samples == was.samples
-        && *outline == was.outline
-        && contours.len() == was.contours.len()
-        && contours
-            .iter()
-            .zip(was.contours.iter())
-            .all(|((v, _), (w, _))| v == w)
-        && *hidden == was.hidden
-        && *constraints == was.constraints
-        && *fur == was.fur
-        && *boolean == was.boolean
 }
 
 /// The model's parts the in-place update writes.

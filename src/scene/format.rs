@@ -430,6 +430,49 @@ impl ShapeDef {
         }
     }
 
+    /// Whether `self` differs from `was` at most in its drawings' path data
+    /// (drawn in the same views, in the same order) and its groups. Every
+    /// field is named, so that a new one cannot be forgotten here.
+    pub fn same_but_path_data_and_groups(&self, was: &ShapeDef) -> bool {
+        let ShapeDef {
+            name,
+            material,
+            closed,
+            filled,
+            open_fill,
+            fill_rule,
+            symmetric,
+            anchored,
+            samples,
+            outline,
+            contours,
+            hidden,
+            constraints,
+            fur,
+            boolean,
+            groups: _,
+        } = self;
+        *name == was.name
+            && *material == was.material
+            && *closed == was.closed
+            && *filled == was.filled
+            && *open_fill == was.open_fill
+            && *fill_rule == was.fill_rule
+            && *symmetric == was.symmetric
+            && *anchored == was.anchored
+            && *samples == was.samples
+            && *outline == was.outline
+            && contours.len() == was.contours.len()
+            && contours
+                .iter()
+                .zip(was.contours.iter())
+                .all(|((view, _), (was_view, _))| view == was_view)
+            && *hidden == was.hidden
+            && *constraints == was.constraints
+            && *fur == was.fur
+            && *boolean == was.boolean
+    }
+
     /// The number of samples per contour for this shape in `scene`.
     pub fn sample_count(&self, scene: &SceneDef) -> usize {
         self.samples.unwrap_or(scene.samples)

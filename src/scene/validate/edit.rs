@@ -5,7 +5,7 @@
 use super::{ParsedScene, validate};
 use crate::math::contour_path::ContourPath;
 use crate::scene::diagnostic::Diagnostic;
-use crate::scene::format::{SceneDef, ShapeDef};
+use crate::scene::format::SceneDef;
 
 /// Checks `scene`, an edit of `before`, which passed as `parsed`; on
 /// success `parsed` becomes `scene`'s, on failure it is left as it was.
@@ -84,49 +84,12 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
     }
     let mut changed = Vec::new();
     for (s, (old, new)) in before.shapes.iter().zip(shapes).enumerate() {
-        let ShapeDef {
-            name,
-            material,
-            closed,
-            filled,
-            open_fill,
-            fill_rule,
-            symmetric,
-            anchored,
-            samples,
-            outline,
-            contours,
-            hidden,
-            constraints,
-            fur,
-            boolean,
-            groups,
-        } = new;
-        let same = *name == old.name
-            && *material == old.material
-            && *closed == old.closed
-            && *filled == old.filled
-            && *open_fill == old.open_fill
-            && *fill_rule == old.fill_rule
-            && *symmetric == old.symmetric
-            && *anchored == old.anchored
-            && *samples == old.samples
-            && *outline == old.outline
-            && contours.len() == old.contours.len()
-            && *hidden == old.hidden
-            && *constraints == old.constraints
-            && *fur == old.fur
-            && *boolean == old.boolean
-            && *groups == old.groups;
-        if !same {
+        if !(new.same_but_path_data_and_groups(old) && new.groups == old.groups) {
             return None;
         }
-        for (k, ((old_view, old_data), (view, data))) in
-            old.contours.0.iter().zip(&contours.0).enumerate()
+        for (k, ((_, old_data), (_, data))) in
+            old.contours.0.iter().zip(&new.contours.0).enumerate()
         {
-            if old_view != view {
-                return None;
-            }
             if old_data != data {
                 changed.push((s, k));
             }
