@@ -20,12 +20,14 @@
 //! cargo run --example edit_timing -- --parts 50 --views 9 --events 40
 //! ```
 
-use bevy::app::{App, TaskPoolPlugin};
-use bevy::asset::{AssetPlugin, Assets};
+#[path = "support/model_app.rs"]
+mod model_app;
+
+use bevy::app::App;
 use bevy::ecs::entity::Entity;
 use bevy::ecs::hierarchy::Children;
 use bevy::ecs::system::{In, Query};
-use relief::ReliefPlugin;
+use model_app::posed_model_app;
 use relief::editor::commands::contour;
 use relief::editor::document::Document;
 use relief::editor::live_update::{RootParts, updatable_in_place, update_in_place};
@@ -35,9 +37,9 @@ use relief::editor::select::pick_shapes;
 use relief::editor::tool_input::{EditingTool, PointerEvent, ToolContext};
 use relief::math::DVec2;
 use relief::model::ShapePose;
-use relief::model::{DrawOrder, ModelSpace, ReliefScene, ShadingMaterial, Shape, ShapeContour};
+use relief::model::{ShadingMaterial, Shape, ShapeContour};
 use relief::scene::generated::generated_character;
-use relief::scene::{LoadedScene, SceneAsset, SceneDef, parse_scene};
+use relief::scene::{LoadedScene, SceneDef, parse_scene};
 use std::collections::BTreeSet;
 use std::time::Instant;
 
@@ -93,33 +95,6 @@ fn spread(mut v: Vec<f64>) -> (f64, f64, f64) {
     (at(v.len() / 2), at(0), at(v.len().saturating_sub(1)))
 }
 
-/// The ECS with the model systems, no renderer (as `examples/scale.rs`).
-fn model_app(scene: LoadedScene) -> (App, Entity) {
-    let mut app = App::new();
-    app.add_plugins((
-        TaskPoolPlugin::default(),
-        AssetPlugin {
-            watch_for_changes_override: Some(false),
-            ..Default::default()
-        },
-        ReliefPlugin,
-    ));
-    let handle = app
-        .world_mut()
-        .resource_mut::<Assets<SceneAsset>>()
-        .add(SceneAsset { scene });
-    let root = app.world_mut().spawn(ReliefScene(handle)).id();
-    (app, root)
-}
-
-fn posed(app: &App, root: Entity) -> bool {
-    let world = app.world();
-    world.get::<ModelSpace>(root).is_some()
-        && world
-            .get::<DrawOrder>(root)
-            .is_some_and(|o| !o.0.is_empty())
-}
-
 /// The editor's in-place update, as a system fed the scene and the root.
 fn write_in_place(
     In((scene, root)): In<(LoadedScene, Entity)>,
@@ -163,16 +138,7 @@ impl Editor {
     fn new(scene: LoadedScene) -> Result<Self, String> {
         let document = Document::new(scene.def.clone(), None);
         let shown = scene.def.clone();
-        let (mut app, root) = model_app(scene);
-        for _ in 0..10_000 {
-            app.update();
-            if posed(&app, root) {
-                break;
-            }
-        }
-        if !posed(&app, root) {
-            return Err("the generated scene never got posed".into());
-        }
+        let (mut app, root) = posed_model_app(scene)?;
         let writer = app.world_mut().register_system(write_in_place);
         Ok(Self {
             document,

@@ -16,21 +16,21 @@
 
 #[path = "../benches/support/frame_stages.rs"]
 mod frame_stages;
+#[path = "support/model_app.rs"]
+mod model_app;
 
-use bevy::app::{App, TaskPoolPlugin};
-use bevy::asset::{AssetPlugin, Assets};
 use bevy::ecs::entity::Entity;
 use bevy::ecs::hierarchy::ChildOf;
 use bevy::math::UVec2;
 use frame_stages::{Kept, pose_frame, upload_preparation};
+use model_app::posed_model_app;
 use plotters::prelude::*;
-use relief::ReliefPlugin;
 use relief::headless::benchmark::{BenchJob, Spin, time_frames};
 use relief::math::orientation::Orientation;
-use relief::model::{DrawOrder, Model, ModelSpace, ReliefScene, ShapeContour, ShapePose};
+use relief::model::{Model, ShapeContour, ShapePose};
 use relief::render::adapter::probe_adapter;
 use relief::scene::generated::generated_character;
-use relief::scene::{SceneAsset, parse_scene};
+use relief::scene::parse_scene;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -153,33 +153,6 @@ fn ms(since: Instant) -> f64 {
     since.elapsed().as_secs_f64() * 1e3
 }
 
-/// The ECS with the model systems, no renderer.
-fn model_app(scene: relief::scene::LoadedScene) -> (App, Entity) {
-    let mut app = App::new();
-    app.add_plugins((
-        TaskPoolPlugin::default(),
-        AssetPlugin {
-            watch_for_changes_override: Some(false),
-            ..Default::default()
-        },
-        ReliefPlugin,
-    ));
-    let handle = app
-        .world_mut()
-        .resource_mut::<Assets<SceneAsset>>()
-        .add(SceneAsset { scene });
-    let root = app.world_mut().spawn(ReliefScene(handle)).id();
-    (app, root)
-}
-
-fn posed(app: &App, root: Entity) -> bool {
-    let world = app.world();
-    world.get::<ModelSpace>(root).is_some()
-        && world
-            .get::<DrawOrder>(root)
-            .is_some_and(|o| !o.0.is_empty())
-}
-
 /// Median time of the update after moving one shape's first drawing by a
 /// hundredth of a unit, over `edits` shapes, and whether each edit was in
 /// the shape's pose after that one update.
@@ -187,16 +160,7 @@ fn one_shape_rebuild(
     scene: relief::scene::LoadedScene,
     edits: usize,
 ) -> Result<(f64, bool), String> {
-    let (mut app, root) = model_app(scene);
-    for _ in 0..10_000 {
-        app.update();
-        if posed(&app, root) {
-            break;
-        }
-    }
-    if !posed(&app, root) {
-        return Err("the generated scene never got posed".into());
-    }
+    let (mut app, _root) = posed_model_app(scene)?;
     // The orientation at the first key view, where the edited drawing shows as drawn.
     let mut contours = app.world_mut().query::<(&ChildOf, &mut ShapeContour)>();
     let targets: Vec<Entity> = contours
