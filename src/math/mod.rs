@@ -19,6 +19,7 @@ pub mod correspondence;
 pub mod environment;
 pub mod framing;
 pub mod index_map;
+pub mod mirror_twins;
 pub mod normal_field;
 pub mod orientation;
 pub mod orientation_region;

@@ -332,6 +332,7 @@ mod tests {
             symmetric: false,
             closed: true,
             anchored: false,
+            opaque: true,
         };
         let sliding = ShapeViews {
             drawings: vec![
@@ -342,6 +343,7 @@ mod tests {
         };
         let paint = crate::math::paint_order::PaintOrder {
             least_overlap_swaps: false,
+            mirror: None,
             part_parents: Vec::new(),
             shape_parts: Vec::new(),
             views: vec![vec![0, 1], vec![1, 0]],

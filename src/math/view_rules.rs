@@ -451,6 +451,7 @@ mod tests {
         // Parts: 0 = Head, 1 = Head/Eye (in Head). Shapes: 0 in Eye, 1 in Head, 2 top level.
         let paint = PaintOrder {
             least_overlap_swaps: false,
+            mirror: None,
             part_parents: vec![None, Some(0)],
             shape_parts: vec![Some(1), Some(0), None],
             views: Vec::new(),

@@ -63,6 +63,7 @@ pub fn shape_views(
     symmetric: bool,
     closed: bool,
     anchored: bool,
+    opaque: bool,
 ) -> ShapeViews {
     ShapeViews {
         drawings: sampled
@@ -78,6 +79,7 @@ pub fn shape_views(
         symmetric,
         closed,
         anchored,
+        opaque,
     }
 }
 
@@ -145,6 +147,7 @@ impl Model {
                         shape.symmetric,
                         shape.closed,
                         shape.anchored,
+                        shape.filled && (shape.closed || shape.open_fill),
                     ));
                 }
                 Err((view, e)) => {

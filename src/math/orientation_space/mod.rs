@@ -59,7 +59,9 @@ use super::anchor::{Anchor, solve_anchor};
 use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
-use super::paint_order::{DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing};
+use super::paint_order::{
+    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, covered_in_view,
+};
 use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
@@ -100,6 +102,9 @@ pub struct ShapeViews {
     pub symmetric: bool,
     /// Closed contour (cyclic correspondence) or open stroke.
     pub closed: bool,
+    /// Its fill hides what lies under it (a filled region), so it can
+    /// cover other drawings (see [`super::paint_order::covered_in_view`]).
+    pub opaque: bool,
     /// Has a 3D anchor (true), or is placed by 2D interpolation of its
     /// drawn centres alone, at depth 0 before the drawn order's correction
     /// (false; Rivers et al. §5.2's anchorless strokes).
@@ -143,6 +148,8 @@ pub enum SpaceError {
     SampleCountMismatch(usize),
     /// The drawing list of a shape does not have one entry per view.
     WrongDrawingCount(usize),
+    /// A shape's mirror twin has another sample count.
+    TwinSampleCountMismatch(usize),
 }
 
 impl fmt::Display for SpaceError {
@@ -156,6 +163,12 @@ impl fmt::Display for SpaceError {
             }
             Self::WrongDrawingCount(s) => {
                 write!(f, "shape {s} does not list one drawing slot per view")
+            }
+            Self::TwinSampleCountMismatch(s) => {
+                write!(
+                    f,
+                    "shape {s} and its mirror twin have different sample counts"
+                )
             }
         }
     }
@@ -223,6 +236,8 @@ pub struct OrientationSpace {
     order: DepthOrder,
     /// The drawings' overlaps at the key views, kept for [`Self::update`].
     overlaps: OverlapMemo,
+    /// Per shape, per key view: its drawing there is fully covered.
+    covered: Vec<Vec<bool>>,
 }
 
 impl OrientationSpace {
@@ -240,29 +255,32 @@ impl OrientationSpace {
         shapes: &[ShapeViews],
         paint: &PaintOrder,
     ) -> Result<Self, SpaceError> {
-        let layout = NodeLayout::build(views, shapes.iter().any(|s| s.symmetric))?;
-        let anchors = placement_anchors(&layout.keys, shapes, paint)?;
+        let layout = NodeLayout::build(views, Mirrors::of(shapes, paint))?;
+        let anchors = placement_anchors(&layout, shapes, paint)?;
+        let mut overlaps = OverlapMemo::default();
+        let order = depth_order_of(&layout, shapes, paint, &anchors, &mut overlaps);
+        let covered = covered_at_keys(&layout, shapes, &order);
         // Each shape's space on its own, the shapes across the cores.
-        let built = parallel_map(shapes.iter().enumerate().collect(), |(s, shape)| {
-            ShapeSpace::build(&layout, s, shape, anchors[s])
+        let built = parallel_map((0..shapes.len()).collect(), |s| {
+            build_shape(&layout, shapes, paint, &covered, s, anchors[s])
         })
         .into_iter()
         .collect::<Result<_, _>>()?;
-        let mut space = Self {
+        Ok(Self {
             layout,
             shapes: built,
-            order: DepthOrder::default(),
-            overlaps: OverlapMemo::default(),
-        };
-        space.order = space.depth_order_of(shapes, paint);
-        Ok(space)
+            order,
+            overlaps,
+            covered,
+        })
     }
 
     /// Brings the space up to date after the drawings of the shapes listed in
-    /// `changed` changed. When the views, the number of shapes and whether
-    /// any is symmetric are as before, only those shapes (and the other
-    /// shapes of their parts, whose shared anchor moved) are rebuilt — the
-    /// nodes and their triangulation do not depend on the drawings;
+    /// `changed` changed. When the views, the number of shapes and the
+    /// mirrors derived are as before, only those shapes are rebuilt, with
+    /// the shapes whose placement anchor moved (the other shapes of their
+    /// parts), whose twin changed, or whose cover at a key view changed —
+    /// the nodes and their triangulation do not depend on the drawings;
     /// otherwise everything is. The depth order is always computed anew,
     /// from the overlaps at the key views of the shapes that did not change
     /// as they were and those of the changed ones tested again.
@@ -275,74 +293,30 @@ impl OrientationSpace {
         changed: &[usize],
     ) -> Result<(), SpaceError> {
         let same_layout = shapes.len() == self.shapes.len()
-            && self
-                .layout
-                .matches(views, shapes.iter().any(|s| s.symmetric));
+            && self.layout.matches(views, Mirrors::of(shapes, paint));
         if !same_layout {
             *self = Self::build_ordered(views, shapes, paint)?;
             return Ok(());
         }
-        let anchors = placement_anchors(&self.layout.keys, shapes, paint)?;
-        for s in 0..shapes.len() {
-            if changed.contains(&s) || anchors[s] != self.shapes[s].anchor {
-                self.shapes[s] = ShapeSpace::build(&self.layout, s, &shapes[s], anchors[s])?;
-            }
-        }
+        let anchors = placement_anchors(&self.layout, shapes, paint)?;
         for &s in changed {
             self.overlaps.forget(s);
         }
-        self.order = self.depth_order_of(shapes, paint);
-        Ok(())
-    }
-
-    /// Every unit's depth at every node (see [`super::paint_order`]).
-    fn depth_order_of(&mut self, shapes: &[ShapeViews], paint: &PaintOrder) -> DepthOrder {
-        let nodes: Vec<(Orientation, NodeDepths)> = self
-            .layout
-            .base
-            .iter()
-            .map(|(node, provenance)| {
-                let how = match *provenance {
-                    Provenance::Key(k) => NodeDepths::Key(k),
-                    Provenance::Mirror(source) | Provenance::Pole { source, .. } => {
-                        NodeDepths::Corrected(source)
-                    }
-                    Provenance::Reverse(source) => NodeDepths::Negated(source),
-                };
-                (node.orientation, how)
-            })
-            .collect();
-        let shown: Vec<Vec<Option<ShownDrawing>>> = shapes
-            .iter()
-            .map(|shape| {
-                shape
-                    .drawings
-                    .iter()
-                    .map(|d| {
-                        d.as_ref()
-                            .filter(|d| !d.hidden)
-                            .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
-                    })
-                    .collect()
-            })
-            .collect();
-        // A part sorts at its outermost part's anchor, which its shapes move on.
-        let mut unit_anchors: Vec<DVec3> = self.shapes.iter().map(|s| s.anchor.position).collect();
-        for p in 0..paint.part_parents.len() {
-            let outer = paint.outermost_of_part(p);
-            let anchor = (0..shapes.len())
-                .find(|&s| paint.outermost_part(s) == Some(outer))
-                .map_or(DVec3::ZERO, |s| self.shapes[s].anchor.position);
-            unit_anchors.push(anchor);
+        self.order = depth_order_of(&self.layout, shapes, paint, &anchors, &mut self.overlaps);
+        let covered = covered_at_keys(&self.layout, shapes, &self.order);
+        let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
+        for s in 0..shapes.len() {
+            let stale = changed.contains(&s)
+                || changed.contains(&twin(s))
+                || anchors[s] != self.shapes[s].anchor
+                || covered[s] != self.covered[s]
+                || covered[twin(s)] != self.covered[twin(s)];
+            if stale {
+                self.shapes[s] = build_shape(&self.layout, shapes, paint, &covered, s, anchors[s])?;
+            }
         }
-        DepthOrder::build_remembering(
-            paint,
-            &self.layout.keys,
-            &shown,
-            &unit_anchors,
-            &nodes,
-            &mut self.overlaps,
-        )
+        self.covered = covered;
+        Ok(())
     }
 
     /// The depths and levels the pose sorts with.
@@ -455,6 +429,122 @@ impl OrientationSpace {
             visibility,
         }
     }
+}
+
+/// Shape `s`'s space, with its twin and covers.
+fn build_shape(
+    layout: &NodeLayout,
+    shapes: &[ShapeViews],
+    paint: &PaintOrder,
+    covered: &[Vec<bool>],
+    s: usize,
+    anchor: Anchor,
+) -> Result<ShapeSpace, SpaceError> {
+    let twin = paint
+        .mirror
+        .as_ref()
+        .map(|m| m.shape(s))
+        .filter(|&t| t != s && t < shapes.len());
+    let context = ShapeContext {
+        twin: twin.map(|t| &shapes[t]),
+        covered: &covered[s],
+        twin_covered: &covered[twin.unwrap_or(s)],
+    };
+    ShapeSpace::build(layout, s, &shapes[s], context, anchor)
+}
+
+/// Every unit's depth at every node (see [`super::paint_order`]).
+fn depth_order_of(
+    layout: &NodeLayout,
+    shapes: &[ShapeViews],
+    paint: &PaintOrder,
+    anchors: &[Anchor],
+    overlaps: &mut OverlapMemo,
+) -> DepthOrder {
+    let nodes: Vec<(Orientation, NodeDepths)> = layout
+        .base
+        .iter()
+        .map(|(node, provenance)| {
+            let how = match *provenance {
+                Provenance::Key(k) => NodeDepths::Key(k),
+                Provenance::Mirror(k) if layout.mirrors == Mirrors::Model => NodeDepths::Twin(k),
+                Provenance::Mirror(source) | Provenance::Pole { source, .. } => {
+                    NodeDepths::Corrected(source)
+                }
+                Provenance::Reverse(source) => NodeDepths::Negated(source),
+            };
+            (node.orientation, how)
+        })
+        .collect();
+    let shown: Vec<Vec<Option<ShownDrawing>>> = shapes
+        .iter()
+        .map(|shape| {
+            shape
+                .drawings
+                .iter()
+                .map(|d| {
+                    d.as_ref()
+                        .filter(|d| !d.hidden)
+                        .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
+                })
+                .collect()
+        })
+        .collect();
+    // A part sorts at its outermost part's anchor, which its shapes move on.
+    let mut unit_anchors: Vec<DVec3> = anchors.iter().map(|a| a.position).collect();
+    for p in 0..paint.part_parents.len() {
+        let outer = paint.outermost_of_part(p);
+        let anchor = (0..shapes.len())
+            .find(|&s| paint.outermost_part(s) == Some(outer))
+            .map_or(DVec3::ZERO, |s| anchors[s].position);
+        unit_anchors.push(anchor);
+    }
+    DepthOrder::build_remembering(paint, &layout.keys, &shown, &unit_anchors, &nodes, overlaps)
+}
+
+/// Per shape, per key view: whether its drawing there is fully covered by
+/// opaque shapes painted over it ([`covered_in_view`]); only for the key
+/// views whose reverse (or whose mirror's reverse) is a node.
+fn covered_at_keys(
+    layout: &NodeLayout,
+    shapes: &[ShapeViews],
+    order: &DepthOrder,
+) -> Vec<Vec<bool>> {
+    let keys = layout.keys.len();
+    let reversed: Vec<bool> = (0..keys)
+        .map(|k| {
+            layout.base.iter().any(|(_, p)| match *p {
+                Provenance::Reverse(n) => match layout.base[n].1 {
+                    Provenance::Key(j) | Provenance::Mirror(j) => j == k,
+                    _ => false,
+                },
+                _ => false,
+            })
+        })
+        .collect();
+    let per_view = parallel_map((0..keys).collect(), |k| {
+        if !reversed[k] {
+            return vec![false; shapes.len()];
+        }
+        let drawn: Vec<Option<&[DVec2]>> = shapes
+            .iter()
+            .map(|s| s.drawings[k].as_ref().map(|d| d.points.as_slice()))
+            .collect();
+        let covers: Vec<Option<ShownDrawing>> = shapes
+            .iter()
+            .map(|s| {
+                s.drawings[k]
+                    .as_ref()
+                    .filter(|d| s.opaque && !d.hidden)
+                    .and_then(|d| ShownDrawing::new(&d.points, true))
+            })
+            .collect();
+        // Key view k is base node k.
+        covered_in_view(order, k, &drawn, &covers)
+    });
+    (0..shapes.len())
+        .map(|s| per_view.iter().map(|view| view[s]).collect())
+        .collect()
 }
 
 /// How a base node was made, which says how each shape's drawing there is read.

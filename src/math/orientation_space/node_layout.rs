@@ -3,12 +3,38 @@
 
 use super::*;
 
+/// Which mirrored views the space derives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Mirrors {
+    /// None.
+    No,
+    /// For the shapes marked symmetric, after the reverses: at pitch 0 a
+    /// side view's reverse is at its mirror, and wins.
+    SymmetricShapes,
+    /// A symmetric model: every key view's mirror where no key view is,
+    /// before the reverses, so the mirror (twins swapped) wins over a
+    /// reverse at the same place.
+    Model,
+}
+
+impl Mirrors {
+    pub(super) fn of(shapes: &[ShapeViews], paint: &PaintOrder) -> Self {
+        if paint.mirror.is_some() {
+            Self::Model
+        } else if shapes.iter().any(|s| s.symmetric) {
+            Self::SymmetricShapes
+        } else {
+            Self::No
+        }
+    }
+}
+
 /// The nodes of the space and their triangulation. They depend only on the
-/// key views and on whether any shape is symmetric, not on the drawings.
+/// key views and on which mirrors are derived, not on the drawings.
 #[derive(Clone, Debug)]
 pub(super) struct NodeLayout {
     pub(super) keys: Vec<Orientation>,
-    pub(super) mirrors: bool,
+    pub(super) mirrors: Mirrors,
     /// The base nodes (no seam copies), each with how it was made; a node's
     /// source always comes before it.
     pub(super) base: Vec<(Node, Provenance)>,
@@ -18,7 +44,7 @@ pub(super) struct NodeLayout {
 }
 
 impl NodeLayout {
-    pub(super) fn build(views: &[Orientation], mirrors: bool) -> Result<Self, SpaceError> {
+    pub(super) fn build(views: &[Orientation], mirrors: Mirrors) -> Result<Self, SpaceError> {
         if views.is_empty() {
             return Err(SpaceError::NoViews);
         }
@@ -40,19 +66,18 @@ impl NodeLayout {
         for (k, &orientation) in keys.iter().enumerate() {
             layout.push(orientation, NodeKind::Key(k), Provenance::Key(k));
         }
-        layout.add_reverses(0);
-        if mirrors {
-            let first_mirror = layout.base.len();
-            for (k, key) in keys.iter().enumerate() {
-                let target = Orientation {
-                    pitch: key.pitch,
-                    yaw: wrap_angle(-key.yaw),
-                };
-                if layout.find(target).is_none() {
-                    layout.push(target, NodeKind::Mirror, Provenance::Mirror(k));
-                }
+        match mirrors {
+            Mirrors::No => layout.add_reverses(0),
+            Mirrors::SymmetricShapes => {
+                layout.add_reverses(0);
+                let first_mirror = layout.base.len();
+                layout.add_mirrors();
+                layout.add_reverses(first_mirror);
             }
-            layout.add_reverses(first_mirror);
+            Mirrors::Model => {
+                layout.add_mirrors();
+                layout.add_reverses(0);
+            }
         }
         layout.add_pole_rows();
         let base: Vec<Node> = layout.base.iter().map(|(n, _)| *n).collect();
@@ -73,8 +98,22 @@ impl NodeLayout {
         Ok(layout)
     }
 
+    /// Adds the mirror (θ, −ψ) of every key view where no node is yet.
+    fn add_mirrors(&mut self) {
+        for k in 0..self.keys.len() {
+            let key = self.keys[k];
+            let target = Orientation {
+                pitch: key.pitch,
+                yaw: wrap_angle(-key.yaw),
+            };
+            if self.find(target).is_none() {
+                self.push(target, NodeKind::Mirror, Provenance::Mirror(k));
+            }
+        }
+    }
+
     /// Whether this layout is the one `build(views, mirrors)` would make.
-    pub(super) fn matches(&self, views: &[Orientation], mirrors: bool) -> bool {
+    pub(super) fn matches(&self, views: &[Orientation], mirrors: Mirrors) -> bool {
         self.mirrors == mirrors
             && self.keys.len() == views.len()
             && self

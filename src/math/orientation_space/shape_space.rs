@@ -13,48 +13,99 @@ pub(super) struct ShapeSpace {
     pub(super) samples: usize,
 }
 
+/// What building one shape's space reads besides its own drawings.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct ShapeContext<'a> {
+    /// Its mirror twin's views, read at the mirrors of a symmetric model;
+    /// `None` when it is its own twin.
+    pub(super) twin: Option<&'a ShapeViews>,
+    /// Per key view: the shape's drawing there is fully covered by shapes
+    /// painted over it, so its reverse keeps it hidden.
+    pub(super) covered: &'a [bool],
+    /// The same for its twin.
+    pub(super) twin_covered: &'a [bool],
+}
+
 impl ShapeSpace {
     /// The shape's slot at every node of `layout` (steps 1–5 of the module docs).
     pub(super) fn build(
         layout: &NodeLayout,
         index: usize,
         shape: &ShapeViews,
+        context: ShapeContext,
         anchor: Anchor,
     ) -> Result<Self, SpaceError> {
         let mut build = ShapeBuild::new(index, shape, &layout.keys, anchor)?;
         let mut states: Vec<State> = Vec::with_capacity(layout.base.len());
+        // Per base node: the shape is fully covered in the drawing the node shows.
+        let mut covered: Vec<bool> = Vec::with_capacity(layout.base.len());
         for &(_, provenance) in &layout.base {
-            let state = match provenance {
-                Provenance::Key(k) => match &shape.drawings[k] {
-                    Some(drawing) => State::Own(Slot {
-                        // Drawings are stored in view order, skipping views without one.
-                        drawing: shape.drawings[..k].iter().filter(|d| d.is_some()).count(),
-                        linear: DMat2::IDENTITY,
-                        map: IndexMap::identity(build.samples),
-                        visibility: if drawing.hidden { 0.0 } else { 1.0 },
-                    }),
-                    None => ABSENT,
-                },
-                Provenance::Mirror(source) => match (shape.symmetric, states[source]) {
-                    (true, State::Own(slot)) => State::Own(build.mirrored(slot)),
-                    (true, other) => other,
-                    (false, _) => State::Missing(None),
-                },
+            let (state, hidden_under) = match provenance {
+                Provenance::Key(k) => (
+                    match &shape.drawings[k] {
+                        Some(drawing) => State::Own(Slot {
+                            // Drawings are stored in view order, skipping views without one.
+                            drawing: shape.drawings[..k].iter().filter(|d| d.is_some()).count(),
+                            linear: DMat2::IDENTITY,
+                            map: IndexMap::identity(build.samples),
+                            visibility: if drawing.hidden { 0.0 } else { 1.0 },
+                        }),
+                        None => ABSENT,
+                    },
+                    context.covered.get(k).copied().unwrap_or(false),
+                ),
+                // A symmetric model: the twin's drawing in key view k, mirrored.
+                Provenance::Mirror(k) if layout.mirrors == Mirrors::Model => (
+                    match context.twin {
+                        None => match states[k] {
+                            State::Own(slot) => State::Own(build.mirrored(slot)),
+                            other => other,
+                        },
+                        Some(twin) => match twin.drawings.get(k).and_then(Option::as_ref) {
+                            Some(drawing) => {
+                                let slot = build.twin_drawing(index, drawing, layout.keys[k])?;
+                                State::Own(build.mirrored(slot))
+                            }
+                            None => ABSENT,
+                        },
+                    },
+                    context.twin_covered.get(k).copied().unwrap_or(false),
+                ),
+                Provenance::Mirror(source) => (
+                    match (shape.symmetric, states[source]) {
+                        (true, State::Own(slot)) => State::Own(build.mirrored(slot)),
+                        (true, other) => other,
+                        (false, _) => State::Missing(None),
+                    },
+                    shape.symmetric && covered[source],
+                ),
                 // Shown from the other side: what the source view hid behind
-                // other shapes, the depth order now decides.
-                Provenance::Reverse(source) => match states[source] {
-                    State::Own(slot) => State::Own(Slot {
-                        visibility: 1.0,
-                        ..build.mirrored(slot)
-                    }),
-                    State::Missing(_) => State::Missing(Some(1.0)),
-                },
-                Provenance::Pole { source, angle } => match states[source] {
-                    State::Own(slot) => State::Own(build.rotated(slot, angle)),
-                    other => other,
-                },
+                // other shapes, the depth order now decides — except a
+                // drawing fully covered there, which stays hidden (see the
+                // module docs).
+                Provenance::Reverse(source) => {
+                    let visibility = if covered[source] { 0.0 } else { 1.0 };
+                    (
+                        match states[source] {
+                            State::Own(slot) => State::Own(Slot {
+                                visibility,
+                                ..build.mirrored(slot)
+                            }),
+                            State::Missing(_) => State::Missing(Some(1.0)),
+                        },
+                        false,
+                    )
+                }
+                Provenance::Pole { source, angle } => (
+                    match states[source] {
+                        State::Own(slot) => State::Own(build.rotated(slot, angle)),
+                        other => other,
+                    },
+                    covered[source],
+                ),
             };
             states.push(state);
+            covered.push(hidden_under);
         }
         let base_slots = build.fill(layout, &states);
         let slots = (0..3).flat_map(|_| base_slots.iter().copied()).collect();
@@ -104,16 +155,22 @@ pub(super) struct ShapeBuild {
     pub(super) reference: Vec<DVec2>,
 }
 
-/// Each shape's own least-squares anchor (see [`super::anchor`]).
+/// Each shape's own least-squares anchor (see [`super::anchor`]), from its
+/// drawn centres in the key views and, in a symmetric model, from its
+/// twin's mirrored centres M·c at the mirror (θ, −ψ) of each key view in
+/// `mirror_keys`: so twins' anchors are each other's reflections.
 pub(super) fn own_anchor(
     index: usize,
-    shape: &ShapeViews,
+    shapes: &[ShapeViews],
     keys: &[Orientation],
+    twin: usize,
+    mirror_keys: &[usize],
 ) -> Result<Anchor, SpaceError> {
+    let shape = &shapes[index];
     if shape.drawings.len() != keys.len() {
         return Err(SpaceError::WrongDrawingCount(index));
     }
-    let observations: Vec<_> = shape
+    let mut observations: Vec<_> = shape
         .drawings
         .iter()
         .zip(keys)
@@ -132,6 +189,19 @@ pub(super) fn own_anchor(
             depth_seen: false,
         });
     }
+    for &k in mirror_keys {
+        let Some(Some(drawing)) = shapes.get(twin).and_then(|t| t.drawings.get(k)) else {
+            continue;
+        };
+        let mirror = Orientation {
+            pitch: keys[k].pitch,
+            yaw: wrap_angle(-keys[k].yaw),
+        };
+        observations.push((
+            mirror.basis(),
+            MIRROR_X * bounding_box_center(&drawing.points),
+        ));
+    }
     Ok(solve_anchor(&observations))
 }
 
@@ -139,14 +209,26 @@ pub(super) fn own_anchor(
 /// own anchors of the anchored shapes of its outermost part (Rivers et al.
 /// §5.2); a part without an anchored shape is anchorless (the origin).
 pub(super) fn placement_anchors(
-    keys: &[Orientation],
+    layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
 ) -> Result<Vec<Anchor>, SpaceError> {
-    let own: Vec<Anchor> = shapes
-        .iter()
-        .enumerate()
-        .map(|(s, shape)| own_anchor(s, shape, keys))
+    let keys = &layout.keys;
+    let mirror_keys: Vec<usize> = if layout.mirrors == Mirrors::Model {
+        layout
+            .base
+            .iter()
+            .filter_map(|(_, p)| match *p {
+                Provenance::Mirror(k) => Some(k),
+                _ => None,
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
+    let own: Vec<Anchor> = (0..shapes.len())
+        .map(|s| own_anchor(s, shapes, keys, twin(s), &mirror_keys))
         .collect::<Result<_, _>>()?;
     let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
     for (s, anchor) in own.iter().enumerate() {
@@ -213,6 +295,36 @@ impl ShapeBuild {
             samples,
             closed: shape.closed,
             reference: first.points.clone(),
+        })
+    }
+
+    /// A slot reading `drawing`, the twin's drawing in key view `key`, as the
+    /// mirror node of `key` needs it before its mirror: centred on its own
+    /// centre c, with the residual c − P_key(X·a) of this shape's anchor a
+    /// reflected by X: (x, y, z) ↦ (−x, y, z). Mirrored, the centre lands at
+    /// P_mirror(a) + M·(c − M·P_mirror(a)) = M·c, the twin's mirrored
+    /// centre, since P_mirror(a) = M·P_key(X·a).
+    pub(super) fn twin_drawing(
+        &mut self,
+        index: usize,
+        drawing: &KeyDrawing,
+        key: Orientation,
+    ) -> Result<Slot, SpaceError> {
+        if drawing.points.len() != self.samples {
+            return Err(SpaceError::TwinSampleCountMismatch(index));
+        }
+        let center = bounding_box_center(&drawing.points);
+        let a = self.anchor.position;
+        let reflected = DVec3::new(-a.x, a.y, a.z);
+        self.drawings.push(Drawing {
+            offsets: drawing.points.iter().map(|p| *p - center).collect(),
+            residual: center - key.basis().project(reflected),
+        });
+        Ok(Slot {
+            drawing: self.drawings.len() - 1,
+            linear: DMat2::IDENTITY,
+            map: IndexMap::identity(self.samples),
+            visibility: if drawing.hidden { 0.0 } else { 1.0 },
         })
     }
 

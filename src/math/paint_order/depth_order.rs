@@ -138,6 +138,15 @@ impl DepthOrder {
                         depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
                     }
                 }
+                NodeDepths::Twin(source) => {
+                    // The mirrored model paints as the source with twins swapped.
+                    for u in 0..units {
+                        let twin = order.mirror.as_ref().map_or(u, |m| m.unit(u, shape_count));
+                        let to = u * base_nodes + n;
+                        depths[to] = depths[twin * base_nodes + source];
+                        corrections[to] = depths[to] - basis.depth(anchors[u]);
+                    }
+                }
                 NodeDepths::Negated(source) => {
                     for u in 0..units {
                         let (from, to) = (u * base_nodes + source, u * base_nodes + n);

@@ -73,6 +73,11 @@ impl<'a> ShownDrawing<'a> {
             .filter(move |(p, q)| boxes_meet((p.min(*q), p.max(*q)), (lo, hi)))
     }
 
+    /// Whether `p` lies inside the closed drawing (non-zero rule).
+    pub fn contains(&self, p: DVec2) -> bool {
+        p.cmpge(self.bounds.0).all() && p.cmple(self.bounds.1).all() && self.winding(p) != 0
+    }
+
     /// Winding number of the closed drawing about `p`, as
     /// [`crate::math::polygon::winding_number`] counts it (crossings of
     /// the ray towards +x), from the runs that reach the ray: a run wholly

@@ -41,11 +41,14 @@
 //! Depths within [`DEPTH_TIE_TOLERANCE`] keep file order (earlier behind).
 
 use super::DVec3;
+use super::mirror_twins::MirrorTwins;
 use super::orientation::Orientation;
 
 mod depth_order;
+mod drawing_cover;
 mod drawing_overlap;
 pub use depth_order::OverlapMemo;
+pub use drawing_cover::{COVER_PROBES, covered_in_view};
 pub use drawing_overlap::{ShownDrawing, drawings_overlap, shown_drawings_overlap};
 #[cfg(test)]
 mod tests;
@@ -144,6 +147,11 @@ pub struct PaintOrder {
     /// Place swaps where the pairs overlap least
     /// ([`crate::math::swap_placement`]) instead of where their depths cross.
     pub least_overlap_swaps: bool,
+    /// The model is left/right symmetric with these twins: each key view
+    /// gains its mirror (θ, −ψ) where no key view is, showing every shape
+    /// as its twin's mirrored drawing ([`super::mirror_twins`]). `None`:
+    /// only shapes marked `symmetric` mirror, each its own drawing.
+    pub mirror: Option<MirrorTwins>,
 }
 
 impl PaintOrder {
@@ -158,6 +166,7 @@ impl PaintOrder {
         let new_index = |s: usize| kept.iter().position(|&k| k == s);
         PaintOrder {
             least_overlap_swaps: self.least_overlap_swaps,
+            mirror: self.mirror.as_ref().map(|m| m.restricted(kept)),
             part_parents: self.part_parents.clone(),
             shape_parts: kept.iter().map(|&s| self.part_of(s)).collect(),
             views: self
@@ -204,6 +213,9 @@ pub enum NodeDepths {
     Corrected(usize),
     /// The negated depths of an earlier node (a reverse view).
     Negated(usize),
+    /// Each unit at its mirror twin's depth at an earlier node (the mirror
+    /// of a symmetric model's key view; see [`super::mirror_twins`]).
+    Twin(usize),
 }
 
 /// Every unit's depth at every base node, and the levels to sort.

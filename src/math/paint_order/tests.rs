@@ -203,6 +203,7 @@ fn parts_sort_as_units_and_keep_their_members_together() {
     // Shapes 0, 1 in part 0; shape 2 on its own; one node, no corrections.
     let order = PaintOrder {
         least_overlap_swaps: false,
+        mirror: None,
         part_parents: vec![None],
         shape_parts: vec![Some(0), Some(0), None],
         views: vec![],
@@ -309,6 +310,7 @@ fn a_reverse_view_reverses_the_model_but_keeps_the_stacking_inside_a_part() {
     let anchors = [z(0.5), z(0.5), z(0.2), z(0.5)];
     let order = PaintOrder {
         least_overlap_swaps: false,
+        mirror: None,
         part_parents: vec![None],
         shape_parts: vec![Some(0), Some(0), None],
         views: vec![vec![2, 0, 1]],

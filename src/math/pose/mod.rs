@@ -10,6 +10,8 @@ use super::view_rules::{LevelConstraint, RuleVisibility, ViewRules};
 #[cfg(test)]
 mod tests;
 #[cfg(test)]
+mod tests_mirror;
+#[cfg(test)]
 mod tests_order;
 
 /// One shape of a posed model.

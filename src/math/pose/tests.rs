@@ -45,6 +45,7 @@ pub(super) fn shape(drawings: Vec<Option<KeyDrawing>>) -> ShapeViews {
         symmetric: false,
         anchored: true,
         closed: true,
+        opaque: true,
     }
 }
 
@@ -185,6 +186,7 @@ fn a_side_view_is_reversed_rather_than_mirrored() {
         symmetric: true,
         anchored: true,
         closed: true,
+        opaque: true,
     };
     let space = OrientationSpace::build(&views, &[s]).unwrap();
     assert!(!space.nodes().iter().any(|n| n.kind == NodeKind::Mirror));
@@ -199,6 +201,7 @@ fn symmetric_shapes_gain_mirrored_views() {
         symmetric: true,
         anchored: true,
         closed: true,
+        opaque: true,
     };
     let space = OrientationSpace::build(&views, &[s]).unwrap();
     assert!(space.nodes().iter().any(|n| n.kind == NodeKind::Mirror));

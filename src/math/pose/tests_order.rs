@@ -112,6 +112,7 @@ fn a_part_moves_on_one_anchor_and_keeps_its_order_at_every_orientation() {
     let pupil = part(0.1, DVec2::new(0.43, 0.29), DVec2::new(-0.86, 0.3));
     let paint = PaintOrder {
         least_overlap_swaps: false,
+        mirror: None,
         part_parents: vec![None],
         shape_parts: vec![None, Some(0), Some(0), Some(0)],
         views: vec![vec![0, 1, 2, 3], vec![0, 1, 2, 3], vec![0]],
