@@ -36,5 +36,12 @@ pub fn run(args: &CheckArgs) -> CliResult {
         def.shapes.len(),
         def.materials.len(),
     );
+    let (lines, warnings) = super::assumptions::assumptions(&loaded);
+    for line in lines {
+        say!("{line}");
+    }
+    for warning in warnings {
+        eprintln!("warning: {warning}");
+    }
     Ok(())
 }

@@ -30,6 +30,11 @@ pub struct ImportSvgArgs {
     /// that only organise. A group around the whole drawing is always a folder.
     #[arg(long, value_enum, default_value_t = GroupsArg::Parts)]
     groups: GroupsArg,
+    /// The model is left/right symmetric: each drawn view gains its mirror
+    /// where no view is drawn, each shape shown there as its twin's mirrored
+    /// drawing (twins found by name: LeftEye/RightEye, ear_l/ear_r, arm.L/arm.R).
+    #[arg(long)]
+    mirror: bool,
     /// The scene file to write (atomically).
     #[arg(short = 'o', long = "output", value_name = "OUT.scene.ron")]
     output: PathBuf,
@@ -97,6 +102,7 @@ pub fn run(args: &ImportSvgArgs) -> CliResult {
             GroupsArg::Parts => GroupMode::Parts,
             GroupsArg::Folders => GroupMode::Folders,
         },
+        mirror: args.mirror,
     };
     let imported = match import_svg_views(&views, &options) {
         Ok(imported) => imported,
@@ -110,11 +116,22 @@ pub fn run(args: &ImportSvgArgs) -> CliResult {
     let checked = scene_to_ron(&imported.scene)
         .map_err(|e| e.to_string())
         .and_then(|text| parse_scene(&text, &output).map_err(|e| e.to_string()))
-        .and_then(|loaded| Model::build(&loaded).map_err(|e| e.to_string()));
-    if let Err(e) = checked {
-        return fail(format!(
-            "relief import-svg: the imported scene is not valid:\n{e}"
-        ));
+        .and_then(|loaded| {
+            Model::build(&loaded)
+                .map(|_| loaded)
+                .map_err(|e| e.to_string())
+        });
+    let loaded = match checked {
+        Ok(loaded) => loaded,
+        Err(e) => {
+            return fail(format!(
+                "relief import-svg: the imported scene is not valid:\n{e}"
+            ));
+        }
+    };
+    let (assumed, assumption_warnings) = super::assumptions::assumptions(&loaded);
+    for warning in &assumption_warnings {
+        eprintln!("warning: {warning}");
     }
     if let Err(e) = save_scene_file(&args.output, &imported.scene) {
         return Err(CliError::Failed(format!(
@@ -129,6 +146,9 @@ pub fn run(args: &ImportSvgArgs) -> CliResult {
         scene.parts.len(),
         scene.materials.len()
     );
+    for line in assumed {
+        say!("{line}");
+    }
     Ok(())
 }
 

@@ -12,6 +12,7 @@ macro_rules! say {
 }
 
 mod animation;
+mod assumptions;
 mod bench;
 mod check;
 mod edit;

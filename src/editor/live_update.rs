@@ -13,7 +13,7 @@ use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
 /// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings, paint orders, groups and parts. Compared field by
+/// shading settings, paint orders, groups, parts and mirror twins. Compared field by
 /// field, without copying either scene (a drag asks once per pointer event).
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
     // Every field named, so that a new one cannot be forgotten here.
@@ -25,6 +25,9 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         materials,
         shapes,
         parts: _,
+        mirror: _,
+        pairs: _,
+        range,
         overlaps: _,
         visibility: _,
         complementary: _,
@@ -61,6 +64,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && *name == old.name
         && *samples == old.samples
         && *swap_placement == old.swap_placement
+        && *range == old.range
         && same_views
         && same_materials
         && same_shapes

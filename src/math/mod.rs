@@ -22,6 +22,7 @@ pub mod index_map;
 pub mod mirror_twins;
 pub mod normal_field;
 pub mod orientation;
+pub mod orientation_range;
 pub mod orientation_region;
 pub mod orientation_space;
 pub mod paint_order;

@@ -46,6 +46,21 @@ pub struct SceneDef {
     /// inside it. Groups not listed only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parts: Vec<String>,
+    /// The model is left/right symmetric about its plane x = 0: every key
+    /// view gains its mirror (pitch, −yaw) where no view is drawn, and each
+    /// shape shows there as its twin's mirrored drawing, at its twin's depth
+    /// (see `pairs`). Default: false.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub mirror: bool,
+    /// Mirror twins given by hand: pairs of shape names or of group paths,
+    /// over those found by name (`LeftEye` ↔ `RightEye`, `ear_l` ↔ `ear_r`).
+    /// Only read when `mirror` is set. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pairs: Vec<(String, String)>,
+    /// The orientations the model turns to; beyond them renders clamp to
+    /// the range. Default: `Drawn(margin: 20.0)`.
+    #[serde(default, skip_serializing_if = "RangeDef::is_default")]
+    pub range: RangeDef,
     /// "A above B" over a region of orientations, honoured over the anchors
     /// and the drawn orders. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -171,6 +186,47 @@ pub struct ShapeDef {
     /// their other shapes; the others only organise. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub groups: Vec<String>,
+}
+
+/// Where the model can be turned.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum RangeDef {
+    /// The drawn views (and their mirrors in a symmetric model): pitch
+    /// from the lowest to the highest, yaw over the shortest arc holding
+    /// them all (views at a pole count for pitch only), each widened by
+    /// `margin` degrees.
+    Drawn {
+        /// Degrees added on every side, ≥ 0.
+        margin: f64,
+    },
+    /// Every orientation: derived views everywhere.
+    Everywhere,
+    /// Explicit limits in degrees: pitch min ≤ max within [−90, 90]; yaw
+    /// from `yaw.0` increasing to `yaw.1` (which may pass ±180: `(150.0,
+    /// 210.0)` is the back).
+    Limits {
+        /// (min, max).
+        pitch: (f64, f64),
+        /// (from, to), going up.
+        yaw: (f64, f64),
+    },
+}
+
+/// The margin of the default range, degrees.
+pub const DEFAULT_RANGE_MARGIN: f64 = 20.0;
+
+impl Default for RangeDef {
+    fn default() -> Self {
+        Self::Drawn {
+            margin: DEFAULT_RANGE_MARGIN,
+        }
+    }
+}
+
+impl RangeDef {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 /// Where order swaps between views happen.

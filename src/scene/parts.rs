@@ -8,6 +8,7 @@
 
 use super::diagnostic::Diagnostic;
 use super::format::{SceneDef, ShapeDef, SwapPlacement};
+use super::mirror_pairs::{Pairing, find_pairs};
 use super::source_map::PathKey::{self, Field, Index};
 use crate::math::paint_order::PaintOrder;
 
@@ -31,9 +32,9 @@ pub fn group_paths(shapes: &[ShapeDef]) -> Vec<String> {
     paths
 }
 
-/// The resolved parts and orders of `scene`, with a problem for each unknown
-/// or repeated name.
-pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
+/// The resolved parts and orders of `scene` and, for a symmetric scene,
+/// its mirror twins, with a problem for each unknown or repeated name.
+pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Option<Pairing>, Vec<Diagnostic>) {
     let mut problems = Vec::new();
     let mut report =
         |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
@@ -109,13 +110,20 @@ pub fn resolve_paint_order(scene: &SceneDef) -> (PaintOrder, Vec<Diagnostic>) {
         }
         views.push(order);
     }
+    let pairing = scene.mirror.then(|| {
+        let (pairing, pair_problems) = find_pairs(scene, &parts);
+        problems.extend(pair_problems);
+        pairing
+    });
     (
         PaintOrder {
             least_overlap_swaps: scene.swap_placement == SwapPlacement::LeastOverlap,
+            mirror: pairing.as_ref().map(|p| p.twins.clone()),
             part_parents,
             shape_parts,
             views,
         },
+        pairing,
         problems,
     )
 }
@@ -137,7 +145,7 @@ mod tests {
                 (name: "c", material: "m", contours: {"front": "M0 0 L1 0 L0 1 Z"}, groups: ["Other"]),
             ])"##;
         let scene = parse_scene(text, "test.scene.ron").unwrap().def;
-        let (order, problems) = resolve_paint_order(&scene);
+        let (order, _, problems) = resolve_paint_order(&scene);
         assert!(problems.is_empty());
         assert_eq!(order.part_parents, vec![None, Some(0)]);
         assert_eq!(order.shape_parts, vec![Some(0), Some(1), None]);

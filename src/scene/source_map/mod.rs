@@ -179,6 +179,10 @@ fn leak_field(name: &str) -> &'static str {
         "order",
         "open_fill",
         "units",
+        "mirror",
+        "pairs",
+        "range",
+        "margin",
     ];
     if let Some(known) = KNOWN.iter().find(|k| **k == name) {
         return known;

@@ -106,6 +106,8 @@ pub struct ImportOptions {
     pub scale: Scale,
     /// Whether groups become parts.
     pub groups: GroupMode,
+    /// The model is left/right symmetric (the scene's `mirror`).
+    pub mirror: bool,
 }
 
 impl Default for ImportOptions {
@@ -115,6 +117,7 @@ impl Default for ImportOptions {
             origin: Origin::default(),
             scale: Scale::Unit,
             groups: GroupMode::default(),
+            mirror: false,
         }
     }
 }
@@ -209,6 +212,9 @@ pub fn import_svg_views(
         materials,
         shapes,
         parts,
+        mirror: options.mirror,
+        pairs: Vec::new(),
+        range: Default::default(),
         overlaps: Vec::new(),
         visibility: Vec::new(),
         complementary: Vec::new(),

@@ -57,6 +57,9 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         materials,
         shapes,
         parts,
+        mirror,
+        pairs,
+        range,
         overlaps,
         visibility,
         complementary,
@@ -72,6 +75,9 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         && *materials == before.materials
         && shapes.len() == before.shapes.len()
         && *parts == before.parts
+        && *mirror == before.mirror
+        && *pairs == before.pairs
+        && *range == before.range
         && *overlaps == before.overlaps
         && *visibility == before.visibility
         && *complementary == before.complementary

@@ -6,7 +6,8 @@
 
 use super::boolean_shapes::resolve_booleans;
 use super::diagnostic::Diagnostic;
-use super::format::{ConstraintKind, SCENE_FORMAT_VERSION, SceneDef, ShapeDef};
+use super::format::{ConstraintKind, RangeDef, SCENE_FORMAT_VERSION, SceneDef, ShapeDef};
+use super::mirror_pairs::Pairing;
 use super::parts::resolve_paint_order;
 use super::source_map::PathKey::{self, Field, Index, Key};
 use super::view_rules::resolve_view_rules;
@@ -77,6 +78,8 @@ pub struct ParsedScene {
     pub shapes: Vec<ParsedShape>,
     /// The parts and every view's drawn order, by index.
     pub paint: PaintOrder,
+    /// A symmetric scene's twins and what finding them noticed.
+    pub pairing: Option<Pairing>,
     /// The overlap and visibility rules, by index.
     pub rules: ViewRules,
 }
@@ -95,6 +98,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     let mut problems = Problems(Vec::new());
     validate_header(scene, &mut problems);
     validate_views(scene, &mut problems);
+    validate_range(scene, &mut problems);
     validate_shading(scene, &mut problems);
     validate_materials(scene, &mut problems);
     validate_contour_keys(scene, &mut problems);
@@ -106,7 +110,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     }
     validate_light(scene, &mut problems);
     validate_timeline(scene, &mut problems);
-    let (paint, order_problems) = resolve_paint_order(scene);
+    let (paint, pairing, order_problems) = resolve_paint_order(scene);
     problems.0.extend(order_problems);
     let (rules, rule_problems) = resolve_view_rules(scene, &paint);
     problems.0.extend(rule_problems);
@@ -114,6 +118,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         Ok(ParsedScene {
             shapes,
             paint,
+            pairing,
             rules,
         })
     } else {
@@ -412,6 +417,51 @@ fn name_problem(
 }
 
 /// "NaN" or "infinite" for a non-finite number.
+/// The `range`: a finite, non-negative margin, or limits in order.
+fn validate_range(scene: &SceneDef, problems: &mut Problems) {
+    let at = vec![Field("range")];
+    match &scene.range {
+        RangeDef::Everywhere => {}
+        RangeDef::Drawn { margin } => {
+            if let Some(problem) = not_finite(*margin) {
+                problems.report(at, format!("range: margin is {problem}"));
+            } else if *margin < 0.0 {
+                problems.report(at, format!("range: margin {margin} must be at least 0"));
+            }
+        }
+        RangeDef::Limits { pitch, yaw } => {
+            let values = [pitch.0, pitch.1, yaw.0, yaw.1];
+            if let Some(problem) = values.iter().find_map(|v| not_finite(*v)) {
+                problems.report(at, format!("range: a limit is {problem}"));
+            } else if !(-90.0..=90.0).contains(&pitch.0) || !(-90.0..=90.0).contains(&pitch.1) {
+                problems.report(
+                    at,
+                    format!(
+                        "range: pitch ({}, {}) must lie in [-90, 90]",
+                        pitch.0, pitch.1
+                    ),
+                );
+            } else if pitch.0 > pitch.1 {
+                problems.report(
+                    at,
+                    format!("range: pitch ({}, {}) must be (min, max)", pitch.0, pitch.1),
+                );
+            } else if yaw.0 > yaw.1 {
+                problems.report(
+                    at,
+                    format!(
+                        "range: yaw ({}, {}) goes from the first to the second, up; write ({}, {}) to cross ±180",
+                        yaw.0,
+                        yaw.1,
+                        yaw.0,
+                        yaw.1 + 360.0
+                    ),
+                );
+            }
+        }
+    }
+}
+
 fn not_finite(x: f64) -> Option<&'static str> {
     if x.is_nan() {
         Some("NaN")

@@ -1,0 +1,62 @@
+//! What a scene leaves to Relief, said in a few lines: its mirror twins and
+//! where it can be turned (printed by `relief check` and `relief import-svg`).
+
+use crate::scene::LoadedScene;
+use crate::scene::range::{describe_range, orientation_range};
+
+/// The summary lines, and the warnings (without their `warning:`).
+pub fn assumptions(loaded: &LoadedScene) -> (Vec<String>, Vec<String>) {
+    let def = &loaded.def;
+    let mut lines = Vec::new();
+    let mut warnings = Vec::new();
+    if let Some(pairing) = &loaded.parsed.pairing {
+        let pairs = pairing.shape_pairs(def);
+        let unpaired = def.shapes.len() - 2 * pairs.len();
+        lines.push(format!(
+            "mirror: left/right symmetric, {} twin pairs, {unpaired} shapes their own mirror",
+            pairs.len()
+        ));
+        if !pairing.group_pairs.is_empty() {
+            let groups: Vec<String> = pairing
+                .group_pairs
+                .iter()
+                .map(|(a, b)| format!("{a} ↔ {b}"))
+                .collect();
+            lines.push(format!("  groups: {}", groups.join(", ")));
+        }
+        let named: Vec<String> = pairs.iter().map(|(a, b)| format!("{a} ↔ {b}")).collect();
+        if !named.is_empty() {
+            lines.push(format!("  shapes: {}", named.join(", ")));
+        }
+        warnings.extend(pairing.warnings.iter().cloned());
+    } else {
+        let sided: Vec<&str> = def
+            .shapes
+            .iter()
+            .map(|s| s.name.as_str())
+            .filter(|n| crate::scene::mirror_pairs::mirrored_name(n).is_some())
+            .collect();
+        if !sided.is_empty() {
+            lines.push(format!(
+                "mirror: off, though {} shapes are named as left or right (e.g. {:?}); `mirror: true` (import-svg --mirror) lets one drawn side serve both",
+                sided.len(),
+                sided[0]
+            ));
+        }
+    }
+    lines.push(format!(
+        "range: {} ({})",
+        describe_range(&orientation_range(def)),
+        match &def.range {
+            crate::scene::format::RangeDef::Drawn { margin } => {
+                format!(
+                    "the drawn views{} and {margin}°",
+                    if def.mirror { ", their mirrors" } else { "" }
+                )
+            }
+            crate::scene::format::RangeDef::Everywhere => "everywhere".to_string(),
+            crate::scene::format::RangeDef::Limits { .. } => "the scene's limits".to_string(),
+        }
+    ));
+    (lines, warnings)
+}

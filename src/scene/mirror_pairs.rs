@@ -1,0 +1,432 @@
+//! A symmetric model's left/right twins, found by the names artists give
+//! (`LeftEye` ↔ `RightEye`, `ear_l` ↔ `ear_r`, `arm.L` ↔ `arm.R`) or
+//! listed in the scene's `pairs`.
+//!
+//! **Names.** A name is split into segments at `/` (group paths); in each
+//! segment a side token is looked for: the words `Left`/`Right` (also
+//! `left`/`right`, `LEFT`/`RIGHT`) as a prefix or a suffix that ends (or
+//! starts) at a word boundary — a separator `_ . -` or space, a change to
+//! capitals, or the segment's end (`LeftEye`, `eye_left`, `eyeLeft`, but not
+//! `Cleft`) — and the letters `L`/`R` (`l`/`r`) alone or joined by a
+//! separator (`L_eye`, `eye.R`, `ear_l`). The mirrored name swaps the token
+//! in every segment, keeping its case.
+//!
+//! **Matching.** Explicit `pairs` come first (two shapes, or two groups).
+//! Groups pair outer first: a group `P/c` pairs with `τ(P)/c′`, where τ(P)
+//! is the twin of its parent and c′ its name mirrored (or c itself when the
+//! parent has a twin other than itself); the child groups of two paired
+//! groups left unmatched pair by their order. A shape pairs with the shape
+//! of its mirrored name; else the members of two paired groups pair by
+//! their local names (mirrored, or equal), else by their order in the
+//! group. Twins must be both closed or both open and have the same number of
+//! samples. Every shape not paired is its own twin.
+
+use super::diagnostic::Diagnostic;
+use super::format::SceneDef;
+use super::parts::group_paths;
+use super::source_map::PathKey::{Field, Index};
+use crate::math::mirror_twins::MirrorTwins;
+use std::collections::HashMap;
+
+/// The twins of a symmetric scene and what matching them noticed.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Pairing {
+    /// Per shape and per part (in the order of the scene's `parts`).
+    pub twins: MirrorTwins,
+    /// Paired groups (paths), each pair once.
+    pub group_pairs: Vec<(String, String)>,
+    /// Things the artist may want to fix: a shape named as one side
+    /// without a twin, twins that cannot be paired.
+    pub warnings: Vec<String>,
+}
+
+impl Pairing {
+    /// The paired shapes' names, each pair once.
+    pub fn shape_pairs<'a>(&self, scene: &'a SceneDef) -> Vec<(&'a str, &'a str)> {
+        self.twins
+            .shape_pairs()
+            .into_iter()
+            .map(|(a, b)| (scene.shapes[a].name.as_str(), scene.shapes[b].name.as_str()))
+            .collect()
+    }
+}
+
+const SEPARATORS: [char; 4] = ['_', '.', '-', ' '];
+const WORDS: [(&str, &str); 3] = [("Left", "Right"), ("left", "right"), ("LEFT", "RIGHT")];
+const LETTERS: [(&str, &str); 2] = [("L", "R"), ("l", "r")];
+
+/// The other side of `token`, if it is one of the side words or letters.
+fn other_side(token: &str) -> Option<&'static str> {
+    WORDS
+        .iter()
+        .chain(&LETTERS)
+        .find_map(|&(l, r)| match token {
+            t if t == l => Some(r),
+            t if t == r => Some(l),
+            _ => None,
+        })
+}
+
+/// Whether `c` may follow (or precede) a side word of case `word` at a word boundary.
+fn boundary(word: &str, c: Option<char>, after: bool) -> bool {
+    match c {
+        None => true,
+        Some(c) if SEPARATORS.contains(&c) || c.is_ascii_digit() => true,
+        // `LeftEye`, `eyeLeft`: a capitalised word meets a change of case.
+        Some(c) if word.starts_with(char::is_uppercase) && !word.ends_with(char::is_uppercase) => {
+            if after {
+                c.is_uppercase()
+            } else {
+                c.is_lowercase()
+            }
+        }
+        // `leftEye`: a lower-case prefix followed by a capital.
+        Some(c) if after && word.starts_with(char::is_lowercase) => c.is_uppercase(),
+        Some(_) => false,
+    }
+}
+
+/// `segment` with its side token swapped, if it has one (see the module docs).
+pub fn mirrored_segment(segment: &str) -> Option<String> {
+    for &(l, r) in &WORDS {
+        for word in [l, r] {
+            let other = other_side(word)?;
+            if let Some(rest) = segment.strip_prefix(word)
+                && boundary(word, rest.chars().next(), true)
+            {
+                return Some(format!("{other}{rest}"));
+            }
+            if let Some(head) = segment.strip_suffix(word)
+                && !head.is_empty()
+                && boundary(word, head.chars().next_back(), false)
+            {
+                return Some(format!("{head}{other}"));
+            }
+        }
+    }
+    for &(l, r) in &LETTERS {
+        for letter in [l, r] {
+            let other = other_side(letter)?;
+            if segment == letter {
+                return Some(other.to_string());
+            }
+            if let Some(rest) = segment.strip_prefix(letter)
+                && rest.starts_with(SEPARATORS)
+            {
+                return Some(format!("{other}{rest}"));
+            }
+            if let Some(head) = segment.strip_suffix(letter)
+                && head.ends_with(SEPARATORS)
+            {
+                return Some(format!("{head}{other}"));
+            }
+        }
+    }
+    None
+}
+
+/// `name` with the side token of every `/`-separated segment swapped;
+/// `None` when no segment has one.
+pub fn mirrored_name(name: &str) -> Option<String> {
+    let mut any = false;
+    let segments: Vec<String> = name
+        .split('/')
+        .map(|segment| match mirrored_segment(segment) {
+            Some(m) => {
+                any = true;
+                m
+            }
+            None => segment.to_string(),
+        })
+        .collect();
+    any.then(|| segments.join("/"))
+}
+
+/// The twins of `scene`'s shapes and of its `parts` (resolved in this
+/// order), with a problem for each bad `pairs` entry.
+pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>) {
+    let mut problems = Vec::new();
+    let mut warnings = Vec::new();
+    let shape_index: HashMap<&str, usize> = scene
+        .shapes
+        .iter()
+        .enumerate()
+        .map(|(s, shape)| (shape.name.as_str(), s))
+        .collect();
+    let groups = group_paths(&scene.shapes);
+    let group_set: std::collections::HashSet<&str> = groups.iter().map(String::as_str).collect();
+    let mut shape_twin: Vec<Option<usize>> = vec![None; scene.shapes.len()];
+    let mut group_twin: HashMap<String, String> = HashMap::new();
+    let samples = |s: usize| scene.shapes[s].samples.unwrap_or(scene.samples);
+    let compatible = |a: usize, b: usize| -> Result<(), String> {
+        let (x, y) = (&scene.shapes[a], &scene.shapes[b]);
+        if x.closed != y.closed {
+            Err(format!(
+                "{:?} is {} and {:?} is {}",
+                x.name,
+                if x.closed { "closed" } else { "open" },
+                y.name,
+                if y.closed { "closed" } else { "open" }
+            ))
+        } else if samples(a) != samples(b) {
+            Err(format!(
+                "{:?} has {} samples and {:?} has {}",
+                x.name,
+                samples(a),
+                y.name,
+                samples(b)
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    // 1. Explicit pairs.
+    for (i, (a, b)) in scene.pairs.iter().enumerate() {
+        let at = vec![Field("pairs"), Index(i)];
+        match (shape_index.get(a.as_str()), shape_index.get(b.as_str())) {
+            (Some(&x), Some(&y)) => {
+                if x == y {
+                    problems.push(Diagnostic::new(at, format!("pair {a:?} with itself")));
+                } else if shape_twin[x].is_some() || shape_twin[y].is_some() {
+                    let twice = if shape_twin[x].is_some() { a } else { b };
+                    problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
+                } else if let Err(why) = compatible(x, y) {
+                    problems.push(Diagnostic::new(
+                        at,
+                        format!("{a:?} and {b:?} cannot be mirror twins: {why}"),
+                    ));
+                } else {
+                    shape_twin[x] = Some(y);
+                    shape_twin[y] = Some(x);
+                }
+            }
+            _ if group_set.contains(a.as_str()) && group_set.contains(b.as_str()) => {
+                if a == b {
+                    problems.push(Diagnostic::new(at, format!("pair {a:?} with itself")));
+                } else if group_twin.contains_key(a) || group_twin.contains_key(b) {
+                    let twice = if group_twin.contains_key(a) { a } else { b };
+                    problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
+                } else {
+                    group_twin.insert(a.clone(), b.clone());
+                    group_twin.insert(b.clone(), a.clone());
+                }
+            }
+            _ => {
+                let unknown = [a, b].into_iter().find(|n| {
+                    !shape_index.contains_key(n.as_str()) && !group_set.contains(n.as_str())
+                });
+                let message = match unknown {
+                    Some(n) => format!("pairs: {n:?} is neither a shape nor a group"),
+                    None => format!("pairs: {a:?} and {b:?} must be two shapes or two groups"),
+                };
+                problems.push(Diagnostic::new(at, message));
+            }
+        }
+    }
+    // 2. Groups, outer first.
+    let parent_of = |g: &str| {
+        g.rsplit_once('/')
+            .map(|(p, c)| (p.to_string(), c.to_string()))
+    };
+    for g in &groups {
+        if group_twin.contains_key(g) {
+            continue;
+        }
+        let candidate = match parent_of(g) {
+            None => mirrored_segment(g),
+            Some((parent, child)) => {
+                let twin_parent = group_twin.get(&parent).cloned().unwrap_or(parent.clone());
+                match mirrored_segment(&child) {
+                    Some(m) => Some(format!("{twin_parent}/{m}")),
+                    None if twin_parent != parent => Some(format!("{twin_parent}/{child}")),
+                    None => None,
+                }
+            }
+        };
+        if let Some(c) = candidate
+            && group_set.contains(c.as_str())
+            && !group_twin.contains_key(&c)
+            && c != *g
+        {
+            group_twin.insert(g.clone(), c.clone());
+            group_twin.insert(c, g.clone());
+        }
+    }
+    // Child groups of paired groups, by order.
+    for g in &groups {
+        let Some(t) = group_twin.get(g).cloned() else {
+            continue;
+        };
+        if *g > t {
+            continue;
+        }
+        let children = |p: &str| -> Vec<String> {
+            groups
+                .iter()
+                .filter(|c| {
+                    parent_of(c).is_some_and(|(q, _)| q == p) && !group_twin.contains_key(*c)
+                })
+                .cloned()
+                .collect()
+        };
+        for (a, b) in children(g).into_iter().zip(children(&t)) {
+            group_twin.insert(a.clone(), b.clone());
+            group_twin.insert(b, a);
+        }
+    }
+    // 3. Shapes: by mirrored name, then inside paired groups.
+    let automatic =
+        |a: usize, b: usize, twins: &mut Vec<Option<usize>>, warnings: &mut Vec<String>| {
+            match compatible(a, b) {
+                Ok(()) => {
+                    twins[a] = Some(b);
+                    twins[b] = Some(a);
+                }
+                Err(why) => warnings.push(format!(
+                    "{:?} and {:?} are named as twins but are not paired: {why}",
+                    scene.shapes[a].name, scene.shapes[b].name
+                )),
+            }
+        };
+    for s in 0..scene.shapes.len() {
+        if shape_twin[s].is_some() {
+            continue;
+        }
+        if let Some(m) = mirrored_name(&scene.shapes[s].name)
+            && let Some(&t) = shape_index.get(m.as_str())
+            && t != s
+            && shape_twin[t].is_none()
+        {
+            automatic(s, t, &mut shape_twin, &mut warnings);
+        }
+    }
+    let group_of = |s: usize| scene.shapes[s].groups.join("/");
+    let local = |s: usize| {
+        let (name, group) = (&scene.shapes[s].name, group_of(s));
+        name.strip_prefix(&format!("{group}/"))
+            .unwrap_or(name)
+            .to_string()
+    };
+    let mut paired_groups: Vec<(String, String)> = group_twin
+        .iter()
+        .filter(|(a, b)| a < b)
+        .map(|(a, b)| (a.clone(), b.clone()))
+        .collect();
+    paired_groups.sort_by_key(|(a, _)| groups.iter().position(|g| g == a));
+    for (g, t) in &paired_groups {
+        let members = |p: &str, twins: &[Option<usize>]| -> Vec<usize> {
+            (0..scene.shapes.len())
+                .filter(|&s| group_of(s) == p && twins[s].is_none())
+                .collect()
+        };
+        for a in members(g, &shape_twin) {
+            let name = local(a);
+            let wanted = mirrored_segment(&name);
+            let b = members(t, &shape_twin)
+                .into_iter()
+                .find(|&b| Some(local(b)) == wanted)
+                .or_else(|| {
+                    members(t, &shape_twin)
+                        .into_iter()
+                        .find(|&b| local(b) == name)
+                });
+            if let Some(b) = b {
+                automatic(a, b, &mut shape_twin, &mut warnings);
+            }
+        }
+        for (a, b) in members(g, &shape_twin)
+            .into_iter()
+            .zip(members(t, &shape_twin))
+        {
+            automatic(a, b, &mut shape_twin, &mut warnings);
+        }
+        for s in members(g, &shape_twin)
+            .into_iter()
+            .chain(members(t, &shape_twin))
+        {
+            let other = if group_of(s) == *g { t } else { g };
+            warnings.push(format!(
+                "{:?} has no twin in the paired group {other:?}",
+                scene.shapes[s].name
+            ));
+        }
+    }
+    for (s, twin) in shape_twin.iter().enumerate() {
+        let name = &scene.shapes[s].name;
+        let paired_group = group_twin.contains_key(&group_of(s));
+        if twin.is_none()
+            && !paired_group
+            && let Some(m) = mirrored_name(name)
+        {
+            warnings.push(format!(
+                "{name:?} is named as one side but has no twin (no shape {m:?})"
+            ));
+        }
+    }
+    let part_twins = parts
+        .iter()
+        .enumerate()
+        .map(|(p, path)| {
+            group_twin
+                .get(*path)
+                .and_then(|t| parts.iter().position(|q| q == t))
+                .unwrap_or(p)
+        })
+        .collect();
+    let twins = MirrorTwins {
+        shapes: shape_twin
+            .iter()
+            .enumerate()
+            .map(|(s, t)| t.unwrap_or(s))
+            .collect(),
+        parts: part_twins,
+    };
+    (
+        Pairing {
+            twins,
+            group_pairs: paired_groups,
+            warnings,
+        },
+        problems,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn side_tokens_are_swapped_as_artists_write_them() {
+        for (name, mirrored) in [
+            ("LeftEye", "RightEye"),
+            ("RightEar", "LeftEar"),
+            ("leftEye", "rightEye"),
+            ("left_eye", "right_eye"),
+            ("eye_left", "eye_right"),
+            ("eyeLeft", "eyeRight"),
+            ("EYE_LEFT", "EYE_RIGHT"),
+            ("arm.L", "arm.R"),
+            ("ear_l", "ear_r"),
+            ("L_hand", "R_hand"),
+            ("eye-r", "eye-l"),
+            ("R", "L"),
+            ("Left", "Right"),
+            ("LeftEye/Iris/pupil", "RightEye/Iris/pupil"),
+            ("Head/eye_L/lid", "Head/eye_R/lid"),
+        ] {
+            assert_eq!(mirrored_name(name).as_deref(), Some(mirrored), "{name}");
+        }
+        for name in [
+            "Cleft",
+            "Leftover",
+            "Lid",
+            "hair",
+            "Rim",
+            "ArmL",
+            "Face/face",
+            "bright",
+        ] {
+            assert_eq!(mirrored_name(name), None, "{name}");
+        }
+    }
+}
