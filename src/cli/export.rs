@@ -132,7 +132,14 @@ pub fn run(args: &ExportArgs) -> CliResult {
             "--yaws needs at least 1 orientation",
         ));
     }
-    let (loaded, model) = args.scene_options.load("export", &args.scene)?;
+    let asked = |loaded: &LoadedScene| -> Vec<Orientation> {
+        planned_frames(args, loaded)
+            .unwrap_or_default()
+            .iter()
+            .map(|f| Orientation::from_degrees(f.pitch, f.yaw))
+            .collect()
+    };
+    let (loaded, model) = args.scene_options.load("export", &args.scene, asked)?;
     let planned = planned_frames(args, &loaded)?;
     // The untrimmed frames bound the sheet: refuse before rendering what
     // could not be written.

@@ -14,6 +14,7 @@ macro_rules! say {
 mod animation;
 mod assumptions;
 mod bench;
+mod beyond;
 mod check;
 mod edit;
 mod error;

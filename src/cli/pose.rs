@@ -1,10 +1,12 @@
 //! `relief pose SCENE --pitch P --yaw Y [--roll R] [--json]`.
 
+use super::beyond::{Beyond, apply_beyond};
 use super::error::{CliError, CliResult};
 use crate::math::orientation::Orientation;
 use crate::model::Model;
 use crate::scene::file::write_atomically;
 use crate::scene::load_scene_file;
+use crate::scene::range::orientation_range;
 use crate::scene::svg_export::pose_to_svg;
 use clap::Args;
 use std::path::PathBuf;
@@ -34,13 +36,25 @@ pub struct PoseArgs {
     /// Width of the SVG picture in pixels.
     #[arg(long, default_value_t = 400, value_name = "PIXELS")]
     svg_width: u32,
+    /// An orientation outside the scene's range (`relief check` prints it):
+    /// clamp it to its nearest edge, or derive it as the paper does.
+    #[arg(long, value_enum, default_value_t = Beyond::Clamp)]
+    beyond: Beyond,
 }
 
 pub fn run(args: &PoseArgs) -> CliResult {
     super::check_orientation("pose", args.pitch, args.yaw, args.roll)?;
-    let loaded = load_scene_file(&args.scene)?;
+    let mut loaded = load_scene_file(&args.scene)?;
+    let asked = Orientation::from_degrees(args.pitch, args.yaw);
+    apply_beyond(args.beyond, &mut loaded, [asked]);
     let model = Model::build(&loaded)?;
-    let mut pose = model.pose(Orientation::from_degrees(args.pitch, args.yaw));
+    let posed = orientation_range(&loaded.def).clamp(asked);
+    let (pitch, yaw) = if posed == asked.normalized() {
+        (args.pitch, args.yaw)
+    } else {
+        (posed.pitch.to_degrees(), posed.yaw.to_degrees())
+    };
+    let mut pose = model.pose(posed);
     let turn = crate::math::DMat2::from_angle(args.roll.to_radians());
     for shape in &mut pose.shapes {
         shape.center = turn * shape.center;
@@ -79,13 +93,13 @@ pub fn run(args: &PoseArgs) -> CliResult {
                 })
             })
             .collect();
-        let out = serde_json::json!({ "pitch": args.pitch, "yaw": args.yaw, "roll": args.roll, "shapes": shapes, "hidden": hidden });
+        let out = serde_json::json!({ "pitch": pitch, "yaw": yaw, "roll": args.roll, "shapes": shapes, "hidden": hidden });
         say!("{out}");
     } else {
         say!(
             "pitch {}°, yaw {}°: {} shapes drawn back to front{}",
-            args.pitch,
-            args.yaw,
+            pitch,
+            yaw,
             pose.draw_order.len(),
             if hidden.is_empty() {
                 String::new()

@@ -2,6 +2,7 @@
 //! --timeline [--frames A..B]`: frames rendered without a window.
 
 use super::animation::{self, AnimatedFormat};
+use super::beyond::{Beyond, apply_beyond};
 use super::error::{CliError, CliResult};
 use super::progress::Progress;
 use crate::headless::{FrameJob, FrameSpec, render_frames};
@@ -15,6 +16,7 @@ use crate::scene::color::Color;
 use crate::scene::file::write_atomically;
 use crate::scene::format::{NormalFieldMode, TimelineDef};
 use crate::scene::{LoadedScene, load_scene_file};
+use crate::timeline::sample_timeline;
 use crate::timeline::timeline_frames;
 use crate::view::ViewOutput;
 use bevy::math::UVec2;
@@ -227,7 +229,7 @@ pub fn run(args: &RenderArgs) -> CliResult {
             ));
         }
     }
-    let loaded = load_with_overrides(args)?;
+    let loaded = load_with_overrides(args, &frames)?;
     let maps: Vec<(PathBuf, ViewOutput, &str)> = [
         args.normals.as_ref().map(|p| {
             let y_down = args.normal_y == NormalY::Down;
@@ -462,8 +464,25 @@ fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
 
 /// The scene with the options' normal field, light, effect and fur, checked
 /// to build.
-fn load_with_overrides(args: &RenderArgs) -> Result<LoadedScene, CliError> {
-    Ok(args.scene_options.load("render", &args.scene)?.0)
+fn load_with_overrides(args: &RenderArgs, frames: &[FrameSpec]) -> Result<LoadedScene, CliError> {
+    let asked = |loaded: &LoadedScene| -> Vec<Orientation> {
+        if !args.timeline {
+            return frames.iter().map(|f| f.orientation).collect();
+        }
+        let timeline = &loaded.def.timeline;
+        timeline_frames_of(args, timeline)
+            .unwrap_or_default()
+            .iter()
+            .map(|f| {
+                let keyed = sample_timeline(timeline, f.time);
+                Orientation::from_degrees(
+                    keyed.pitch.unwrap_or(args.pitch),
+                    keyed.yaw.unwrap_or(args.yaw),
+                )
+            })
+            .collect()
+    };
+    Ok(args.scene_options.load("render", &args.scene, asked)?.0)
 }
 
 /// What the options of `render` and `export` change in the scene.
@@ -482,6 +501,10 @@ pub(super) struct SceneOptions {
     /// colours (the help lists the effect table's presets).
     #[arg(long, value_name = "NAME", help = effect_help(false), long_help = effect_help(true))]
     effect: Option<String>,
+    /// Orientations outside the scene's range (`relief check` prints it):
+    /// clamp them to its nearest edge, or derive them as the paper does.
+    #[arg(long, value_enum, default_value_t = Beyond::Clamp)]
+    beyond: Beyond,
 }
 
 /// The help of `--effect`, listing the presets of the effect table (the
@@ -497,13 +520,17 @@ fn effect_help(long: bool) -> String {
 }
 
 impl SceneOptions {
-    /// The scene at `path` with these changes, and its model (built to check it).
+    /// The scene at `path` with these changes, and its model (built to
+    /// check it); warns when some of `orientations` get clamped.
     pub fn load(
         &self,
         command: &str,
         path: &std::path::Path,
+        orientations: impl FnOnce(&LoadedScene) -> Vec<Orientation>,
     ) -> Result<(LoadedScene, Model), CliError> {
         let mut loaded = load_scene_file(path)?;
+        let asked = orientations(&loaded);
+        apply_beyond(self.beyond, &mut loaded, asked);
         if let Some(mode) = self.normal_field {
             loaded.def.shading.normal_field = mode;
         }

@@ -13,7 +13,7 @@ use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
 /// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings, paint orders, groups, parts and mirror twins. Compared field by
+/// shading settings, paint orders, groups, parts and the twins given by hand. Compared field by
 /// field, without copying either scene (a drag asks once per pointer event).
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
     // Every field named, so that a new one cannot be forgotten here.
@@ -25,7 +25,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         materials,
         shapes,
         parts: _,
-        mirror: _,
+        mirror,
         pairs: _,
         range,
         overlaps: _,
@@ -65,6 +65,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && *samples == old.samples
         && *swap_placement == old.swap_placement
         && *range == old.range
+        && *mirror == old.mirror
         && same_views
         && same_materials
         && same_shapes

@@ -11,6 +11,7 @@ use crate::math::contour_path::ContourPath;
 use crate::math::contour_sampling::SampledContour;
 use crate::math::normal_field::FieldConstraint;
 use crate::math::orientation::Orientation;
+use crate::math::orientation_range::OrientationRange;
 use crate::math::orientation_space::{BoundingSphere, OrientationSpace};
 use crate::scene::color::Color;
 use crate::scene::format::{ConstraintKind, Effect, FillRule};
@@ -110,6 +111,23 @@ impl Default for ModelOrientation {
     fn default() -> Self {
         Self(Orientation::FRONT)
     }
+}
+
+/// Where the model may be turned (on the scene root), from the scene's
+/// `range`: the orientation is clamped to it before posing, unless the
+/// root's [`BeyondRange`] says to derive.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct SceneRange(pub OrientationRange);
+
+/// What posing does with an orientation outside the [`SceneRange`] (on
+/// the scene root). Default: clamp.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BeyondRange {
+    /// Move the orientation to the range's nearest edge: a turn stops there.
+    #[default]
+    Clamp,
+    /// Pose it from the derived views, as Rivers et al. do.
+    Derive,
 }
 
 /// The camera's roll about the view axis, radians, counter-clockwise on

@@ -41,7 +41,9 @@ impl Plugin for ModelPlugin {
                 // The chain's sync points apply each stage's commands before the next reads them.
                 systems::sample_changed_shapes.in_set(ModelSystems::Sample),
                 systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
-                systems::pose_shapes.in_set(ModelSystems::Pose),
+                (systems::clamp_to_range, systems::pose_shapes)
+                    .chain()
+                    .in_set(ModelSystems::Pose),
                 systems::place_shading_constraints.in_set(ModelSystems::PlaceConstraints),
                 boolean_shapes::evaluate_boolean_shapes.in_set(ModelSystems::PlaceConstraints),
             ),

@@ -6,8 +6,8 @@
 //! so a reload never leaks entities.
 
 use super::{
-    Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneViewRules, ShadingConstraint,
-    ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
+    Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneRange, SceneViewRules,
+    ShadingConstraint, ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
 };
 use crate::math::orientation::Orientation;
 use crate::scene::SceneAsset;
@@ -75,6 +75,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         SceneTimeline(def.timeline.clone()),
         ScenePaintOrder(parsed.paint.clone()),
         SceneViewRules(parsed.rules.clone()),
+        SceneRange(crate::scene::range::orientation_range(def)),
     ));
     for (index, view) in def.views.iter().enumerate() {
         commands.spawn((

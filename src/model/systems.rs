@@ -227,6 +227,23 @@ pub fn rebuild_orientation_spaces(
     }
 }
 
+/// Moves every root's orientation into its [`SceneRange`], unless the root
+/// derives beyond it ([`BeyondRange::Derive`]); written only when it moves,
+/// so an orientation inside the range triggers nothing.
+pub fn clamp_to_range(
+    mut roots: Query<(&mut ModelOrientation, &SceneRange, Option<&BeyondRange>), With<ModelRoot>>,
+) {
+    for (mut orientation, range, beyond) in &mut roots {
+        if beyond.copied().unwrap_or_default() == BeyondRange::Derive {
+            continue;
+        }
+        let clamped = range.0.clamp(orientation.0);
+        if !range.0.contains(orientation.0) {
+            orientation.0 = clamped;
+        }
+    }
+}
+
 /// Poses the shapes of every root whose orientation or space changed. The
 /// poses are written into the shapes' existing [`ShapePose`]s and a kept
 /// [`ModelPose`], so a steady-state frame allocates nothing.

@@ -47,9 +47,13 @@ fn check_summarises_the_bundled_scenes() {
             String::from_utf8_lossy(&output.stderr)
         );
         let text = stdout(&output);
-        assert_eq!(text.lines().count(), 1, "one line: {text}");
         assert!(
             text.starts_with(&format!("{scene}: ok: {summary}")),
+            "{text}"
+        );
+        // Then what it assumes: where it turns.
+        assert!(
+            text.lines().last().is_some_and(|l| l.starts_with("range: pitch")),
             "{text}"
         );
     }

@@ -292,7 +292,14 @@ fn shape_inputs(scene: &LoadedScene) -> Vec<relief::math::orientation_space::Sha
                 .map(|c| c.as_ref().is_some_and(|c| c.hidden))
                 .collect();
             let sampled = sample_shape(&paths, parsed.samples).unwrap();
-            shape_views(&sampled, &hidden, def.symmetric, def.closed, def.anchored)
+            shape_views(
+                &sampled,
+                &hidden,
+                def.symmetric,
+                def.closed,
+                def.anchored,
+                def.filled && (def.closed || def.open_fill),
+            )
         })
         .collect()
 }
