@@ -53,7 +53,9 @@ fn check_summarises_the_bundled_scenes() {
         );
         // Then what it assumes: where it turns.
         assert!(
-            text.lines().last().is_some_and(|l| l.starts_with("range: pitch")),
+            text.lines()
+                .last()
+                .is_some_and(|l| l.starts_with("range: pitch")),
             "{text}"
         );
     }

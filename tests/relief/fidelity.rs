@@ -31,14 +31,21 @@ struct Fidelity {
     regions: Vec<([u8; 3], usize, f64)>,
 }
 
-/// The drawing rasterised by resvg onto a transparent image, placed by `relief`'s framing.
-fn rasterise(svg: &str, framing: &relief::math::framing::Framing) -> resvg::tiny_skia::Pixmap {
+/// The drawing rasterised by resvg onto a transparent image, placed by
+/// `relief`'s framing; `mirrored`: flipped left to right about the model's
+/// x = 0, as the mirror of its view shows it.
+fn rasterise(
+    svg: &str,
+    framing: &relief::math::framing::Framing,
+    mirrored: bool,
+) -> resvg::tiny_skia::Pixmap {
     let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
-    // SVG pixel (X, Y) is model (s·X, −s·Y), which lands at
-    // (w/2 + k(sX − cₓ), h/2 − k(−sY − c_y)).
+    // SVG pixel (X, Y) is model (±s·X, −s·Y), which lands at
+    // (w/2 + k(±sX − cₓ), h/2 − k(−sY − c_y)).
     let k = framing.pixels_per_unit;
+    let flip = if mirrored { -1.0 } else { 1.0 };
     let transform = resvg::tiny_skia::Transform::from_row(
-        (k * SCALE) as f32,
+        (flip * k * SCALE) as f32,
         0.0,
         0.0,
         (k * SCALE) as f32,
@@ -143,6 +150,20 @@ fn compare(drawing: &resvg::tiny_skia::Pixmap, render: &RgbImage, paints: &[[u8;
 
 /// Imports `views` (name, pitch, yaw, file), renders every key view and compares it with its drawing.
 fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
+    let checks: Vec<Check> = views
+        .iter()
+        .map(|&(name, pitch, yaw, file)| (name, pitch, yaw, file, false))
+        .collect();
+    check_views(test, views, &[], &checks);
+}
+
+/// One comparison: its name, the orientation rendered, the drawing it must
+/// look like, and whether that drawing is seen mirrored.
+type Check<'a> = (&'a str, f64, f64, &'a str, bool);
+
+/// Imports `views` (name, pitch, yaw, file) with the options `extra`,
+/// renders each check's orientation and compares it with its drawing.
+fn check_views(test: &str, views: &[(&str, f64, f64, &str)], extra: &[&str], checks: &[Check]) {
     let dir = scratch(test);
     let scene = dir.join("imported.scene.ron");
     let mut args = vec!["import-svg".to_string()];
@@ -150,6 +171,7 @@ fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
         args.push("--view".into());
         args.push(format!("{name}={pitch},{yaw}:{file}"));
     }
+    args.extend(extra.iter().map(|a| a.to_string()));
     args.extend(["--origin", "page", "--scale", "0.01", "-o"].map(String::from));
     args.push(scene.display().to_string());
     let arg_refs: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -179,7 +201,7 @@ fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
         .collect();
     paints.dedup();
     let size = format!("{SIZE}x{SIZE}");
-    for (name, pitch, yaw, file) in views {
+    for (name, pitch, yaw, file, mirrored) in checks {
         // Framed on the drawing: the key view's pose centred, filling 90 % of the image.
         let orientation = Orientation::from_degrees(*pitch, *yaw);
         let fitted = framing(&model, orientation, &RgbImage::new(SIZE, SIZE));
@@ -202,7 +224,7 @@ fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
         render(&scene, &out, &args);
         let image = image::open(&out).unwrap().to_rgb8();
         let svg = std::fs::read_to_string(crate_root().join(file)).unwrap();
-        let drawing = rasterise(&svg, &frame);
+        let drawing = rasterise(&svg, &frame, *mirrored);
         let result = compare(&drawing, &image, &paints);
         if std::env::var_os("RELIEF_FIDELITY_DUMP").is_some() {
             let svg_image = image::RgbaImage::from_fn(SIZE, SIZE, |x, y| {
@@ -266,6 +288,26 @@ fn the_snowmans_key_views_look_like_its_drawings() {
             ("front", 0.0, 0.0, "tests/svg/snowman_front.svg"),
             ("side", 0.0, 90.0, "tests/svg/snowman_side.svg"),
             ("top", 90.0, 0.0, "tests/svg/snowman_top.svg"),
+        ],
+    );
+}
+
+#[test]
+fn a_symmetric_heads_other_side_looks_like_its_one_drawn_side_mirrored() {
+    require_gpu!();
+    let views = [
+        ("front", 0.0, 0.0, "tests/svg/head/front.svg"),
+        ("side", 0.0, 90.0, "tests/svg/head/side.svg"),
+        ("top", 90.0, 0.0, "tests/svg/head/top.svg"),
+    ];
+    check_views(
+        "head_mirrored",
+        &views,
+        &["--mirror"],
+        &[
+            ("side", 0.0, 90.0, "tests/svg/head/side.svg", false),
+            ("other_side", 0.0, -90.0, "tests/svg/head/side.svg", true),
+            ("front", 0.0, 0.0, "tests/svg/head/front.svg", false),
         ],
     );
 }
