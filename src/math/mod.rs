@@ -34,5 +34,6 @@ pub mod swap_placement;
 pub mod timeline;
 pub mod triangulation;
 pub mod view_rules;
+pub mod view_style;
 
 pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

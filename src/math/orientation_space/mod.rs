@@ -69,6 +69,7 @@ use std::fmt;
 
 mod node_layout;
 mod shape_space;
+mod view_weights;
 
 use node_layout::*;
 use shape_space::*;

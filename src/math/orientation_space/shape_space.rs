@@ -11,6 +11,8 @@ pub(super) struct ShapeSpace {
     pub(super) slots: Vec<Slot>,
     pub(super) anchor: Anchor,
     pub(super) samples: usize,
+    /// Per drawing, the key views it is made of, as (view, weight).
+    pub(super) sources: Vec<Vec<(usize, f64)>>,
 }
 
 impl ShapeSpace {
@@ -63,6 +65,7 @@ impl ShapeSpace {
             slots,
             anchor: build.anchor,
             samples: build.samples,
+            sources: build.sources,
         })
     }
 }
@@ -102,6 +105,8 @@ pub(super) struct ShapeBuild {
     pub(super) closed: bool,
     /// Points of the reference contour (the first drawn view), for re-indexing mirrors.
     pub(super) reference: Vec<DVec2>,
+    /// Per drawing, the key views it is made of, as (view, weight).
+    pub(super) sources: Vec<Vec<(usize, f64)>>,
 }
 
 /// Each shape's own least-squares anchor (see [`super::anchor`]).
@@ -213,6 +218,7 @@ impl ShapeBuild {
             samples,
             closed: shape.closed,
             reference: first.points.clone(),
+            sources: drawn.iter().map(|(k, _)| vec![(*k, 1.0)]).collect(),
         })
     }
 
@@ -305,6 +311,14 @@ impl ShapeBuild {
                 &mut offsets,
             );
             self.drawings.push(Drawing { offsets, residual });
+            let sources = blend
+                .entries()
+                .flat_map(|(i, w)| {
+                    let sources = &self.sources[slots[owners[i]].drawing];
+                    sources.iter().map(move |&(k, s)| (k, w * s))
+                })
+                .collect();
+            self.sources.push(sources);
             slots[n] = Slot {
                 drawing: self.drawings.len() - 1,
                 linear: DMat2::IDENTITY,
