@@ -144,6 +144,11 @@ pub struct ShapeDef {
     /// Outline stroke. Default: none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outline: Option<OutlineDef>,
+    /// View name → how that key view paints the shape, where it differs
+    /// from the shape's own fill and outline; blended between views with
+    /// the contour's weights. Default: none (every view as the shape).
+    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
+    pub styles: OrderedMap<ViewStyleDef>,
     /// View name → SVG path data of the contour in that view (one subpath).
     /// A view not listed does not show the shape.
     pub contours: OrderedMap<String>,
@@ -279,6 +284,35 @@ pub struct OutlineDef {
     /// What the width is measured in. Default: `Pixels`.
     #[serde(default, skip_serializing_if = "StrokeUnits::is_pixels")]
     pub units: StrokeUnits,
+}
+
+/// How one key view paints a shape (see [`ShapeDef::styles`]); a field
+/// left out is the shape's own.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViewStyleDef {
+    /// Fill colour (its alpha times `fill_opacity` is the fill's opacity).
+    /// Default: the material's base colour.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fill: Option<Color>,
+    /// Fill opacity in [0, 1]; 0: the inside is not painted in this view.
+    /// Default: 1 where the shape is filled (`filled`, or `open_fill`), else 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fill_opacity: Option<f64>,
+    /// Stroke colour (its alpha times `stroke_opacity` is the stroke's
+    /// opacity). Default: the outline's colour (an open curve without an
+    /// outline: the material's base colour).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke: Option<Color>,
+    /// Stroke opacity in [0, 1]; 0: no stroke in this view. Default: 1
+    /// where the shape has a stroke, else 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke_opacity: Option<f64>,
+    /// Stroke width, ≥ 0, in the outline's `units` (pixels without an
+    /// outline). Default: the outline's width (an open curve without an
+    /// outline: 2 pixels; else 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke_width: Option<f64>,
 }
 
 /// The unit of an outline's width.
@@ -421,6 +455,7 @@ impl ShapeDef {
             anchored: yes(),
             samples: None,
             outline: None,
+            styles: OrderedMap::default(),
             contours: OrderedMap::default(),
             hidden: Vec::new(),
             constraints: Vec::new(),
@@ -445,6 +480,7 @@ impl ShapeDef {
             anchored,
             samples,
             outline,
+            styles,
             contours,
             hidden,
             constraints,
@@ -462,6 +498,7 @@ impl ShapeDef {
             && *anchored == was.anchored
             && *samples == was.samples
             && *outline == was.outline
+            && *styles == was.styles
             && contours.len() == was.contours.len()
             && contours
                 .iter()

@@ -247,6 +247,7 @@ pub fn delete_key_view(scene: &mut SceneDef, view: &str) -> Result<(), EditError
     for s in &mut scene.shapes {
         s.contours.0.retain(|(v, _)| v != view);
         s.hidden.retain(|v| v != view);
+        s.styles.0.retain(|(v, _)| v != view);
         s.constraints.retain(|c| c.view != view);
     }
     // Shapes drawn only there go with it.

@@ -162,7 +162,11 @@ pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems
             ),
         );
     }
-    if shape.closed && !shape.filled && shape.outline.is_none() {
+    validate_view_styles(cx, &mut report);
+    let painted_in_a_view = shape.styles.iter().any(|(_, s)| {
+        s.fill_opacity.is_some_and(|o| o > 0.0) || s.stroke_width.is_some_and(|w| w > 0.0)
+    });
+    if shape.closed && !shape.filled && shape.outline.is_none() && !painted_in_a_view {
         report(
             at(&[Field("filled")]),
             format!("{label} is not filled and has no outline: it would be invisible"),
@@ -175,6 +179,57 @@ pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems
         );
     }
     material
+}
+
+/// A shape's per-view styles: known views, opacities in [0, 1], widths ≥ 0.
+fn validate_view_styles(cx: &ShapeCheck, report: &mut impl FnMut(Vec<PathKey>, String)) {
+    let ShapeCheck {
+        shape,
+        label,
+        view_names,
+        ..
+    } = cx;
+    for (view_name, style) in shape.styles.iter() {
+        let here = |field: &'static str| {
+            let mut path = cx.at(&[Field("styles"), Key(view_name.to_string())]);
+            if !field.is_empty() {
+                path.push(Field(field));
+            }
+            path
+        };
+        if cx.view_index(view_name).is_none() {
+            report(
+                here(""),
+                format!(
+                    "{label}: style for unknown view {view_name:?} (the scene's views: {view_names})"
+                ),
+            );
+        }
+        let opacities = [
+            ("fill_opacity", style.fill_opacity),
+            ("stroke_opacity", style.stroke_opacity),
+        ];
+        for (field, value) in opacities {
+            if let Some(x) = value
+                && (not_finite(x).is_some() || !(0.0..=1.0).contains(&x))
+            {
+                report(
+                    here(field),
+                    format!(
+                        "{label}, view {view_name:?}: {field} must be between 0 and 1, got {x}"
+                    ),
+                );
+            }
+        }
+        if let Some(w) = style.stroke_width
+            && (not_finite(w).is_some() || w < 0.0)
+        {
+            report(
+                here("stroke_width"),
+                format!("{label}, view {view_name:?}: stroke_width must be a number ≥ 0, got {w}"),
+            );
+        }
+    }
 }
 
 /// A shape's contours, one per view it is drawn in, parsed, with `hidden`
