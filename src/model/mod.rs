@@ -7,12 +7,14 @@ pub mod components;
 pub mod instance_overrides;
 pub mod spawn;
 pub mod systems;
+pub mod view_styles;
 
 pub use build::Model;
 pub use components::*;
 pub use instance_overrides::{EffectOverride, LightOverride};
 pub use spawn::{ReliefScene, SceneLight, SceneShading, SceneTimeline};
 pub use systems::{ModelRoot, ModelSystems};
+pub use view_styles::{OPEN_CURVE_WIDTH, PosedStyle, ViewStyles};
 
 use bevy::prelude::*;
 
@@ -42,6 +44,7 @@ impl Plugin for ModelPlugin {
                 systems::sample_changed_shapes.in_set(ModelSystems::Sample),
                 systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
                 systems::pose_shapes.in_set(ModelSystems::Pose),
+                view_styles::pose_view_styles.in_set(ModelSystems::Pose),
                 systems::place_shading_constraints.in_set(ModelSystems::PlaceConstraints),
                 boolean_shapes::evaluate_boolean_shapes.in_set(ModelSystems::PlaceConstraints),
             ),

@@ -5,6 +5,7 @@
 //! children are despawned and the views, materials and shapes spawned again,
 //! so a reload never leaks entities.
 
+use super::view_styles::resolve_view_styles;
 use super::{
     Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneViewRules, ShadingConstraint,
     ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
@@ -125,6 +126,10 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         }
         if let Some(boolean) = &parsed.boolean {
             entity.insert(ShapeBoolean(boolean.clone()));
+        }
+        let base = def.materials.get(parsed.material).map(|m| m.base_color);
+        if let Some(styles) = base.and_then(|base| resolve_view_styles(def, shape, base)) {
+            entity.insert(styles);
         }
         if let Some(outline) = &shape.outline {
             entity.insert(Outline {

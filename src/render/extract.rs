@@ -14,7 +14,7 @@ use crate::math::polygon::bounding_box;
 use crate::math::pose::polyline_normals;
 use crate::model::{
     BooleanFill, DrawOrder, Fur, ModelBounds, ModelOrientation, Outline, PlacedConstraints,
-    ShadingMaterial, Shape, ShapeMaterial, ShapePose,
+    PosedStyle, ShadingMaterial, Shape, ShapeMaterial, ShapePose,
 };
 use crate::model::{SceneLight, SceneShading};
 use crate::scene::color::Color as SceneColor;
@@ -26,8 +26,7 @@ use bevy::prelude::*;
 use bevy::render::Extract;
 use bevy::render::sync_world::RenderEntity;
 
-/// Width in pixels of an open curve that has no outline of its own.
-pub const OPEN_CURVE_WIDTH: f32 = 2.0;
+pub use crate::model::OPEN_CURVE_WIDTH;
 
 /// How a shape is painted.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,6 +55,29 @@ impl ShapeStyle {
             None if !filled => Some((0.5 * OPEN_CURVE_WIDTH, StrokeUnits::Pixels, linear(base))),
             None => None,
         };
+        Self { fill, stroke }
+    }
+
+    /// The style of a shape with per-view styles, posed (`posed`): its fill
+    /// where the shape can be filled (closed, or open with `open_fill`)
+    /// and the posed fill shows; its stroke, in the outline's units (pixels
+    /// without one), where the posed stroke shows.
+    pub fn posed(shape: &Shape, posed: &PosedStyle, outline: Option<&Outline>) -> Self {
+        let p = &posed.0;
+        let fillable = shape.closed || shape.open_fill;
+        let rgba = |c: crate::math::DVec3, a: f64| {
+            Vec4::new(c.x as f32, c.y as f32, c.z as f32, a.clamp(0.0, 1.0) as f32)
+        };
+        let fill = (fillable && p.fill_opacity > 0.0)
+            .then(|| (rgba(p.fill, p.fill_opacity), shape.fill_rule));
+        let units = outline.map_or(StrokeUnits::Pixels, |o| o.units);
+        let stroke = (p.stroke_opacity > 0.0 && p.stroke_width > 0.0).then(|| {
+            (
+                0.5 * p.stroke_width as f32,
+                units,
+                rgba(p.stroke, p.stroke_opacity),
+            )
+        });
         Self { fill, stroke }
     }
 }
@@ -140,20 +162,32 @@ pub fn extract_shapes(
             Option<Ref<PlacedConstraints>>,
             Option<&Fur>,
             Option<Ref<BooleanFill>>,
+            Option<&PosedStyle>,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline, parent, placed, fur, boolean) in &shapes {
+    for (entity, shape, pose, material, outline, parent, placed, fur, boolean, posed_style) in
+        &shapes
+    {
         let base = materials
             .get(material.0)
             .map_or(SceneColor::BLACK, |m| m.base_color);
-        let style = ShapeStyle::of(&shape, base, outline);
+        let style = match posed_style {
+            Some(posed) => ShapeStyle::posed(&shape, posed, outline),
+            None => ShapeStyle::of(&shape, base, outline),
+        };
         seen += 1;
         match extracted.shapes.get_mut(&entity) {
             Some(current) => {
-                let width = |s: &ShapeStyle| s.stroke.map(|(w, units, _)| (w, units));
+                // What the draws depend on: whether it is filled (and how), the stroke's width.
+                let width = |s: &ShapeStyle| {
+                    (
+                        s.fill.map(|(_, rule)| rule),
+                        s.stroke.map(|(w, units, _)| (w, units)),
+                    )
+                };
                 let width_changed = width(&current.style) != width(&style);
                 let boolean_changed = boolean.as_ref().is_some_and(|b| b.is_changed());
                 if pose.is_changed() || shape.is_changed() || boolean_changed {
