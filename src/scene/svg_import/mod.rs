@@ -51,6 +51,7 @@ mod elements;
 mod matching;
 mod read;
 mod shapes;
+mod styles;
 #[cfg(test)]
 mod tests;
 
@@ -58,6 +59,7 @@ use elements::*;
 use matching::*;
 use read::*;
 use shapes::*;
+use styles::*;
 
 /// Where the model-space origin sits on each view's page.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -338,6 +340,8 @@ fn build_shapes(
     let mut orders: Vec<Vec<usize>> = vec![Vec::new(); views.len()];
     // (view, element) → its shapes, for clip paths to be found by.
     let mut element_shapes: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    // Shape → its paint in each view it is drawn in (clip paths aside).
+    let mut paints: Vec<Vec<(usize, ViewPaint)>> = Vec::new();
     for (v, view_elements) in elements.iter().enumerate() {
         for (e, element) in view_elements.iter().enumerate() {
             let base_name = element
@@ -378,6 +382,9 @@ fn build_shapes(
                     shape.contours.0.push((views[v].name.clone(), data));
                     if element.is_clip {
                         shape.hidden.push(views[v].name.clone());
+                    } else {
+                        paints.resize(paints.len().max(index + 1), Vec::new());
+                        paints[index].push((v, ViewPaint::of(&element.style, placement.scale)));
                     }
                     orders[v].push(index);
                 }
@@ -386,6 +393,10 @@ fn build_shapes(
         }
     }
     clip_shapes(elements, &element_shapes, &mut shapes);
+    let differing = per_view_styles(views, &mut shapes, &materials, &paints);
+    if !differing.is_empty() {
+        warnings.push(format!("style differs per view: {}", differing.join("; ")));
+    }
     (shapes, materials, orders)
 }
 
