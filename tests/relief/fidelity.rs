@@ -142,7 +142,7 @@ fn compare(drawing: &resvg::tiny_skia::Pixmap, render: &RgbImage, paints: &[[u8;
 }
 
 /// Imports `views` (name, pitch, yaw, file), renders every key view and compares it with its drawing.
-fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
+pub(super) fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
     let dir = scratch(test);
     let scene = dir.join("imported.scene.ron");
     let mut args = vec!["import-svg".to_string()];
@@ -174,6 +174,15 @@ fn check_key_views(test: &str, views: &[(&str, f64, f64, &str)]) {
                 .shapes
                 .iter()
                 .filter_map(|s| s.outline.as_ref().map(|o| o.color)),
+        )
+        .chain(
+            loaded
+                .def
+                .shapes
+                .iter()
+                .flat_map(|s| s.styles.iter())
+                .flat_map(|(_, style)| [style.fill, style.stroke])
+                .flatten(),
         )
         .map(|c| [c.r, c.g, c.b])
         .collect();

@@ -33,6 +33,7 @@ mod fuzz;
 mod fuzz_harness;
 mod game;
 mod model_stages;
+mod per_view_style;
 mod render;
 mod render_app;
 mod render_fur;

@@ -1,7 +1,8 @@
 //! The edits the editor makes to a scene, as functions of the scene
 //! definition: each returns a message naming the culprit when it cannot
 //! be done. One file per kind of edit: shapes and views here, [`order`]
-//! (paint order and groups), [`materials`], [`light`], [`timeline_keys`].
+//! (paint order and groups), [`materials`], [`styles`] (a shape's style
+//! per key view), [`light`], [`timeline_keys`].
 //! [`crate::editor::document::Document::apply`] runs each as one undo step
 //! and validates the result.
 
@@ -17,6 +18,7 @@ pub mod light;
 pub mod materials;
 pub mod order;
 pub mod rules;
+pub mod styles;
 pub mod timeline_keys;
 
 pub use light::*;

@@ -16,6 +16,7 @@ pub mod menu;
 pub mod rules;
 pub mod shapes;
 pub mod status;
+pub mod style;
 pub mod timeline;
 pub mod tool_bar;
 pub mod viewport;
@@ -122,6 +123,7 @@ pub fn editor_ui(
                 shapes::shapes_section(ui, state);
                 rules::rules_section(ui, state, current);
                 material::material_section(ui, state);
+                style::style_section(ui, state);
                 light::light_section(ui, state);
             });
         });

@@ -164,7 +164,9 @@ pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems
     }
     validate_view_styles(cx, &mut report);
     let painted_in_a_view = shape.styles.iter().any(|(_, s)| {
-        s.fill_opacity.is_some_and(|o| o > 0.0) || s.stroke_width.is_some_and(|w| w > 0.0)
+        s.fill_opacity.is_some_and(|o| o > 0.0)
+            || (s.stroke_opacity.is_some_and(|o| o > 0.0)
+                && s.stroke_width.is_some_and(|w| w > 0.0))
     });
     if shape.closed && !shape.filled && shape.outline.is_none() && !painted_in_a_view {
         report(
