@@ -21,7 +21,8 @@
 //! (`green`, `dark_red`, … with `_2`, `_3` for further shades). `fill-rule`
 //! is kept. A stroke becomes the shape's outline, its width in pixels of the
 //! SVG page. An element with a stroke and no fill becomes an outline-only
-//! shape when closed, an open stroke otherwise.
+//! shape when closed, an open stroke otherwise. A view that paints a shape
+//! otherwise than its first view gives it per-view `styles` (`styles.rs`).
 //!
 //! **Clips.** A clip path (or a mask, taken as its shape) around an element
 //! becomes a hidden shape of its own, named by its id and matched across
