@@ -7,12 +7,14 @@ pub mod components;
 pub mod instance_overrides;
 pub mod spawn;
 pub mod systems;
+pub mod view_styles;
 
 pub use build::Model;
 pub use components::*;
 pub use instance_overrides::{EffectOverride, LightOverride};
 pub use spawn::{ReliefScene, SceneLight, SceneShading, SceneTimeline};
 pub use systems::{ModelRoot, ModelSystems};
+pub use view_styles::{OPEN_CURVE_WIDTH, PosedStyle, ViewStyles};
 
 use bevy::prelude::*;
 
@@ -41,7 +43,10 @@ impl Plugin for ModelPlugin {
                 // The chain's sync points apply each stage's commands before the next reads them.
                 systems::sample_changed_shapes.in_set(ModelSystems::Sample),
                 systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
-                (systems::clamp_to_range, systems::pose_shapes)
+                (
+                    systems::clamp_to_range,
+                    (systems::pose_shapes, view_styles::pose_view_styles),
+                )
                     .chain()
                     .in_set(ModelSystems::Pose),
                 systems::place_shading_constraints.in_set(ModelSystems::PlaceConstraints),

@@ -21,7 +21,8 @@
 //! (`green`, `dark_red`, … with `_2`, `_3` for further shades). `fill-rule`
 //! is kept. A stroke becomes the shape's outline, its width in pixels of the
 //! SVG page. An element with a stroke and no fill becomes an outline-only
-//! shape when closed, an open stroke otherwise.
+//! shape when closed, an open stroke otherwise. A view that paints a shape
+//! otherwise than its first view gives it per-view `styles` (`styles.rs`).
 //!
 //! **Clips.** A clip path (or a mask, taken as its shape) around an element
 //! becomes a hidden shape of its own, named by its id and matched across
@@ -51,6 +52,7 @@ mod elements;
 mod matching;
 mod read;
 mod shapes;
+mod styles;
 #[cfg(test)]
 mod tests;
 
@@ -58,6 +60,7 @@ use elements::*;
 use matching::*;
 use read::*;
 use shapes::*;
+use styles::*;
 
 /// Where the model-space origin sits on each view's page.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -344,6 +347,8 @@ fn build_shapes(
     let mut orders: Vec<Vec<usize>> = vec![Vec::new(); views.len()];
     // (view, element) → its shapes, for clip paths to be found by.
     let mut element_shapes: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    // Shape → its paint in each view it is drawn in (clip paths aside).
+    let mut paints: Vec<Vec<(usize, ViewPaint)>> = Vec::new();
     for (v, view_elements) in elements.iter().enumerate() {
         for (e, element) in view_elements.iter().enumerate() {
             let base_name = element
@@ -384,6 +389,9 @@ fn build_shapes(
                     shape.contours.0.push((views[v].name.clone(), data));
                     if element.is_clip {
                         shape.hidden.push(views[v].name.clone());
+                    } else {
+                        paints.resize(paints.len().max(index + 1), Vec::new());
+                        paints[index].push((v, ViewPaint::of(&element.style, placement.scale)));
                     }
                     orders[v].push(index);
                 }
@@ -392,6 +400,10 @@ fn build_shapes(
         }
     }
     clip_shapes(elements, &element_shapes, &mut shapes);
+    let differing = per_view_styles(views, &mut shapes, &materials, &paints);
+    if !differing.is_empty() {
+        warnings.push(format!("style differs per view: {}", differing.join("; ")));
+    }
     (shapes, materials, orders)
 }
 
