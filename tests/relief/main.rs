@@ -44,5 +44,6 @@ mod shaders;
 mod support;
 mod svg_import;
 mod timeline;
+mod turn_round;
 
 pub use support::{BUNDLED_SCENES, bundled_scene, crate_root, gpu_problem};

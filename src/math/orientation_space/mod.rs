@@ -259,8 +259,7 @@ impl OrientationSpace {
         let layout = NodeLayout::build(views, Mirrors::of(shapes, paint))?;
         let anchors = placement_anchors(&layout, shapes, paint)?;
         let mut overlaps = OverlapMemo::default();
-        let order = depth_order_of(&layout, shapes, paint, &anchors, &mut overlaps);
-        let covered = covered_at_keys(&layout, shapes, &order);
+        let (order, covered) = ordered_and_covered(&layout, shapes, paint, &anchors, &mut overlaps);
         // Each shape's space on its own, the shapes across the cores.
         let built = parallel_map((0..shapes.len()).collect(), |s| {
             build_shape(&layout, shapes, paint, &covered, s, anchors[s])
@@ -303,8 +302,9 @@ impl OrientationSpace {
         for &s in changed {
             self.overlaps.forget(s);
         }
-        self.order = depth_order_of(&self.layout, shapes, paint, &anchors, &mut self.overlaps);
-        let covered = covered_at_keys(&self.layout, shapes, &self.order);
+        let (order, covered) =
+            ordered_and_covered(&self.layout, shapes, paint, &anchors, &mut self.overlaps);
+        self.order = order;
         let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
         for s in 0..shapes.len() {
             let stale = changed.contains(&s)
@@ -454,12 +454,67 @@ fn build_shape(
     ShapeSpace::build(layout, s, &shapes[s], context, anchor)
 }
 
+/// The depth order and which drawings the key views cover: first the order
+/// as the drawings give it, then — when a reversed key view covers some
+/// top-level unit entirely — again with those units behind everything at
+/// the reverse (see [`DepthOrder::build_remembering`]; the key views'
+/// depths, and so the covers, are the same both times).
+fn ordered_and_covered(
+    layout: &NodeLayout,
+    shapes: &[ShapeViews],
+    paint: &PaintOrder,
+    anchors: &[Anchor],
+    overlaps: &mut OverlapMemo,
+) -> (DepthOrder, Vec<Vec<bool>>) {
+    let order = depth_order_of(layout, shapes, paint, anchors, &[], overlaps);
+    let covered = covered_at_keys(layout, shapes, &order);
+    let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
+    // Per base node: at a reverse, the top-level units whose every drawing
+    // in the source is covered.
+    let mut any = false;
+    let behind: Vec<Vec<bool>> = layout
+        .base
+        .iter()
+        .map(|(_, provenance)| {
+            let Provenance::Reverse(source) = *provenance else {
+                return Vec::new();
+            };
+            let (k, mirrored) = match layout.base[source].1 {
+                Provenance::Key(k) => (k, false),
+                Provenance::Mirror(k) => (k, true),
+                _ => return Vec::new(),
+            };
+            let units: Vec<bool> = (0..order.unit_count())
+                .map(|u| {
+                    let drawn: Vec<usize> = order
+                        .members(order.unit_at(u))
+                        .iter()
+                        .map(|&s| if mirrored { twin(s) } else { s })
+                        .filter(|&s| shapes[s].drawings[k].is_some())
+                        .collect();
+                    !drawn.is_empty() && drawn.iter().all(|&s| covered[s][k])
+                })
+                .collect();
+            any |= units.iter().any(|&b| b);
+            units
+        })
+        .collect();
+    if !any {
+        return (order, covered);
+    }
+    (
+        depth_order_of(layout, shapes, paint, anchors, &behind, overlaps),
+        covered,
+    )
+}
+
 /// Every unit's depth at every node (see [`super::paint_order`]).
 fn depth_order_of(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
     anchors: &[Anchor],
+    behind: &[Vec<bool>],
     overlaps: &mut OverlapMemo,
 ) -> DepthOrder {
     let nodes: Vec<(Orientation, NodeDepths)> = layout
@@ -500,7 +555,15 @@ fn depth_order_of(
             .map_or(DVec3::ZERO, |s| anchors[s].position);
         unit_anchors.push(anchor);
     }
-    DepthOrder::build_remembering(paint, &layout.keys, &shown, &unit_anchors, &nodes, overlaps)
+    DepthOrder::build_remembering(
+        paint,
+        &layout.keys,
+        &shown,
+        &unit_anchors,
+        &nodes,
+        behind,
+        overlaps,
+    )
 }
 
 /// Per shape, per key view: whether its drawing there is fully covered by

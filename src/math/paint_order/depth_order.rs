@@ -18,17 +18,22 @@ impl DepthOrder {
         nodes: &[(Orientation, NodeDepths)],
     ) -> Self {
         let mut memo = OverlapMemo::new(shown.len(), keys.len());
-        Self::build_remembering(order, keys, shown, anchors, nodes, &mut memo)
+        Self::build_remembering(order, keys, shown, anchors, nodes, &[], &mut memo)
     }
 
     /// [`Self::build`], reading and filling `memo` for the drawings'
     /// overlaps (laid out anew when it does not fit these shapes and views).
+    /// `behind[n]`, where given for a reverse node n, marks the top-level
+    /// units that its source hides entirely: at n they go behind every other
+    /// unit (depth −max d − margin over the source's depths d) instead of
+    /// being negated, so that blending with n never brings them forward.
     pub fn build_remembering(
         order: &PaintOrder,
         keys: &[Orientation],
         shown: &[Vec<Option<ShownDrawing>>],
         anchors: &[DVec3],
         nodes: &[(Orientation, NodeDepths)],
+        behind: &[Vec<bool>],
         memo: &mut OverlapMemo,
     ) -> Self {
         let shape_count = shown.len();
@@ -148,9 +153,18 @@ impl DepthOrder {
                     }
                 }
                 NodeDepths::Negated(source) => {
+                    let hidden = behind.get(n).filter(|h| h.len() == units);
+                    let farthest = (0..units)
+                        .filter(|&u| top_level[u])
+                        .map(|u| -depths[u * base_nodes + source])
+                        .fold(f64::INFINITY, f64::min)
+                        - ORDER_MARGIN;
                     for u in 0..units {
                         let (from, to) = (u * base_nodes + source, u * base_nodes + n);
-                        if top_level[u] {
+                        if top_level[u] && hidden.is_some_and(|h| h[u]) {
+                            depths[to] = farthest;
+                            corrections[to] = farthest - basis.depth(anchors[u]);
+                        } else if top_level[u] {
                             corrections[to] = -corrections[from];
                             depths[to] = -depths[from];
                         } else {
@@ -201,6 +215,15 @@ impl DepthOrder {
             .get(self.unit_index(u) * self.base_nodes + n % self.base_nodes.max(1))
             .copied()
             .unwrap_or(0.0)
+    }
+
+    /// The unit at row `index` (shapes, then parts).
+    pub fn unit_at(&self, index: usize) -> Unit {
+        if index < self.shape_count {
+            Unit::Shape(index)
+        } else {
+            Unit::Part(index - self.shape_count)
+        }
     }
 
     /// The shapes of unit `u` (itself, or every shape in the part).
