@@ -11,7 +11,8 @@
 //! separator (`L_eye`, `eye.R`, `ear_l`). The mirrored name swaps the token
 //! in every segment, keeping its case.
 //!
-//! **Matching.** Explicit `pairs` come first (two shapes, or two groups).
+//! **Matching.** Explicit `pairs` come first (two shapes, or two groups;
+//! a name paired with itself is its own mirror, whatever it is called).
 //! Groups pair outer first: a group `P/c` pairs with `τ(P)/c′`, where τ(P)
 //! is the twin of its parent and c′ its name mirrored (or c itself when the
 //! parent has a twin other than itself); the child groups of two paired
@@ -185,11 +186,12 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
         let at = vec![Field("pairs"), Index(i)];
         match (shape_index.get(a.as_str()), shape_index.get(b.as_str())) {
             (Some(&x), Some(&y)) => {
-                if x == y {
-                    problems.push(Diagnostic::new(at, format!("pair {a:?} with itself")));
-                } else if shape_twin[x].is_some() || shape_twin[y].is_some() {
+                if shape_twin[x].is_some() || shape_twin[y].is_some() {
                     let twice = if shape_twin[x].is_some() { a } else { b };
                     problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
+                } else if x == y {
+                    // Its own mirror, whatever its name says.
+                    shape_twin[x] = Some(x);
                 } else if let Err(why) = compatible(x, y) {
                     problems.push(Diagnostic::new(
                         at,
@@ -201,9 +203,7 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
                 }
             }
             _ if group_set.contains(a.as_str()) && group_set.contains(b.as_str()) => {
-                if a == b {
-                    problems.push(Diagnostic::new(at, format!("pair {a:?} with itself")));
-                } else if group_twin.contains_key(a) || group_twin.contains_key(b) {
+                if group_twin.contains_key(a) || group_twin.contains_key(b) {
                     let twice = if group_twin.contains_key(a) { a } else { b };
                     problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
                 } else {
@@ -358,8 +358,13 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
             && !paired_group
             && let Some(m) = mirrored_name(name)
         {
+            let why = if shape_index.contains_key(m.as_str()) {
+                format!("{m:?} is paired otherwise")
+            } else {
+                format!("no shape {m:?}")
+            };
             warnings.push(format!(
-                "{name:?} is named as one side but has no twin (no shape {m:?})"
+                "{name:?} is named as one side but has no twin ({why})"
             ));
         }
     }
@@ -394,6 +399,82 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::format::{SCENE_FORMAT_VERSION, ShapeDef, ViewDef};
+    use crate::scene::ordered_map::OrderedMap;
+
+    fn scene(shapes: &[(&str, &[&str])], pairs: &[(&str, &str)]) -> SceneDef {
+        let shapes = shapes
+            .iter()
+            .map(|(name, groups)| ShapeDef {
+                groups: groups.iter().map(|g| g.to_string()).collect(),
+                contours: OrderedMap(vec![("front".into(), "M 0 0 L 1 0 L 0 1 Z".into())]),
+                ..ShapeDef::new(*name, "m")
+            })
+            .collect();
+        let text = format!(
+            "(version: {SCENE_FORMAT_VERSION}, views: [(name: \"front\", pitch: 0.0, yaw: 0.0)])"
+        );
+        let mut def: SceneDef = ron::from_str(&text).unwrap();
+        def.views = vec![ViewDef {
+            name: "front".into(),
+            pitch: 0.0,
+            yaw: 0.0,
+            order: Vec::new(),
+        }];
+        def.shapes = shapes;
+        def.mirror = true;
+        def.pairs = pairs
+            .iter()
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect();
+        def
+    }
+
+    #[test]
+    fn members_of_paired_groups_pair_by_name_then_by_order_and_pairs_given_win() {
+        let def = scene(
+            &[
+                ("EyeA/ball", &["EyeA"]),
+                ("EyeA/dot", &["EyeA"]),
+                ("EyeB/ball", &["EyeB"]),
+                ("EyeB/spot", &["EyeB"]),
+                ("hand_L", &[]),
+                ("hand_R", &[]),
+                ("Left", &[]),
+                ("Right", &[]),
+                ("LeftHorn", &[]),
+            ],
+            &[("EyeA", "EyeB"), ("Left", "Left")],
+        );
+        let (pairing, problems) = find_pairs(&def, &[]);
+        assert!(problems.is_empty(), "{problems:?}");
+        // Groups given by hand; ball ↔ ball by name, dot ↔ spot by order.
+        assert_eq!(pairing.twins.shapes[..4], [2, 3, 0, 1]);
+        assert_eq!(pairing.twins.shape(4), 5, "hand_L ↔ hand_R by name");
+        // "Left" was made its own mirror, so "Right" has no twin either.
+        assert_eq!(pairing.twins.shape(6), 6);
+        assert_eq!(pairing.twins.shape(7), 7);
+        assert!(pairing.twins.is_involution());
+        let warned = pairing.warnings.join("\n");
+        assert!(
+            warned.contains("\"LeftHorn\" is named as one side but has no twin"),
+            "{warned}"
+        );
+        assert!(
+            warned.contains("\"Right\" is named as one side"),
+            "{warned}"
+        );
+        assert!(!warned.contains("\"Left\" is named"), "{warned}");
+        // A name that is neither a shape nor a group is refused, located.
+        let bad = scene(&[("a", &[])], &[("a", "nobody")]);
+        let (_, problems) = find_pairs(&bad, &[]);
+        assert_eq!(problems.len(), 1);
+        assert!(
+            problems[0]
+                .message
+                .contains("\"nobody\" is neither a shape nor a group")
+        );
+    }
 
     #[test]
     fn side_tokens_are_swapped_as_artists_write_them() {

@@ -16,6 +16,7 @@ use crate::scene::ordered_map::OrderedMap;
 
 pub mod light;
 pub mod materials;
+pub mod mirror;
 pub mod order;
 pub mod rules;
 pub mod styles;
@@ -23,6 +24,7 @@ pub mod timeline_keys;
 
 pub use light::*;
 pub use materials::*;
+pub use mirror::*;
 pub use order::*;
 pub use rules::*;
 pub use timeline_keys::*;

@@ -12,6 +12,7 @@ use crate::editor::state::EditorState;
 use crate::math::orientation::Orientation;
 use crate::model::{ModelOrientation, ModelSpace};
 use crate::scene::format::RegionDef;
+use crate::scene::range::orientation_range;
 use bevy::prelude::*;
 use bevy_egui::egui;
 
@@ -48,6 +49,7 @@ pub fn map_panel(
             current,
             editing: state.editing_view.as_deref(),
             region: region.as_deref(),
+            range: orientation_range(state.document.scene()),
         };
         let rule = state.rule;
         match (orientation_map(ui, 360.0, &content), rule) {

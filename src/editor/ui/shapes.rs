@@ -7,8 +7,9 @@
 use super::keys::shortcut;
 use crate::editor::actions::{Action, perform};
 use crate::editor::commands::{
-    boolean_text, free_group_name, group_shapes, rename_shape, reorder_shape, restack_in_view,
-    set_anchored, set_boolean, set_hidden, shared_group, ungroup,
+    boolean_text, free_group_name, group_shapes, pair_shapes, rename_shape, reorder_shape,
+    restack_in_view, set_anchored, set_boolean, set_hidden, set_mirror, shared_group, twin_of,
+    ungroup, unpair_shape,
 };
 use crate::editor::select::click_select;
 use crate::editor::state::EditorState;
@@ -157,6 +158,65 @@ fn boolean_field(ui: &mut egui::Ui, state: &mut EditorState, shape: &str) {
     ui.data_mut(|d| d.insert_temp(id, text));
 }
 
+/// The model's left/right symmetry, and the selected shape's twin: its
+/// name, Unpair, and Pair with another shape (each one undo step).
+fn mirror_rows(ui: &mut egui::Ui, state: &mut EditorState) {
+    let mut on = state.document.scene().mirror;
+    if ui
+        .checkbox(&mut on, "Left/right symmetric")
+        .on_hover_text(
+            "Mirror: each key view gains its mirror (pitch, -yaw) where none is drawn, every \
+             shape shown there as its twin's mirrored drawing, so one drawn side serves both",
+        )
+        .changed()
+    {
+        state.edit(if on { "symmetric" } else { "not symmetric" }, |scene| {
+            set_mirror(scene, on)
+        });
+    }
+    if !on || state.selection.len() != 1 {
+        return;
+    }
+    let Some(name) = state.selection.iter().next().cloned() else {
+        return;
+    };
+    let Some(twin) = twin_of(state.document.scene(), &name) else {
+        return;
+    };
+    ui.horizontal(|ui| {
+        if twin == name {
+            ui.label("Twin: itself")
+                .on_hover_text("Unpaired: it is its own mirror");
+        } else {
+            ui.label(format!("Twin: {twin}"));
+            if ui
+                .small_button("Unpair")
+                .on_hover_text("Make both shapes their own mirrors")
+                .clicked()
+            {
+                state.edit("unpaired", |scene| unpair_shape(scene, &name));
+            }
+        }
+        let others: Vec<String> = state
+            .document
+            .scene()
+            .shapes
+            .iter()
+            .map(|s| s.name.clone())
+            .filter(|n| *n != name && *n != twin)
+            .collect();
+        egui::ComboBox::from_id_salt(("pair with", &name))
+            .selected_text("Pair with…")
+            .show_ui(ui, |ui| {
+                for other in others {
+                    if ui.selectable_label(false, &other).clicked() {
+                        state.edit("paired", |scene| pair_shapes(scene, &name, &other));
+                    }
+                }
+            });
+    });
+}
+
 /// One shape as the Shapes panel lists it.
 struct ShapeRow {
     name: String,
@@ -231,6 +291,7 @@ pub fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
             ui.data_mut(|d| d.insert_temp(id, name));
             boolean_field(ui, state, &old);
         }
+        mirror_rows(ui, state);
         if !state.selection.is_empty() {
             let names: Vec<String> = state.selection.iter().cloned().collect();
             let scene = state.document.scene();

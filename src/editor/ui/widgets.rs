@@ -4,6 +4,7 @@
 //! corner for that view; drag to turn).
 
 use crate::math::orientation::Orientation;
+use crate::math::orientation_range::OrientationRange;
 use crate::math::orientation_space::{Node, NodeKind};
 use bevy_egui::egui;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
@@ -23,6 +24,70 @@ pub struct MapContent<'a> {
     /// The selected rule's region: (yaw°, pitch°) vertices as stored
     /// (unwrapped), editable; `None`: no region shown.
     pub region: Option<&'a [(f64, f64)]>,
+    /// Where the model turns: outside it the map is dark.
+    pub range: OrientationRange,
+}
+
+/// Tints of the map's regions: nearest a drawn view, nearest a mirrored
+/// one; nearer a derived view the map keeps its ground; beyond the range
+/// it is darkened.
+const DRAWN_TINT: Color32 = Color32::from_rgba_premultiplied(30, 70, 40, 60);
+const MIRRORED_TINT: Color32 = Color32::from_rgba_premultiplied(20, 60, 80, 60);
+const DERIVED_TINT: Color32 = Color32::from_rgba_premultiplied(40, 40, 40, 40);
+const BEYOND_SHADE: Color32 = Color32::from_rgba_premultiplied(0, 0, 0, 170);
+const MIRROR_NODE: Color32 = Color32::from_rgb(80, 190, 210);
+
+/// Cells of 5° shaded by the node nearest their centre (on the sphere):
+/// drawn, mirrored or derived (a pole row's rotations count as the view at
+/// their pole they turn), and darkened beyond the range.
+fn shade_regions(painter: &egui::Painter, rect: Rect, content: &MapContent) {
+    let base: Vec<&Node> = content.nodes.iter().filter(|n| !n.seam_copy).collect();
+    let pole_kind = |pitch: f64| {
+        base.iter()
+            .find(|n| {
+                n.kind != NodeKind::PoleRotation && (n.orientation.pitch - pitch).abs() < 1e-9
+            })
+            .map_or(NodeKind::PoleRotation, |n| n.kind)
+    };
+    let nodes: Vec<(crate::math::DVec3, NodeKind)> = base
+        .iter()
+        .map(|n| {
+            let kind = match n.kind {
+                NodeKind::PoleRotation => pole_kind(n.orientation.pitch),
+                other => other,
+            };
+            (n.orientation.basis().back, kind)
+        })
+        .collect();
+    let (columns, rows) = (72, 36);
+    let (w, h) = (rect.width() / columns as f32, rect.height() / rows as f32);
+    for row in 0..rows {
+        for column in 0..columns {
+            let o = Orientation::from_degrees(
+                90.0 - 5.0 * (f64::from(row) + 0.5),
+                -180.0 + 5.0 * (f64::from(column) + 0.5),
+            );
+            let cell = Rect::from_min_size(
+                Pos2::new(rect.left() + w * column as f32, rect.top() + h * row as f32),
+                Vec2::new(w + 0.5, h + 0.5),
+            );
+            if !content.range.contains(o) {
+                painter.rect_filled(cell, 0.0, BEYOND_SHADE);
+                continue;
+            }
+            let back = o.basis().back;
+            let nearest = nodes
+                .iter()
+                .max_by(|a, b| a.0.dot(back).total_cmp(&b.0.dot(back)))
+                .map(|n| n.1);
+            let tint = match nearest {
+                Some(NodeKind::Key(_)) => DRAWN_TINT,
+                Some(NodeKind::Mirror) => MIRRORED_TINT,
+                _ => DERIVED_TINT,
+            };
+            painter.rect_filled(cell, 0.0, tint);
+        }
+    }
 }
 
 /// What the user did on the map.
@@ -185,6 +250,7 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
             grid,
         );
     }
+    shade_regions(&painter, rect, content);
     let inside = |o: &Orientation| (-std::f64::consts::PI..=std::f64::consts::PI).contains(&o.yaw);
     if let Some(triangles) = content.triangles {
         let edge = Stroke::new(1.0, Color32::from_rgba_unmultiplied(120, 160, 220, 90));
@@ -205,11 +271,11 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
         .iter()
         .filter(|n| !n.seam_copy && !matches!(n.kind, NodeKind::Key(_)))
     {
-        painter.circle_filled(
-            map_point(rect, node.orientation),
-            2.0,
-            Color32::from_gray(150),
-        );
+        let (radius, colour) = match node.kind {
+            NodeKind::Mirror => (3.5, MIRROR_NODE),
+            _ => (2.0, Color32::from_gray(150)),
+        };
+        painter.circle_filled(map_point(rect, node.orientation), radius, colour);
     }
     let mut hovered_key = None;
     let pointer = response.hover_pos();
@@ -241,8 +307,9 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
         return Some(action);
     }
     let response = response.on_hover_text(
-        "Orientation space: key views (green; click to edit), derived views (grey), \
-         now (red). Click anywhere to go there. The selected rule's region (orange): \
+        "Orientation space: key views (green; click to edit), mirrored views (blue), \
+         derived views (grey), now (red); the map is tinted by the nearest view, and dark \
+         beyond the scene's range, where the model does not turn. Click anywhere to go there. The selected rule's region (orange): \
          drag a vertex, double-click an edge to add one, right-click one to delete it.",
     );
     if response.clicked() {
