@@ -60,7 +60,7 @@ use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::paint_order::{
-    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, covered_in_view,
+    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover, covered_in_view,
 };
 use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
@@ -239,6 +239,8 @@ pub struct OrientationSpace {
     overlaps: OverlapMemo,
     /// Per shape, per key view: its drawing there is fully covered.
     covered: Vec<Vec<bool>>,
+    /// Each key view's covers, kept for [`Self::update`].
+    covers: Vec<ViewCover>,
 }
 
 impl OrientationSpace {
@@ -259,7 +261,8 @@ impl OrientationSpace {
         let layout = NodeLayout::build(views, Mirrors::of(shapes, paint))?;
         let anchors = placement_anchors(&layout, shapes, paint)?;
         let mut overlaps = OverlapMemo::default();
-        let (order, covered) = ordered_and_covered(&layout, shapes, paint, &anchors, &mut overlaps);
+        let (order, covered, covers) =
+            ordered_and_covered(&layout, shapes, paint, &anchors, &mut overlaps, &[], &[]);
         // Each shape's space on its own, the shapes across the cores.
         let built = parallel_map((0..shapes.len()).collect(), |s| {
             build_shape(&layout, shapes, paint, &covered, s, anchors[s])
@@ -272,6 +275,7 @@ impl OrientationSpace {
             order,
             overlaps,
             covered,
+            covers,
         })
     }
 
@@ -302,9 +306,17 @@ impl OrientationSpace {
         for &s in changed {
             self.overlaps.forget(s);
         }
-        let (order, covered) =
-            ordered_and_covered(&self.layout, shapes, paint, &anchors, &mut self.overlaps);
+        let (order, covered, covers) = ordered_and_covered(
+            &self.layout,
+            shapes,
+            paint,
+            &anchors,
+            &mut self.overlaps,
+            &self.covers,
+            changed,
+        );
         self.order = order;
+        self.covers = covers;
         let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
         for s in 0..shapes.len() {
             let stale = changed.contains(&s)
@@ -456,18 +468,49 @@ fn build_shape(
 
 /// The depth order and which drawings the key views cover: first the order
 /// as the drawings give it, then — when a reversed key view covers some
-/// top-level unit entirely — again with those units behind everything at
-/// the reverse (see [`DepthOrder::build_remembering`]; the key views'
-/// depths, and so the covers, are the same both times).
+/// top-level unit entirely — its derived nodes again with those units
+/// behind everything at the reverse ([`DepthOrder::put_behind_at_reverses`];
+/// the key views' depths, and so the covers, stay).
 fn ordered_and_covered(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
     anchors: &[Anchor],
     overlaps: &mut OverlapMemo,
-) -> (DepthOrder, Vec<Vec<bool>>) {
-    let order = depth_order_of(layout, shapes, paint, anchors, &[], overlaps);
-    let covered = covered_at_keys(layout, shapes, &order);
+    previous: &[ViewCover],
+    changed: &[usize],
+) -> (DepthOrder, Vec<Vec<bool>>, Vec<ViewCover>) {
+    // Every shown drawing's boxes, made once for the order and the covers.
+    let shown: Vec<Vec<Option<ShownDrawing>>> = parallel_map(shapes.iter().collect(), |shape| {
+        shape
+            .drawings
+            .iter()
+            .map(|d| {
+                d.as_ref()
+                    .filter(|d| !d.hidden)
+                    .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
+            })
+            .collect()
+    });
+    let (nodes, unit_anchors) = depth_inputs(layout, shapes, paint, anchors);
+    let mut order = DepthOrder::build_remembering(
+        paint,
+        &layout.keys,
+        &shown,
+        &unit_anchors,
+        &nodes,
+        &[],
+        overlaps,
+    );
+    let covers = covered_at_keys(layout, shapes, &shown, &order, previous, changed);
+    let covered: Vec<Vec<bool>> = (0..shapes.len())
+        .map(|s| {
+            covers
+                .iter()
+                .map(|view| view.covered.get(s).copied().unwrap_or(false))
+                .collect()
+        })
+        .collect();
     let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
     // Per base node: at a reverse, the top-level units whose every drawing
     // in the source is covered.
@@ -500,24 +543,22 @@ fn ordered_and_covered(
         })
         .collect();
     if !any {
-        return (order, covered);
+        return (order, covered, covers);
     }
-    (
-        depth_order_of(layout, shapes, paint, anchors, &behind, overlaps),
-        covered,
-    )
+    order.put_behind_at_reverses(&nodes, &unit_anchors, &behind);
+    (order, covered, covers)
 }
 
-/// Every unit's depth at every node (see [`super::paint_order`]).
-fn depth_order_of(
+/// How each base node gets its depths, and every unit's anchor (shapes,
+/// then parts: a part sorts at its outermost part's anchor, which its
+/// shapes move on).
+fn depth_inputs(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
     anchors: &[Anchor],
-    behind: &[Vec<bool>],
-    overlaps: &mut OverlapMemo,
-) -> DepthOrder {
-    let nodes: Vec<(Orientation, NodeDepths)> = layout
+) -> (Vec<(Orientation, NodeDepths)>, Vec<DVec3>) {
+    let nodes = layout
         .base
         .iter()
         .map(|(node, provenance)| {
@@ -532,21 +573,6 @@ fn depth_order_of(
             (node.orientation, how)
         })
         .collect();
-    let shown: Vec<Vec<Option<ShownDrawing>>> = shapes
-        .iter()
-        .map(|shape| {
-            shape
-                .drawings
-                .iter()
-                .map(|d| {
-                    d.as_ref()
-                        .filter(|d| !d.hidden)
-                        .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
-                })
-                .collect()
-        })
-        .collect();
-    // A part sorts at its outermost part's anchor, which its shapes move on.
     let mut unit_anchors: Vec<DVec3> = anchors.iter().map(|a| a.position).collect();
     for p in 0..paint.part_parents.len() {
         let outer = paint.outermost_of_part(p);
@@ -555,15 +581,7 @@ fn depth_order_of(
             .map_or(DVec3::ZERO, |s| anchors[s].position);
         unit_anchors.push(anchor);
     }
-    DepthOrder::build_remembering(
-        paint,
-        &layout.keys,
-        &shown,
-        &unit_anchors,
-        &nodes,
-        behind,
-        overlaps,
-    )
+    (nodes, unit_anchors)
 }
 
 /// Per shape, per key view: whether its drawing there is fully covered by
@@ -572,8 +590,11 @@ fn depth_order_of(
 fn covered_at_keys(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
+    shown: &[Vec<Option<ShownDrawing>>],
     order: &DepthOrder,
-) -> Vec<Vec<bool>> {
+    previous: &[ViewCover],
+    changed: &[usize],
+) -> Vec<ViewCover> {
     let keys = layout.keys.len();
     let reversed: Vec<bool> = (0..keys)
         .map(|k| {
@@ -588,27 +609,26 @@ fn covered_at_keys(
         .collect();
     let per_view = parallel_map((0..keys).collect(), |k| {
         if !reversed[k] {
-            return vec![false; shapes.len()];
+            return ViewCover::default();
         }
         let drawn: Vec<Option<&[DVec2]>> = shapes
             .iter()
             .map(|s| s.drawings[k].as_ref().map(|d| d.points.as_slice()))
             .collect();
+        // Opaque shown drawings, as closed regions (an open fill closes).
         let covers: Vec<Option<ShownDrawing>> = shapes
             .iter()
-            .map(|s| {
-                s.drawings[k]
-                    .as_ref()
-                    .filter(|d| s.opaque && !d.hidden)
-                    .and_then(|d| ShownDrawing::new(&d.points, true))
+            .zip(shown)
+            .map(|(s, shown)| match (&s.drawings[k], &shown[k]) {
+                (_, Some(d)) if s.opaque && s.closed => Some(d.clone()),
+                (Some(d), Some(_)) if s.opaque => ShownDrawing::new(&d.points, true),
+                _ => None,
             })
             .collect();
         // Key view k is base node k.
-        covered_in_view(order, k, &drawn, &covers)
+        covered_in_view(order, k, &drawn, &covers, previous.get(k), changed)
     });
-    (0..shapes.len())
-        .map(|s| per_view.iter().map(|view| view[s]).collect())
-        .collect()
+    per_view
 }
 
 /// How a base node was made, which says how each shape's drawing there is read.

@@ -69,10 +69,6 @@ impl DepthOrder {
             .iter()
             .map(|m| m.iter().copied().min().unwrap_or(usize::MAX))
             .collect();
-        let mut top_level = vec![false; units];
-        for &u in &levels[0] {
-            top_level[unit_index(u)] = true;
-        }
         let base_nodes = nodes.len();
         // The key views' corrections, each view on its own and the views
         // across the cores: its drawn order's pairs tested (or remembered)
@@ -125,17 +121,70 @@ impl DepthOrder {
         let mut corrections = vec![0.0; units * base_nodes];
         let mut depths = vec![0.0; units * base_nodes];
         for (n, &(orientation, how)) in nodes.iter().enumerate() {
+            if let NodeDepths::Key(_) = how {
+                let basis = orientation.normalized().basis();
+                let at_key = key_corrections
+                    .next_if(|(m, _)| *m == n)
+                    .map_or_else(|| vec![0.0; units], |(_, c)| c);
+                for (u, delta) in at_key.into_iter().enumerate() {
+                    corrections[u * base_nodes + n] = delta;
+                    depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
+                }
+            }
+        }
+        let mut built = Self {
+            shape_count,
+            base_nodes,
+            depths,
+            corrections,
+            levels,
+            first_shape,
+            members,
+            parts: PaintOrder {
+                views: Vec::new(),
+                ..order.clone()
+            },
+            bumps: Vec::new(),
+        };
+        built.derive(nodes, anchors, behind);
+        built
+    }
+
+    /// Puts, at each reverse node n, the top-level units marked in
+    /// `behind[n]` behind every other unit (see [`Self::build_remembering`])
+    /// and derives every later node again; the key views keep their depths.
+    pub fn put_behind_at_reverses(
+        &mut self,
+        nodes: &[(Orientation, NodeDepths)],
+        anchors: &[DVec3],
+        behind: &[Vec<bool>],
+    ) {
+        self.derive(nodes, anchors, behind);
+    }
+
+    /// The depths of every derived node from its source's, in node order
+    /// (a source always comes first); the key nodes' are set.
+    fn derive(
+        &mut self,
+        nodes: &[(Orientation, NodeDepths)],
+        anchors: &[DVec3],
+        behind: &[Vec<bool>],
+    ) {
+        let (units, base_nodes, shape_count) =
+            (self.unit_count(), self.base_nodes, self.shape_count);
+        if nodes.len() != base_nodes || anchors.len() != units {
+            return;
+        }
+        let mut top_level = vec![false; units];
+        for &u in self.levels.first().map_or(&[][..], Vec::as_slice) {
+            top_level[self.unit_index(u)] = true;
+        }
+        let twins = self.parts.mirror.clone();
+        let (depths, corrections) = (&mut self.depths, &mut self.corrections);
+        for (n, &(orientation, how)) in nodes.iter().enumerate() {
             let basis = orientation.normalized().basis();
             match how {
-                NodeDepths::Key(_) => {
-                    let at_key = key_corrections
-                        .next_if(|(m, _)| *m == n)
-                        .map_or_else(|| vec![0.0; units], |(_, c)| c);
-                    for (u, delta) in at_key.into_iter().enumerate() {
-                        corrections[u * base_nodes + n] = delta;
-                        depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
-                    }
-                }
+                NodeDepths::Key(_) => {}
                 NodeDepths::Corrected(source) => {
                     for u in 0..units {
                         let delta = corrections[u * base_nodes + source];
@@ -146,7 +195,7 @@ impl DepthOrder {
                 NodeDepths::Twin(source) => {
                     // The mirrored model paints as the source with twins swapped.
                     for u in 0..units {
-                        let twin = order.mirror.as_ref().map_or(u, |m| m.unit(u, shape_count));
+                        let twin = twins.as_ref().map_or(u, |m| m.unit(u, shape_count));
                         let to = u * base_nodes + n;
                         depths[to] = depths[twin * base_nodes + source];
                         corrections[to] = depths[to] - basis.depth(anchors[u]);
@@ -175,19 +224,6 @@ impl DepthOrder {
                     }
                 }
             }
-        }
-        Self {
-            shape_count,
-            base_nodes,
-            depths,
-            levels,
-            first_shape,
-            members,
-            parts: PaintOrder {
-                views: Vec::new(),
-                ..order.clone()
-            },
-            bumps: Vec::new(),
         }
     }
 

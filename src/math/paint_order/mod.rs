@@ -48,7 +48,7 @@ mod depth_order;
 mod drawing_cover;
 mod drawing_overlap;
 pub use depth_order::OverlapMemo;
-pub use drawing_cover::{COVER_PROBES, covered_in_view};
+pub use drawing_cover::{COVER_PROBES, ViewCover, covered_in_view};
 pub use drawing_overlap::{ShownDrawing, drawings_overlap, shown_drawings_overlap};
 #[cfg(test)]
 mod tests;
@@ -225,6 +225,8 @@ pub struct DepthOrder {
     base_nodes: usize,
     /// Unit u (shapes first, then parts) at base node n: `depths[u * base_nodes + n]`.
     depths: Vec<f64>,
+    /// The same units' corrections over their anchor depths, laid out alike.
+    corrections: Vec<f64>,
     /// The units of the top level (index 0) and inside each part (1 + p), in file order.
     levels: Vec<Vec<Unit>>,
     /// Smallest shape index in each unit (the tie-break), shapes then parts.

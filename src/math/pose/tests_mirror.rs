@@ -122,3 +122,25 @@ fn a_drawing_covered_in_a_key_view_stays_hidden_in_its_reverse() {
     assert_eq!(front.draw_order[0], 0, "the eyes over the face");
     assert_eq!(front.draw_order.len(), 3);
 }
+
+#[test]
+fn updating_the_cover_equals_building_everything_again() {
+    let (views, mut shapes) = face_and_eyes();
+    let paint = order(false);
+    let mut space = OrientationSpace::build_ordered(&views, &shapes, &paint).unwrap();
+    let reverse = Orientation::from_degrees(0.0, -90.0);
+    assert!(!pose_model(&space, reverse).shapes[2].visible());
+    // The face shrinks in the side view: the far eye now peeks out of it.
+    shapes[0].drawings[1] = drawn(ellipse(0.5, 0.6, DVec2::new(0.2, 0.0)));
+    space.update(&views, &shapes, &paint, &[0]).unwrap();
+    let fresh = OrientationSpace::build_ordered(&views, &shapes, &paint).unwrap();
+    for yaw in [-150.0, -120.0, -90.0, -60.0, 30.0, 90.0] {
+        let o = Orientation::from_degrees(0.0, yaw);
+        let (a, b) = (pose_model(&space, o), pose_model(&fresh, o));
+        assert_eq!(a.draw_order, b.draw_order, "yaw {yaw}");
+        for (x, y) in a.shapes.iter().zip(&b.shapes) {
+            assert_eq!(x.visibility, y.visibility, "yaw {yaw}");
+        }
+    }
+    assert!(pose_model(&space, reverse).shapes[2].visible(), "no longer covered");
+}
