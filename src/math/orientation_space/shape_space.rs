@@ -65,7 +65,7 @@ impl ShapeSpace {
                         },
                         Some(twin) => match twin.drawings.get(k).and_then(Option::as_ref) {
                             Some(drawing) => {
-                                let slot = build.twin_drawing(index, drawing, layout.keys[k])?;
+                                let slot = build.twin_drawing(index, drawing, k, layout.keys[k])?;
                                 State::Own(build.mirrored(slot))
                             }
                             None => ABSENT,
@@ -314,6 +314,7 @@ impl ShapeBuild {
         &mut self,
         index: usize,
         drawing: &KeyDrawing,
+        key_index: usize,
         key: Orientation,
     ) -> Result<Slot, SpaceError> {
         if drawing.points.len() != self.samples {
@@ -326,6 +327,8 @@ impl ShapeBuild {
             offsets: drawing.points.iter().map(|p| *p - center).collect(),
             residual: center - key.basis().project(reflected),
         });
+        // Styled as this shape is in that key view.
+        self.sources.push(vec![(key_index, 1.0)]);
         Ok(Slot {
             drawing: self.drawings.len() - 1,
             linear: DMat2::IDENTITY,

@@ -142,5 +142,35 @@ fn updating_the_cover_equals_building_everything_again() {
             assert_eq!(x.visibility, y.visibility, "yaw {yaw}");
         }
     }
-    assert!(pose_model(&space, reverse).shapes[2].visible(), "no longer covered");
+    assert!(
+        pose_model(&space, reverse).shapes[2].visible(),
+        "no longer covered"
+    );
+}
+
+#[test]
+fn a_shape_missing_from_a_view_fills_in_from_its_twins_mirrored_drawings_too() {
+    // The right eye is left out of the front view: there it is filled in
+    // from its nodes at yaw ±90, the one at −90 its twin's side drawing mirrored.
+    let (views, mut shapes) = face_and_eyes();
+    shapes[2].drawings[0] = None;
+    let paint = PaintOrder {
+        views: vec![vec![0, 1], vec![2, 0, 1]],
+        ..order(true)
+    };
+    let space = OrientationSpace::build_ordered(&views, &shapes, &paint).unwrap();
+    for yaw in [-150.0, -90.0, -45.0, 0.0, 45.0, 90.0, 180.0] {
+        let pose = pose_model(&space, Orientation::from_degrees(10.0, yaw));
+        assert!(
+            pose.shapes
+                .iter()
+                .all(|s| s.points.iter().all(|p| p.is_finite()))
+        );
+    }
+    assert!(!pose_model(&space, Orientation::FRONT).shapes[2].visible());
+    let other_side = pose_model(&space, Orientation::from_degrees(0.0, -90.0));
+    assert!(
+        other_side.shapes[2].visible(),
+        "the right eye is the left's mirror"
+    );
 }
