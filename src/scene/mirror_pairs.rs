@@ -24,7 +24,7 @@
 
 use super::diagnostic::Diagnostic;
 use super::format::SceneDef;
-use super::parts::group_paths;
+use super::group_paths::group_paths;
 use super::source_map::PathKey::{Field, Index};
 use crate::math::mirror_twins::MirrorTwins;
 use std::collections::HashMap;

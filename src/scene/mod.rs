@@ -10,6 +10,7 @@ pub mod file;
 pub mod format;
 pub mod fur;
 pub mod generated;
+pub mod group_paths;
 pub mod loader;
 pub mod mirror_pairs;
 pub mod ordered_map;

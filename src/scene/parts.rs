@@ -7,30 +7,12 @@
 //! its path, and a part in the innermost part on its own path's prefixes.
 
 use super::diagnostic::Diagnostic;
-use super::format::{SceneDef, ShapeDef, SwapPlacement};
+use super::format::{SceneDef, SwapPlacement};
 use super::mirror_pairs::{Pairing, find_pairs};
 use super::source_map::PathKey::{self, Field, Index};
 use crate::math::paint_order::PaintOrder;
 
-/// The path of the `depth` outermost groups of `groups`, joined by `/`.
-pub fn group_path(groups: &[String], depth: usize) -> String {
-    groups[..depth.min(groups.len())].join("/")
-}
-
-/// Every group path of `shapes` (`Head`, `Head/RightEye`, …), outer paths
-/// first, in the order the shapes name them.
-pub fn group_paths(shapes: &[ShapeDef]) -> Vec<String> {
-    let mut paths: Vec<String> = Vec::new();
-    for shape in shapes {
-        for depth in 1..=shape.groups.len() {
-            let path = group_path(&shape.groups, depth);
-            if !paths.contains(&path) {
-                paths.push(path);
-            }
-        }
-    }
-    paths
-}
+pub use super::group_paths::{group_path, group_paths};
 
 /// The resolved parts and orders of `scene` and, for a symmetric scene,
 /// its mirror twins, with a problem for each unknown or repeated name.

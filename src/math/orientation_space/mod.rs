@@ -607,7 +607,7 @@ fn covered_at_keys(
             })
         })
         .collect();
-    let per_view = parallel_map((0..keys).collect(), |k| {
+    parallel_map((0..keys).collect(), |k| {
         if !reversed[k] {
             return ViewCover::default();
         }
@@ -627,8 +627,7 @@ fn covered_at_keys(
             .collect();
         // Key view k is base node k.
         covered_in_view(order, k, &drawn, &covers, previous.get(k), changed)
-    });
-    per_view
+    })
 }
 
 /// How a base node was made, which says how each shape's drawing there is read.

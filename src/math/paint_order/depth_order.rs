@@ -194,11 +194,11 @@ impl DepthOrder {
                 }
                 NodeDepths::Twin(source) => {
                     // The mirrored model paints as the source with twins swapped.
-                    for u in 0..units {
+                    for (u, anchor) in anchors.iter().enumerate() {
                         let twin = twins.as_ref().map_or(u, |m| m.unit(u, shape_count));
                         let to = u * base_nodes + n;
                         depths[to] = depths[twin * base_nodes + source];
-                        corrections[to] = depths[to] - basis.depth(anchors[u]);
+                        corrections[to] = depths[to] - basis.depth(*anchor);
                     }
                 }
                 NodeDepths::Negated(source) => {
