@@ -36,7 +36,7 @@ pub fn style_section(ui: &mut egui::Ui, state: &mut EditorState) {
         if !others.is_empty() {
             ui.colored_label(
                 egui::Color32::from_rgb(220, 140, 20),
-                format!("◆ styled otherwise in: {}", others.join(", ")),
+                format!("styled otherwise in: {}", others.join(", ")),
             )
             .on_hover_text("This view's style is its own: the other views keep theirs");
         }
