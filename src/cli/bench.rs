@@ -32,6 +32,9 @@ pub struct BenchArgs {
     /// repeat for several.
     #[arg(long, value_name = "TEXT")]
     only: Vec<String>,
+    /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
+    #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
+    msaa: u32,
 }
 
 /// Effects of Table 1, by preset name, and fur over Phong.
@@ -134,14 +137,17 @@ pub fn run(args: &BenchArgs) -> CliResult {
     if args.frames == 0 {
         return Err(CliError::usage("bench", "--frames must be at least 1"));
     }
-    let loaded = load_scene_file(&args.scene)?;
+    let mut loaded = load_scene_file(&args.scene)?;
+    // The model turns all the way round, derived views beyond the drawings
+    // too: frames clamped to the range's edge would repeat one orientation.
+    loaded.def.range = crate::scene::format::RangeDef::Everywhere;
     let adapter = probe_adapter().map_err(|e| CliError::failed("bench", e))?;
     let file = loaded.file.clone();
     let job = BenchJob {
         size: args.size,
         frames: args.frames,
         warmup: args.warmup,
-        msaa: 4,
+        msaa: args.msaa,
         pitch: 15.0,
         gpu_timestamps: adapter.timestamp_queries,
         spin: Spin::Model,
@@ -194,6 +200,7 @@ pub fn run(args: &BenchArgs) -> CliResult {
             "size": [args.size.x, args.size.y],
             "frames": args.frames,
             "warmup": args.warmup,
+            "msaa": args.msaa,
             "method": method,
             "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
         });

@@ -8,11 +8,15 @@
 //! 1. **Reverses**: every key view at (θ, ψ) gives (−θ, ψ + 180°), which
 //!    sees the model from the opposite side: its image is exactly the
 //!    horizontal mirror (see [`super::orientation`]), for every shape.
-//! 2. **Mirrors** (only when some shape is `symmetric`): a key view at
-//!    (θ, ψ) gives (θ, −ψ) where no node is yet, and that mirror its reverse.
-//!    A symmetric shape's drawing there is its drawing flipped horizontally;
-//!    other shapes are interpolated there (step 4). (At pitch 0 the mirror of
-//!    a side view is its reverse, which is exact for all shapes and so wins.)
+//! 2. **Mirrors.** In a symmetric model ([`PaintOrder::mirror`]) every key
+//!    view at (θ, ψ) gives (θ, −ψ) where no key view is — *before* the
+//!    reverses, so at pitch 0 a side view's mirror wins over its reverse —
+//!    and each shape's drawing there is its twin's drawing in the source
+//!    view flipped horizontally, at its twin's depth and visibility
+//!    ([`super::mirror_twins`]); twins' anchors are solved together. Without
+//!    it, only when some shape is `symmetric`: after the reverses, that
+//!    shape's own drawing flipped; other shapes are interpolated there
+//!    (step 4).
 //! 3. **Pole rows**: a node at pitch ±90° is rotated in the image plane to a
 //!    row of yaws every [`POLE_ROW_STEP_DEGREES`], so that turning around the
 //!    pole interpolates rotations instead of unrelated drawings. The samples
@@ -41,7 +45,11 @@
 //! leaves out what is occluded from its side, and on the opposite side the
 //! depth order decides what covers what — the tail hidden behind the shell
 //! in the front view shows in the back view, the eyes there fall behind the
-//! head. At any orientation the visibility
+//! head — except a drawing fully covered in its source view by the opaque
+//! drawings painted over it (the far eye under the face,
+//! [`super::paint_order::covered_in_view`]): it stays hidden there, and a
+//! top-level unit covered entirely goes behind everything, so that the
+//! reverse never paints it over what covered it. At any orientation the visibility
 //! is blended with the same weights as the geometry, and the shape is shown
 //! when it is at least [`VISIBILITY_THRESHOLD`] — so it is shown exactly in
 //! the key views that show it, and switches over halfway between a view that
