@@ -121,7 +121,7 @@ fn stages(c: &mut Criterion) {
                 def.symmetric,
                 def.closed,
                 def.anchored,
-                def.filled && (def.closed || def.open_fill),
+                def.paints_fill(),
             )
         })
         .collect();

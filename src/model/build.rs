@@ -147,7 +147,7 @@ impl Model {
                         shape.symmetric,
                         shape.closed,
                         shape.anchored,
-                        shape.filled && (shape.closed || shape.open_fill),
+                        shape.paints_fill(),
                     ));
                 }
                 Err((view, e)) => {

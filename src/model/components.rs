@@ -56,6 +56,13 @@ pub struct Shape {
     pub samples: usize,
 }
 
+impl Shape {
+    /// Whether its inside is painted ([`crate::scene::format::paints_fill`]).
+    pub fn paints_fill(&self) -> bool {
+        crate::scene::format::paints_fill(self.closed, self.filled, self.open_fill)
+    }
+}
+
 /// The region a shape shows, as a boolean expression of shapes by file index.
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct ShapeBoolean(pub crate::math::boolean_region::BooleanExpr);

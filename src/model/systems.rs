@@ -172,7 +172,7 @@ pub fn rebuild_orientation_spaces(
                 shape.symmetric,
                 shape.closed,
                 shape.anchored,
-                shape.filled && (shape.closed || shape.open_fill),
+                shape.paints_fill(),
             )
         };
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();

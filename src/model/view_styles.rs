@@ -43,12 +43,8 @@ fn linear(c: Color) -> (DVec3, f64) {
 /// and width, and whether it is stroked (by its outline, or, for an open
 /// curve with neither, [`OPEN_CURVE_WIDTH`] pixels in the base colour) —
 /// the renderer's single style.
-fn own_paint(shape: &ShapeDef, base: Color) -> (Color, bool, Color, f64, bool) {
-    let filled = if shape.closed {
-        shape.filled
-    } else {
-        shape.open_fill
-    };
+pub fn own_paint(shape: &ShapeDef, base: Color) -> (Color, bool, Color, f64, bool) {
+    let filled = shape.paints_fill();
     let (stroke, width, stroked) = match &shape.outline {
         Some(o) => (o.color, o.width, true),
         None if !filled => (base, f64::from(OPEN_CURVE_WIDTH), true),

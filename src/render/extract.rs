@@ -43,11 +43,7 @@ impl ShapeStyle {
     /// strokes any shape; an open curve with neither is stroked
     /// [`OPEN_CURVE_WIDTH`] pixels wide in the base colour.
     pub fn of(shape: &Shape, base: SceneColor, outline: Option<&Outline>) -> Self {
-        let filled = if shape.closed {
-            shape.filled
-        } else {
-            shape.open_fill
-        };
+        let filled = shape.paints_fill();
         let fill = filled.then(|| (linear(base), shape.fill_rule));
         let stroke = match outline {
             Some(o) if o.width > 0.0 => Some((0.5 * o.width, o.units, linear(o.color))),

@@ -494,7 +494,18 @@ pub use crate::math::timeline::DirectionKey as LightKeyDef;
 pub use crate::math::timeline::Key as KeyDef;
 pub use crate::math::timeline::{Interpolation, YawPath};
 
+/// Whether a shape's inside is painted: a closed one when `filled`, an
+/// open one when `open_fill` (the region closed by its chord).
+pub fn paints_fill(closed: bool, filled: bool, open_fill: bool) -> bool {
+    if closed { filled } else { open_fill }
+}
+
 impl ShapeDef {
+    /// Whether its inside is painted ([`paints_fill`]).
+    pub fn paints_fill(&self) -> bool {
+        paints_fill(self.closed, self.filled, self.open_fill)
+    }
+
     /// A shape called `name` of `material`, drawn in no view yet, every
     /// other field at the default a file that omits it gets (closed, filled,
     /// anchored, no outline, …): the value of

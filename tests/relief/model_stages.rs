@@ -298,7 +298,7 @@ fn shape_inputs(scene: &LoadedScene) -> Vec<relief::math::orientation_space::Sha
                 def.symmetric,
                 def.closed,
                 def.anchored,
-                def.filled && (def.closed || def.open_fill),
+                def.paints_fill(),
             )
         })
         .collect()

@@ -3,7 +3,7 @@
 
 use super::{require_view, shape_mut};
 use crate::editor::edit_error::EditError;
-use crate::model::OPEN_CURVE_WIDTH;
+use crate::model::view_styles::own_paint;
 use crate::scene::SceneDef;
 use crate::scene::color::Color;
 use crate::scene::format::{ShapeDef, ViewStyleDef};
@@ -16,16 +16,7 @@ fn own_style(scene: &SceneDef, shape: &ShapeDef) -> ViewStyleDef {
         .iter()
         .find(|m| m.name == shape.material)
         .map_or(Color::BLACK, |m| m.base_color);
-    let filled = if shape.closed {
-        shape.filled
-    } else {
-        shape.open_fill
-    };
-    let (stroke, width, stroked) = match &shape.outline {
-        Some(o) => (o.color, o.width, true),
-        None if !filled => (base, f64::from(OPEN_CURVE_WIDTH), true),
-        None => (base, 0.0, false),
-    };
+    let (_, filled, stroke, width, stroked) = own_paint(shape, base);
     let on = |b: bool| if b { 1.0 } else { 0.0 };
     ViewStyleDef {
         fill: Some(base),
