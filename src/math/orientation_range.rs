@@ -79,11 +79,8 @@ impl OrientationRange {
 
     /// Whether `o` lies in the range (within a hair).
     pub fn contains(&self, o: Orientation) -> bool {
-        self.clamp(o) == o.normalized() || {
-            let c = self.clamp(o);
-            let o = o.normalized();
-            (c.pitch - o.pitch).abs() < 1e-12 && wrap_angle(c.yaw - o.yaw).abs() < 1e-12
-        }
+        let (c, o) = (self.clamp(o), o.normalized());
+        (c.pitch - o.pitch).abs() < 1e-12 && wrap_angle(c.yaw - o.yaw).abs() < 1e-12
     }
 
     /// The orientation of the range nearest `o`: pitch clamped, and a yaw

@@ -237,9 +237,8 @@ pub fn clamp_to_range(
         if beyond.copied().unwrap_or_default() == BeyondRange::Derive {
             continue;
         }
-        let clamped = range.0.clamp(orientation.0);
         if !range.0.contains(orientation.0) {
-            orientation.0 = clamped;
+            orientation.0 = range.0.clamp(orientation.0);
         }
     }
 }
