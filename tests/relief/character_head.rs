@@ -23,8 +23,9 @@ const VIEWS: [&str; 3] = [
     "top=90,0:tests/svg/head/top.svg",
 ];
 
-/// Imports the head (with `extra` options) and returns the scene file and what was printed on stderr.
-fn import_head(extra: &[&str], name: &str) -> (PathBuf, String) {
+/// Imports the head (with `extra` options) into `name` and returns the
+/// scene file and what was printed on stdout and on stderr.
+pub(super) fn import_head(extra: &[&str], name: &str) -> (PathBuf, String, String) {
     let folder = super::support::temp_folder("head");
     let out = folder.join(name);
     let mut args = vec!["import-svg"];
@@ -36,11 +37,15 @@ fn import_head(extra: &[&str], name: &str) -> (PathBuf, String) {
     let result = relief(&args);
     let stderr = String::from_utf8_lossy(&result.stderr).to_string();
     assert_eq!(result.status.code(), Some(0), "{stderr}");
-    (out, stderr)
+    (
+        out,
+        String::from_utf8_lossy(&result.stdout).to_string(),
+        stderr,
+    )
 }
 
 fn load_head() -> (LoadedScene, Model) {
-    let (out, _) = import_head(&[], "head.scene.ron");
+    let (out, _, _) = import_head(&[], "head.scene.ron");
     let loaded = load_scene_file(&out).unwrap();
     let model = Model::build(&loaded).unwrap();
     (loaded, model)
@@ -48,7 +53,7 @@ fn load_head() -> (LoadedScene, Model) {
 
 #[test]
 fn the_head_imports_its_layers_as_parts_and_each_views_layer_order() {
-    let (out, stderr) = import_head(&[], "head_import.scene.ron");
+    let (out, _, stderr) = import_head(&[], "head_import.scene.ron");
     assert!(!stderr.contains("warning"), "{stderr}");
     let scene = load_scene_file(&out).unwrap().def;
     let shape = |name: &str| {
@@ -131,7 +136,7 @@ fn the_head_imports_its_layers_as_parts_and_each_views_layer_order() {
     let face = shape("Face/face").outline.as_ref().unwrap();
     assert!((face.width - 1.5 * scale).abs() < 1e-4, "{}", face.width);
     // As folders, the groups only organise.
-    let (out, _) = import_head(&["--groups", "folders"], "head_folders.scene.ron");
+    let (out, _, _) = import_head(&["--groups", "folders"], "head_folders.scene.ron");
     assert!(load_scene_file(&out).unwrap().def.parts.is_empty());
 }
 

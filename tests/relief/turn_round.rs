@@ -2,6 +2,7 @@
 //! side serving both sides (`--mirror`), features that never show through
 //! the back, and the range beyond which renders clamp.
 
+use super::character_head::import_head as import;
 use super::cli::relief;
 use super::render::scratch;
 use relief::math::DVec2;
@@ -9,33 +10,6 @@ use relief::math::orientation::Orientation;
 use relief::math::polygon::winding_number;
 use relief::model::Model;
 use relief::scene::{LoadedScene, load_scene_file};
-use std::path::PathBuf;
-
-const VIEWS: [&str; 3] = [
-    "front=0,0:tests/svg/head/front.svg",
-    "side=0,90:tests/svg/head/side.svg",
-    "top=90,0:tests/svg/head/top.svg",
-];
-
-/// Imports the head with `extra` options: the scene file, stdout and stderr.
-fn import(extra: &[&str], name: &str) -> (PathBuf, String, String) {
-    // A folder per file: the tests run side by side.
-    let out = scratch(&format!("turn_round_{name}")).join(name);
-    let mut args = vec!["import-svg"];
-    for view in VIEWS {
-        args.extend(["--view", view]);
-    }
-    args.extend_from_slice(extra);
-    args.extend(["-o", out.to_str().unwrap()]);
-    let result = relief(&args);
-    let stderr = String::from_utf8_lossy(&result.stderr).to_string();
-    assert_eq!(result.status.code(), Some(0), "{stderr}");
-    (
-        out,
-        String::from_utf8_lossy(&result.stdout).to_string(),
-        stderr,
-    )
-}
 
 fn head(mirror: bool) -> (LoadedScene, Model) {
     let (extra, name): (&[&str], _) = if mirror {
