@@ -208,6 +208,12 @@ pub struct PlacedConstraints(pub Vec<FieldConstraint>);
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct ScenePaintOrder(pub crate::math::paint_order::PaintOrder);
 
+/// The scene's own part turns (on the root), as written: what the timeline's
+/// follow-through starts from where a part's keys leave a channel unkeyed
+/// ([`super::PartTurns`] holds the turns of the moment).
+#[derive(Component, Clone, Debug, Default, PartialEq)]
+pub struct SceneTurns(pub Vec<crate::scene::part_turns::ResolvedTurn>);
+
 /// The model's overlap and visibility rules, by shape index (on the root).
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct SceneViewRules(pub crate::math::view_rules::ViewRules);

@@ -70,6 +70,10 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         def.name.clone()
     };
     let bindings = crate::scene::part_turns::resolve_bindings(def).unwrap_or_default();
+    let turns = crate::scene::part_turns::with_bound_parts(
+        crate::scene::part_turns::resolve_turns(def).unwrap_or_default(),
+        &bindings,
+    );
     commands.entity(root).insert((
         Name::new(name),
         SceneLight(def.light.clone()),
@@ -82,13 +86,8 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
             parameters: def.parameters.clone(),
             expressions: parsed.expressions.clone(),
         },
-        super::PartTurns(
-            crate::scene::part_turns::with_bound_parts(
-                crate::scene::part_turns::resolve_turns(def).unwrap_or_default(),
-                &bindings,
-            ),
-            def.parts.clone(),
-        ),
+        super::SceneTurns(turns.clone()),
+        super::PartTurns(turns, def.parts.clone()),
         super::part_turns::TurnBindings(bindings),
     ));
     for (index, view) in def.views.iter().enumerate() {

@@ -507,6 +507,11 @@ pub struct TurnKeysDef {
     /// Roll keys, degrees.
     #[serde(default, with = "key_list", skip_serializing_if = "Vec::is_empty")]
     pub roll: Vec<KeyDef>,
+    /// Follow-through: seconds by which the part trails its parent's turn
+    /// (and its own keys), a critically damped spring (see
+    /// [`crate::math::spring`]); 0: none. Default: 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub lag: f64,
 }
 
 impl Default for TimelineDef {
@@ -590,9 +595,9 @@ pub struct PartTurnDef {
     /// Roll about the pivot, degrees, counter-clockwise on screen. Default: 0.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub roll: f64,
-    /// Where the part meets its parent, model space. Default: under the
-    /// part's anchor, at the lowest point of its drawings in the level key
-    /// views (the bottom of a head).
+    /// Where the part meets its parent, model space. Default: where its
+    /// drawings meet the parent's other shapes' in the key views (a head's
+    /// neck, an arm's shoulder; see `math::part_turn::default_pivot`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pivot: Option<(f64, f64, f64)>,
 }

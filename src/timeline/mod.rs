@@ -11,12 +11,15 @@
 use crate::math::orientation::Orientation;
 use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_track, sample_yaw};
 use crate::model::{ModelOrientation, ModelParameters, ModelRoll, ModelSystems, PartTurns};
-use crate::model::{SceneLight, SceneTimeline};
+use crate::model::{SceneLight, ScenePaintOrder, SceneTimeline, SceneTurns};
 use crate::scene::format::TimelineDef;
 use crate::view::SceneTime;
 use bevy::math::DVec3;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
+use follow_through::{FollowBase, followed_turns};
+
+pub mod follow_through;
 
 /// The keyed channels of a timeline at one time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -87,6 +90,31 @@ pub fn apply_turn_keys(timeline: &TimelineDef, t: f64, turns: &mut Mut<PartTurns
             Some(i) if next != current => turns.0[i] = next,
             None => turns.0.push(next),
             _ => {}
+        }
+    }
+}
+
+/// Writes the follow-through's turns (part index, degrees) into `turns`,
+/// only where one moves.
+fn apply_followed_turns(followed: &[(usize, [f64; 3])], turns: &mut Mut<PartTurns>) {
+    for &(part, [pitch, yaw, roll]) in followed {
+        let radians = [pitch, yaw, roll].map(f64::to_radians);
+        let at = turns.0.iter().position(|t| t.part == part);
+        match at {
+            Some(i) => {
+                let t = turns.0[i];
+                if [t.pitch, t.yaw, t.roll] != radians {
+                    let turn = &mut turns.0[i];
+                    [turn.pitch, turn.yaw, turn.roll] = radians;
+                }
+            }
+            None => turns.0.push(crate::scene::part_turns::ResolvedTurn {
+                part,
+                pitch: radians[0],
+                yaw: radians[1],
+                roll: radians[2],
+                pivot: None,
+            }),
         }
     }
 }
@@ -238,13 +266,24 @@ pub fn apply_timeline(
         &mut SceneLight,
         Option<&mut ModelParameters>,
         Option<&mut PartTurns>,
+        (Option<&ScenePaintOrder>, Option<&SceneTurns>),
     )>,
     mut applied: Local<HashMap<Entity, TimelineDef>>,
 ) {
     if !playback.drives_model {
         return;
     }
-    for (root, timeline, mut orientation, mut roll, mut light, parameters, turns) in &mut roots {
+    for (
+        root,
+        timeline,
+        mut orientation,
+        mut roll,
+        mut light,
+        parameters,
+        turns,
+        (paint, declared),
+    ) in &mut roots
+    {
         // Keys re-inserted unchanged (a respawn) are no reason to pose the model.
         let keys_changed =
             timeline.is_changed() && applied.get(&root).is_none_or(|keys| *keys != timeline.0);
@@ -263,6 +302,26 @@ pub fn apply_timeline(
         }
         if let Some(mut turns) = turns {
             apply_turn_keys(&timeline.0, time.0, &mut turns);
+            let declared: Vec<(usize, [f64; 3])> = declared
+                .map(|d| {
+                    d.0.iter()
+                        .map(|r| (r.part, [r.pitch, r.yaw, r.roll].map(f64::to_degrees)))
+                        .collect()
+                })
+                .unwrap_or_default();
+            let current = orientation.0;
+            let base = FollowBase {
+                parts: &turns.1,
+                parents: paint.map_or(&[][..], |p| p.0.part_parents.as_slice()),
+                model: [
+                    current.pitch.to_degrees(),
+                    current.yaw.to_degrees(),
+                    roll.0.to_degrees(),
+                ],
+                declared: &declared,
+            };
+            let followed = followed_turns(&timeline.0, &base, time.0);
+            apply_followed_turns(&followed, &mut turns);
         }
         applied.insert(root, timeline.0.clone());
         let sample = sample_timeline(&timeline.0, time.0);

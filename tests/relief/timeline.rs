@@ -267,3 +267,64 @@ fn an_animated_gif_and_apng_hold_the_timelines_frames_and_delays() {
         assert!(!out.exists());
     }
 }
+
+/// The character whose body steps from yaw 0 to 60 at 0.5 s and whose head
+/// trails it by a lag of 0.2 s (its own keys gone).
+fn character_with_a_lagging_head() -> LoadedScene {
+    use relief::math::timeline::{Key, YawPath};
+    use relief::scene::format::TurnKeysDef;
+    let mut scene = load_scene_file(&bundled_scene("character")).unwrap();
+    let key = |time, value| Key {
+        time,
+        value,
+        interpolation: Interpolation::Step,
+        path: YawPath::Shortest,
+    };
+    let timeline = &mut scene.def.timeline;
+    timeline.pitch.clear();
+    timeline.yaw = vec![key(0.0, 0.0), key(0.5, 60.0)];
+    timeline.turns.0 = vec![(
+        "Head".into(),
+        TurnKeysDef {
+            lag: 0.2,
+            ..Default::default()
+        },
+    )];
+    let text = scene_to_ron(&scene.def).unwrap();
+    parse_scene(&text, "character").unwrap()
+}
+
+#[test]
+fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
+    use relief::model::PartTurns;
+    let (mut app, root) = playing_app(character_with_a_lagging_head());
+    let head_yaw = |app: &mut App, t: f64| {
+        app.world_mut().resource_mut::<SceneTime>().0 = t;
+        app.update();
+        let yaw = app.world().get::<ModelOrientation>(root).unwrap().0.yaw;
+        let turns = app.world().get::<PartTurns>(root).unwrap();
+        let head = turns.1.iter().position(|p| p == "Head").unwrap();
+        let turn = turns
+            .0
+            .iter()
+            .find(|t| t.part == head)
+            .map_or(0.0, |t| t.yaw);
+        (yaw.to_degrees(), turn.to_degrees())
+    };
+    app.world_mut().resource_mut::<Playback>().playing = false;
+    let (body, head) = head_yaw(&mut app, 0.3);
+    assert!(body.abs() < 1e-9 && head.abs() < 1e-9, "{body} {head}");
+    // One lag after the body's jump the head has covered 1 − 2/e of it.
+    let (body, head) = head_yaw(&mut app, 0.7);
+    assert!((body - 60.0).abs() < 1e-9);
+    assert!(
+        (head + 60.0 * 2.0 / std::f64::consts::E).abs() < 1e-9,
+        "{head}"
+    );
+    // Scrubbing back gives the same frame: a function of time only.
+    head_yaw(&mut app, 2.0);
+    let (_, again) = head_yaw(&mut app, 0.7);
+    assert_eq!(again, head);
+    let (_, settled) = head_yaw(&mut app, 2.9);
+    assert!(settled.abs() < 0.01, "{settled}");
+}

@@ -129,6 +129,15 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             problems.report(at, format!("timeline: turn keys of {m}"));
             continue;
         }
+        if !(keys.lag.is_finite() && keys.lag >= 0.0) {
+            problems.report(
+                at.clone(),
+                format!(
+                    "timeline: {part} lag {}: the seconds a part trails its parent must be a number ≥ 0",
+                    keys.lag
+                ),
+            );
+        }
         for (track, list) in [
             ("pitch", &keys.pitch),
             ("yaw", &keys.yaw),
