@@ -134,20 +134,125 @@ pub fn part_frames(
     frames
 }
 
-/// Each part's default pivot: the x and z of `anchor` (the part's own) and
-/// the lowest y of its shapes' drawings in the key views at pitch 0 (whose
-/// image y is model y), or the anchor's y when no such view draws it: the
-/// bottom of a head, where it meets the neck.
-pub fn default_pivot(anchor: DVec3, drawings_at_pitch_zero: &[&[DVec2]]) -> DVec3 {
-    let lowest = drawings_at_pitch_zero
+/// A key view's drawings around one part, for its default pivot.
+#[derive(Clone, Debug)]
+pub struct PivotView<'a> {
+    /// The view's orientation.
+    pub orientation: Orientation,
+    /// The part's drawings there.
+    pub part: Vec<&'a [DVec2]>,
+    /// The drawings of what it hangs from (its parent's other shapes),
+    /// closed ones only count as regions.
+    pub others: Vec<(&'a [DVec2], bool)>,
+}
+
+/// Each part's default pivot: where it meets what it hangs from.
+///
+/// In each key view the **contact** is the part's samples inside the
+/// others' closed drawings and the others' samples inside the part's — the
+/// boundary of their overlap — or, where they do not overlap, the mean
+/// midpoint of the part's samples and their nearest others that are at most
+/// 1.25 times the closest distance apart (a head's chin over the collar). The pivot q is the model point whose
+/// images P_v·q are nearest the contacts' centroids c_v,
+///
+/// `q = argmin Σ_v |P_v·q − c_v|² + ε·|q − a|²`, with ε = 10⁻⁶,
+///
+/// weighted by w_v = max(1 − f_v, 0.05), f_v the share of the part's
+/// samples inside the others: an arm lying wholly over the body at the side
+/// says little about where it joins it, the front's shoulder much. A
+/// direction no view sees (z with a front view only) stays at the anchor
+/// a's. A head's pivot is its neck, an arm's its shoulder, eyes'
+/// their middle. Without any contact (nothing else drawn), the lowest point
+/// of the part's drawings in the level views under the anchor: the bottom.
+pub fn default_pivot(anchor: DVec3, views: &[PivotView]) -> DVec3 {
+    let mut normal = super::DMat3::IDENTITY * 1e-6;
+    let mut right = anchor * 1e-6;
+    let mut seen = false;
+    for view in views {
+        let Some((c, w)) = contact(view) else {
+            continue;
+        };
+        let b = view.orientation.basis();
+        // Σ w·Pᵀ·P and Σ w·Pᵀ·c over the image's two rows.
+        for (row, value) in [(b.right, c.x), (b.up, c.y)] {
+            normal += outer(row, row) * w;
+            right += row * (value * w);
+        }
+        seen = true;
+    }
+    if seen && normal.determinant().abs() > 1e-18 {
+        return normal.inverse() * right;
+    }
+    let lowest = views
         .iter()
-        .flat_map(|d| d.iter().map(|p| p.y))
+        .filter(|v| v.orientation.pitch.abs() < 1e-9)
+        .flat_map(|v| v.part.iter().flat_map(|d| d.iter().map(|p| p.y)))
         .fold(f64::INFINITY, f64::min);
     DVec3::new(
         anchor.x,
         if lowest.is_finite() { lowest } else { anchor.y },
         anchor.z,
     )
+}
+
+/// `a·bᵀ`.
+fn outer(a: DVec3, b: DVec3) -> super::DMat3 {
+    super::DMat3::from_cols(a * b.x, a * b.y, a * b.z)
+}
+
+/// The centroid of where the part meets the others in one view and its
+/// weight (see [`default_pivot`]), or `None` when either is not drawn there.
+fn contact(view: &PivotView) -> Option<(DVec2, f64)> {
+    use super::polygon::winding_number;
+    let part: Vec<&[DVec2]> = view.part.iter().copied().filter(|d| d.len() >= 3).collect();
+    if part.is_empty() || view.others.iter().all(|(d, _)| d.is_empty()) {
+        return None;
+    }
+    let inside_others = |p: DVec2| {
+        view.others
+            .iter()
+            .any(|(d, closed)| *closed && d.len() >= 3 && winding_number(d, p) != 0)
+    };
+    let inside_part = |p: DVec2| part.iter().any(|d| winding_number(d, p) != 0);
+    let samples = part.iter().map(|d| d.len()).sum::<usize>() as f64;
+    let part_inside: Vec<DVec2> = part
+        .iter()
+        .flat_map(|d| d.iter().copied())
+        .filter(|p| inside_others(*p))
+        .collect();
+    let weight = (1.0 - part_inside.len() as f64 / samples).max(0.05);
+    let boundary: Vec<DVec2> = view
+        .others
+        .iter()
+        .flat_map(|(d, _)| d.iter().copied())
+        .filter(|p| inside_part(*p))
+        .chain(part_inside)
+        .collect();
+    let n = boundary.len() as f64;
+    let sum: DVec2 = boundary.iter().sum();
+    if n > 0.0 {
+        return Some((sum / n, weight));
+    }
+    // Apart: each of the part's samples with its nearest other sample;
+    // the midpoints of the pairs at most 1.25 times the closest apart.
+    let pairs: Vec<(f64, DVec2)> = part
+        .iter()
+        .flat_map(|d| d.iter())
+        .filter_map(|a| {
+            view.others
+                .iter()
+                .flat_map(|(d, _)| d.iter())
+                .map(|b| (a.distance(*b), (*a + *b) / 2.0))
+                .min_by(|x, y| x.0.total_cmp(&y.0))
+        })
+        .collect();
+    let closest = pairs.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let near: Vec<DVec2> = pairs
+        .iter()
+        .filter(|p| p.0 <= 1.25 * closest + 1e-12)
+        .map(|p| p.1)
+        .collect();
+    (!near.is_empty()).then(|| (near.iter().sum::<DVec2>() / near.len() as f64, 1.0))
 }
 
 /// Which angle of a part's turn a parameter drives.
@@ -328,15 +433,89 @@ mod tests {
         assert_eq!(out[0], turn, "NaN and missing values add nothing");
     }
 
+    /// The rectangle [x0, x1] × [y0, y1], counter-clockwise, a sample
+    /// every 0.01 along each side.
+    fn square(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<DVec2> {
+        let corners = [
+            DVec2::new(x0, y0),
+            DVec2::new(x1, y0),
+            DVec2::new(x1, y1),
+            DVec2::new(x0, y1),
+        ];
+        (0..4)
+            .flat_map(|side| {
+                let (a, b) = (corners[side], corners[(side + 1) % 4]);
+                let n = (a.distance(b) / 0.01).round() as usize;
+                (0..n).map(move |k| a.lerp(b, k as f64 / n as f64))
+            })
+            .collect()
+    }
+
     #[test]
-    fn the_default_pivot_is_the_lowest_point_of_the_level_views_under_the_anchor() {
-        let front = [DVec2::new(0.0, 1.0), DVec2::new(0.3, -0.4)];
-        let side = [DVec2::new(0.0, -0.6)];
-        let a = DVec3::new(0.1, 0.2, 0.3);
+    fn an_arms_default_pivot_is_where_it_overlaps_the_body_in_each_view() {
+        // At the front an arm [1, 1.6] × [0, 1] hangs over a body
+        // [−1, 1.2] × [−2, 0.8]: the boundary of their overlap
+        // [1, 1.2] × [0, 0.8], evenly sampled, centres on (1.1, 0.4).
+        let arm = square(1.0, 0.0, 1.6, 1.0);
+        let body = square(-1.0, -2.0, 1.2, 0.8);
+        let front = PivotView {
+            orientation: Orientation::FRONT,
+            part: vec![&arm],
+            others: vec![(&body, true)],
+        };
+        let anchor = DVec3::new(1.3, 0.5, 0.25);
+        let q = default_pivot(anchor, std::slice::from_ref(&front));
+        assert!((q.x - 1.1).abs() < 0.02 && (q.y - 0.4).abs() < 0.02, "{q}");
+        assert!((q.z - 0.25).abs() < 1e-5, "z, unseen, is the anchor's: {q}");
+        // At the side (yaw 90, image x = −z) the overlap is
+        // [0.3, 0.5] × [0, 0.8]: the pivot's z is −0.4.
+        let side = Orientation::from_degrees(0.0, 90.0);
+        assert!((side.basis().project(DVec3::Z).x + 1.0).abs() < 1e-12);
+        let arm_side = square(0.3, 0.0, 0.5, 1.0);
+        let body_side = square(0.1, -2.0, 0.7, 0.8);
+        let views = [
+            front,
+            PivotView {
+                orientation: side,
+                part: vec![&arm_side],
+                others: vec![(&body_side, true)],
+            },
+        ];
+        let q = default_pivot(anchor, &views);
+        assert!((q - DVec3::new(1.1, 0.4, -0.4)).length() < 0.03, "{q}");
+        // An open stroke is no region to overlap.
+        let open = [PivotView {
+            orientation: Orientation::FRONT,
+            part: vec![&arm],
+            others: vec![(&body, false)],
+        }];
+        assert!((default_pivot(anchor, &open) - q).length() > 0.1);
+    }
+
+    #[test]
+    fn apart_the_pivot_is_between_the_closest_samples_and_alone_the_bottom() {
+        // A head [−0.5, 0.5] × [1, 2] above a body whose top is at 0.8.
+        let head = square(-0.5, 1.0, 0.5, 2.0);
+        let body = square(-1.0, -1.0, 1.0, 0.8);
+        let views = [PivotView {
+            orientation: Orientation::FRONT,
+            part: vec![&head],
+            others: vec![(&body, true)],
+        }];
+        let q = default_pivot(DVec3::new(0.0, 1.5, 0.1), &views);
+        // The head's bottom side is 0.2 above the body's top all along, its
+        // sides' lowest samples up to 0.25: the midpoints centre on x = 0
+        // (by symmetry) just above y = 0.9.
+        assert!(q.x.abs() < 1e-5 && (q.z - 0.1).abs() < 1e-5, "{q}");
+        assert!(q.y > 0.9 - 1e-5 && q.y < 0.91, "{q}");
+        let alone = [PivotView {
+            orientation: Orientation::FRONT,
+            part: vec![&head],
+            others: vec![],
+        }];
         assert_eq!(
-            default_pivot(a, &[&front, &side]),
-            DVec3::new(0.1, -0.6, 0.3)
+            default_pivot(DVec3::new(0.1, 1.5, 0.3), &alone),
+            DVec3::new(0.1, 1.0, 0.3)
         );
-        assert_eq!(default_pivot(a, &[]), a);
     }
 }

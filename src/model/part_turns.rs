@@ -5,7 +5,7 @@
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::{OrientationSpace, ShapeViews};
 use crate::math::paint_order::PaintOrder;
-use crate::math::part_turn::{PartTurn, default_pivot};
+use crate::math::part_turn::{PartTurn, PivotView, default_pivot};
 use crate::scene::part_turns::ResolvedTurn;
 use bevy::prelude::*;
 
@@ -57,9 +57,11 @@ pub fn in_part(paint: &PaintOrder, s: usize, part: usize) -> bool {
     false
 }
 
-/// `turns` with every pivot: the one given, else the part's default, from
-/// its shapes' anchor in `space` and their drawings in the key views
-/// `views` at pitch 0 (`inputs`, by space shape index).
+/// `turns` with every pivot: the one given, else the part's default
+/// ([`default_pivot`]): where its shapes' drawings in the key views
+/// `views` (`inputs`, by space shape index) meet those of what it hangs
+/// from — its parent part's other shapes, or every other shape for a
+/// top-level part — about its anchor in `space`.
 pub fn with_pivots(
     space: &OrientationSpace,
     inputs: &[ShapeViews],
@@ -71,25 +73,36 @@ pub fn with_pivots(
         .iter()
         .map(|turn| {
             let pivot = turn.pivot.unwrap_or_else(|| {
-                let shapes: Vec<usize> = (0..space.shape_count())
-                    .filter(|&s| in_part(paint, s, turn.part))
+                let count = space.shape_count().min(inputs.len());
+                let parent = paint.part_parents.get(turn.part).copied().flatten();
+                let inside = |s: &usize| in_part(paint, *s, turn.part);
+                let shapes: Vec<usize> = (0..count).filter(inside).collect();
+                let others: Vec<usize> = (0..count)
+                    .filter(|s| !inside(s) && parent.is_none_or(|q| in_part(paint, *s, q)))
                     .collect();
                 let anchor = shapes
                     .first()
                     .map_or(bevy::math::DVec3::ZERO, |&s| space.anchor(s).position);
-                let drawings: Vec<&[bevy::math::DVec2]> = shapes
+                let drawn = |s: usize, v: usize| {
+                    inputs[s]
+                        .drawings
+                        .get(v)
+                        .and_then(|d| d.as_ref())
+                        .map(|d| d.points.as_slice())
+                };
+                let pivot_views: Vec<PivotView> = views
                     .iter()
-                    .filter_map(|&s| inputs.get(s))
-                    .flat_map(|input| {
-                        input
-                            .drawings
+                    .enumerate()
+                    .map(|(v, &orientation)| PivotView {
+                        orientation,
+                        part: shapes.iter().filter_map(|&s| drawn(s, v)).collect(),
+                        others: others
                             .iter()
-                            .zip(views)
-                            .filter(|(_, v)| v.pitch.abs() < 1e-9)
-                            .filter_map(|(d, _)| d.as_ref().map(|d| d.points.as_slice()))
+                            .filter_map(|&s| drawn(s, v).map(|d| (d, inputs[s].closed)))
+                            .collect(),
                     })
                     .collect();
-                default_pivot(anchor, &drawings)
+                default_pivot(anchor, &pivot_views)
             });
             PartTurn {
                 part: turn.part,

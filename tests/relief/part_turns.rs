@@ -195,3 +195,54 @@ fn a_parameter_bound_to_the_heads_yaw_turns_it_as_a_turn_would() {
     let still = model_with(&scene, &[]);
     assert_eq!(bound.pose_with(o, &[0.0]).shapes, still.pose(o).shapes);
 }
+
+#[test]
+fn an_arms_default_pivot_is_its_shoulder_and_a_heads_its_neck() {
+    let scene = import_character("default_pivots");
+    let model = model_with(
+        &scene,
+        &[
+            ("ArmLeft", 0.0, 0.0, 40.0),
+            ("ArmRight", 0.0, 0.0, -40.0),
+            ("Head", 0.0, 0.0, 0.0),
+        ],
+    );
+    let front = Orientation::FRONT.basis();
+    let still = model.pose(Orientation::FRONT);
+    let named = |name: &str| model.names.iter().position(|n| n == name).unwrap();
+    let extent = |s: usize| {
+        let ys = still.shapes[s].points.iter().map(|p| p.y);
+        let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        });
+        (lo, hi)
+    };
+    let inside =
+        |s: usize, p| relief::math::polygon::winding_number(&still.shapes[s].points, p) != 0;
+    let (torso, head) = (named("Body/torso"), named("Head/head"));
+    for (turn, arm) in model.turns[..2].iter().zip(["ArmLeft/arm", "ArmRight/arm"]) {
+        let q = front.project(turn.pivot);
+        let (lo, hi) = extent(named(arm));
+        // In the arm's upper half, inside both the arm and the torso: the
+        // middle of where they overlap, the shoulder, not the hand (the
+        // old default, the arm's lowest point). It is 0.39 of the arm's
+        // height down from its top.
+        assert!(q.y > hi - (hi - lo) / 2.0, "{arm}: {q} in {lo}..{hi}");
+        assert!(inside(named(arm), q) && inside(torso, q), "{arm}: {q}");
+    }
+    // The two arms' pivots mirror each other across the torso's middle.
+    let (l, r) = (
+        front.project(model.turns[0].pivot),
+        front.project(model.turns[1].pivot),
+    );
+    let middle = still.shapes[torso].center.x;
+    assert!(
+        ((l.x - middle) + (r.x - middle)).abs() < 0.02,
+        "{l} {r} about {middle}"
+    );
+    assert!((l.y - r.y).abs() < 0.02, "{l} {r}");
+    // The head's is at its bottom, where it meets the body.
+    let q = front.project(model.turns[2].pivot);
+    let (lo, hi) = extent(head);
+    assert!(q.y < lo + (hi - lo) / 4.0, "{q} in {lo}..{hi}");
+}
