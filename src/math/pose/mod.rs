@@ -103,6 +103,21 @@ pub fn pose_model_expressed_into(
     weights: &[f64],
     pose: &mut ModelPose,
 ) {
+    pose_unsorted_into(space, rules, orientation, weights, &|_| false, pose);
+    sort_pose(space, pose);
+}
+
+/// Everything of [`pose_model_expressed_into`] but the sort; the shapes
+/// `elsewhere` says are posed by the caller (a turned part's) keep their
+/// points and centre from before.
+fn pose_unsorted_into(
+    space: &OrientationSpace,
+    rules: &ViewRules,
+    orientation: Orientation,
+    weights: &[f64],
+    elsewhere: &dyn Fn(usize) -> bool,
+    pose: &mut ModelPose,
+) {
     let orientation = orientation.normalized();
     let blend = space.blend_at(orientation);
     pose.orientation = orientation;
@@ -118,12 +133,15 @@ pub fn pose_model_expressed_into(
             });
         }
         let posed = &mut pose.shapes[s];
+        posed.shape = s;
+        if elsewhere(s) {
+            continue;
+        }
         let blended =
             space.blend_shape_expressed_into(s, &blend, orientation, weights, &mut posed.points);
         for p in &mut posed.points {
             *p += blended.center;
         }
-        posed.shape = s;
         posed.center = blended.center;
         posed.visibility = blended.visibility;
     }
@@ -141,8 +159,13 @@ pub fn pose_model_expressed_into(
         posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
     }
     rules.active_constraints_into(order.parts(), orientation, &mut pose.active_overlaps);
+}
+
+/// Sorts the posed shapes back to front by their units' depths, the
+/// visible ones only, under the active overlap rules.
+fn sort_pose(space: &OrientationSpace, pose: &mut ModelPose) {
     let shapes = &pose.shapes;
-    order.draw_order_into(
+    space.depth_order().draw_order_into(
         &pose.unit_depths,
         |s| shapes[s].visible(),
         &pose.active_overlaps,

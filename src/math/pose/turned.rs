@@ -24,13 +24,31 @@ pub fn pose_model_turned_into(
     clamp: &dyn Fn(Orientation) -> Orientation,
     pose: &mut ModelPose,
 ) {
-    pose_model_expressed_into(space, rules, orientation, weights, pose);
     if turns.is_empty() {
+        pose_model_expressed_into(space, rules, orientation, weights, pose);
         return;
     }
+    let orientation = orientation.normalized();
     let order = space.depth_order();
     let parts = order.parts();
-    let frames = part_frames(parts, pose.orientation, turns, clamp);
+    let frames = part_frames(parts, orientation, turns, clamp);
+    let shape_frame = |s: usize| {
+        parts
+            .shape_parts
+            .get(s)
+            .copied()
+            .flatten()
+            .and_then(|p| frames[p])
+    };
+    // The model's frame first, leaving the turned parts' shapes to theirs.
+    pose_unsorted_into(
+        space,
+        rules,
+        orientation,
+        weights,
+        &|s| shape_frame(s).is_some(),
+        pose,
+    );
     // Each distinct turned frame, with its blend, rules and depths.
     let mut turned: Vec<Turned> = Vec::new();
     let frame_index =
@@ -50,14 +68,6 @@ pub fn pose_model_turned_into(
             });
         }
     }
-    let shape_frame = |s: usize| {
-        parts
-            .shape_parts
-            .get(s)
-            .copied()
-            .flatten()
-            .and_then(|p| frames[p])
-    };
     for s in 0..space.shape_count() {
         let Some(frame) = shape_frame(s) else {
             continue;
@@ -99,14 +109,7 @@ pub fn pose_model_turned_into(
             *slot = d;
         }
     }
-    let shapes_posed = &pose.shapes;
-    order.draw_order_into(
-        &pose.unit_depths,
-        |s| shapes_posed[s].visible(),
-        &pose.active_overlaps,
-        &mut pose.sort_scratch,
-        &mut pose.draw_order,
-    );
+    sort_pose(space, pose);
 }
 
 /// One turned frame and what the pose reads at its orientation.
