@@ -29,16 +29,17 @@ pub fn find_parameter<'a>(
         .enumerate()
         .find(|(_, p)| p.name == name)
         .ok_or_else(|| {
-            let known: Vec<&str> = scene.parameters.iter().map(|p| p.name.as_str()).collect();
+            let known = scene.parameters.iter().map(|p| p.name.as_str());
             CliError::usage(
                 command,
                 format!(
-                    "{option}: unknown parameter {name:?} ({})",
-                    if known.is_empty() {
-                        "the scene has no parameters".to_string()
-                    } else {
-                        format!("the scene's parameters: {}", known.join(", "))
-                    }
+                    "{option}: {}",
+                    crate::scene::unknown_name::unknown_name(
+                        "parameter",
+                        "parameters",
+                        name,
+                        known
+                    )
                 ),
             )
         })

@@ -7,6 +7,7 @@ use crate::math::contour_path::ContourPath;
 use crate::math::expression::Expressions;
 use crate::math::orientation_space::VariantDrawing;
 use crate::scene::format::ParameterDef;
+use crate::scene::unknown_name::unknown_name;
 use bevy::prelude::*;
 use std::fmt;
 
@@ -70,14 +71,12 @@ pub enum ParameterError {
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Unknown { name, known } if known.is_empty() => {
-                write!(f, "unknown parameter {name:?}: the scene has no parameters")
-            }
-            Self::Unknown { name, known } => write!(
-                f,
-                "unknown parameter {name:?} (the scene's parameters: {})",
-                known.join(", ")
-            ),
+            Self::Unknown { name, known } => f.write_str(&unknown_name(
+                "parameter",
+                "parameters",
+                name,
+                known.iter().map(String::as_str),
+            )),
             Self::OutOfRange { name, value, range } => write!(
                 f,
                 "parameter {name:?}: {value} lies outside its range [{}, {}]",

@@ -21,9 +21,11 @@ impl PartTurns {
     /// scene's parts named.
     pub fn set(&mut self, name: &str, pitch: f64, yaw: f64, roll: f64) -> Result<(), String> {
         let Some(part) = self.1.iter().position(|p| p == name) else {
-            return Err(format!(
-                "unknown part {name:?} (the scene's parts: {})",
-                self.1.join(", ")
+            return Err(crate::scene::unknown_name::unknown_name(
+                "part",
+                "parts",
+                name,
+                self.1.iter().map(String::as_str),
             ));
         };
         let pivot = self.0.iter().find(|t| t.part == part).and_then(|t| t.pivot);

@@ -23,6 +23,7 @@ pub mod source_map;
 pub mod svg_export;
 pub mod svg_import;
 pub mod timeline_format;
+pub mod unknown_name;
 pub mod validate;
 pub mod view_rules;
 

@@ -1,6 +1,7 @@
 //! The scene's part turns (`turns`) by part index, in radians, checked.
 
 use super::format::SceneDef;
+use super::unknown_name::unknown_name;
 use crate::math::DVec3;
 
 /// One turn with its part resolved; angles in radians.
@@ -21,14 +22,12 @@ pub struct ResolvedTurn {
 /// The index of part `name` in `scene`, or a message naming it and the parts.
 pub fn find_part(scene: &SceneDef, name: &str) -> Result<usize, String> {
     scene.parts.iter().position(|p| p == name).ok_or_else(|| {
-        if scene.parts.is_empty() {
-            format!("unknown part {name:?}: the scene has no parts")
-        } else {
-            format!(
-                "unknown part {name:?} (the scene's parts: {})",
-                scene.parts.join(", ")
-            )
-        }
+        unknown_name(
+            "part",
+            "parts",
+            name,
+            scene.parts.iter().map(String::as_str),
+        )
     })
 }
 
@@ -97,17 +96,12 @@ pub fn resolve_bindings(
         let part = find_part(scene, &binding.part);
         match (parameter, part) {
             (None, _) => {
-                let known: Vec<&str> = scene.parameters.iter().map(|p| p.name.as_str()).collect();
+                let known = scene.parameters.iter().map(|p| p.name.as_str());
                 problems.push((
                     i,
                     format!(
-                        "bindings[{i}]: unknown parameter {:?} (the scene's parameters: {})",
-                        binding.parameter,
-                        if known.is_empty() {
-                            "none".to_string()
-                        } else {
-                            known.join(", ")
-                        }
+                        "bindings[{i}]: {}",
+                        unknown_name("parameter", "parameters", &binding.parameter, known)
                     ),
                 ));
             }

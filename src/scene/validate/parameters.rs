@@ -7,6 +7,7 @@
 use super::*;
 use crate::math::expression::{Expressions, Parameter, Term};
 use crate::scene::mirror_pairs::mirrored_name;
+use crate::scene::unknown_name::unknown_name;
 
 /// One variant drawing, its names resolved.
 #[derive(Clone, Debug, PartialEq)]
@@ -110,7 +111,6 @@ pub(super) fn parse_shape_variants(
         scene,
         shape,
         label,
-        view_names,
         ..
     } = cx;
     let mut variants: Vec<ParsedVariant> = Vec::with_capacity(shape.variants.len());
@@ -131,10 +131,7 @@ pub(super) fn parse_shape_variants(
         let Some(view) = cx.view_index(&variant.view) else {
             problems.report(
                 at(&[Field("view")]),
-                format!(
-                    "{label}, variant {i}: unknown view {:?} (the scene's views: {view_names})",
-                    variant.view
-                ),
+                format!("{label}, variant {i}: {}", cx.unknown_view(&variant.view)),
             );
             continue;
         };
@@ -269,16 +266,12 @@ pub(super) fn validate_parameter_keys(scene: &SceneDef, problems: &mut Problems)
             path
         };
         let Some(def) = scene.parameters.iter().find(|p| p.name == name) else {
-            let known: Vec<&str> = scene.parameters.iter().map(|p| p.name.as_str()).collect();
+            let known = scene.parameters.iter().map(|p| p.name.as_str());
             problems.report(
                 track(&[]),
                 format!(
-                    "timeline: keys of unknown parameter {name:?} (the scene's parameters: {})",
-                    if known.is_empty() {
-                        "none".to_string()
-                    } else {
-                        known.join(", ")
-                    }
+                    "timeline: keys of {}",
+                    unknown_name("parameter", "parameters", name, known)
                 ),
             );
             continue;

@@ -10,12 +10,6 @@ pub(super) fn validate_shapes(
     expressions: &mut crate::math::expression::Expressions,
     problems: &mut Problems,
 ) -> Vec<ParsedShape> {
-    let view_names = scene
-        .views
-        .iter()
-        .map(|v| v.name.as_str())
-        .collect::<Vec<_>>()
-        .join(", ");
     let first_names = first_indices(scene.shapes.iter().map(|s| s.name.as_str()));
     let mut shapes = Vec::with_capacity(scene.shapes.len());
     for (index, shape) in scene.shapes.iter().enumerate() {
@@ -24,7 +18,6 @@ pub(super) fn validate_shapes(
             index,
             shape,
             label: format!("shape {:?}", shape.name),
-            view_names: &view_names,
             first_names: &first_names,
         };
         let material = validate_shape_properties(&cx, problems);
@@ -81,8 +74,6 @@ pub(super) struct ShapeCheck<'a> {
     pub(super) shape: &'a ShapeDef,
     /// `shape "NAME"`, the start of its messages.
     pub(super) label: String,
-    /// The scene's views, for messages about unknown ones.
-    pub(super) view_names: &'a str,
     /// Where each shape name first occurs.
     pub(super) first_names: &'a HashMap<&'a str, usize>,
 }
@@ -97,6 +88,12 @@ impl ShapeCheck<'_> {
 
     pub(super) fn view_index(&self, name: &str) -> Option<usize> {
         self.scene.views.iter().position(|v| v.name == name)
+    }
+
+    /// `unknown view "NAME" (the scene's views: …)`.
+    pub(super) fn unknown_view(&self, name: &str) -> String {
+        let known = self.scene.views.iter().map(|v| v.name.as_str());
+        crate::scene::unknown_name::unknown_name("view", "views", name, known)
     }
 }
 
@@ -127,22 +124,17 @@ pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems
         .iter()
         .position(|m| m.name == shape.material);
     if material.is_none() {
-        let known = scene
-            .materials
-            .iter()
-            .map(|m| m.name.as_str())
-            .collect::<Vec<_>>()
-            .join(", ");
-        let known = if known.is_empty() {
-            "none".to_string()
-        } else {
-            known
-        };
+        let known = scene.materials.iter().map(|m| m.name.as_str());
         report(
             at(&[Field("material")]),
             format!(
-                "{label}: unknown material {:?} (the scene's materials: {known})",
-                shape.material
+                "{label}: {}",
+                crate::scene::unknown_name::unknown_name(
+                    "material",
+                    "materials",
+                    &shape.material,
+                    known
+                )
             ),
         );
     }
@@ -194,12 +186,7 @@ pub(super) fn validate_shape_properties(cx: &ShapeCheck, problems: &mut Problems
 
 /// A shape's per-view styles: known views, opacities in [0, 1], widths ≥ 0.
 fn validate_view_styles(cx: &ShapeCheck, report: &mut impl FnMut(Vec<PathKey>, String)) {
-    let ShapeCheck {
-        shape,
-        label,
-        view_names,
-        ..
-    } = cx;
+    let ShapeCheck { shape, label, .. } = cx;
     for (view_name, style) in shape.styles.iter() {
         let here = |field: &'static str| {
             let mut path = cx.at(&[Field("styles"), Key(view_name.to_string())]);
@@ -211,9 +198,7 @@ fn validate_view_styles(cx: &ShapeCheck, report: &mut impl FnMut(Vec<PathKey>, S
         if cx.view_index(view_name).is_none() {
             report(
                 here(""),
-                format!(
-                    "{label}: style for unknown view {view_name:?} (the scene's views: {view_names})"
-                ),
+                format!("{label}: style for {}", cx.unknown_view(view_name)),
             );
         }
         let opacities = [
@@ -253,7 +238,6 @@ pub(super) fn parse_shape_contours(
         scene,
         shape,
         label,
-        view_names,
         ..
     } = cx;
     let at = |rest: &[PathKey]| cx.at(rest);
@@ -263,10 +247,7 @@ pub(super) fn parse_shape_contours(
     for (view_name, data) in shape.contours.iter() {
         let here = at(&[Field("contours"), Key(view_name.to_string())]);
         let Some(v) = view_index(view_name) else {
-            report(
-                here,
-                format!("{label}: unknown view {view_name:?} (the scene's views: {view_names})"),
-            );
+            report(here, format!("{label}: {}", cx.unknown_view(view_name)));
             continue;
         };
         match ContourPath::parse_svg(data, shape.closed) {
@@ -288,9 +269,7 @@ pub(super) fn parse_shape_contours(
             }
             None => report(
                 at(&[Field("hidden"), Index(h)]),
-                format!(
-                    "{label}: hidden in unknown view {view_name:?} (the scene's views: {view_names})"
-                ),
+                format!("{label}: hidden in {}", cx.unknown_view(view_name)),
             ),
         }
     }
@@ -302,12 +281,7 @@ pub(super) fn parse_shape_constraints(
     cx: &ShapeCheck,
     problems: &mut Problems,
 ) -> Vec<ParsedConstraint> {
-    let ShapeCheck {
-        shape,
-        label,
-        view_names,
-        ..
-    } = cx;
+    let ShapeCheck { shape, label, .. } = cx;
     let at = |rest: &[PathKey]| cx.at(rest);
     let view_index = |name: &str| cx.view_index(name);
     let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
@@ -319,8 +293,8 @@ pub(super) fn parse_shape_constraints(
             report(
                 here("view"),
                 format!(
-                    "{label}: constraint {c} is drawn in unknown view {:?} (the scene's views: {view_names})",
-                    constraint.view
+                    "{label}: constraint {c} is drawn in {}",
+                    cx.unknown_view(&constraint.view)
                 ),
             );
         }
