@@ -266,13 +266,8 @@ impl Model {
         let resolved =
             crate::scene::part_turns::resolve_turns(def).map_err(|bad| located("turns", bad))?;
         let resolved = crate::scene::part_turns::with_bound_parts(resolved, &bindings);
-        let turns = super::part_turns::with_pivots(
-            &space,
-            &inputs,
-            &views,
-            &loaded.parsed.paint,
-            &resolved,
-        );
+        let turns =
+            super::part_turns::with_pivots(&space, &inputs, &loaded.parsed.paint, &resolved);
         Ok(Self {
             space,
             names: def.shapes.iter().map(|s| s.name.clone()).collect(),

@@ -2,7 +2,6 @@
 //! or each part's default, [`crate::math::part_turn::default_pivot`]), and
 //! the component that holds them on a root.
 
-use crate::math::orientation::Orientation;
 use crate::math::orientation_space::{OrientationSpace, ShapeViews};
 use crate::math::paint_order::PaintOrder;
 use crate::math::part_turn::{PartTurn, PivotView, default_pivot};
@@ -61,16 +60,16 @@ pub fn in_part(paint: &PaintOrder, s: usize, part: usize) -> bool {
 
 /// `turns` with every pivot: the one given, else the part's default
 /// ([`default_pivot`]): where its shapes' drawings in the key views
-/// `views` (`inputs`, by space shape index) meet those of what it hangs
+/// (`inputs`, by space shape index) meet those of what it hangs
 /// from — its parent part's other shapes, or every other shape for a
 /// top-level part — about its anchor in `space`.
 pub fn with_pivots(
     space: &OrientationSpace,
     inputs: &[ShapeViews],
-    views: &[Orientation],
     paint: &PaintOrder,
     turns: &[ResolvedTurn],
 ) -> Vec<PartTurn> {
+    let views = space.key_orientations();
     turns
         .iter()
         .map(|turn| {
@@ -94,8 +93,7 @@ pub fn with_pivots(
                 };
                 let pivot_views: Vec<PivotView> = views
                     .iter()
-                    .enumerate()
-                    .map(|(v, &orientation)| PivotView {
+                    .map(|&(v, orientation)| PivotView {
                         orientation,
                         part: shapes.iter().filter_map(|&s| drawn(s, v)).collect(),
                         others: others

@@ -351,26 +351,9 @@ pub fn pose_shapes(
                 (k.pitch, k.yaw, k.roll) = (r.pitch, r.yaw, r.roll);
             }
         } else if model.is_changed() || turns_changed || !pivoted.contains_key(&root) {
-            let views: Vec<Orientation> = {
-                let mut keys: Vec<(usize, Orientation)> = model
-                    .space
-                    .nodes()
-                    .iter()
-                    .filter(|n| !n.seam_copy)
-                    .filter_map(|n| match n.kind {
-                        crate::math::orientation_space::NodeKind::Key(k) => {
-                            Some((k, n.orientation))
-                        }
-                        _ => None,
-                    })
-                    .collect();
-                keys.sort_by_key(|(k, _)| *k);
-                keys.into_iter().map(|(_, o)| o).collect()
-            };
             let with = super::part_turns::with_pivots(
                 &model.space,
                 &model.inputs,
-                &views,
                 model.space.depth_order().parts(),
                 resolved,
             );

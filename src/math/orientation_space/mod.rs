@@ -412,6 +412,24 @@ impl OrientationSpace {
         &self.layout.nodes
     }
 
+    /// The key views' (index, orientation), by increasing index (the index
+    /// of the drawings in each [`ShapeViews`]).
+    pub fn key_orientations(&self) -> Vec<(usize, Orientation)> {
+        let mut keys: Vec<(usize, Orientation)> = self
+            .layout
+            .nodes
+            .iter()
+            .filter(|n| !n.seam_copy)
+            .filter_map(|n| match n.kind {
+                NodeKind::Key(k) => Some((k, n.orientation)),
+                _ => None,
+            })
+            .collect();
+        keys.sort_by_key(|(k, _)| *k);
+        keys.dedup_by_key(|(k, _)| *k);
+        keys
+    }
+
     /// The Delaunay triangulation of the nodes' (yaw, pitch) positions.
     pub fn triangulation(&self) -> &OrientationTriangulation {
         &self.layout.triangulation
