@@ -54,7 +54,10 @@ impl Plugin for EditorPlugin {
             )
             .add_systems(
                 Update,
-                super::parameters::pose_parameters
+                (
+                    super::parameters::pose_parameters,
+                    super::part_turns::pose_turns.after(show_document),
+                )
                     .after(crate::timeline::TimelineSystems::Apply)
                     .after(crate::model::ModelSystems::BuildSpace)
                     .before(crate::model::ModelSystems::Pose),
@@ -182,6 +185,10 @@ fn show_document(
     shapes: Query<(&Shape, &Children)>,
     mut contours: Query<&mut ShapeContour>,
     mut materials: Query<&mut ShadingMaterial>,
+    mut turns: Query<(
+        &mut crate::model::PartTurns,
+        Option<&mut crate::model::ModelSpace>,
+    )>,
 ) {
     let revision = state.document.revision();
     let path = state
@@ -218,16 +225,30 @@ fn show_document(
                 .as_ref()
                 .is_some_and(|shown| updatable_in_place(shown, &scene.def));
             let root = state.shown.root;
+            let turned = state
+                .shown
+                .scene
+                .take()
+                .filter(|shown| shown.turns != scene.def.turns);
             state.shown.scene = Some(scene.def.clone());
             match (in_place, root) {
-                (true, Some(root)) => update_in_place(
-                    &scene,
-                    root,
-                    &mut parts,
-                    &shapes,
-                    &mut contours,
-                    &mut materials,
-                ),
+                (true, Some(root)) => {
+                    update_in_place(
+                        &scene,
+                        root,
+                        &mut parts,
+                        &shapes,
+                        &mut contours,
+                        &mut materials,
+                    );
+                    if let Some(shown) = turned
+                        && let Ok((mut turns, space)) = turns.get_mut(root)
+                        && super::part_turns::update_turns_in_place(&state, &shown, &mut turns)
+                        && let Some(mut space) = space
+                    {
+                        space.set_changed();
+                    }
+                }
                 _ => {
                     let _ = scenes.insert(&handle, SceneAsset { scene });
                 }

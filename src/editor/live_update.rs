@@ -1,7 +1,8 @@
 //! Showing an edited document without respawning the model, when the edit
 //! only moved drawings or changed materials, the light, the timeline, the
-//! shading settings, the views' paint orders or the groups and parts: the
-//! components are written in place, so the model
+//! shading settings, the views' paint orders, the groups and parts or the
+//! part turns (written by [`crate::editor::part_turns::update_turns_in_place`]):
+//! the components are written in place, so the model
 //! systems resample and rebuild only the shapes whose contours changed
 //! (instead of every shape and the whole orientation space).
 
@@ -13,7 +14,7 @@ use bevy::prelude::*;
 
 /// Whether `new` differs from `old` only in what [`update_in_place`]
 /// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings, paint orders, groups, parts and the twins given by hand. Compared field by
+/// shading settings, paint orders, groups, parts, part turns and the twins given by hand. Compared field by
 /// field, without copying either scene (a drag asks once per pointer event).
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
     // Every field named, so that a new one cannot be forgotten here.
@@ -29,7 +30,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         pairs: _,
         range,
         parameters,
-        turns,
+        turns: _,
         bindings,
         overlaps: _,
         visibility: _,
@@ -69,7 +70,6 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && *swap_placement == old.swap_placement
         && *range == old.range
         && *parameters == old.parameters
-        && *turns == old.turns
         && *bindings == old.bindings
         && *mirror == old.mirror
         && same_views

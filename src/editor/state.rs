@@ -10,6 +10,7 @@ use super::document::Document;
 pub use super::document::empty_scene;
 use super::files::{recent_files, recovery, remember_recent, remove_autosave};
 use super::move_tool::MoveTool;
+use super::part_turns::PartsState;
 use super::pen::PenTool;
 use super::select::SelectTool;
 use crate::editor::edit_error::EditError;
@@ -36,6 +37,8 @@ pub enum Tool {
     Pen,
     /// Draw a shading-constraint curve inside the selected shape (C).
     Constraint(ConstraintKind),
+    /// Turn the selected part, or drag its pivot (T); see [`super::turn_tool`].
+    TurnPart,
 }
 
 /// A question the editor is asking.
@@ -149,6 +152,8 @@ pub struct EditorState {
     pub parameter_error: Option<String>,
     /// The parameter whose row the refusal is shown by (`None`: the Add row).
     pub parameter_error_row: Option<String>,
+    /// The selected part, its poses and the turn tool (see [`super::part_turns`]).
+    pub parts: PartsState,
 }
 
 impl EditorState {
@@ -180,6 +185,7 @@ impl EditorState {
             parameter_values: BTreeMap::new(),
             parameter_error: None,
             parameter_error_row: None,
+            parts: PartsState::default(),
         }
     }
 
@@ -201,6 +207,7 @@ impl EditorState {
         self.parameter_values.clear();
         self.parameter_error = None;
         self.parameter_error_row = None;
+        self.parts = PartsState::default();
         self.refit = true;
     }
 

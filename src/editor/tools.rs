@@ -3,7 +3,9 @@
 //! selection, the document); a finished pen drawing becomes a shape, or a
 //! shading constraint inside the selected shape. With an expression
 //! parameter off rest the move tool edits the variant drawings there
-//! (see [`super::parameters`]).
+//! (see [`super::parameters`]). The turn tool takes its pointer events
+//! through [`EditorState::feed_turn`] instead (in any view); a shape
+//! selected here selects its part too ([`EditorState::follow_selection`]).
 
 use super::commands::{EditTarget, add_constraint, add_shape};
 use super::select::PickShape;
@@ -25,6 +27,13 @@ impl EditorState {
     /// happens when no view is edited); `shapes` are the view's drawings
     /// for picking, `reach` the grab distance in model units.
     pub fn feed(&mut self, input: ToolInput, shapes: &[PickShape], reach: f64) {
+        if self.tool == Tool::TurnPart {
+            // Fed by `feed_turn`, in any view; Escape comes here.
+            if input == ToolInput::Key(ToolKey::Cancel) {
+                self.cancel_turn();
+            }
+            return;
+        }
         let Some(view) = self.editing_view.clone() else {
             return;
         };
@@ -52,6 +61,7 @@ impl EditorState {
             Tool::Select => select,
             Tool::Move => mover,
             Tool::Pen | Tool::Constraint(_) => pen,
+            Tool::TurnPart => return,
         };
         let mut cx = ToolContext {
             document,
@@ -71,6 +81,7 @@ impl EditorState {
             }
             _ => {}
         }
+        self.follow_selection();
     }
 
     /// Turns a finished pen drawing in `view` into a shape (selected), or,

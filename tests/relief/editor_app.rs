@@ -185,3 +185,123 @@ fn the_editor_runs_headless_and_an_edit_reaches_the_model() {
         before.1
     );
 }
+
+/// Every shape's pose (points) by name.
+fn poses(app: &mut App) -> std::collections::BTreeMap<String, Vec<relief::math::DVec2>> {
+    let mut q = app.world_mut().query::<(&Name, &ShapePose)>();
+    q.iter(app.world())
+        .map(|(n, p)| (n.to_string(), p.points.clone()))
+        .collect()
+}
+
+/// The largest distance a point of shape `name` moved from `before` to `after`.
+fn moved(
+    before: &std::collections::BTreeMap<String, Vec<relief::math::DVec2>>,
+    after: &std::collections::BTreeMap<String, Vec<relief::math::DVec2>>,
+    name: &str,
+) -> f64 {
+    before[name]
+        .iter()
+        .zip(&after[name])
+        .map(|(a, b)| (*a - *b).length())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn a_turned_head_moves_its_shapes_and_leaves_the_bodys_keyed_or_not() {
+    require_gpu!();
+    use relief::editor::commands::TurnAngles;
+    let turn = TurnAngles {
+        pitch: 0.0,
+        yaw: 40.0,
+        roll: 0.0,
+    };
+    // With the bundled keys the Head is posed at the playhead; without
+    // them it is turned in the scene, written into the model in place.
+    for keyed in [true, false] {
+        let mut scene = relief::scene::load_scene_file(&bundled_scene("character"))
+            .unwrap()
+            .def;
+        if !keyed {
+            scene.timeline.turns = Default::default();
+        }
+        let mut app = editor_app(EditorState::new(Document::new(scene, None)));
+        for _ in 0..200 {
+            app.update();
+            if poses(&mut app).len() == 12 {
+                break;
+            }
+        }
+        for _ in 0..5 {
+            app.update();
+        }
+        let before = poses(&mut app);
+        assert!(before.contains_key("Head/head"), "{:?}", before.keys());
+        let entities = |app: &mut App| {
+            let mut q = app.world_mut().query_filtered::<Entity, With<Shape>>();
+            let mut all: Vec<Entity> = q.iter(app.world()).collect();
+            all.sort();
+            all
+        };
+        let shapes = entities(&mut app);
+        let mut state = app.world_mut().resource_mut::<EditorState>();
+        state.select_part(Some("Head"));
+        assert!(state.turn_part("Head", turn), "{}", state.message);
+        let steps = if keyed { 0 } else { 1 };
+        assert_eq!(
+            state.document.history_depth(),
+            (steps, 0),
+            "{}",
+            state.message
+        );
+        for _ in 0..5 {
+            app.update();
+        }
+        let after = poses(&mut app);
+        for head in ["Head/head", "Head/hair", "Head/nose", "Head/Eyes/eye_L"] {
+            assert!(
+                moved(&before, &after, head) > 0.02,
+                "keyed {keyed}: {head} moved {}",
+                moved(&before, &after, head)
+            );
+        }
+        for body in ["Body/torso", "Body/leg_L", "ArmLeft/arm"] {
+            assert_eq!(moved(&before, &after, body), 0.0, "keyed {keyed}: {body}");
+        }
+        assert_eq!(entities(&mut app), shapes, "keyed {keyed}: no respawn");
+        // A pivot given moves the turned head; back to the default, it is back.
+        let mut state = app.world_mut().resource_mut::<EditorState>();
+        let (default, _) = state.part_pivot("Head").unwrap();
+        let given = default + relief::math::DVec3::new(0.0, 0.0, 0.3);
+        assert!(state.set_pivot("Head", Some(given)), "{}", state.message);
+        for _ in 0..5 {
+            app.update();
+        }
+        let pivoted = poses(&mut app);
+        assert!(moved(&after, &pivoted, "Head/head") > 0.02, "keyed {keyed}");
+        assert_eq!(moved(&after, &pivoted, "Body/torso"), 0.0);
+        let mut state = app.world_mut().resource_mut::<EditorState>();
+        assert!(state.set_pivot("Head", None));
+        for _ in 0..5 {
+            app.update();
+        }
+        let back = poses(&mut app);
+        assert!(
+            moved(&after, &back, "Head/head") < 1e-9,
+            "keyed {keyed}: the default pivot again ({})",
+            moved(&after, &back, "Head/head")
+        );
+        // Reset puts the head back where it was.
+        let mut state = app.world_mut().resource_mut::<EditorState>();
+        assert!(state.reset_turn("Head"));
+        for _ in 0..5 {
+            app.update();
+        }
+        let reset = poses(&mut app);
+        assert!(
+            moved(&before, &reset, "Head/head") < 1e-9,
+            "keyed {keyed}: {}",
+            moved(&before, &reset, "Head/head")
+        );
+    }
+}

@@ -26,6 +26,7 @@ mod controls;
 mod crash_safety;
 mod editor;
 mod editor_app;
+mod editor_turns;
 mod export;
 mod expressions;
 mod fidelity;

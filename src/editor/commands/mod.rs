@@ -3,7 +3,8 @@
 //! be done. One file per kind of edit: shapes and views here, [`order`]
 //! (paint order and groups), [`materials`], [`styles`] (a shape's style
 //! per key view), [`light`], [`timeline_keys`], [`parameters`] (expression
-//! parameters and the variant drawings).
+//! parameters and the variant drawings), [`part_turns`] (a part's turn,
+//! pivot and turn keys).
 //! [`crate::editor::document::Document::apply`] runs each as one undo step
 //! and validates the result.
 
@@ -20,6 +21,7 @@ pub mod materials;
 pub mod mirror;
 pub mod order;
 pub mod parameters;
+pub mod part_turns;
 pub mod rules;
 pub mod styles;
 pub mod timeline_keys;
@@ -29,6 +31,7 @@ pub use materials::*;
 pub use mirror::*;
 pub use order::*;
 pub use parameters::*;
+pub use part_turns::*;
 pub use rules::*;
 pub use timeline_keys::*;
 

@@ -1,11 +1,14 @@
 //! Edits of the timeline's keys: key the current orientation (and light)
 //! at a time, move a key, delete it, set how it moves on to the next — on
-//! the orientation's and light's tracks and the expression parameters'
-//! (keyed by [`super::key_parameter`]).
+//! the orientation's and light's tracks, the expression parameters'
+//! (keyed by [`super::key_parameter`]) and the part turns' (keyed by
+//! [`super::key_part_turn`]).
 
+use super::part_turns::{angle_keys, angle_keys_mut, angle_name};
 use crate::editor::edit_error::EditError;
 use crate::math::orientation::Orientation;
 use crate::scene::SceneDef;
+use crate::scene::format::{KeyDef, TurnAngle, TurnKeysDef};
 
 /// A keyed channel of the timeline.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,6 +23,8 @@ pub enum Track {
     Light,
     /// The keys of the timeline's parameter track `i` (in the timeline's order).
     Parameter(usize),
+    /// One angle's keys of the timeline's part turn `i` (in its order).
+    Turn(usize, TurnAngle),
 }
 
 impl Track {
@@ -27,10 +32,27 @@ impl Track {
     pub const ALL: [Track; 4] = [Track::Pitch, Track::Yaw, Track::Roll, Track::Light];
 
     /// Every track of `scene`'s timeline, top to bottom in the panel: the
-    /// orientation's and light's, then the parameters'.
+    /// orientation's and light's, the parameters', then each part's keyed
+    /// angles.
     pub fn all(scene: &SceneDef) -> Vec<Track> {
         let parameters = (0..scene.timeline.parameters.len()).map(Track::Parameter);
-        Self::ALL.into_iter().chain(parameters).collect()
+        let turns = scene
+            .timeline
+            .turns
+            .0
+            .iter()
+            .enumerate()
+            .flat_map(|(i, (_, keys))| {
+                super::TurnAngles::ANGLES
+                    .into_iter()
+                    .filter(|&a| !angle_keys(keys, a).is_empty())
+                    .map(move |a| Track::Turn(i, a))
+            });
+        Self::ALL
+            .into_iter()
+            .chain(parameters)
+            .chain(turns)
+            .collect()
     }
 
     /// The track's name in the panel.
@@ -42,14 +64,28 @@ impl Track {
                 .0
                 .get(i)
                 .map_or_else(String::new, |(name, _)| name.clone()),
+            Track::Turn(i, angle) => scene
+                .timeline
+                .turns
+                .0
+                .get(i)
+                .map_or_else(String::new, |(part, _)| {
+                    format!("{part} {}", angle_name(angle))
+                }),
             other => format!("{other:?}"),
         }
     }
 
-    /// A parameter track's keys.
-    fn parameter_keys(self, scene: &SceneDef) -> Option<&Vec<crate::scene::format::KeyDef>> {
+    /// A parameter's or a part turn's track's keys.
+    fn parameter_keys(self, scene: &SceneDef) -> Option<&Vec<KeyDef>> {
         match self {
             Track::Parameter(i) => scene.timeline.parameters.0.get(i).map(|(_, keys)| keys),
+            Track::Turn(i, angle) => scene
+                .timeline
+                .turns
+                .0
+                .get(i)
+                .map(|(_, keys)| angle_keys(keys, angle)),
             _ => None,
         }
     }
@@ -62,7 +98,7 @@ impl Track {
             Track::Yaw => t.yaw.iter().map(|k| k.time).collect(),
             Track::Roll => t.roll.iter().map(|k| k.time).collect(),
             Track::Light => t.light.iter().map(|k| k.time).collect(),
-            Track::Parameter(_) => self
+            Track::Parameter(_) | Track::Turn(..) => self
                 .parameter_keys(scene)
                 .map(|keys| keys.iter().map(|k| k.time).collect())
                 .unwrap_or_default(),
@@ -81,7 +117,7 @@ impl Track {
             Track::Yaw => t.yaw.get(index).map(|k| k.interpolation),
             Track::Roll => t.roll.get(index).map(|k| k.interpolation),
             Track::Light => t.light.get(index).map(|k| k.interpolation),
-            Track::Parameter(_) => self
+            Track::Parameter(_) | Track::Turn(..) => self
                 .parameter_keys(scene)
                 .and_then(|keys| keys.get(index))
                 .map(|k| k.interpolation),
@@ -90,11 +126,18 @@ impl Track {
 }
 
 /// Parameter track `i`'s keys, to change.
-fn parameter_keys_mut(
-    scene: &mut SceneDef,
-    i: usize,
-) -> Option<&mut Vec<crate::scene::format::KeyDef>> {
+fn parameter_keys_mut(scene: &mut SceneDef, i: usize) -> Option<&mut Vec<KeyDef>> {
     scene.timeline.parameters.0.get_mut(i).map(|(_, keys)| keys)
+}
+
+/// One angle's keys of part turn track `i`, to change.
+fn turn_keys_mut(scene: &mut SceneDef, i: usize, angle: TurnAngle) -> Option<&mut Vec<KeyDef>> {
+    scene
+        .timeline
+        .turns
+        .0
+        .get_mut(i)
+        .map(|(_, keys)| angle_keys_mut(keys, angle))
 }
 
 /// Keys closer in time than this are the same key.
@@ -111,7 +154,7 @@ pub fn key_at(
     roll: Option<f64>,
     light: Option<(f64, f64, f64)>,
 ) -> Result<(), EditError> {
-    use crate::scene::format::{KeyDef, LightKeyDef};
+    use crate::scene::format::LightKeyDef;
     if !time.is_finite() || time < 0.0 {
         return Err(EditError::BadValue(format!("cannot key at time {time}")));
     }
@@ -207,6 +250,11 @@ pub fn move_key(
                 keys[index].time = time;
             }
         }
+        Track::Turn(i, angle) => {
+            if let Some(keys) = turn_keys_mut(scene, i, angle) {
+                keys[index].time = time;
+            }
+        }
     }
     Ok(())
 }
@@ -233,6 +281,14 @@ pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<()
                 .0
                 .retain(|(_, keys)| !keys.is_empty());
         }
+        Track::Turn(i, angle) => {
+            if let Some(keys) = turn_keys_mut(scene, i, angle) {
+                keys.remove(index);
+            }
+            // A part left with no keys (and nothing else set) goes.
+            let empty = TurnKeysDef::default();
+            scene.timeline.turns.0.retain(|(_, keys)| *keys != empty);
+        }
     }
     Ok(())
 }
@@ -255,6 +311,12 @@ pub fn set_key_interpolation(
             .0
             .get_mut(i)
             .and_then(|(_, keys)| keys.get_mut(index))
+            .map(|k| &mut k.interpolation),
+        Track::Turn(i, angle) => t
+            .turns
+            .0
+            .get_mut(i)
+            .and_then(|(_, keys)| angle_keys_mut(keys, angle).get_mut(index))
             .map(|k| &mut k.interpolation),
     };
     *slot.ok_or_else(|| EditError::no_such("key", format!("{track:?} {index}")))? = interpolation;

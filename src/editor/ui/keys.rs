@@ -42,7 +42,7 @@ const fn command(key: KeyCode, name: &'static str, shift: bool) -> Chord {
 }
 
 /// Every binding, the first of an action's being the one its label shows.
-pub const BINDINGS: [(Chord, Action); 19] = [
+pub const BINDINGS: [(Chord, Action); 20] = [
     (command(KeyCode::KeyN, "N", false), Action::New),
     (command(KeyCode::KeyO, "O", false), Action::Open),
     (command(KeyCode::KeyS, "S", false), Action::Save),
@@ -55,6 +55,7 @@ pub const BINDINGS: [(Chord, Action); 19] = [
     (Chord::Plain(Key::M), Action::UseTool(Tool::Move)),
     (Chord::Plain(Key::P), Action::UseTool(Tool::Pen)),
     (Chord::Plain(Key::C), Action::CONSTRAINT_TOOL),
+    (Chord::Plain(Key::T), Action::UseTool(Tool::TurnPart)),
     (Chord::Plain(Key::Enter), Action::Confirm),
     (Chord::Plain(Key::Escape), Action::Cancel),
     (Chord::Plain(Key::F), Action::Fit),

@@ -1,8 +1,9 @@
 //! The editor's egui interface, drawn every frame, one file per part of the
 //! window: the [`menu`] bar, the [`tool_bar`] and the [`status`] bar; the
-//! side panel's [`key_views`], [`shapes`], [`parameters`], [`rules`],
-//! [`material`] and [`light`] sections; the pitch–yaw [`map`] and the [`timeline`] below; the
-//! [`viewport`] with its overlays; the [`dialogs`]. Keys go through the one
+//! side panel's [`key_views`], [`shapes`], [`part_turns`], [`parameters`],
+//! [`rules`], [`material`] and [`light`] sections; the pitch–yaw [`map`]
+//! and the [`timeline`] below; the [`viewport`] with its overlays and the
+//! turn tool's [`turn_handle`]; the [`dialogs`]. Keys go through the one
 //! key table of [`keys`]. The scene edits themselves are the functions of
 //! [`super::commands`]; this module only shows and asks.
 
@@ -14,21 +15,24 @@ pub mod map;
 pub mod material;
 pub mod menu;
 pub mod parameters;
+pub mod part_turns;
 pub mod rules;
 pub mod shapes;
 pub mod status;
 pub mod style;
 pub mod timeline;
 pub mod tool_bar;
+pub mod turn_handle;
 pub mod viewport;
 pub mod widgets;
 
 use super::actions::perform;
-use super::state::{EditorState, camera_framing};
+use super::state::{EditorState, Tool, camera_framing};
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::math::{DVec2, DVec3};
-use crate::model::{ModelBounds, ModelOrientation, ModelRoll, ModelSpace};
+use crate::model::{DrawOrder, ModelBounds, ModelOrientation, ModelRoll, ModelSpace};
+use crate::model::{Shape, ShapePose};
 use crate::timeline::Playback;
 use crate::view::{ModelCamera, ModelFraming, SceneTime};
 use bevy::prelude::*;
@@ -48,6 +52,7 @@ pub fn editor_ui(
     mut playback_resource: ResMut<Playback>,
     mut time_resource: ResMut<SceneTime>,
     bounds: Query<&ModelBounds>,
+    (orders, poses): (Query<&DrawOrder>, Query<(&Shape, &ShapePose)>),
 ) -> Result {
     let ctx = contexts.ctx_mut()?.clone();
     let state = &mut *state;
@@ -122,6 +127,7 @@ pub fn editor_ui(
                 }
                 key_views::key_views_section(ui, state, &mut orientations);
                 shapes::shapes_section(ui, state);
+                part_turns::parts_section(ui, state, time.0);
                 parameters::parameters_section(ui, state, time.0);
                 rules::rules_section(ui, state, current);
                 material::material_section(ui, state);
@@ -150,6 +156,17 @@ pub fn editor_ui(
     );
     if let Some(framing) = framing {
         viewport::overlays(&ctx, &area, &framing, state);
+        if state.tool == Tool::TurnPart {
+            let o = state
+                .shown
+                .root
+                .and_then(|r| orientations.get(r).ok())
+                .map_or(current, |o| o.0);
+            let view = turn_handle::turn_view(&area, &framing, o, time.0);
+            let shown = turn_handle::shown_shapes(state, &orders, &poses);
+            turn_handle::turn_input(&ctx, &response, &area, &framing, state, &view, &shown);
+            turn_handle::turn_overlay(&ctx, &area, &framing, state, &view, &shown);
+        }
     }
     dialogs::dialogs(&ctx, state);
     // A clicked button keeps egui's focus, and a focused button is pressed

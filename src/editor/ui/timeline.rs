@@ -1,8 +1,9 @@
 //! The timeline panel: play, pause, loop, the frame counter, fps and
-//! duration, and a track area with the keys of pitch, yaw, roll, light and
-//! the expression parameters as markers — click one to select it, drag it to move it in time (one undo
-//! step), click or drag elsewhere to scrub. Keys: Space plays or pauses,
-//! ← and → step a frame, K keys the current orientation at the playhead.
+//! duration, and a track area with the keys of pitch, yaw, roll, light,
+//! the expression parameters and the part turns' keyed angles as markers
+//! — click one to select it, drag it to move it in time (one undo step),
+//! click or drag elsewhere to scrub. Keys: Space plays or pauses, ← and →
+//! step a frame, K keys the current orientation at the playhead.
 
 use super::keys::shortcut;
 use crate::editor::actions::Action;

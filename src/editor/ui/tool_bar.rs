@@ -1,5 +1,5 @@
-//! The tool bar: select, move, pen and constraint (with its kind), and
-//! whether a key view is being drawn in or the model turned.
+//! The tool bar: select, move, pen, constraint (with its kind) and turn
+//! part, and whether a key view is being drawn in or the model turned.
 
 use super::keys::shortcut;
 use crate::editor::actions::Action;
@@ -37,8 +37,19 @@ pub fn tool_bar(ui: &mut egui::Ui, state: &mut EditorState) {
                 ui.radio_value(kind, k, format!("{k:?}"));
             }
         }
+        let tip = format!(
+            "{}: drag to turn the selected part (across: yaw, up and down: pitch; Shift: roll about its pivot); drag the ring to move its pivot; click a shape of another part to turn that; Escape puts a drag back",
+            shortcut(Action::UseTool(Tool::TurnPart))
+        );
+        if ui.selectable_label(state.tool == Tool::TurnPart, "Turn part").on_hover_text(tip).clicked() {
+            state.tool = Tool::TurnPart;
+        }
         ui.separator();
         match &state.editing_view {
+            _ if state.tool == Tool::TurnPart => {
+                let part = state.parts.selected.as_deref().unwrap_or("no part");
+                ui.label(format!("Turning\n{part}"));
+            }
             Some(v) => {
                 ui.label(format!("Drawing in\n“{v}”"));
             }

@@ -1,7 +1,8 @@
 //! The viewport: the shaded model with the pointer on it — zoom, pan,
 //! turn, or, while a key view is edited, the tool in use (fed model
-//! coordinates through [`EditorState::feed`]) — and the overlays drawn on
-//! it (selection, grips, the pen's curve, the box).
+//! coordinates through [`EditorState::feed`]; the turn tool's are
+//! [`super::turn_handle`]'s) — and the overlays drawn on it (selection,
+//! grips, the pen's curve, the box).
 
 use crate::editor::commands::{EditTarget, target_contour};
 use crate::editor::path_edit::{self, grips};
@@ -21,7 +22,7 @@ use bevy_egui::egui;
 use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 
 /// Pixels within which the pointer grabs a point or closes a contour.
-const GRAB_PIXELS: f64 = 7.0;
+pub const GRAB_PIXELS: f64 = 7.0;
 
 /// The viewport's rectangle in points, the window's pixels per point, and
 /// the camera's framing (model units ↔ pixels), when the camera has one.
@@ -35,7 +36,7 @@ pub struct Viewport {
 }
 
 /// The model point under the window point `p`.
-fn to_model(framing: &Framing, area: &Viewport, p: Pos2) -> DVec2 {
+pub fn to_model(framing: &Framing, area: &Viewport, p: Pos2) -> DVec2 {
     let q = DVec2::new(
         f64::from(p.x - area.rect.min.x),
         f64::from(p.y - area.rect.min.y),
@@ -44,7 +45,7 @@ fn to_model(framing: &Framing, area: &Viewport, p: Pos2) -> DVec2 {
 }
 
 /// The window point showing the model point `p`.
-fn to_screen(framing: &Framing, area: &Viewport, p: DVec2) -> Pos2 {
+pub fn to_screen(framing: &Framing, area: &Viewport, p: DVec2) -> Pos2 {
     let q = framing.to_pixel(p) / area.ppp;
     Pos2::new(area.rect.min.x + q.x as f32, area.rect.min.y + q.y as f32)
 }
@@ -52,7 +53,7 @@ fn to_screen(framing: &Framing, area: &Viewport, p: DVec2) -> Pos2 {
 /// The pointer in the viewport: the wheel zooms, the right or middle
 /// button pans; a left drag turns the model (a virtual trackball: a drag
 /// that starts outside the ball rolls it), or, while a key view is edited,
-/// feeds the tool in use.
+/// feeds the tool in use; the turn tool's left drags are its own.
 pub fn viewport_input(
     ctx: &egui::Context,
     response: &egui::Response,
@@ -76,6 +77,9 @@ pub fn viewport_input(
             let d = response.drag_delta();
             camera.pan += DVec2::new(f64::from(d.x), -f64::from(d.y)) * area.ppp;
         }
+    }
+    if state.tool == Tool::TurnPart {
+        return;
     }
     let (Some(view), Some(framing)) = (state.editing_view.clone(), area.framing) else {
         // Not drawing: a left drag turns the model, or rolls it when it
