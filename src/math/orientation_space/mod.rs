@@ -77,14 +77,18 @@ use super::{DMat2, DVec2, DVec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt;
 
+mod depth_and_covers;
 mod node_layout;
 mod shape_space;
+mod shape_views;
 mod variant_deltas;
 mod view_weights;
 
 use crate::math::expression::Expressions;
+use depth_and_covers::*;
 use node_layout::*;
 use shape_space::*;
+pub use shape_views::*;
 use variant_deltas::*;
 
 /// Spacing of the rotated copies of a pole view, in degrees.
@@ -95,49 +99,6 @@ pub const VISIBILITY_THRESHOLD: f64 = 0.5;
 
 /// Two nodes closer than this (radians) are the same orientation.
 pub const SAME_NODE_TOLERANCE: f64 = 1e-9;
-
-/// One key drawing of a shape: its sampled contour in one key view.
-#[derive(Clone, Debug, PartialEq)]
-pub struct KeyDrawing {
-    /// The contour's samples, already in correspondence with the shape's other views.
-    pub points: Vec<DVec2>,
-    /// Drawn but hidden in this view: it shapes the interpolation, but is not shown here.
-    pub hidden: bool,
-}
-
-/// A variant drawing of a shape in one key view, at one channel of the
-/// model's [`Expressions`] (a parameter's key value, or a combination).
-#[derive(Clone, Debug, PartialEq)]
-pub struct VariantDrawing {
-    /// The key view it varies.
-    pub view: usize,
-    /// Its channel in the model's expressions.
-    pub channel: usize,
-    /// The contour's samples, in correspondence with the view's rest drawing.
-    pub points: Vec<DVec2>,
-    /// Not shown at that channel (it may show what the rest hides).
-    pub hidden: bool,
-}
-
-/// Everything the orientation space needs to know about one shape.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ShapeViews {
-    /// One entry per key view; `None` where the shape is not drawn in that view.
-    pub drawings: Vec<Option<KeyDrawing>>,
-    /// Its variant drawings, in views where it has a rest drawing.
-    pub variants: Vec<VariantDrawing>,
-    /// Left/right symmetric: mirrored views may be derived from it.
-    pub symmetric: bool,
-    /// Closed contour (cyclic correspondence) or open stroke.
-    pub closed: bool,
-    /// Its fill hides what lies under it (a filled region), so it can
-    /// cover other drawings (see [`super::paint_order::covered_in_view`]).
-    pub opaque: bool,
-    /// Has a 3D anchor (true), or is placed by 2D interpolation of its
-    /// drawn centres alone, at depth 0 before the drawn order's correction
-    /// (false; Rivers et al. §5.2's anchorless strokes).
-    pub anchored: bool,
-}
 
 /// How a node came to be (for display and tests).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -591,170 +552,6 @@ fn build_shape(
         expressions,
     };
     ShapeSpace::build(layout, s, &shapes[s], context, anchor)
-}
-
-/// The depth order and which drawings the key views cover: first the order
-/// as the drawings give it, then — when a reversed key view covers some
-/// top-level unit entirely — its derived nodes again with those units
-/// behind everything at the reverse ([`DepthOrder::put_behind_at_reverses`];
-/// the key views' depths, and so the covers, stay).
-fn ordered_and_covered(
-    layout: &NodeLayout,
-    shapes: &[ShapeViews],
-    paint: &PaintOrder,
-    anchors: &[Anchor],
-    overlaps: &mut OverlapMemo,
-    previous: &[ViewCover],
-    changed: &[usize],
-) -> (DepthOrder, Vec<Vec<bool>>, Vec<ViewCover>) {
-    // Every shown drawing's boxes, made once for the order and the covers.
-    let shown: Vec<Vec<Option<ShownDrawing>>> = parallel_map(shapes.iter().collect(), |shape| {
-        shape
-            .drawings
-            .iter()
-            .map(|d| {
-                d.as_ref()
-                    .filter(|d| !d.hidden)
-                    .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
-            })
-            .collect()
-    });
-    let (nodes, unit_anchors) = depth_inputs(layout, shapes, paint, anchors);
-    let mut order = DepthOrder::build_remembering(
-        paint,
-        &layout.keys,
-        &shown,
-        &unit_anchors,
-        &nodes,
-        &[],
-        overlaps,
-    );
-    let covers = covered_at_keys(layout, shapes, &shown, &order, previous, changed);
-    let covered: Vec<Vec<bool>> = (0..shapes.len())
-        .map(|s| {
-            covers
-                .iter()
-                .map(|view| view.covered.get(s).copied().unwrap_or(false))
-                .collect()
-        })
-        .collect();
-    let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
-    // Per base node: at a reverse, the top-level units whose every drawing
-    // in the source is covered.
-    let mut any = false;
-    let behind: Vec<Vec<bool>> = layout
-        .base
-        .iter()
-        .map(|(_, provenance)| {
-            let Provenance::Reverse(source) = *provenance else {
-                return Vec::new();
-            };
-            let (k, mirrored) = match layout.base[source].1 {
-                Provenance::Key(k) => (k, false),
-                Provenance::Mirror(k) => (k, true),
-                _ => return Vec::new(),
-            };
-            let units: Vec<bool> = (0..order.unit_count())
-                .map(|u| {
-                    let drawn: Vec<usize> = order
-                        .members(order.unit_at(u))
-                        .iter()
-                        .map(|&s| if mirrored { twin(s) } else { s })
-                        .filter(|&s| shapes[s].drawings[k].is_some())
-                        .collect();
-                    !drawn.is_empty() && drawn.iter().all(|&s| covered[s][k])
-                })
-                .collect();
-            any |= units.iter().any(|&b| b);
-            units
-        })
-        .collect();
-    if !any {
-        return (order, covered, covers);
-    }
-    order.put_behind_at_reverses(&nodes, &unit_anchors, &behind);
-    (order, covered, covers)
-}
-
-/// How each base node gets its depths, and every unit's anchor (shapes,
-/// then parts: a part sorts at its outermost part's anchor, which its
-/// shapes move on).
-fn depth_inputs(
-    layout: &NodeLayout,
-    shapes: &[ShapeViews],
-    paint: &PaintOrder,
-    anchors: &[Anchor],
-) -> (Vec<(Orientation, NodeDepths)>, Vec<DVec3>) {
-    let nodes = layout
-        .base
-        .iter()
-        .map(|(node, provenance)| {
-            let how = match *provenance {
-                Provenance::Key(k) => NodeDepths::Key(k),
-                Provenance::Mirror(k) if layout.mirrors == Mirrors::Model => NodeDepths::Twin(k),
-                Provenance::Mirror(source) | Provenance::Pole { source, .. } => {
-                    NodeDepths::Corrected(source)
-                }
-                Provenance::Reverse(source) => NodeDepths::Negated(source),
-            };
-            (node.orientation, how)
-        })
-        .collect();
-    let mut unit_anchors: Vec<DVec3> = anchors.iter().map(|a| a.position).collect();
-    for p in 0..paint.part_parents.len() {
-        let outer = paint.outermost_of_part(p);
-        let anchor = (0..shapes.len())
-            .find(|&s| paint.outermost_part(s) == Some(outer))
-            .map_or(DVec3::ZERO, |s| anchors[s].position);
-        unit_anchors.push(anchor);
-    }
-    (nodes, unit_anchors)
-}
-
-/// Per shape, per key view: whether its drawing there is fully covered by
-/// opaque shapes painted over it ([`covered_in_view`]); only for the key
-/// views whose reverse (or whose mirror's reverse) is a node.
-fn covered_at_keys(
-    layout: &NodeLayout,
-    shapes: &[ShapeViews],
-    shown: &[Vec<Option<ShownDrawing>>],
-    order: &DepthOrder,
-    previous: &[ViewCover],
-    changed: &[usize],
-) -> Vec<ViewCover> {
-    let keys = layout.keys.len();
-    let reversed: Vec<bool> = (0..keys)
-        .map(|k| {
-            layout.base.iter().any(|(_, p)| match *p {
-                Provenance::Reverse(n) => match layout.base[n].1 {
-                    Provenance::Key(j) | Provenance::Mirror(j) => j == k,
-                    _ => false,
-                },
-                _ => false,
-            })
-        })
-        .collect();
-    parallel_map((0..keys).collect(), |k| {
-        if !reversed[k] {
-            return ViewCover::default();
-        }
-        let drawn: Vec<Option<&[DVec2]>> = shapes
-            .iter()
-            .map(|s| s.drawings[k].as_ref().map(|d| d.points.as_slice()))
-            .collect();
-        // Opaque shown drawings, as closed regions (an open fill closes).
-        let covers: Vec<Option<ShownDrawing>> = shapes
-            .iter()
-            .zip(shown)
-            .map(|(s, shown)| match (&s.drawings[k], &shown[k]) {
-                (_, Some(d)) if s.opaque && s.closed => Some(d.clone()),
-                (Some(d), Some(_)) if s.opaque => ShownDrawing::new(&d.points, true),
-                _ => None,
-            })
-            .collect();
-        // Key view k is base node k.
-        covered_in_view(order, k, &drawn, &covers, previous.get(k), changed)
-    })
 }
 
 /// How a base node was made, which says how each shape's drawing there is read.
