@@ -185,10 +185,7 @@ fn show_document(
     shapes: Query<(&Shape, &Children)>,
     mut contours: Query<&mut ShapeContour>,
     mut materials: Query<&mut ShadingMaterial>,
-    mut turns: Query<(
-        &mut crate::model::PartTurns,
-        Option<&mut crate::model::ModelSpace>,
-    )>,
+    mut turns: Query<&mut crate::model::PartTurns>,
 ) {
     let revision = state.document.revision();
     let path = state
@@ -241,12 +238,10 @@ fn show_document(
                         &mut contours,
                         &mut materials,
                     );
-                    if let Some(shown) = turned
-                        && let Ok((mut turns, space)) = turns.get_mut(root)
-                        && super::part_turns::update_turns_in_place(&state, &shown, &mut turns)
-                        && let Some(mut space) = space
+                    if turned.is_some()
+                        && let Ok(mut turns) = turns.get_mut(root)
                     {
-                        space.set_changed();
+                        super::part_turns::update_turns_in_place(&state, &mut turns);
                     }
                 }
                 _ => {

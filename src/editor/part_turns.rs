@@ -453,16 +453,8 @@ pub fn pose_turns(
 
 /// Writes the scene's turns into the model's `turns` (the bound parts'
 /// too, as a respawn would); a part the timeline turns keeps the angles
-/// it has (the timeline's), taking only its pivot. Returns whether a
-/// pivot given in `shown` went back to its default: the model keeps the
-/// pivots it found while a turn's part and given pivot stay (a `None`
-/// matches any), so its space must be marked changed for it to find the
-/// default again.
-pub fn update_turns_in_place(
-    state: &EditorState,
-    shown: &SceneDef,
-    turns: &mut Mut<PartTurns>,
-) -> bool {
+/// it has (the timeline's), taking only its pivot.
+pub fn update_turns_in_place(state: &EditorState, turns: &mut Mut<PartTurns>) {
     use crate::scene::part_turns::{resolve_bindings, resolve_turns, with_bound_parts};
     let scene = state.document.scene();
     let bindings = resolve_bindings(scene).unwrap_or_default();
@@ -493,9 +485,4 @@ pub fn update_turns_in_place(
     if turns.0 != next {
         turns.0 = next;
     }
-    shown
-        .turns
-        .iter()
-        .filter(|t| t.pivot.is_some())
-        .any(|t| part_pivot(scene, &t.part).is_none())
 }

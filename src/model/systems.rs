@@ -284,6 +284,14 @@ pub fn clamp_to_range(
     }
 }
 
+/// A root's turns with their pivots found, and the pivots the turns gave
+/// (`None`: the default), to tell when they must be found again.
+#[derive(Default)]
+pub struct PivotedTurns {
+    turns: Vec<crate::math::part_turn::PartTurn>,
+    given: Vec<Option<bevy::math::DVec3>>,
+}
+
 /// Poses the shapes of every root whose orientation, space or
 /// [`ModelParameters`] changed. The poses are written into the shapes'
 /// existing [`ShapePose`]s and a kept [`ModelPose`], so a steady-state
@@ -311,9 +319,7 @@ pub fn pose_shapes(
     >,
     mut shapes: Query<(&Shape, Option<&mut ShapePose>)>,
     mut pose: Local<ModelPose>,
-    mut pivoted: Local<
-        bevy::platform::collections::HashMap<Entity, Vec<crate::math::part_turn::PartTurn>>,
-    >,
+    mut pivoted: Local<bevy::platform::collections::HashMap<Entity, PivotedTurns>>,
     mut weights: Local<Vec<f64>>,
     mut posed_at: Local<bevy::platform::collections::HashMap<Entity, Vec<f64>>>,
 ) {
@@ -333,21 +339,24 @@ pub fn pose_shapes(
             continue;
         }
         // The turns' pivots, found again when the space changes or a turn's
-        // part or given pivot does; a change of angles only keeps them.
+        // part or given pivot does (a pivot given or given back to the
+        // default included); a change of angles only keeps them.
         let resolved = turns.as_ref().map_or(&[][..], |t| t.0.as_slice());
         let same_parts = pivoted.get(&root).is_some_and(|kept| {
-            kept.len() == resolved.len()
+            kept.turns.len() == resolved.len()
                 && kept
+                    .turns
                     .iter()
+                    .zip(&kept.given)
                     .zip(resolved)
-                    .all(|(k, r)| k.part == r.part && r.pivot.is_none_or(|p| p == k.pivot))
+                    .all(|((k, given), r)| k.part == r.part && *given == r.pivot)
         });
         if turns_changed
             && same_parts
             && !model.is_changed()
             && let Some(kept) = pivoted.get_mut(&root)
         {
-            for (k, r) in kept.iter_mut().zip(resolved) {
+            for (k, r) in kept.turns.iter_mut().zip(resolved) {
                 (k.pitch, k.yaw, k.roll) = (r.pitch, r.yaw, r.roll);
             }
         } else if model.is_changed() || turns_changed || !pivoted.contains_key(&root) {
@@ -357,7 +366,8 @@ pub fn pose_shapes(
                 model.space.depth_order().parts(),
                 resolved,
             );
-            pivoted.insert(root, with);
+            let given = resolved.iter().map(|r| r.pivot).collect();
+            pivoted.insert(root, PivotedTurns { turns: with, given });
         }
         let only_parameters = !orientation.is_changed() && !model.is_changed() && !turns_changed;
         let before = posed_at.get(&root);
@@ -374,7 +384,7 @@ pub fn pose_shapes(
             Some(range) if !derive => range.0.clamp(o),
             _ => o,
         };
-        let pivots = pivoted.get(&root).map_or(&[][..], |t| t.as_slice());
+        let pivots = pivoted.get(&root).map_or(&[][..], |t| t.turns.as_slice());
         let mut bound = Vec::new();
         let part_turns = match bindings.filter(|b| !b.0.is_empty()) {
             Some(b) => {

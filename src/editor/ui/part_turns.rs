@@ -119,8 +119,8 @@ fn pivot(ui: &mut egui::Ui, state: &mut EditorState, part: &str) {
     let found = state.part_pivot(part);
     ui.horizontal(|ui| {
         ui.label("pivot").on_hover_text(
-            "Where the part meets its parent, model space; by default under its anchor at \
-             the lowest point of its drawings in the level key views",
+            "Where the part meets its parent, model space; by default where its drawings \
+             meet its parent's other shapes in the key views (a head's neck, an arm's shoulder)",
         );
         match found {
             Ok((p, _)) => {
