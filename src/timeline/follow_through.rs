@@ -8,17 +8,24 @@
 //! critically damped spring of [`crate::math::spring`] with `ω = 1 / lag`:
 //! at rest on `g(0)` at time 0, stepped [`FOLLOW_RATE`] times a second with
 //! the goal held at its value at the step's start, the last step cut to
-//! reach `t`. Its turn is then `a(t) − a_parent(t)`. A frame therefore
+//! reach `t` (in practice from [`MEMORY_LAGS`] lags before `t`, which
+//! gives the same to 10⁻²⁰ of a degree). Its turn is then `a(t) − a_parent(t)`. A frame therefore
 //! depends on its time only (scrubbing and rendering frame n agree), and a
 //! parent that lags itself is followed as it lags. After one lag a part
 //! has covered 26 % of a sudden turn of its parent, after three 80 %.
 
 use crate::math::spring::Spring;
 use crate::math::timeline::{sample_track, sample_yaw};
-use crate::scene::format::{TimelineDef, TurnKeysDef};
+use crate::scene::format::{MAX_TURN_LAG, TimelineDef, TurnKeysDef};
 
 /// Steps of the follow-through springs per second.
 pub const FOLLOW_RATE: f64 = 120.0;
+
+/// How far back, in lags, a spring remembers: what it did earlier moves
+/// it by under (1 + 60)·e^(−60) ≈ 10⁻²⁴ of the distance, so stepping from
+/// 60 lags before a frame gives the frame from time 0, and a long timeline
+/// costs no more per frame than a short one.
+pub const MEMORY_LAGS: f64 = 60.0;
 
 /// What the timeline does not key: where the parts and the model sit.
 #[derive(Clone, Copy, Debug)]
@@ -46,7 +53,11 @@ pub fn followed_turns(timeline: &TimelineDef, base: &FollowBase, t: f64) -> Vec<
         .collect();
     let lags: Vec<Option<f64>> = keys
         .iter()
-        .map(|k| k.map(|k| k.lag).filter(|lag| lag.is_finite() && *lag > 0.0))
+        .map(|k| {
+            k.map(|k| k.lag)
+                .filter(|lag| lag.is_finite() && *lag > 0.0)
+                .map(|lag| lag.min(MAX_TURN_LAG))
+        })
         .collect();
     if lags.iter().all(Option::is_none) {
         return Vec::new();
@@ -59,18 +70,22 @@ pub fn followed_turns(timeline: &TimelineDef, base: &FollowBase, t: f64) -> Vec<
         absolute: vec![[0.0; 3]; count],
         goals: vec![[0.0; 3]; count],
     };
-    // At rest on the goal at time 0.
-    parts.orient(0.0, &[]);
+    let h = 1.0 / FOLLOW_RATE;
+    let t = if t.is_finite() { t.max(0.0) } else { 0.0 };
+    // At rest on the goal at time 0, or — the same to within
+    // (1 + 60)·e^(−60) of the distance then — [`MEMORY_LAGS`] of the
+    // longest lag before `t`, on the steps' grid.
+    let longest = lags.iter().flatten().fold(0.0, |a: f64, &b| a.max(b));
+    let first = ((t - MEMORY_LAGS * longest).max(0.0) * FOLLOW_RATE).floor() as u64;
+    parts.orient(first as f64 * h, &[]);
     let mut springs: Vec<Option<[Spring; 3]>> = lags
         .iter()
         .zip(&parts.goals)
         .map(|(lag, goal)| lag.map(|_| goal.map(Spring::at)))
         .collect();
-    let h = 1.0 / FOLLOW_RATE;
-    let t = if t.is_finite() { t.max(0.0) } else { 0.0 };
-    let whole = (t * FOLLOW_RATE + 1e-9).floor();
-    let last = (whole * h, t - whole * h);
-    let steps = (0..whole as u64)
+    let whole = ((t * FOLLOW_RATE + 1e-9).floor() as u64).max(first);
+    let last = (whole as f64 * h, t - whole as f64 * h);
+    let steps = (first..whole)
         .map(|k| (k as f64 * h, h))
         .chain(std::iter::once(last).filter(|(_, dt)| *dt > 1e-12));
     for (start, dt) in steps {
@@ -237,6 +252,22 @@ mod tests {
         // A function of time only: asking again, or for an earlier time
         // after a later one, gives the same.
         assert_eq!(at(0.7), at(0.7));
+    }
+
+    #[test]
+    fn late_in_a_long_timeline_the_head_trails_as_it_does_early() {
+        let parts: Vec<String> = PARTS.map(String::from).to_vec();
+        let mut timeline = stepped_body(0.2, 0.0);
+        timeline.duration = 1000.0;
+        timeline.yaw = vec![
+            key(0.0, 0.0, Interpolation::Step),
+            key(0.5, 60.0, Interpolation::Step),
+            key(900.5, 0.0, Interpolation::Step),
+        ];
+        // 0.2 s after the body's jump back at 900.5 s, steps from 60 lags
+        // before: −(−60)·2/e, as after the first jump.
+        let turn = followed_turns(&timeline, &base(&parts, &[]), 900.7)[0].1;
+        assert!((turn[1] - 60.0 * 2.0 / E).abs() < 1e-9, "{turn:?}");
     }
 
     #[test]

@@ -46,6 +46,10 @@ pub struct TimelineDef {
     pub turns: OrderedMap<TurnKeysDef>,
 }
 
+/// The longest follow-through lag a part's turn keys may have, seconds
+/// (a longer one is taken as this).
+pub const MAX_TURN_LAG: f64 = 10.0;
+
 /// A part turn's tracks: `(yaw: [(time: 0.0, value: 0.0), (time: 1.0, value: 40.0)])`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -61,7 +65,7 @@ pub struct TurnKeysDef {
     pub roll: Vec<KeyDef>,
     /// Follow-through: seconds by which the part trails its parent's turn
     /// (and its own keys), a critically damped spring (see
-    /// [`crate::math::spring`]); 0: none. Default: 0.
+    /// [`crate::math::spring`]), 0 to [`MAX_TURN_LAG`]; 0: none. Default: 0.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub lag: f64,
 }

@@ -129,11 +129,12 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
             problems.report(at, format!("timeline: turn keys of {m}"));
             continue;
         }
-        if !(keys.lag.is_finite() && keys.lag >= 0.0) {
+        let longest = crate::scene::format::MAX_TURN_LAG;
+        if !(keys.lag.is_finite() && (0.0..=longest).contains(&keys.lag)) {
             problems.report(
                 at.clone(),
                 format!(
-                    "timeline: {part} lag {}: the seconds a part trails its parent must be a number ≥ 0",
+                    "timeline: {part} lag {}: the seconds a part trails its parent must be a number from 0 to {longest}",
                     keys.lag
                 ),
             );

@@ -109,6 +109,35 @@ fn scene(text: &str, rng: &mut Rng) {
     let Ok(model) = Model::build(&loaded) else {
         return;
     };
+    // A part that trails its parent on the timeline, read at any time
+    // (negative, NaN and far past the end included).
+    if !loaded.def.parts.is_empty() {
+        let mut timeline = loaded.def.timeline.clone();
+        let part = rng.pick(&loaded.def.parts).clone();
+        timeline.turns.0.retain(|(p, _)| *p != part);
+        let lag = 10.0 * rng.unit();
+        timeline.turns.0.push((
+            part,
+            relief::scene::format::TurnKeysDef {
+                lag,
+                ..Default::default()
+            },
+        ));
+        let parents: Vec<Option<usize>> = loaded.parsed.paint.part_parents.clone();
+        let base = relief::timeline::follow_through::FollowBase {
+            parts: &loaded.def.parts,
+            parents: &parents,
+            model: [0.0, 0.0, 0.0],
+            declared: &[],
+        };
+        let t = match rng.below(4) {
+            0 => f64::NAN,
+            1 => -rng.unit(),
+            2 => 1e6 * rng.unit(),
+            _ => timeline.duration * rng.unit(),
+        };
+        let _ = relief::timeline::follow_through::followed_turns(&timeline, &base, t);
+    }
     for _ in 0..3 {
         let o = Orientation::from_degrees(180.0 * rng.unit() - 90.0, 720.0 * rng.unit() - 360.0);
         // Parameters anywhere, out of their range and NaN included.
