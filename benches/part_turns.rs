@@ -1,6 +1,7 @@
 //! The cost of part turns, on the test character (tests/svg/character: 12
 //! shapes in 5 parts, 2 key views, 500 samples per contour): a pose with
-//! no part turned against one with three (the head and both arms).
+//! no part turned against one with three (the head and both arms); and one
+//! frame of the bundled character's follow-through.
 //!
 //! `cargo bench --bench part_turns` (see BENCHMARKS.md for the figures).
 
@@ -55,6 +56,29 @@ fn part_turns(c: &mut Criterion) {
     });
     c.bench_function("pose: three parts turned", |b| {
         b.iter(|| black_box(turned.pose(black_box(o))))
+    });
+    // The bundled character's timeline with its head's 0.15 s lag: one
+    // frame's follow-through, late in the timeline (60 lags of steps).
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = relief::scene::load_scene_file(std::path::Path::new(&format!(
+        "{root}/assets/scenes/character.scene.ron"
+    )))
+    .unwrap();
+    let declared: Vec<(usize, [f64; 3])> = Vec::new();
+    let base = relief::timeline::follow_through::FollowBase {
+        parts: &scene.def.parts,
+        parents: &scene.parsed.paint.part_parents,
+        model: [0.0; 3],
+        declared: &declared,
+    };
+    c.bench_function("follow-through: one frame at 3.9 s", |b| {
+        b.iter(|| {
+            black_box(relief::timeline::follow_through::followed_turns(
+                &scene.def.timeline,
+                &base,
+                black_box(3.9),
+            ))
+        })
     });
 }
 
