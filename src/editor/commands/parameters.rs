@@ -12,7 +12,7 @@ use crate::editor::edit_error::EditError;
 use crate::math::contour_path::ContourPath;
 use crate::math::expression::KEY_TOLERANCE;
 use crate::scene::SceneDef;
-use crate::scene::format::{KeyDef, ParameterDef, VariantDef};
+use crate::scene::format::{ParameterDef, VariantDef};
 use crate::scene::ordered_map::OrderedMap;
 
 /// A value closer than this to a key value stands at that key (a slider's value).
@@ -270,24 +270,7 @@ pub fn key_parameter(
     let Some((_, keys)) = tracks.0.iter_mut().find(|(n, _)| n == name) else {
         return Err(EditError::no_such("parameter track", name));
     };
-    match keys
-        .iter()
-        .position(|k| (k.time - time).abs() < super::SAME_KEY_TIME)
-    {
-        Some(i) => keys[i].value = value,
-        None => {
-            let i = keys.partition_point(|k| k.time < time);
-            keys.insert(
-                i,
-                KeyDef {
-                    time,
-                    value,
-                    interpolation: Default::default(),
-                    path: Default::default(),
-                },
-            );
-        }
-    }
+    super::timeline_keys::put_value_key(keys, time, value);
     if scene.timeline.duration < time {
         scene.timeline.duration = time;
     }

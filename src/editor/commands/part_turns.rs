@@ -5,7 +5,6 @@
 //! A part left with no angle and no pivot is taken out of `turns`, so a
 //! reset leaves the file as if it had never been turned.
 
-use super::SAME_KEY_TIME;
 use crate::editor::edit_error::EditError;
 use crate::math::DVec3;
 use crate::scene::SceneDef;
@@ -206,26 +205,7 @@ pub fn key_part_turn(
         return Err(EditError::no_such("turn track", part));
     };
     for angle in TurnAngles::ANGLES {
-        let track = angle_keys_mut(keys, angle);
-        let value = angles.get(angle);
-        match track
-            .iter()
-            .position(|k| (k.time - time).abs() < SAME_KEY_TIME)
-        {
-            Some(i) => track[i].value = value,
-            None => {
-                let i = track.partition_point(|k| k.time < time);
-                track.insert(
-                    i,
-                    KeyDef {
-                        time,
-                        value,
-                        interpolation: Default::default(),
-                        path: Default::default(),
-                    },
-                );
-            }
-        }
+        super::timeline_keys::put_value_key(angle_keys_mut(keys, angle), time, angles.get(angle));
     }
     if scene.timeline.duration < time {
         scene.timeline.duration = time;

@@ -143,6 +143,50 @@ fn turn_keys_mut(scene: &mut SceneDef, i: usize, angle: TurnAngle) -> Option<&mu
 /// Keys closer in time than this are the same key.
 pub const SAME_KEY_TIME: f64 = 1e-6;
 
+/// Puts `key` into `keys` (in time order): a key already at its time is
+/// replaced, keeping what `keep` copies from it; else it is inserted.
+pub fn put_key<K>(
+    keys: &mut Vec<K>,
+    time_of: impl Fn(&K) -> f64,
+    key: K,
+    keep: impl FnOnce(&K, &mut K),
+) {
+    match keys
+        .iter()
+        .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEY_TIME)
+    {
+        Some(i) => {
+            let mut key = key;
+            keep(&keys[i], &mut key);
+            keys[i] = key;
+        }
+        None => {
+            let i = keys.partition_point(|k| time_of(k) < time_of(&key));
+            keys.insert(i, key);
+        }
+    }
+}
+
+/// A key of `value` at `time` in a scalar track ([`put_key`]): one already
+/// there takes the value and keeps its interpolation and path.
+pub fn put_value_key(keys: &mut Vec<KeyDef>, time: f64, value: f64) {
+    let key = KeyDef {
+        time,
+        value,
+        interpolation: Default::default(),
+        path: Default::default(),
+    };
+    put_key(
+        keys,
+        |k| k.time,
+        key,
+        |old, new| {
+            new.interpolation = old.interpolation;
+            new.path = old.path;
+        },
+    );
+}
+
 /// Sets the keys at `time` from the current orientation (degrees), roll
 /// and light: pitch and yaw always, the roll (degrees) and the light when
 /// set; a key already at that time takes the new value, else one is
@@ -159,45 +203,14 @@ pub fn key_at(
         return Err(EditError::BadValue(format!("cannot key at time {time}")));
     }
     let o = orientation.normalized();
-    let key = |value| KeyDef {
-        time,
-        value,
-        interpolation: Default::default(),
-        path: Default::default(),
-    };
-    fn put<K>(
-        keys: &mut Vec<K>,
-        time_of: impl Fn(&K) -> f64,
-        key: K,
-        keep: impl FnOnce(&K, &mut K),
-    ) {
-        match keys
-            .iter()
-            .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEY_TIME)
-        {
-            Some(i) => {
-                let mut key = key;
-                keep(&keys[i], &mut key);
-                keys[i] = key;
-            }
-            None => {
-                let i = keys.partition_point(|k| time_of(k) < time_of(&key));
-                keys.insert(i, key);
-            }
-        }
-    }
-    let keep = |old: &KeyDef, new: &mut KeyDef| {
-        new.interpolation = old.interpolation;
-        new.path = old.path;
-    };
     let t = &mut scene.timeline;
-    put(&mut t.pitch, |k| k.time, key(o.pitch.to_degrees()), keep);
-    put(&mut t.yaw, |k| k.time, key(o.yaw.to_degrees()), keep);
+    put_value_key(&mut t.pitch, time, o.pitch.to_degrees());
+    put_value_key(&mut t.yaw, time, o.yaw.to_degrees());
     if let Some(roll) = roll {
         if !roll.is_finite() {
             return Err(EditError::BadValue(format!("cannot key a roll of {roll}")));
         }
-        put(&mut t.roll, |k| k.time, key(roll), keep);
+        put_value_key(&mut t.roll, time, roll);
     }
     if let Some(direction) = light {
         let light_key = LightKeyDef {
@@ -205,7 +218,7 @@ pub fn key_at(
             direction,
             interpolation: Default::default(),
         };
-        put(
+        put_key(
             &mut t.light,
             |k| k.time,
             light_key,
