@@ -14,139 +14,18 @@ use super::commands::{
     set_part_pivot, set_part_turn,
 };
 use super::edit_error::EditError;
+use super::parts_state::{DefaultPivots, pivot_key};
+use super::pivot_plane::PivotPlane;
 use super::state::EditorState;
-use super::turn_tool::TurnTool;
-use crate::math::DVec2;
 use crate::math::DVec3;
 use crate::math::orientation::Orientation;
-use crate::math::orientation_range::OrientationRange;
-use crate::math::paint_order::PaintOrder;
-use crate::math::part_turn::{PartTurn, TurnBinding, TurnFrame, bound_turns, part_frames};
+use crate::math::part_turn::{PartTurn, TurnFrame, bound_turns, part_frames};
 use crate::math::timeline::sample_track;
-use crate::model::{Model, PartTurns};
+use crate::model::PartTurns;
 use crate::scene::SceneDef;
-use crate::scene::format::PartTurnDef;
 use crate::scene::part_turns::ResolvedTurn;
 use crate::view::SceneTime;
 use bevy::prelude::*;
-use std::collections::{BTreeMap, BTreeSet};
-
-/// The editor's part-turn state (none of it is saved).
-#[derive(Default)]
-pub struct PartsState {
-    /// The selected part, by path.
-    pub selected: Option<String>,
-    /// The turn tool's drag.
-    pub tool: TurnTool,
-    /// Keyed parts posed at the playhead and not keyed yet (degrees).
-    pub poses: BTreeMap<String, TurnAngles>,
-    /// The Parts panel's last refusal.
-    pub error: Option<String>,
-    /// The shape selection the part last followed.
-    followed: BTreeSet<String>,
-    /// The model's default pivots, kept for a scene.
-    pivots: Option<DefaultPivots>,
-}
-
-/// What the model makes of a scene's parts: each part's default pivot,
-/// the parts' tree, the range the parts turn in, the bindings.
-struct DefaultPivots {
-    /// The document revision it was found at.
-    revision: u64,
-    /// The scene it was found for, without its turns and timeline.
-    key: SceneDef,
-    /// By part index.
-    pivots: Vec<DVec3>,
-    paint: PaintOrder,
-    range: OrientationRange,
-    bindings: Vec<TurnBinding>,
-}
-
-/// `scene` without what the default pivots do not depend on.
-fn pivot_key(scene: &SceneDef) -> SceneDef {
-    let mut key = scene.clone();
-    key.turns.clear();
-    key.timeline = Default::default();
-    key
-}
-
-impl DefaultPivots {
-    /// Builds the model of `scene` with every part turned by nothing at
-    /// its default pivot, and keeps those pivots.
-    fn find(scene: &SceneDef, revision: u64) -> Result<Self, String> {
-        let key = pivot_key(scene);
-        let mut probe = key.clone();
-        probe.turns = scene
-            .parts
-            .iter()
-            .map(|part| PartTurnDef {
-                part: part.clone(),
-                pitch: 0.0,
-                yaw: 0.0,
-                roll: 0.0,
-                pivot: None,
-            })
-            .collect();
-        let loaded = super::document::checked(&probe, "the scene").map_err(|e| e.to_string())?;
-        let model = Model::build(&loaded).map_err(|e| e.to_string())?;
-        let pivots = (0..scene.parts.len())
-            .map(|i| {
-                model
-                    .turns
-                    .iter()
-                    .find(|t| t.part == i)
-                    .map_or(DVec3::ZERO, |t| t.pivot)
-            })
-            .collect();
-        Ok(Self {
-            revision,
-            key,
-            pivots,
-            paint: loaded.parsed.paint,
-            range: model.range,
-            bindings: model.bindings,
-        })
-    }
-}
-
-/// Where a part's pivot shows and how the image plane maps back into
-/// model space there: a move `d` of the pivot's image (model units, y up)
-/// is the model-space move `right·d.x + up·d.y`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PivotPlane {
-    /// The pivot, model space.
-    pub pivot: DVec3,
-    /// Its image at the current orientation and turns (model units, y up).
-    pub image: DVec2,
-    /// The model-space move of a unit move right on screen.
-    pub right: DVec3,
-    /// The model-space move of a unit move up on screen.
-    pub up: DVec3,
-}
-
-impl PivotPlane {
-    /// The pivot `pivot` seen in `frame` (its parent's): the image, and
-    /// the screen plane of the frame's orientation turned back by its
-    /// rolls, so that the image follows the pointer exactly.
-    pub fn in_frame(pivot: DVec3, frame: &TurnFrame) -> Self {
-        let basis = frame.orientation.basis();
-        // The image moves by linear·P·Δq; with P's rows orthonormal and
-        // `linear` a rotation, Δq = Pᵀ·linearᵀ·d.
-        let back = frame.linear.transpose();
-        let (x, y) = (back.col(0), back.col(1));
-        Self {
-            pivot,
-            image: frame.place(basis.project(pivot)),
-            right: basis.right * x.x + basis.up * x.y,
-            up: basis.right * y.x + basis.up * y.y,
-        }
-    }
-
-    /// The model-space move of an image move `d`.
-    pub fn unproject(&self, d: DVec2) -> DVec3 {
-        self.right * d.x + self.up * d.y
-    }
-}
 
 impl EditorState {
     /// Selects part `part` (or none).

@@ -10,7 +10,7 @@ use super::document::Document;
 pub use super::document::empty_scene;
 use super::files::{recent_files, recovery, remember_recent, remove_autosave};
 use super::move_tool::MoveTool;
-use super::part_turns::PartsState;
+use super::parts_state::PartsState;
 use super::pen::PenTool;
 use super::select::SelectTool;
 use crate::editor::edit_error::EditError;

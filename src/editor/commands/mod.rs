@@ -25,6 +25,7 @@ pub mod part_turns;
 pub mod rules;
 pub mod styles;
 pub mod timeline_keys;
+pub mod track_keys;
 
 pub use light::*;
 pub use materials::*;
@@ -34,6 +35,7 @@ pub use parameters::*;
 pub use part_turns::*;
 pub use rules::*;
 pub use timeline_keys::*;
+pub use track_keys::*;
 
 use crate::editor::path_edit::smooth_contour_through;
 

@@ -205,7 +205,7 @@ pub fn key_part_turn(
         return Err(EditError::no_such("turn track", part));
     };
     for angle in TurnAngles::ANGLES {
-        super::timeline_keys::put_value_key(angle_keys_mut(keys, angle), time, angles.get(angle));
+        super::track_keys::put_value_key(angle_keys_mut(keys, angle), time, angles.get(angle));
     }
     if scene.timeline.duration < time {
         scene.timeline.duration = time;

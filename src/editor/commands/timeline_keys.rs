@@ -5,6 +5,7 @@
 //! [`super::key_part_turn`]).
 
 use super::part_turns::{angle_keys, angle_keys_mut, angle_name};
+use super::track_keys::{put_key, put_value_key};
 use crate::editor::edit_error::EditError;
 use crate::math::orientation::Orientation;
 use crate::scene::SceneDef;
@@ -138,53 +139,6 @@ fn turn_keys_mut(scene: &mut SceneDef, i: usize, angle: TurnAngle) -> Option<&mu
         .0
         .get_mut(i)
         .map(|(_, keys)| angle_keys_mut(keys, angle))
-}
-
-/// Keys closer in time than this are the same key.
-pub const SAME_KEY_TIME: f64 = 1e-6;
-
-/// Puts `key` into `keys` (in time order): a key already at its time is
-/// replaced, keeping what `keep` copies from it; else it is inserted.
-pub fn put_key<K>(
-    keys: &mut Vec<K>,
-    time_of: impl Fn(&K) -> f64,
-    key: K,
-    keep: impl FnOnce(&K, &mut K),
-) {
-    match keys
-        .iter()
-        .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEY_TIME)
-    {
-        Some(i) => {
-            let mut key = key;
-            keep(&keys[i], &mut key);
-            keys[i] = key;
-        }
-        None => {
-            let i = keys.partition_point(|k| time_of(k) < time_of(&key));
-            keys.insert(i, key);
-        }
-    }
-}
-
-/// A key of `value` at `time` in a scalar track ([`put_key`]): one already
-/// there takes the value and keeps its interpolation and path.
-pub fn put_value_key(keys: &mut Vec<KeyDef>, time: f64, value: f64) {
-    let key = KeyDef {
-        time,
-        value,
-        interpolation: Default::default(),
-        path: Default::default(),
-    };
-    put_key(
-        keys,
-        |k| k.time,
-        key,
-        |old, new| {
-            new.interpolation = old.interpolation;
-            new.path = old.path;
-        },
-    );
 }
 
 /// Sets the keys at `time` from the current orientation (degrees), roll
