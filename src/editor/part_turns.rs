@@ -150,6 +150,12 @@ impl EditorState {
         self.edit_turns(&what, |scene| set_part_pivot(scene, part, pivot))
     }
 
+    /// Whether Key (K) keys the selected part's turn rather than the
+    /// model's orientation: the Turn part tool is in use with a part selected.
+    pub fn keys_part_turn(&self) -> bool {
+        self.tool == super::state::Tool::TurnPart && self.parts.selected.is_some()
+    }
+
     /// Keys the selected part's turn as shown at `time` there (one undo
     /// step; a key at that time takes the new angles).
     pub fn key_turn(&mut self, time: f64) -> bool {

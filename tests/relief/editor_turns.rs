@@ -254,7 +254,15 @@ fn a_pivot_dragged_from_the_default_starts_where_the_model_puts_it() {
 fn a_keyed_head_is_posed_at_the_playhead_and_key_turn_keys_it_there() {
     let mut state = character(true);
     let before = state.document.scene().clone();
+    assert!(
+        !state.keys_part_turn(),
+        "K keys the model until a part is selected"
+    );
     state.select_part(Some("Head"));
+    assert!(
+        state.keys_part_turn(),
+        "with the Turn part tool and a part, K keys its turn"
+    );
     // The bundled keys: yaw −60 at 2.0 s, pitch 8 at 2.0 s.
     let at_two = view(Orientation::FRONT, 2.0);
     assert!(close(state.shown_turn("Head", 2.0).yaw, -60.0));

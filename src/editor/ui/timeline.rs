@@ -40,6 +40,11 @@ pub fn timeline_action(
             playback.playing = false;
             time.0 = stepped_time(timeline, time.0, step);
         }
+        // With the Turn part tool and a part selected, K keys what it
+        // turns: the part's turn; else the model's orientation.
+        Action::AddKey if state.keys_part_turn() => {
+            state.key_turn(time.0);
+        }
         Action::AddKey => add_key(state, time.0, current, roll),
         _ => {}
     }
@@ -112,7 +117,8 @@ pub fn timeline_panel(
         if ui
             .button("Key")
             .on_hover_text(format!(
-                "{}: key pitch and yaw (and the light, if ticked) at the playhead",
+                "{}: key pitch and yaw (and the light, if ticked) at the playhead; \
+                 with the Turn part tool and a part selected, {0} keys the part's turn",
                 shortcut(Action::AddKey)
             ))
             .clicked()
