@@ -122,6 +122,11 @@ impl Document {
         Ok(())
     }
 
+    /// Whether a gesture is under way (a drag's edits, one step at its end).
+    pub fn in_gesture(&self) -> bool {
+        self.history.in_gesture()
+    }
+
     /// Starts a gesture: the edits until [`Self::end_gesture`] are one step.
     pub fn begin_gesture(&mut self) {
         self.history.begin_gesture(&self.scene);

@@ -193,15 +193,19 @@ impl EditorState {
     }
 
     /// The model's default pivots for the document as it is (found again
-    /// only when what they depend on changed).
+    /// only when what they depend on changed, and not during a gesture: a
+    /// drag of a contour would build the model once a frame, so the pivots
+    /// found before it stand until it ends).
     fn default_pivots(&mut self) -> Result<&DefaultPivots, String> {
         let revision = self.document.revision();
         let scene = self.document.scene();
-        let fresh = self
-            .parts
-            .pivots
-            .as_ref()
-            .is_some_and(|p| p.revision == revision || p.key == pivot_key(scene));
+        let dragging = self.document.in_gesture() && self.parts.pivots.is_some();
+        let fresh = dragging
+            || self
+                .parts
+                .pivots
+                .as_ref()
+                .is_some_and(|p| p.revision == revision || p.key == pivot_key(scene));
         if !fresh {
             self.parts.pivots = Some(DefaultPivots::find(scene, revision)?);
         }
@@ -210,7 +214,9 @@ impl EditorState {
             .pivots
             .as_mut()
             .ok_or_else(|| "the pivots were not found".to_string())?;
-        found.revision = revision;
+        if !dragging {
+            found.revision = revision;
+        }
         Ok(found)
     }
 

@@ -226,8 +226,8 @@ fn a_pivot_dragged_from_the_default_starts_where_the_model_puts_it() {
     state.select_part(Some("Head"));
     let (default, given) = state.part_pivot("Head").unwrap();
     assert!(!given);
-    // Under the head's anchor at the lowest point of its drawings: below
-    // the eyes (y ≈ 0.51), above the body's origin.
+    // Where the head meets the body: below the eyes (y ≈ 0.51), above
+    // the body's origin.
     assert!(default.y < 0.45 && default.y > -0.5, "{default}");
     let front = view(Orientation::FRONT, 0.0);
     let image = state
@@ -487,4 +487,29 @@ fn turns_pivots_and_turn_keys_are_saved_and_read_back() {
         text.contains("pivot:") && text.contains("\"ArmLeft\""),
         "{text}"
     );
+}
+
+#[test]
+fn a_default_pivot_found_before_a_drag_stands_until_the_drag_ends() {
+    use relief::editor::commands::{contour, set_contour};
+    use relief::editor::path_edit::translate;
+    let mut state = character(false);
+    let (before, _) = state.part_pivot("Head").unwrap();
+    // A contour drag (a gesture): the head and its hair up by 0.2 at the
+    // front, one edit a frame; the pivots are not found again meanwhile.
+    state.document.begin_gesture();
+    for step in 1..=4 {
+        for shape in ["Head/head", "Head/hair"] {
+            state.edit("drag", |scene| {
+                let mut path = contour(scene, shape, "front").unwrap();
+                translate(&mut path, DVec2::new(0.0, 0.05));
+                set_contour(scene, shape, "front", &path)
+            });
+        }
+        assert_eq!(state.part_pivot("Head").unwrap().0, before, "step {step}");
+    }
+    state.document.end_gesture();
+    let (after, given) = state.part_pivot("Head").unwrap();
+    assert!(!given);
+    assert!(after.y > before.y + 0.01, "{before} → {after}");
 }
