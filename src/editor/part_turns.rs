@@ -11,7 +11,7 @@
 
 use super::commands::{
     TurnAngles, check_turn, innermost_part, is_turn_keyed, key_part_turn, part_pivot, part_turn,
-    set_part_pivot, set_part_turn,
+    set_part_lag, set_part_pivot, set_part_turn,
 };
 use super::edit_error::EditError;
 use super::parts_state::{DefaultPivots, pivot_key};
@@ -148,6 +148,17 @@ impl EditorState {
             None => format!("{part}'s pivot back to its default"),
         };
         self.edit_turns(&what, |scene| set_part_pivot(scene, part, pivot))
+    }
+
+    /// Makes `part` trail its parent by `lag` seconds on the timeline (one
+    /// undo step; see [`set_part_lag`]).
+    pub fn set_lag(&mut self, part: &str, lag: f64) -> bool {
+        let what = if lag > 0.0 {
+            format!("{part} trails its parent by {lag:.2} s")
+        } else {
+            format!("{part} follows its parent at once")
+        };
+        self.edit_turns(&what, |scene| set_part_lag(scene, part, lag))
     }
 
     /// Whether Key (K) keys the selected part's turn rather than the

@@ -513,3 +513,37 @@ fn a_default_pivot_found_before_a_drag_stands_until_the_drag_ends() {
     assert!(!given);
     assert!(after.y > before.y + 0.01, "{before} → {after}");
 }
+
+#[test]
+fn a_parts_lag_is_set_in_one_undo_step_checked_and_dropped_at_zero_without_keys() {
+    use relief::editor::commands::part_lag;
+    let mut state = character(false);
+    let before = state.document.scene().clone();
+    assert!(state.set_lag("ArmLeft", 0.25));
+    let scene = state.document.scene();
+    assert_eq!(part_lag(scene, "ArmLeft"), 0.25);
+    let keys = scene.timeline.turns.get("ArmLeft").unwrap();
+    assert!(keys.pitch.is_empty() && keys.yaw.is_empty() && keys.roll.is_empty());
+    // Checked: out of range, NaN and unknown parts change nothing and say why.
+    for bad in [-0.1, 10.5, f64::NAN] {
+        assert!(!state.set_lag("ArmLeft", bad));
+        assert!(state.message.contains("a lag is 0 to 10 seconds"), "{}", state.message);
+    }
+    assert!(!state.set_lag("Tail", 0.1));
+    assert!(state.message.contains("unknown part \"Tail\""), "{}", state.message);
+    assert_eq!(part_lag(state.document.scene(), "ArmLeft"), 0.25);
+    // Back to 0 on a part without keys: its entry goes, the scene is as before.
+    assert!(state.set_lag("ArmLeft", 0.0));
+    assert_eq!(*state.document.scene(), before);
+    // One undo step each.
+    state.document.undo();
+    assert_eq!(part_lag(state.document.scene(), "ArmLeft"), 0.25);
+    state.document.undo();
+    assert_eq!(*state.document.scene(), before);
+    // A keyed part keeps its keys when its lag goes to 0.
+    let mut keyed = character(true);
+    assert!(keyed.set_lag("Head", 0.0));
+    let keys = keyed.document.scene().timeline.turns.get("Head").unwrap();
+    assert_eq!(keys.lag, 0.0);
+    assert!(!keys.yaw.is_empty());
+}

@@ -8,7 +8,7 @@
 use crate::editor::edit_error::EditError;
 use crate::math::DVec3;
 use crate::scene::SceneDef;
-use crate::scene::format::{KeyDef, PartTurnDef, TurnAngle, TurnKeysDef};
+use crate::scene::format::{KeyDef, MAX_TURN_LAG, PartTurnDef, TurnAngle, TurnKeysDef};
 use crate::scene::group_paths::group_path;
 use crate::scene::part_turns::find_part;
 
@@ -154,6 +154,42 @@ pub fn set_part_pivot(
         )));
     }
     change_turn(scene, part, |t| t.pivot = pivot.map(|p| (p.x, p.y, p.z)))
+}
+
+/// Makes `part` trail its parent's turn by `lag` seconds on the timeline
+/// (its follow-through, 0 to [`MAX_TURN_LAG`]; 0: none). A part whose lag
+/// goes to 0 and that has no keys leaves `timeline.turns`.
+pub fn set_part_lag(scene: &mut SceneDef, part: &str, lag: f64) -> Result<(), EditError> {
+    require_part(scene, part)?;
+    if !(lag.is_finite() && (0.0..=MAX_TURN_LAG).contains(&lag)) {
+        return Err(EditError::BadValue(format!(
+            "a lag is 0 to {MAX_TURN_LAG} seconds, not {lag}"
+        )));
+    }
+    let tracks = &mut scene.timeline.turns.0;
+    match tracks.iter().position(|(p, _)| p == part) {
+        Some(i) => {
+            let keys = &mut tracks[i].1;
+            keys.lag = lag;
+            if lag == 0.0 && keys.pitch.is_empty() && keys.yaw.is_empty() && keys.roll.is_empty() {
+                tracks.remove(i);
+            }
+        }
+        None if lag > 0.0 => tracks.push((
+            part.to_string(),
+            TurnKeysDef {
+                lag,
+                ..Default::default()
+            },
+        )),
+        None => {}
+    }
+    Ok(())
+}
+
+/// `part`'s follow-through lag on the timeline, seconds (0: none).
+pub fn part_lag(scene: &SceneDef, part: &str) -> f64 {
+    scene.timeline.turns.get(part).map_or(0.0, |k| k.lag)
 }
 
 /// Whether the timeline keys any angle of `part`'s turn.

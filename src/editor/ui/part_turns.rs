@@ -8,9 +8,12 @@
 
 use super::keys::shortcut;
 use crate::editor::actions::Action;
-use crate::editor::commands::{TurnAngles, angle_name, is_turn_keyed, parent_part, part_pivot};
+use crate::editor::commands::{
+    TurnAngles, angle_name, is_turn_keyed, parent_part, part_lag, part_pivot,
+};
 use crate::editor::state::{EditorState, Tool};
 use crate::math::DVec3;
+use crate::scene::format::MAX_TURN_LAG;
 use bevy_egui::egui;
 use egui::Color32;
 
@@ -146,6 +149,28 @@ fn pivot(ui: &mut egui::Ui, state: &mut EditorState, part: &str) {
     });
 }
 
+/// The selected part's follow-through on the timeline: the seconds it
+/// trails its parent's turn by (one undo step a drag).
+fn lag(ui: &mut egui::Ui, state: &mut EditorState, part: &str) {
+    let mut seconds = part_lag(state.document.scene(), part);
+    ui.horizontal(|ui| {
+        ui.label("lag").on_hover_text(
+            "Follow-through: on the timeline the part trails its parent's turn (and its \
+             own keys) by this many seconds, as a critically damped spring; 0: none",
+        );
+        let response = ui.add(
+            egui::DragValue::new(&mut seconds)
+                .range(0.0..=MAX_TURN_LAG)
+                .speed(0.01)
+                .suffix(" s")
+                .fixed_decimals(2),
+        );
+        gesture(state, &response, |state| {
+            state.set_lag(part, seconds);
+        });
+    });
+}
+
 /// The Parts section; `time` is the playhead's (for keyed parts and Key turn).
 pub fn parts_section(ui: &mut egui::Ui, state: &mut EditorState, time: f64) {
     state.follow_selection();
@@ -161,6 +186,7 @@ pub fn parts_section(ui: &mut egui::Ui, state: &mut EditorState, time: f64) {
                 ui.strong(&part);
                 angles(ui, state, &part, time);
                 pivot(ui, state, &part);
+                lag(ui, state, &part);
                 ui.horizontal_wrapped(|ui| {
                     if ui
                         .button("Reset turn")
