@@ -527,10 +527,18 @@ fn a_parts_lag_is_set_in_one_undo_step_checked_and_dropped_at_zero_without_keys(
     // Checked: out of range, NaN and unknown parts change nothing and say why.
     for bad in [-0.1, 10.5, f64::NAN] {
         assert!(!state.set_lag("ArmLeft", bad));
-        assert!(state.message.contains("a lag is 0 to 10 seconds"), "{}", state.message);
+        assert!(
+            state.message.contains("a lag is 0 to 10 seconds"),
+            "{}",
+            state.message
+        );
     }
     assert!(!state.set_lag("Tail", 0.1));
-    assert!(state.message.contains("unknown part \"Tail\""), "{}", state.message);
+    assert!(
+        state.message.contains("unknown part \"Tail\""),
+        "{}",
+        state.message
+    );
     assert_eq!(part_lag(state.document.scene(), "ArmLeft"), 0.25);
     // Back to 0 on a part without keys: its entry goes, the scene is as before.
     assert!(state.set_lag("ArmLeft", 0.0));
