@@ -185,7 +185,10 @@ fn show_document(
     shapes: Query<(&Shape, &Children)>,
     mut contours: Query<&mut ShapeContour>,
     mut materials: Query<&mut ShadingMaterial>,
-    mut turns: Query<&mut crate::model::PartTurns>,
+    mut turns: Query<(
+        &mut crate::model::PartTurns,
+        Option<&mut crate::model::SceneTurns>,
+    )>,
 ) {
     let revision = state.document.revision();
     let path = state
@@ -239,9 +242,9 @@ fn show_document(
                         &mut materials,
                     );
                     if turned.is_some()
-                        && let Ok(mut turns) = turns.get_mut(root)
+                        && let Ok((mut turns, scene_turns)) = turns.get_mut(root)
                     {
-                        super::part_turns::update_turns_in_place(&state, &mut turns);
+                        super::part_turns::update_turns_in_place(&state, &mut turns, scene_turns);
                     }
                 }
                 _ => {

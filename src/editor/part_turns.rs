@@ -21,7 +21,7 @@ use crate::math::DVec3;
 use crate::math::orientation::Orientation;
 use crate::math::part_turn::{PartTurn, TurnFrame, bound_turns, part_frames};
 use crate::math::timeline::sample_track;
-use crate::model::PartTurns;
+use crate::model::{PartTurns, SceneTurns};
 use crate::scene::SceneDef;
 use crate::scene::part_turns::ResolvedTurn;
 use crate::view::SceneTime;
@@ -356,11 +356,21 @@ pub fn pose_turns(
 /// Writes the scene's turns into the model's `turns` (the bound parts'
 /// too, as a respawn would); a part the timeline turns keeps the angles
 /// it has (the timeline's), taking only its pivot.
-pub fn update_turns_in_place(state: &EditorState, turns: &mut Mut<PartTurns>) {
+pub fn update_turns_in_place(
+    state: &EditorState,
+    turns: &mut Mut<PartTurns>,
+    scene_turns: Option<Mut<SceneTurns>>,
+) {
     use crate::scene::part_turns::{resolve_bindings, resolve_turns, with_bound_parts};
     let scene = state.document.scene();
     let bindings = resolve_bindings(scene).unwrap_or_default();
     let resolved = with_bound_parts(resolve_turns(scene).unwrap_or_default(), &bindings);
+    // What the timeline's follow-through starts from (it applies again).
+    if let Some(mut scene_turns) = scene_turns
+        && scene_turns.0 != resolved
+    {
+        scene_turns.0 = resolved.clone();
+    }
     let timed = |part: usize| {
         scene
             .parts

@@ -13,6 +13,7 @@ use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_tr
 use crate::model::{ModelOrientation, ModelParameters, ModelRoll, ModelSystems, PartTurns};
 use crate::model::{SceneLight, ScenePaintOrder, SceneTimeline, SceneTurns};
 use crate::scene::format::TimelineDef;
+use crate::scene::part_turns::ResolvedTurn;
 use crate::view::SceneTime;
 use bevy::math::DVec3;
 use bevy::platform::collections::HashMap;
@@ -266,9 +267,9 @@ pub fn apply_timeline(
         &mut SceneLight,
         Option<&mut ModelParameters>,
         Option<&mut PartTurns>,
-        (Option<&ScenePaintOrder>, Option<&SceneTurns>),
+        (Option<&ScenePaintOrder>, Option<Ref<SceneTurns>>),
     )>,
-    mut applied: Local<HashMap<Entity, TimelineDef>>,
+    mut applied: Local<HashMap<Entity, (TimelineDef, Vec<ResolvedTurn>)>>,
 ) {
     if !playback.drives_model {
         return;
@@ -284,9 +285,14 @@ pub fn apply_timeline(
         (paint, declared),
     ) in &mut roots
     {
-        // Keys re-inserted unchanged (a respawn) are no reason to pose the model.
-        let keys_changed =
-            timeline.is_changed() && applied.get(&root).is_none_or(|keys| *keys != timeline.0);
+        // Keys (or the scene's own turns, a lagged part's goal) re-inserted
+        // unchanged, as by a respawn, are no reason to pose the model.
+        let scene_turns = declared.as_ref().map_or(&[][..], |d| d.0.as_slice());
+        let keys_changed = (timeline.is_changed()
+            || declared.as_ref().is_some_and(|d| d.is_changed()))
+            && applied
+                .get(&root)
+                .is_none_or(|(keys, turns)| *keys != timeline.0 || turns != scene_turns);
         if !(time.is_changed() || keys_changed) || !is_animated(&timeline.0) {
             continue;
         }
@@ -323,7 +329,7 @@ pub fn apply_timeline(
             let followed = followed_turns(&timeline.0, &base, time.0);
             apply_followed_turns(&followed, &mut turns);
         }
-        applied.insert(root, timeline.0.clone());
+        applied.insert(root, (timeline.0.clone(), scene_turns.to_vec()));
         let sample = sample_timeline(&timeline.0, time.0);
         let current = orientation.0;
         let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());

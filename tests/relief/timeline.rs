@@ -327,4 +327,46 @@ fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
     assert_eq!(again, head);
     let (_, settled) = head_yaw(&mut app, 2.9);
     assert!(settled.abs() < 0.01, "{settled}");
+
+    // The scene's own turn (what an editor's edit in place changes) is the
+    // lagged head's goal where its keys say nothing: 20° more there trails
+    // the body as before, 20 − 60·2/e one lag after its jump.
+    use relief::model::SceneTurns;
+    use relief::scene::part_turns::ResolvedTurn;
+    let head = app
+        .world()
+        .get::<PartTurns>(root)
+        .unwrap()
+        .1
+        .iter()
+        .position(|p| p == "Head");
+    let turned = vec![ResolvedTurn {
+        part: head.unwrap(),
+        pitch: 0.0,
+        yaw: 20f64.to_radians(),
+        roll: 0.0,
+        pivot: None,
+    }];
+    app.world_mut().resource_mut::<SceneTime>().0 = 0.7;
+    app.update();
+    app.world_mut().get_mut::<SceneTurns>(root).unwrap().0 = turned.clone();
+    app.update();
+    let turn = app.world().get::<PartTurns>(root).unwrap().0.clone();
+    let yaw = turn
+        .iter()
+        .find(|t| Some(t.part) == head)
+        .unwrap()
+        .yaw
+        .to_degrees();
+    assert!(
+        (yaw - (20.0 - 60.0 * 2.0 / std::f64::consts::E)).abs() < 1e-9,
+        "{yaw}"
+    );
+    // The same turns written again (a respawn) leave the model alone: a
+    // turn of the user's own stays.
+    let mine = Orientation::from_degrees(5.0, 33.0);
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 = mine;
+    app.world_mut().get_mut::<SceneTurns>(root).unwrap().0 = turned;
+    app.update();
+    assert_eq!(app.world().get::<ModelOrientation>(root).unwrap().0, mine);
 }
