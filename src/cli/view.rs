@@ -64,12 +64,7 @@ pub fn run(args: &ViewArgs) -> CliResult {
         if let Ok((name, _)) = super::params::split_assignment(text)
             && let Some(i) = loaded.def.parameters.iter().position(|p| p.name == name)
         {
-            let key = crate::math::timeline::Key {
-                time: 0.0,
-                value: values[i],
-                interpolation: Default::default(),
-                path: Default::default(),
-            };
+            let key = crate::math::timeline::Key::new(0.0, values[i], Default::default());
             loaded.def.timeline.parameters.0.push((name, vec![key]));
         }
     }

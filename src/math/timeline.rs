@@ -67,6 +67,19 @@ pub struct Key {
     pub path: YawPath,
 }
 
+impl Key {
+    /// A key of `value` at `time` moving on by `interpolation`, along the
+    /// shortest arc if it is a yaw key.
+    pub fn new(time: f64, value: f64, interpolation: Interpolation) -> Self {
+        Self {
+            time,
+            value,
+            interpolation,
+            path: YawPath::Shortest,
+        }
+    }
+}
+
 /// One key of a direction track (the light).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DirectionKey {
@@ -261,12 +274,7 @@ mod tests {
     use super::*;
 
     fn key(time: f64, value: f64, interpolation: Interpolation) -> Key {
-        Key {
-            time,
-            value,
-            interpolation,
-            path: YawPath::Shortest,
-        }
+        Key::new(time, value, interpolation)
     }
 
     const EPS: f64 = 1e-12;

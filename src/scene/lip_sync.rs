@@ -112,12 +112,7 @@ pub fn cue_keys(
         if keys.last().is_some_and(|k| time <= k.time) {
             continue;
         }
-        keys.push(KeyDef {
-            time,
-            value,
-            interpolation: Interpolation::Step,
-            path: Default::default(),
-        });
+        keys.push(KeyDef::new(time, value, Interpolation::Step));
     }
     let end = cues.last().map_or(offset, |c| c.end + offset);
     Ok((keys, end))

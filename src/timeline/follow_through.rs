@@ -176,16 +176,11 @@ fn parents_first(parents: &[Option<usize>], count: usize) -> Vec<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::timeline::{Interpolation, Key, YawPath};
+    use crate::math::timeline::{Interpolation, Key};
     use std::f64::consts::E;
 
     fn key(time: f64, value: f64, interpolation: Interpolation) -> Key {
-        Key {
-            time,
-            value,
-            interpolation,
-            path: YawPath::Shortest,
-        }
+        Key::new(time, value, interpolation)
     }
 
     /// The model's yaw steps from 0 to 60 at 0.5 s; the head lags 0.2 s.

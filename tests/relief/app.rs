@@ -247,12 +247,7 @@ fn a_parameter_poses_again_only_the_shapes_it_moves_and_the_timeline_keys_it() {
         mouth_points
     );
     // A blink key on the timeline drives it.
-    let key = relief::math::timeline::Key {
-        time: 0.0,
-        value: 1.0,
-        interpolation: Default::default(),
-        path: Default::default(),
-    };
+    let key = relief::math::timeline::Key::new(0.0, 1.0, Default::default());
     app.world_mut()
         .get_mut::<SceneTimeline>(root)
         .unwrap()

@@ -271,15 +271,10 @@ fn an_animated_gif_and_apng_hold_the_timelines_frames_and_delays() {
 /// The character whose body steps from yaw 0 to 60 at 0.5 s and whose head
 /// trails it by a lag of 0.2 s (its own keys gone).
 fn character_with_a_lagging_head() -> LoadedScene {
-    use relief::math::timeline::{Key, YawPath};
+    use relief::math::timeline::Key;
     use relief::scene::format::TurnKeysDef;
     let mut scene = load_scene_file(&bundled_scene("character")).unwrap();
-    let key = |time, value| Key {
-        time,
-        value,
-        interpolation: Interpolation::Step,
-        path: YawPath::Shortest,
-    };
+    let key = |time, value| Key::new(time, value, Interpolation::Step);
     let timeline = &mut scene.def.timeline;
     timeline.pitch.clear();
     timeline.yaw = vec![key(0.0, 0.0), key(0.5, 60.0)];

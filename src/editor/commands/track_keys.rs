@@ -33,12 +33,7 @@ pub fn put_key<K>(
 /// A key of `value` at `time` in a scalar track ([`put_key`]): one already
 /// there takes the value and keeps its interpolation and path.
 pub fn put_value_key(keys: &mut Vec<KeyDef>, time: f64, value: f64) {
-    let key = KeyDef {
-        time,
-        value,
-        interpolation: Default::default(),
-        path: Default::default(),
-    };
+    let key = KeyDef::new(time, value, Default::default());
     put_key(
         keys,
         |k| k.time,
