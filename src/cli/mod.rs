@@ -23,6 +23,7 @@ mod import_svg;
 mod lipsync;
 mod params;
 mod pose;
+mod pose_settings;
 mod progress;
 mod render;
 mod scene_options;

@@ -40,18 +40,9 @@ pub struct PoseArgs {
     /// clamp it to its nearest edge, or derive it as the paper does.
     #[arg(long, value_enum, default_value_t = Beyond::Clamp)]
     beyond: Beyond,
-    /// Set an expression parameter, NAME=VALUE (repeatable; VALUE a number
-    /// or one of its key names); the others stay at rest.
-    #[arg(long = "param", value_name = "NAME=VALUE", allow_hyphen_values = true)]
-    params: Vec<String>,
-    /// Turn a part relative to its parent, PART=PITCH,YAW[,ROLL] in degrees
-    /// (repeatable; PART a group path of the scene's parts).
-    #[arg(
-        long = "turn-part",
-        value_name = "PART=PITCH,YAW[,ROLL]",
-        allow_hyphen_values = true
-    )]
-    turn_parts: Vec<String>,
+    /// The expression parameters and part turns.
+    #[command(flatten)]
+    pose: super::pose_settings::PoseSettings,
 }
 
 pub fn run(args: &PoseArgs) -> CliResult {
@@ -59,8 +50,7 @@ pub fn run(args: &PoseArgs) -> CliResult {
     let mut loaded = load_scene_file(&args.scene)?;
     let asked = Orientation::from_degrees(args.pitch, args.yaw);
     apply_beyond(args.beyond, &mut loaded, [asked]);
-    let values = super::params::parameter_values("pose", &loaded.def, &args.params)?;
-    super::turn_parts::apply_turn_parts("pose", &mut loaded, &args.turn_parts)?;
+    let values = args.pose.apply("pose", &mut loaded)?;
     let model = Model::build(&loaded)?;
     let posed = orientation_range(&loaded.def).clamp(asked);
     let (pitch, yaw) = if posed == asked.normalized() {

@@ -3,7 +3,8 @@
 //! the expression parameters.
 
 use super::beyond::{Beyond, apply_beyond};
-use super::error::{CliError, CliResult};
+use super::error::CliError;
+use super::pose_settings::PoseSettings;
 use crate::math::orientation::Orientation;
 use crate::model::Model;
 use crate::scene::format::{NormalFieldMode, SceneDef};
@@ -30,19 +31,9 @@ pub struct SceneOptions {
     /// clamp them to its nearest edge, or derive them as the paper does.
     #[arg(long, value_enum, default_value_t = Beyond::Clamp)]
     beyond: Beyond,
-    /// Set an expression parameter, NAME=VALUE (repeatable; VALUE a number
-    /// or one of its key names, e.g. mouth=A); it holds over the
-    /// parameter's timeline keys. `relief check` lists the parameters.
-    #[arg(long = "param", value_name = "NAME=VALUE", allow_hyphen_values = true)]
-    pub(super) params: Vec<String>,
-    /// Turn a part relative to its parent, PART=PITCH,YAW[,ROLL] in degrees
-    /// (repeatable; PART a group path of the scene's parts, e.g. Head=0,30).
-    #[arg(
-        long = "turn-part",
-        value_name = "PART=PITCH,YAW[,ROLL]",
-        allow_hyphen_values = true
-    )]
-    pub(super) turn_parts: Vec<String>,
+    /// The expression parameters and part turns.
+    #[command(flatten)]
+    pose: PoseSettings,
 }
 
 /// The help of `--effect`, listing the presets of the effect table (the
@@ -79,32 +70,15 @@ impl SceneOptions {
             .map_err(|message| CliError::usage(command, format!("--effect: {message}")))?;
         super::apply_fur_preset(&mut loaded, self.fur.as_deref())
             .map_err(|message| CliError::usage(command, format!("--fur: {message}")))?;
-        hold_parameters(command, &mut loaded, &self.params)?;
-        super::turn_parts::apply_turn_parts(command, &mut loaded, &self.turn_parts)?;
+        self.pose.apply(command, &mut loaded)?;
         let model = Model::build(&loaded)?;
         Ok((loaded, model))
     }
 
     /// The parameters' values these options set (the others at rest).
     pub fn parameter_values(&self, command: &str, scene: &SceneDef) -> Result<Vec<f64>, CliError> {
-        super::params::parameter_values(command, scene, &self.params)
+        self.pose.values(command, scene)
     }
-}
-
-/// Checks `assignments` (`NAME=VALUE`) against the scene and drops the
-/// timeline keys of the parameters they set, which then hold their value.
-pub(super) fn hold_parameters(
-    command: &str,
-    loaded: &mut LoadedScene,
-    assignments: &[String],
-) -> CliResult {
-    super::params::parameter_values(command, &loaded.def, assignments)?;
-    for text in assignments {
-        if let Ok((name, _)) = super::params::split_assignment(text) {
-            loaded.def.timeline.parameters.0.retain(|(n, _)| *n != name);
-        }
-    }
-    Ok(())
 }
 
 pub(super) fn parse_normal_field(text: &str) -> Result<NormalFieldMode, String> {

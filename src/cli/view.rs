@@ -34,17 +34,9 @@ pub struct ViewArgs {
     /// Where the normal field is evaluated (default: the scene's, normally grid).
     #[arg(long, value_name = "grid|per-pixel", value_parser = super::scene_options::parse_normal_field)]
     normal_field: Option<crate::scene::format::NormalFieldMode>,
-    /// Set an expression parameter, NAME=VALUE (repeatable; VALUE a number
-    /// or one of its key names); it holds over the parameter's timeline keys.
-    #[arg(long = "param", value_name = "NAME=VALUE", allow_hyphen_values = true)]
-    params: Vec<String>,
-    /// Turn a part relative to its parent, PART=PITCH,YAW[,ROLL] in degrees (repeatable).
-    #[arg(
-        long = "turn-part",
-        value_name = "PART=PITCH,YAW[,ROLL]",
-        allow_hyphen_values = true
-    )]
-    turn_parts: Vec<String>,
+    /// The expression parameters and part turns.
+    #[command(flatten)]
+    pose: super::pose_settings::PoseSettings,
 }
 
 pub fn run(args: &ViewArgs) -> CliResult {
@@ -57,10 +49,8 @@ pub fn run(args: &ViewArgs) -> CliResult {
         loaded.def.shading.normal_field = mode;
     }
     // Each value held by a key of its own, which the timeline applies.
-    let values = super::params::parameter_values("view", &loaded.def, &args.params)?;
-    super::scene_options::hold_parameters("view", &mut loaded, &args.params)?;
-    super::turn_parts::apply_turn_parts("view", &mut loaded, &args.turn_parts)?;
-    for text in &args.params {
+    let values = args.pose.apply("view", &mut loaded)?;
+    for text in &args.pose.params {
         if let Ok((name, _)) = super::params::split_assignment(text)
             && let Some(i) = loaded.def.parameters.iter().position(|p| p.name == name)
         {
