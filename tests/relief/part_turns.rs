@@ -225,7 +225,7 @@ fn an_arms_default_pivot_is_its_shoulder_and_a_heads_its_neck() {
         let (lo, hi) = extent(named(arm));
         // In the arm's upper half, inside both the arm and the torso: the
         // middle of where they overlap, the shoulder, not the hand (the
-        // old default, the arm's lowest point). It is 0.39 of the arm's
+        // old default, the arm's lowest point). It is 0.42 of the arm's
         // height down from its top.
         assert!(q.y > hi - (hi - lo) / 2.0, "{arm}: {q} in {lo}..{hi}");
         assert!(inside(named(arm), q) && inside(torso, q), "{arm}: {q}");
