@@ -12,9 +12,20 @@ pub fn assumptions(loaded: &LoadedScene) -> (Vec<String>, Vec<String>) {
     let mut warnings = Vec::new();
     if let Some(pairing) = &loaded.parsed.pairing {
         let pairs = pairing.shape_pairs(def);
-        let unpaired = def.shapes.len() - 2 * pairs.len();
+        let alone = pairing.alone.len();
+        let unpaired = def.shapes.len() - 2 * pairs.len() - alone;
+        let by_geometry = if pairing.by_geometry.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} by geometry)", pairing.by_geometry.len())
+        };
+        let alone_count = if alone == 0 {
+            String::new()
+        } else {
+            format!(", {alone} alone")
+        };
         lines.push(format!(
-            "mirror: left/right symmetric, {} twin pairs, {unpaired} shapes their own mirror",
+            "mirror: left/right symmetric, {} twin pairs{by_geometry}, {unpaired} shapes their own mirror{alone_count}",
             pairs.len()
         ));
         if !pairing.group_pairs.is_empty() {
@@ -25,11 +36,44 @@ pub fn assumptions(loaded: &LoadedScene) -> (Vec<String>, Vec<String>) {
                 .collect();
             lines.push(format!("  groups: {}", groups.join(", ")));
         }
-        let named: Vec<String> = pairs.iter().map(|(a, b)| format!("{a} ↔ {b}")).collect();
+        let geometric = |a: &str, b: &str| {
+            pairing.by_geometry.iter().any(|&(x, y)| {
+                let (x, y) = (def.shapes[x].name.as_str(), def.shapes[y].name.as_str());
+                (x, y) == (a, b) || (y, x) == (a, b)
+            })
+        };
+        let named: Vec<String> = pairs
+            .iter()
+            .filter(|(a, b)| !geometric(a, b))
+            .map(|(a, b)| format!("{a} ↔ {b}"))
+            .collect();
         if !named.is_empty() {
             lines.push(format!("  shapes: {}", named.join(", ")));
         }
+        let found: Vec<String> = pairing
+            .by_geometry
+            .iter()
+            .map(|&(a, b)| format!("{} ↔ {}", def.shapes[a].name, def.shapes[b].name))
+            .collect();
+        if !found.is_empty() {
+            lines.push(format!(
+                "  paired by geometry (their mirrored drawings match): {}",
+                found.join(", ")
+            ));
+        }
+        let lone: Vec<&str> = pairing
+            .alone
+            .iter()
+            .map(|&s| def.shapes[s].name.as_str())
+            .collect();
+        if !lone.is_empty() {
+            lines.push(format!(
+                "  alone (no mirror image; kept on their side, turned as their own drawings say): {}",
+                lone.join(", ")
+            ));
+        }
         warnings.extend(pairing.warnings.iter().cloned());
+        warnings.extend(pairing.off_centre.iter().cloned());
     } else {
         let sided: Vec<&str> = def
             .shapes

@@ -7,6 +7,12 @@
 //! at (θ, ψ) with the twins swapped: shape s at the mirrored view is
 //! M · (drawing of τ(s) in the source view), at the depth and with the
 //! visibility τ(s) has there. One drawn side view so serves both sides.
+//!
+//! A shape *alone* (an off-centre lock of hair, a parting: found by
+//! [`super::mirror_match`]) has no counterpart on the other side and is not
+//! its own mirror image either: mirroring it would move it across the
+//! model. At the mirrored views it is carried from its nearest drawn view
+//! with what it lies on instead (see [`super::orientation_space`]).
 
 /// The twin of every shape and every part; τ(τ(s)) = s.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -15,6 +21,9 @@ pub struct MirrorTwins {
     pub shapes: Vec<usize>,
     /// Per part: its twin part's index (itself when unpaired).
     pub parts: Vec<usize>,
+    /// Per shape: alone, with no mirror image (its own twin, but not
+    /// mirrored). Empty or short: none alone.
+    pub lone: Vec<bool>,
 }
 
 impl MirrorTwins {
@@ -23,7 +32,13 @@ impl MirrorTwins {
         Self {
             shapes: (0..shapes).collect(),
             parts: (0..parts).collect(),
+            lone: Vec::new(),
         }
+    }
+
+    /// Whether shape `s` is alone (see the module docs).
+    pub fn is_lone(&self, s: usize) -> bool {
+        self.lone.get(s).copied().unwrap_or(false)
     }
 
     /// The twin of shape `s` (itself when out of range).
@@ -62,6 +77,7 @@ impl MirrorTwins {
                 .map(|(i, &s)| new_index(self.shape(s)).unwrap_or(i))
                 .collect(),
             parts: self.parts.clone(),
+            lone: kept.iter().map(|&s| self.is_lone(s)).collect(),
         }
     }
 
@@ -85,6 +101,7 @@ mod tests {
         let twins = MirrorTwins {
             shapes: vec![1, 0, 2, 4, 3],
             parts: vec![1, 0, 2],
+            lone: vec![false, false, true],
         };
         assert!(twins.is_involution());
         assert_eq!(twins.shape_pairs(), vec![(0, 1), (3, 4)]);
@@ -95,9 +112,12 @@ mod tests {
         // Keeping shapes 0, 2, 3: 0's twin (1) is gone, 3's twin (4) too.
         let kept = twins.restricted(&[0, 2, 3]);
         assert_eq!(kept.shapes, vec![0, 1, 2]);
+        assert_eq!(kept.lone, vec![false, true, false]);
+        assert!(kept.is_lone(1) && !kept.is_lone(7));
         let broken = MirrorTwins {
             shapes: vec![1, 2, 0],
             parts: vec![],
+            lone: Vec::new(),
         };
         assert!(!broken.is_involution());
     }

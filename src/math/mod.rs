@@ -20,6 +20,7 @@ pub mod environment;
 pub mod expression;
 pub mod framing;
 pub mod index_map;
+pub mod mirror_match;
 pub mod mirror_twins;
 pub mod normal_field;
 pub mod orientation;

@@ -122,6 +122,70 @@ impl OrientationTriangulation {
         self.nearest_boundary_blend(query)
     }
 
+    /// The weights of the triangle nearest `query`, extended linearly past
+    /// the hull: inside, [`Self::blend`]; outside, the barycentric
+    /// coordinates of `query` in the triangle of the hull edge nearest it,
+    /// some negative (Σλᵢ = 1 and Σλᵢpᵢ = q still hold), so what the nodes
+    /// hold goes on along that triangle's gradient. Without triangles
+    /// (collinear nodes), the nearest segment's two ends, extended along it.
+    pub fn extrapolated_blend(&self, query: DVec2) -> Blend {
+        let Some([a, b]) = self.nearest_boundary_edge(query) else {
+            return self.blend(query);
+        };
+        if self.triangles.is_empty() {
+            let (pa, pb) = (self.positions[a], self.positions[b]);
+            let edge = pb - pa;
+            if edge.length_squared() == 0.0 {
+                return self.blend(query);
+            }
+            let t = (query - pa).dot(edge) / edge.length_squared();
+            return Blend([(a, 1.0 - t), (b, t), (a, 0.0)]);
+        }
+        let inside = self.triangles.iter().any(|&[x, y, z]| {
+            barycentric(
+                query,
+                self.positions[x],
+                self.positions[y],
+                self.positions[z],
+            )
+            .is_some()
+        });
+        let Some(&[x, y, z]) = self
+            .triangles
+            .iter()
+            .find(|t| t.contains(&a) && t.contains(&b))
+            .filter(|_| !inside)
+        else {
+            return self.blend(query);
+        };
+        let (px, py, pz) = (self.positions[x], self.positions[y], self.positions[z]);
+        let area = (py - px).perp_dot(pz - px);
+        if area == 0.0 {
+            return self.blend(query);
+        }
+        let wx = (py - query).perp_dot(pz - query) / area;
+        let wy = (pz - query).perp_dot(px - query) / area;
+        Blend([(x, wx), (y, wy), (z, 1.0 - wx - wy)])
+    }
+
+    /// The boundary edge nearest `query`.
+    fn nearest_boundary_edge(&self, query: DVec2) -> Option<[usize; 2]> {
+        self.boundary
+            .iter()
+            .map(|&[a, b]| {
+                let (pa, pb) = (self.positions[a], self.positions[b]);
+                let edge = pb - pa;
+                let t = if edge.length_squared() > 0.0 {
+                    ((query - pa).dot(edge) / edge.length_squared()).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (query.distance_squared(pa + edge * t), [a, b])
+            })
+            .min_by(|x, y| x.0.total_cmp(&y.0))
+            .map(|(_, e)| e)
+    }
+
     fn nearest_boundary_blend(&self, query: DVec2) -> Blend {
         let mut best = (f64::INFINITY, Blend::single(0));
         for &[a, b] in &self.boundary {
@@ -187,6 +251,38 @@ mod tests {
 
     fn reproduce(tri: &OrientationTriangulation, blend: &Blend) -> DVec2 {
         blend.entries().map(|(i, w)| tri.positions()[i] * w).sum()
+    }
+
+    #[test]
+    fn past_the_hull_the_nearest_edges_triangle_extrapolates_and_still_reproduces_the_query() {
+        // Front (0, 0), a side (1, 0), a top (0, 1): below the equator the
+        // triangle's own gradient goes on, the top weighing negatively.
+        let tri = OrientationTriangulation::new(vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 1.0),
+        ]);
+        let below = DVec2::new(0.25, -0.5);
+        let blend = tri.extrapolated_blend(below);
+        let weight = |n: usize| -> f64 {
+            blend
+                .0
+                .iter()
+                .filter(|(i, _)| *i == n)
+                .map(|(_, w)| w)
+                .sum()
+        };
+        assert!((weight(2) + 0.5).abs() < TOLERANCE);
+        assert!((weight(1) - 0.25).abs() < TOLERANCE);
+        assert!((weight(0) - 1.25).abs() < TOLERANCE);
+        assert!((reproduce(&tri, &blend) - below).length() < TOLERANCE);
+        // Inside, the ordinary blend.
+        let inside = DVec2::new(0.2, 0.3);
+        assert_eq!(tri.extrapolated_blend(inside), tri.blend(inside));
+        // Collinear nodes: along the line past its end, across it held.
+        let line = OrientationTriangulation::new(vec![DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0)]);
+        let past = line.extrapolated_blend(DVec2::new(-0.5, 0.3));
+        assert!((past.0[0].1 - 1.5).abs() < TOLERANCE && (past.0[1].1 + 0.5).abs() < TOLERANCE);
     }
 
     #[test]

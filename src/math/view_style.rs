@@ -3,7 +3,7 @@
 //! Each key view may paint a shape differently: another fill or stroke
 //! colour, opacity or stroke width ([`ViewStyle`]). At an orientation the
 //! style is blended with the same key-view weights as the contour
-//! ([`crate::math::orientation_space::OrientationSpace::key_view_weights`]),
+//! ([`crate::math::orientation_space::OrientationSpace::style_weights`]),
 //! so every key view shows exactly its own style.
 //!
 //! # Interpolation

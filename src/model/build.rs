@@ -250,6 +250,8 @@ impl Model {
                 format!("cannot build the orientation space: {e}"),
             )
         })?;
+        // A model that reads well from everywhere holds nothing beyond its drawings.
+        space.set_holds_beyond_hull(def.range != crate::scene::format::RangeDef::Everywhere);
         if loaded.parsed.paint.least_overlap_swaps {
             let bumps = place_swaps(&space);
             space.set_depth_bumps(bumps);

@@ -5,7 +5,7 @@
 //! children are despawned and the views, materials and shapes spawned again,
 //! so a reload never leaks entities.
 
-use super::view_styles::resolve_view_styles;
+use super::view_styles::resolve_shape_styles;
 use super::{
     Fur, KeyView, ModelRoot, Outline, ScenePaintOrder, SceneRange, SceneViewRules,
     ShadingConstraint, ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
@@ -140,8 +140,7 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         if let Some(boolean) = &parsed.boolean {
             entity.insert(ShapeBoolean(boolean.clone()));
         }
-        let base = def.materials.get(parsed.material).map(|m| m.base_color);
-        if let Some(styles) = base.and_then(|base| resolve_view_styles(def, shape, base)) {
+        if let Some(styles) = resolve_shape_styles(def, &asset.scene.parsed, index) {
             entity.insert(styles);
         }
         if let Some(outline) = &shape.outline {

@@ -123,6 +123,7 @@ pub fn rebuild_orientation_spaces(
             Option<Ref<ScenePaintOrder>>,
             Option<Ref<SceneViewRules>>,
             Option<Ref<SceneExpressions>>,
+            Option<Ref<SceneRange>>,
         ),
         With<ModelRoot>,
     >,
@@ -138,7 +139,16 @@ pub fn rebuild_orientation_spaces(
     mut removed_samples: RemovedComponents<SampledContours>,
 ) {
     let removed: Vec<Entity> = removed_samples.read().collect();
-    for (root, children, name, existing, paint, rules, declared) in &mut roots {
+    for (root, children, name, mut existing, paint, rules, declared, range) in &mut roots {
+        // A model that reads well from everywhere holds nothing beyond its drawings.
+        let holds = range
+            .as_ref()
+            .is_none_or(|r| r.0 != crate::math::orientation_range::OrientationRange::EVERYWHERE);
+        if let Some(model) = existing.as_mut()
+            && range.as_ref().is_some_and(|r| r.is_changed())
+        {
+            model.space.set_holds_beyond_hull(holds);
+        }
         let mut key_views: Vec<Ref<KeyView>> = Vec::new();
         let mut members = Vec::new();
         let mut structure_changed = false;
@@ -230,6 +240,7 @@ pub fn rebuild_orientation_spaces(
                     .space
                     .update(&orientations, &model.inputs, &paint, &changed)
                     .map(|()| {
+                        model.space.set_holds_beyond_hull(holds);
                         let bumps = if paint.least_overlap_swaps {
                             place_swaps(&model.space)
                         } else {
@@ -246,6 +257,7 @@ pub fn rebuild_orientation_spaces(
                     .unwrap_or_default();
                 OrientationSpace::build_expressed(&orientations, &inputs, &paint, expressions).map(
                     |mut space| {
+                        space.set_holds_beyond_hull(holds);
                         if paint.least_overlap_swaps {
                             let bumps = place_swaps(&space);
                             space.set_depth_bumps(bumps);

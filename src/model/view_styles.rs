@@ -16,8 +16,9 @@ use bevy::prelude::*;
 /// Width in pixels of an open curve that has no outline of its own.
 pub const OPEN_CURVE_WIDTH: f32 = 2.0;
 
-/// Each key view's paint of a shape that has per-view styles, in view
-/// order, linear light (on the shape).
+/// The paint of a shape that has per-view styles (or whose twin has) in
+/// each style slot: each key view's, in view order, then its twin's,
+/// linear light (on the shape).
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct ViewStyles(pub Vec<ViewStyle>);
 
@@ -62,9 +63,14 @@ pub fn resolve_view_styles(scene: &SceneDef, shape: &ShapeDef, base: Color) -> O
     if shape.styles.is_empty() {
         return None;
     }
+    Some(ViewStyles(view_paints(scene, shape, base)))
+}
+
+/// Each view's style of `shape`, its own paint where its `styles` are silent.
+fn view_paints(scene: &SceneDef, shape: &ShapeDef, base: Color) -> Vec<ViewStyle> {
     let (own_fill, filled, own_stroke, own_width, stroked) = own_paint(shape, base);
     let on = |b: bool| if b { 1.0 } else { 0.0 };
-    let styles = scene
+    scene
         .views
         .iter()
         .map(|view| {
@@ -79,8 +85,41 @@ pub fn resolve_view_styles(scene: &SceneDef, shape: &ShapeDef, base: Color) -> O
                 stroke_width: def.stroke_width.unwrap_or(own_width),
             }
         })
-        .collect();
-    Some(ViewStyles(styles))
+        .collect()
+}
+
+/// The style slots of shape `s` of a checked scene (see
+/// [`crate::math::orientation_space::OrientationSpace::style_weights`]):
+/// its style in each view, then, in a symmetric scene, its twin's (shown at
+/// the mirrors, where the twin's drawing is), or `None` when neither has
+/// per-view styles.
+pub fn resolve_shape_styles(
+    scene: &SceneDef,
+    parsed: &crate::scene::validate::ParsedScene,
+    s: usize,
+) -> Option<ViewStyles> {
+    let base = |i: usize| {
+        parsed
+            .shapes
+            .get(i)
+            .and_then(|p| scene.materials.get(p.material))
+            .map(|m| m.base_color)
+    };
+    let shape = scene.shapes.get(s)?;
+    let twin = parsed
+        .pairing
+        .as_ref()
+        .map(|p| p.twins.shape(s))
+        .filter(|&t| t != s && t < scene.shapes.len());
+    let twin_styled = twin.is_some_and(|t| !scene.shapes[t].styles.is_empty());
+    if shape.styles.is_empty() && !twin_styled {
+        return None;
+    }
+    let mut slots = view_paints(scene, shape, base(s)?);
+    if let Some(t) = twin {
+        slots.extend(view_paints(scene, &scene.shapes[t], base(t)?));
+    }
+    Some(ViewStyles(slots))
 }
 
 /// Poses the [`ViewStyles`] of every root whose orientation or space
@@ -99,7 +138,7 @@ pub fn pose_view_styles(
             let Ok((styles, current)) = shapes.get_mut(entity) else {
                 continue;
             };
-            let weights = model.space.key_view_weights(s, &blend);
+            let weights = model.space.style_weights(s, &blend);
             let posed = blend_view_styles(&styles.0, &weights);
             match current {
                 Some(mut current) => {

@@ -39,6 +39,16 @@ pub struct Pairing {
     /// Things the artist may want to fix: a shape named as one side
     /// without a twin, twins that cannot be paired.
     pub warnings: Vec<String>,
+    /// Per shape: neither a name nor `pairs` decided its twin, so its
+    /// geometry may ([`super::mirror_geometry`]).
+    pub undecided: Vec<bool>,
+    /// The twins found by geometry, each pair once (a < b).
+    pub by_geometry: Vec<(usize, usize)>,
+    /// The shapes alone: no twin and not their own mirror image.
+    pub alone: Vec<usize>,
+    /// Set when a self-mirror view's drawing lies off the plane of
+    /// symmetry x = 0, so that geometry judges against the wrong mirror.
+    pub off_centre: Option<String>,
 }
 
 impl Pairing {
@@ -385,12 +395,17 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
             .map(|(s, t)| t.unwrap_or(s))
             .collect(),
         parts: part_twins,
+        lone: Vec::new(),
     };
     (
         Pairing {
             twins,
             group_pairs: paired_groups,
             warnings,
+            undecided: shape_twin.iter().map(Option::is_none).collect(),
+            by_geometry: Vec::new(),
+            alone: Vec::new(),
+            off_centre: None,
         },
         problems,
     )

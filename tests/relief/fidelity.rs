@@ -31,6 +31,15 @@ struct Fidelity {
     regions: Vec<([u8; 3], usize, f64)>,
 }
 
+/// Where an imported view's page sits in model space (`import-svg --origin`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum PageOrigin {
+    /// The page's top-left corner is the model's origin.
+    Page,
+    /// The page's centre is (a symmetric model drawn on the page's middle).
+    Centre,
+}
+
 /// The drawing rasterised by resvg onto a transparent image, placed by
 /// `relief`'s framing; `mirrored`: flipped left to right about the model's
 /// x = 0, as the mirror of its view shows it.
@@ -38,10 +47,19 @@ fn rasterise(
     svg: &str,
     framing: &relief::math::framing::Framing,
     mirrored: bool,
+    origin: PageOrigin,
 ) -> resvg::tiny_skia::Pixmap {
     let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
-    // SVG pixel (X, Y) is model (±s·X, −s·Y), which lands at
-    // (w/2 + k(±sX − cₓ), h/2 − k(−sY − c_y)).
+    // SVG pixel (X, Y) is model (±s·(X − X₀), −s·(Y − Y₀)), (X₀, Y₀) the
+    // origin on the page, which lands at (w/2 + k(±s(X − X₀) − cₓ),
+    // h/2 − k(−s(Y − Y₀) − c_y)).
+    let (x0, y0) = match origin {
+        PageOrigin::Page => (0.0, 0.0),
+        PageOrigin::Centre => (
+            0.5 * f64::from(tree.size().width()),
+            0.5 * f64::from(tree.size().height()),
+        ),
+    };
     let k = framing.pixels_per_unit;
     let flip = if mirrored { -1.0 } else { 1.0 };
     let transform = resvg::tiny_skia::Transform::from_row(
@@ -49,8 +67,8 @@ fn rasterise(
         0.0,
         0.0,
         (k * SCALE) as f32,
-        (0.5 * framing.size.x - k * framing.center.x) as f32,
-        (0.5 * framing.size.y + k * framing.center.y) as f32,
+        (0.5 * framing.size.x - k * framing.center.x - flip * k * SCALE * x0) as f32,
+        (0.5 * framing.size.y + k * framing.center.y - k * SCALE * y0) as f32,
     );
     let mut pixmap = resvg::tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
     resvg::render(&tree, transform, &mut pixmap.as_mut());
@@ -196,6 +214,17 @@ pub(super) struct CheckAt {
 /// Imports the `--view` `specs` with the options `extra`, renders each
 /// check's orientation at its parameters and compares it with its drawing.
 pub(super) fn check_views_at(test: &str, specs: &[String], extra: &[&str], checks: &[CheckAt]) {
+    check_views_placed(test, specs, extra, checks, PageOrigin::Page);
+}
+
+/// [`check_views_at`] with each page placed by `origin`.
+pub(super) fn check_views_placed(
+    test: &str,
+    specs: &[String],
+    extra: &[&str],
+    checks: &[CheckAt],
+    origin: PageOrigin,
+) {
     let dir = scratch(test);
     let scene = dir.join("imported.scene.ron");
     let mut args = vec!["import-svg".to_string()];
@@ -204,7 +233,11 @@ pub(super) fn check_views_at(test: &str, specs: &[String], extra: &[&str], check
         args.push(spec.clone());
     }
     args.extend(extra.iter().map(|a| a.to_string()));
-    args.extend(["--origin", "page", "--scale", "0.01", "-o"].map(String::from));
+    let origin_arg = match origin {
+        PageOrigin::Page => "page",
+        PageOrigin::Centre => "page-center",
+    };
+    args.extend(["--origin", origin_arg, "--scale", "0.01", "-o"].map(String::from));
     args.push(scene.display().to_string());
     let arg_refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let imported = relief(&arg_refs);
@@ -269,7 +302,7 @@ pub(super) fn check_views_at(test: &str, specs: &[String], extra: &[&str], check
         }
         render(&scene, &out, &args);
         let image = image::open(&out).unwrap().to_rgb8();
-        let drawing = rasterise(&check.svg, &frame, *mirrored);
+        let drawing = rasterise(&check.svg, &frame, *mirrored, origin);
         let result = compare(&drawing, &image, &paints);
         if std::env::var_os("RELIEF_FIDELITY_DUMP").is_some() {
             let svg_image = image::RgbaImage::from_fn(SIZE, SIZE, |x, y| {
@@ -356,14 +389,28 @@ fn a_symmetric_heads_other_side_looks_like_its_one_drawn_side_mirrored() {
         ("side", 0.0, 90.0, "tests/svg/head/side.svg"),
         ("top", 90.0, 0.0, "tests/svg/head/top.svg"),
     ];
-    check_views(
+    // Each page's middle is the model's plane of symmetry (the front's is).
+    let specs: Vec<String> = views
+        .iter()
+        .map(|(name, pitch, yaw, file)| format!("{name}={pitch},{yaw}:{file}"))
+        .collect();
+    let check = |name: &str, yaw: f64, file: &str, mirrored: bool| CheckAt {
+        name: name.into(),
+        pitch: 0.0,
+        yaw,
+        svg: std::fs::read_to_string(crate_root().join(file)).unwrap(),
+        mirrored,
+        params: Vec::new(),
+    };
+    check_views_placed(
         "head_mirrored",
-        &views,
+        &specs,
         &["--mirror"],
         &[
-            ("side", 0.0, 90.0, "tests/svg/head/side.svg", false),
-            ("other_side", 0.0, -90.0, "tests/svg/head/side.svg", true),
-            ("front", 0.0, 0.0, "tests/svg/head/front.svg", false),
+            check("side", 90.0, "tests/svg/head/side.svg", false),
+            check("other_side", -90.0, "tests/svg/head/side.svg", true),
+            check("front", 0.0, "tests/svg/head/front.svg", false),
         ],
+        PageOrigin::Centre,
     );
 }

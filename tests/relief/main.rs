@@ -37,6 +37,7 @@ mod game;
 mod model_stages;
 mod part_turns;
 mod per_view_style;
+mod portrait;
 mod render;
 mod render_app;
 mod render_fur;

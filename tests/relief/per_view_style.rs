@@ -97,7 +97,7 @@ fn the_posed_style_is_each_key_views_own_and_half_filled_halfway_from_front_to_s
     let styles = resolve_view_styles(def, shape, base).unwrap();
     let posed = |pitch: f64, yaw: f64| {
         let blend = model.space.blend_at(Orientation::from_degrees(pitch, yaw));
-        let weights = model.space.key_view_weights(nose, &blend);
+        let weights = model.space.style_weights(nose, &blend);
         blend_view_styles(&styles.0, &weights)
     };
     let skin = [NOSE_FILL.r, NOSE_FILL.g, NOSE_FILL.b].map(srgb_to_linear);

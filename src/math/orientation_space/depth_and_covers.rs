@@ -10,6 +10,7 @@ use super::*;
 /// top-level unit entirely — its derived nodes again with those units
 /// behind everything at the reverse ([`DepthOrder::put_behind_at_reverses`];
 /// the key views' depths, and so the covers, stay).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn ordered_and_covered(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
@@ -18,6 +19,7 @@ pub(super) fn ordered_and_covered(
     overlaps: &mut OverlapMemo,
     previous: &[ViewCover],
     changed: &[usize],
+    carried: &[CarriedDepth],
 ) -> (DepthOrder, Vec<Vec<bool>>, Vec<ViewCover>) {
     // Every shown drawing's boxes, made once for the order and the covers.
     let shown: Vec<Vec<Option<ShownDrawing>>> = parallel_map(shapes.iter().collect(), |shape| {
@@ -39,6 +41,7 @@ pub(super) fn ordered_and_covered(
         &unit_anchors,
         &nodes,
         &[],
+        carried,
         overlaps,
     );
     let covers = covered_at_keys(layout, shapes, &shown, &order, previous, changed);

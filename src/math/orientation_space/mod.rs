@@ -68,7 +68,8 @@ use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::paint_order::{
-    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover, covered_in_view,
+    CarriedDepth, DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover,
+    covered_in_view,
 };
 use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
@@ -78,6 +79,8 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt;
 
 mod depth_and_covers;
+mod held_order;
+mod lone_carry;
 mod node_layout;
 mod shape_space;
 mod shape_views;
@@ -86,6 +89,8 @@ mod view_weights;
 
 use crate::math::expression::Expressions;
 use depth_and_covers::*;
+pub use held_order::*;
+use lone_carry::*;
 use node_layout::*;
 use shape_space::*;
 pub use shape_views::*;
@@ -236,6 +241,11 @@ pub struct OrientationSpace {
     covers: Vec<ViewCover>,
     /// The parameters and channels the shapes' variants use.
     expressions: Expressions,
+    /// Each lone shape's carried drawings (see [`lone_carry`]).
+    carried: Vec<Option<LoneCarry>>,
+    /// Holds the order and the drawings beyond the drawn views' hull
+    /// (see [`held_order`]).
+    holds: bool,
 }
 
 impl OrientationSpace {
@@ -268,9 +278,18 @@ impl OrientationSpace {
     ) -> Result<Self, SpaceError> {
         let layout = NodeLayout::build(views, Mirrors::of(shapes, paint))?;
         let anchors = placement_anchors(&layout, shapes, paint)?;
+        let carried = carry_lone_shapes(&layout, shapes, paint);
         let mut overlaps = OverlapMemo::default();
-        let (order, covered, covers) =
-            ordered_and_covered(&layout, shapes, paint, &anchors, &mut overlaps, &[], &[]);
+        let (order, covered, covers) = ordered_and_covered(
+            &layout,
+            shapes,
+            paint,
+            &anchors,
+            &mut overlaps,
+            &[],
+            &[],
+            &carried_depths(shapes, paint, &carried),
+        );
         // Each shape's space on its own, the shapes across the cores.
         let built = parallel_map((0..shapes.len()).collect(), |s| {
             build_shape(
@@ -279,6 +298,7 @@ impl OrientationSpace {
                 paint,
                 &expressions,
                 &covered,
+                carried[s].as_ref(),
                 s,
                 anchors[s],
             )
@@ -293,6 +313,8 @@ impl OrientationSpace {
             covered,
             covers,
             expressions,
+            carried,
+            holds: true,
         })
     }
 
@@ -317,13 +339,21 @@ impl OrientationSpace {
             && self.layout.matches(views, Mirrors::of(shapes, paint));
         if !same_layout {
             let expressions = std::mem::take(&mut self.expressions);
+            let holds = self.holds;
             *self = Self::build_expressed(views, shapes, paint, expressions)?;
+            self.holds = holds;
             return Ok(());
         }
         let anchors = placement_anchors(&self.layout, shapes, paint)?;
         for &s in changed {
             self.overlaps.forget(s);
         }
+        // A lone shape is carried by the others: any change may move it.
+        let carried = if changed.is_empty() {
+            std::mem::take(&mut self.carried)
+        } else {
+            carry_lone_shapes(&self.layout, shapes, paint)
+        };
         let (order, covered, covers) = ordered_and_covered(
             &self.layout,
             shapes,
@@ -332,6 +362,7 @@ impl OrientationSpace {
             &mut self.overlaps,
             &self.covers,
             changed,
+            &carried_depths(shapes, paint, &carried),
         );
         self.order = order;
         self.covers = covers;
@@ -341,7 +372,8 @@ impl OrientationSpace {
                 || changed.contains(&twin(s))
                 || anchors[s] != self.shapes[s].anchor
                 || covered[s] != self.covered[s]
-                || covered[twin(s)] != self.covered[twin(s)];
+                || covered[twin(s)] != self.covered[twin(s)]
+                || carried[s] != self.carried.get(s).cloned().flatten();
             if stale {
                 self.shapes[s] = build_shape(
                     &self.layout,
@@ -349,11 +381,13 @@ impl OrientationSpace {
                     paint,
                     &self.expressions,
                     &covered,
+                    carried[s].as_ref(),
                     s,
                     anchors[s],
                 )?;
             }
         }
+        self.carried = carried;
         self.covered = covered;
         Ok(())
     }
@@ -502,6 +536,19 @@ impl OrientationSpace {
         weights: &[f64],
         offsets: &mut Vec<DVec2>,
     ) -> BlendedShape {
+        self.blend_shape_weighted_into(shape, blend.entries(), orientation, weights, offsets)
+    }
+
+    /// [`Self::blend_shape_expressed_into`] with any (node, weight) pairs
+    /// (some may be negative, as where drawings are extrapolated).
+    pub fn blend_shape_weighted_into(
+        &self,
+        shape: usize,
+        entries: impl Iterator<Item = (usize, f64)>,
+        orientation: Orientation,
+        weights: &[f64],
+        offsets: &mut Vec<DVec2>,
+    ) -> BlendedShape {
         let space = &self.shapes[shape];
         offsets.clear();
         offsets.resize(space.samples, DVec2::ZERO);
@@ -509,13 +556,8 @@ impl OrientationSpace {
             channels: &space.channels,
             weights,
         };
-        let (residual, mut visibility) = accumulate(
-            &space.drawings,
-            &space.slots,
-            blend.entries(),
-            expression,
-            offsets,
-        );
+        let (residual, mut visibility) =
+            accumulate(&space.drawings, &space.slots, entries, expression, offsets);
         if !weights.is_empty() {
             visibility = visibility.clamp(0.0, 1.0);
         }
@@ -530,13 +572,16 @@ impl OrientationSpace {
     }
 }
 
-/// Shape `s`'s space, with its twin, covers and variants.
+/// Shape `s`'s space, with its twin, covers and variants (and, alone,
+/// its drawings `carried` to the mirrors).
+#[allow(clippy::too_many_arguments)]
 fn build_shape(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
     expressions: &Expressions,
     covered: &[Vec<bool>],
+    carried: Option<&LoneCarry>,
     s: usize,
     anchor: Anchor,
 ) -> Result<ShapeSpace, SpaceError> {
@@ -550,6 +595,7 @@ fn build_shape(
         covered: &covered[s],
         twin_covered: &covered[twin.unwrap_or(s)],
         expressions,
+        carried,
     };
     ShapeSpace::build(layout, s, &shapes[s], context, anchor)
 }

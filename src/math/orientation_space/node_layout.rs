@@ -2,6 +2,7 @@
 //! rows, seam copies) and their triangulation.
 
 use super::*;
+use crate::math::orientation_range::OrientationRange;
 
 /// Which mirrored views the space derives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,6 +42,83 @@ pub(super) struct NodeLayout {
     /// All nodes: the base ones, then their copies at yaw −2π, then at +2π.
     pub(super) nodes: Vec<Node>,
     pub(super) triangulation: OrientationTriangulation,
+    /// The drawn and mirrored views' hull, where the order is held beyond.
+    pub(super) held: HeldHull,
+}
+
+/// The drawn and mirrored views' hull, a pitch interval and a yaw arc
+/// ([`OrientationRange::of_views`] with no margin; a drawn pole view counts
+/// for pitch only), and the drawn nodes' own triangulation: beyond the
+/// hull the depth order and the visibility are held from its nearest
+/// orientation and the drawings go on along the drawn nodes' gradient (see
+/// [`super::held_order`]).
+#[derive(Clone, Debug)]
+pub(super) struct HeldHull {
+    pub(super) hull: OrientationRange,
+    /// Base node indices of the drawn nodes (keys, a symmetric model's
+    /// mirrors, a drawn pole view's rotations within the arc).
+    pub(super) nodes: Vec<usize>,
+    /// The drawn nodes triangulated at their yaws unwrapped about the
+    /// hull's arc; `None` when the arc is every yaw.
+    pub(super) triangulation: Option<OrientationTriangulation>,
+}
+
+impl HeldHull {
+    fn of(base: &[(Node, Provenance)], mirrors: Mirrors) -> Self {
+        let mut drawn = vec![false; base.len()];
+        for (n, (_, provenance)) in base.iter().enumerate() {
+            drawn[n] = match *provenance {
+                Provenance::Key(_) => true,
+                Provenance::Mirror(_) => mirrors == Mirrors::Model,
+                Provenance::Pole { source, .. } => drawn[source],
+                Provenance::Reverse(_) => false,
+            };
+        }
+        let views: Vec<Orientation> = (0..base.len())
+            .filter(|&n| drawn[n] && !matches!(base[n].1, Provenance::Pole { .. }))
+            .map(|n| base[n].0.orientation)
+            .collect();
+        let hull = OrientationRange::of_views(&views, 0.0);
+        // A pole view's rotations within the arc only: the arc is unwrapped
+        // about its centre, and a row cut at the seam would be lopsided.
+        let within = |o: Orientation| {
+            hull.yaw.is_none_or(|(centre, half)| {
+                wrap_angle(o.yaw - centre).abs() <= half + SAME_NODE_TOLERANCE
+            })
+        };
+        let nodes: Vec<usize> = (0..base.len())
+            .filter(|&n| drawn[n] && within(base[n].0.orientation))
+            .collect();
+        let triangulation = hull.yaw.map(|(centre, _)| {
+            OrientationTriangulation::new(
+                nodes
+                    .iter()
+                    .map(|&n| {
+                        let o = base[n].0.orientation;
+                        DVec2::new(centre + wrap_angle(o.yaw - centre), o.pitch)
+                    })
+                    .collect(),
+            )
+        });
+        Self {
+            hull,
+            nodes,
+            triangulation,
+        }
+    }
+
+    /// The drawn nodes' own blend at `o`, linear past their triangles
+    /// ([`OrientationTriangulation::extrapolated_blend`]), as base node
+    /// weights; `None` without an arc.
+    pub(super) fn drawn_blend(&self, o: Orientation) -> Option<Blend> {
+        let (triangulation, (centre, _)) = (self.triangulation.as_ref()?, self.hull.yaw?);
+        let mut blend = triangulation
+            .extrapolated_blend(DVec2::new(centre + wrap_angle(o.yaw - centre), o.pitch));
+        for entry in &mut blend.0 {
+            entry.0 = self.nodes.get(entry.0).copied().unwrap_or(0);
+        }
+        Some(blend)
+    }
 }
 
 impl NodeLayout {
@@ -62,6 +140,11 @@ impl NodeLayout {
             base: Vec::new(),
             nodes: Vec::new(),
             triangulation: OrientationTriangulation::new(Vec::new()),
+            held: HeldHull {
+                hull: OrientationRange::EVERYWHERE,
+                nodes: Vec::new(),
+                triangulation: None,
+            },
         };
         for (k, &orientation) in keys.iter().enumerate() {
             layout.push(orientation, NodeKind::Key(k), Provenance::Key(k));
@@ -95,6 +178,7 @@ impl NodeLayout {
         layout.triangulation =
             OrientationTriangulation::new(nodes.iter().map(|n| position(n.orientation)).collect());
         layout.nodes = nodes;
+        layout.held = HeldHull::of(&layout.base, mirrors);
         Ok(layout)
     }
 

@@ -11,7 +11,9 @@ pub(super) struct ShapeSpace {
     pub(super) slots: Vec<Slot>,
     pub(super) anchor: Anchor,
     pub(super) samples: usize,
-    /// Per drawing, the key views it is made of, as (view, weight).
+    /// Per drawing, the styles it is painted in, as (style slot, weight):
+    /// slot k is the shape's own style in key view k, slot V + k its
+    /// twin's (V key views; see [`OrientationSpace::style_weights`]).
     pub(super) sources: Vec<Vec<(usize, f64)>>,
     /// The channels its drawings carry a difference for (every drawing's
     /// `deltas` in this order).
@@ -31,6 +33,9 @@ pub(super) struct ShapeContext<'a> {
     pub(super) twin_covered: &'a [bool],
     /// The model's parameters and channels.
     pub(super) expressions: &'a Expressions,
+    /// A lone shape's carried drawings at the mirror nodes (see
+    /// [`super::lone_carry`]); `None` for every other shape.
+    pub(super) carried: Option<&'a LoneCarry>,
 }
 
 impl ShapeSpace {
@@ -56,7 +61,7 @@ impl ShapeSpace {
         let mut states: Vec<State> = Vec::with_capacity(layout.base.len());
         // Per base node: the shape is fully covered in the drawing the node shows.
         let mut covered: Vec<bool> = Vec::with_capacity(layout.base.len());
-        for &(_, provenance) in &layout.base {
+        for (n, &(node, provenance)) in layout.base.iter().enumerate() {
             let (state, hidden_under) = match provenance {
                 Provenance::Key(k) => (
                     match &shape.drawings[k] {
@@ -72,12 +77,46 @@ impl ShapeSpace {
                     },
                     context.covered.get(k).copied().unwrap_or(false),
                 ),
+                // A lone shape: carried from its nearest drawn view.
+                Provenance::Mirror(_)
+                    if layout.mirrors == Mirrors::Model && context.carried.is_some() =>
+                {
+                    let carried = context
+                        .carried
+                        .and_then(|c| c.at.get(n))
+                        .and_then(Option::as_ref);
+                    (
+                        match carried {
+                            Some(carried) => State::Own(build.carried_drawing(
+                                index,
+                                shape,
+                                carried,
+                                &own_deltas,
+                                node.orientation,
+                            )?),
+                            None => State::Missing(None),
+                        },
+                        false,
+                    )
+                }
                 // A symmetric model: the twin's drawing in key view k, mirrored.
                 Provenance::Mirror(k) if layout.mirrors == Mirrors::Model => (
                     match context.twin {
-                        None => match states[k] {
-                            State::Own(slot) => State::Own(build.mirrored(slot)),
-                            other => other,
+                        // Its own mirror image: its own drawing, placed as a twin's.
+                        None => match &shape.drawings[k] {
+                            Some(drawing) => {
+                                let deltas =
+                                    own_deltas.get(k).cloned().flatten().unwrap_or_default();
+                                let slot = build.twin_drawing(
+                                    index,
+                                    drawing,
+                                    deltas,
+                                    k,
+                                    layout.keys[k],
+                                )?;
+                                State::Own(build.mirrored(slot))
+                            }
+                            None => states[k],
                         },
                         Some(twin) => match twin.drawings.get(k).and_then(Option::as_ref) {
                             Some(drawing) => {
@@ -85,11 +124,12 @@ impl ShapeSpace {
                                     .as_ref()
                                     .and_then(|d| d.get(k).cloned().flatten())
                                     .unwrap_or_default();
+                                // Styled as the twin is there (style slot V + k).
                                 let slot = build.twin_drawing(
                                     index,
                                     drawing,
                                     deltas,
-                                    k,
+                                    layout.keys.len() + k,
                                     layout.keys[k],
                                 )?;
                                 State::Own(build.mirrored(slot))
@@ -329,8 +369,13 @@ pub(super) fn placement_anchors(
         Vec::new()
     };
     let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
+    // A lone shape is not mirrored: its anchor is its drawings' alone.
+    let lone = |s: usize| paint.mirror.as_ref().is_some_and(|m| m.is_lone(s));
     let own: Vec<Anchor> = (0..shapes.len())
-        .map(|s| own_anchor(s, shapes, keys, twin(s), &mirror_keys))
+        .map(|s| {
+            let mirrored: &[usize] = if lone(s) { &[] } else { &mirror_keys };
+            own_anchor(s, shapes, keys, twin(s), mirrored)
+        })
         .collect::<Result<_, _>>()?;
     let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
     for (s, anchor) in own.iter().enumerate() {
@@ -408,13 +453,14 @@ impl ShapeBuild {
     /// centre c, with the residual c − P_key(X·a) of this shape's anchor a
     /// reflected by X: (x, y, z) ↦ (−x, y, z). Mirrored, the centre lands at
     /// P_mirror(a) + M·(c − M·P_mirror(a)) = M·c, the twin's mirrored
-    /// centre, since P_mirror(a) = M·P_key(X·a).
+    /// centre, since P_mirror(a) = M·P_key(X·a). Painted in style slot
+    /// `style` (see [`OrientationSpace::style_weights`]).
     pub(super) fn twin_drawing(
         &mut self,
         index: usize,
         drawing: &KeyDrawing,
         deltas: Vec<Delta>,
-        key_index: usize,
+        style: usize,
         key: Orientation,
     ) -> Result<Slot, SpaceError> {
         if drawing.points.len() != self.samples {
@@ -428,13 +474,74 @@ impl ShapeBuild {
             residual: center - key.basis().project(reflected),
             deltas,
         });
-        // Styled as this shape is in that key view.
-        self.sources.push(vec![(key_index, 1.0)]);
+        self.sources.push(vec![(style, 1.0)]);
         Ok(Slot {
             drawing: self.drawings.len() - 1,
             linear: DMat2::IDENTITY,
             map: IndexMap::identity(self.samples),
             visibility: if drawing.hidden { 0.0 } else { 1.0 },
+            varies: true,
+        })
+    }
+
+    /// A slot reading a lone shape's drawing carried to a mirror node at
+    /// `node` (see [`super::lone_carry`]): centred on its own centre c,
+    /// with the residual c − P_node(a), so the node shows it exactly where
+    /// it was carried; its variants' differences carried by the same map,
+    /// its visibility and style those of the view it comes from.
+    pub(super) fn carried_drawing(
+        &mut self,
+        index: usize,
+        shape: &ShapeViews,
+        carried: &CarriedDrawing,
+        own_deltas: &[Option<Vec<Delta>>],
+        node: Orientation,
+    ) -> Result<Slot, SpaceError> {
+        if carried.points.len() != self.samples {
+            return Err(SpaceError::SampleCountMismatch(index));
+        }
+        let center = bounding_box_center(&carried.points);
+        let linear = carried.map.linear;
+        let deltas = own_deltas
+            .get(carried.from)
+            .cloned()
+            .flatten()
+            .unwrap_or_default()
+            .into_iter()
+            .map(|delta| Delta {
+                offsets: delta.offsets.iter().map(|o| linear * *o).collect(),
+                residual: linear * delta.residual,
+                visibility: delta.visibility,
+            })
+            .collect();
+        let offsets: Vec<DVec2> = carried.points.iter().map(|p| *p - center).collect();
+        // A map that mirrors turns the contour clockwise: read it backwards.
+        let map = if linear.determinant() < 0.0 {
+            best_index_map(
+                &offsets,
+                DMat2::IDENTITY,
+                self.closed,
+                &self.reference,
+                self.closed,
+            )
+        } else {
+            IndexMap::identity(self.samples)
+        };
+        self.drawings.push(Drawing {
+            offsets,
+            residual: center - node.basis().project(self.anchor.position),
+            deltas,
+        });
+        self.sources.push(vec![(carried.from, 1.0)]);
+        let hidden = shape.drawings[carried.from]
+            .as_ref()
+            .is_some_and(|d| d.hidden);
+        let hidden = hidden || !carried.facing;
+        Ok(Slot {
+            drawing: self.drawings.len() - 1,
+            linear: DMat2::IDENTITY,
+            map,
+            visibility: if hidden { 0.0 } else { 1.0 },
             varies: true,
         })
     }

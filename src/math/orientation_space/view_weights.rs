@@ -1,21 +1,25 @@
-//! The key views a shape's blended drawing is made of, and their weights:
+//! The styles a shape's blended drawing is painted in, and their weights:
 //! what its per-view style ([`crate::math::view_style`]) is blended with.
 //!
 //! A node reads one drawing of the shape: a key view's own (also through a
-//! mirror, a reverse or a pole rotation, which take their source view's
-//! style), or one filled in from other nodes (step 4), which is made of
-//! their key views with the weights that filled it in. The weights at an
-//! orientation are the node weights of [`OrientationSpace::blend_at`] passed
-//! through that: the contour's weights, so each key view shows exactly its
-//! own style.
+//! reverse or a pole rotation, which take their source view's style), its
+//! twin's at a symmetric model's mirror (which brings the twin's style in
+//! that view), or one filled in from other nodes (step 4), which is made of
+//! theirs with the weights that filled it in. There are 2V style slots
+//! for V key views: slot k the shape's own style in view k, slot V + k its
+//! twin's. The weights at an orientation are the node weights of
+//! [`OrientationSpace::blend_at`] passed through that: the contour's
+//! weights, so each key view shows exactly its own style, and its mirror
+//! the twin's.
 
 use super::*;
 
 impl OrientationSpace {
-    /// Shape `shape`'s weight of each key view (one entry per key view,
-    /// summing to the blend's total) for the node weights `blend`.
-    pub fn key_view_weights(&self, shape: usize, blend: &Blend) -> Vec<f64> {
-        let mut weights = vec![0.0; self.layout.keys.len()];
+    /// Shape `shape`'s weight of each style slot (2V entries for V key
+    /// views: its own style in each, then its twin's; summing to the
+    /// blend's total) for the node weights `blend`.
+    pub fn style_weights(&self, shape: usize, blend: &Blend) -> Vec<f64> {
+        let mut weights = vec![0.0; 2 * self.layout.keys.len()];
         let space = &self.shapes[shape];
         for (node, w) in blend.entries() {
             let Some(slot) = space.slots.get(node) else {
@@ -86,7 +90,7 @@ mod tests {
         let space = space();
         for (view, o) in [(0, (0.0, 0.0)), (1, (0.0, 90.0)), (2, (89.999, 0.0))] {
             let blend = space.blend_at(Orientation::from_degrees(o.0, o.1));
-            let weights = space.key_view_weights(0, &blend);
+            let weights = space.style_weights(0, &blend);
             for (k, w) in weights.iter().enumerate() {
                 let expected = if k == view { 1.0 } else { 0.0 };
                 assert!((w - expected).abs() < 1e-3, "view {view}: {weights:?}");
@@ -98,7 +102,7 @@ mod tests {
     fn halfway_between_two_key_views_weighs_each_one_half() {
         let space = space();
         let blend = space.blend_at(Orientation::from_degrees(0.0, 45.0));
-        let weights = space.key_view_weights(0, &blend);
+        let weights = space.style_weights(0, &blend);
         assert!((weights[0] - 0.5).abs() < TOLERANCE, "{weights:?}");
         assert!((weights[1] - 0.5).abs() < TOLERANCE, "{weights:?}");
         assert!(weights[2].abs() < TOLERANCE, "{weights:?}");
@@ -109,7 +113,7 @@ mod tests {
         let space = space();
         // The back (0, 180°) is the reverse of the front.
         let blend = space.blend_at(Orientation::from_degrees(0.0, 180.0));
-        let weights = space.key_view_weights(0, &blend);
+        let weights = space.style_weights(0, &blend);
         assert!((weights[0] - 1.0).abs() < TOLERANCE, "{weights:?}");
     }
 
@@ -117,7 +121,7 @@ mod tests {
     fn a_view_the_shape_is_missing_from_is_made_of_the_views_it_is_drawn_in() {
         let space = space();
         let blend = space.blend_at(Orientation::from_degrees(0.0, 90.0));
-        let weights = space.key_view_weights(1, &blend);
+        let weights = space.style_weights(1, &blend);
         assert!(weights[1].abs() < TOLERANCE, "{weights:?}");
         let sum: f64 = weights.iter().sum();
         assert!((sum - 1.0).abs() < TOLERANCE, "{weights:?}");

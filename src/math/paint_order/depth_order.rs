@@ -18,7 +18,7 @@ impl DepthOrder {
         nodes: &[(Orientation, NodeDepths)],
     ) -> Self {
         let mut memo = OverlapMemo::new(shown.len(), keys.len());
-        Self::build_remembering(order, keys, shown, anchors, nodes, &[], &mut memo)
+        Self::build_remembering(order, keys, shown, anchors, nodes, &[], &[], &mut memo)
     }
 
     /// [`Self::build`], reading and filling `memo` for the drawings'
@@ -27,6 +27,9 @@ impl DepthOrder {
     /// units that its source hides entirely: at n they go behind every other
     /// unit (depth −max d − margin over the source's depths d) instead of
     /// being negated, so that blending with n never brings them forward.
+    /// `carried` lists the units whose depth at a node is carried instead
+    /// (see [`CarriedDepth`]).
+    #[allow(clippy::too_many_arguments)]
     pub fn build_remembering(
         order: &PaintOrder,
         keys: &[Orientation],
@@ -34,6 +37,7 @@ impl DepthOrder {
         anchors: &[DVec3],
         nodes: &[(Orientation, NodeDepths)],
         behind: &[Vec<bool>],
+        carried: &[CarriedDepth],
         memo: &mut OverlapMemo,
     ) -> Self {
         let shape_count = shown.len();
@@ -145,6 +149,7 @@ impl DepthOrder {
                 ..order.clone()
             },
             bumps: Vec::new(),
+            carried: carried.to_vec(),
         };
         built.derive(nodes, anchors, behind);
         built
@@ -223,6 +228,22 @@ impl DepthOrder {
                         }
                     }
                 }
+            }
+            for carry in self.carried.iter().filter(|c| c.node == n) {
+                let (u, from) = (carry.unit, carry.from);
+                let valid = |v: usize| v < units && from < base_nodes;
+                if !valid(u) || carry.with.is_empty() || !carry.with.iter().all(|&v| valid(v)) {
+                    continue;
+                }
+                let moved = carry
+                    .with
+                    .iter()
+                    .map(|&v| depths[v * base_nodes + n] - depths[v * base_nodes + from])
+                    .sum::<f64>()
+                    / carry.with.len() as f64;
+                let to = u * base_nodes + n;
+                depths[to] = depths[u * base_nodes + from] + moved;
+                corrections[to] = depths[to] - basis.depth(anchors[u]);
             }
         }
     }

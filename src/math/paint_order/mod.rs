@@ -218,6 +218,24 @@ pub enum NodeDepths {
     Twin(usize),
 }
 
+/// A unit whose depth at one node is carried from an earlier node instead
+/// of derived as the node's other units are: a shape alone on a symmetric
+/// model, at a mirror (see [`crate::math::orientation_space`]). Its depth
+/// at `node` is its depth at `from` moved by the mean change of the units
+/// `with` between the two nodes, D_n(u) = D_f(u) + mean_v (D_n(v) − D_f(v)),
+/// so it keeps its place among them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CarriedDepth {
+    /// The base node.
+    pub node: usize,
+    /// The unit's index (shapes, then parts).
+    pub unit: usize,
+    /// The base node it is carried from (a key view's).
+    pub from: usize,
+    /// The units it keeps its place among (indices, shapes then parts).
+    pub with: Vec<usize>,
+}
+
 /// Every unit's depth at every base node, and the levels to sort.
 #[derive(Clone, Debug, Default)]
 pub struct DepthOrder {
@@ -238,6 +256,8 @@ pub struct DepthOrder {
     /// Bumps that move swaps to where pairs overlap least (see
     /// [`crate::math::swap_placement`]); empty until placed.
     bumps: Vec<DepthBump>,
+    /// Units whose depth at a node is carried, not derived.
+    carried: Vec<CarriedDepth>,
 }
 
 /// A bump in one unit's depth over one edge (i, j) of the triangulation:

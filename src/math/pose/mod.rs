@@ -120,6 +120,9 @@ fn pose_unsorted_into(
 ) {
     let orientation = orientation.normalized();
     let blend = space.blend_at(orientation);
+    // Beyond the drawn views' hull the order, the visibility and the
+    // drawings are held; the anchors carry on.
+    let held = space.order_blend_at(orientation, &blend);
     pose.orientation = orientation;
     pose.shapes.truncate(space.shape_count());
     for s in 0..space.shape_count() {
@@ -138,7 +141,7 @@ fn pose_unsorted_into(
             continue;
         }
         let blended =
-            space.blend_shape_expressed_into(s, &blend, orientation, weights, &mut posed.points);
+            space.blend_shape_beyond_into(s, &held, orientation, weights, &mut posed.points);
         for p in &mut posed.points {
             *p += blended.center;
         }
@@ -154,7 +157,7 @@ fn pose_unsorted_into(
             RuleVisibility::Hidden => posed.visibility = 0.0,
         }
     }
-    order.blended_depths_into(&blend.0, &mut pose.unit_depths);
+    order.blended_depths_into(&held.pairs(), &mut pose.unit_depths);
     for posed in &mut pose.shapes {
         posed.depth = pose.unit_depths.get(posed.shape).copied().unwrap_or(0.0);
     }

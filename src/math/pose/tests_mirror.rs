@@ -36,6 +36,7 @@ fn order(mirror: bool) -> PaintOrder {
         mirror: mirror.then(|| MirrorTwins {
             shapes: vec![0, 2, 1],
             parts: Vec::new(),
+            lone: Vec::new(),
         }),
         ..PaintOrder::default()
     }

@@ -56,13 +56,14 @@ pub fn pose_model_turned_into(
     for frame in frames.iter().flatten() {
         if frame_index(frame, &turned).is_none() {
             let blend = space.blend_at(frame.orientation);
+            let held = space.order_blend_at(frame.orientation, &blend);
             let mut visibility = Vec::new();
             rules.visibility_into(frame.orientation, space.shape_count(), &mut visibility);
             let mut depths = Vec::new();
-            order.blended_depths_into(&blend.0, &mut depths);
+            order.blended_depths_into(&held.pairs(), &mut depths);
             turned.push(Turned {
                 frame: *frame,
-                blend,
+                held,
                 visibility,
                 depths,
             });
@@ -76,9 +77,9 @@ pub fn pose_model_turned_into(
             continue;
         };
         let posed = &mut pose.shapes[s];
-        let blended = space.blend_shape_expressed_into(
+        let blended = space.blend_shape_beyond_into(
             s,
-            &here.blend,
+            &here.held,
             frame.orientation,
             weights,
             &mut posed.points,
@@ -115,8 +116,9 @@ pub fn pose_model_turned_into(
 /// One turned frame and what the pose reads at its orientation.
 struct Turned {
     frame: TurnFrame,
-    /// Node weights at the frame's orientation.
-    blend: crate::math::triangulation::Blend,
+    /// The node weights at the frame's orientation, held beyond the hull
+    /// (see [`crate::math::orientation_space::OrderBlend`]).
+    held: crate::math::orientation_space::OrderBlend,
     /// What the view rules say there, per shape.
     visibility: Vec<RuleVisibility>,
     /// Every unit's depth there.

@@ -386,6 +386,7 @@ fn build_shapes(
     let mut element_shapes: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
     // Shape → its paint in each view it is drawn in (clip paths aside).
     let mut paints: Vec<Vec<(usize, ViewPaint)>> = Vec::new();
+    let kinds = shape_kinds(elements, keys);
     for (v, view_elements) in elements.iter().enumerate() {
         for (e, element) in view_elements.iter().enumerate() {
             let base_name = element
@@ -393,7 +394,10 @@ fn build_shapes(
                 .unwrap_or_else(|| format!("shape_{}", shapes.len() + 1));
             for (k, subpath) in element.subpaths.iter().enumerate() {
                 let key = (keys[v][e], k);
-                let kind = subpath.kind(&element.style);
+                let kind = kinds
+                    .get(&key)
+                    .copied()
+                    .unwrap_or_else(|| subpath.kind(&element.style));
                 let index = match shape_index.get(&key) {
                     Some(&i) => i,
                     None => {
@@ -442,6 +446,43 @@ fn build_shapes(
         warnings.push(format!("style differs per view: {}", differing.join("; ")));
     }
     (shapes, materials, orders)
+}
+
+/// What each shape (element key, subpath) becomes, from every view that
+/// draws it: a region where every view closes it; where some view leaves
+/// it open, an open shape, filled to its chord (`open_fill`) when some
+/// view fills it — a nose drawn as a line at the front and as a filled
+/// shape at the side — and a stroke otherwise.
+fn shape_kinds(
+    elements: &[&[Element]],
+    keys: &[Vec<usize>],
+) -> HashMap<(usize, usize), SubpathKind> {
+    let mut seen: HashMap<(usize, usize), (bool, bool)> = HashMap::new();
+    for (v, view_elements) in elements.iter().enumerate() {
+        for (e, element) in view_elements.iter().enumerate() {
+            for (k, subpath) in element.subpaths.iter().enumerate() {
+                let kind = subpath.kind(&element.style);
+                let fills = match kind {
+                    SubpathKind::Region => element.style.fill.is_some(),
+                    SubpathKind::OpenFilled => true,
+                    SubpathKind::Stroke => false,
+                };
+                let entry = seen.entry((keys[v][e], k)).or_insert((false, false));
+                entry.0 |= kind != SubpathKind::Region;
+                entry.1 |= fills;
+            }
+        }
+    }
+    seen.into_iter()
+        .map(|(key, (open, fills))| {
+            let kind = match (open, fills) {
+                (false, _) => SubpathKind::Region,
+                (true, true) => SubpathKind::OpenFilled,
+                (true, false) => SubpathKind::Stroke,
+            };
+            (key, kind)
+        })
+        .collect()
 }
 
 /// Gives every clipped shape its region: itself intersected with each clip

@@ -21,7 +21,8 @@ pub(super) fn drawing_bounds<'a>(elements: impl Iterator<Item = &'a Element>) ->
     }
 }
 
-/// SVG path data of a subpath in model units (4 decimals), closed with `Z` when the shape is closed.
+/// SVG path data of a subpath in model units (4 decimals), closed with `Z`
+/// when the shape is closed (with its closing line when only the subpath is).
 pub(super) fn path_data(
     subpath: &Subpath,
     closed: bool,
@@ -46,6 +47,14 @@ pub(super) fn path_data(
     }
     if closed {
         data.push_str(" Z");
+    } else if subpath.closed
+        && let Some(last) = subpath.segments.last().and_then(|s| s.last())
+        && *last != subpath.start
+    {
+        // A closed outline of a shape that is open elsewhere: its closing
+        // line drawn, so its stroke goes all round as in the file.
+        data.push_str(" L");
+        put(subpath.start, &mut data);
     }
     data
 }

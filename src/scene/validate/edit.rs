@@ -34,10 +34,21 @@ pub fn revalidate(
     });
     match redrawn {
         Some(redrawn) => {
+            let any = !redrawn.is_empty();
             for (s, view, path) in redrawn {
                 if let Some(contour) = parsed.shapes[s].contours[view].as_mut() {
                     contour.path = path;
                 }
+            }
+            // Twins found by geometry follow the drawings.
+            if any && let Some(pairing) = parsed.pairing.as_mut() {
+                crate::scene::mirror_geometry::pair_by_geometry(
+                    scene,
+                    &parsed.shapes,
+                    &parsed.paint,
+                    pairing,
+                );
+                parsed.paint.mirror = Some(pairing.twins.clone());
             }
         }
         None => *parsed = validate(scene)?,

@@ -165,8 +165,14 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     }
     validate_light(scene, &mut problems);
     validate_timeline(scene, &mut problems);
-    let (paint, pairing, order_problems) = resolve_paint_order(scene);
+    let (mut paint, mut pairing, order_problems) = resolve_paint_order(scene);
     problems.0.extend(order_problems);
+    if let Some(pairing) = pairing.as_mut()
+        && problems.0.is_empty()
+    {
+        crate::scene::mirror_geometry::pair_by_geometry(scene, &shapes, &paint, pairing);
+        paint.mirror = Some(pairing.twins.clone());
+    }
     let (rules, rule_problems) = resolve_view_rules(scene, &paint);
     problems.0.extend(rule_problems);
     if problems.0.is_empty() {
