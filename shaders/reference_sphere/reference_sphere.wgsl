@@ -21,7 +21,8 @@ struct Material {
     bands: u32,
     pattern: u32,
     _padding: u32,
-    // Cel: tone colours (linear) and the thresholds (packed 4 per vec4).
+    // Cel: tone colours (linear; w = −1: a level of the base colour) and the
+    // thresholds (packed 4 per vec4).
     colors: array<vec4<f32>, 16>,
     thresholds: array<vec4<f32>, 4>,
 }
@@ -36,7 +37,10 @@ struct SphereJob {
     // Scene time in seconds, material index.
     time: f32,
     material: u32,
-    _padding: vec2<u32>,
+    // 1: the effect's derivative by the base colour, shade(1) − shade(0)
+    // (every effect is affine in it), for shapes painted in a view's own colour.
+    derivative: u32,
+    _padding: u32,
 }
 
 @group(0) @binding(0) var<storage, read> jobs: array<SphereJob>;
@@ -93,12 +97,22 @@ fn threshold(material: u32, k: u32) -> f32 {
 
 @fragment
 fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
-    // Pointers, not copies: a software rasteriser copies a whole record
-    // (the material's is 23 vec4s) per fragment for a `let` of it.
-    let job = &jobs[in.job];
-    let m = &materials[job.material];
     var xy = vec2<f32>(in.uv.x * 2.0 - 1.0, 1.0 - in.uv.y * 2.0);
     if dot(xy, xy) > 1.0 { xy = normalize(xy); }
+    let job = &jobs[in.job];
+    if job.derivative == 1u {
+        let d = shade(in.job, xy, vec3<f32>(1.0)) - shade(in.job, xy, vec3<f32>(0.0));
+        return vec4<f32>(d.rgb, 1.0);
+    }
+    return shade(in.job, xy, materials[job.material].base.rgb);
+}
+
+// The effect of job `index` at the sphere's point `xy`, for base colour `base`.
+fn shade(index: u32, xy: vec2<f32>, base: vec3<f32>) -> vec4<f32> {
+    // Pointers, not copies: a software rasteriser copies a whole record
+    // (the material's is 23 vec4s) per fragment for a `let` of it.
+    let job = &jobs[index];
+    let m = &materials[job.material];
     let n = vec3<f32>(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
     // View space ↔ model space.
     // Columns: the view axes in model space, so view_to_model · n is n in model space.
@@ -110,7 +124,6 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
     let v = vec3<f32>(0.0, 0.0, 1.0);
     let diffuse = max(dot(n, l), 0.0);
     let r = reflect(-l, n);
-    let base = m.base.rgb;
     var color = base;
     switch m.kind {
         // The base colour as it is (no shape reads a solid sphere).
@@ -132,7 +145,9 @@ fn sphere_fragment(in: Varyings) -> @location(0) vec4<f32> {
             for (var i = 0u; i + 1u < m.bands; i++) {
                 if d >= threshold(job.material, i) { k = i + 1u; }
             }
-            color = m.colors[k].rgb;
+            // w = −1: a level of the base colour, else the band's own colour.
+            let band = m.colors[k];
+            color = select(band.rgb, base * band.rgb, band.w < 0.0);
         }
         case #{EFFECT_ENVIRONMENT}: {
             let reflected = view_to_model * reflect(-v, n);

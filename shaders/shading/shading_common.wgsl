@@ -30,11 +30,15 @@ struct ShapeRecord {
     // sphere's front is z + ρ·n_z), unused, unused.
     depth: vec4<f32>,
     // The sphere's square in its layer: s/S (drawn side over the array's),
-    // the lowest and highest uv half a texel inside it, unused.
+    // the lowest and highest uv half a texel inside it, and the layer of
+    // its derivative by the base colour (−1: none).
     sphere: vec4<f32>,
     // The stroke: half-width (pixels or model units), 1 when in model
     // units, 1 when the contour is closed, unused.
     outline: vec4<f32>,
+    // The fill less the material's base colour (linear rgb): a view's own
+    // fill colour is the sphere plus tint times its derivative.
+    tint: vec4<f32>,
     // Contour samples (point.xy, outward normal.xy) in `contours`.
     contour_offset: u32,
     contour_count: u32,
@@ -48,7 +52,7 @@ struct ShapeRecord {
     // Reference-sphere layer of the material; -1: flat colour.
     layer: i32,
     // Bit 0: per-pixel normal field. Bit 1: cel (nearest sampling).
-    // Bit 2: screen-space hatching.
+    // Bit 2: screen-space hatching. Bit 3: tinted (a view's own fill).
     flags: u32,
 }
 

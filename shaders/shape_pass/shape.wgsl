@@ -404,9 +404,20 @@ fn shade_fragment(in: Varyings) -> @location(0) vec4<f32> {
     let layer = shapes[shape].layer;
     let uv = sphere_uv(shape, normal_at(shape, in.model).xy);
 #ifdef COVER_NEAREST
-    let c = textureSampleLevel(spheres, nearest_sampler, uv, layer, 0.0);
+    var c = textureSampleLevel(spheres, nearest_sampler, uv, layer, 0.0);
+#ifdef COVER_TINTED
+    let derivative = textureSampleLevel(spheres, nearest_sampler, uv, i32(shapes[shape].sphere.w), 0.0);
+#endif
 #else
-    let c = textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0);
+    var c = textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0);
+#ifdef COVER_TINTED
+    let derivative = textureSampleLevel(spheres, smooth_sampler, uv, i32(shapes[shape].sphere.w), 0.0);
+#endif
+#endif
+#ifdef COVER_TINTED
+    // A view's own fill colour c': the sphere of colour c' is
+    // S(base) + (c' − base)·dS/dbase (every effect is affine in it).
+    c = vec4<f32>(c.rgb + shapes[shape].tint.rgb * derivative.rgb, c.a);
 #endif
 #ifdef COVER_SCREEN_HATCH
     return output(vec4<f32>(screen_hatch(shape, in.clip.xy, c.r), alpha));
@@ -444,6 +455,12 @@ fn fur_vertex(v: FurIn) -> FurOut {
     if layer >= 0 {
         let uv = sphere_uv(v.shape, v.normal);
         color = vec4<f32>(textureSampleLevel(spheres, smooth_sampler, uv, layer, 0.0).rgb, color.a);
+        // A view's own fill colour (see shade_fragment).
+        let derivative = i32(shapes[v.shape].sphere.w);
+        if derivative >= 0 {
+            let d = textureSampleLevel(spheres, smooth_sampler, uv, derivative, 0.0).rgb;
+            color = vec4<f32>(color.rgb + shapes[v.shape].tint.rgb * d, color.a);
+        }
     }
     return FurOut(vec4<f32>(xy, 0.0, 1.0), color, v.along_across, v.shape);
 }

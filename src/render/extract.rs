@@ -14,7 +14,7 @@ use crate::math::polygon::bounding_box;
 use crate::math::pose::polyline_normals;
 use crate::model::{
     BooleanFill, DrawOrder, Fur, ModelBounds, ModelOrientation, Outline, PlacedConstraints,
-    PosedStyle, ShadingMaterial, Shape, ShapeMaterial, ShapePose,
+    PosedStyle, ShadingMaterial, Shape, ShapeMaterial, ShapePose, ViewStyles,
 };
 use crate::model::{SceneLight, SceneShading};
 use crate::scene::color::Color as SceneColor;
@@ -115,6 +115,27 @@ pub struct ExtractedShape {
     pub geometry_changed: bool,
     /// The contour itself changed (its normal field is stale).
     pub contour_changed: bool,
+    /// For a shape some key view fills in another colour than its
+    /// material's: its fill less the material's base colour (linear RGB,
+    /// 0), by which a shaded effect's sphere is tinted (see
+    /// [`super::reference_sphere`]); `None` for every other shape.
+    pub tint: Option<Vec4>,
+}
+
+/// The tint of a shape with per-view `styles` posed as `posed` on a
+/// material of colour `base` (see [`ExtractedShape::tint`]): `None` unless
+/// some view fills it in another colour.
+fn view_fill_tint(styles: &ViewStyles, posed: &PosedStyle, base: SceneColor) -> Option<Vec4> {
+    let b = linear(base);
+    let base = crate::math::DVec3::new(f64::from(b.x), f64::from(b.y), f64::from(b.z));
+    let differs = styles
+        .0
+        .iter()
+        .any(|s| s.fill_opacity > 0.0 && (s.fill - base).abs().max_element() > 1e-4);
+    differs.then(|| {
+        let d = posed.0.fill - base;
+        Vec4::new(d.x as f32, d.y as f32, d.z as f32, 0.0)
+    })
 }
 
 /// Every shape of every model, keyed by main-world entity.
@@ -159,13 +180,25 @@ pub fn extract_shapes(
             Option<&Fur>,
             Option<Ref<BooleanFill>>,
             Option<&PosedStyle>,
+            Option<&ViewStyles>,
         )>,
     >,
     materials: Extract<Query<&ShadingMaterial>>,
 ) {
     let mut seen = 0;
-    for (entity, shape, pose, material, outline, parent, placed, fur, boolean, posed_style) in
-        &shapes
+    for (
+        entity,
+        shape,
+        pose,
+        material,
+        outline,
+        parent,
+        placed,
+        fur,
+        boolean,
+        posed_style,
+        view_styles,
+    ) in &shapes
     {
         let base = materials
             .get(material.0)
@@ -174,6 +207,9 @@ pub fn extract_shapes(
             Some(posed) => ShapeStyle::posed(&shape, posed, outline),
             None => ShapeStyle::of(&shape, base, outline),
         };
+        let tint = posed_style
+            .zip(view_styles)
+            .and_then(|(posed, styles)| view_fill_tint(styles, posed, base));
         seen += 1;
         match extracted.shapes.get_mut(&entity) {
             Some(current) => {
@@ -206,6 +242,7 @@ pub fn extract_shapes(
                 current.material = material.0;
                 current.style = style;
                 current.fur = fur.map(|f| f.0.clone());
+                current.tint = tint;
             }
             None => {
                 let mut new = ExtractedShape {
@@ -222,6 +259,7 @@ pub fn extract_shapes(
                     root: parent.parent(),
                     geometry_changed: true,
                     contour_changed: true,
+                    tint,
                 };
                 if let Some(b) = &boolean {
                     apply_region(&mut new, b);

@@ -35,6 +35,9 @@ pub const FLAG_PER_PIXEL: u32 = 1;
 pub const FLAG_NEAREST: u32 = 2;
 /// Flag: screen-space hatching over the sphere's tone.
 pub const FLAG_SCREEN_HATCH: u32 = 4;
+/// Flag: the fill is a view's own colour, not the material's: the sphere
+/// plus `tint` times its derivative by the base colour (layer `sphere.w`).
+pub const FLAG_TINTED: u32 = 8;
 
 /// One shape as the shading passes see it (`ShapeRecord` in
 /// `shading/shading_common.wgsl`).
@@ -57,11 +60,15 @@ pub struct GpuShapeRecord {
     /// the shorter side of its box: a sphere's front is z + ρ·n_z), unused, unused.
     pub depth: Vec4,
     /// Where the sphere is in its layer: `s/S` (its drawn side over the
-    /// array's), the lowest and highest `uv` half a texel inside it, unused.
+    /// array's), the lowest and highest `uv` half a texel inside it, and
+    /// the layer of its derivative by the base colour (−1: none).
     pub sphere: Vec4,
     /// The stroke: half-width (pixels or model units), 1 when in model
     /// units, 1 when the contour is closed, unused.
     pub outline: Vec4,
+    /// The fill colour less the material's base colour (linear RGB, and
+    /// 0): what the sphere's derivative is scaled by (`FLAG_TINTED`).
+    pub tint: Vec4,
     /// First contour sample.
     pub contour_offset: u32,
     /// Contour samples.
@@ -148,8 +155,12 @@ pub struct GpuSphereJob {
     pub time: f32,
     /// Index into the material buffer.
     pub material: u32,
+    /// 1: draw the effect's derivative by the base colour,
+    /// `shade(1) − shade(0)`, instead of the effect (see
+    /// [`super::reference_sphere`]).
+    pub derivative: u32,
     /// Alignment.
-    pub padding: bevy::math::UVec2,
+    pub padding: u32,
 }
 
 /// One vertex: a model-space point and an offset from it in pixels.

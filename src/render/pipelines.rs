@@ -20,7 +20,7 @@
 //! and stroked on the CPU.
 
 use super::gpu::{
-    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, GpuViewTransform,
+    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, FLAG_TINTED, GpuShapeRecord, GpuViewTransform,
     fur_vertex_layout, vertex_layout,
 };
 use super::shading::shared_layout;
@@ -88,6 +88,8 @@ pub struct CoverKind {
     pub nearest: bool,
     /// Screen-space hatching over the sphere's tone.
     pub screen_hatch: bool,
+    /// The sphere tinted by its derivative: a view's own fill colour.
+    pub tinted: bool,
 }
 
 impl CoverKind {
@@ -101,6 +103,7 @@ impl CoverKind {
                 per_pixel: record.layer < 0 || record.flags & FLAG_PER_PIXEL != 0,
                 nearest: false,
                 screen_hatch: false,
+                tinted: false,
             };
         }
         if record.layer < 0 {
@@ -109,6 +112,7 @@ impl CoverKind {
                 per_pixel: true,
                 nearest: false,
                 screen_hatch: false,
+                tinted: false,
             };
         }
         Self {
@@ -116,13 +120,14 @@ impl CoverKind {
             per_pixel: record.flags & FLAG_PER_PIXEL != 0,
             nearest: record.flags & FLAG_NEAREST != 0,
             screen_hatch: record.flags & FLAG_SCREEN_HATCH != 0,
+            tinted: record.flags & FLAG_TINTED != 0 && record.flags & FLAG_SCREEN_HATCH == 0,
         }
     }
 
     /// Every kind a record can have in a view drawing `output`.
     pub fn all(output: ViewOutput) -> Vec<Self> {
         let mut kinds: Vec<Self> = Vec::new();
-        for (layer, flags) in std::iter::once((-1, 0)).chain((0..8).map(|f| (0, f))) {
+        for (layer, flags) in std::iter::once((-1, 0)).chain((0..16).map(|f| (0, f))) {
             let record = GpuShapeRecord {
                 layer,
                 flags,
@@ -143,6 +148,7 @@ impl CoverKind {
             (self.per_pixel, "COVER_PER_PIXEL"),
             (self.nearest, "COVER_NEAREST"),
             (self.screen_hatch, "COVER_SCREEN_HATCH"),
+            (self.tinted, "COVER_TINTED"),
         ]
         .into_iter()
         .filter_map(|(on, name)| on.then_some(name))

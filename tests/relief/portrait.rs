@@ -446,3 +446,144 @@ fn beyond_the_drawings_the_shapes_keep_close_to_the_sketch_they_were_drawn_from(
     );
     assert!(worst > 0.0, "{report:?}");
 }
+
+/// `def` with every per-view fill colour at `view` made its shape's
+/// material colour (a copy of its material, of that base colour) and the
+/// styles' colours taken out: at `view` it must look like `def` itself,
+/// whatever the effect.
+fn baked_at(def: &relief::scene::format::SceneDef, view: &str) -> relief::scene::format::SceneDef {
+    let mut baked = def.clone();
+    for (i, shape) in def.shapes.iter().enumerate() {
+        let Some(colour) = shape.styles.get(view).and_then(|s| s.fill) else {
+            continue;
+        };
+        let own = def
+            .materials
+            .iter()
+            .find(|m| m.name == shape.material)
+            .unwrap();
+        let name = format!("baked_{i}");
+        baked.materials.push(relief::scene::format::MaterialDef {
+            name: name.clone(),
+            base_color: colour,
+            effect: own.effect.clone(),
+        });
+        baked.shapes[i].material = name;
+        for (_, style) in baked.shapes[i].styles.0.iter_mut() {
+            style.fill = None;
+        }
+    }
+    baked
+}
+
+/// Share of pixels whose colours are within `tolerance` of each other.
+fn agreement(a: &RgbImage, b: &RgbImage, tolerance: i32) -> f64 {
+    let close = a
+        .pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| (0..3).all(|i| (i32::from(p.0[i]) - i32::from(q.0[i])).abs() <= tolerance))
+        .count();
+    close as f64 / (a.width() * a.height()) as f64
+}
+
+#[test]
+fn a_views_own_fill_colour_shows_under_phong_and_cel_as_its_material_lit_in_that_colour() {
+    require_gpu!();
+    let (scene, _) = import_portrait(&[], "portrait_fill.scene.ron");
+    let def = load_scene_file(&scene).unwrap().def;
+    // The face is darker at three-quarter, the nose filled there only.
+    let face = def.shapes.iter().find(|s| s.name == "Head/face").unwrap();
+    assert!(
+        face.styles
+            .get("three_quarter")
+            .and_then(|s| s.fill)
+            .is_some()
+    );
+    let dir = scratch("portrait_fill");
+    let mut report = Vec::new();
+    for effect in ["phong", "cel"] {
+        for (view, pitch, yaw) in [("front", 0.0, 0.0), ("three_quarter", 0.0, -42.0)] {
+            let baked = dir.join(format!("baked_{view}.scene.ron"));
+            relief::scene::save_scene_file(&baked, &baked_at(&def, view)).unwrap();
+            let shot = |file: &std::path::Path, name: &str| {
+                let out = dir.join(format!("{name}_{effect}_{view}.png"));
+                let (p, y) = (f64::to_string(&pitch), f64::to_string(&yaw));
+                render(
+                    file,
+                    &out,
+                    &[
+                        "--size", "256x256", "--pitch", &p, "--yaw", &y, "--effect", effect,
+                    ],
+                );
+                image::open(&out).unwrap().to_rgb8()
+            };
+            let styled = shot(&scene, "styled");
+            let lit = shot(&baked, "baked");
+            let share = agreement(&styled, &lit, 3);
+            report.push(format!("{effect} at {view}: {:.2} %", 100.0 * share));
+            assert!(share >= 0.98, "{report:?}");
+        }
+    }
+    println!(
+        "a view's fill under shading, like its material lit in that colour: {}",
+        report.join("; ")
+    );
+}
+
+#[test]
+fn at_the_mirrored_view_a_twin_brings_its_own_style() {
+    let (scene, _) = import_portrait(&[], "portrait_twin_style.scene.ron");
+    let mut def = load_scene_file(&scene).unwrap().def;
+    // The right brow is drawn red at three-quarter (its near side).
+    let red = relief::scene::color::Color::rgb(0xd0, 0x20, 0x20);
+    let right = def
+        .shapes
+        .iter()
+        .position(|s| s.name == "Head/Brows/RightBrow/brow")
+        .unwrap();
+    let left = def
+        .shapes
+        .iter()
+        .position(|s| s.name == "Head/Brows/LeftBrow/brow")
+        .unwrap();
+    def.shapes[right].styles.0.push((
+        "three_quarter".into(),
+        relief::scene::format::ViewStyleDef {
+            fill: Some(red),
+            ..Default::default()
+        },
+    ));
+    let file = scene.with_file_name("portrait_red_brow.scene.ron");
+    relief::scene::save_scene_file(&file, &def).unwrap();
+    let loaded = load_scene_file(&file).unwrap();
+    let model = Model::build(&loaded).unwrap();
+    let posed = |s: usize, yaw: f64| {
+        let styles =
+            relief::model::view_styles::resolve_shape_styles(&loaded.def, &loaded.parsed, s)
+                .expect("the brows have styles");
+        let blend = model.space.blend_at(Orientation::from_degrees(0.0, yaw));
+        let weights = model.space.style_weights(s, &blend);
+        relief::math::view_style::blend_view_styles(&styles.0, &weights).fill
+    };
+    let linear = |c: relief::scene::color::Color| {
+        relief::math::DVec3::new(
+            relief::scene::color::srgb_to_linear(c.r),
+            relief::scene::color::srgb_to_linear(c.g),
+            relief::scene::color::srgb_to_linear(c.b),
+        )
+    };
+    let close = |a: relief::math::DVec3, b: relief::math::DVec3| (a - b).abs().max_element() < 1e-9;
+    // At the drawn view the right brow is red, the left its own colour.
+    assert!(close(posed(right, -42.0), linear(red)));
+    assert!(!close(posed(left, -42.0), linear(red)));
+    // At the mirrored view the left brow shows the right brow's drawing,
+    // and so its red; the right brow shows the left's, in the left's colour.
+    assert!(
+        close(posed(left, 42.0), linear(red)),
+        "{:?}",
+        posed(left, 42.0)
+    );
+    assert!(!close(posed(right, 42.0), linear(red)));
+    // At the front both are their own.
+    assert!(!close(posed(left, 0.0), linear(red)) && !close(posed(right, 0.0), linear(red)));
+}

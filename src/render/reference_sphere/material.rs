@@ -62,11 +62,14 @@ pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
             let n = (*bands).clamp(2, 16);
             g.bands = n;
             for k in 0..n as usize {
+                // A band of the artist's own colour, or the base colour at a
+                // level (w = −1: the shader multiplies, so that a view's own
+                // fill colour shades the bands too).
                 g.colors[k] = match colors.get(k) {
                     Some(c) => rgb(*c),
                     None => {
                         let level = 0.35 + 0.65 * k as f32 / (n - 1) as f32;
-                        Vec4::new(base.x * level, base.y * level, base.z * level, base.w)
+                        Vec4::new(level, level, level, -1.0)
                     }
                 };
             }

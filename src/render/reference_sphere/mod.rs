@@ -4,6 +4,16 @@
 //! material, its model's orientation or light, its size, or (for lava) the
 //! scene time changed.
 //!
+//! **A view's own fill colour.** Every effect is affine in the base colour
+//! c: S(c) = S(0) + c·D per channel, D = S(1) − S(0) (Phong's
+//! c·(k_a + k_d n·l) + specular, Gooch's cool + α·c to warm + β·c, the
+//! environment map's lit c mixed with the sky, textures, lava's crust,
+//! object-space hatching's paper). So a shape painted in another colour c′
+//! than its material's base c (a key view's `fill`, blended) reads
+//! S(c) + (c′ − c)·D: exactly its material lit in c′. D is drawn, in the
+//! float layers, as one more layer for each material such a shape uses
+//! (the job's `derivative`), only then.
+//!
 //! A layer's sphere is drawn no larger than it is seen: into the top-left
 //! `s`×`s` texels of its layer, `s` the largest on-screen side of the shapes
 //! that read it (one texel per pixel, see [`sphere_side`]), at most the
@@ -25,7 +35,7 @@ use crate::math::DVec3;
 use crate::math::environment::{CUBE_FACE_SIZE, environment_cube};
 use crate::scene::format::Effect;
 use bevy::ecs::entity::EntityHashMap;
-use bevy::math::{UVec2, Vec4};
+use bevy::math::Vec4;
 use bevy::prelude::*;
 use bevy::render::diagnostic::RecordDiagnostics;
 use bevy::render::render_resource::binding_types::{
@@ -64,6 +74,9 @@ pub struct ReferenceSpheres {
     pub nearest_sampler: Sampler,
     /// Layer of each material entity.
     pub layer_of: EntityHashMap<u32>,
+    /// Layer of the derivative by the base colour of each material that a
+    /// shape painted in a view's own colour uses.
+    pub derivative_of: EntityHashMap<u32>,
     materials: StorageBuffer<Vec<GpuMaterial>>,
     jobs: StorageBuffer<Vec<GpuSphereJob>>,
     drawn_jobs: Vec<GpuSphereJob>,
@@ -137,6 +150,7 @@ impl ReferenceSpheres {
             smooth_sampler: make_sampler(FilterMode::Linear),
             nearest_sampler: make_sampler(FilterMode::Nearest),
             layer_of: EntityHashMap::default(),
+            derivative_of: EntityHashMap::default(),
             materials: StorageBuffer::default(),
             jobs: StorageBuffer::default(),
             drawn_jobs: Vec::new(),
@@ -251,7 +265,22 @@ pub fn prepare_reference_spheres(
         .iter()
         .map(|e| texels_per_pixel(&materials.materials[e].effect))
         .collect();
-    let sides = layer_sides(
+    // The materials whose derivative some shape reads (a view's own fill).
+    let tinted: Vec<usize> = (0..entities.len())
+        .filter(|&i| {
+            !materials.materials[&entities[i]].effect.is_solid()
+                && shapes
+                    .shapes
+                    .values()
+                    .any(|s| s.material == entities[i] && s.tint.is_some())
+        })
+        .collect();
+    // Each layer's material and whether it holds the derivative.
+    let layer_list: Vec<(usize, bool)> = (0..entities.len())
+        .map(|i| (i, false))
+        .chain(tinted.iter().map(|&i| (i, true)))
+        .collect();
+    let mut sides = layer_sides(
         &entities,
         &detail,
         &shapes,
@@ -259,6 +288,8 @@ pub fn prepare_reference_spheres(
         &spheres.layer_sides,
         size,
     );
+    let derivative_sides: Vec<u32> = tinted.iter().map(|&i| sides[i]).collect();
+    sides.extend(derivative_sides);
     let resized = sides != spheres.layer_sides;
     let anything =
         materials.changed || roots.changed || time.changed || resized || spheres.texture.is_none();
@@ -273,7 +304,12 @@ pub fn prepare_reference_spheres(
         .enumerate()
         .map(|(i, e)| (*e, i as u32))
         .collect();
-    let layers = (entities.len() as u32).max(1);
+    spheres.derivative_of = tinted
+        .iter()
+        .enumerate()
+        .map(|(j, &i)| (entities[i], (entities.len() + j) as u32))
+        .collect();
+    let layers = (layer_list.len() as u32).max(1);
     let mut all_dirty = false;
     if spheres.texture.is_none()
         || spheres.size != size
@@ -317,11 +353,10 @@ pub fn prepare_reference_spheres(
         .iter()
         .map(|e| gpu_material(&materials.materials[e]))
         .collect();
-    let jobs: Vec<GpuSphereJob> = entities
+    let jobs: Vec<GpuSphereJob> = layer_list
         .iter()
-        .enumerate()
-        .map(|(i, e)| {
-            let m = &materials.materials[e];
+        .map(|&(i, derivative)| {
+            let m = &materials.materials[&entities[i]];
             let root = roots.roots.get(&m.root);
             let orientation = root.map_or(crate::math::orientation::Orientation::FRONT, |r| {
                 r.orientation
@@ -347,15 +382,18 @@ pub fn prepare_reference_spheres(
                 light: vec4(light, intensity as f32),
                 time: if animated { time.seconds as f32 } else { 0.0 },
                 material: i as u32,
-                padding: UVec2::ZERO,
+                derivative: u32::from(derivative),
+                padding: 0,
             }
         })
         .collect();
-    for layer in 0..entities.len() {
+    let layer_materials: Vec<GpuMaterial> =
+        layer_list.iter().map(|&(i, _)| gpu_materials[i]).collect();
+    for layer in 0..layer_list.len() {
         let changed = all_dirty
             || spheres.layer_sides.get(layer) != sides.get(layer)
             || spheres.drawn_jobs.get(layer) != Some(&jobs[layer])
-            || spheres.drawn_materials.get(layer) != Some(&gpu_materials[layer]);
+            || spheres.drawn_materials.get(layer) != Some(&layer_materials[layer]);
         if changed && !spheres.dirty.contains(&(layer as u32)) {
             spheres.dirty.push(layer as u32);
         }
@@ -364,12 +402,12 @@ pub fn prepare_reference_spheres(
     if gpu_materials.is_empty() {
         return;
     }
-    spheres.materials.set(gpu_materials.clone());
+    spheres.materials.set(gpu_materials);
     spheres.materials.write_buffer(&device, &queue);
     spheres.jobs.set(jobs.clone());
     spheres.jobs.write_buffer(&device, &queue);
     spheres.drawn_jobs = jobs;
-    spheres.drawn_materials = gpu_materials;
+    spheres.drawn_materials = layer_materials;
     let (Some(jobs), Some(materials)) = (spheres.jobs.binding(), spheres.materials.binding())
     else {
         return;

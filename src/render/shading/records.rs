@@ -10,7 +10,7 @@ use crate::render::extract::{
     ExtractedMaterials, ExtractedRoots, ExtractedShape, ExtractedShapes, linear,
 };
 use crate::render::gpu::{
-    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, GpuShapeRecord, constraint_kind,
+    FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, FLAG_TINTED, GpuShapeRecord, constraint_kind,
 };
 use crate::render::reference_sphere::ReferenceSpheres;
 use crate::scene::format::{Effect, HatchSpace, NormalFieldMode, StrokeUnits};
@@ -125,6 +125,16 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
         _ => -1,
     };
     let (scale, lo_uv, hi_uv) = inputs.spheres.uv_window(layer.max(0) as u32);
+    // A view's own fill colour: the sphere tinted by its derivative
+    // (screen-space hatching strokes over the fill colour itself).
+    let derivative = inputs.spheres.derivative_of.get(&shape.material);
+    let (tint, derivative_layer) = match (shape.tint, derivative) {
+        (Some(tint), Some(&d)) if layer >= 0 && flags & FLAG_SCREEN_HATCH == 0 => {
+            flags |= FLAG_TINTED;
+            (tint, d as f32)
+        }
+        _ => (Vec4::ZERO, -1.0),
+    };
     let record = GpuShapeRecord {
         fill: shape.style.fill.map_or(Vec4::ZERO, |f| f.0),
         stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.2),
@@ -135,7 +145,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
             Vec4::new(f.width as f32, f.tip_fade as f32, 0.0, 0.0)
         }),
         depth: Vec4::new(shape.depth as f32, height as f32, 0.0, 0.0),
-        sphere: Vec4::new(scale, lo_uv, hi_uv, 0.0),
+        sphere: Vec4::new(scale, lo_uv, hi_uv, derivative_layer),
         outline: shape
             .style
             .stroke
@@ -148,6 +158,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
                     0.0,
                 )
             }),
+        tint,
         contour_offset: 0,
         contour_count: shape.points.len() as u32,
         constraint_offset: 0,
