@@ -7,7 +7,7 @@
 
 // Effect kinds (GpuMaterial.kind) are shader defs, EFFECT_PHONG and so on,
 // one per entry of the effect table in src/scene/effect_table.rs; each has
-// its case in `sphere_fragment` (a test checks that every entry has one).
+// its case in `shade` (a test checks that every entry has one).
 
 struct Material {
     base: vec4<f32>,

@@ -70,6 +70,12 @@ impl Document {
         self.revision
     }
 
+    /// The twins of the scene as its last check found them (by name, by
+    /// hand and by geometry), when it has been checked since the last undo.
+    pub fn pairing(&self) -> Option<&crate::scene::mirror_pairs::Pairing> {
+        self.validated.as_ref()?.pairing.as_ref()
+    }
+
     /// The scene validated, with its drawings parsed, for the model systems
     /// (kept from the edit that made it, checked again only after undo or
     /// redo).

@@ -24,8 +24,8 @@ use crate::math::polygon::bounding_box;
 /// Samples per outline the comparison reads.
 pub const MATCH_SAMPLES: usize = 64;
 
-/// Whether view (pitch, yaw) in degrees is its own mirror: yaw 0 or 180°.
-fn self_mirror(yaw_degrees: f64) -> bool {
+/// Whether a view at `yaw_degrees` is its own mirror: yaw 0 or 180°.
+pub fn is_self_mirror(yaw_degrees: f64) -> bool {
     yaw_degrees.to_radians().sin().abs() < 1e-9
 }
 
@@ -38,7 +38,7 @@ pub fn pair_by_geometry(
     pairing: &mut Pairing,
 ) {
     let views: Vec<usize> = (0..scene.views.len())
-        .filter(|&v| self_mirror(scene.views[v].yaw))
+        .filter(|&v| is_self_mirror(scene.views[v].yaw))
         .collect();
     let undecided: Vec<usize> = (0..scene.shapes.len().min(shapes.len()))
         .filter(|&s| pairing.undecided.get(s).copied().unwrap_or(false))
@@ -72,7 +72,7 @@ pub fn pair_by_geometry(
             closed: scene.shapes[s].closed,
         })
         .collect();
-    // Boxes, to skip pairs that lie far from each other's mirror image.
+    // Boxes, to skip pairs that cannot be each other's mirror image.
     let boxes: Vec<Vec<Option<(DVec2, DVec2)>>> = candidates
         .iter()
         .map(|c| {
@@ -82,6 +82,9 @@ pub fn pair_by_geometry(
                 .collect()
         })
         .collect();
+    // The Hausdorff distance of two outlines is at least the difference of
+    // any edge of their boxes: a pair whose mirrored boxes differ more than
+    // the tolerance cannot match, and is not compared.
     let sizes = model_sizes(shapes, &views);
     let near_mirror = |a: usize, b: usize| {
         boxes[a]
@@ -91,8 +94,8 @@ pub fn pair_by_geometry(
             .all(|((x, y), size)| match (x, y) {
                 (Some((alo, ahi)), Some((blo, bhi))) => {
                     let (mlo, mhi) = (DVec2::new(-ahi.x, alo.y), DVec2::new(-alo.x, ahi.y));
-                    let gap = (mlo - *bhi).max(*blo - mhi).max(DVec2::ZERO).length();
-                    gap <= MIRROR_MATCH_TOLERANCE * size
+                    let off = (mlo - *blo).abs().max((mhi - *bhi).abs()).max_element();
+                    off <= MIRROR_MATCH_TOLERANCE * size
                 }
                 (None, None) => true,
                 _ => false,

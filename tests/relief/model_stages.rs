@@ -181,7 +181,7 @@ impl Lcg {
 
 /// A random scene: 1–5 views anywhere (poles and seams favoured), 1–6 shapes
 /// drawn as random star polygons in random directions, missing from some
-/// views, hidden in others, some symmetric.
+/// views, hidden in others, some symmetric; half the scenes mirrored.
 fn random_scene(rng: &mut Lcg) -> String {
     let mut views = Vec::new();
     let count = 1 + (rng.next() * 5.0) as usize;
@@ -235,9 +235,12 @@ fn random_scene(rng: &mut Lcg) -> String {
         .enumerate()
         .map(|(i, (p, y))| format!("(name: \"v{i}\", pitch: {p}, yaw: {y})"))
         .collect();
+    // Half the scenes are left/right symmetric: their unnamed shapes are
+    // paired by geometry or left alone, and carried to the mirrored views.
     format!(
-        "(version: 1, views: [{}], materials: [(name: \"m\", base_color: \"#ffffff\")], shapes: [{}])",
+        "(version: 1, views: [{}], mirror: {}, materials: [(name: \"m\", base_color: \"#ffffff\")], shapes: [{}])",
         views.join(", "),
+        rng.next() < 0.5,
         shapes.join(", ")
     )
 }
@@ -245,7 +248,7 @@ fn random_scene(rng: &mut Lcg) -> String {
 #[test]
 fn random_scenes_build_and_pose_finite_contours_everywhere() {
     let mut rng = Lcg(0x5eed);
-    let mut built = 0;
+    let (mut built, mut alone, mut paired) = (0, 0, 0);
     for case in 0..60 {
         let text = random_scene(&mut rng);
         // Random drawings may be degenerate; those must be clean errors.
@@ -257,6 +260,10 @@ fn random_scenes_build_and_pose_finite_contours_everywhere() {
             Err(e) => panic!("case {case}: a valid scene failed to build: {e}\n{text}"),
         };
         built += 1;
+        if let Some(pairing) = &loaded.parsed.pairing {
+            alone += pairing.alone.len();
+            paired += pairing.by_geometry.len();
+        }
         for _ in 0..6 {
             let o = Orientation::from_degrees(rng.range(-90.0, 90.0), rng.range(-400.0, 400.0));
             let pose = model.pose(o);
@@ -270,6 +277,11 @@ fn random_scenes_build_and_pose_finite_contours_everywhere() {
         }
     }
     assert!(built > 40, "only {built} of 60 random scenes were valid");
+    println!("{built} random scenes: {alone} shapes alone, {paired} pairs by geometry");
+    assert!(
+        alone > 10,
+        "the mirrored scenes had only {alone} shapes alone"
+    );
 }
 
 /// Every shape's views as the model builds them from `scene`.

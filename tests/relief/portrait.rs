@@ -184,9 +184,8 @@ fn on_the_mirrored_side_hair_covers_the_face_no_more_than_on_the_drawn_side() {
         let over = hair_over_skin(&mirrored_side, &drawn_side);
         let under = hair_over_skin(&drawn_side, &mirrored_side);
         report.push(format!("ψ = {psi}: {over} / {under}"));
-        // A few pixels of slack for counts near zero.
         assert!(
-            over as f64 <= 1.3 * under as f64 + 20.0,
+            over as f64 <= 1.3 * under as f64,
             "yaw ±{psi}: hair over skin on the mirrored side {over}, on the drawn side {under}: {report:?}"
         );
     }
@@ -369,7 +368,7 @@ fn beyond_the_drawings_the_shapes_keep_close_to_the_sketch_they_were_drawn_from(
     let model = Model::build(&loaded).unwrap();
     let folder = super::support::temp_folder("portrait");
     let mut report = Vec::new();
-    let mut worst = 1.0f64;
+    let (mut worst, mut worst_below) = (1.0f64, 1.0f64);
     for (pitch, yaw) in BEYOND {
         let file = format!("tests/svg/portrait/beyond/p{pitch}_y{yaw}.svg");
         let out = folder.join(format!("truth_p{pitch}_y{yaw}.scene.ron"));
@@ -434,6 +433,9 @@ fn beyond_the_drawings_the_shapes_keep_close_to_the_sketch_they_were_drawn_from(
         }
         let mean = shares.iter().sum::<f64>() / shares.len().max(1) as f64;
         worst = worst.min(mean);
+        if pitch < 0.0 {
+            worst_below = worst_below.min(mean);
+        }
         report.push(format!(
             "({pitch}, {yaw}): {:.1} % over {} shapes",
             100.0 * mean,
@@ -444,7 +446,10 @@ fn beyond_the_drawings_the_shapes_keep_close_to_the_sketch_they_were_drawn_from(
         "beyond the drawings, mean overlap with the sketch: {}",
         report.join("; ")
     );
-    assert!(worst > 0.0, "{report:?}");
+    // Below the drawings, three times what the derived views give (11 % at
+    // pitch −20); past the last side, as the derived views.
+    assert!(worst_below >= 0.33, "{report:?}");
+    assert!(worst > 0.1, "{report:?}");
 }
 
 /// `def` with every per-view fill colour at `view` made its shape's

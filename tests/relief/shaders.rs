@@ -111,9 +111,10 @@ fn every_variant_of_the_shape_pass_composes_validates_and_holds_only_its_own_pat
                 output,
             };
             let kinds = CoverKind::all(output);
-            // Colour: flat, and every combination of the three flags; a
+            // Colour: flat, every combination of the three flags, and the
+            // four without screen hatching tinted (a view's own fill); a
             // data map: normals from the grid or per fragment.
-            assert_eq!(kinds.len(), if output == ViewOutput::Color { 9 } else { 2 });
+            assert_eq!(kinds.len(), if output == ViewOutput::Color { 13 } else { 2 });
             for kind in kinds {
                 let defs: Vec<&str> = key
                     .shader_defs()
@@ -123,8 +124,10 @@ fn every_variant_of_the_shape_pass_composes_validates_and_holds_only_its_own_pat
                 let module = composed_with(&mut composer, SHAPE, &defs);
                 validate(&module, &format!("{} {defs:?}", SHAPE.path));
                 // A shaded colour cover reads the sphere once (nearest or
-                // smooth, not both); a flat one and a data map not at all.
-                let reads = usize::from(output == ViewOutput::Color && !kind.flat);
+                // smooth, not both), twice when tinted (the sphere and its
+                // derivative); a flat one and a data map not at all.
+                let shaded = output == ViewOutput::Color && !kind.flat;
+                let reads = usize::from(shaded) * (1 + usize::from(kind.tinted));
                 assert_eq!(texture_reads(&module, "shade_fragment"), reads, "{defs:?}");
             }
         }
@@ -261,13 +264,16 @@ fn every_entry_of_the_effect_table_has_one_case_in_the_sphere_shader() {
     // fails here), the sphere's switch on the kind has exactly one case
     // per entry: none missing, none left over from a removed effect.
     let module = composed(&mut composer(), REFERENCE_SPHERE);
-    let entry = module
-        .entry_points
+    // The effects are shaded in `shade` (the entry point calls it for the
+    // effect, or twice for its derivative by the base colour).
+    let shade = module
+        .functions
         .iter()
-        .find(|e| e.name == "sphere_fragment");
-    let entry = entry.expect("the sphere shader's fragment entry point");
+        .find(|(_, f)| f.name.as_deref() == Some("shade"))
+        .map(|(_, f)| f);
+    let shade = shade.expect("the sphere shader's shade function");
     let mut cases = Vec::new();
-    switch_cases(&entry.function.body, &mut cases);
+    switch_cases(&shade.body, &mut cases);
     cases.sort_unstable();
     let mut kinds: Vec<u32> = EFFECTS.iter().map(|e| e.kind).collect();
     kinds.sort_unstable();

@@ -4,6 +4,7 @@
 use super::shape_mut;
 use crate::editor::edit_error::EditError;
 use crate::scene::SceneDef;
+use crate::scene::mirror_pairs::Pairing;
 use crate::scene::parts::resolve_paint_order;
 
 /// Sets the scene's `mirror`.
@@ -18,13 +19,49 @@ pub fn set_mirror(scene: &mut SceneDef, on: bool) -> Result<(), EditError> {
     Ok(())
 }
 
-/// The twin of shape `name` as the scene pairs it now (itself when
-/// unpaired); `None` when the model is not symmetric or there is no such shape.
+/// The twin of shape `name` as the scene pairs it now, by name, by hand or
+/// by geometry (itself when unpaired); `None` when the model is not
+/// symmetric or there is no such shape.
 pub fn twin_of(scene: &SceneDef, name: &str) -> Option<String> {
     let s = scene.shapes.iter().position(|x| x.name == name)?;
-    let (_, pairing, _) = resolve_paint_order(scene);
+    let pairing = match crate::scene::validate::validate(scene) {
+        Ok(parsed) => parsed.pairing,
+        // A scene that does not check: its pairs by name alone.
+        Err(_) => resolve_paint_order(scene).1,
+    };
     let t = pairing?.twins.shape(s);
     scene.shapes.get(t).map(|x| x.name.clone())
+}
+
+/// What shape `name` is at the mirrored views of a symmetric scene paired
+/// as `pairing`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MirrorRole {
+    /// Shown as this twin's mirrored drawing; found by geometry or not.
+    Twin { twin: String, by_geometry: bool },
+    /// Its own mirror image.
+    Own,
+    /// Alone: kept on its side, turned as its own drawings say.
+    Alone,
+}
+
+/// The role of shape `name` under `pairing`, if it is a shape.
+pub fn mirror_role(scene: &SceneDef, pairing: &Pairing, name: &str) -> Option<MirrorRole> {
+    let s = scene.shapes.iter().position(|x| x.name == name)?;
+    let t = pairing.twins.shape(s);
+    Some(if t != s {
+        MirrorRole::Twin {
+            twin: scene.shapes.get(t)?.name.clone(),
+            by_geometry: pairing
+                .by_geometry
+                .iter()
+                .any(|&(a, b)| (a, b) == (s, t) || (b, a) == (s, t)),
+        }
+    } else if pairing.twins.is_lone(s) {
+        MirrorRole::Alone
+    } else {
+        MirrorRole::Own
+    })
 }
 
 /// Drops the hand-given pairs that name any of `names`.

@@ -7,9 +7,9 @@
 use super::keys::shortcut;
 use crate::editor::actions::{Action, perform};
 use crate::editor::commands::{
-    boolean_text, free_group_name, group_shapes, pair_shapes, rename_shape, reorder_shape,
-    restack_in_view, set_anchored, set_boolean, set_hidden, set_mirror, shared_group, twin_of,
-    ungroup, unpair_shape,
+    MirrorRole, boolean_text, free_group_name, group_shapes, mirror_role, pair_shapes,
+    rename_shape, reorder_shape, restack_in_view, set_anchored, set_boolean, set_hidden,
+    set_mirror, shared_group, twin_of, ungroup, unpair_shape,
 };
 use crate::editor::select::click_select;
 use crate::editor::state::EditorState;
@@ -180,15 +180,48 @@ fn mirror_rows(ui: &mut egui::Ui, state: &mut EditorState) {
     let Some(name) = state.selection.iter().next().cloned() else {
         return;
     };
-    let Some(twin) = twin_of(state.document.scene(), &name) else {
+    // The document's last check knows the twins found by geometry too.
+    let role = match state.document.pairing() {
+        Some(pairing) => mirror_role(state.document.scene(), pairing, &name),
+        None => twin_of(state.document.scene(), &name).map(|twin| {
+            if twin == name {
+                MirrorRole::Own
+            } else {
+                MirrorRole::Twin {
+                    twin,
+                    by_geometry: false,
+                }
+            }
+        }),
+    };
+    let Some(role) = role else {
         return;
     };
+    let twin = match &role {
+        MirrorRole::Twin { twin, .. } => twin.clone(),
+        _ => name.clone(),
+    };
     ui.horizontal(|ui| {
-        if twin == name {
+        if let MirrorRole::Alone = role {
+            ui.label("Twin: none (alone)").on_hover_text(
+                "No mirror image: its own, mirrored, would lie elsewhere, so at the \
+                 mirrored views it keeps its side, turned as its own drawings say",
+            );
+        } else if twin == name {
             ui.label("Twin: itself")
                 .on_hover_text("Unpaired: it is its own mirror");
         } else {
-            ui.label(format!("Twin: {twin}"));
+            let found = matches!(
+                role,
+                MirrorRole::Twin {
+                    by_geometry: true,
+                    ..
+                }
+            );
+            ui.label(format!(
+                "Twin: {twin}{}",
+                if found { " (by geometry)" } else { "" }
+            ));
             if ui
                 .small_button("Unpair")
                 .on_hover_text("Make both shapes their own mirrors")

@@ -19,7 +19,7 @@ pub(super) fn ordered_and_covered(
     overlaps: &mut OverlapMemo,
     previous: &[ViewCover],
     changed: &[usize],
-    carried: &[CarriedDepth],
+    carried: &[Option<LoneCarry>],
 ) -> (DepthOrder, Vec<Vec<bool>>, Vec<ViewCover>) {
     // Every shown drawing's boxes, made once for the order and the covers.
     let shown: Vec<Vec<Option<ShownDrawing>>> = parallel_map(shapes.iter().collect(), |shape| {
@@ -41,7 +41,7 @@ pub(super) fn ordered_and_covered(
         &unit_anchors,
         &nodes,
         &[],
-        carried,
+        &carried_depths(shapes, paint, carried, &shown),
         overlaps,
     );
     let covers = covered_at_keys(layout, shapes, &shown, &order, previous, changed);

@@ -1,15 +1,17 @@
 //! Beyond the drawings: the depth order and the visibility held from the
-//! nearest orientation of the drawn (and mirrored) views' hull, while the
-//! geometry carries on from the derived views.
+//! nearest orientation of the drawn (and mirrored) views' hull; the
+//! geometry carries on — below and above the drawn pitches along the drawn
+//! views' own gradient, past the last side from the derived views.
 //!
-//! Below a head drawn from the front, one side and above, or past its last
-//! side, the nearest nodes are derived ones: a reverse view's order is the
-//! drawing's seen from behind (the face over the eyes), and blending towards
-//! it, across a triangle that spans the back of the head, paints the face
-//! over the eyes long before the reverse itself. What the artist drew
-//! nearest is the best guess of what covers what there, so beyond the hull
-//! H ([`super::node_layout::HeldHull`]: the pitch interval and yaw arc of
-//! the drawn and mirrored views, [`crate::math::orientation_range::OrientationRange::of_views`] without a
+//! **Order and visibility.** Below a head drawn from the front, one side
+//! and above, or past its last side, the nearest nodes are derived ones: a
+//! reverse view's order is the drawing's seen from behind (the face over
+//! the eyes), and blending towards it, across a triangle that spans the
+//! back of the head, paints the face over the eyes long before the reverse
+//! itself. What the artist drew nearest is the best guess of what covers
+//! what there, so beyond the hull H ([`super::node_layout::HeldHull`]: the
+//! pitch interval and yaw arc of the drawn and mirrored views,
+//! [`crate::math::orientation_range::OrientationRange::of_views`] without a
 //! margin) an orientation o takes its depths and visibilities from the
 //! blend at o* = H's nearest orientation, mixed with its own blend by the
 //! hold weight h(d) of its distance d past H (the larger of its yaw's and
@@ -23,15 +25,45 @@
 //!
 //! As o leaves H, o* is o, so the order is continuous at H's edge. Inside H
 //! nothing changes, the default range's margin holds the order at its edge
-//! entirely, and a model turned further (a wider margin, a range
-//! `Everywhere`, `--beyond derive`) comes back to its derived views' order
-//! — from behind, the reverse's order is the right one — within another
-//! 20°.
+//! entirely, and a model turned further (a wider margin, `--beyond
+//! derive`) comes back to its derived views' order — from behind, the
+//! reverse's order is the right one — within another 20°. A model whose
+//! derived views are declared good (`range: Everywhere`) holds nothing
+//! ([`OrientationSpace::set_holds_beyond_hull`]).
 //!
-//! Rejected: the blend of the drawn nodes alone at o* (in H's corners,
-//! outside the drawn nodes' triangles, it differs from the model's own
-//! blend there, so the order jumped at H's edge); holding the order of the
-//! nearest drawn *view* (a jump wherever the nearest view changes).
+//! **Drawings.** Below (or above) the drawn pitches the nearest derived
+//! node is the top's reverse, 145° of yaw away, and its blend turns a
+//! chin-up into a blob of hair over the eyes. There each shape keeps its
+//! drawing at o′, the orientation at the hull's nearest pitch (same yaw),
+//! and its place goes on as it came:
+//!
+//! ```text
+//! centre(o) = centre of [G(o′) + G_d(o′) − G_d(r)],   offsets(o) = offsets of G(o′)
+//! ```
+//!
+//! with G the model's own blend, G_d the drawn nodes' blend (their own
+//! triangulation, linear past it), r the reflection of o through o′ (no
+//! farther than the reach: a straight line goes astray beyond): what moves
+//! from the top view to the front moves on as far, the eyes up the face
+//! under a chin-up, the nose more. Measured on the test portrait against
+//! the 3D sketch it was drawn from (the shapes' mean overlap with their
+//! true outlines, `tests/relief/portrait.rs`): at pitch −20, 62 % (derived
+//! views: 11 %; shapes held at o′ and moved by the anchors alone: 22 %;
+//! every sample extrapolated, shapes too: 59 %, but thin locks poked past
+//! the crown); between two drawn views, at yaw 20, 65 %. The drawings'
+//! hold is the pitch's distance past H's alone, reaching 0 over 70° past
+//! the reach, so turning further never jumps: the two guesses part ways,
+//! and a short ramp would move a shape by their difference in a few
+//! degrees. Past the last side the geometry stays the derived views' (an
+//! extrapolation in yaw, measured 45 % against 27 % there, parted from
+//! the derived views so fast beyond the range that a model turned on
+//! round, `--beyond derive`, moved 4 % of its size per 2°).
+//!
+//! Rejected for the order: the blend of the drawn nodes alone at o* (in
+//! H's corners, outside the drawn nodes' triangles, it differs from the
+//! model's own blend there, so the order jumped at H's edge); holding the
+//! order of the nearest drawn *view* (a jump wherever the nearest view
+//! changes).
 
 use super::*;
 
@@ -111,7 +143,7 @@ impl OrderBlend {
 }
 
 thread_local! {
-    /// A shape's offsets at the hull, per thread (allocated once).
+    /// A shape's own offsets beyond the hull, per thread (allocated once).
     static HELD_OFFSETS: std::cell::RefCell<Vec<DVec2>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
@@ -198,34 +230,82 @@ impl OrientationSpace {
         weights: &[f64],
         offsets: &mut Vec<DVec2>,
     ) -> BlendedShape {
-        let own = self.blend_shape_expressed_into(shape, &order.own, orientation, weights, offsets);
-        if order.is_own() {
-            return own;
-        }
         let h = order.hold_drawings;
-        let centre = if h == 0.0 {
-            own.center
+        if order.is_own() || h == 0.0 {
+            let own =
+                self.blend_shape_expressed_into(shape, &order.own, orientation, weights, offsets);
+            if order.is_own() {
+                return own;
+            }
+            return BlendedShape {
+                visibility: self.shape_visibility(shape, order.entries(), weights),
+                ..own
+            };
+        }
+        // The shape as drawn at the nearest drawn pitch; its place goes on
+        // along the drawn nodes' gradient (a residual alone).
+        let level = order.drawings[..3]
+            .iter()
+            .copied()
+            .filter(|(_, k)| *k != 0.0);
+        let at_level = self.blend_shape_weighted_into(shape, level, orientation, weights, offsets);
+        let gradient = order.drawings[3..]
+            .iter()
+            .copied()
+            .filter(|(_, k)| *k != 0.0);
+        let held_centre = at_level.center + self.blended_residual(shape, gradient, weights);
+        let centre = if h == 1.0 {
+            held_centre
         } else {
-            HELD_OFFSETS.with_borrow_mut(|held| {
-                let at_hull = self.blend_shape_weighted_into(
+            HELD_OFFSETS.with_borrow_mut(|own_offsets| {
+                let own = self.blend_shape_expressed_into(
                     shape,
-                    order.drawings.into_iter().filter(|(_, k)| *k != 0.0),
+                    &order.own,
                     orientation,
                     weights,
-                    held,
+                    own_offsets,
                 );
-                for (o, h_point) in offsets.iter_mut().zip(held.iter()) {
-                    *o = *o * (1.0 - h) + *h_point * h;
+                for (o, mine) in offsets.iter_mut().zip(own_offsets.iter()) {
+                    *o = *mine * (1.0 - h) + *o * h;
                 }
-                own.center * (1.0 - h) + at_hull.center * h
+                own.center * (1.0 - h) + held_centre * h
             })
         };
         BlendedShape {
             offsets: Vec::new(),
             center: centre,
-            depth: own.depth,
+            depth: at_level.depth,
             visibility: self.shape_visibility(shape, order.entries(), weights),
         }
+    }
+
+    /// Σ w·(the slot's residual plus its channels' weighted differences')
+    /// over `entries`: the part of a blended centre the drawings give.
+    fn blended_residual(
+        &self,
+        shape: usize,
+        entries: impl Iterator<Item = (usize, f64)>,
+        weights: &[f64],
+    ) -> DVec2 {
+        let space = &self.shapes[shape];
+        let mut residual = DVec2::ZERO;
+        for (node, w) in entries {
+            let Some(slot) = space.slots.get(node) else {
+                continue;
+            };
+            let Some(drawing) = space.drawings.get(slot.drawing) else {
+                continue;
+            };
+            let linear = slot.linear * w;
+            residual += linear * drawing.residual;
+            for (delta, &c) in drawing.deltas.iter().zip(&space.channels) {
+                let channel = weights.get(c).copied().unwrap_or(0.0);
+                if channel != 0.0 {
+                    residual += linear * (channel * delta.residual);
+                }
+            }
+        }
+        residual
     }
 
     /// Shape `shape`'s visibility blended with `entries` (node, weight),

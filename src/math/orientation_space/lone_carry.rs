@@ -47,7 +47,7 @@
 //! frame (a part is painted in its own drawings, mirrored at m).
 
 use super::*;
-use crate::math::paint_order::{CarriedDepth, drawings_overlap};
+use crate::math::paint_order::{CarriedDepth, shown_drawings_overlap};
 
 /// An affine map of the image plane: x ↦ `linear`·x + `shift`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,8 +100,8 @@ fn nearest_drawn(layout: &NodeLayout, shape: &ShapeViews, node: Orientation) -> 
         })
 }
 
-/// A lone shape's patch (see the module docs): the frame of view `d`, the
-/// depth gradient g, and its centre's residual at d.
+/// A lone shape's patch (see the module docs): the frame of view d and
+/// the depth gradient g.
 struct Patch {
     basis: crate::math::orientation::ViewBasis,
     gradient: DVec2,
@@ -222,11 +222,13 @@ pub(super) fn carry_lone_shapes(
 /// The depths the lone shapes carry to the mirror nodes (see the module
 /// docs): for each lone shape with a carried drawing at node n, the units
 /// of its level (the shapes and parts directly in its part, or at the top)
-/// whose shown drawings at d overlap its own there.
+/// whose shown drawings at d overlap its own there (`shown[s][k]`: shape
+/// s's drawing in key view k, when shown).
 pub(super) fn carried_depths(
     shapes: &[ShapeViews],
     paint: &PaintOrder,
     carried: &[Option<LoneCarry>],
+    shown: &[Vec<Option<ShownDrawing>>],
 ) -> Vec<CarriedDepth> {
     let part_of = |s: usize| paint.shape_parts.get(s).copied().flatten();
     let lone = |s: usize| paint.mirror.as_ref().is_some_and(|m| m.is_lone(s));
@@ -264,7 +266,7 @@ pub(super) fn carried_depths(
         for (n, drawing) in carry.at.iter().enumerate() {
             let Some(drawing) = drawing else { continue };
             let d = drawing.from;
-            let Some(own) = &shapes[l].drawings[d] else {
+            let Some(own) = shown.get(l).and_then(|v| v.get(d)).and_then(Option::as_ref) else {
                 continue;
             };
             let with: Vec<usize> = units
@@ -272,15 +274,11 @@ pub(super) fn carried_depths(
                 .filter(|(_, members)| {
                     members.iter().any(|&s| {
                         !lone(s)
-                            && shapes[s].drawings[d].as_ref().is_some_and(|other| {
-                                !other.hidden
-                                    && drawings_overlap(
-                                        &own.points,
-                                        shapes[l].closed,
-                                        &other.points,
-                                        shapes[s].closed,
-                                    )
-                            })
+                            && shown
+                                .get(s)
+                                .and_then(|v| v.get(d))
+                                .and_then(Option::as_ref)
+                                .is_some_and(|other| shown_drawings_overlap(own, other))
                     })
                 })
                 .map(|(u, _)| *u)

@@ -68,8 +68,7 @@ use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::paint_order::{
-    CarriedDepth, DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover,
-    covered_in_view,
+    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover, covered_in_view,
 };
 use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
@@ -288,7 +287,7 @@ impl OrientationSpace {
             &mut overlaps,
             &[],
             &[],
-            &carried_depths(shapes, paint, &carried),
+            &carried,
         );
         // Each shape's space on its own, the shapes across the cores.
         let built = parallel_map((0..shapes.len()).collect(), |s| {
@@ -362,7 +361,7 @@ impl OrientationSpace {
             &mut self.overlaps,
             &self.covers,
             changed,
-            &carried_depths(shapes, paint, &carried),
+            &carried,
         );
         self.order = order;
         self.covers = covers;

@@ -266,11 +266,11 @@ fn any_number_of_views_at_any_orientation_reproduce_their_drawings() {
 }
 
 #[test]
-fn above_the_views_the_drawings_go_on_as_they_came_no_farther_than_the_reach() {
+fn above_the_views_a_shape_keeps_its_drawing_and_its_place_goes_on_no_farther_than_the_reach() {
     // Views at pitch 0 and 30 only: pitch 50 lies 20° above the hull.
     let views = vec![Orientation::FRONT, Orientation::from_degrees(30.0, 90.0)];
-    let front = ellipse(1.0, 0.5, DVec2::ZERO);
-    let side = ellipse(0.5, 1.0, DVec2::ZERO);
+    let front = ellipse(1.0, 0.5, DVec2::new(0.2, 0.0));
+    let side = ellipse(0.5, 1.0, DVec2::new(0.0, 0.3));
     let space = OrientationSpace::build(
         &views,
         &[shape(vec![drawn(front.clone()), drawn(side.clone())])],
@@ -279,23 +279,31 @@ fn above_the_views_the_drawings_go_on_as_they_came_no_farther_than_the_reach() {
     // The drawn views lie on one line of the (yaw, pitch) plane, front
     // (0, 0) and side (π/2, π/6): from 20° below the side view to the side
     // view the blend goes from (1 − t)·front + t·side, t = 14/15, to the
-    // side; 20° above it goes on as far: (2 − t)·side − (1 − t)·front.
+    // side; 20° above it the centre's residual goes on as far,
+    // (2 − t)·side's − (1 − t)·front's, placed by the anchor there.
     let t = 14.0 / 15.0;
-    let above = pose_model(&space, Orientation::from_degrees(50.0, 90.0));
-    let expected: Vec<DVec2> = front
-        .iter()
-        .zip(&side)
-        .map(|(f, s)| *s * (2.0 - t) - *f * (1.0 - t))
-        .collect();
-    // The anchor is the origin: the points are the blend itself.
-    assert!(max_distance(&above.shapes[0].points, &expected) < 1e-9);
-    // Farther up, still finite, and no farther from the side view.
+    let anchor = space.anchor(0).position;
+    let residual = |o: Orientation, centre: DVec2| centre - o.basis().project(anchor);
+    let (side_view, up) = (views[1], Orientation::from_degrees(50.0, 90.0));
+    let expected_centre = up.basis().project(anchor)
+        + residual(side_view, DVec2::new(0.0, 0.3)) * (2.0 - t)
+        - residual(views[0], DVec2::new(0.2, 0.0)) * (1.0 - t);
+    let above = pose_model(&space, up);
+    let posed = &above.shapes[0];
+    assert!(
+        (posed.center - expected_centre).length() < 1e-9,
+        "{:?}",
+        posed.center
+    );
+    // The shape itself is the side view's drawing.
+    let offsets: Vec<DVec2> = posed.points.iter().map(|p| *p - posed.center).collect();
+    let drawn_offsets: Vec<DVec2> = side.iter().map(|p| *p - DVec2::new(0.0, 0.3)).collect();
+    assert!(max_distance(&offsets, &drawn_offsets) < 1e-9);
+    // Farther up, still finite.
     let high = pose_model(&space, Orientation::from_degrees(80.0, 90.0));
     assert!(high.shapes[0].points.iter().all(|p| p.is_finite()));
-    let at_edge = pose_model(&space, Orientation::from_degrees(30.0, 90.0));
+    let at_edge = pose_model(&space, side_view);
     assert!(max_distance(&at_edge.shapes[0].points, &side) < 1e-9);
-    let reach = max_distance(&above.shapes[0].points, &side);
-    assert!(max_distance(&high.shapes[0].points, &side) <= reach + 1e-9);
 }
 
 #[test]

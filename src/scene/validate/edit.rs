@@ -34,14 +34,20 @@ pub fn revalidate(
     });
     match redrawn {
         Some(redrawn) => {
-            let any = !redrawn.is_empty();
+            // Twins found by geometry follow the drawings they are judged
+            // by: an undecided shape's, in a view that is its own mirror.
+            let judged = parsed.pairing.as_ref().is_some_and(|pairing| {
+                redrawn.iter().any(|&(s, view, _)| {
+                    pairing.undecided.get(s).copied().unwrap_or(false)
+                        && crate::scene::mirror_geometry::is_self_mirror(scene.views[view].yaw)
+                })
+            });
             for (s, view, path) in redrawn {
                 if let Some(contour) = parsed.shapes[s].contours[view].as_mut() {
                     contour.path = path;
                 }
             }
-            // Twins found by geometry follow the drawings.
-            if any && let Some(pairing) = parsed.pairing.as_mut() {
+            if judged && let Some(pairing) = parsed.pairing.as_mut() {
                 crate::scene::mirror_geometry::pair_by_geometry(
                     scene,
                     &parsed.shapes,

@@ -159,6 +159,7 @@ pub fn seed_corpus(root: &std::path::Path) -> Vec<Seed> {
     add_folder("tests/bad_scenes", ".scene.ron", Target::Scene, &mut seeds);
     add_folder("tests/svg", ".svg", Target::Svg, &mut seeds);
     add_folder("tests/svg/head", ".svg", Target::Svg, &mut seeds);
+    add_folder("tests/svg/portrait", ".svg", Target::Svg, &mut seeds);
     add_folder("tests/svg/bad", ".svg", Target::Svg, &mut seeds);
     add_folder(
         "assets/materials",

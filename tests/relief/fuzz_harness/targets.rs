@@ -86,7 +86,8 @@ impl Target {
 }
 
 /// A scene's whole path, as `relief check`, `pose` and the renderer's main
-/// world take it.
+/// world take it; the poses at random orientations, beyond the drawings
+/// (where the order is held) included.
 fn scene(text: &str, rng: &mut Rng) {
     let Ok(mut loaded) = parse_scene(text, "fuzz.scene.ron") else {
         return;
@@ -105,6 +106,16 @@ fn scene(text: &str, rng: &mut Rng) {
             roll,
             pivot: None,
         });
+    }
+    // Half the time the scene is left/right symmetric, so that its
+    // unnamed shapes are paired by geometry, or left alone and carried to
+    // the mirrored views.
+    if !loaded.def.mirror && rng.below(2) == 0 {
+        loaded.def.mirror = true;
+        match relief::scene::validate::validate(&loaded.def) {
+            Ok(parsed) => loaded.parsed = parsed,
+            Err(_) => return,
+        }
     }
     let Ok(model) = Model::build(&loaded) else {
         return;
@@ -176,8 +187,11 @@ fn svg(text: &str, rng: &mut Rng) {
     } else {
         Vec::new()
     };
-    let Ok(imported) = import_svg_with_variants(&[view], &variants, &ImportOptions::default())
-    else {
+    let options = ImportOptions {
+        mirror: rng.below(2) == 0,
+        ..ImportOptions::default()
+    };
+    let Ok(imported) = import_svg_with_variants(&[view], &variants, &options) else {
         return;
     };
     let Ok(ron) = scene_to_ron(&imported.scene) else {
