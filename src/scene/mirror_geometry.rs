@@ -12,8 +12,8 @@
 
 use super::format::SceneDef;
 use super::mirror_pairs::Pairing;
-use super::validate::ParsedShape;
 use crate::math::DVec2;
+use crate::math::contour_path::ContourPath;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::mirror_match::{
     MIRROR_MATCH_TOLERANCE, MirrorCandidate, MirrorFit, match_mirrors,
@@ -29,18 +29,28 @@ pub fn is_self_mirror(yaw_degrees: f64) -> bool {
     yaw_degrees.to_radians().sin().abs() < 1e-9
 }
 
+/// The scene's parsed drawings, as the comparison reads them.
+pub trait ShapeDrawings {
+    /// Shape `shape`'s contour in view `view` and whether it is hidden there.
+    fn drawing(&self, shape: usize, view: usize) -> Option<(&ContourPath, bool)>;
+    /// Shape `shape`'s samples per contour (twins must have the same).
+    fn samples(&self, shape: usize) -> usize;
+    /// How many shapes.
+    fn shape_count(&self) -> usize;
+}
+
 /// Decides `pairing`'s undecided shapes by geometry (see the module docs),
 /// recording the pairs it found and the shapes alone.
 pub fn pair_by_geometry(
     scene: &SceneDef,
-    shapes: &[ParsedShape],
+    shapes: &(impl ShapeDrawings + ?Sized),
     paint: &PaintOrder,
     pairing: &mut Pairing,
 ) {
     let views: Vec<usize> = (0..scene.views.len())
         .filter(|&v| is_self_mirror(scene.views[v].yaw))
         .collect();
-    let undecided: Vec<usize> = (0..scene.shapes.len().min(shapes.len()))
+    let undecided: Vec<usize> = (0..scene.shapes.len().min(shapes.shape_count()))
         .filter(|&s| pairing.undecided.get(s).copied().unwrap_or(false))
         .collect();
     // Decided afresh each time (the drawings may have changed since).
@@ -60,13 +70,11 @@ pub fn pair_by_geometry(
             drawings: views
                 .iter()
                 .map(|&v| {
-                    let contour = shapes[s].contours.get(v)?.as_ref()?;
-                    if contour.hidden {
+                    let (path, hidden) = shapes.drawing(s, v)?;
+                    if hidden {
                         return None;
                     }
-                    sample_contour(&contour.path, MATCH_SAMPLES)
-                        .ok()
-                        .map(|c| c.points)
+                    sample_contour(path, MATCH_SAMPLES).ok().map(|c| c.points)
                 })
                 .collect(),
             closed: scene.shapes[s].closed,
@@ -110,7 +118,7 @@ pub fn pair_by_geometry(
             (Some(p), Some(q)) => twins.part(p) == q,
             _ => false,
         };
-        parts_agree && shapes[x].samples == shapes[y].samples && near_mirror(a, b)
+        parts_agree && shapes.samples(x) == shapes.samples(y) && near_mirror(a, b)
     };
     let fits = match_mirrors(&candidates, &sizes, may_pair);
     for (i, (fit, _)) in fits.iter().enumerate() {
@@ -134,14 +142,13 @@ pub fn pair_by_geometry(
 
 /// The model's size in each of `views`: the diagonal of the box of the
 /// control points of every drawing there (which holds the curves).
-fn model_sizes(shapes: &[ParsedShape], views: &[usize]) -> Vec<f64> {
+fn model_sizes(shapes: &(impl ShapeDrawings + ?Sized), views: &[usize]) -> Vec<f64> {
     views
         .iter()
         .map(|&v| {
-            let points: Vec<DVec2> = shapes
-                .iter()
-                .filter_map(|s| s.contours.get(v)?.as_ref())
-                .flat_map(|c| c.path.segments.iter())
+            let points: Vec<DVec2> = (0..shapes.shape_count())
+                .filter_map(|s| shapes.drawing(s, v))
+                .flat_map(|(path, _)| path.segments.iter())
                 .flat_map(|b| [b.p0, b.p1, b.p2, b.p3])
                 .map(|p| DVec2::new(p.x, p.y))
                 .collect();
@@ -158,12 +165,15 @@ const OFF_CENTRE: f64 = 0.1;
 /// of symmetry (its box's middle farther than [`OFF_CENTRE`] of its width
 /// from x = 0): the mirror images, and so the geometry's verdicts, are
 /// then about the wrong plane.
-fn off_centre(scene: &SceneDef, shapes: &[ParsedShape], views: &[usize]) -> Option<String> {
+fn off_centre(
+    scene: &SceneDef,
+    shapes: &(impl ShapeDrawings + ?Sized),
+    views: &[usize],
+) -> Option<String> {
     views.iter().find_map(|&v| {
-        let points: Vec<DVec2> = shapes
-            .iter()
-            .filter_map(|s| s.contours.get(v)?.as_ref())
-            .flat_map(|c| c.path.segments.iter())
+        let points: Vec<DVec2> = (0..shapes.shape_count())
+            .filter_map(|s| shapes.drawing(s, v))
+            .flat_map(|(path, _)| path.segments.iter())
             .flat_map(|b| [b.p0, b.p3])
             .map(|p| DVec2::new(p.x, p.y))
             .collect();

@@ -114,7 +114,10 @@ fn every_variant_of_the_shape_pass_composes_validates_and_holds_only_its_own_pat
             // Colour: flat, every combination of the three flags, and the
             // four without screen hatching tinted (a view's own fill); a
             // data map: normals from the grid or per fragment.
-            assert_eq!(kinds.len(), if output == ViewOutput::Color { 13 } else { 2 });
+            assert_eq!(
+                kinds.len(),
+                if output == ViewOutput::Color { 13 } else { 2 }
+            );
             for kind in kinds {
                 let defs: Vec<&str> = key
                     .shader_defs()

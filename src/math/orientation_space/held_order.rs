@@ -150,7 +150,7 @@ thread_local! {
 /// The hold weight h(d) for a distance `d` past the hull, held entirely up
 /// to `reach` and back to 0 over `ramp` (see the module docs).
 pub fn hold_weight(d: f64, reach: f64, ramp: f64) -> f64 {
-    if !(d > 0.0) {
+    if d.is_nan() || d <= 0.0 {
         0.0
     } else if d <= reach {
         1.0

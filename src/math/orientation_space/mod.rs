@@ -13,7 +13,10 @@
 //!    reverses, so at pitch 0 a side view's mirror wins over its reverse —
 //!    and each shape's drawing there is its twin's drawing in the source
 //!    view flipped horizontally, at its twin's depth and visibility
-//!    ([`super::mirror_twins`]); twins' anchors are solved together. Without
+//!    ([`super::mirror_twins`]), centred exactly at the twin's mirrored
+//!    drawn centre (a shape its own mirror likewise); twins' anchors are
+//!    solved together. A shape *alone* is carried there instead, a patch
+//!    of its own drawings turned with the model ([`lone_carry`]). Without
 //!    it, only when some shape is `symmetric`: after the reverses, that
 //!    shape's own drawing flipped; other shapes are interpolated there
 //!    (step 4).

@@ -50,7 +50,7 @@ pub fn revalidate(
             if judged && let Some(pairing) = parsed.pairing.as_mut() {
                 crate::scene::mirror_geometry::pair_by_geometry(
                     scene,
-                    &parsed.shapes,
+                    parsed.shapes.as_slice(),
                     &parsed.paint,
                     pairing,
                 );

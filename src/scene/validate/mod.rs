@@ -91,6 +91,21 @@ pub struct ParsedScene {
     pub expressions: crate::math::expression::Expressions,
 }
 
+impl crate::scene::mirror_geometry::ShapeDrawings for [ParsedShape] {
+    fn drawing(&self, shape: usize, view: usize) -> Option<(&ContourPath, bool)> {
+        let contour = self.get(shape)?.contours.get(view)?.as_ref()?;
+        Some((&contour.path, contour.hidden))
+    }
+
+    fn samples(&self, shape: usize) -> usize {
+        self.get(shape).map_or(0, |s| s.samples)
+    }
+
+    fn shape_count(&self) -> usize {
+        self.len()
+    }
+}
+
 /// The problems found so far, each at its place in the file.
 struct Problems(Vec<Diagnostic>);
 
@@ -170,7 +185,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     if let Some(pairing) = pairing.as_mut()
         && problems.0.is_empty()
     {
-        crate::scene::mirror_geometry::pair_by_geometry(scene, &shapes, &paint, pairing);
+        crate::scene::mirror_geometry::pair_by_geometry(scene, shapes.as_slice(), &paint, pairing);
         paint.mirror = Some(pairing.twins.clone());
     }
     let (rules, rule_problems) = resolve_view_rules(scene, &paint);
