@@ -168,8 +168,9 @@ impl OrientationTriangulation {
         Blend([(x, wx), (y, wy), (z, 1.0 - wx - wy)])
     }
 
-    /// The boundary edge nearest `query`.
-    fn nearest_boundary_edge(&self, query: DVec2) -> Option<[usize; 2]> {
+    /// The boundary edge nearest `query` and where along it (0 at its
+    /// first end, 1 at its second) its nearest point lies.
+    fn nearest_boundary_point(&self, query: DVec2) -> Option<([usize; 2], f64)> {
         self.boundary
             .iter()
             .map(|&[a, b]| {
@@ -180,28 +181,21 @@ impl OrientationTriangulation {
                 } else {
                     0.0
                 };
-                (query.distance_squared(pa + edge * t), [a, b])
+                (query.distance_squared(pa + edge * t), [a, b], t)
             })
             .min_by(|x, y| x.0.total_cmp(&y.0))
-            .map(|(_, e)| e)
+            .map(|(_, e, t)| (e, t))
+    }
+
+    fn nearest_boundary_edge(&self, query: DVec2) -> Option<[usize; 2]> {
+        self.nearest_boundary_point(query).map(|(e, _)| e)
     }
 
     fn nearest_boundary_blend(&self, query: DVec2) -> Blend {
-        let mut best = (f64::INFINITY, Blend::single(0));
-        for &[a, b] in &self.boundary {
-            let (pa, pb) = (self.positions[a], self.positions[b]);
-            let edge = pb - pa;
-            let t = if edge.length_squared() > 0.0 {
-                ((query - pa).dot(edge) / edge.length_squared()).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let distance = query.distance_squared(pa + edge * t);
-            if distance < best.0 {
-                best = (distance, Blend([(a, 1.0 - t), (b, t), (a, 0.0)]));
-            }
+        match self.nearest_boundary_point(query) {
+            Some(([a, b], t)) => Blend([(a, 1.0 - t), (b, t), (a, 0.0)]),
+            None => Blend::single(0),
         }
-        best.1
     }
 }
 

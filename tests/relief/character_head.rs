@@ -26,10 +26,22 @@ const VIEWS: [&str; 3] = [
 /// Imports the head (with `extra` options) into `name` and returns the
 /// scene file and what was printed on stdout and on stderr.
 pub(super) fn import_head(extra: &[&str], name: &str) -> (PathBuf, String, String) {
-    let folder = super::support::temp_folder("head");
+    import_views("head", &VIEWS, extra, name)
+}
+
+/// Imports the `--view` specs `views` (with `extra` options) into `name`
+/// in the temporary folder `tag`; the scene file and what was printed on
+/// stdout and on stderr. The import must succeed.
+pub(super) fn import_views(
+    tag: &str,
+    views: &[&str],
+    extra: &[&str],
+    name: &str,
+) -> (PathBuf, String, String) {
+    let folder = super::support::temp_folder(tag);
     let out = folder.join(name);
     let mut args = vec!["import-svg"];
-    for view in VIEWS {
+    for view in views {
         args.extend(["--view", view]);
     }
     args.extend_from_slice(extra);

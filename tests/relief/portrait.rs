@@ -4,6 +4,7 @@
 //! three-quarter), imported with `--mirror`: the other side and below the
 //! drawings, as drawn.
 
+use super::character_head::import_views;
 use super::cli::relief;
 use super::crate_root;
 use super::fidelity::{CheckAt, PageOrigin, check_views_placed};
@@ -27,18 +28,11 @@ pub(super) const VIEWS: [&str; 3] = [
 /// Imports the portrait with `--mirror` (and `extra`) into `name`; the
 /// scene file and what import printed on stdout.
 pub(super) fn import_portrait(extra: &[&str], name: &str) -> (PathBuf, String) {
-    let folder = super::support::temp_folder("portrait");
-    let out = folder.join(name);
-    let mut args = vec!["import-svg", "--mirror"];
-    for view in VIEWS {
-        args.extend(["--view", view]);
-    }
-    args.extend_from_slice(extra);
-    args.extend(["-o", out.to_str().unwrap()]);
-    let result = relief(&args);
-    let stderr = String::from_utf8_lossy(&result.stderr).to_string();
-    assert_eq!(result.status.code(), Some(0), "{stderr}");
-    (out, String::from_utf8_lossy(&result.stdout).to_string())
+    let options: Vec<&str> = std::iter::once("--mirror")
+        .chain(extra.iter().copied())
+        .collect();
+    let (out, stdout, _) = import_views("portrait", &VIEWS, &options, name);
+    (out, stdout)
 }
 
 fn portrait() -> (LoadedScene, Model) {
