@@ -94,8 +94,6 @@ pub struct OrderBlend {
     pub hold: f64,
     /// h for the drawings, in [0, 1]; 0 inside the hull.
     pub hold_drawings: f64,
-    /// The hull's nearest orientation (the orientation itself inside it).
-    pub nearest: Orientation,
     /// The weights the drawings are extrapolated with beyond the hull:
     /// the blend at the nearest orientation plus the drawn nodes' change
     /// from its reflection to it; the orientation's own inside it.
@@ -104,7 +102,7 @@ pub struct OrderBlend {
 
 impl OrderBlend {
     /// The orientation's own blend, unheld.
-    pub fn own(blend: &Blend, orientation: Orientation) -> Self {
+    pub fn own(blend: &Blend) -> Self {
         let [a, b, c] = blend.0;
         let none = (a.0, 0.0);
         Self {
@@ -112,7 +110,6 @@ impl OrderBlend {
             own: *blend,
             hold: 0.0,
             hold_drawings: 0.0,
-            nearest: orientation,
             drawings: [a, b, c, none, none, none, none, none, none],
         }
     }
@@ -186,7 +183,7 @@ impl OrientationSpace {
         let below = o.pitch - level.pitch;
         let hold_drawings = hold_weight(below.abs(), HELD_REACH, DRAWINGS_RAMP_OUT);
         if !self.holds || (hold == 0.0 && hold_drawings == 0.0) {
-            return OrderBlend::own(blend, o);
+            return OrderBlend::own(blend);
         }
         let held_blend = self.blend_at(inside);
         // G(o) = G(o′) + G_d(o′) − G_d(r): o′ at the hull's nearest pitch,
@@ -212,15 +209,15 @@ impl OrientationSpace {
             own: *blend,
             hold,
             hold_drawings,
-            nearest: inside,
             drawings,
         }
     }
 
     /// Shape `shape` posed at `orientation` with `order`
-    /// ([`Self::order_blend_at`]): its geometry the blend at the hull's
-    /// nearest orientation (held by `order.hold`) placed by the anchor at
-    /// `orientation`, its visibility held like its depth; inside the hull
+    /// ([`Self::order_blend_at`]): past the hull's pitches its drawing at
+    /// the nearest drawn pitch, its centre carried on along the drawn
+    /// nodes' gradient (by `order.hold_drawings`), placed by the anchor at
+    /// `orientation`; its visibility held like its depth; inside the hull
     /// exactly [`Self::blend_shape_expressed_into`] with `order.own`.
     pub fn blend_shape_beyond_into(
         &self,

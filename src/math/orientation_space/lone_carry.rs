@@ -49,26 +49,14 @@
 use super::*;
 use crate::math::paint_order::{CarriedDepth, shown_drawings_overlap};
 
-/// An affine map of the image plane: x ↦ `linear`·x + `shift`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Affine {
-    pub(super) linear: DMat2,
-    pub(super) shift: DVec2,
-}
-
-impl Affine {
-    fn apply(&self, p: DVec2) -> DVec2 {
-        self.linear * p + self.shift
-    }
-}
-
 /// A lone shape's carried drawing at one mirrored node.
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct CarriedDrawing {
     /// The key view it is carried from (its nearest drawn view).
     pub(super) from: usize,
-    /// The map that carries its drawing there (model units, image plane).
-    pub(super) map: Affine,
+    /// The linear part of the map that carries its drawing there (image
+    /// plane), which carries its variants' differences too.
+    pub(super) linear: DMat2,
     /// Its samples at the node, in correspondence with its drawings.
     pub(super) points: Vec<DVec2>,
     /// Its patch faces the node's viewer.
@@ -202,15 +190,15 @@ pub(super) fn carry_lone_shapes(
                 let centre = there.project(anchor.position) + residual;
                 let (x, y) = (patch.point(DVec2::X), patch.point(DVec2::Y));
                 let linear = DMat2::from_cols(there.project(x), there.project(y));
-                let map = Affine {
-                    linear,
-                    shift: centre - linear * centre_d,
-                };
                 let facing = x.cross(y).normalize_or_zero().dot(there.back) > 0.0;
                 at[n] = Some(CarriedDrawing {
                     from: d,
-                    map,
-                    points: drawing.points.iter().map(|p| map.apply(*p)).collect(),
+                    linear,
+                    points: drawing
+                        .points
+                        .iter()
+                        .map(|p| centre + linear * (*p - centre_d))
+                        .collect(),
                     facing,
                 });
             }

@@ -501,7 +501,7 @@ impl ShapeBuild {
             return Err(SpaceError::SampleCountMismatch(index));
         }
         let center = bounding_box_center(&carried.points);
-        let linear = carried.map.linear;
+        let linear = carried.linear;
         let deltas = own_deltas
             .get(carried.from)
             .cloned()

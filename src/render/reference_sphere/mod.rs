@@ -266,13 +266,16 @@ pub fn prepare_reference_spheres(
         .map(|e| texels_per_pixel(&materials.materials[e].effect))
         .collect();
     // The materials whose derivative some shape reads (a view's own fill).
+    let read_tinted: std::collections::HashSet<Entity> = shapes
+        .shapes
+        .values()
+        .filter(|s| s.tint.is_some())
+        .map(|s| s.material)
+        .collect();
     let tinted: Vec<usize> = (0..entities.len())
         .filter(|&i| {
-            !materials.materials[&entities[i]].effect.is_solid()
-                && shapes
-                    .shapes
-                    .values()
-                    .any(|s| s.material == entities[i] && s.tint.is_some())
+            read_tinted.contains(&entities[i])
+                && !materials.materials[&entities[i]].effect.is_solid()
         })
         .collect();
     // Each layer's material and whether it holds the derivative.
