@@ -29,7 +29,6 @@ use relief::model::{
 use relief::render::model_image::spawn_model_image;
 use relief::scene::format::LightDef;
 use relief::scene::presets::preset_effect;
-use relief::timeline::Playback;
 
 fn main() {
     App::new()
@@ -52,11 +51,6 @@ fn main() {
         })
         .insert_resource(ClearColor(Color::srgb(0.55, 0.75, 0.95)))
         .init_resource::<Light>()
-        // The game turns the characters, not the scenes' timelines.
-        .insert_resource(Playback {
-            drives_model: false,
-            ..default()
-        })
         .add_systems(Startup, setup)
         .add_systems(
             Update,

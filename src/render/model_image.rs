@@ -33,11 +33,15 @@
 //! Turn it with [`ModelOrientation`](crate::model::ModelOrientation) and
 //! [`ModelRoll`](crate::model::ModelRoll) on the root, light and shade it
 //! with [`LightOverride`](crate::model::LightOverride) and
-//! [`EffectOverride`](crate::model::EffectOverride). Needs [`ReliefPlugin`](crate::ReliefPlugin)
+//! [`EffectOverride`](crate::model::EffectOverride). The instance is the
+//! app's: its scene's timeline does not pose it ([`TimelineChannels::NONE`]
+//! on the root) unless the app inserts the channels it wants played, e.g.
+//! [`TimelineChannels::ALL`]. Needs [`ReliefPlugin`](crate::ReliefPlugin)
 //! and [`ShapeRenderPlugin`](super::ShapeRenderPlugin).
 
 use crate::model::ReliefScene;
 use crate::scene::SceneAsset;
+use crate::timeline::TimelineChannels;
 use crate::view::ModelCamera;
 use bevy::camera::RenderTarget;
 use bevy::camera::visibility::RenderLayers;
@@ -78,14 +82,16 @@ pub fn new_target_image(images: &mut Assets<Image>, size: UVec2) -> Handle<Image
 
 /// Spawns a model of `scene` and a camera drawing it, fitted, into a new
 /// `size` image (4× MSAA; the image is also readable back, e.g. for a
-/// screenshot).
+/// screenshot). The scene's timeline poses none of it (see the module).
 pub fn spawn_model_image(
     commands: &mut Commands,
     images: &mut Assets<Image>,
     scene: Handle<SceneAsset>,
     size: UVec2,
 ) -> ModelImage {
-    let root = commands.spawn(ReliefScene(scene)).id();
+    let root = commands
+        .spawn((ReliefScene(scene), TimelineChannels::NONE))
+        .id();
     let image = new_target_image(images, size);
     let camera = commands
         .spawn((

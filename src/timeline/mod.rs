@@ -253,22 +253,73 @@ pub fn advance_playback(
     }
 }
 
-/// Writes every animated root's keyed channels when the time or its keys
-/// changed (keys re-inserted unchanged, as when an edit respawns the scene,
-/// leave the model alone).
+/// The channels of its scene's timeline that pose one model, on its root.
+///
+/// A root without one is posed by every channel: the viewer, the editor
+/// and headless renders play the scene as it was keyed. An instance an app
+/// draws ([`crate::render::model_image::spawn_model_image`]) carries
+/// [`TimelineChannels::NONE`]: the app turns it, lights it, sets its
+/// parameters and turns its parts, and the timeline (yaw 0 at its start,
+/// say) does not undo that unless the app asks for channels back.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TimelineChannels {
+    /// Pitch, yaw and roll of the model.
+    pub orientation: bool,
+    /// The light's direction.
+    pub light: bool,
+    /// The expression parameters' keys.
+    pub parameters: bool,
+    /// The parts' turn keys and their follow-through.
+    pub turns: bool,
+}
+
+impl TimelineChannels {
+    /// Every channel: the model plays its timeline.
+    pub const ALL: Self = Self {
+        orientation: true,
+        light: true,
+        parameters: true,
+        turns: true,
+    };
+    /// No channel: the app poses the model alone.
+    pub const NONE: Self = Self {
+        orientation: false,
+        light: false,
+        parameters: false,
+        turns: false,
+    };
+}
+
+impl Default for TimelineChannels {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+/// What the timeline writes on one root, by channel.
+type TimelineRoot<'a> = (
+    Entity,
+    Ref<'a, SceneTimeline>,
+    &'a mut ModelOrientation,
+    &'a mut ModelRoll,
+    &'a mut SceneLight,
+    Option<&'a mut ModelParameters>,
+    Option<&'a mut PartTurns>,
+    (
+        Option<&'a ScenePaintOrder>,
+        Option<Ref<'a, SceneTurns>>,
+        Option<&'a TimelineChannels>,
+    ),
+);
+
+/// Writes every animated root's keyed channels (those its
+/// [`TimelineChannels`] lets through) when the time or its keys changed
+/// (keys re-inserted unchanged, as when an edit respawns the scene, leave
+/// the model alone).
 pub fn apply_timeline(
     time: Res<SceneTime>,
     playback: Res<Playback>,
-    mut roots: Query<(
-        Entity,
-        Ref<SceneTimeline>,
-        &mut ModelOrientation,
-        &mut ModelRoll,
-        &mut SceneLight,
-        Option<&mut ModelParameters>,
-        Option<&mut PartTurns>,
-        (Option<&ScenePaintOrder>, Option<Ref<SceneTurns>>),
-    )>,
+    mut roots: Query<TimelineRoot>,
     mut applied: Local<HashMap<Entity, (TimelineDef, Vec<ResolvedTurn>)>>,
 ) {
     if !playback.drives_model {
@@ -282,9 +333,13 @@ pub fn apply_timeline(
         mut light,
         parameters,
         turns,
-        (paint, declared),
+        (paint, declared, channels),
     ) in &mut roots
     {
+        let channels = channels.copied().unwrap_or_default();
+        if channels == TimelineChannels::NONE {
+            continue;
+        }
         // Keys (or the scene's own turns, a lagged part's goal) re-inserted
         // unchanged, as by a respawn, are no reason to pose the model.
         let scene_turns = declared.as_ref().map_or(&[][..], |d| d.0.as_slice());
@@ -296,59 +351,83 @@ pub fn apply_timeline(
         if !(time.is_changed() || keys_changed) || !is_animated(&timeline.0) {
             continue;
         }
-        if let Some(mut parameters) = parameters {
-            for (name, value) in sample_parameters(&timeline.0, time.0) {
-                // Written only when it moves, so a still parameter re-poses nothing.
-                if let Ok(i) = parameters.index(name)
-                    && parameters.values[i] != value
-                {
-                    parameters.values[i] = value;
-                }
-            }
+        if let Some(mut parameters) = parameters.filter(|_| channels.parameters) {
+            apply_parameter_keys(&timeline.0, time.0, &mut parameters);
         }
-        if let Some(mut turns) = turns {
+        if let Some(mut turns) = turns.filter(|_| channels.turns) {
             apply_turn_keys(&timeline.0, time.0, &mut turns);
-            let declared: Vec<(usize, [f64; 3])> = declared
-                .map(|d| {
-                    d.0.iter()
-                        .map(|r| (r.part, [r.pitch, r.yaw, r.roll].map(f64::to_degrees)))
-                        .collect()
-                })
-                .unwrap_or_default();
-            let current = orientation.0;
-            let base = FollowBase {
-                parts: &turns.1,
-                parents: paint.map_or(&[][..], |p| p.0.part_parents.as_slice()),
-                model: [
-                    current.pitch.to_degrees(),
-                    current.yaw.to_degrees(),
-                    roll.0.to_degrees(),
-                ],
-                declared: &declared,
-            };
-            let followed = followed_turns(&timeline.0, &base, time.0);
-            apply_followed_turns(&followed, &mut turns);
+            let model = [orientation.0.pitch, orientation.0.yaw, roll.0].map(f64::to_degrees);
+            let parents = paint.map_or(&[][..], |p| p.0.part_parents.as_slice());
+            let declared = declared.as_deref().map_or(&[][..], |d| d.0.as_slice());
+            apply_follow_through(&timeline.0, time.0, (model, parents, declared), &mut turns);
         }
         applied.insert(root, (timeline.0.clone(), scene_turns.to_vec()));
         let sample = sample_timeline(&timeline.0, time.0);
-        let current = orientation.0;
-        let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());
-        let yaw = sample.yaw.unwrap_or(current.yaw.to_degrees());
-        let keyed = Orientation::from_degrees(pitch, yaw);
-        if (sample.pitch.is_some() || sample.yaw.is_some()) && keyed != current {
-            orientation.0 = keyed;
+        if channels.orientation {
+            apply_orientation_keys(&sample, &mut orientation, &mut roll);
         }
-        if let Some(r) = sample.roll.map(f64::to_radians)
-            && roll.0 != r
-        {
-            roll.0 = r;
-        }
-        if let Some(d) = sample.light {
+        if let Some(d) = sample.light.filter(|_| channels.light) {
             let direction = (d.x, d.y, d.z);
             if light.0.direction != direction {
                 light.0.direction = direction;
             }
         }
+    }
+}
+
+/// Writes every keyed parameter's value at `t`, only where one moves, so
+/// a still parameter re-poses nothing.
+fn apply_parameter_keys(timeline: &TimelineDef, t: f64, parameters: &mut Mut<ModelParameters>) {
+    for (name, value) in sample_parameters(timeline, t) {
+        if let Ok(i) = parameters.index(name)
+            && parameters.values[i] != value
+        {
+            parameters.values[i] = value;
+        }
+    }
+}
+
+/// Writes the lagged parts' turns at `t` into `turns`, from the model's
+/// (pitch, yaw, roll) in degrees, the parts' parents and the scene's own
+/// turns (`base`).
+fn apply_follow_through(
+    timeline: &TimelineDef,
+    t: f64,
+    (model, parents, scene_turns): ([f64; 3], &[Option<usize>], &[ResolvedTurn]),
+    turns: &mut Mut<PartTurns>,
+) {
+    let declared: Vec<(usize, [f64; 3])> = scene_turns
+        .iter()
+        .map(|r| (r.part, [r.pitch, r.yaw, r.roll].map(f64::to_degrees)))
+        .collect();
+    let base = FollowBase {
+        parts: &turns.1,
+        parents,
+        model,
+        declared: &declared,
+    };
+    let followed = followed_turns(timeline, &base, t);
+    apply_followed_turns(&followed, turns);
+}
+
+/// Writes the keyed pitch, yaw and roll of `sample`, only where they move;
+/// a channel without keys keeps what the user set.
+fn apply_orientation_keys(
+    sample: &TimelineSample,
+    orientation: &mut Mut<ModelOrientation>,
+    roll: &mut Mut<ModelRoll>,
+) {
+    let current = orientation.0;
+    let pitch = sample.pitch.unwrap_or(current.pitch.to_degrees());
+    let yaw = sample.yaw.unwrap_or(current.yaw.to_degrees());
+    let keyed = Orientation::from_degrees(pitch, yaw);
+    if (sample.pitch.is_some() || sample.yaw.is_some()) && keyed != current {
+        orientation.0 = keyed;
+    }
+    if let Some(r) = sample.roll.map(f64::to_radians)
+        && roll.0 != r
+    {
+        roll.0 = r;
     }
 }
 

@@ -17,7 +17,6 @@ use relief::math::orientation::Orientation;
 use relief::model::ModelOrientation;
 use relief::render::ShapePassProgress;
 use relief::render::model_image::spawn_model_image;
-use relief::timeline::Playback;
 use relief::view::FrameTag;
 use std::sync::{Arc, Mutex};
 
@@ -42,25 +41,70 @@ fn mean_difference(a: &image::RgbImage, x0: u32, b: &image::RgbImage) -> f64 {
     sum / f64::from(3 * b.width() * b.height())
 }
 
-#[test]
-fn two_instances_of_one_scene_are_sprites_each_at_its_own_orientation() {
-    require_gpu!();
+/// A windowless app with Bevy's default plugins and Relief's, built and
+/// ready for its first update.
+pub(super) fn windowless_app() -> App {
     let mut app = App::new();
     app.add_plugins((
         windowless_plugins()
             .disable::<LogPlugin>()
             .disable::<PipelinedRenderingPlugin>(),
         relief::ReliefPlugins,
-    ))
-    .insert_resource(Playback {
-        drives_model: false,
-        ..default()
-    });
+    ));
     while app.plugins_state() == PluginsState::Adding {
         bevy::tasks::tick_global_task_pools_on_main_thread();
     }
     app.finish();
     app.cleanup();
+    app
+}
+
+/// Updates `app` until the cameras tagged `tags` have drawn their models
+/// completely (scene loaded, pipelines ready); returns the updates it took.
+pub(super) fn update_until_drawn(app: &mut App, tags: &[u64]) -> u32 {
+    let progress = app.world().resource::<ShapePassProgress>().clone();
+    let mut updates = 0;
+    while !tags.iter().all(|&tag| progress.is_complete(tag)) {
+        app.update();
+        updates += 1;
+        assert!(updates < 2000, "the instances were never drawn completely");
+    }
+    updates
+}
+
+/// The next frame of the image `target`, as Bevy captures it.
+pub(super) fn capture(app: &mut App, target: &Handle<Image>) -> Image {
+    // Bevy captures an image target through a texture the cameras write
+    // that frame; a capture of a frame they skipped is all zeros: take another.
+    let mut updates = 0;
+    loop {
+        let captured: Arc<Mutex<Option<Image>>> = Arc::default();
+        let slot = captured.clone();
+        app.world_mut()
+            .spawn(Screenshot::image(target.clone()))
+            .observe(move |shot: On<ScreenshotCaptured>| {
+                *slot.lock().unwrap() = Some(shot.image.clone());
+            });
+        while captured.lock().unwrap().is_none() {
+            app.update();
+            updates += 1;
+            assert!(updates < 100, "the screenshot never came back");
+        }
+        let shot = captured.lock().unwrap().take().unwrap();
+        if shot
+            .data
+            .as_ref()
+            .is_some_and(|d| d.iter().any(|&b| b != 0))
+        {
+            return shot;
+        }
+    }
+}
+
+#[test]
+fn two_instances_of_one_scene_are_sprites_each_at_its_own_orientation() {
+    require_gpu!();
+    let mut app = windowless_app();
     // The app's own camera, drawing into an image two instances wide.
     let world = app.world_mut();
     let mut frame = Image::new_target_texture(2 * SIDE, SIDE, TextureFormat::Rgba8UnormSrgb, None);
@@ -101,38 +145,8 @@ fn two_instances_of_one_scene_are_sprites_each_at_its_own_orientation() {
         }
         world.flush();
     });
-    // Until both instances are drawn completely (scene loaded, pipelines ready).
-    let progress = app.world().resource::<ShapePassProgress>().clone();
-    let mut updates = 0;
-    while !(progress.is_complete(1) && progress.is_complete(2)) {
-        app.update();
-        updates += 1;
-        assert!(updates < 2000, "the instances were never drawn completely");
-    }
-    // Bevy captures an image target through a texture the cameras write
-    // that frame; a capture of a frame they skipped is all zeros: take another.
-    let shot = loop {
-        let captured: Arc<Mutex<Option<Image>>> = Arc::default();
-        let slot = captured.clone();
-        app.world_mut()
-            .spawn(Screenshot::image(frame.clone()))
-            .observe(move |shot: On<ScreenshotCaptured>| {
-                *slot.lock().unwrap() = Some(shot.image.clone());
-            });
-        while captured.lock().unwrap().is_none() {
-            app.update();
-            updates += 1;
-            assert!(updates < 2100, "the screenshot never came back");
-        }
-        let shot = captured.lock().unwrap().take().unwrap();
-        if shot
-            .data
-            .as_ref()
-            .is_some_and(|d| d.iter().any(|&b| b != 0))
-        {
-            break shot;
-        }
-    };
+    update_until_drawn(&mut app, &[1, 2]);
+    let shot = capture(&mut app, &frame);
     let shot = shot.try_into_dynamic().unwrap().to_rgb8();
     // Each half is what `relief render` draws at that yaw on the grey.
     let dir = scratch("game");

@@ -20,6 +20,7 @@ macro_rules! require_gpu {
 
 mod app;
 mod bad_input;
+mod bevy_app;
 mod character_head;
 mod cli;
 mod controls;

@@ -10,7 +10,7 @@ use relief::math::orientation::Orientation;
 use relief::math::timeline::{DirectionKey, Interpolation};
 use relief::model::{DrawOrder, ModelOrientation, ModelSpace, ReliefScene, SceneLight};
 use relief::scene::{LoadedScene, SceneAsset, load_scene_file, parse_scene, scene_to_ron};
-use relief::timeline::{Playback, sample_timeline};
+use relief::timeline::{Playback, TimelineChannels, sample_timeline};
 use relief::view::SceneTime;
 use std::time::Duration;
 
@@ -133,6 +133,32 @@ fn playing_the_timeline_puts_the_model_where_the_keys_say() {
     }
     let t = app.world().resource::<SceneTime>().0;
     assert!(t < 1.0, "looped to {t}");
+}
+
+#[test]
+fn a_root_plays_only_the_channels_it_asks_for() {
+    let scene = animated_turtle();
+    let (mut app, root) = playing_app(scene.clone());
+    // The app turns the model; the timeline keeps only the light.
+    let turned = Orientation::from_degrees(5.0, -40.0);
+    app.world_mut().entity_mut(root).insert(TimelineChannels {
+        light: true,
+        ..TimelineChannels::NONE
+    });
+    app.world_mut().get_mut::<ModelOrientation>(root).unwrap().0 = turned;
+    app.world_mut().resource_mut::<SceneTime>().0 = 2.0;
+    app.update();
+    let (_, keyed, light) = expected(&app, &scene);
+    let (got, got_light) = state(&app, root);
+    assert_eq!(got, turned, "the app's orientation stays");
+    assert_ne!(keyed, turned);
+    assert_eq!(got_light, light, "the light plays its keys");
+    // Every channel back: the keys pose it again at the next time.
+    app.world_mut().entity_mut(root).insert(TimelineChannels::ALL);
+    app.world_mut().resource_mut::<SceneTime>().0 = 2.5;
+    app.update();
+    let (_, keyed, _) = expected(&app, &scene);
+    assert_eq!(state(&app, root).0, keyed);
 }
 
 fn frame(dir: &std::path::Path, n: u32) -> image::RgbImage {
