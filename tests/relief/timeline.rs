@@ -154,7 +154,9 @@ fn a_root_plays_only_the_channels_it_asks_for() {
     assert_ne!(keyed, turned);
     assert_eq!(got_light, light, "the light plays its keys");
     // Every channel back: the keys pose it again at the next time.
-    app.world_mut().entity_mut(root).insert(TimelineChannels::ALL);
+    app.world_mut()
+        .entity_mut(root)
+        .insert(TimelineChannels::ALL);
     app.world_mut().resource_mut::<SceneTime>().0 = 2.5;
     app.update();
     let (_, keyed, _) = expected(&app, &scene);

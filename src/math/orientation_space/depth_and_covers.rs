@@ -4,6 +4,7 @@
 //! reverse view).
 
 use super::*;
+use crate::math::paint_order::DrawingBoxes;
 
 /// The depth order and which drawings the key views cover: first the order
 /// as the drawings give it, then — when a reversed key view covers some
@@ -21,18 +22,37 @@ pub(super) fn ordered_and_covered(
     changed: &[usize],
     carried: &[Option<LoneCarry>],
 ) -> (DepthOrder, Vec<Vec<bool>>, Vec<ViewCover>) {
-    // Every shown drawing's boxes, made once for the order and the covers.
-    let shown: Vec<Vec<Option<ShownDrawing>>> = parallel_map(shapes.iter().collect(), |shape| {
+    // Every shown drawing's boxes, found again only for the shapes the
+    // edit changed, for the order and the covers.
+    let boxes = overlaps.take_boxes(shapes.len(), |s| {
+        let shape = &shapes[s];
         shape
             .drawings
             .iter()
             .map(|d| {
                 d.as_ref()
                     .filter(|d| !d.hidden)
-                    .and_then(|d| ShownDrawing::new(&d.points, shape.closed))
+                    .and_then(|d| DrawingBoxes::of(&d.points, shape.closed))
             })
             .collect()
     });
+    let shown: Vec<Vec<Option<ShownDrawing>>> = shapes
+        .iter()
+        .zip(&boxes)
+        .map(|(shape, boxes)| {
+            shape
+                .drawings
+                .iter()
+                .zip(boxes.iter().chain(std::iter::repeat(&None)))
+                .map(|(d, b)| match (d, b) {
+                    (Some(d), Some(b)) if !d.hidden => {
+                        Some(ShownDrawing::with_boxes(&d.points, shape.closed, b))
+                    }
+                    _ => None,
+                })
+                .collect()
+        })
+        .collect();
     let (nodes, unit_anchors) = depth_inputs(layout, shapes, paint, anchors);
     let mut order = DepthOrder::build_remembering(
         paint,
@@ -85,9 +105,11 @@ pub(super) fn ordered_and_covered(
         })
         .collect();
     if !any {
+        overlaps.keep_boxes(boxes);
         return (order, covered, covers);
     }
     order.put_behind_at_reverses(&nodes, &unit_anchors, &behind);
+    overlaps.keep_boxes(boxes);
     (order, covered, covers)
 }
 

@@ -248,6 +248,9 @@ pub struct OrientationSpace {
     /// Holds the order and the drawings beyond the drawn views' hull
     /// (see [`held_order`]).
     holds: bool,
+    /// Each shape's reach about its anchor (see [`shape_reach`]), kept
+    /// with the shape for [`Self::bounding_sphere`].
+    reaches: Vec<f64>,
 }
 
 impl OrientationSpace {
@@ -306,9 +309,10 @@ impl OrientationSpace {
             )
         })
         .into_iter()
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<Vec<ShapeSpace>, _>>()?;
         Ok(Self {
             layout,
+            reaches: built.iter().map(shape_reach).collect(),
             shapes: built,
             order,
             overlaps,
@@ -387,6 +391,7 @@ impl OrientationSpace {
                     s,
                     anchors[s],
                 )?;
+                self.reaches[s] = shape_reach(&self.shapes[s]);
             }
         }
         self.carried = carried;
@@ -479,19 +484,8 @@ impl OrientationSpace {
         let radius = self
             .shapes
             .iter()
-            .map(|shape| {
-                let reach = shape
-                    .drawings
-                    .iter()
-                    .map(|d| {
-                        let extent = d.offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
-                        // Channel weights lie in [0, 1]: each adds at most its reach.
-                        let varied: f64 = d.deltas.iter().map(Delta::reach).sum();
-                        d.residual.length() + extent + varied
-                    })
-                    .fold(0.0, f64::max);
-                (shape.anchor.position - center).length() + reach
-            })
+            .zip(&self.reaches)
+            .map(|(shape, reach)| (shape.anchor.position - center).length() + reach)
             .fold(0.0, f64::max);
         BoundingSphere { center, radius }
     }
@@ -613,4 +607,20 @@ enum Provenance {
     Reverse(usize),
     /// Base node `source` rotated in the image plane by `angle`.
     Pole { source: usize, angle: f64 },
+}
+
+/// How far a shape's posed points reach from its projected anchor, at
+/// most: the largest over its drawings of `|r| + maxᵢ|oᵢ|` plus each
+/// channel's reach (its weight lies in [0, 1]).
+fn shape_reach(shape: &ShapeSpace) -> f64 {
+    shape
+        .drawings
+        .iter()
+        .map(|d| {
+            let extent = d.offsets.iter().map(|o| o.length()).fold(0.0, f64::max);
+            // Channel weights lie in [0, 1]: each adds at most its reach.
+            let varied: f64 = d.deltas.iter().map(Delta::reach).sum();
+            d.residual.length() + extent + varied
+        })
+        .fold(0.0, f64::max)
 }

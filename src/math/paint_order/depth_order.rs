@@ -1,6 +1,7 @@
 //! Building the node depths of every unit (the corrections at key views,
 //! derived views' depths) and sorting a pose back to front, level by level.
 
+use super::overlap_memo::{LevelInputs, ViewConstraints, ViewMemo};
 use super::*;
 use crate::math::parallel::parallel_map;
 use crate::math::view_rules::LevelConstraint;
@@ -77,45 +78,61 @@ impl DepthOrder {
         // The key views' corrections, each view on its own and the views
         // across the cores: its drawn order's pairs tested (or remembered)
         // and chained level by level.
-        let mut memo_views: Vec<Option<&mut Vec<u8>>> =
-            memo.views_mut().iter_mut().map(Some).collect();
-        let jobs: Vec<(usize, usize, Option<&mut Vec<u8>>)> = nodes
+        let level_units: Vec<Vec<usize>> = levels
+            .iter()
+            .map(|level| level.iter().map(|&u| unit_index(u)).collect())
+            .collect();
+        let (view_memos, forgotten, same_structure) = memo.start_build(&levels, &members);
+        let mut view_memos: Vec<Option<ViewMemo>> = view_memos.into_iter().map(Some).collect();
+        let jobs: Vec<(usize, usize, Option<ViewMemo>)> = nodes
             .iter()
             .enumerate()
             .filter_map(|(n, (_, how))| match *how {
-                NodeDepths::Key(k) => Some((n, k, memo_views.get_mut(k).and_then(Option::take))),
+                NodeDepths::Key(k) => Some((n, k, view_memos.get_mut(k).and_then(Option::take))),
                 _ => None,
             })
             .collect();
-        let key_corrections: Vec<(usize, Vec<f64>)> = parallel_map(jobs, |(n, k, known)| {
-            let mut fresh = Vec::new();
-            let known = known.unwrap_or_else(|| {
-                fresh = vec![0; OverlapMemo::pairs(shape_count)];
-                &mut fresh
+        let key_corrections: Vec<(usize, Vec<f64>)> = parallel_map(jobs, |(n, k, view)| {
+            let (mut fresh_known, mut fresh_constraints) = (Vec::new(), ViewConstraints::default());
+            let view = view.unwrap_or_else(|| {
+                fresh_known = vec![0; OverlapMemo::pairs(shape_count)];
+                ViewMemo {
+                    known: &mut fresh_known,
+                    constraints: &mut fresh_constraints,
+                }
             });
-            let key_basis = keys[k].normalized().basis();
-            let ranks = view_ranks(order.views.get(k), shape_count, |s| {
+            let drawn = order.views.get(k);
+            let ranks = view_ranks(drawn, shape_count, |s| {
                 shown[s].get(k).is_some_and(Option::is_some)
             });
+            let inputs = LevelInputs {
+                levels: &level_units,
+                members: &members,
+                ranks: &ranks,
+                drawn,
+                forgotten: &forgotten,
+                same_structure,
+            };
+            let known = view.known;
+            let by_level = view.constraints.level_constraints(&inputs, |a, b| {
+                OverlapMemo::remembered(known, a, b, || match (&shown[a][k], &shown[b][k]) {
+                    (Some(x), Some(y)) => shown_drawings_overlap(x, y),
+                    _ => false,
+                })
+            });
+            let key_basis = keys[k].normalized().basis();
             let mut corrections = vec![0.0; units];
-            for level in &levels {
-                let level_units: Vec<usize> = level.iter().map(|&u| unit_index(u)).collect();
-                let anchor_depths: Vec<f64> = level_units
+            for (units_here, constraints) in level_units.iter().zip(&by_level) {
+                let anchor_depths: Vec<f64> = units_here
                     .iter()
                     .map(|&u| key_basis.depth(anchors[u]))
                     .collect();
-                let constraints = level_constraints(&level_units, &members, &ranks, |a, b| {
-                    OverlapMemo::remembered(known, a, b, || match (&shown[a][k], &shown[b][k]) {
-                        (Some(x), Some(y)) => shown_drawings_overlap(x, y),
-                        _ => false,
-                    })
-                });
-                for (component, before) in components(level_units.len(), &constraints) {
+                for (component, before) in components(units_here.len(), constraints) {
                     let keys: Vec<f64> = component.iter().map(|&i| anchor_depths[i]).collect();
                     let chain = linear_extension(&keys, &before);
                     let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
                     for (&i, delta) in chain.iter().zip(order_corrections(&chained, ORDER_MARGIN)) {
-                        corrections[level_units[component[i]]] = delta;
+                        corrections[units_here[component[i]]] = delta;
                     }
                 }
             }
@@ -436,44 +453,6 @@ pub(super) fn view_ranks(
     ranks
 }
 
-/// The pairs (i, j) of a level's units (indices into `units`) where unit i
-/// must be behind unit j: some member of i overlaps some member of j and is
-/// drawn before it.
-pub(super) fn level_constraints(
-    units: &[usize],
-    members: &[Vec<usize>],
-    ranks: &[Option<usize>],
-    mut overlap: impl FnMut(usize, usize) -> bool,
-) -> Vec<(usize, usize)> {
-    let mut constraints = Vec::new();
-    for i in 0..units.len() {
-        for j in i + 1..units.len() {
-            let (mut i_first, mut j_first) = (false, false);
-            for &a in &members[units[i]] {
-                let Some(ra) = ranks[a] else { continue };
-                for &b in &members[units[j]] {
-                    let Some(rb) = ranks[b] else { continue };
-                    if (ra < rb && i_first) || (rb < ra && j_first) || !overlap(a, b) {
-                        continue;
-                    }
-                    if ra < rb {
-                        i_first = true;
-                    } else {
-                        j_first = true;
-                    }
-                }
-            }
-            if i_first {
-                constraints.push((i, j));
-            }
-            if j_first {
-                constraints.push((j, i));
-            }
-        }
-    }
-    constraints
-}
-
 /// The connected sets of units with at least one constraint, each with its
 /// constraints re-indexed into the set.
 pub(super) fn components(
@@ -507,91 +486,16 @@ pub(super) fn components(
         }
         out[slot[r]].0.push(i);
     }
+    // Each constrained unit's index inside its set.
+    let mut local = vec![0; count];
+    for (members, _) in &out {
+        for (i, &x) in members.iter().enumerate() {
+            local[x] = i;
+        }
+    }
     for &(a, b) in constraints {
         let component = &mut out[slot[find(&mut root, a)]];
-        let local = |x: usize| component.0.iter().position(|&y| y == x).unwrap_or(0);
-        let pair = (local(a), local(b));
-        component.1.push(pair);
+        component.1.push((local[a], local[b]));
     }
     out
-}
-
-/// Whether two shapes' drawings overlap in each key view, computed once per
-/// pair and kept between builds: an edit forgets only the edited shape's
-/// pairs ([`Self::forget`]), so rebuilding the depth order after it tests
-/// N − 1 pairs per view, not N²/2. One byte per pair and view (0 unknown,
-/// 1 apart, 2 overlapping), the pairs of a view as a triangle.
-#[derive(Clone, Debug, Default)]
-pub struct OverlapMemo {
-    shapes: usize,
-    views: Vec<Vec<u8>>,
-}
-
-impl OverlapMemo {
-    /// Nothing known, for `shapes` shapes in `views` key views.
-    pub fn new(shapes: usize, views: usize) -> Self {
-        Self {
-            shapes,
-            views: vec![vec![0; Self::pairs(shapes)]; views],
-        }
-    }
-
-    /// Whether it is laid out for `shapes` shapes in `views` views.
-    pub fn fits(&self, shapes: usize, views: usize) -> bool {
-        self.shapes == shapes && self.views.len() == views
-    }
-
-    /// Forgets every pair of `shape` (its drawings changed).
-    pub fn forget(&mut self, shape: usize) {
-        for known in &mut self.views {
-            for other in 0..self.shapes {
-                if other != shape {
-                    known[Self::slot(shape, other)] = 0;
-                }
-            }
-        }
-    }
-
-    /// Pairs of `shapes` shapes: one view's triangle.
-    fn pairs(shapes: usize) -> usize {
-        shapes * shapes.saturating_sub(1) / 2
-    }
-
-    /// Index of the pair {a, b}, a ≠ b: row max(a, b) of the triangle.
-    fn slot(a: usize, b: usize) -> usize {
-        let (i, j) = (a.min(b), a.max(b));
-        j * (j - 1) / 2 + i
-    }
-
-    /// Each view's pairs, to hand to [`Self::remembered`] view by view.
-    pub(super) fn views_mut(&mut self) -> &mut [Vec<u8>] {
-        &mut self.views
-    }
-
-    /// The overlap of a ≠ b in one view's pairs `known`, from `compute` the
-    /// first time.
-    pub(super) fn remembered(
-        known: &mut [u8],
-        a: usize,
-        b: usize,
-        compute: impl FnOnce() -> bool,
-    ) -> bool {
-        let slot = &mut known[Self::slot(a, b)];
-        if *slot == 0 {
-            *slot = if compute() { 2 } else { 1 };
-        }
-        *slot == 2
-    }
-
-    /// The overlap of a ≠ b in `view`, from `compute` the first time.
-    #[cfg(test)]
-    pub(super) fn get(
-        &mut self,
-        view: usize,
-        a: usize,
-        b: usize,
-        compute: impl FnOnce() -> bool,
-    ) -> bool {
-        Self::remembered(&mut self.views[view], a, b, compute)
-    }
 }

@@ -16,6 +16,7 @@
 
 use crate::math::DVec2;
 use crate::math::polygon::{bounding_box, winding_step};
+use std::borrow::Cow;
 
 /// Segments per run whose box a drawing keeps.
 pub const CHUNK: usize = 32;
@@ -23,23 +24,21 @@ pub const CHUNK: usize = 32;
 /// A box: min, max.
 type Aabb = (DVec2, DVec2);
 
-/// One key drawing as the order sees it: its samples, whether it is closed,
-/// its bounding box and those of its runs of [`CHUNK`] segments.
-#[derive(Clone, Debug)]
-pub struct ShownDrawing<'a> {
-    /// Samples in the view.
-    pub points: &'a [DVec2],
-    /// Closed region or open stroke.
-    pub closed: bool,
+/// A drawing's boxes, as [`ShownDrawing`] reads them: its samples' bounding
+/// box and those of its runs of [`CHUNK`] segments, kept apart from the
+/// samples so that a build can keep them for the drawings an edit did not
+/// change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawingBoxes {
     /// The samples' bounding box.
     pub bounds: Aabb,
     /// Run r's box covers segments r·CHUNK … (r+1)·CHUNK − 1 (both ends).
     runs: Vec<Aabb>,
 }
 
-impl<'a> ShownDrawing<'a> {
-    /// The drawing of `points`, its boxes computed; `None` when empty.
-    pub fn new(points: &'a [DVec2], closed: bool) -> Option<Self> {
+impl DrawingBoxes {
+    /// The boxes of the drawing of `points`; `None` when empty.
+    pub fn of(points: &[DVec2], closed: bool) -> Option<Self> {
         let bounds = bounding_box(points)?;
         let n = points.len();
         let count = segment_count(n, closed);
@@ -52,12 +51,44 @@ impl<'a> ShownDrawing<'a> {
                 )
             })
             .collect();
-        Some(Self {
+        Some(Self { bounds, runs })
+    }
+}
+
+/// One key drawing as the order sees it: its samples, whether it is closed,
+/// its bounding box and those of its runs of [`CHUNK`] segments.
+#[derive(Clone, Debug)]
+pub struct ShownDrawing<'a> {
+    /// Samples in the view.
+    pub points: &'a [DVec2],
+    /// Closed region or open stroke.
+    pub closed: bool,
+    /// The samples' bounding box.
+    pub bounds: Aabb,
+    /// Run r's box covers segments r·CHUNK … (r+1)·CHUNK − 1 (both ends).
+    runs: Cow<'a, [Aabb]>,
+}
+
+impl<'a> ShownDrawing<'a> {
+    /// The drawing of `points`, its boxes computed; `None` when empty.
+    pub fn new(points: &'a [DVec2], closed: bool) -> Option<Self> {
+        DrawingBoxes::of(points, closed).map(|boxes| Self {
             points,
             closed,
-            bounds,
-            runs,
+            bounds: boxes.bounds,
+            runs: Cow::Owned(boxes.runs),
         })
+    }
+
+    /// The drawing of `points` with its `boxes` computed before (by
+    /// [`DrawingBoxes::of`] of the same samples).
+    pub fn with_boxes(points: &'a [DVec2], closed: bool, boxes: &'a DrawingBoxes) -> Self {
+        Self {
+            points,
+            closed,
+            bounds: boxes.bounds,
+            runs: Cow::Borrowed(&boxes.runs),
+        }
     }
 
     /// Its segments that meet the box `lo`–`hi`, from the runs that do.

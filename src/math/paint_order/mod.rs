@@ -47,9 +47,10 @@ use super::orientation::Orientation;
 mod depth_order;
 mod drawing_cover;
 mod drawing_overlap;
-pub use depth_order::OverlapMemo;
+mod overlap_memo;
 pub use drawing_cover::{COVER_PROBES, ViewCover, covered_in_view};
-pub use drawing_overlap::{ShownDrawing, drawings_overlap, shown_drawings_overlap};
+pub use drawing_overlap::{DrawingBoxes, ShownDrawing, drawings_overlap, shown_drawings_overlap};
+pub use overlap_memo::OverlapMemo;
 #[cfg(test)]
 mod tests;
 
@@ -108,29 +109,69 @@ pub fn order_corrections(depths: &[f64], margin: f64) -> Vec<f64> {
 /// whenever several items are free. Where `before` has a cycle, the
 /// smallest key among the items left is taken next, which breaks it.
 pub fn linear_extension(keys: &[f64], before: &[(usize, usize)]) -> Vec<usize> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
     let n = keys.len();
     let mut pending = vec![0usize; n];
-    for &(_, b) in before {
+    let mut after: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for &(a, b) in before {
         pending[b] += 1;
+        after[a].push(b);
     }
+    let item = |i: usize| Reverse((TotalKey(keys[i]), i));
+    // The free items (nothing left before them), smallest key on top.
+    let mut free: BinaryHeap<Reverse<(TotalKey, usize)>> =
+        (0..n).filter(|&i| pending[i] == 0).map(item).collect();
     let mut done = vec![false; n];
     let mut order = Vec::with_capacity(n);
-    let smallest = |candidates: &mut dyn Iterator<Item = usize>| {
-        candidates.min_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b)))
-    };
     while order.len() < n {
-        let next = smallest(&mut (0..n).filter(|&i| !done[i] && pending[i] == 0))
-            .or_else(|| smallest(&mut (0..n).filter(|&i| !done[i])));
-        let Some(next) = next else { break };
+        let next = match free.pop() {
+            Some(Reverse((_, i))) => i,
+            // A cycle: the smallest key among the items left breaks it.
+            None => {
+                let left = (0..n).filter(|&i| !done[i]);
+                match left.min_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b))) {
+                    Some(i) => i,
+                    None => break,
+                }
+            }
+        };
         done[next] = true;
         order.push(next);
-        for &(a, b) in before {
-            if a == next && !done[b] {
-                pending[b] = pending[b].saturating_sub(1);
+        for &b in &after[next] {
+            if !done[b] && pending[b] > 0 {
+                pending[b] -= 1;
+                if pending[b] == 0 {
+                    free.push(item(b));
+                }
             }
         }
     }
     order
+}
+
+/// A depth ordered by [`f64::total_cmp`], for a heap.
+#[derive(Clone, Copy, Debug)]
+struct TotalKey(f64);
+
+impl PartialEq for TotalKey {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.total_cmp(&other.0).is_eq()
+    }
+}
+
+impl Eq for TotalKey {}
+
+impl PartialOrd for TotalKey {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for TotalKey {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
 }
 
 /// The shapes' tree of parts and each key view's drawn order.
@@ -237,7 +278,7 @@ pub struct CarriedDepth {
 }
 
 /// Every unit's depth at every base node, and the levels to sort.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct DepthOrder {
     shape_count: usize,
     base_nodes: usize,

@@ -355,3 +355,144 @@ fn the_overlap_memo_computes_each_pair_once_and_forgets_only_an_edited_shapes() 
     assert_eq!(computed.get(), 4);
     assert!(memo.fits(4, 2) && !memo.fits(5, 2) && !memo.fits(4, 3));
 }
+
+#[test]
+fn a_depth_order_remembered_across_edits_equals_one_built_afresh() {
+    // 14 squares in 3 views, in two nested parts, edited one at a time:
+    // moved (its pairs forgotten), hidden in a view, the views' drawn
+    // orders and the parts changed. The remembered build must equal a
+    // fresh one every time.
+    use crate::math::rng::Rng;
+    let (count, views) = (14, 3);
+    let mut rng = Rng::new(7);
+    let mut drawings: Vec<Vec<Vec<DVec2>>> = (0..count)
+        .map(|_| {
+            (0..views)
+                .map(|_| square(rng.unit() * 3.0, rng.unit() * 3.0, 0.5 + rng.unit()))
+                .collect()
+        })
+        .collect();
+    let mut hidden = vec![vec![false; views]; count];
+    let keys = [
+        Orientation::FRONT,
+        Orientation::from_degrees(0.0, 90.0),
+        Orientation::from_degrees(60.0, 0.0),
+    ];
+    let nodes: Vec<(Orientation, NodeDepths)> =
+        (0..views).map(|k| (keys[k], NodeDepths::Key(k))).collect();
+    let anchors: Vec<DVec3> = (0..count + 2)
+        .map(|_| DVec3::new(rng.unit(), rng.unit(), rng.unit()))
+        .collect();
+    let mut order = PaintOrder {
+        least_overlap_swaps: false,
+        mirror: None,
+        part_parents: vec![None, Some(0)],
+        shape_parts: (0..count)
+            .map(|s| [None, Some(0), Some(1)][s % 3])
+            .collect(),
+        views: (0..views)
+            .map(|k| (0..count).map(|s| (s * (k + 3)) % count).collect())
+            .collect(),
+    };
+    let mut memo = OverlapMemo::default();
+    for round in 0..12 {
+        let forgotten = match round % 4 {
+            0 => {
+                let s = rng.below(count);
+                let k = rng.below(views);
+                drawings[s][k] = square(rng.unit() * 3.0, rng.unit() * 3.0, 1.0);
+                Some(s)
+            }
+            1 => {
+                let (s, k) = (rng.below(count), rng.below(views));
+                hidden[s][k] = !hidden[s][k];
+                None
+            }
+            2 => {
+                let k = rng.below(views);
+                order.views[k].swap(rng.below(count), rng.below(count));
+                None
+            }
+            _ => {
+                let s = rng.below(count);
+                order.shape_parts[s] = [None, Some(0), Some(1)][rng.below(3)];
+                None
+            }
+        };
+        if let Some(s) = forgotten {
+            memo.forget(s);
+        }
+        let shown: Vec<Vec<Option<ShownDrawing>>> = (0..count)
+            .map(|s| {
+                (0..views)
+                    .map(|k| {
+                        (!hidden[s][k])
+                            .then(|| ShownDrawing::new(&drawings[s][k], true))
+                            .flatten()
+                    })
+                    .collect()
+            })
+            .collect();
+        let remembered = DepthOrder::build_remembering(
+            &order,
+            &keys,
+            &shown,
+            &anchors,
+            &nodes,
+            &[],
+            &[],
+            &mut memo,
+        );
+        let fresh = DepthOrder::build(&order, &keys, &shown, &anchors, &nodes);
+        assert_eq!(remembered, fresh, "round {round}");
+    }
+}
+
+/// The linear extension as first written (O(n²)), to check the heap's
+/// against: the smallest free key each step, the smallest left in a cycle.
+fn linear_extension_by_scanning(keys: &[f64], before: &[(usize, usize)]) -> Vec<usize> {
+    let n = keys.len();
+    let mut pending = vec![0usize; n];
+    for &(_, b) in before {
+        pending[b] += 1;
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::new();
+    let smallest = |candidates: &mut dyn Iterator<Item = usize>| {
+        candidates.min_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b)))
+    };
+    while order.len() < n {
+        let next = smallest(&mut (0..n).filter(|&i| !done[i] && pending[i] == 0))
+            .or_else(|| smallest(&mut (0..n).filter(|&i| !done[i])));
+        let Some(next) = next else { break };
+        done[next] = true;
+        order.push(next);
+        for &(a, b) in before {
+            if a == next && !done[b] {
+                pending[b] = pending[b].saturating_sub(1);
+            }
+        }
+    }
+    order
+}
+
+#[test]
+fn the_heaps_linear_extension_equals_the_scanning_one_cycles_and_ties_included() {
+    use crate::math::rng::Rng;
+    let mut rng = Rng::new(3);
+    for round in 0..300 {
+        let n = 1 + rng.below(30);
+        // Few distinct keys, so that ties are common.
+        let keys: Vec<f64> = (0..n).map(|_| rng.below(6) as f64 * 0.5).collect();
+        let edges = rng.below(3 * n);
+        let before: Vec<(usize, usize)> = (0..edges)
+            .map(|_| (rng.below(n), rng.below(n)))
+            .filter(|(a, b)| a != b || round % 2 == 0)
+            .collect();
+        assert_eq!(
+            linear_extension(&keys, &before),
+            linear_extension_by_scanning(&keys, &before),
+            "round {round}: {keys:?} {before:?}"
+        );
+    }
+}

@@ -334,6 +334,7 @@ fn updating_one_shape_equals_building_everything_again() {
         )
         .unwrap();
     let fresh = OrientationSpace::build(&views, &[a.clone(), edited.clone()]).unwrap();
+    assert_eq!(space.bounding_sphere(), fresh.bounding_sphere());
     for pitch in [-60.0, 0.0, 45.0] {
         for yaw in [-150.0, 10.0, 100.0] {
             let o = Orientation::from_degrees(pitch, yaw);
