@@ -237,9 +237,9 @@ impl ViewConstraints {
             }
             pairs.retain(|&(i, j), _| !is_stale[i] && !is_stale[j]);
             for &i in &stale {
-                for j in 0..level.len() {
+                for (j, &j_stale) in is_stale.iter().enumerate() {
                     // A pair of two stale units is found once, from its first.
-                    if j == i || (is_stale[j] && j < i) {
+                    if j == i || (j_stale && j < i) {
                         continue;
                     }
                     let (a, b) = (i.min(j), i.max(j));
