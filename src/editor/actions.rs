@@ -1,12 +1,12 @@
 //! What the menus and the keyboard can ask of the editor, as one list: the
-//! key table ([`super::ui::keys`]) binds keys to these actions and gives the
+//! key table ([`crate::editor::ui::shortcuts`]) binds keys to these actions and gives the
 //! menus their shortcut labels, and [`perform`] runs them, so a menu item
 //! and its shortcut cannot drift apart.
 
-use super::commands::delete_shapes;
-use super::state::{Dialog, EditorState, Then, Tool};
-use super::tool_input::ToolKey;
-use super::tools::ToolInput;
+use crate::editor::shapes::commands::delete_shapes;
+use crate::editor::state::{Dialog, EditorState, Then, Tool};
+use crate::editor::tool_input::ToolKey;
+use crate::editor::tools::ToolInput;
 use crate::scene::format::ConstraintKind;
 
 /// An action of the menus or the keyboard.

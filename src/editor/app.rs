@@ -8,10 +8,10 @@
 //! scene every [`AUTOSAVE_SECONDS`]; a copy newer than the file is offered
 //! at the next open.
 
-use super::document::Document;
-use super::files::{AUTOSAVE_SECONDS, recovery, write_autosave};
-use super::live_update::{RootParts, updatable_in_place, update_in_place};
-pub use super::state::{
+use crate::editor::document::Document;
+use crate::editor::files::{AUTOSAVE_SECONDS, recovery, write_autosave};
+use crate::editor::live_update::{RootParts, updatable_in_place, update_in_place};
+pub use crate::editor::state::{
     Dialog, EMPTY_SCENE_EXTENT, EditorState, Then, Tool, camera_framing, empty_scene,
 };
 use crate::logging::log_plugin;
@@ -49,20 +49,21 @@ impl Plugin for EditorPlugin {
                     close_requests,
                     count_fps,
                     set_camera_viewport,
-                    super::ui::keys::command_shortcuts.run_if(not(egui_wants_any_keyboard_input)),
+                    crate::editor::ui::shortcuts::command_shortcuts
+                        .run_if(not(egui_wants_any_keyboard_input)),
                 ),
             )
             .add_systems(
                 Update,
                 (
-                    super::parameters::pose_parameters,
-                    super::part_turns::pose_turns.after(show_document),
+                    crate::editor::parameters::editing::pose_parameters,
+                    crate::editor::part_turns::editing::pose_turns.after(show_document),
                 )
                     .after(crate::timeline::TimelineSystems::Apply)
                     .after(crate::model::ModelSystems::BuildSpace)
                     .before(crate::model::ModelSystems::Pose),
             )
-            .add_systems(EguiPrimaryContextPass, super::ui::editor_ui);
+            .add_systems(EguiPrimaryContextPass, crate::editor::ui::editor_ui);
     }
 }
 
@@ -244,7 +245,11 @@ fn show_document(
                     if turned.is_some()
                         && let Ok((mut turns, scene_turns)) = turns.get_mut(root)
                     {
-                        super::part_turns::update_turns_in_place(&state, &mut turns, scene_turns);
+                        crate::editor::part_turns::editing::update_turns_in_place(
+                            &state,
+                            &mut turns,
+                            scene_turns,
+                        );
                     }
                 }
                 _ => {

@@ -6,8 +6,8 @@
 //! validator's message and changes nothing. Saving is atomic
 //! ([`save_scene_file`]).
 
-use super::history::History;
 use crate::editor::edit_error::EditError;
+use crate::editor::history::History;
 use crate::scene::validate::ParsedScene;
 use crate::scene::{
     LoadedScene, SceneDef, SceneErrors, load_scene_file, save_scene_file, validate_edit,

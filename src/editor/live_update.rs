@@ -1,7 +1,7 @@
 //! Showing an edited document without respawning the model, when the edit
 //! only moved drawings or changed materials, the light, the timeline, the
 //! shading settings, the views' paint orders, the groups and parts or the
-//! part turns (written by [`crate::editor::part_turns::update_turns_in_place`]):
+//! part turns (written by [`crate::editor::part_turns::editing::update_turns_in_place`]):
 //! the components are written in place, so the model
 //! systems resample and rebuild only the shapes whose contours changed
 //! (instead of every shape and the whole orientation space).
@@ -154,14 +154,14 @@ mod tests {
 
     #[test]
     fn drawings_materials_and_light_update_in_place_and_shapes_do_not() {
-        let old = super::super::app::empty_scene();
+        let old = crate::editor::app::empty_scene();
         let mut new = old.clone();
         new.light.intensity = 2.0;
         new.materials[0].effect = Effect::Solid;
         assert!(updatable_in_place(&old, &new));
         let square =
             crate::math::contour_path::ContourPath::parse_svg("M 0 0 L 1 0 L 1 1 Z", true).unwrap();
-        super::super::commands::add_shape(&mut new, "front", &square, None).unwrap();
+        crate::editor::shapes::commands::add_shape(&mut new, "front", &square, None).unwrap();
         assert!(
             !updatable_in_place(&old, &new),
             "a new shape needs a respawn"
@@ -169,21 +169,22 @@ mod tests {
         let mut moved = new.clone();
         let other =
             crate::math::contour_path::ContourPath::parse_svg("M 0 0 L 2 0 L 2 2 Z", true).unwrap();
-        super::super::commands::set_contour(&mut moved, "shape", "front", &other).unwrap();
+        crate::editor::shapes::commands::set_contour(&mut moved, "shape", "front", &other).unwrap();
         assert!(updatable_in_place(&new, &moved));
         // A new paint order or a new group is written in place too.
         let mut grouped = moved.clone();
-        super::super::commands::group_shapes(&mut grouped, &["shape".into()], "Part").unwrap();
+        crate::editor::shapes::order::group_shapes(&mut grouped, &["shape".into()], "Part")
+            .unwrap();
         grouped.views[0].order = vec!["shape".into()];
         assert!(updatable_in_place(&moved, &grouped));
     }
 
     #[test]
     fn views_materials_and_shapes_that_change_otherwise_need_a_respawn() {
-        let mut old = super::super::app::empty_scene();
+        let mut old = crate::editor::app::empty_scene();
         let square =
             crate::math::contour_path::ContourPath::parse_svg("M 0 0 L 1 0 L 1 1 Z", true).unwrap();
-        super::super::commands::add_shape(&mut old, "front", &square, None).unwrap();
+        crate::editor::shapes::commands::add_shape(&mut old, "front", &square, None).unwrap();
         assert!(updatable_in_place(&old, &old.clone()));
         let changes: [fn(&mut SceneDef); 5] = [
             |s| s.views[0].pitch = 10.0,

@@ -1,32 +1,38 @@
-//! The editor's logic, without a window: the open [`document::Document`]
-//! with its undo history, the scene edits of [`commands`], and the tools
-//! (pen, select, move) as state machines fed [`tool_input`] events in the
-//! edited view's model coordinates; the [`part_turns`] with their
-//! [`turn_tool`], fed in the current orientation's image plane. The viewport and panels feed them from
-//! the mouse; tests feed them directly, through [`tools`] as the window
-//! does. [`actions`] are what the menus and keys can ask. [`app`] is the
-//! window: the egui interface ([`ui`], one file per part of the window)
-//! around the shaded model, autosave and recent files ([`files`]).
+//! The editor, by feature, around a small core.
+//!
+//! The core: the open [`document::Document`] with its undo [`history`]
+//! and its refusals ([`edit_error`]), the names an edit looks up
+//! ([`scene_lookup`]); the editor's [`state`] outside the document; the
+//! tools' shared input ([`tool_input`]) and their dispatch ([`tools`]);
+//! what the menus and shortcuts can ask ([`actions`]); the window
+//! ([`app`]), showing the document without a respawn where it can
+//! ([`live_update`]), with autosave and recent [`files`]; and the egui
+//! shell ([`ui`]: menu, tool and status bars, viewport, dialogs, shared
+//! widgets, the shortcut table).
+//!
+//! The features, each a folder with its scene edits (commands), its panel
+//! and its viewport tool where it has one: [`shapes`] (drawing: pen,
+//! select, move, order, mirror), [`key_views`], [`part_turns`],
+//! [`parameters`], [`rules`], [`timeline`] and [`styles`] (materials,
+//! per-view style, light). The tools run without a window: tests feed
+//! them directly, through [`tools`] as the viewport does.
 
 pub mod actions;
 pub mod app;
-pub mod commands;
 pub mod document;
 pub mod edit_error;
 pub mod files;
 pub mod history;
+pub mod key_views;
 pub mod live_update;
-pub mod move_tool;
 pub mod parameters;
 pub mod part_turns;
-pub mod parts_state;
-pub mod path_edit;
-pub mod pen;
-pub mod pivot_plane;
-pub mod select;
+pub mod rules;
+pub mod scene_lookup;
+pub mod shapes;
 pub mod state;
+pub mod styles;
+pub mod timeline;
 pub mod tool_input;
 pub mod tools;
-pub mod turn_feed;
-pub mod turn_tool;
 pub mod ui;

@@ -1,19 +1,19 @@
 //! The editor's state outside the document: the tools, the selection, the
 //! edited key view, the open dialog, the timeline panel's key, the camera.
-//! The window's systems ([`super::app`]) and panels ([`super::ui`]) read
+//! The window's systems ([`crate::editor::app`]) and panels ([`crate::editor::ui`]) read
 //! and change it; it knows none of them. The tools are fed through it
-//! ([`super::tools`]), the key table's actions run on it
-//! ([`super::actions`]).
+//! ([`crate::editor::tools`]), the key table's actions run on it
+//! ([`crate::editor::actions`]).
 
-use super::commands::Track;
-use super::document::Document;
-pub use super::document::empty_scene;
-use super::files::{recent_files, recovery, remember_recent, remove_autosave};
-use super::move_tool::MoveTool;
-use super::parts_state::PartsState;
-use super::pen::PenTool;
-use super::select::SelectTool;
+use crate::editor::document::Document;
+pub use crate::editor::document::empty_scene;
 use crate::editor::edit_error::EditError;
+use crate::editor::files::{recent_files, recovery, remember_recent, remove_autosave};
+use crate::editor::part_turns::state::PartsState;
+use crate::editor::shapes::move_tool::MoveTool;
+use crate::editor::shapes::pen::PenTool;
+use crate::editor::shapes::select::SelectTool;
+use crate::editor::timeline::keyframes::Track;
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::model::ModelOrientation;
@@ -37,7 +37,7 @@ pub enum Tool {
     Pen,
     /// Draw a shading-constraint curve inside the selected shape (C).
     Constraint(ConstraintKind),
-    /// Turn the selected part, or drag its pivot (T); see [`super::turn_tool`].
+    /// Turn the selected part, or drag its pivot (T); see [`crate::editor::part_turns::turn_tool`].
     TurnPart,
 }
 
@@ -94,7 +94,7 @@ pub type Picks = (
     u64,
     String,
     Option<crate::scene::ordered_map::OrderedMap<f64>>,
-    Vec<super::select::PickShape>,
+    Vec<crate::editor::shapes::select::PickShape>,
 );
 
 /// Everything the editor holds.
@@ -143,16 +143,16 @@ pub struct EditorState {
     /// The material library (built-in and saved presets); `None`: read it again.
     pub library: Option<Vec<crate::scene::format::MaterialDef>>,
     /// The rule whose region the pitch–yaw map shows and edits.
-    pub rule: Option<super::commands::RuleRef>,
+    pub rule: Option<crate::editor::rules::commands::RuleRef>,
     /// The expression parameters' values the model stands at, by name (a
     /// view state, as the orientation is: no undo); one not here stands at
-    /// its rest. See [`super::parameters`].
+    /// its rest. See [`crate::editor::parameters::editing`].
     pub parameter_values: BTreeMap<String, f64>,
     /// The Parameters panel's last refusal.
     pub parameter_error: Option<String>,
     /// The parameter whose row the refusal is shown by (`None`: the Add row).
     pub parameter_error_row: Option<String>,
-    /// The selected part, its poses and the turn tool (see [`super::part_turns`]).
+    /// The selected part, its poses and the turn tool (see [`crate::editor::part_turns::editing`]).
     pub parts: PartsState,
 }
 

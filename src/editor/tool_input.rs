@@ -3,7 +3,7 @@
 //! viewport, or from a test, so the tools run without a window — and the
 //! [`EditingTool`] trait with its [`ToolContext`].
 
-use super::document::Document;
+use crate::editor::document::Document;
 use crate::math::DVec2;
 use crate::math::contour_path::ContourPath;
 use std::collections::BTreeSet;
@@ -61,7 +61,7 @@ pub struct ToolContext<'a> {
     pub view: &'a str,
     /// The selected shapes, by name.
     pub selection: &'a mut BTreeSet<String>,
-    /// The view's drawings, back to front (see [`super::select::pick_shapes`]).
+    /// The view's drawings, back to front (see [`crate::editor::shapes::select::pick_shapes`]).
     pub shapes: &'a [PickShape],
     /// How near the pointer must be to grab a point, in model units.
     pub reach: f64,
@@ -107,7 +107,7 @@ pub trait EditingTool {
 /// do not edit the document, in tests).
 #[cfg(test)]
 pub(crate) fn with_empty_context<R>(reach: f64, f: impl FnOnce(&mut ToolContext) -> R) -> R {
-    let mut document = Document::new(super::document::empty_scene(), None);
+    let mut document = Document::new(crate::editor::document::empty_scene(), None);
     let mut selection = BTreeSet::new();
     f(&mut ToolContext {
         document: &mut document,

@@ -3,14 +3,15 @@
 //! selection, the document); a finished pen drawing becomes a shape, or a
 //! shading constraint inside the selected shape. With an expression
 //! parameter off rest the move tool edits the variant drawings there
-//! (see [`super::parameters`]). The turn tool takes its pointer events
+//! (see [`crate::editor::parameters::editing`]). The turn tool takes its pointer events
 //! through [`EditorState::feed_turn`] instead (in any view); a shape
 //! selected here selects its part too ([`EditorState::follow_selection`]).
 
-use super::commands::{EditTarget, add_constraint, add_shape};
-use super::select::PickShape;
-use super::state::{EditorState, Tool};
-use super::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
+use crate::editor::parameters::commands::EditTarget;
+use crate::editor::shapes::commands::{add_constraint, add_shape};
+use crate::editor::shapes::select::PickShape;
+use crate::editor::state::{EditorState, Tool};
+use crate::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
 use crate::scene::format::ConstraintKind;
 
 /// One input for the tool in use.

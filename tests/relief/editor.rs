@@ -3,17 +3,16 @@
 
 use super::bundled_scene;
 use relief::editor::actions::{Action, perform};
-use relief::editor::commands::{
-    Track, add_key_view, add_shape, contour, delete_key, delete_key_view, move_key, rename_shape,
-    set_contour,
-};
 use relief::editor::document::Document;
 use relief::editor::edit_error::EditError;
-use relief::editor::move_tool::MoveTool;
-use relief::editor::path_edit::{Grip, grip_position};
-use relief::editor::pen::PenTool;
-use relief::editor::select::{pick_shapes, pick_target_shapes};
+use relief::editor::key_views::commands::{add_key_view, delete_key_view};
+use relief::editor::shapes::commands::{add_shape, contour, rename_shape, set_contour};
+use relief::editor::shapes::move_tool::MoveTool;
+use relief::editor::shapes::path_edit::{Grip, grip_position};
+use relief::editor::shapes::pen::PenTool;
+use relief::editor::shapes::select::{pick_shapes, pick_target_shapes};
 use relief::editor::state::{EditorState, Tool};
+use relief::editor::timeline::keyframes::{Track, delete_key, move_key};
 use relief::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
 use relief::editor::tools::ToolInput;
 use relief::math::DVec2;

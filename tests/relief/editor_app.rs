@@ -10,8 +10,8 @@ use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use relief::ReliefPlugin;
 use relief::editor::app::{EditorPlugin, EditorState};
-use relief::editor::commands::{add_shape, set_contour};
 use relief::editor::document::Document;
+use relief::editor::shapes::commands::{add_shape, set_contour};
 use relief::headless::windowless_plugins;
 use relief::math::contour_path::ContourPath;
 use relief::model::{ModelParameters, Shape, ShapePose};
@@ -210,7 +210,7 @@ fn moved(
 #[test]
 fn a_turned_head_moves_its_shapes_and_leaves_the_bodys_keyed_or_not() {
     require_gpu!();
-    use relief::editor::commands::TurnAngles;
+    use relief::editor::part_turns::commands::TurnAngles;
     let turn = TurnAngles {
         pitch: 0.0,
         yaw: 40.0,

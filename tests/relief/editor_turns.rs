@@ -6,13 +6,14 @@
 
 use super::bundled_scene;
 use relief::editor::actions::{Action, perform};
-use relief::editor::commands::{Track, TurnAngles, delete_key, part_pivot, part_turn};
 use relief::editor::document::Document;
-use relief::editor::select::pick_shapes;
+use relief::editor::part_turns::commands::{TurnAngles, part_pivot, part_turn};
+use relief::editor::part_turns::turn_tool::TurnView;
+use relief::editor::shapes::select::pick_shapes;
 use relief::editor::state::{EditorState, Tool};
+use relief::editor::timeline::keyframes::{Track, delete_key};
 use relief::editor::tool_input::PointerEvent;
 use relief::editor::tools::ToolInput;
-use relief::editor::turn_tool::TurnView;
 use relief::math::orientation::Orientation;
 use relief::math::{DVec2, DVec3};
 use relief::scene::format::TurnAngle;
@@ -438,7 +439,7 @@ fn the_turn_tracks_show_in_the_timeline_and_a_part_without_keys_leaves_it() {
     }
     let scene = state.document.scene();
     let lag_left = scene.timeline.turns.get("Head").is_some();
-    let keyed = relief::editor::commands::is_turn_keyed(scene, "Head");
+    let keyed = relief::editor::part_turns::commands::is_turn_keyed(scene, "Head");
     assert!(!keyed, "every key of the Head deleted");
     // The entry stays only while it holds something besides keys (a lag).
     if lag_left {
@@ -491,8 +492,8 @@ fn turns_pivots_and_turn_keys_are_saved_and_read_back() {
 
 #[test]
 fn a_default_pivot_found_before_a_drag_stands_until_the_drag_ends() {
-    use relief::editor::commands::{contour, set_contour};
-    use relief::editor::path_edit::translate;
+    use relief::editor::shapes::commands::{contour, set_contour};
+    use relief::editor::shapes::path_edit::translate;
     let mut state = character(false);
     let (before, _) = state.part_pivot("Head").unwrap();
     // A contour drag (a gesture): the head and its hair up by 0.2 at the
@@ -516,7 +517,7 @@ fn a_default_pivot_found_before_a_drag_stands_until_the_drag_ends() {
 
 #[test]
 fn a_parts_lag_is_set_in_one_undo_step_checked_and_dropped_at_zero_without_keys() {
-    use relief::editor::commands::part_lag;
+    use relief::editor::part_turns::commands::part_lag;
     let mut state = character(false);
     let before = state.document.scene().clone();
     assert!(state.set_lag("ArmLeft", 0.25));

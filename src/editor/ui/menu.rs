@@ -2,9 +2,9 @@
 //! (undo, redo, delete), each item an [`Action`] with its shortcut from the
 //! key table.
 
-use super::keys::shortcut;
 use crate::editor::actions::{Action, perform};
 use crate::editor::state::{EditorState, Then};
+use crate::editor::ui::shortcuts::shortcut;
 use bevy_egui::egui;
 
 /// One menu item running `action`, enabled or not, its shortcut on hover.

@@ -1,33 +1,29 @@
-//! The editor's egui interface, drawn every frame, one file per part of the
-//! window: the [`menu`] bar, the [`tool_bar`] and the [`status`] bar; the
-//! side panel's [`key_views`], [`shapes`], [`part_turns`], [`parameters`],
-//! [`rules`], [`material`] and [`light`] sections; the pitch–yaw [`map`]
-//! and the [`timeline`] below; the [`viewport`] with its overlays and the
-//! turn tool's [`turn_handle`]; the [`dialogs`]. Keys go through the one
-//! key table of [`keys`]. The scene edits themselves are the functions of
-//! [`super::commands`]; this module only shows and asks.
+//! The editor's egui shell, drawn every frame: the [`menu`] bar, the
+//! [`tool_bar`] and the [`status`] bar, the [`viewport`] with its overlays,
+//! the [`dialogs`]; the side panel, the map and the timeline laid out with
+//! each feature's panel (see [`crate::editor`]); the shared widgets (the
+//! [`orientation_map`] and the [`view_cube`]); and the one table of
+//! keyboard [`shortcuts`]. The scene edits themselves are each feature's
+//! commands; this module only shows and asks.
 
 pub mod dialogs;
-pub mod key_views;
-pub mod keys;
-pub mod light;
-pub mod map;
-pub mod material;
 pub mod menu;
-pub mod parameters;
-pub mod part_turns;
-pub mod rules;
-pub mod shapes;
+pub mod orientation_map;
+pub mod shortcuts;
 pub mod status;
-pub mod style;
-pub mod timeline;
 pub mod tool_bar;
-pub mod turn_handle;
+pub mod view_cube;
 pub mod viewport;
-pub mod widgets;
 
-use super::actions::perform;
-use super::state::{EditorState, Tool, camera_framing};
+use crate::editor::actions::perform;
+use crate::editor::key_views::{map_panel, panel as key_views_panel};
+use crate::editor::parameters::panel as parameters_panel;
+use crate::editor::part_turns::{panel as parts_panel, turn_handle};
+use crate::editor::rules::panel as rules_panel;
+use crate::editor::shapes::panel as shapes_panel;
+use crate::editor::state::{EditorState, Tool, camera_framing};
+use crate::editor::styles::{light_panel, material_panel, style_panel};
+use crate::editor::timeline::panel as timeline_panel;
 use crate::math::orientation::Orientation;
 use crate::math::orientation_space::BoundingSphere;
 use crate::math::{DVec2, DVec3};
@@ -35,51 +31,62 @@ use crate::model::{DrawOrder, ModelBounds, ModelOrientation, ModelRoll, ModelSpa
 use crate::model::{Shape, ShapePose};
 use crate::timeline::Playback;
 use crate::view::{ModelCamera, ModelFraming, SceneTime};
+use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
 use bevy_egui::{EguiContexts, egui};
+
+/// The shown model's components the interface reads, turns and frames.
+#[derive(SystemParam)]
+pub struct ShownComponents<'w, 's> {
+    orientations: Query<'w, 's, &'static mut ModelOrientation>,
+    rolls: Query<'w, 's, &'static mut ModelRoll>,
+    framings: Query<'w, 's, &'static ModelFraming>,
+    spaces: Query<'w, 's, &'static ModelSpace>,
+    cameras: Query<'w, 's, &'static mut ModelCamera>,
+    bounds: Query<'w, 's, &'static ModelBounds>,
+    orders: Query<'w, 's, &'static DrawOrder>,
+    poses: Query<'w, 's, (&'static Shape, &'static ShapePose)>,
+}
+
+/// The timeline's playback and time, which the interface plays and scrubs.
+#[derive(SystemParam)]
+pub struct TimelineClock<'w> {
+    playback: ResMut<'w, Playback>,
+    time: ResMut<'w, SceneTime>,
+}
+
+/// What every panel of one frame works on: the editor's state, copies of
+/// the playback and the time (written back only when they change: a write
+/// marks them changed), and the model's orientation and roll (degrees).
+struct Frame<'a> {
+    state: &'a mut EditorState,
+    playback: Playback,
+    time: SceneTime,
+    current: Orientation,
+    roll: f64,
+}
 
 /// The whole interface, once per frame.
 pub fn editor_ui(
     mut contexts: EguiContexts,
     mut state: ResMut<EditorState>,
-    mut orientations: Query<&mut ModelOrientation>,
-    mut rolls: Query<&mut ModelRoll>,
-    framings: Query<&ModelFraming>,
-    spaces: Query<&ModelSpace>,
-    mut cameras: Query<&mut ModelCamera>,
+    mut shown: ShownComponents,
     windows: Query<&Window, With<PrimaryWindow>>,
-    mut playback_resource: ResMut<Playback>,
-    mut time_resource: ResMut<SceneTime>,
-    bounds: Query<&ModelBounds>,
-    (orders, poses): (Query<&DrawOrder>, Query<(&Shape, &ShapePose)>),
+    mut clock: TimelineClock,
 ) -> Result {
     let ctx = contexts.ctx_mut()?.clone();
-    let state = &mut *state;
     let ppp = f64::from(windows.single().map_or(1.0, |w| w.scale_factor()));
-    let current = state
-        .shown
-        .root
-        .and_then(|r| orientations.get(r).ok())
-        .map_or(Orientation::FRONT, |o| o.0);
-    let roll = state
-        .shown
-        .root
-        .and_then(|r| rolls.get(r).ok())
-        .map_or(0.0, |r| r.0.to_degrees());
-
-    // Copies, written back only when they change (a write marks them changed).
-    let mut playback = *playback_resource;
-    let mut time = *time_resource;
-    for action in keys::pressed_actions(&ctx) {
-        if action.is_timeline() {
-            timeline::timeline_action(action, state, &mut playback, &mut time, current, roll);
-        } else {
-            perform(state, action);
-        }
-    }
-    hold_the_view(state, &bounds, &mut cameras);
-
+    let state = &mut *state;
+    let mut frame = Frame {
+        current: current_orientation(state, &shown),
+        roll: current_roll_degrees(state, &shown),
+        state,
+        playback: *clock.playback,
+        time: *clock.time,
+    };
+    run_pressed_shortcuts(&ctx, &mut frame);
+    hold_the_view(frame.state, &shown.bounds, &mut shown.cameras);
     let mut root = egui::Ui::new(
         ctx.clone(),
         "editor".into(),
@@ -87,110 +94,205 @@ pub fn editor_ui(
             .layer_id(egui::LayerId::background())
             .max_rect(ctx.viewport_rect()),
     );
-    egui::Panel::top("menu").show(&mut root, |ui| menu::menu_bar(ui, state));
-    egui::Panel::bottom("status").show(&mut root, |ui| status::status_bar(ui, state, current));
-    egui::Panel::bottom("timeline").show(&mut root, |ui| {
-        timeline::timeline_panel(ui, state, &mut playback, &mut time, current, roll);
+    panels(&mut root, &mut frame, &mut shown);
+    viewport_area(&ctx, &mut root, ppp, &mut frame, &mut shown);
+    dialogs::dialogs(&ctx, frame.state);
+    release_button_focus(&ctx);
+    write_back_clock(&mut frame, &mut clock);
+    Ok(())
+}
+
+/// The shown model's orientation (the front before there is a model).
+fn current_orientation(state: &EditorState, shown: &ShownComponents) -> Orientation {
+    state
+        .shown
+        .root
+        .and_then(|r| shown.orientations.get(r).ok())
+        .map_or(Orientation::FRONT, |o| o.0)
+}
+
+/// The camera's roll about the view axis, in degrees.
+fn current_roll_degrees(state: &EditorState, shown: &ShownComponents) -> f64 {
+    state
+        .shown
+        .root
+        .and_then(|r| shown.rolls.get(r).ok())
+        .map_or(0.0, |r| r.0.to_degrees())
+}
+
+/// Runs the actions of the plain keys pressed this frame: the timeline's
+/// on the frame's playback and time, the others on the editor.
+fn run_pressed_shortcuts(ctx: &egui::Context, frame: &mut Frame) {
+    for action in shortcuts::pressed_actions(ctx) {
+        if action.is_timeline() {
+            timeline_panel::timeline_action(
+                action,
+                frame.state,
+                &mut frame.playback,
+                &mut frame.time,
+                frame.current,
+                frame.roll,
+            );
+        } else {
+            perform(frame.state, action);
+        }
+    }
+}
+
+/// The panels around the viewport: menu, status, timeline, map, tools and
+/// the side panel of the features' sections.
+fn panels(root: &mut egui::Ui, frame: &mut Frame, shown: &mut ShownComponents) {
+    let current = frame.current;
+    egui::Panel::top("menu").show(root, |ui| menu::menu_bar(ui, frame.state));
+    egui::Panel::bottom("status").show(root, |ui| status::status_bar(ui, frame.state, current));
+    egui::Panel::bottom("timeline").show(root, |ui| {
+        timeline_panel::timeline_panel(
+            ui,
+            frame.state,
+            &mut frame.playback,
+            &mut frame.time,
+            current,
+            frame.roll,
+        );
     });
     egui::Panel::bottom("map")
         .resizable(false)
-        .show(&mut root, |ui| {
-            let space = state.shown.root.and_then(|r| spaces.get(r).ok());
-            map::map_panel(ui, state, space, current, &mut orientations);
-            ui.horizontal(|ui| {
-                let mut degrees = roll;
-                let handle = ui
-                    .add(
-                        egui::Slider::new(&mut degrees, -180.0..=180.0)
-                            .text("Roll °")
-                            .fixed_decimals(0),
-                    )
-                    .on_hover_text(
-                        "The camera's roll about the view axis: the picture turns counter-clockwise; K keys it",
-                    );
-                if (handle.changed() || handle.double_clicked())
-                    && let Some(mut r) = state.shown.root.and_then(|r| rolls.get_mut(r).ok())
-                {
-                    r.0 = if handle.double_clicked() { 0.0 } else { degrees.to_radians() };
-                }
-            });
-        });
+        .show(root, |ui| map_and_roll(ui, frame, shown));
     egui::Panel::left("tools")
         .resizable(false)
-        .show(&mut root, |ui| tool_bar::tool_bar(ui, state));
+        .show(root, |ui| tool_bar::tool_bar(ui, frame.state));
     egui::Panel::right("side")
         .default_size(280.0)
-        .show(&mut root, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                if let Some(o) = widgets::view_cube(ui, 110.0, current) {
-                    state.look(o, &mut orientations);
-                }
-                key_views::key_views_section(ui, state, &mut orientations);
-                shapes::shapes_section(ui, state);
-                part_turns::parts_section(ui, state, time.0);
-                parameters::parameters_section(ui, state, time.0);
-                rules::rules_section(ui, state, current);
-                material::material_section(ui, state);
-                style::style_section(ui, state);
-                light::light_section(ui, state);
-            });
+        .show(root, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| side_panel(ui, frame, shown));
         });
+}
 
-    // The viewport: what the panels leave.
+/// The pitch–yaw map and, under it, the roll slider.
+fn map_and_roll(ui: &mut egui::Ui, frame: &mut Frame, shown: &mut ShownComponents) {
+    let state = &mut *frame.state;
+    let space = state.shown.root.and_then(|r| shown.spaces.get(r).ok());
+    map_panel::map_panel(ui, state, space, frame.current, &mut shown.orientations);
+    ui.horizontal(|ui| roll_slider(ui, state, frame.roll, &mut shown.rolls));
+}
+
+/// The camera's roll as a slider in degrees; a double click puts it back
+/// to none.
+fn roll_slider(
+    ui: &mut egui::Ui,
+    state: &EditorState,
+    roll: f64,
+    rolls: &mut Query<&mut ModelRoll>,
+) {
+    let mut degrees = roll;
+    let handle = ui
+        .add(
+            egui::Slider::new(&mut degrees, -180.0..=180.0)
+                .text("Roll °")
+                .fixed_decimals(0),
+        )
+        .on_hover_text(
+            "The camera's roll about the view axis: the picture turns counter-clockwise; K keys it",
+        );
+    if (handle.changed() || handle.double_clicked())
+        && let Some(mut r) = state.shown.root.and_then(|r| rolls.get_mut(r).ok())
+    {
+        r.0 = if handle.double_clicked() {
+            0.0
+        } else {
+            degrees.to_radians()
+        };
+    }
+}
+
+/// The side panel: the view cube, then each feature's section.
+fn side_panel(ui: &mut egui::Ui, frame: &mut Frame, shown: &mut ShownComponents) {
+    let (state, time) = (&mut *frame.state, frame.time.0);
+    if let Some(o) = view_cube::view_cube(ui, 110.0, frame.current) {
+        state.look(o, &mut shown.orientations);
+    }
+    key_views_panel::key_views_section(ui, state, &mut shown.orientations);
+    shapes_panel::shapes_section(ui, state);
+    parts_panel::parts_section(ui, state, time);
+    parameters_panel::parameters_section(ui, state, time);
+    rules_panel::rules_section(ui, state, frame.current);
+    material_panel::material_section(ui, state);
+    style_panel::style_section(ui, state);
+    light_panel::light_section(ui, state);
+}
+
+/// The viewport, what the panels leave: the pointer on it goes to the
+/// camera or to the tool in use, and the overlays are drawn over it (the
+/// turn tool's handle with the turn tool).
+fn viewport_area(
+    ctx: &egui::Context,
+    root: &mut egui::Ui,
+    ppp: f64,
+    frame: &mut Frame,
+    shown: &mut ShownComponents,
+) {
+    let state = &mut *frame.state;
     let rect = root.available_rect_before_wrap();
     let response = root.allocate_rect(rect, egui::Sense::click_and_drag());
     state.shown.viewport = Some((
         DVec2::new(f64::from(rect.min.x), f64::from(rect.min.y)) * ppp,
         DVec2::new(f64::from(rect.width()), f64::from(rect.height())) * ppp,
     ));
-    let framing = camera_framing(state, &framings);
+    let framing = camera_framing(state, &shown.framings);
     let area = viewport::Viewport { rect, ppp, framing };
     viewport::viewport_input(
-        &ctx,
+        ctx,
         &response,
         &area,
         state,
-        &mut orientations,
-        &mut rolls,
-        &mut cameras,
+        &mut shown.orientations,
+        &mut shown.rolls,
+        &mut shown.cameras,
     );
-    if let Some(framing) = framing {
-        viewport::overlays(&ctx, &area, &framing, state);
-        if state.tool == Tool::TurnPart {
-            let o = state
-                .shown
-                .root
-                .and_then(|r| orientations.get(r).ok())
-                .map_or(current, |o| o.0);
-            let view = turn_handle::turn_view(&area, &framing, o, time.0);
-            let shown = turn_handle::shown_shapes(state, &orders, &poses);
-            turn_handle::turn_input(&ctx, &response, &area, &framing, state, &view, &shown);
-            turn_handle::turn_overlay(&ctx, &area, &framing, state, &view, &shown);
-        }
+    let Some(framing) = framing else {
+        return;
+    };
+    viewport::overlays(ctx, &area, &framing, state);
+    if state.tool == Tool::TurnPart {
+        // The orientation as the viewport's input left it.
+        let o = state
+            .shown
+            .root
+            .and_then(|r| shown.orientations.get(r).ok())
+            .map_or(frame.current, |o| o.0);
+        let view = turn_handle::turn_view(&area, &framing, o, frame.time.0);
+        let parts = turn_handle::shown_shapes(state, &shown.orders, &shown.poses);
+        turn_handle::turn_input(ctx, &response, &area, &framing, state, &view, &parts);
+        turn_handle::turn_overlay(ctx, &area, &framing, state, &view, &parts);
     }
-    dialogs::dialogs(&ctx, state);
-    // A clicked button keeps egui's focus, and a focused button is pressed
-    // again by Space or Enter — the timeline's and the pen's keys. Only text
-    // fields keep the keyboard.
+}
+
+/// A clicked button keeps egui's focus, and a focused button is pressed
+/// again by Space or Enter — the timeline's and the pen's keys. Only text
+/// fields keep the keyboard.
+fn release_button_focus(ctx: &egui::Context) {
     if !ctx.text_edit_focused()
         && let Some(id) = ctx.memory(|m| m.focused())
     {
         ctx.memory_mut(|m| m.surrender_focus(id));
     }
-    if time != *time_resource {
-        // The timeline poses the model: the key view is left.
-        state.editing_view = None;
-        *time_resource = time;
+}
+
+/// Writes the frame's playback and time back where they changed; a moved
+/// time poses the model from the timeline, so the key view is left.
+fn write_back_clock(frame: &mut Frame, clock: &mut TimelineClock) {
+    if frame.time != *clock.time {
+        frame.state.editing_view = None;
+        *clock.time = frame.time;
     }
-    if playback != *playback_resource {
-        *playback_resource = playback;
+    if frame.playback != *clock.playback {
+        *clock.playback = frame.playback;
     }
-    Ok(())
 }
 
 /// Keeps the camera's fit still while the model is edited: the model's
 /// bounds when first known (or a sphere about the origin for an empty
-/// scene); [`super::actions::Action::Fit`] (F) fits the model again.
+/// scene); [`crate::editor::actions::Action::Fit`] (F) fits the model again.
 fn hold_the_view(
     state: &mut EditorState,
     bounds: &Query<&ModelBounds>,
@@ -214,7 +316,7 @@ fn hold_the_view(
         let fit = match (model, empty) {
             (_, true) => Some(BoundingSphere {
                 center: DVec3::ZERO,
-                radius: 0.5 * super::state::EMPTY_SCENE_EXTENT,
+                radius: 0.5 * crate::editor::state::EMPTY_SCENE_EXTENT,
             }),
             (Some(sphere), false) => Some(sphere),
             (None, false) => None,

@@ -1,9 +1,9 @@
 //! The tool bar: select, move, pen, constraint (with its kind) and turn
 //! part, and whether a key view is being drawn in or the model turned.
 
-use super::keys::shortcut;
 use crate::editor::actions::Action;
 use crate::editor::state::{EditorState, Tool};
+use crate::editor::ui::shortcuts::shortcut;
 use crate::scene::format::ConstraintKind;
 use bevy_egui::egui;
 

@@ -1,12 +1,12 @@
 //! The viewport: the shaded model with the pointer on it — zoom, pan,
 //! turn, or, while a key view is edited, the tool in use (fed model
 //! coordinates through [`EditorState::feed`]; the turn tool's are
-//! [`super::turn_handle`]'s) — and the overlays drawn on it (selection,
+//! [`crate::editor::part_turns::turn_handle`]'s) — and the overlays drawn on it (selection,
 //! grips, the pen's curve, the box).
 
-use crate::editor::commands::{EditTarget, target_contour};
-use crate::editor::path_edit::{self, grips};
-use crate::editor::select::pick_target_shapes;
+use crate::editor::parameters::commands::{EditTarget, target_contour};
+use crate::editor::shapes::path_edit::{self, grips};
+use crate::editor::shapes::select::pick_target_shapes;
 use crate::editor::state::{EditorState, Tool};
 use crate::editor::tool_input::PointerEvent;
 use crate::editor::tools::ToolInput;
