@@ -43,7 +43,7 @@ pub enum Action {
     /// Step the timeline one frame back.
     PreviousFrame,
     /// Key the orientation (and the light, when chosen) at the current time.
-    AddKey,
+    AddKeyframe,
 }
 
 impl Action {
@@ -54,7 +54,7 @@ impl Action {
     pub fn is_timeline(self) -> bool {
         matches!(
             self,
-            Action::PlayPause | Action::NextFrame | Action::PreviousFrame | Action::AddKey
+            Action::PlayPause | Action::NextFrame | Action::PreviousFrame | Action::AddKeyframe
         )
     }
 }
@@ -91,7 +91,7 @@ pub fn perform(state: &mut EditorState, action: Action) {
         Action::Confirm => state.feed(ToolInput::Key(ToolKey::Confirm), &[], 0.0),
         Action::Cancel => state.feed(ToolInput::Key(ToolKey::Cancel), &[], 0.0),
         Action::Fit => state.refit = true,
-        Action::PlayPause | Action::NextFrame | Action::PreviousFrame | Action::AddKey => {}
+        Action::PlayPause | Action::NextFrame | Action::PreviousFrame | Action::AddKeyframe => {}
     }
 }
 
@@ -190,6 +190,6 @@ mod tests {
         );
         perform(&mut state, Action::CONSTRAINT_TOOL);
         assert!(matches!(state.tool, Tool::Constraint(_)));
-        assert!(Action::AddKey.is_timeline() && !Action::Undo.is_timeline());
+        assert!(Action::AddKeyframe.is_timeline() && !Action::Undo.is_timeline());
     }
 }

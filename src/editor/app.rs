@@ -11,6 +11,7 @@
 use crate::editor::document::Document;
 use crate::editor::files::{AUTOSAVE_SECONDS, recovery, write_autosave};
 use crate::editor::live_update::{RootParts, updatable_in_place, update_in_place};
+use crate::editor::part_turns::editing::update_turns_in_place;
 pub use crate::editor::state::{
     Dialog, EMPTY_SCENE_EXTENT, EditorState, Then, Tool, camera_framing, empty_scene,
 };
@@ -176,6 +177,23 @@ fn spawn_editor_scene(
     state.shown.camera = Some(camera);
 }
 
+/// The window's title: the scene's path, marked while it has unsaved changes.
+fn show_title(state: &EditorState, window: &mut Window) {
+    let path = state
+        .document
+        .path()
+        .map_or("untitled".to_string(), |p| p.display().to_string());
+    let star = if state.document.is_modified() {
+        "• "
+    } else {
+        ""
+    };
+    let title = format!("{star}{path} — Relief editor");
+    if window.title != title {
+        window.title = title;
+    }
+}
+
 /// Replaces the scene asset when the document changed.
 fn show_document(
     mut state: ResMut<EditorState>,
@@ -192,20 +210,8 @@ fn show_document(
     )>,
 ) {
     let revision = state.document.revision();
-    let path = state
-        .document
-        .path()
-        .map_or("untitled".to_string(), |p| p.display().to_string());
     if let Ok(mut window) = windows.single_mut() {
-        let star = if state.document.is_modified() {
-            "• "
-        } else {
-            ""
-        };
-        let title = format!("{star}{path} — Relief editor");
-        if window.title != title {
-            window.title = title;
-        }
+        show_title(&state, &mut window);
     }
     if state.shown.revision == Some(revision) {
         return;
@@ -245,11 +251,7 @@ fn show_document(
                     if turned.is_some()
                         && let Ok((mut turns, scene_turns)) = turns.get_mut(root)
                     {
-                        crate::editor::part_turns::editing::update_turns_in_place(
-                            &state,
-                            &mut turns,
-                            scene_turns,
-                        );
+                        update_turns_in_place(&state, &mut turns, scene_turns);
                     }
                 }
                 _ => {

@@ -133,9 +133,9 @@ pub struct EditorState {
     /// Close the window at the next frame.
     pub quit: bool,
     /// The timeline key selected in the timeline panel.
-    pub timeline_key: Option<SelectedKey>,
+    pub timeline_keyframe: Option<SelectedKeyframe>,
     /// The timeline key being dragged.
-    pub dragging_key: Option<SelectedKey>,
+    pub dragging_keyframe: Option<SelectedKeyframe>,
     /// The Key button keys the light too.
     pub key_light: bool,
     /// Fit the camera to the model again (a new document).
@@ -176,8 +176,8 @@ impl EditorState {
             autosaved: Instant::now(),
             fps: 0.0,
             quit: false,
-            timeline_key: None,
-            dragging_key: None,
+            timeline_keyframe: None,
+            dragging_keyframe: None,
             key_light: false,
             refit: false,
             library: None,
@@ -200,8 +200,8 @@ impl EditorState {
         self.material = None;
         self.shown.revision = None;
         self.shown.scene = None;
-        self.timeline_key = None;
-        self.dragging_key = None;
+        self.timeline_keyframe = None;
+        self.dragging_keyframe = None;
         self.shown.picks = None;
         self.rule = None;
         self.parameter_values.clear();
@@ -294,7 +294,7 @@ impl EditorState {
 
 /// The key selected in the panel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SelectedKey {
+pub struct SelectedKeyframe {
     /// Its track.
     pub track: Track,
     /// Its index in the track.

@@ -12,7 +12,7 @@ use relief::editor::shapes::path_edit::{Grip, grip_position};
 use relief::editor::shapes::pen::PenTool;
 use relief::editor::shapes::select::{pick_shapes, pick_target_shapes};
 use relief::editor::state::{EditorState, Tool};
-use relief::editor::timeline::keyframes::{Track, delete_key, move_key};
+use relief::editor::timeline::keyframes::{Track, delete_keyframe, move_keyframe};
 use relief::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolKey, ToolOutcome};
 use relief::editor::tools::ToolInput;
 use relief::math::DVec2;
@@ -656,13 +656,15 @@ fn key_puts_the_parameters_off_rest_on_the_timeline_as_one_step() {
     assert_eq!(Track::all(scene).len(), 6);
     assert_eq!(Track::Parameter(1).label(scene), "blink");
     state.edit("moved", |scene| {
-        move_key(scene, Track::Parameter(1), 1, 3.0)
+        move_keyframe(scene, Track::Parameter(1), 1, 3.0)
     });
     assert_eq!(
         Track::Parameter(1).times(state.document.scene()),
         vec![1.0, 3.0]
     );
-    state.edit("deleted", |scene| delete_key(scene, Track::Parameter(0), 0));
+    state.edit("deleted", |scene| {
+        delete_keyframe(scene, Track::Parameter(0), 0)
+    });
     let scene = state.document.scene();
     assert_eq!(Track::all(scene).len(), 5, "a track without keys goes");
     assert_eq!(Track::Parameter(0).label(scene), "blink");

@@ -11,7 +11,7 @@ use relief::editor::part_turns::commands::{TurnAngles, part_pivot, part_turn};
 use relief::editor::part_turns::turn_tool::TurnView;
 use relief::editor::shapes::select::pick_shapes;
 use relief::editor::state::{EditorState, Tool};
-use relief::editor::timeline::keyframes::{Track, delete_key};
+use relief::editor::timeline::keyframes::{Track, delete_keyframe};
 use relief::editor::tool_input::PointerEvent;
 use relief::editor::tools::ToolInput;
 use relief::math::orientation::Orientation;
@@ -434,7 +434,7 @@ fn the_turn_tracks_show_in_the_timeline_and_a_part_without_keys_leaves_it() {
     assert_eq!(pitch.times(scene), vec![0.0, 2.0, 4.0]);
     for track in [pitch, yaw] {
         while !track.times(state.document.scene()).is_empty() {
-            state.edit("key deleted", |scene| delete_key(scene, track, 0));
+            state.edit("key deleted", |scene| delete_keyframe(scene, track, 0));
         }
     }
     let scene = state.document.scene();

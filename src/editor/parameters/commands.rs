@@ -270,7 +270,7 @@ pub fn key_parameter(
     let Some((_, keys)) = tracks.0.iter_mut().find(|(n, _)| n == name) else {
         return Err(EditError::no_such("parameter track", name));
     };
-    crate::editor::timeline::put_keyframe::put_value_key(keys, time, value);
+    crate::editor::timeline::put_keyframe::put_value_keyframe(keys, time, value);
     if scene.timeline.duration < time {
         scene.timeline.duration = time;
     }

@@ -241,7 +241,7 @@ pub fn key_part_turn(
         return Err(EditError::no_such("turn track", part));
     };
     for angle in TurnAngles::ANGLES {
-        crate::editor::timeline::put_keyframe::put_value_key(
+        crate::editor::timeline::put_keyframe::put_value_keyframe(
             angle_keys_mut(keys, angle),
             time,
             angles.get(angle),

@@ -6,7 +6,7 @@
 
 use crate::editor::edit_error::EditError;
 use crate::editor::part_turns::commands::{angle_keys, angle_keys_mut, angle_name};
-use crate::editor::timeline::put_keyframe::{put_key, put_value_key};
+use crate::editor::timeline::put_keyframe::{put_keyframe, put_value_keyframe};
 use crate::math::orientation::Orientation;
 use crate::scene::SceneDef;
 use crate::scene::format::{KeyDef, TurnAngle, TurnKeysDef};
@@ -145,7 +145,7 @@ fn turn_keys_mut(scene: &mut SceneDef, i: usize, angle: TurnAngle) -> Option<&mu
 /// and light: pitch and yaw always, the roll (degrees) and the light when
 /// set; a key already at that time takes the new value, else one is
 /// inserted in time order.
-pub fn key_at(
+pub fn keyframe_at(
     scene: &mut SceneDef,
     time: f64,
     orientation: Orientation,
@@ -158,13 +158,13 @@ pub fn key_at(
     }
     let o = orientation.normalized();
     let t = &mut scene.timeline;
-    put_value_key(&mut t.pitch, time, o.pitch.to_degrees());
-    put_value_key(&mut t.yaw, time, o.yaw.to_degrees());
+    put_value_keyframe(&mut t.pitch, time, o.pitch.to_degrees());
+    put_value_keyframe(&mut t.yaw, time, o.yaw.to_degrees());
     if let Some(roll) = roll {
         if !roll.is_finite() {
             return Err(EditError::BadValue(format!("cannot key a roll of {roll}")));
         }
-        put_value_key(&mut t.roll, time, roll);
+        put_value_keyframe(&mut t.roll, time, roll);
     }
     if let Some(direction) = light {
         let light_key = LightKeyDef {
@@ -172,7 +172,7 @@ pub fn key_at(
             direction,
             interpolation: Default::default(),
         };
-        put_key(
+        put_keyframe(
             &mut t.light,
             |k| k.time,
             light_key,
@@ -188,7 +188,7 @@ pub fn key_at(
 }
 
 /// Moves key `index` of `track` to `time`, kept strictly between its neighbours.
-pub fn move_key(
+pub fn move_keyframe(
     scene: &mut SceneDef,
     track: Track,
     index: usize,
@@ -227,7 +227,7 @@ pub fn move_key(
 }
 
 /// Deletes key `index` of `track`.
-pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), EditError> {
+pub fn delete_keyframe(scene: &mut SceneDef, track: Track, index: usize) -> Result<(), EditError> {
     if index >= track.times(scene).len() {
         return Err(EditError::no_such("key", format!("{track:?} {index}")));
     }
@@ -261,7 +261,7 @@ pub fn delete_key(scene: &mut SceneDef, track: Track, index: usize) -> Result<()
 }
 
 /// Sets how key `index` of `track` moves on to the next key.
-pub fn set_key_interpolation(
+pub fn set_keyframe_interpolation(
     scene: &mut SceneDef,
     track: Track,
     index: usize,
@@ -323,7 +323,7 @@ mod tests {
     #[test]
     fn keys_go_in_time_order_and_a_key_at_the_same_time_is_replaced() {
         let mut s = scene();
-        key_at(
+        keyframe_at(
             &mut s,
             2.0,
             Orientation::from_degrees(10.0, 30.0),
@@ -331,7 +331,7 @@ mod tests {
             None,
         )
         .unwrap();
-        key_at(
+        keyframe_at(
             &mut s,
             1.0,
             Orientation::from_degrees(0.0, -20.0),
@@ -339,7 +339,7 @@ mod tests {
             Some((0.0, 1.0, 0.0)),
         )
         .unwrap();
-        key_at(
+        keyframe_at(
             &mut s,
             2.0,
             Orientation::from_degrees(15.0, 40.0),
@@ -358,12 +358,12 @@ mod tests {
             "the timeline grows to the last key"
         );
         // Moving a key keeps it between its neighbours; the scene stays valid.
-        move_key(&mut s, Track::Pitch, 0, 5.0).unwrap();
+        move_keyframe(&mut s, Track::Pitch, 0, 5.0).unwrap();
         assert!(s.timeline.pitch[0].time < s.timeline.pitch[1].time);
         assert!(crate::editor::document::checked(&s, "t").is_ok());
-        delete_key(&mut s, Track::Yaw, 0).unwrap();
+        delete_keyframe(&mut s, Track::Yaw, 0).unwrap();
         assert_eq!(Track::Yaw.times(&s), vec![2.0]);
-        assert!(delete_key(&mut s, Track::Yaw, 3).is_err());
+        assert!(delete_keyframe(&mut s, Track::Yaw, 3).is_err());
     }
 
     #[test]

@@ -4,11 +4,11 @@
 use crate::scene::format::KeyDef;
 
 /// Keys closer in time than this are the same key.
-pub const SAME_KEY_TIME: f64 = 1e-6;
+pub const SAME_KEYFRAME_TIME: f64 = 1e-6;
 
 /// Puts `key` into `keys` (in time order): a key already at its time is
 /// replaced, keeping what `keep` copies from it; else it is inserted.
-pub fn put_key<K>(
+pub fn put_keyframe<K>(
     keys: &mut Vec<K>,
     time_of: impl Fn(&K) -> f64,
     key: K,
@@ -16,7 +16,7 @@ pub fn put_key<K>(
 ) {
     match keys
         .iter()
-        .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEY_TIME)
+        .position(|k| (time_of(k) - time_of(&key)).abs() < SAME_KEYFRAME_TIME)
     {
         Some(i) => {
             let mut key = key;
@@ -30,11 +30,11 @@ pub fn put_key<K>(
     }
 }
 
-/// A key of `value` at `time` in a scalar track ([`put_key`]): one already
+/// A key of `value` at `time` in a scalar track ([`put_keyframe`]): one already
 /// there takes the value and keeps its interpolation and path.
-pub fn put_value_key(keys: &mut Vec<KeyDef>, time: f64, value: f64) {
+pub fn put_value_keyframe(keys: &mut Vec<KeyDef>, time: f64, value: f64) {
     let key = KeyDef::new(time, value, Default::default());
-    put_key(
+    put_keyframe(
         keys,
         |k| k.time,
         key,

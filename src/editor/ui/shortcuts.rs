@@ -62,7 +62,7 @@ pub const BINDINGS: [(Chord, Action); 20] = [
     (Chord::Plain(Key::Space), Action::PlayPause),
     (Chord::Plain(Key::ArrowRight), Action::NextFrame),
     (Chord::Plain(Key::ArrowLeft), Action::PreviousFrame),
-    (Chord::Plain(Key::K), Action::AddKey),
+    (Chord::Plain(Key::K), Action::AddKeyframe),
 ];
 
 /// The label of `action`'s shortcut (empty when it has none).
