@@ -1,19 +1,21 @@
 //! Edits of the drawn order and of the groups: raise and lower a shape in a
 //! key view's paint order, group and ungroup shapes, and keep the views'
 //! orders and the scene's parts true when shapes are renamed, added or
-//! deleted. Like the rest of [`super`], each is a function of the scene
+//! deleted. Like every command, each is a function of the scene
 //! definition, run as one undo step by the document.
 
 use crate::editor::edit_error::EditError;
 use crate::math::orientation::Orientation;
-use crate::math::paint_order::{Unit, drawings_overlap};
+use crate::math::paint_order::{PaintOrder, Unit, drawings_overlap};
+use crate::math::pose::ModelPose;
 use crate::model::Model;
 use crate::scene::SceneDef;
 use crate::scene::parts::{group_path, group_paths};
 
 /// Drops from the views' orders the shapes that no longer exist, from
 /// the parts the groups no shape is in any more, and the rules and
-/// expressions that name either ([`crate::editor::rules::commands::prune_rules`]).
+/// expressions that name either
+/// ([`crate::editor::rules::commands::prune_rules`]).
 pub fn prune_order(scene: &mut SceneDef) {
     let shapes: Vec<String> = scene.shapes.iter().map(|s| s.name.clone()).collect();
     for view in &mut scene.views {
@@ -65,16 +67,47 @@ pub fn restack_in_view(
     let model = Model::build(&loaded).map_err(|e| EditError::Invalid(e.to_string()))?;
     let def = &scene.views[v];
     let pose = model.pose(Orientation::from_degrees(def.pitch, def.yaw));
-    let index = |name: &str| scene.shapes.iter().position(|s| s.name == name);
-    let mut order: Vec<String> = if def.order.is_empty() {
+    let mut order = order_in_view(scene, &def.order, &pose);
+    let s = shape_drawn_in(scene, shape, view)?;
+    let i = match order.iter().position(|n| n == shape) {
+        Some(i) => i,
+        None => {
+            order.push(shape.to_string());
+            order.len() - 1
+        }
+    };
+    let moved = order.remove(i);
+    // The shape moves among the units of its level (its part's shapes and
+    // parts), stepping over a whole part at once: a part holds together.
+    let paint = &loaded.parsed.paint;
+    let units: Vec<Option<Unit>> = order
+        .iter()
+        .map(|n| unit_at_level(scene, paint, s, n))
+        .collect();
+    // The unit of order[j] when it is of this level and overlaps the shape.
+    let overlapping = |j: usize| units[j].filter(|_| overlap_in_pose(scene, &pose, s, &order[j]));
+    let target = restack_target(&units, i, step, overlapping);
+    order.insert(target, moved);
+    scene.views[v].order = order;
+    Ok(())
+}
+
+/// A view's paint order: its own, or when it has none the order the
+/// model paints there now (`pose`).
+fn order_in_view(scene: &SceneDef, own: &[String], pose: &ModelPose) -> Vec<String> {
+    if own.is_empty() {
         pose.draw_order
             .iter()
             .map(|&s| scene.shapes[s].name.clone())
             .collect()
     } else {
-        def.order.clone()
-    };
-    let Some(s) = index(shape) else {
+        own.to_vec()
+    }
+}
+
+/// The index of `shape`, refused unless it is drawn in `view`.
+fn shape_drawn_in(scene: &SceneDef, shape: &str, view: &str) -> Result<usize, EditError> {
+    let Some(s) = scene.shapes.iter().position(|s| s.name == shape) else {
         return Err(EditError::no_such("shape", shape));
     };
     if !scene.shapes[s]
@@ -87,15 +120,17 @@ pub fn restack_in_view(
             "`{shape}` is not drawn in `{view}`"
         )));
     }
-    let i = match order.iter().position(|n| n == shape) {
-        Some(i) => i,
-        None => {
-            order.push(shape.to_string());
-            order.len() - 1
-        }
-    };
-    let overlaps = |name: &str| {
-        index(name).is_some_and(|o| {
+    Ok(s)
+}
+
+/// Whether shape `s` and shape `name` both show in `pose` and their
+/// drawings there overlap.
+fn overlap_in_pose(scene: &SceneDef, pose: &ModelPose, s: usize, name: &str) -> bool {
+    scene
+        .shapes
+        .iter()
+        .position(|x| x.name == name)
+        .is_some_and(|o| {
             let (a, b) = (&pose.shapes[s], &pose.shapes[o]);
             a.visible()
                 && b.visible()
@@ -106,50 +141,52 @@ pub fn restack_in_view(
                     scene.shapes[o].closed,
                 )
         })
-    };
-    // The shape moves among the units of its level (its part's shapes and
-    // parts), stepping over a whole part at once: a part holds together.
-    let paint = &loaded.parsed.paint;
+}
+
+/// The unit of shape `s`'s level (its part) that shape `name` belongs to:
+/// itself when it lies in that part, else its enclosing part that does; none
+/// when it lies outside the level.
+fn unit_at_level(scene: &SceneDef, paint: &PaintOrder, s: usize, name: &str) -> Option<Unit> {
     let level = paint.shape_parts[s];
-    let unit_at_level = |name: &str| -> Option<Unit> {
-        let t = index(name)?;
-        let mut part = paint.shape_parts[t];
-        if part == level {
-            return Some(Unit::Shape(t));
+    let t = scene.shapes.iter().position(|x| x.name == name)?;
+    let mut part = paint.shape_parts[t];
+    if part == level {
+        return Some(Unit::Shape(t));
+    }
+    for _ in 0..paint.part_parents.len() {
+        let p = part?;
+        if paint.part_parents[p] == level {
+            return Some(Unit::Part(p));
         }
-        for _ in 0..paint.part_parents.len() {
-            let p = part?;
-            if paint.part_parents[p] == level {
-                return Some(Unit::Part(p));
-            }
-            part = paint.part_parents[p];
-        }
-        None
-    };
-    let moved = order.remove(i);
-    let units: Vec<Option<Unit>> = order.iter().map(|n| unit_at_level(n)).collect();
-    let past = |u: Unit| {
-        let units = &units;
-        (0..units.len()).filter(move |&k| units[k] == Some(u))
-    };
-    // The unit of order[j] when it is of this level and overlaps the shape.
-    let overlapping = |j: usize| units[j].filter(|_| overlaps(&order[j]));
-    let target = if step > 0 {
-        match (i..order.len()).find_map(overlapping) {
+        part = paint.part_parents[p];
+    }
+    None
+}
+
+/// Where the shape taken from place `i` goes among `units` (the others'
+/// units at its level): raised (`step > 0`) past the whole of the next
+/// unit that `overlapping` finds, else to the top of its level; lowered
+/// likewise below the previous one, else to the bottom.
+fn restack_target(
+    units: &[Option<Unit>],
+    i: usize,
+    step: i32,
+    overlapping: impl Fn(usize) -> Option<Unit>,
+) -> usize {
+    let past = |u: Unit| (0..units.len()).filter(move |&k| units[k] == Some(u));
+    if step > 0 {
+        match (i..units.len()).find_map(&overlapping) {
             Some(u) => past(u).max(),
             None => units.iter().rposition(Option::is_some),
         }
         .map_or(i, |k| k + 1)
     } else {
-        match (0..i).rev().find_map(overlapping) {
+        match (0..i).rev().find_map(&overlapping) {
             Some(u) => past(u).min(),
             None => units.iter().position(Option::is_some),
         }
         .unwrap_or(i)
-    };
-    order.insert(target, moved);
-    scene.views[v].order = order;
-    Ok(())
+    }
 }
 
 /// `base`, or `base 2`, `base 3`, … — the first name no group of the scene

@@ -63,60 +63,98 @@ pub fn viewport_input(
     rolls: &mut Query<&mut ModelRoll>,
     cameras: &mut Query<&mut ModelCamera>,
 ) {
-    let camera = state.shown.camera.and_then(|c| cameras.get_mut(c).ok());
-    if let Some(mut camera) = camera {
-        if response.hovered() {
-            let scroll = ctx.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                camera.zoom_by_lines(f64::from(scroll) / PIXELS_PER_LINE);
-            }
-        }
-        if response.dragged_by(egui::PointerButton::Secondary)
-            || response.dragged_by(egui::PointerButton::Middle)
-        {
-            let d = response.drag_delta();
-            camera.pan += DVec2::new(f64::from(d.x), -f64::from(d.y)) * area.ppp;
-        }
-    }
+    zoom_and_pan(ctx, response, area, state, cameras);
     if state.tool == Tool::TurnPart {
         return;
     }
     let (Some(view), Some(framing)) = (state.editing_view.clone(), area.framing) else {
-        // Not drawing: a left drag turns the model, or rolls it when it
-        // started outside the trackball.
         if response.dragged_by(egui::PointerButton::Primary) {
-            let local = |p: egui::Pos2| {
-                DVec2::new(
-                    f64::from(p.x - area.rect.left()),
-                    f64::from(p.y - area.rect.top()),
-                )
-            };
-            let size = DVec2::new(f64::from(area.rect.width()), f64::from(area.rect.height()));
-            let press = ctx.input(|i| i.pointer.press_origin()).map(local);
-            let d = response.drag_delta();
-            let drag = DVec2::new(f64::from(d.x), f64::from(d.y));
-            let rolling = press.is_some_and(|p| drag_kind(p, size) == DragKind::Roll);
-            let root = state.shown.root;
-            if rolling {
-                if let (Some(at), Some(mut roll)) = (
-                    response.interact_pointer_pos().map(local),
-                    root.and_then(|r| rolls.get_mut(r).ok()),
-                ) {
-                    roll.0 = roll_by_drag(roll.0, at - drag, at, size);
-                }
-            } else if let Some(mut o) = root.and_then(|r| orientations.get_mut(r).ok()) {
-                // Points, as before: a drag turns as far at any window scale;
-                // on a rolled picture, along the picture's own axes.
-                let roll = area.framing.map_or(0.0, |f| f.roll);
-                o.0 = orbit(o.0, unrolled_drag(drag, roll));
-            }
+            turn_by_drag(ctx, response, area, state, orientations, rolls);
         }
         return;
     };
     let reach = GRAB_PIXELS * area.ppp / framing.pixels_per_unit;
-    let pointer = ctx.input(|i| i.pointer.latest_pos());
-    let Some(at) = pointer.map(|p| to_model(&framing, area, p)) else {
+    let events = tool_events(ctx, response, area, &framing);
+    if !events.is_empty() {
+        feed_tool(state, &view, events, reach);
+    }
+}
+
+/// The wheel over the viewport zooms the camera; a right or middle drag
+/// pans it.
+fn zoom_and_pan(
+    ctx: &egui::Context,
+    response: &egui::Response,
+    area: &Viewport,
+    state: &EditorState,
+    cameras: &mut Query<&mut ModelCamera>,
+) {
+    let Some(mut camera) = state.shown.camera.and_then(|c| cameras.get_mut(c).ok()) else {
         return;
+    };
+    if response.hovered() {
+        let scroll = ctx.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            camera.zoom_by_lines(f64::from(scroll) / PIXELS_PER_LINE);
+        }
+    }
+    if response.dragged_by(egui::PointerButton::Secondary)
+        || response.dragged_by(egui::PointerButton::Middle)
+    {
+        let d = response.drag_delta();
+        camera.pan += DVec2::new(f64::from(d.x), -f64::from(d.y)) * area.ppp;
+    }
+}
+
+/// Not drawing: a left drag turns the model, or rolls it when it started
+/// outside the trackball.
+fn turn_by_drag(
+    ctx: &egui::Context,
+    response: &egui::Response,
+    area: &Viewport,
+    state: &EditorState,
+    orientations: &mut Query<&mut ModelOrientation>,
+    rolls: &mut Query<&mut ModelRoll>,
+) {
+    let local = |p: egui::Pos2| {
+        DVec2::new(
+            f64::from(p.x - area.rect.left()),
+            f64::from(p.y - area.rect.top()),
+        )
+    };
+    let size = DVec2::new(f64::from(area.rect.width()), f64::from(area.rect.height()));
+    let press = ctx.input(|i| i.pointer.press_origin()).map(local);
+    let d = response.drag_delta();
+    let drag = DVec2::new(f64::from(d.x), f64::from(d.y));
+    let rolling = press.is_some_and(|p| drag_kind(p, size) == DragKind::Roll);
+    let root = state.shown.root;
+    if rolling {
+        if let (Some(at), Some(mut roll)) = (
+            response.interact_pointer_pos().map(local),
+            root.and_then(|r| rolls.get_mut(r).ok()),
+        ) {
+            roll.0 = roll_by_drag(roll.0, at - drag, at, size);
+        }
+    } else if let Some(mut o) = root.and_then(|r| orientations.get_mut(r).ok()) {
+        // Points, as before: a drag turns as far at any window scale;
+        // on a rolled picture, along the picture's own axes.
+        let roll = area.framing.map_or(0.0, |f| f.roll);
+        o.0 = orbit(o.0, unrolled_drag(drag, roll));
+    }
+}
+
+/// This frame's left-button events for the tool, in model coordinates: a
+/// press over the viewport, a move, a release. A quick click can press and
+/// release within one frame: both count.
+fn tool_events(
+    ctx: &egui::Context,
+    response: &egui::Response,
+    area: &Viewport,
+    framing: &Framing,
+) -> Vec<PointerEvent> {
+    let pointer = ctx.input(|i| i.pointer.latest_pos());
+    let Some(at) = pointer.map(|p| to_model(framing, area, p)) else {
+        return Vec::new();
     };
     let (pressed, released, shift) = ctx.input(|i| {
         (
@@ -125,7 +163,6 @@ pub fn viewport_input(
             i.modifiers.shift,
         )
     });
-    // A quick click can press and release within one frame: both count.
     let mut events = Vec::new();
     if pressed && response.hovered() {
         events.push(PointerEvent::Down { at, shift });
@@ -137,16 +174,19 @@ pub fn viewport_input(
     if released {
         events.push(PointerEvent::Up { at });
     }
-    if events.is_empty() {
-        return;
-    }
+    events
+}
+
+/// Feeds `events` to the tool in use over the shapes drawn in `view` (or
+/// their variants), picked once per document revision.
+fn feed_tool(state: &mut EditorState, view: &str, events: Vec<PointerEvent>, reach: f64) {
     let revision = state.document.revision();
     let variant = state.edit_target().at().cloned();
     let picks = match state.shown.picks.take() {
         Some(p) if p.0 == revision && p.1 == view && p.2 == variant => p,
         _ => {
-            let shapes = pick_target_shapes(state.document.scene(), &view, variant.as_ref());
-            (revision, view.clone(), variant, shapes)
+            let shapes = pick_target_shapes(state.document.scene(), view, variant.as_ref());
+            (revision, view.to_string(), variant, shapes)
         }
     };
     for event in events {
