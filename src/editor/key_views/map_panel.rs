@@ -52,52 +52,70 @@ pub fn map_panel(
             region: region.as_deref(),
             range: orientation_range(state.document.scene()),
         };
-        let rule = state.rule;
-        match (orientation_map(ui, 360.0, &content), rule) {
-            (Some(MapAction::GoTo(o)), _) => state.look(o, orientations),
-            (Some(MapAction::EditKey(k)), _) => {
-                let (name, o) = keys[k].clone();
-                state.look(o, orientations);
-                state.editing_view = Some(name);
-            }
-            // A vertex drag is one undo step.
-            (Some(MapAction::GrabVertex(_)), Some(_)) => state.document.begin_gesture(),
-            (Some(MapAction::MoveVertex(k, to)), Some(rule)) => {
-                state.edit("region vertex moved", |scene| {
-                    move_region_vertex(scene, rule, k, to)
-                });
-            }
-            (Some(MapAction::ReleaseVertex), Some(_)) => state.document.end_gesture(),
-            (Some(MapAction::InsertVertex(k, at)), Some(rule)) => {
-                state.edit("region vertex added", |scene| {
-                    insert_region_vertex(scene, rule, k, at)
-                });
-            }
-            (Some(MapAction::DeleteVertex(k)), Some(rule)) => {
-                state.edit("region vertex deleted", |scene| {
-                    delete_region_vertex(scene, rule, k)
-                });
-            }
-            _ => {}
+        if let Some(action) = orientation_map(ui, 360.0, &content) {
+            map_action(state, action, &keys, orientations);
         }
         ui.vertical(|ui| {
             ui.checkbox(&mut state.show_triangulation, "Show the triangulation");
-            if ui
-                .button("Add key view here")
-                .on_hover_text(
-                    "A key view at the current orientation, pre-filled with the interpolated drawing",
-                )
-                .clicked()
-            {
-                let mut name = String::new();
-                state.edit("key view added", |scene| {
-                    name = add_key_view(scene, current)?;
-                    Ok(())
-                });
-                if !name.is_empty() {
-                    state.editing_view = Some(name);
-                }
-            }
+            add_key_view_button(ui, state, current);
         });
     });
+}
+
+/// Runs what was done on the map: go to an orientation, edit a key view
+/// (of `keys`), or edit the selected rule's region (a vertex drag is one
+/// undo step).
+fn map_action(
+    state: &mut EditorState,
+    action: MapAction,
+    keys: &[(String, Orientation)],
+    orientations: &mut Query<&mut ModelOrientation>,
+) {
+    match (action, state.rule) {
+        (MapAction::GoTo(o), _) => state.look(o, orientations),
+        (MapAction::EditKey(k), _) => {
+            let (name, o) = keys[k].clone();
+            state.look(o, orientations);
+            state.editing_view = Some(name);
+        }
+        (MapAction::GrabVertex(_), Some(_)) => state.document.begin_gesture(),
+        (MapAction::MoveVertex(k, to), Some(rule)) => {
+            state.edit("region vertex moved", |scene| {
+                move_region_vertex(scene, rule, k, to)
+            });
+        }
+        (MapAction::ReleaseVertex, Some(_)) => state.document.end_gesture(),
+        (MapAction::InsertVertex(k, at), Some(rule)) => {
+            state.edit("region vertex added", |scene| {
+                insert_region_vertex(scene, rule, k, at)
+            });
+        }
+        (MapAction::DeleteVertex(k), Some(rule)) => {
+            state.edit("region vertex deleted", |scene| {
+                delete_region_vertex(scene, rule, k)
+            });
+        }
+        _ => {}
+    }
+}
+
+/// Add key view here: a key view at `current`, pre-filled with the
+/// interpolated drawing, then edited.
+fn add_key_view_button(ui: &mut egui::Ui, state: &mut EditorState, current: Orientation) {
+    if ui
+        .button("Add key view here")
+        .on_hover_text(
+            "A key view at the current orientation, pre-filled with the interpolated drawing",
+        )
+        .clicked()
+    {
+        let mut name = String::new();
+        state.edit("key view added", |scene| {
+            name = add_key_view(scene, current)?;
+            Ok(())
+        });
+        if !name.is_empty() {
+            state.editing_view = Some(name);
+        }
+    }
 }

@@ -234,70 +234,13 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
     painter.rect_filled(response.rect, 2.0, Color32::from_gray(30));
     // Inset, so that the poles' and the seam's markers are not cut.
     let rect = response.rect.shrink(7.0);
-    let grid = Stroke::new(1.0, Color32::from_gray(55));
-    for k in 0..=8 {
-        let x = rect.left() + rect.width() * k as f32 / 8.0;
-        painter.line_segment(
-            [Pos2::new(x, rect.top()), Pos2::new(x, rect.bottom())],
-            grid,
-        );
-    }
-    for k in 0..=4 {
-        let y = rect.top() + rect.height() * k as f32 / 4.0;
-        painter.line_segment(
-            [Pos2::new(rect.left(), y), Pos2::new(rect.right(), y)],
-            grid,
-        );
-    }
+    paint_grid(&painter, rect);
     shade_regions(&painter, rect, content);
-    let inside = |o: &Orientation| (-std::f64::consts::PI..=std::f64::consts::PI).contains(&o.yaw);
     if let Some(triangles) = content.triangles {
-        let edge = Stroke::new(1.0, Color32::from_rgba_unmultiplied(120, 160, 220, 90));
-        for t in triangles {
-            let corners = t.map(|i| content.nodes.get(i).map(|n| n.orientation));
-            if let [Some(a), Some(b), Some(c)] = corners
-                && [a, b, c].iter().all(inside)
-            {
-                let [a, b, c] = [a, b, c].map(|o| map_point(rect, o));
-                painter.line_segment([a, b], edge);
-                painter.line_segment([b, c], edge);
-                painter.line_segment([c, a], edge);
-            }
-        }
+        paint_triangulation(&painter, rect, content, triangles);
     }
-    for node in content
-        .nodes
-        .iter()
-        .filter(|n| !n.seam_copy && !matches!(n.kind, NodeKind::Key(_)))
-    {
-        let (radius, colour) = match node.kind {
-            NodeKind::Mirror => (3.5, MIRROR_NODE),
-            _ => (2.0, Color32::from_gray(150)),
-        };
-        painter.circle_filled(map_point(rect, node.orientation), radius, colour);
-    }
-    let mut hovered_key = None;
-    let pointer = response.hover_pos();
-    for (k, (name, o)) in content.keys.iter().enumerate() {
-        let p = map_point(rect, o.normalized());
-        let editing = content.editing == Some(name.as_str());
-        let colour = if editing {
-            Color32::from_rgb(255, 200, 60)
-        } else {
-            Color32::from_rgb(90, 200, 120)
-        };
-        painter.circle_filled(p, 5.0, colour);
-        painter.text(
-            p + Vec2::new(7.0, -7.0),
-            egui::Align2::LEFT_BOTTOM,
-            name,
-            egui::FontId::proportional(11.0),
-            Color32::from_gray(220),
-        );
-        if pointer.is_some_and(|q| q.distance(p) < 7.0) {
-            hovered_key = Some(k);
-        }
-    }
+    paint_derived_nodes(&painter, rect, content);
+    let hovered_key = paint_key_views(&painter, rect, content, response.hover_pos());
     let now = map_point(rect, content.current.normalized());
     painter.circle_stroke(now, 6.0, Stroke::new(2.0, Color32::from_rgb(255, 90, 90)));
     if let Some(region) = content.region.filter(|r| r.len() >= 3)
@@ -319,4 +262,94 @@ pub fn orientation_map(ui: &mut egui::Ui, width: f32, content: &MapContent) -> O
         };
     }
     None
+}
+
+/// The map's grid: every 45° of yaw and of pitch.
+fn paint_grid(painter: &egui::Painter, rect: Rect) {
+    let grid = Stroke::new(1.0, Color32::from_gray(55));
+    for k in 0..=8 {
+        let x = rect.left() + rect.width() * k as f32 / 8.0;
+        painter.line_segment(
+            [Pos2::new(x, rect.top()), Pos2::new(x, rect.bottom())],
+            grid,
+        );
+    }
+    for k in 0..=4 {
+        let y = rect.top() + rect.height() * k as f32 / 4.0;
+        painter.line_segment(
+            [Pos2::new(rect.left(), y), Pos2::new(rect.right(), y)],
+            grid,
+        );
+    }
+}
+
+/// The orientation space's triangles (of node indices) whose corners all
+/// lie within the map's yaw range.
+fn paint_triangulation(
+    painter: &egui::Painter,
+    rect: Rect,
+    content: &MapContent,
+    triangles: &[[usize; 3]],
+) {
+    let inside = |o: &Orientation| (-std::f64::consts::PI..=std::f64::consts::PI).contains(&o.yaw);
+    let edge = Stroke::new(1.0, Color32::from_rgba_unmultiplied(120, 160, 220, 90));
+    for t in triangles {
+        let corners = t.map(|i| content.nodes.get(i).map(|n| n.orientation));
+        if let [Some(a), Some(b), Some(c)] = corners
+            && [a, b, c].iter().all(inside)
+        {
+            let [a, b, c] = [a, b, c].map(|o| map_point(rect, o));
+            painter.line_segment([a, b], edge);
+            painter.line_segment([b, c], edge);
+            painter.line_segment([c, a], edge);
+        }
+    }
+}
+
+/// The nodes that are not key views (nor seam copies): mirrored views
+/// larger and blue, derived ones small and grey.
+fn paint_derived_nodes(painter: &egui::Painter, rect: Rect, content: &MapContent) {
+    for node in content
+        .nodes
+        .iter()
+        .filter(|n| !n.seam_copy && !matches!(n.kind, NodeKind::Key(_)))
+    {
+        let (radius, colour) = match node.kind {
+            NodeKind::Mirror => (3.5, MIRROR_NODE),
+            _ => (2.0, Color32::from_gray(150)),
+        };
+        painter.circle_filled(map_point(rect, node.orientation), radius, colour);
+    }
+}
+
+/// The key views as labelled dots (the edited one gold); returns the
+/// index of the one under `pointer`.
+fn paint_key_views(
+    painter: &egui::Painter,
+    rect: Rect,
+    content: &MapContent,
+    pointer: Option<Pos2>,
+) -> Option<usize> {
+    let mut hovered_key = None;
+    for (k, (name, o)) in content.keys.iter().enumerate() {
+        let p = map_point(rect, o.normalized());
+        let editing = content.editing == Some(name.as_str());
+        let colour = if editing {
+            Color32::from_rgb(255, 200, 60)
+        } else {
+            Color32::from_rgb(90, 200, 120)
+        };
+        painter.circle_filled(p, 5.0, colour);
+        painter.text(
+            p + Vec2::new(7.0, -7.0),
+            egui::Align2::LEFT_BOTTOM,
+            name,
+            egui::FontId::proportional(11.0),
+            Color32::from_gray(220),
+        );
+        if pointer.is_some_and(|q| q.distance(p) < 7.0) {
+            hovered_key = Some(k);
+        }
+    }
+    hovered_key
 }
