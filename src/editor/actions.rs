@@ -1,7 +1,7 @@
 //! What the menus and the keyboard can ask of the editor, as one list: the
-//! key table ([`crate::editor::ui::shortcuts`]) binds keys to these actions and gives the
-//! menus their shortcut labels, and [`perform`] runs them, so a menu item
-//! and its shortcut cannot drift apart.
+//! shortcut table ([`crate::editor::ui::shortcuts`]) binds keys to these
+//! actions and gives the menus their shortcut labels, and [`perform`] runs
+//! them, so a menu item and its shortcut cannot drift apart.
 
 use crate::editor::shapes::commands::delete_shapes;
 use crate::editor::state::{Dialog, EditorState, Then, Tool};

@@ -1,10 +1,10 @@
-//! Showing an edited document without respawning the model, when the edit
-//! only moved drawings or changed materials, the light, the timeline, the
-//! shading settings, the views' paint orders, the groups and parts or the
-//! part turns (written by [`crate::editor::part_turns::editing::update_turns_in_place`]):
-//! the components are written in place, so the model
-//! systems resample and rebuild only the shapes whose contours changed
-//! (instead of every shape and the whole orientation space).
+//! Showing an edited document without respawning the model, when the edit only
+//! moved drawings or changed materials, the light, the timeline, the shading
+//! settings, the views' paint orders, the groups and parts or the part turns
+//! (written by [`crate::editor::part_turns::editing::update_turns_in_place`]):
+//! the components are written in place, so the model systems resample and
+//! rebuild only the shapes whose contours changed (instead of every shape and
+//! the whole orientation space).
 
 use crate::model::{SceneLight, SceneShading, SceneTimeline};
 use crate::model::{ScenePaintOrder, SceneViewRules, ShadingMaterial, Shape, ShapeContour};
@@ -12,10 +12,11 @@ use crate::scene::LoadedScene;
 use crate::scene::format::{MaterialDef, SceneDef, ViewDef};
 use bevy::prelude::*;
 
-/// Whether `new` differs from `old` only in what [`update_in_place`]
-/// writes: contour paths, material colours and effects, light, timeline,
-/// shading settings, paint orders, groups, parts, part turns and the twins given by hand. Compared field by
-/// field, without copying either scene (a drag asks once per pointer event).
+/// Whether `new` differs from `old` only in what [`update_in_place`] writes:
+/// contour paths, material colours and effects, light, timeline, shading
+/// settings, paint orders, groups, parts, part turns and the twins given by
+/// hand. Compared field by field, without copying either scene (a drag asks
+/// once per pointer event).
 pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
     // Every field named, so that a new one cannot be forgotten here.
     let SceneDef {

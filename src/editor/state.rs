@@ -1,8 +1,8 @@
 //! The editor's state outside the document: the tools, the selection, the
-//! edited key view, the open dialog, the timeline panel's key, the camera.
-//! The window's systems ([`crate::editor::app`]) and panels ([`crate::editor::ui`]) read
-//! and change it; it knows none of them. The tools are fed through it
-//! ([`crate::editor::tools`]), the key table's actions run on it
+//! edited key view, the open dialog, the timeline panel's keyframe, the camera. The
+//! window's systems ([`crate::editor::app`]) and panels ([`crate::editor::ui`])
+//! read and change it; it knows none of them. The tools are fed through it
+//! ([`crate::editor::tools`]), the shortcut table's actions run on it
 //! ([`crate::editor::actions`]).
 
 use crate::editor::document::Document;
@@ -37,7 +37,8 @@ pub enum Tool {
     Pen,
     /// Draw a shading-constraint curve inside the selected shape (C).
     Constraint(ConstraintKind),
-    /// Turn the selected part, or drag its pivot (T); see [`crate::editor::part_turns::turn_tool`].
+    /// Turn the selected part, or drag its pivot (T); see
+    /// [`crate::editor::part_turns::turn_tool`].
     TurnPart,
 }
 
@@ -152,7 +153,8 @@ pub struct EditorState {
     pub parameter_error: Option<String>,
     /// The parameter whose row the refusal is shown by (`None`: the Add row).
     pub parameter_error_row: Option<String>,
-    /// The selected part, its poses and the turn tool (see [`crate::editor::part_turns::editing`]).
+    /// The selected part, its poses and the turn tool (see
+    /// [`crate::editor::part_turns::editing`]).
     pub parts: PartsState,
 }
 
@@ -189,7 +191,8 @@ impl EditorState {
         }
     }
 
-    /// Replaces the document (after New, Open or a recovery), keeping nothing of the old one.
+    /// Replaces the document (after New, Open or a recovery), keeping nothing
+    /// of the old one.
     pub fn replace_document(&mut self, document: Document) {
         self.document = document;
         self.editing_view = None;

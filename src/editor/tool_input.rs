@@ -61,7 +61,8 @@ pub struct ToolContext<'a> {
     pub view: &'a str,
     /// The selected shapes, by name.
     pub selection: &'a mut BTreeSet<String>,
-    /// The view's drawings, back to front (see [`crate::editor::shapes::select::pick_shapes`]).
+    /// The view's drawings, back to front (see
+    /// [`crate::editor::shapes::select::pick_shapes`]).
     pub shapes: &'a [PickShape],
     /// How near the pointer must be to grab a point, in model units.
     pub reach: f64,

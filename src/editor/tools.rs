@@ -1,10 +1,10 @@
-//! The tool in use, fed through the editor's state: the input goes to the
-//! tool chosen by [`Tool`] with one [`ToolContext`] (the edited view, the
-//! selection, the document); a finished pen drawing becomes a shape, or a
-//! shading constraint inside the selected shape. With an expression
-//! parameter off rest the move tool edits the variant drawings there
-//! (see [`crate::editor::parameters::editing`]). The turn tool takes its pointer events
-//! through [`EditorState::feed_turn`] instead (in any view); a shape
+//! The tool in use, fed through the editor's state: the input goes to the tool
+//! chosen by [`Tool`] with one [`ToolContext`] (the edited view, the selection,
+//! the document); a finished pen drawing becomes a shape, or a shading
+//! constraint inside the selected shape. With an expression parameter off rest
+//! the move tool edits the variant drawings there (see
+//! [`crate::editor::parameters::editing`]). The turn tool takes its pointer
+//! events through [`EditorState::feed_turn`] instead (in any view); a shape
 //! selected here selects its part too ([`EditorState::follow_selection`]).
 
 use crate::editor::parameters::commands::EditTarget;

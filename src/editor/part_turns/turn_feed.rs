@@ -1,6 +1,7 @@
-//! The turn tool fed pointer events on the editor's state: a press picks
-//! the part (or its pivot's handle), a drag turns, rolls or moves the
-//! pivot, the release makes it one undo step (see [`crate::editor::part_turns::turn_tool`]).
+//! The turn tool fed pointer events on the editor's state: a press picks the
+//! part (or its pivot's handle), a drag turns, rolls or moves the pivot, the
+//! release makes it one undo step (see
+//! [`crate::editor::part_turns::turn_tool`]).
 
 use crate::editor::part_turns::commands::{TurnAngles, innermost_part, is_turn_keyed, part_within};
 use crate::editor::part_turns::turn_tool::*;

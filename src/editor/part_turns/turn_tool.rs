@@ -1,13 +1,12 @@
-//! The turn tool: a drag in the viewport turns the selected part as a
-//! trackball turns. A drag of `d` points right yaws it by −0.4°·d, down
-//! pitches it by +0.4°·d (the model's own drag rule,
-//! [`DEGREES_PER_PIXEL`]; pitch held within ±90°); with Shift held at the
-//! press it rolls about its pivot instead, by the angle the pointer sweeps
-//! round the pivot's image. A press on the pivot's handle drags the pivot
-//! in the screen plane; a press on a shape of another part selects that
-//! part first. One drag is one undo step (a keyed part's drag is its pose
-//! at the playhead, see [`crate::editor::part_turns::editing`]); Escape puts back what the
-//! drag changed.
+//! The turn tool: a drag in the viewport turns the selected part as a trackball
+//! turns. A drag of `d` points right yaws it by −0.4°·d, down pitches it by
+//! +0.4°·d (the model's own drag rule, [`DEGREES_PER_PIXEL`]; pitch held within
+//! ±90°); with Shift held at the press it rolls about its pivot instead, by the
+//! angle the pointer sweeps round the pivot's image. A press on the pivot's
+//! handle drags the pivot in the screen plane; a press on a shape of another
+//! part selects that part first. One drag is one undo step (a keyed part's drag
+//! is its pose at the playhead, see [`crate::editor::part_turns::editing`]);
+//! Escape puts back what the drag changed.
 //!
 //! The tool is fed pointer positions in the image plane of the current
 //! orientation (model units, y up, the camera's roll taken out), with a

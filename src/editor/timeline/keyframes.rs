@@ -1,8 +1,8 @@
-//! Edits of the timeline's keys: key the current orientation (and light)
-//! at a time, move a key, delete it, set how it moves on to the next — on
-//! the orientation's and light's tracks, the expression parameters'
-//! (keyed by [`crate::editor::parameters::commands::key_parameter`]) and the part turns' (keyed by
-//! [`crate::editor::part_turns::commands::key_part_turn`]).
+//! Edits of the timeline's keyframes: key the current orientation (and light) at a
+//! time, move a keyframe, delete it, set how it moves on to the next — on the
+//! orientation's and light's tracks, the expression parameters' (keyed by
+//! [`crate::editor::parameters::commands::key_parameter`]) and the part turns'
+//! (keyed by [`crate::editor::part_turns::commands::key_part_turn`]).
 
 use crate::editor::edit_error::EditError;
 use crate::editor::part_turns::commands::{angle_keys, angle_keys_mut, angle_name};

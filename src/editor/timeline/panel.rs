@@ -20,7 +20,7 @@ use crate::view::SceneTime;
 use bevy_egui::egui;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 
-/// Runs a timeline action of the key table (Space, ← and →, K).
+/// Runs a timeline action of the shortcut table (Space, ← and →, K).
 pub fn timeline_action(
     action: Action,
     state: &mut EditorState,

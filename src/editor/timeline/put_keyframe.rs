@@ -1,5 +1,5 @@
-//! One key put into one track: a key already at its time is replaced,
-//! else the key is inserted in time order.
+//! One keyframe put into one track: a keyframe already at its time is
+//! replaced, else the keyframe is inserted in time order.
 
 use crate::scene::format::KeyDef;
 

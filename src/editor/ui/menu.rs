@@ -1,6 +1,6 @@
 //! The menu bar: File (new, open, recent, save, save as, quit) and Edit
 //! (undo, redo, delete), each item an [`Action`] with its shortcut from the
-//! key table.
+//! shortcut table.
 
 use crate::editor::actions::{Action, perform};
 use crate::editor::state::{EditorState, Then};

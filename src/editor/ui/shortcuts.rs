@@ -1,7 +1,7 @@
-//! The key table: every shortcut of the editor in one list, bound to an
-//! [`Action`]. The menus and tooltips take their labels from it
-//! ([`shortcut`]); the plain keys are read from egui ([`pressed_actions`]),
-//! the Ctrl (Cmd) ones from Bevy's key state ([`command_shortcuts`]).
+//! The shortcut table: every keyboard shortcut of the editor in one list, bound
+//! to an [`Action`]. The menus and tooltips take their labels from it
+//! ([`shortcut`]); the plain keys are read from egui ([`pressed_actions`]), the
+//! Ctrl (Cmd) ones from Bevy's key state ([`command_shortcuts`]).
 
 use crate::editor::actions::{Action, perform};
 use crate::editor::state::{EditorState, Tool};

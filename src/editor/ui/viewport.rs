@@ -1,8 +1,8 @@
-//! The viewport: the shaded model with the pointer on it — zoom, pan,
-//! turn, or, while a key view is edited, the tool in use (fed model
-//! coordinates through [`EditorState::feed`]; the turn tool's are
-//! [`crate::editor::part_turns::turn_handle`]'s) — and the overlays drawn on it (selection,
-//! grips, the pen's curve, the box).
+//! The viewport: the shaded model with the pointer on it — zoom, pan, turn, or,
+//! while a key view is edited, the tool in use (fed model coordinates through
+//! [`EditorState::feed`]; the turn tool's are
+//! [`crate::editor::part_turns::turn_handle`]'s) — and the overlays drawn on it
+//! (selection, grips, the pen's curve, the box).
 
 use crate::editor::parameters::commands::{EditTarget, target_contour};
 use crate::editor::shapes::path_edit::{self, grips};
