@@ -8,10 +8,11 @@
 //! scene every [`AUTOSAVE_SECONDS`]; a copy newer than the file is offered
 //! at the next open.
 
-use super::document::Document;
-use super::files::{AUTOSAVE_SECONDS, recovery, write_autosave};
-use super::live_update::{RootParts, updatable_in_place, update_in_place};
-pub use super::state::{
+use crate::editor::document::Document;
+use crate::editor::files::{AUTOSAVE_SECONDS, recovery, write_autosave};
+use crate::editor::live_update::{RootParts, updatable_in_place, update_in_place};
+use crate::editor::part_turns::editing::update_turns_in_place;
+pub use crate::editor::state::{
     Dialog, EMPTY_SCENE_EXTENT, EditorState, Then, Tool, camera_framing, empty_scene,
 };
 use crate::logging::log_plugin;
@@ -49,20 +50,21 @@ impl Plugin for EditorPlugin {
                     close_requests,
                     count_fps,
                     set_camera_viewport,
-                    super::ui::keys::command_shortcuts.run_if(not(egui_wants_any_keyboard_input)),
+                    crate::editor::ui::shortcuts::command_shortcuts
+                        .run_if(not(egui_wants_any_keyboard_input)),
                 ),
             )
             .add_systems(
                 Update,
                 (
-                    super::parameters::pose_parameters,
-                    super::part_turns::pose_turns.after(show_document),
+                    crate::editor::parameters::editing::pose_parameters,
+                    crate::editor::part_turns::editing::pose_turns.after(show_document),
                 )
                     .after(crate::timeline::TimelineSystems::Apply)
                     .after(crate::model::ModelSystems::BuildSpace)
                     .before(crate::model::ModelSystems::Pose),
             )
-            .add_systems(EguiPrimaryContextPass, super::ui::editor_ui);
+            .add_systems(EguiPrimaryContextPass, crate::editor::ui::editor_ui);
     }
 }
 
@@ -175,6 +177,23 @@ fn spawn_editor_scene(
     state.shown.camera = Some(camera);
 }
 
+/// The window's title: the scene's path, marked while it has unsaved changes.
+fn show_title(state: &EditorState, window: &mut Window) {
+    let path = state
+        .document
+        .path()
+        .map_or("untitled".to_string(), |p| p.display().to_string());
+    let star = if state.document.is_modified() {
+        "• "
+    } else {
+        ""
+    };
+    let title = format!("{star}{path} — Relief editor");
+    if window.title != title {
+        window.title = title;
+    }
+}
+
 /// Replaces the scene asset when the document changed.
 fn show_document(
     mut state: ResMut<EditorState>,
@@ -191,20 +210,8 @@ fn show_document(
     )>,
 ) {
     let revision = state.document.revision();
-    let path = state
-        .document
-        .path()
-        .map_or("untitled".to_string(), |p| p.display().to_string());
     if let Ok(mut window) = windows.single_mut() {
-        let star = if state.document.is_modified() {
-            "• "
-        } else {
-            ""
-        };
-        let title = format!("{star}{path} — Relief editor");
-        if window.title != title {
-            window.title = title;
-        }
+        show_title(&state, &mut window);
     }
     if state.shown.revision == Some(revision) {
         return;
@@ -244,7 +251,7 @@ fn show_document(
                     if turned.is_some()
                         && let Ok((mut turns, scene_turns)) = turns.get_mut(root)
                     {
-                        super::part_turns::update_turns_in_place(&state, &mut turns, scene_turns);
+                        update_turns_in_place(&state, &mut turns, scene_turns);
                     }
                 }
                 _ => {
