@@ -17,7 +17,7 @@ pub struct GpuViewTransform {
     pub pixel: Vec2,
     /// The normal map's green: 1 up the image, −1 down it. (What the pass
     /// writes, and whether it encodes sRGB, are shader defs: see
-    /// [`super::pipelines::PipelineKey::shader_defs`].)
+    /// [`super::shape_pass::pipelines::PipelineKey::shader_defs`].)
     pub green: f32,
     /// The roll ρ as (cos ρ, sin ρ).
     pub roll: Vec2,
@@ -84,7 +84,7 @@ pub struct GpuShapeRecord {
     /// Reference-sphere layer; −1: flat colour.
     pub layer: i32,
     /// `FLAG_*` bits (read on the CPU: they pick the shape's cover
-    /// pipeline, [`super::pipelines::CoverKind`]).
+    /// pipeline, [`super::shape_pass::pipelines::CoverKind`]).
     pub flags: u32,
 }
 

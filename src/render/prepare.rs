@@ -2,7 +2,7 @@
 //! vertex buffers of boolean regions, rebuilt only when a shape's geometry
 //! changed, and each shape's slot. Every other vertex is read by the
 //! shaders from the contour buffer and the shape records. The per-view resources
-//! are in [`super::shape_views`], the shading data (records, contours,
+//! are in [`super::shape_pass::views`], the shading data (records, contours,
 //! normal fields) in [`super::shading`].
 
 use super::extract::{ExtractedShape, ExtractedShapes};

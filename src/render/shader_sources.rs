@@ -17,6 +17,8 @@
 //!   per material;
 //! - the straight-alpha pass: premultiplied pixels to straight colour.
 
+use bevy::prelude::*;
+
 /// One WGSL file: its asset path and its source.
 #[derive(Clone, Copy, Debug)]
 pub struct ShaderSource {
@@ -24,6 +26,15 @@ pub struct ShaderSource {
     pub path: &'static str,
     /// The WGSL, as written (imports unresolved).
     pub source: &'static str,
+}
+
+impl ShaderSource {
+    /// Adds the shader to the app's shader assets (a render feature's
+    /// plugin adds its own), for the feature's pipelines to compile.
+    pub fn add_to(self, app: &mut App) -> Handle<Shader> {
+        let mut shaders = app.world_mut().resource_mut::<Assets<Shader>>();
+        shaders.add(Shader::from_wgsl(self.source, self.path))
+    }
 }
 
 /// `relief::shading_common`: the shapes' shading data and the normal field.

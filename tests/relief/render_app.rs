@@ -21,7 +21,7 @@ use relief::render::extract::{ExtractedModelView, ExtractedShapes};
 use relief::render::prepare::GpuShapes;
 use relief::render::reference_sphere::ReferenceSpheres;
 use relief::render::shading::ShadingBuffers;
-use relief::render::shape_views::ShapeViewResources;
+use relief::render::shape_pass::views::ShapeViewResources;
 use relief::scene::format::{ConstraintDef, ConstraintKind, Effect};
 use relief::scene::{SceneAsset, load_scene_file};
 use relief::view::ModelCamera;

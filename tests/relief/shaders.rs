@@ -10,11 +10,11 @@ use naga_oil::compose::{
     ComposableModuleDescriptor, Composer, NagaModuleDescriptor, ShaderLanguage,
 };
 use relief::render::gpu::constraint_kind;
-use relief::render::pipelines::{CoverKind, PipelineKey};
 use relief::render::reference_sphere::effect_shader_defs;
 use relief::render::shader_sources::{
     PASSES, REFERENCE_SPHERE, SHADING_COMMON, SHAPE, SHARED_MODULES, ShaderSource,
 };
+use relief::render::shape_pass::pipelines::{CoverKind, PipelineKey};
 use relief::scene::effect_table::EFFECTS;
 use relief::view::ViewOutput;
 

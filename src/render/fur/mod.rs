@@ -10,14 +10,17 @@
 //!
 //! Shader: `shaders/fur/fur.wgsl` (the compute pass and the strands' drawing).
 
+use super::PrepareSystems;
 use super::compute_jobs::ComputeJobs;
 use super::extract::ExtractedShapes;
 use super::gpu::{FUR_VERTEX_BYTES, FUR_VERTICES_PER_STRAND, GpuFurRecord, GpuFurVertex};
 use super::prepare::GpuShapes;
+use super::shader_sources::FUR;
 use super::shading::{ShadingBuffers, shared_layout};
 use crate::math::polygon::bounding_box;
 use crate::scene::format::FurDef;
 use crate::scene::fur::MAX_STRANDS_PER_SHAPE;
+use bevy::core_pipeline::schedule::camera_driver;
 use bevy::ecs::entity::EntityHashMap;
 use bevy::math::Vec2;
 use bevy::prelude::*;
@@ -27,8 +30,45 @@ use bevy::render::render_resource::{
     BufferUsages, CachedComputePipelineId, ComputePipelineDescriptor, PipelineCache, ShaderStages,
     StorageBuffer,
 };
-use bevy::render::renderer::{RenderContext, RenderDevice, RenderQueue};
+use bevy::render::renderer::{
+    RenderContext, RenderDevice, RenderGraph, RenderGraphSystems, RenderQueue,
+};
+use bevy::render::{Render, RenderApp, RenderStartup};
 use std::ops::Range;
+
+/// Grows and lays out the fur: the strand lattices prepared after the
+/// shading records, the strands grown in the render graph before the
+/// cameras draw (the shape pass draws them).
+pub struct FurPlugin;
+
+impl Plugin for FurPlugin {
+    fn build(&self, app: &mut App) {
+        let shader = FUR.add_to(app);
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .insert_resource(FurShader(shader))
+            .init_resource::<FurBuffers>()
+            .add_systems(RenderStartup, init_fur_pipeline)
+            .add_systems(Render, prepare_fur.in_set(PrepareSystems::Fur))
+            .add_systems(
+                RenderGraph,
+                grow_fur
+                    .in_set(RenderGraphSystems::Render)
+                    .before(camera_driver),
+            );
+    }
+}
+
+/// The compute pass's shader, for its pipeline queued at render start-up.
+#[derive(Resource)]
+struct FurShader(Handle<Shader>);
+
+/// Queues the [`FurPipeline`].
+fn init_fur_pipeline(mut commands: Commands, shader: Res<FurShader>, cache: Res<PipelineCache>) {
+    commands.insert_resource(FurPipeline::new(&cache, shader.0.clone()));
+}
 
 /// Strand slots per workgroup (the shader's `@workgroup_size`).
 const WORKGROUP: u32 = 64;

@@ -5,14 +5,52 @@
 //! Shader: `shaders/normal_field/normal_field.wgsl`.
 
 use super::compute_jobs::ComputeJobs;
+use super::shader_sources::NORMAL_FIELD;
 use super::shading::{ShadingBuffers, shared_layout};
+use bevy::core_pipeline::schedule::camera_driver;
 use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::{storage_buffer, storage_buffer_read_only};
 use bevy::render::render_resource::{
     BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries, CachedComputePipelineId,
     ComputePipelineDescriptor, PipelineCache, ShaderStages,
 };
-use bevy::render::renderer::{RenderContext, RenderDevice};
+use bevy::render::renderer::{RenderContext, RenderDevice, RenderGraph, RenderGraphSystems};
+use bevy::render::{RenderApp, RenderStartup};
+
+/// Evaluates the normal-field grids the shading lists, in the render graph
+/// before the cameras draw.
+pub struct NormalFieldPlugin;
+
+impl Plugin for NormalFieldPlugin {
+    fn build(&self, app: &mut App) {
+        let shader = NORMAL_FIELD.add_to(app);
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .insert_resource(NormalFieldShader(shader))
+            .add_systems(RenderStartup, init_normal_field_pipeline)
+            .add_systems(
+                RenderGraph,
+                evaluate_normal_fields
+                    .in_set(RenderGraphSystems::Render)
+                    .before(camera_driver),
+            );
+    }
+}
+
+/// The pass's shader, for its pipeline queued at render start-up.
+#[derive(Resource)]
+struct NormalFieldShader(Handle<Shader>);
+
+/// Queues the [`NormalFieldPipeline`].
+fn init_normal_field_pipeline(
+    mut commands: Commands,
+    shader: Res<NormalFieldShader>,
+    cache: Res<PipelineCache>,
+) {
+    commands.insert_resource(NormalFieldPipeline::new(&cache, shader.0.clone()));
+}
 
 /// Grid vertices per workgroup (the shader's `@workgroup_size`).
 const WORKGROUP: u32 = 64;

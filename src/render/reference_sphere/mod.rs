@@ -23,34 +23,81 @@
 //! Shader: `shaders/reference_sphere/reference_sphere.wgsl`, composed with
 //! the effect table's kinds as shader defs ([`effect_shader_defs`]).
 
+mod draw;
+mod environment;
 mod material;
+mod prepare;
 
+pub use draw::draw_reference_spheres;
 pub use material::{effect_shader_defs, gpu_material, texels_per_pixel};
+pub use prepare::prepare_reference_spheres;
 
-use super::extract::{
-    ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes, ExtractedTime,
-};
+use super::PrepareSystems;
 use super::gpu::{GpuMaterial, GpuSphereJob};
-use crate::math::DVec3;
-use crate::math::environment::{CUBE_FACE_SIZE, environment_cube};
-use crate::scene::format::Effect;
+use super::shader_sources::REFERENCE_SPHERE;
+use bevy::core_pipeline::schedule::camera_driver;
 use bevy::ecs::entity::EntityHashMap;
-use bevy::math::Vec4;
 use bevy::prelude::*;
-use bevy::render::diagnostic::RecordDiagnostics;
 use bevy::render::render_resource::binding_types::{
     sampler, storage_buffer_read_only, texture_cube,
 };
 use bevy::render::render_resource::{
-    BindGroup, BindGroupEntries, BindGroupLayoutDescriptor, BindGroupLayoutEntries,
-    CachedRenderPipelineId, ColorTargetState, ColorWrites, Extent3d, FilterMode, FragmentState,
-    LoadOp, Operations, PipelineCache, RenderPassColorAttachment, RenderPassDescriptor,
+    BindGroup, BindGroupLayoutDescriptor, BindGroupLayoutEntries, CachedRenderPipelineId,
+    ColorTargetState, ColorWrites, FilterMode, FragmentState, PipelineCache,
     RenderPipelineDescriptor, Sampler, SamplerBindingType, SamplerDescriptor, ShaderStages,
-    StorageBuffer, StoreOp, Texture, TextureDataOrder, TextureDescriptor, TextureDimension,
-    TextureFormat, TextureSampleType, TextureUsages, TextureView, TextureViewDescriptor,
-    TextureViewDimension, VertexState,
+    StorageBuffer, Texture, TextureFormat, TextureSampleType, TextureView, VertexState,
 };
-use bevy::render::renderer::{RenderContext, RenderDevice, RenderQueue};
+use bevy::render::renderer::{RenderDevice, RenderGraph, RenderGraphSystems, RenderQueue};
+use bevy::render::{Render, RenderApp, RenderStartup};
+use environment::environment_cube_view;
+
+/// Draws the reference spheres: the layers laid out after the shapes'
+/// slots and before the shading records that name them, the dirty ones
+/// drawn in the render graph before the cameras.
+pub struct ReferenceSpherePlugin;
+
+impl Plugin for ReferenceSpherePlugin {
+    fn build(&self, app: &mut App) {
+        let shader = REFERENCE_SPHERE.add_to(app);
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .insert_resource(ReferenceSphereShader(shader))
+            .add_systems(RenderStartup, init_reference_spheres)
+            .add_systems(
+                Render,
+                prepare_reference_spheres.in_set(PrepareSystems::ReferenceSpheres),
+            )
+            .add_systems(
+                RenderGraph,
+                draw_reference_spheres
+                    .in_set(RenderGraphSystems::Render)
+                    .before(camera_driver),
+            );
+    }
+}
+
+/// The spheres' shader, for their pipeline queued at render start-up.
+#[derive(Resource)]
+struct ReferenceSphereShader(Handle<Shader>);
+
+/// Makes the [`ReferenceSpheres`]: samplers, the environment map and the
+/// pipeline.
+fn init_reference_spheres(
+    mut commands: Commands,
+    shader: Res<ReferenceSphereShader>,
+    device: Res<RenderDevice>,
+    queue: Res<RenderQueue>,
+    cache: Res<PipelineCache>,
+) {
+    commands.insert_resource(ReferenceSpheres::new(
+        &device,
+        &queue,
+        &cache,
+        shader.0.clone(),
+    ));
+}
 
 /// The sphere textures' format: linear, filterable, renderable.
 pub const SPHERE_FORMAT: TextureFormat = TextureFormat::Rgba16Float;
@@ -198,322 +245,6 @@ pub fn sphere_side(need: f64, current: u32, max: u32) -> u32 {
         .clamp(min, max);
     let keep = current != 0 && current <= max && wanted <= current && 4 * wanted > 3 * current;
     if keep { current } else { wanted }
-}
-
-/// Bakes the procedural environment into a cube texture (sRGB texels).
-fn environment_cube_view(device: &RenderDevice, queue: &RenderQueue) -> TextureView {
-    let encode = crate::scene::color::linear_to_srgb;
-    let bytes: Vec<u8> = environment_cube()
-        .iter()
-        .flat_map(|c| [encode(c.x), encode(c.y), encode(c.z), 255])
-        .collect();
-    let texture = device.create_texture_with_data(
-        queue,
-        &TextureDescriptor {
-            label: Some("relief_environment_map"),
-            size: Extent3d {
-                width: CUBE_FACE_SIZE,
-                height: CUBE_FACE_SIZE,
-                depth_or_array_layers: 6,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: TextureDimension::D2,
-            format: TextureFormat::Rgba8UnormSrgb,
-            usage: TextureUsages::TEXTURE_BINDING | TextureUsages::COPY_DST,
-            view_formats: &[],
-        },
-        TextureDataOrder::LayerMajor,
-        &bytes,
-    );
-    texture.create_view(&TextureViewDescriptor {
-        label: Some("relief_environment_map"),
-        dimension: Some(TextureViewDimension::Cube),
-        ..default()
-    })
-}
-
-fn vec4(v: DVec3, w: f32) -> Vec4 {
-    Vec4::new(v.x as f32, v.y as f32, v.z as f32, w)
-}
-
-/// Lays out the layers, sizes each to the shapes that read it, rebuilds the
-/// texture when the number of layers or the array's side changed, and lists
-/// the layers whose sphere changed.
-pub fn prepare_reference_spheres(
-    mut spheres: ResMut<ReferenceSpheres>,
-    mut materials: ResMut<ExtractedMaterials>,
-    mut roots: ResMut<ExtractedRoots>,
-    mut time: ResMut<ExtractedTime>,
-    shapes: Res<ExtractedShapes>,
-    views: Query<&ExtractedModelView>,
-    device: Res<RenderDevice>,
-    queue: Res<RenderQueue>,
-    pipeline_cache: Res<PipelineCache>,
-) {
-    let spheres = &mut *spheres;
-    let size = roots
-        .roots
-        .values()
-        .map(|r| r.shading.sphere_size)
-        .max()
-        .unwrap_or(256)
-        .clamp(16, 2048);
-    let mut entities: Vec<Entity> = materials.materials.keys().copied().collect();
-    entities.sort();
-    let detail: Vec<f64> = entities
-        .iter()
-        .map(|e| texels_per_pixel(&materials.materials[e].effect))
-        .collect();
-    // The materials whose derivative some shape reads (a view's own fill).
-    let read_tinted: std::collections::HashSet<Entity> = shapes
-        .shapes
-        .values()
-        .filter(|s| s.tint.is_some())
-        .map(|s| s.material)
-        .collect();
-    let tinted: Vec<usize> = (0..entities.len())
-        .filter(|&i| {
-            read_tinted.contains(&entities[i])
-                && !materials.materials[&entities[i]].effect.is_solid()
-        })
-        .collect();
-    // Each layer's material and whether it holds the derivative.
-    let layer_list: Vec<(usize, bool)> = (0..entities.len())
-        .map(|i| (i, false))
-        .chain(tinted.iter().map(|&i| (i, true)))
-        .collect();
-    let mut sides = layer_sides(
-        &entities,
-        &detail,
-        &shapes,
-        &views,
-        &spheres.layer_sides,
-        size,
-    );
-    let derivative_sides: Vec<u32> = tinted.iter().map(|&i| sides[i]).collect();
-    sides.extend(derivative_sides);
-    let resized = sides != spheres.layer_sides;
-    let anything =
-        materials.changed || roots.changed || time.changed || resized || spheres.texture.is_none();
-    if !anything {
-        return;
-    }
-    materials.changed = false;
-    roots.changed = false;
-    time.changed = false;
-    spheres.layer_of = entities
-        .iter()
-        .enumerate()
-        .map(|(i, e)| (*e, i as u32))
-        .collect();
-    spheres.derivative_of = tinted
-        .iter()
-        .enumerate()
-        .map(|(j, &i)| (entities[i], (entities.len() + j) as u32))
-        .collect();
-    let layers = (layer_list.len() as u32).max(1);
-    let mut all_dirty = false;
-    if spheres.texture.is_none()
-        || spheres.size != size
-        || spheres.layer_views.len() as u32 != layers
-    {
-        let texture = device.create_texture(&TextureDescriptor {
-            label: Some("relief_reference_spheres"),
-            size: Extent3d {
-                width: size,
-                height: size,
-                depth_or_array_layers: layers,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: TextureDimension::D2,
-            format: SPHERE_FORMAT,
-            usage: TextureUsages::RENDER_ATTACHMENT | TextureUsages::TEXTURE_BINDING,
-            view_formats: &[],
-        });
-        spheres.layer_views = (0..layers)
-            .map(|layer| {
-                texture.create_view(&TextureViewDescriptor {
-                    label: Some("relief_reference_sphere_layer"),
-                    dimension: Some(TextureViewDimension::D2),
-                    base_array_layer: layer,
-                    array_layer_count: Some(1),
-                    ..default()
-                })
-            })
-            .collect();
-        spheres.array_view = Some(texture.create_view(&TextureViewDescriptor {
-            label: Some("relief_reference_spheres"),
-            dimension: Some(TextureViewDimension::D2Array),
-            ..default()
-        }));
-        spheres.texture = Some(texture);
-        spheres.size = size;
-        all_dirty = true;
-    }
-    let gpu_materials: Vec<GpuMaterial> = entities
-        .iter()
-        .map(|e| gpu_material(&materials.materials[e]))
-        .collect();
-    let jobs: Vec<GpuSphereJob> = layer_list
-        .iter()
-        .map(|&(i, derivative)| {
-            let m = &materials.materials[&entities[i]];
-            let root = roots.roots.get(&m.root);
-            let orientation = root.map_or(crate::math::orientation::Orientation::FRONT, |r| {
-                r.orientation
-            });
-            let basis = orientation.normalized().basis();
-            let (direction, intensity) = root.map_or(((-0.4, 0.6, 1.0), 1.0), |r| {
-                (r.light.direction, r.light.intensity)
-            });
-            let light = DVec3::new(direction.0, direction.1, direction.2).normalize_or(DVec3::Z);
-            let animated = matches!(m.effect, Effect::Lava { .. });
-            if m.effect.is_solid() {
-                // No shape reads a solid material's sphere: keep its job
-                // constant so that turning the model never redraws it.
-                return GpuSphereJob {
-                    material: i as u32,
-                    ..default()
-                };
-            }
-            GpuSphereJob {
-                right: vec4(basis.right, 0.0),
-                up: vec4(basis.up, 0.0),
-                back: vec4(basis.back, 0.0),
-                light: vec4(light, intensity as f32),
-                time: if animated { time.seconds as f32 } else { 0.0 },
-                material: i as u32,
-                derivative: u32::from(derivative),
-                padding: 0,
-            }
-        })
-        .collect();
-    let layer_materials: Vec<GpuMaterial> =
-        layer_list.iter().map(|&(i, _)| gpu_materials[i]).collect();
-    for layer in 0..layer_list.len() {
-        let changed = all_dirty
-            || spheres.layer_sides.get(layer) != sides.get(layer)
-            || spheres.drawn_jobs.get(layer) != Some(&jobs[layer])
-            || spheres.drawn_materials.get(layer) != Some(&layer_materials[layer]);
-        if changed && !spheres.dirty.contains(&(layer as u32)) {
-            spheres.dirty.push(layer as u32);
-        }
-    }
-    spheres.layer_sides = sides;
-    if gpu_materials.is_empty() {
-        return;
-    }
-    spheres.materials.set(gpu_materials);
-    spheres.materials.write_buffer(&device, &queue);
-    spheres.jobs.set(jobs.clone());
-    spheres.jobs.write_buffer(&device, &queue);
-    spheres.drawn_jobs = jobs;
-    spheres.drawn_materials = layer_materials;
-    let (Some(jobs), Some(materials)) = (spheres.jobs.binding(), spheres.materials.binding())
-    else {
-        return;
-    };
-    let layout = pipeline_cache.get_bind_group_layout(&spheres.layout);
-    spheres.bind_group = Some(device.create_bind_group(
-        "relief_sphere_bind_group",
-        &layout,
-        &BindGroupEntries::sequential((
-            jobs,
-            materials,
-            &spheres.environment,
-            &spheres.smooth_sampler,
-        )),
-    ));
-}
-
-/// Each material's sphere side, in the order of `entities` (its layers):
-/// [`sphere_side`] of the longest on-screen side of the filled shapes that
-/// use it, at the largest zoom of any view, times `detail` (texels per
-/// pixel, by layer).
-fn layer_sides(
-    entities: &[Entity],
-    detail: &[f64],
-    shapes: &ExtractedShapes,
-    views: &Query<&ExtractedModelView>,
-    current: &[u32],
-    max: u32,
-) -> Vec<u32> {
-    let ppu = views
-        .iter()
-        .map(|v| v.framing.pixels_per_unit)
-        .fold(0.0, f64::max);
-    let mut need: EntityHashMap<f64> = EntityHashMap::default();
-    for shape in shapes.shapes.values() {
-        if shape.style.fill.is_none() {
-            continue;
-        }
-        let (lo, hi) = shape.bounds;
-        let side = (hi - lo).max_element() * ppu;
-        let entry = need.entry(shape.material).or_default();
-        *entry = entry.max(side);
-    }
-    entities
-        .iter()
-        .enumerate()
-        .map(|(layer, e)| {
-            let now = current.get(layer).copied().unwrap_or(0);
-            let need = need.get(e).copied().unwrap_or(0.0) * detail[layer];
-            sphere_side(need, now, max)
-        })
-        .collect()
-}
-
-/// Draws the dirty layers (before the cameras, in the render graph).
-pub fn draw_reference_spheres(
-    mut spheres: ResMut<ReferenceSpheres>,
-    pipeline_cache: Res<PipelineCache>,
-    mut ctx: RenderContext,
-) {
-    if spheres.dirty.is_empty() {
-        return;
-    }
-    let (Some(pipeline), Some(bind_group)) = (
-        pipeline_cache.get_render_pipeline(spheres.pipeline),
-        spheres.bind_group.as_ref(),
-    ) else {
-        return;
-    };
-    let diagnostics = ctx.diagnostic_recorder();
-    let diagnostics = diagnostics.as_deref();
-    let encoder = ctx.command_encoder();
-    let span = diagnostics.time_span(encoder, "relief_reference_spheres");
-    for &layer in &spheres.dirty {
-        let Some(view) = spheres.layer_views.get(layer as usize) else {
-            continue;
-        };
-        let mut pass = encoder.begin_render_pass(&RenderPassDescriptor {
-            label: Some("relief_reference_sphere"),
-            color_attachments: &[Some(RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: Operations {
-                    load: LoadOp::Clear(Default::default()),
-                    store: StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        let side = spheres.layer_side(layer).max(1) as f32;
-        pass.set_viewport(0.0, 0.0, side, side, 0.0, 1.0);
-        pass.set_pipeline(pipeline);
-        pass.set_bind_group(0, bind_group, &[]);
-        pass.draw(0..3, layer..layer + 1);
-    }
-    span.end(encoder);
-    let drawn = spheres.dirty.len() as u64;
-    spheres.renders += drawn;
-    spheres.dirty.clear();
 }
 
 #[cfg(test)]

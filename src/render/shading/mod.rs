@@ -13,10 +13,12 @@
 
 pub mod records;
 
+use super::PrepareSystems;
 use super::extract::{ExtractedMaterials, ExtractedModelView, ExtractedRoots, ExtractedShapes};
 use super::gpu::GpuShapeRecord;
 use super::prepare::GpuShapes;
 use super::reference_sphere::ReferenceSpheres;
+use super::shader_sources::SHARED_MODULES;
 use bevy::math::Vec4;
 use bevy::prelude::*;
 use bevy::render::render_resource::binding_types::storage_buffer_read_only;
@@ -25,10 +27,34 @@ use bevy::render::render_resource::{
     BufferDescriptor, BufferUsages, PipelineCache, ShaderStages, StorageBuffer,
 };
 use bevy::render::renderer::{RenderDevice, RenderQueue};
+use bevy::render::{Render, RenderApp};
 use records::{
     RecordInputs, ShapeRecords, constraint_samples, contour_samples_into, packed_sample,
     shape_records,
 };
+
+/// The WGSL modules the passes `#import`, held so they stay loaded.
+#[derive(Resource)]
+pub struct SharedShaderModules(pub Vec<Handle<Shader>>);
+
+/// The shapes' shading data: adds the shared WGSL modules and keeps the
+/// records, contours and grids up to date (after the reference spheres,
+/// whose layers the records name).
+pub struct ShadingPlugin;
+
+impl Plugin for ShadingPlugin {
+    fn build(&self, app: &mut App) {
+        // The shared modules stay loaded (held here) for the passes' imports.
+        let modules = SHARED_MODULES.map(|module| module.add_to(app));
+        app.insert_resource(SharedShaderModules(modules.to_vec()));
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .init_resource::<ShadingBuffers>()
+            .add_systems(Render, prepare_shading.in_set(PrepareSystems::Shading));
+    }
+}
 
 /// Group 1 of the shape and normal-field pipelines.
 pub fn shared_layout() -> BindGroupLayoutDescriptor {

@@ -1,222 +1,56 @@
 //! The shape pass: the first render system of a model camera's schedule
-//! ([`super::ModelViewGraph`]), clearing the view and drawing its shapes
-//! back to front (see [`super::pipelines`] for how fills and strokes use
-//! the stencil).
+//! ([`ModelViewGraph`]), clearing the view and drawing its shapes back to
+//! front ([`pass`]; see [`pipelines`] for how fills and strokes use the
+//! stencil), with its per-view resources ([`views`]) and the frames it
+//! drew completely ([`progress`]).
 //!
 //! Shader: `shaders/shape_pass/shape.wgsl` (stencil fills, shaded covers,
 //! strokes, fur strands), importing `relief::shading_common`.
 
-use super::ShapePassProgress;
-use super::extract::ExtractedModelView;
-use super::fur::FurBuffers;
-use super::pipelines::{CoverKind, ShapePipelineIds};
-use super::prepare::GpuShapes;
-use super::reference_sphere::ReferenceSpheres;
-use super::shading::ShadingBuffers;
-use super::shape_views::ShapeViewResources;
-use super::straight_alpha::StraightAlphaView;
-use crate::scene::format::FillRule;
+pub mod pass;
+pub mod pipelines;
+pub mod progress;
+pub mod views;
+
+pub use pass::shape_pass;
+pub use progress::ShapePassProgress;
+
+use super::PrepareSystems;
+use super::model_view_graph::{ModelViewGraph, ModelViewSystems};
+use super::prepare::{GpuShapes, prepare_shapes};
+use super::shader_sources::SHAPE;
 use bevy::prelude::*;
-use bevy::render::camera::ExtractedCamera;
-use bevy::render::diagnostic::RecordDiagnostics;
-use bevy::render::render_resource::{
-    LoadOp, Operations, PipelineCache, RenderPassColorAttachment, RenderPassDepthStencilAttachment,
-    RenderPassDescriptor, RenderPipeline, StoreOp,
-};
-use bevy::render::renderer::{RenderContext, ViewQuery};
-use bevy::render::view::ViewTarget;
+use bevy::render::{Render, RenderApp, RenderSystems};
+use pipelines::ShapePipelines;
+use views::prepare_shape_views;
 
-/// The shape pass's pipelines, once all are compiled.
-struct Pipelines<'a> {
-    stencil_non_zero: &'a RenderPipeline,
-    stencil_even_odd: &'a RenderPipeline,
-    pulled_non_zero: &'a RenderPipeline,
-    pulled_even_odd: &'a RenderPipeline,
-    stroke: &'a RenderPipeline,
-    stroke_segments: &'a RenderPipeline,
-    stroke_joins: &'a RenderPipeline,
-    stroke_clear: &'a RenderPipeline,
-    fur: &'a RenderPipeline,
-}
+/// Draws the shapes of every model view: uploads each shape's draws, gives
+/// each view its resources, runs the pass in [`ModelViewGraph`]'s main
+/// stage and shares the [`ShapePassProgress`] with the main world.
+pub struct ShapePassPlugin;
 
-impl<'a> Pipelines<'a> {
-    fn get(cache: &'a PipelineCache, ids: &ShapePipelineIds) -> Option<Self> {
-        Some(Self {
-            stencil_non_zero: cache.get_render_pipeline(ids.stencil_non_zero)?,
-            stencil_even_odd: cache.get_render_pipeline(ids.stencil_even_odd)?,
-            pulled_non_zero: cache.get_render_pipeline(ids.pulled_non_zero)?,
-            pulled_even_odd: cache.get_render_pipeline(ids.pulled_even_odd)?,
-            stroke: cache.get_render_pipeline(ids.stroke)?,
-            stroke_segments: cache.get_render_pipeline(ids.stroke_segments)?,
-            stroke_joins: cache.get_render_pipeline(ids.stroke_joins)?,
-            stroke_clear: cache.get_render_pipeline(ids.stroke_clear)?,
-            fur: cache.get_render_pipeline(ids.fur)?,
-        })
-    }
-}
-
-/// Where the shape pass draws: the view's main texture (resolved into it
-/// with MSAA), or with `direct` (the clear colour, see
-/// [`super::shape_views::direct_output`]) the camera's target itself,
-/// cleared to that colour; the MSAA samples are then not kept.
-fn colour_attachment(target: &ViewTarget, direct: Option<Color>) -> RenderPassColorAttachment<'_> {
-    let (Some(clear), Some(out)) = (direct, target.out_texture()) else {
-        return target.get_color_attachment();
-    };
-    let load = LoadOp::Clear(LinearRgba::from(clear).into());
-    match target.sampled_main_texture_view() {
-        Some(samples) => RenderPassColorAttachment {
-            view: samples,
-            depth_slice: None,
-            resolve_target: Some(out),
-            ops: Operations {
-                load,
-                store: StoreOp::Discard,
-            },
-        },
-        None => RenderPassColorAttachment {
-            view: out,
-            depth_slice: None,
-            resolve_target: None,
-            ops: Operations {
-                load,
-                store: StoreOp::Store,
-            },
-        },
-    }
-}
-
-/// Clears the view's main colour target and draws its shapes into it.
-pub fn shape_pass(
-    view: ViewQuery<(
-        &ExtractedCamera,
-        &ViewTarget,
-        Option<&ExtractedModelView>,
-        Option<&ShapeViewResources>,
-        Option<&StraightAlphaView>,
-    )>,
-    gpu: Res<GpuShapes>,
-    shading: Res<ShadingBuffers>,
-    spheres: Res<ReferenceSpheres>,
-    fur: Res<FurBuffers>,
-    pipeline_cache: Res<PipelineCache>,
-    progress: Res<ShapePassProgress>,
-    mut ctx: RenderContext,
-) {
-    let (camera, target, model_view, resources, straight) = view.into_inner();
-    let direct = resources.and_then(|r| r.direct);
-    let ready = model_view
-        .zip(resources)
-        .and_then(|(model_view, resources)| {
-            Pipelines::get(&pipeline_cache, &resources.pipelines)
-                .map(|pipelines| (model_view, resources, pipelines))
-        });
-    let Some((model_view, resources, pipelines)) = ready else {
-        // Nothing to draw yet (no model, or pipelines compiling): the view
-        // is still cleared, as no other pass of its schedule clears it.
-        ctx.begin_tracked_render_pass(RenderPassDescriptor {
-            label: Some("relief_shape_pass"),
-            color_attachments: &[Some(colour_attachment(target, direct))],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        return;
-    };
-    let diagnostics = ctx.diagnostic_recorder();
-    let diagnostics = diagnostics.as_deref();
-    let color = colour_attachment(target, direct);
-    let mut pass = ctx.begin_tracked_render_pass(RenderPassDescriptor {
-        label: Some("relief_shape_pass"),
-        color_attachments: &[Some(color)],
-        depth_stencil_attachment: Some(RenderPassDepthStencilAttachment {
-            view: &resources.stencil.default_view,
-            depth_ops: None,
-            stencil_ops: Some(Operations {
-                load: LoadOp::Clear(0),
-                store: StoreOp::Discard,
-            }),
-        }),
-        timestamp_writes: None,
-        occlusion_query_set: None,
-        multiview_mask: None,
-    });
-    let span = diagnostics.pass_span(&mut pass, "relief_shapes");
-    if let Some(viewport) = camera.viewport.as_ref() {
-        pass.set_camera_viewport(viewport);
-    }
-    pass.set_bind_group(0, &resources.bind_group, &[]);
-    pass.set_bind_group(1, &resources.shared, &[]);
-    pass.set_stencil_reference(0);
-    // Complete only when every grid and sphere this frame reads is up to date.
-    // and the straight-alpha pass after it can run.
-    let straight_ready =
-        straight.is_none_or(|s| pipeline_cache.get_render_pipeline(s.pipeline).is_some());
-    let mut complete = shading.pending.is_empty()
-        && spheres.dirty.is_empty()
-        && fur.pending.is_empty()
-        && straight_ready;
-    for entity in &model_view.draw_order {
-        let Some(shape) = gpu.shapes.get(entity) else {
-            complete = false;
-            continue;
+impl Plugin for ShapePassPlugin {
+    fn build(&self, app: &mut App) {
+        let shader = SHAPE.add_to(app);
+        let progress = ShapePassProgress::default();
+        app.insert_resource(progress.clone());
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
         };
-        let instance = shape.slot..shape.slot + 1;
-        // A boolean region's fill triangles and stroke are in its vertex buffer.
-        if let Some(buffer) = &shape.buffer {
-            pass.set_vertex_buffer(0, buffer.slice(..));
-        }
-        // The cover pipeline of the shape's kind, compiled when the kind
-        // first appeared: until then the fill is left out.
-        let cover = shading
-            .drawn_records
-            .get(shape.slot as usize)
-            .map(|record| CoverKind::of(record, model_view.output))
-            .and_then(|kind| resources.covers.iter().find(|(k, _)| *k == kind))
-            .and_then(|(_, id)| pipeline_cache.get_render_pipeline(*id));
-        if cover.is_none() && !shape.fill.is_empty() {
-            complete = false;
-        }
-        if let (false, Some(cover)) = (shape.fill.is_empty(), cover) {
-            pass.set_render_pipeline(match (shape.pulled, shape.fill_rule) {
-                (false, FillRule::NonZero) => pipelines.stencil_non_zero,
-                (false, FillRule::EvenOdd) => pipelines.stencil_even_odd,
-                (true, FillRule::NonZero) => pipelines.pulled_non_zero,
-                (true, FillRule::EvenOdd) => pipelines.pulled_even_odd,
-            });
-            pass.draw(shape.fill.clone(), instance.clone());
-            pass.set_render_pipeline(cover);
-            pass.draw(shape.cover.clone(), instance.clone());
-        }
-        if !shape.stroke_clear.is_empty() {
-            if !shape.stroke.is_empty() {
-                pass.set_render_pipeline(if shape.pulled {
-                    pipelines.stroke_segments
-                } else {
-                    pipelines.stroke
-                });
-                pass.draw(shape.stroke.clone(), instance.clone());
-            }
-            if !shape.joins.is_empty() {
-                pass.set_render_pipeline(pipelines.stroke_joins);
-                pass.draw(shape.joins.clone(), instance.clone());
-            }
-            pass.set_render_pipeline(pipelines.stroke_clear);
-            pass.draw(shape.stroke_clear.clone(), instance.clone());
-        }
-        // Normal and depth maps have no fur.
-        let data_map = model_view.output != crate::view::ViewOutput::Color;
-        if let (Some(range), Some(strands), false) =
-            (fur.ranges.get(entity), fur.vertices.as_ref(), data_map)
-        {
-            pass.set_render_pipeline(pipelines.fur);
-            pass.set_vertex_buffer(0, strands.slice(..));
-            pass.draw(range.clone(), instance);
-        }
-    }
-    span.end(&mut pass);
-    if complete {
-        progress.record_complete(model_view.tag);
+        render_app
+            .insert_resource(progress)
+            .insert_resource(ShapePipelines::new(shader))
+            .init_resource::<GpuShapes>()
+            .add_systems(
+                Render,
+                (
+                    prepare_shapes.in_set(PrepareSystems::Shapes),
+                    prepare_shape_views.in_set(RenderSystems::PrepareBindGroups),
+                ),
+            )
+            .add_systems(
+                ModelViewGraph,
+                shape_pass.in_set(ModelViewSystems::MainPass),
+            );
     }
 }

@@ -6,6 +6,8 @@
 //! Shader: `shaders/straight_alpha/straight_alpha.wgsl`.
 
 use super::extract::ExtractedModelView;
+use super::model_view_graph::{ModelViewGraph, ModelViewSystems};
+use super::shader_sources::STRAIGHT_ALPHA;
 use bevy::core_pipeline::FullscreenShader;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -18,6 +20,49 @@ use bevy::render::render_resource::{
 };
 use bevy::render::renderer::{RenderContext, ViewQuery};
 use bevy::render::view::ViewTarget;
+use bevy::render::{Render, RenderApp, RenderStartup, RenderSystems};
+
+/// Straightens the pixels of the views that ask for it: their pipelines
+/// prepared with the bind groups, the pass in [`ModelViewGraph`]'s
+/// post-process stage (after the shape pass).
+pub struct StraightAlphaPlugin;
+
+impl Plugin for StraightAlphaPlugin {
+    fn build(&self, app: &mut App) {
+        let shader = STRAIGHT_ALPHA.add_to(app);
+        let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+            return;
+        };
+        render_app
+            .insert_resource(StraightAlphaShader(shader))
+            .add_systems(RenderStartup, init_straight_alpha_pipelines)
+            .add_systems(
+                Render,
+                prepare_straight_alpha_views.in_set(RenderSystems::PrepareBindGroups),
+            )
+            .add_systems(
+                ModelViewGraph,
+                straight_alpha_pass.in_set(ModelViewSystems::PostProcess),
+            );
+    }
+}
+
+/// The pass's shader, for its pipelines made at render start-up.
+#[derive(Resource)]
+struct StraightAlphaShader(Handle<Shader>);
+
+/// Makes the pass's [`StraightAlphaPipelines`] (Bevy's full-screen
+/// triangle is known once the render app starts).
+fn init_straight_alpha_pipelines(
+    mut commands: Commands,
+    shader: Res<StraightAlphaShader>,
+    fullscreen: Res<FullscreenShader>,
+) {
+    commands.insert_resource(StraightAlphaPipelines::new(
+        fullscreen.clone(),
+        shader.0.clone(),
+    ));
+}
 
 /// The pass's shader and layout, and its pipelines queued so far (one per
 /// main texture format).

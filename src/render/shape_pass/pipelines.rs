@@ -19,11 +19,11 @@
 //! boolean shape's region, which is not in that buffer, is triangulated
 //! and stroked on the CPU.
 
-use super::gpu::{
+use crate::render::gpu::{
     FLAG_NEAREST, FLAG_PER_PIXEL, FLAG_SCREEN_HATCH, FLAG_TINTED, GpuShapeRecord, GpuViewTransform,
     fur_vertex_layout, vertex_layout,
 };
-use super::shading::shared_layout;
+use crate::render::shading::shared_layout;
 use crate::view::ViewOutput;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;

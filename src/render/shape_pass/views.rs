@@ -2,11 +2,11 @@
 //! group of the normal fields and reference spheres, the stencil texture
 //! and the pipelines for the view's target.
 
-use super::extract::ExtractedModelView;
-use super::gpu::GpuViewTransform;
 use super::pipelines::{CoverKind, PipelineKey, STENCIL_FORMAT, ShapePipelineIds, ShapePipelines};
-use super::reference_sphere::ReferenceSpheres;
-use super::shading::ShadingBuffers;
+use crate::render::extract::ExtractedModelView;
+use crate::render::gpu::{GpuShapeRecord, GpuViewTransform};
+use crate::render::reference_sphere::ReferenceSpheres;
+use crate::render::shading::ShadingBuffers;
 use crate::view::ViewOutput;
 use bevy::camera::CameraOutputMode;
 use bevy::camera::CompositingSpace;
@@ -103,36 +103,7 @@ pub fn prepare_shape_views(
         return;
     };
     for (entity, view, target, msaa, camera) in &views {
-        let size = target.main_texture().size();
-        // The transform maps to the camera's viewport (the whole target
-        // unless the editor's panels take part of the window).
-        let viewport = camera
-            .and_then(|c| c.physical_viewport_size)
-            .unwrap_or(UVec2::new(size.width, size.height));
-        let (w, h) = (viewport.x.max(1) as f32, viewport.y.max(1) as f32);
-        let origin = camera
-            .and_then(|c| c.viewport.as_ref())
-            .map_or(Vec2::ZERO, |v| v.physical_position.as_vec2());
-        let ppu = view.framing.pixels_per_unit as f32;
-        let format = target.main_texture_format();
-        let mut transform = UniformBuffer::from(GpuViewTransform {
-            center: Vec2::new(view.framing.center.x as f32, view.framing.center.y as f32),
-            scale: Vec2::new(2.0 * ppu / w, 2.0 * ppu / h),
-            pixel: Vec2::new(2.0 / w, 2.0 / h),
-            green: match view.output {
-                ViewOutput::Normals { y_down: true } => -1.0,
-                _ => 1.0,
-            },
-            roll: Vec2::new(
-                view.framing.roll.cos() as f32,
-                view.framing.roll.sin() as f32,
-            ),
-            viewport_center: origin + 0.5 * Vec2::new(w, h),
-            depth_range: Vec2::new(
-                view.depth_range.0 as f32,
-                (0.5 / view.depth_range.1.max(1e-9)) as f32,
-            ),
-        });
+        let mut transform = UniformBuffer::from(view_transform(view, target, camera));
         transform.write_buffer(&device, &queue);
         let Some(transform) = transform.binding() else {
             continue;
@@ -149,36 +120,14 @@ pub fn prepare_shape_views(
                 &spheres.nearest_sampler,
             )),
         );
-        let stencil = texture_cache.get(
-            &device,
-            TextureDescriptor {
-                label: Some("relief_shape_stencil"),
-                size: Extent3d {
-                    width: size.width,
-                    height: size.height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: msaa.samples(),
-                dimension: TextureDimension::D2,
-                format: STENCIL_FORMAT,
-                usage: TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            },
-        );
+        let stencil = stencil_texture(&mut texture_cache, &device, target, msaa.samples());
         let key = PipelineKey {
-            format,
+            format: target.main_texture_format(),
             samples: msaa.samples(),
             output: view.output,
         };
         let direct = direct_output(camera, target, view.straight_alpha, global_clear.0);
-        let mut covers: Vec<(CoverKind, CachedRenderPipelineId)> = Vec::new();
-        for record in &shading.drawn_records {
-            let kind = CoverKind::of(record, view.output);
-            if !covers.iter().any(|(k, _)| *k == kind) {
-                covers.push((kind, pipelines.cover(&pipeline_cache, key, kind)));
-            }
-        }
+        let covers = cover_pipelines(&mut pipelines, &pipeline_cache, key, &shading.drawn_records);
         commands.entity(entity).insert(ShapeViewResources {
             bind_group,
             shared: shared.clone(),
@@ -188,4 +137,86 @@ pub fn prepare_shape_views(
             direct,
         });
     }
+}
+
+/// The transform of `view` to its camera's viewport (the whole target
+/// unless the editor's panels take part of the window).
+fn view_transform(
+    view: &ExtractedModelView,
+    target: &ViewTarget,
+    camera: Option<&ExtractedCamera>,
+) -> GpuViewTransform {
+    let size = target.main_texture().size();
+    let viewport = camera
+        .and_then(|c| c.physical_viewport_size)
+        .unwrap_or(UVec2::new(size.width, size.height));
+    let (w, h) = (viewport.x.max(1) as f32, viewport.y.max(1) as f32);
+    let origin = camera
+        .and_then(|c| c.viewport.as_ref())
+        .map_or(Vec2::ZERO, |v| v.physical_position.as_vec2());
+    let ppu = view.framing.pixels_per_unit as f32;
+    GpuViewTransform {
+        center: Vec2::new(view.framing.center.x as f32, view.framing.center.y as f32),
+        scale: Vec2::new(2.0 * ppu / w, 2.0 * ppu / h),
+        pixel: Vec2::new(2.0 / w, 2.0 / h),
+        green: match view.output {
+            ViewOutput::Normals { y_down: true } => -1.0,
+            _ => 1.0,
+        },
+        roll: Vec2::new(
+            view.framing.roll.cos() as f32,
+            view.framing.roll.sin() as f32,
+        ),
+        viewport_center: origin + 0.5 * Vec2::new(w, h),
+        depth_range: Vec2::new(
+            view.depth_range.0 as f32,
+            (0.5 / view.depth_range.1.max(1e-9)) as f32,
+        ),
+    }
+}
+
+/// The view's stencil texture: the size of its main texture, `samples`
+/// samples per pixel.
+fn stencil_texture(
+    texture_cache: &mut TextureCache,
+    device: &RenderDevice,
+    target: &ViewTarget,
+    samples: u32,
+) -> CachedTexture {
+    let size = target.main_texture().size();
+    texture_cache.get(
+        device,
+        TextureDescriptor {
+            label: Some("relief_shape_stencil"),
+            size: Extent3d {
+                width: size.width,
+                height: size.height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: TextureDimension::D2,
+            format: STENCIL_FORMAT,
+            usage: TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        },
+    )
+}
+
+/// The cover pipeline of each kind of shape among `records`, for `key`
+/// (queued as a kind first appears), in the order the kinds appear.
+fn cover_pipelines(
+    pipelines: &mut ShapePipelines,
+    cache: &PipelineCache,
+    key: PipelineKey,
+    records: &[GpuShapeRecord],
+) -> Vec<(CoverKind, CachedRenderPipelineId)> {
+    let mut covers: Vec<(CoverKind, CachedRenderPipelineId)> = Vec::new();
+    for record in records {
+        let kind = CoverKind::of(record, key.output);
+        if !covers.iter().any(|(k, _)| *k == kind) {
+            covers.push((kind, pipelines.cover(cache, key, kind)));
+        }
+    }
+    covers
 }
