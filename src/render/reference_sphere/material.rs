@@ -5,6 +5,7 @@
 
 use crate::render::extract::{ExtractedMaterial, linear};
 use crate::render::gpu::{GpuMaterial, effect_kind};
+use crate::scene::color::Color as SceneColor;
 use crate::scene::effect_table::EFFECTS;
 use crate::scene::format::{Effect, HatchSpace, Pattern};
 use bevy::math::Vec4;
@@ -59,26 +60,7 @@ pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
             colors,
         } => {
             g.kind = effect_kind::CEL;
-            let n = (*bands).clamp(2, 16);
-            g.bands = n;
-            for k in 0..n as usize {
-                // A band of the artist's own colour, or the base colour at a
-                // level (w = −1: the shader multiplies, so that a view's own
-                // fill colour shades the bands too).
-                g.colors[k] = match colors.get(k) {
-                    Some(c) => rgb(*c),
-                    None => {
-                        let level = 0.35 + 0.65 * k as f32 / (n - 1) as f32;
-                        Vec4::new(level, level, level, -1.0)
-                    }
-                };
-            }
-            for k in 0..(n - 1) as usize {
-                let t = thresholds
-                    .get(k)
-                    .map_or((k + 1) as f32 / n as f32, |t| *t as f32);
-                g.thresholds[k / 4][k % 4] = t;
-            }
+            cel_bands(&mut g, *bands, thresholds, colors);
         }
         Effect::Environment { reflectivity } => {
             g.kind = effect_kind::ENVIRONMENT;
@@ -116,6 +98,32 @@ pub fn gpu_material(m: &ExtractedMaterial) -> GpuMaterial {
         }
     }
     g
+}
+
+/// A cel material's bands (2 to 16): each band's colour, the artist's own
+/// or the base colour at a level, and the thresholds between them (evenly
+/// spaced where not given).
+fn cel_bands(g: &mut GpuMaterial, bands: u32, thresholds: &[f64], colors: &[SceneColor]) {
+    let n = bands.clamp(2, 16);
+    g.bands = n;
+    for k in 0..n as usize {
+        // A band of the artist's own colour, or the base colour at a
+        // level (w = −1: the shader multiplies, so that a view's own
+        // fill colour shades the bands too).
+        g.colors[k] = match colors.get(k) {
+            Some(c) => linear(*c),
+            None => {
+                let level = 0.35 + 0.65 * k as f32 / (n - 1) as f32;
+                Vec4::new(level, level, level, -1.0)
+            }
+        };
+    }
+    for k in 0..(n - 1) as usize {
+        let t = thresholds
+            .get(k)
+            .map_or((k + 1) as f32 / n as f32, |t| *t as f32);
+        g.thresholds[k / 4][k % 4] = t;
+    }
 }
 
 /// Sphere texels per on-screen pixel an effect needs. A sphere's `uv` is

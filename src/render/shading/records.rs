@@ -71,6 +71,109 @@ pub fn shape_records(slots: &[Entity], inputs: &RecordInputs) -> ShapeRecords {
     out
 }
 
+/// A shape's grid: its bounding box with half a pixel of margin (at
+/// `ppu` pixels per unit) and its cells, finer with constraints.
+fn grid_box(shape: &ExtractedShape, cell_pixels: f64, ppu: f64) -> (DVec2, DVec2, u32) {
+    let (lo, hi) = shape.bounds;
+    // Half a pixel of margin: antialiased edge samples stay on the grid.
+    let margin = DVec2::splat(0.5 / ppu);
+    let (lo, hi) = (lo - margin, hi + margin);
+    let longest = (hi - lo).max_element() * ppu;
+    let cells = if shape.constraints.is_empty() {
+        grid_cells(longest, cell_pixels)
+    } else {
+        constrained_grid_cells(longest, cell_pixels)
+    };
+    (lo, hi, cells)
+}
+
+/// Screen-space hatching's strokes, moving with the orientation, and its
+/// ink: `None` for any other effect.
+fn screen_hatch(
+    effect: &Effect,
+    orientation: Orientation,
+    (lo, hi): (DVec2, DVec2),
+    ppu: f64,
+) -> Option<(Vec4, Vec4)> {
+    let Effect::Hatching {
+        space: HatchSpace::Screen,
+        density,
+        ink,
+    } = effect
+    else {
+        return None;
+    };
+    // Strokes move with the orientation: a surface point at the
+    // box's half-diagonal moves that far per radian of turn.
+    let reach = 0.5 * (hi - lo).length() * ppu;
+    let hatch = Vec4::new(
+        (orientation.yaw * reach) as f32,
+        (orientation.pitch * reach) as f32,
+        *density as f32,
+        0.0,
+    );
+    Some((hatch, linear(*ink)))
+}
+
+/// How a shape reads the reference spheres.
+struct SphereRead {
+    /// Its material's layer; −1: not shaded.
+    layer: i32,
+    /// (`s/S`, lowest and highest `uv`, derivative layer or −1).
+    sphere: Vec4,
+    /// The view's fill less the base colour, by which the sphere is tinted.
+    tint: Vec4,
+    /// Whether it is tinted ([`FLAG_TINTED`]).
+    tinted: bool,
+}
+
+/// How `shape` reads the spheres (`shaded`: its fill is shaded; `flags`:
+/// its effect flags so far).
+fn sphere_read(
+    shape: &ExtractedShape,
+    spheres: &ReferenceSpheres,
+    shaded: bool,
+    flags: u32,
+) -> SphereRead {
+    let layer = match (shaded, spheres.layer_of.get(&shape.material)) {
+        (true, Some(&layer)) => layer as i32,
+        _ => -1,
+    };
+    let (scale, lo_uv, hi_uv) = spheres.uv_window(layer.max(0) as u32);
+    // A view's own fill colour: the sphere tinted by its derivative
+    // (screen-space hatching strokes over the fill colour itself).
+    let derivative = spheres.derivative_of.get(&shape.material);
+    let (tint, derivative_layer, tinted) = match (shape.tint, derivative) {
+        (Some(tint), Some(&d)) if layer >= 0 && flags & FLAG_SCREEN_HATCH == 0 => {
+            (tint, d as f32, true)
+        }
+        _ => (Vec4::ZERO, -1.0, false),
+    };
+    SphereRead {
+        layer,
+        sphere: Vec4::new(scale, lo_uv, hi_uv, derivative_layer),
+        tint,
+        tinted,
+    }
+}
+
+/// A shape's outline as the shaders read it: (half width, 1 in model
+/// units, 1 when closed, 0); zero without a stroke.
+fn outline(shape: &ExtractedShape) -> Vec4 {
+    shape
+        .style
+        .stroke
+        .map_or(Vec4::ZERO, |(half_width, units, _)| {
+            let model_units = f32::from(u8::from(units == StrokeUnits::Model));
+            Vec4::new(
+                half_width,
+                model_units,
+                f32::from(u8::from(shape.closed)),
+                0.0,
+            )
+        })
+}
+
 /// One shape's record (offsets left at 0), its grid's cells, and whether its
 /// fill reads the grid. The grid covers the bounding box with half a pixel
 /// of margin; screen-space hatching moves its strokes with the orientation.
@@ -80,17 +183,8 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
     let shading = root.map(|r| r.shading.clone()).unwrap_or_default();
     let material = inputs.materials.materials.get(&shape.material);
     let effect = material.map_or(&Effect::Solid, |m| &m.effect);
-    let (lo, hi) = shape.bounds;
-    let height = 0.5 * (hi - lo).min_element();
-    // Half a pixel of margin: antialiased edge samples stay on the grid.
-    let margin = DVec2::splat(0.5 / ppu);
-    let (lo, hi) = (lo - margin, hi + margin);
-    let longest = (hi - lo).max_element() * ppu;
-    let cells = if shape.constraints.is_empty() {
-        grid_cells(longest, shading.grid_cell_pixels)
-    } else {
-        constrained_grid_cells(longest, shading.grid_cell_pixels)
-    };
+    let height = 0.5 * (shape.bounds.1 - shape.bounds.0).min_element();
+    let (lo, hi, cells) = grid_box(shape, shading.grid_cell_pixels, ppu);
     let shaded = !effect.is_solid() && shape.closed && shape.style.fill.is_some();
     let mut flags = 0;
     if shading.normal_field == NormalFieldMode::PerPixel {
@@ -99,42 +193,19 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
     if matches!(effect, Effect::Cel { .. }) {
         flags |= FLAG_NEAREST;
     }
-    let (mut hatch, mut ink) = (Vec4::ZERO, Vec4::ZERO);
-    if let Effect::Hatching {
-        space: HatchSpace::Screen,
-        density,
-        ink: ink_color,
-    } = effect
-    {
-        flags |= FLAG_SCREEN_HATCH;
-        // Strokes move with the orientation: a surface point at the
-        // box's half-diagonal moves that far per radian of turn.
-        let o = root.map_or(Orientation::FRONT, |r| r.orientation);
-        let reach = 0.5 * (hi - lo).length() * ppu;
-        hatch = Vec4::new(
-            (o.yaw * reach) as f32,
-            (o.pitch * reach) as f32,
-            *density as f32,
-            0.0,
-        );
-        ink = linear(*ink_color);
-    }
-    let needs_field = shaded && flags & FLAG_PER_PIXEL == 0;
-    let layer = match (shaded, inputs.spheres.layer_of.get(&shape.material)) {
-        (true, Some(&layer)) => layer as i32,
-        _ => -1,
-    };
-    let (scale, lo_uv, hi_uv) = inputs.spheres.uv_window(layer.max(0) as u32);
-    // A view's own fill colour: the sphere tinted by its derivative
-    // (screen-space hatching strokes over the fill colour itself).
-    let derivative = inputs.spheres.derivative_of.get(&shape.material);
-    let (tint, derivative_layer) = match (shape.tint, derivative) {
-        (Some(tint), Some(&d)) if layer >= 0 && flags & FLAG_SCREEN_HATCH == 0 => {
-            flags |= FLAG_TINTED;
-            (tint, d as f32)
+    let orientation = root.map_or(Orientation::FRONT, |r| r.orientation);
+    let (hatch, ink) = match screen_hatch(effect, orientation, (lo, hi), ppu) {
+        Some(hatching) => {
+            flags |= FLAG_SCREEN_HATCH;
+            hatching
         }
-        _ => (Vec4::ZERO, -1.0),
+        None => (Vec4::ZERO, Vec4::ZERO),
     };
+    let needs_field = shaded && flags & FLAG_PER_PIXEL == 0;
+    let read = sphere_read(shape, inputs.spheres, shaded, flags);
+    if read.tinted {
+        flags |= FLAG_TINTED;
+    }
     let record = GpuShapeRecord {
         fill: shape.style.fill.map_or(Vec4::ZERO, |f| f.0),
         stroke: shape.style.stroke.map_or(Vec4::ZERO, |s| s.2),
@@ -145,20 +216,9 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
             Vec4::new(f.width as f32, f.tip_fade as f32, 0.0, 0.0)
         }),
         depth: Vec4::new(shape.depth as f32, height as f32, 0.0, 0.0),
-        sphere: Vec4::new(scale, lo_uv, hi_uv, derivative_layer),
-        outline: shape
-            .style
-            .stroke
-            .map_or(Vec4::ZERO, |(half_width, units, _)| {
-                let model_units = f32::from(u8::from(units == StrokeUnits::Model));
-                Vec4::new(
-                    half_width,
-                    model_units,
-                    f32::from(u8::from(shape.closed)),
-                    0.0,
-                )
-            }),
-        tint,
+        sphere: read.sphere,
+        outline: outline(shape),
+        tint: read.tint,
         contour_offset: 0,
         contour_count: shape.points.len() as u32,
         constraint_offset: 0,
@@ -169,7 +229,7 @@ fn shape_record(shape: &ExtractedShape, inputs: &RecordInputs) -> (GpuShapeRecor
             .sum(),
         field_offset: 0,
         field_cells: cells,
-        layer,
+        layer: read.layer,
         flags,
     };
     (record, cells, needs_field)

@@ -24,6 +24,7 @@ use crate::render::gpu::{
     fur_vertex_layout, vertex_layout,
 };
 use crate::render::shading::shared_layout;
+use crate::scene::format::FillRule;
 use crate::view::ViewOutput;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -167,6 +168,101 @@ fn face(compare: CompareFunction, pass_op: StencilOperation) -> StencilFaceState
     }
 }
 
+/// Where a pipeline's vertices come from.
+enum Vertices {
+    /// The shape's vertex buffer (a boolean region's).
+    Buffer,
+    /// Read from the contour buffer and the records: no vertex buffer.
+    Pulled,
+    /// The fur's strand vertices.
+    Strands,
+}
+
+/// How one of a key's pipelines draws: its label, vertex entry point,
+/// stencil faces (reference 0), fragment entry point (none: stencil
+/// only) and vertices.
+struct DrawSpec {
+    label: &'static str,
+    vertex: &'static str,
+    front: StencilFaceState,
+    back: StencilFaceState,
+    paint: Option<&'static str>,
+    vertices: Vertices,
+}
+
+impl DrawSpec {
+    /// Fill triangles into the stencil only: counting the winding number,
+    /// up on counter-clockwise and down on clockwise triangles (non-zero
+    /// rule), or inverting (even-odd rule).
+    fn fill(label: &'static str, vertex: &'static str, rule: FillRule, vertices: Vertices) -> Self {
+        let always = CompareFunction::Always;
+        let (front, back) = match rule {
+            FillRule::NonZero => (
+                face(always, StencilOperation::IncrementWrap),
+                face(always, StencilOperation::DecrementWrap),
+            ),
+            FillRule::EvenOdd => (
+                face(always, StencilOperation::Invert),
+                face(always, StencilOperation::Invert),
+            ),
+        };
+        Self {
+            label,
+            vertex,
+            front,
+            back,
+            paint: None,
+            vertices,
+        }
+    }
+
+    /// Stroke colour (fragment entry point `paint`) where the stencil is
+    /// clear; sets it.
+    fn stroke(
+        label: &'static str,
+        vertex: &'static str,
+        paint: &'static str,
+        vertices: Vertices,
+    ) -> Self {
+        let clear = face(CompareFunction::Equal, StencilOperation::IncrementClamp);
+        Self {
+            label,
+            vertex,
+            front: clear,
+            back: clear,
+            paint: Some(paint),
+            vertices,
+        }
+    }
+
+    /// Clears the stencil under a stroke (the record's box grown by the
+    /// stroke's reach).
+    fn stroke_clear() -> Self {
+        let set = face(CompareFunction::NotEqual, StencilOperation::Zero);
+        Self {
+            label: "relief_stroke_clear",
+            vertex: "stroke_clear_vertex",
+            front: set,
+            back: set,
+            paint: None,
+            vertices: Vertices::Pulled,
+        }
+    }
+
+    /// Fur strands, blended, the stencil untouched.
+    fn fur() -> Self {
+        let keep = face(CompareFunction::Always, StencilOperation::Keep);
+        Self {
+            label: "relief_fur",
+            vertex: "fur_vertex",
+            front: keep,
+            back: keep,
+            paint: Some("fur_fragment"),
+            vertices: Vertices::Strands,
+        }
+    }
+}
+
 /// The pipeline ids for one key.
 #[derive(Clone, Copy, Debug)]
 pub struct ShapePipelineIds {
@@ -232,88 +328,79 @@ impl ShapePipelines {
         if let Some(ids) = self.ids.get(&key) {
             return *ids;
         }
-        let always = CompareFunction::Always;
-        let set = CompareFunction::NotEqual;
-        let clear = CompareFunction::Equal;
-        let queue = |label: &'static str, vertex, front, back, fragment: Option<&'static str>| {
-            cache.queue_render_pipeline(self.descriptor(key, label, vertex, front, back, fragment))
-        };
-        let mut fur = self.descriptor(
-            key,
-            "relief_fur",
-            "fur_vertex",
-            face(always, StencilOperation::Keep),
-            face(always, StencilOperation::Keep),
-            Some("fur_fragment"),
-        );
-        fur.vertex.buffers = vec![fur_vertex_layout()];
-        // Vertices read from the contour buffer and the records: no vertex buffer.
-        let pulled = |label, vertex, front, back, fragment| {
-            let mut d = self.descriptor(key, label, vertex, front, back, fragment);
-            d.vertex.buffers = Vec::new();
-            cache.queue_render_pipeline(d)
-        };
+        let queue = |spec: DrawSpec| self.queue(cache, key, spec);
+        let (non_zero, even_odd) = (FillRule::NonZero, FillRule::EvenOdd);
         let ids = ShapePipelineIds {
-            stencil_non_zero: queue(
+            stencil_non_zero: queue(DrawSpec::fill(
                 "relief_stencil_non_zero",
                 "fill_vertex",
-                face(always, StencilOperation::IncrementWrap),
-                face(always, StencilOperation::DecrementWrap),
-                None,
-            ),
-            stencil_even_odd: queue(
+                non_zero,
+                Vertices::Buffer,
+            )),
+            stencil_even_odd: queue(DrawSpec::fill(
                 "relief_stencil_even_odd",
                 "fill_vertex",
-                face(always, StencilOperation::Invert),
-                face(always, StencilOperation::Invert),
-                None,
-            ),
-            pulled_non_zero: pulled(
+                even_odd,
+                Vertices::Buffer,
+            )),
+            pulled_non_zero: queue(DrawSpec::fill(
                 "relief_pulled_fan_non_zero",
                 "fill_vertex_pulled",
-                face(always, StencilOperation::IncrementWrap),
-                face(always, StencilOperation::DecrementWrap),
-                None,
-            ),
-            pulled_even_odd: pulled(
+                non_zero,
+                Vertices::Pulled,
+            )),
+            pulled_even_odd: queue(DrawSpec::fill(
                 "relief_pulled_fan_even_odd",
                 "fill_vertex_pulled",
-                face(always, StencilOperation::Invert),
-                face(always, StencilOperation::Invert),
-                None,
-            ),
-            stroke: queue(
+                even_odd,
+                Vertices::Pulled,
+            )),
+            stroke: queue(DrawSpec::stroke(
                 "relief_stroke",
                 "stroke_vertex",
-                face(clear, StencilOperation::IncrementClamp),
-                face(clear, StencilOperation::IncrementClamp),
-                Some("color_fragment"),
-            ),
-            stroke_segments: pulled(
+                "color_fragment",
+                Vertices::Buffer,
+            )),
+            stroke_segments: queue(DrawSpec::stroke(
                 "relief_stroke_segments",
                 "stroke_segment_vertex",
-                face(clear, StencilOperation::IncrementClamp),
-                face(clear, StencilOperation::IncrementClamp),
-                Some("color_fragment"),
-            ),
-            stroke_joins: pulled(
+                "color_fragment",
+                Vertices::Pulled,
+            )),
+            stroke_joins: queue(DrawSpec::stroke(
                 "relief_stroke_joins",
                 "stroke_join_vertex",
-                face(clear, StencilOperation::IncrementClamp),
-                face(clear, StencilOperation::IncrementClamp),
-                Some("join_fragment"),
-            ),
-            stroke_clear: pulled(
-                "relief_stroke_clear",
-                "stroke_clear_vertex",
-                face(set, StencilOperation::Zero),
-                face(set, StencilOperation::Zero),
-                None,
-            ),
-            fur: cache.queue_render_pipeline(fur),
+                "join_fragment",
+                Vertices::Pulled,
+            )),
+            stroke_clear: queue(DrawSpec::stroke_clear()),
+            fur: queue(DrawSpec::fur()),
         };
         self.ids.insert(key, ids);
         ids
+    }
+
+    /// Queues the pipeline for `key` that draws as `spec` says.
+    fn queue(
+        &self,
+        cache: &PipelineCache,
+        key: PipelineKey,
+        spec: DrawSpec,
+    ) -> CachedRenderPipelineId {
+        let mut d = self.descriptor(
+            key,
+            spec.label,
+            spec.vertex,
+            spec.front,
+            spec.back,
+            spec.paint,
+        );
+        match spec.vertices {
+            Vertices::Buffer => {}
+            Vertices::Pulled => d.vertex.buffers = Vec::new(),
+            Vertices::Strands => d.vertex.buffers = vec![fur_vertex_layout()],
+        }
+        cache.queue_render_pipeline(d)
     }
 
     /// The cover pipeline of `kind` for `key`, queued on first use: the
