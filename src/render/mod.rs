@@ -12,7 +12,7 @@
 //! each model camera's own render schedule, [`ModelViewGraph`]
 //! ([`model_view_graph`]):
 //! [`shape_pass`] clears the view and draws the shapes back to front,
-//! stencil-then-cover with MSAA (see [`pipelines`]), shading each fill and
+//! stencil-then-cover with MSAA (see [`shape_pass::pipelines`]), shading each fill and
 //! adding its fur; views on a transparent background then get
 //! [`straight_alpha`] (premultiplied pixels to straight colour); Bevy's
 //! upscaling copies the picture to the camera's target.

@@ -3,9 +3,12 @@
 //!
 //! A shape's grid covers its bounding box; its cells follow the box's size
 //! on screen ([`grid_cells`], eight times finer for a shape with shading
-//! constraints, [`constrained_grid_cells`]). The grid is evaluated again only when the
-//! contour moved or the cell count changed — never for a new light or
-//! material parameter, which only redraw the reference spheres.
+//! constraints, [`constrained_grid_cells`]). The grid is evaluated again
+//! only when the contour moved or the cell count changed — never for a new
+//! light or material parameter, which only redraw the reference spheres.
+//!
+//! [`grid_cells`]: crate::math::normal_field::grid_cells
+//! [`constrained_grid_cells`]: crate::math::normal_field::constrained_grid_cells
 //!
 //! Shaders: `shaders/shading/shading_common.wgsl` (`relief::shading_common`,
 //! the records, contours and eq. 1–3) and `shaders/shading/hatching.wgsl`
