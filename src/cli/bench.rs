@@ -8,7 +8,6 @@ use crate::render::adapter::probe_adapter;
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
 use crate::scene::presets::{fur_preset, preset_effect};
 use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
-use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -16,9 +15,8 @@ use std::path::PathBuf;
 pub struct BenchArgs {
     /// The scene file (*.scene.ron).
     scene: PathBuf,
-    /// Image size in pixels.
-    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = super::render::parse_size)]
-    size: UVec2,
+    #[command(flatten)]
+    image: super::image_size::SizeArgs,
     /// Frames timed per run.
     #[arg(long, default_value_t = 60)]
     frames: usize,
@@ -33,7 +31,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "TEXT")]
     only: Vec<String>,
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
-    #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
+    #[arg(long, default_value_t = 4, value_parser = super::value_parsers::parse_msaa)]
     msaa: u32,
 }
 
@@ -144,7 +142,7 @@ pub fn run(args: &BenchArgs) -> CliResult {
     let adapter = probe_adapter().map_err(|e| CliError::failed("bench", e))?;
     let file = loaded.file.clone();
     let job = BenchJob {
-        size: args.size,
+        size: args.image.size,
         frames: args.frames,
         warmup: args.warmup,
         msaa: args.msaa,
@@ -197,7 +195,7 @@ pub fn run(args: &BenchArgs) -> CliResult {
         let out = serde_json::json!({
             "scene": args.scene.display().to_string(),
             "adapter": adapter.name,
-            "size": [args.size.x, args.size.y],
+            "size": [args.image.size.x, args.image.size.y],
             "frames": args.frames,
             "warmup": args.warmup,
             "msaa": args.msaa,
@@ -209,8 +207,8 @@ pub fn run(args: &BenchArgs) -> CliResult {
         say!(
             "{}: {}x{}, {} frames after {} warm-up, on {}; {method}",
             args.scene.display(),
-            args.size.x,
-            args.size.y,
+            args.image.size.x,
+            args.image.size.y,
             args.frames,
             args.warmup,
             adapter.name

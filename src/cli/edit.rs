@@ -14,7 +14,7 @@ pub struct EditArgs {
     /// The scene file (*.scene.ron); a new scene when left out.
     scene: Option<PathBuf>,
     /// Window size in pixels.
-    #[arg(long, default_value = "1280x800", value_name = "WxH", value_parser = super::render::parse_size)]
+    #[arg(long, default_value = "1280x800", value_name = "WxH", value_parser = super::image_size::parse_size)]
     size: UVec2,
     /// Quit after this many frames (for scripted screenshots and tests).
     #[arg(long, value_name = "N", hide = true)]

@@ -2,12 +2,15 @@
 //! the timeline's frames) with its normal map and a TexturePacker JSON.
 
 use super::error::{CliError, CliResult};
+use super::folders::create_folder;
+use super::frame_range::{parse_frames, timeline_range};
+use super::image_size::parse_size;
+use super::orientation_args::{Angles, YawRollArgs};
+use super::pose_request::PoseRequest;
 use super::progress::Progress;
-use super::render::{
-    NormalY, SceneOptions, create_folder, parse_frames, parse_msaa, parse_normal_y, parse_size,
-    parse_zoom,
-};
+use super::scene_options::{PreparedScene, SceneOptions};
 use super::sprite_sheet::{SheetFrame, SheetNames, build_sheet};
+use super::value_parsers::{NormalY, parse_msaa, parse_normal_y, parse_zoom};
 use crate::headless::{FrameJob, FrameSpec, render_frames};
 use crate::math::DVec2;
 use crate::math::framing::Framing;
@@ -19,7 +22,7 @@ use crate::render::adapter::probe_adapter;
 use crate::scene::LoadedScene;
 use crate::scene::color::Color;
 use crate::scene::file::write_atomically;
-use crate::timeline::{sample_timeline, timeline_frames};
+use crate::timeline::sample_timeline;
 use crate::view::ViewOutput;
 use bevy::math::UVec2;
 use clap::Args;
@@ -46,15 +49,11 @@ pub struct ExportArgs {
     /// Orientations per pitch: the yaw turns through 360° in N even steps from --yaw.
     #[arg(long, default_value_t = 8, value_name = "N")]
     yaws: u32,
-    /// Yaw of the first frame, degrees.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    yaw: f64,
+    #[command(flatten)]
+    yaw_roll: YawRollArgs,
     /// The pitches, degrees in [-90, 90], one row of yaws each: P1,P2,…
     #[arg(long, default_value = "0", value_name = "P1,P2,…", value_parser = parse_pitches, value_delimiter = ',', allow_hyphen_values = true)]
     pitches: Vec<f64>,
-    /// Roll of every frame, degrees.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    roll: f64,
     /// A sheet of the scene's timeline instead: frame n at time n / fps,
     /// posed by its keys (unkeyed channels from --pitches' first, --yaw, --roll).
     #[arg(long, conflicts_with = "yaws")]
@@ -131,7 +130,7 @@ struct PlannedFrame {
 
 pub fn run(args: &ExportArgs) -> CliResult {
     let pitch = args.pitches.first().copied().unwrap_or(0.0);
-    super::check_orientation("export", pitch, args.yaw, args.roll)?;
+    let angles = Angles::checked("export", pitch, args.yaw_roll)?;
     if !args.time.is_finite() {
         return Err(CliError::usage(
             "export",
@@ -144,44 +143,23 @@ pub fn run(args: &ExportArgs) -> CliResult {
             "--yaws needs at least 1 orientation",
         ));
     }
-    let asked = |loaded: &LoadedScene| -> Vec<Orientation> {
-        planned_frames(args, loaded)
-            .unwrap_or_default()
+    let plan = |loaded: &LoadedScene, request: &PoseRequest| planned_frames(args, loaded, request);
+    let asked = |_: &LoadedScene, planned: &Vec<PlannedFrame>| {
+        planned
             .iter()
             .map(|f| Orientation::from_degrees(f.pitch, f.yaw))
             .collect()
     };
-    let (loaded, model) = args.scene_options.load("export", &args.scene, asked)?;
-    let planned = planned_frames(args, &loaded)?;
-    // The untrimmed frames bound the sheet: refuse before rendering what
-    // could not be written.
-    let untrimmed = vec![(args.frame_size.x, args.frame_size.y); planned.len()];
-    let bound = pack_in_rows(&untrimmed, args.padding).size;
-    if bound.0 > MAX_SHEET_SIDE || bound.1 > MAX_SHEET_SIDE {
-        return Err(CliError::usage(
-            "export",
-            format!(
-                "{} frames of {}x{} could make a sheet of {}x{}, over the {MAX_SHEET_SIDE} pixels a GPU loads as one texture: use fewer frames or a smaller --frame-size",
-                planned.len(),
-                args.frame_size.x,
-                args.frame_size.y,
-                bound.0,
-                bound.1
-            ),
-        ));
-    }
+    let (prepared, planned) =
+        args.scene_options
+            .load("export", &args.scene, angles, plan, asked)?;
+    check_sheet_bound(args, planned.len())?;
     create_folder(Some(&args.out))?;
     probe_adapter().map_err(|message| CliError::failed("export", message))?;
     let started = Instant::now();
     // Hidden, and named so that no folder of the user's is taken for it.
     let scratch = args.out.join(".relief-export-frames");
-    let result = render_and_pack(
-        args,
-        loaded,
-        model.space.bounding_sphere(),
-        &planned,
-        &scratch,
-    );
+    let result = render_and_pack(args, prepared, &planned, &scratch);
     let _ = std::fs::remove_dir_all(&scratch);
     let (w, h) = result?;
     let seconds = started.elapsed().as_secs_f64();
@@ -202,57 +180,78 @@ pub fn run(args: &ExportArgs) -> CliResult {
     Ok(())
 }
 
-/// The orientations (pitch rows × yaw steps) or the timeline's frames.
-fn planned_frames(args: &ExportArgs, loaded: &LoadedScene) -> Result<Vec<PlannedFrame>, CliError> {
-    let pitch = args.pitches.first().copied().unwrap_or(0.0);
-    let base = args.scene_options.parameter_values("export", &loaded.def)?;
-    if !args.timeline {
-        let series = super::params::parameter_series("export", &loaded.def, &args.param_series)?;
-        let combinations = super::params::crossed(&base, &series);
-        return Ok(combinations
-            .iter()
-            .flat_map(|values| {
-                args.pitches.iter().flat_map(move |&pitch| {
-                    (0..args.yaws).map(move |k| PlannedFrame {
-                        pitch,
-                        yaw: args.yaw + 360.0 * f64::from(k) / f64::from(args.yaws),
-                        roll: args.roll,
-                        time: args.time,
-                        timeline_frame: None,
-                        parameters: values.clone(),
-                    })
-                })
-            })
-            .collect());
-    }
-    let timeline = &loaded.def.timeline;
-    let count = timeline_frames(timeline);
-    let (first, last) = args.frames.unwrap_or((0, count - 1));
-    if last >= count {
+/// Refuses, before rendering, `count` frames whose untrimmed sheet could
+/// not be written (over [`MAX_SHEET_SIDE`]).
+fn check_sheet_bound(args: &ExportArgs, count: usize) -> CliResult {
+    let untrimmed = vec![(args.frame_size.x, args.frame_size.y); count];
+    let bound = pack_in_rows(&untrimmed, args.padding).size;
+    if bound.0 > MAX_SHEET_SIDE || bound.1 > MAX_SHEET_SIDE {
         return Err(CliError::usage(
             "export",
             format!(
-                "--frames {first}..{last}: the timeline has frames 0..{} ({} s at {} fps)",
-                count - 1,
-                timeline.duration,
-                timeline.fps
+                "{count} frames of {}x{} could make a sheet of {}x{}, over the {MAX_SHEET_SIDE} pixels a GPU loads as one texture: use fewer frames or a smaller --frame-size",
+                args.frame_size.x, args.frame_size.y, bound.0, bound.1
             ),
         ));
     }
+    Ok(())
+}
+
+/// The orientations (pitch rows × yaw steps, crossed with `--params`) or
+/// the timeline's frames, at the `request`ed pose.
+fn planned_frames(
+    args: &ExportArgs,
+    loaded: &LoadedScene,
+    request: &PoseRequest,
+) -> Result<Vec<PlannedFrame>, CliError> {
+    let base = &request.parameters;
+    if args.timeline {
+        return timeline_frames(args, loaded, request);
+    }
+    let series = super::params::parameter_series("export", &loaded.def, &args.param_series)?;
+    let combinations = super::params::crossed(base, &series);
+    let Angles { yaw, roll, .. } = request.angles;
+    Ok(combinations
+        .iter()
+        .flat_map(|values| {
+            args.pitches.iter().flat_map(move |&pitch| {
+                (0..args.yaws).map(move |k| PlannedFrame {
+                    pitch,
+                    yaw: yaw + 360.0 * f64::from(k) / f64::from(args.yaws),
+                    roll,
+                    time: args.time,
+                    timeline_frame: None,
+                    parameters: values.clone(),
+                })
+            })
+        })
+        .collect())
+}
+
+/// The timeline's frames `--frames A..B` (all by default), each posed by
+/// its keys, the unkeyed channels and parameters as the `request` asks.
+fn timeline_frames(
+    args: &ExportArgs,
+    loaded: &LoadedScene,
+    request: &PoseRequest,
+) -> Result<Vec<PlannedFrame>, CliError> {
+    let timeline = &loaded.def.timeline;
+    let (first, last) = timeline_range("export", args.frames, timeline)?;
+    let angles = request.angles;
     Ok((first..=last)
         .map(|n| {
             let time = frame_time(n, timeline.fps);
             let keyed = sample_timeline(timeline, time);
-            let mut parameters = base.clone();
+            let mut parameters = request.parameters.clone();
             for (name, value) in crate::timeline::sample_parameters(timeline, time) {
                 if let Some(i) = loaded.def.parameters.iter().position(|p| p.name == name) {
                     parameters[i] = value;
                 }
             }
             PlannedFrame {
-                pitch: keyed.pitch.unwrap_or(pitch),
-                yaw: keyed.yaw.unwrap_or(args.yaw),
-                roll: keyed.roll.unwrap_or(args.roll),
+                pitch: keyed.pitch.unwrap_or(angles.pitch),
+                yaw: keyed.yaw.unwrap_or(angles.yaw),
+                roll: keyed.roll.unwrap_or(angles.roll),
                 time,
                 timeline_frame: Some(n),
                 parameters,
@@ -261,23 +260,8 @@ fn planned_frames(args: &ExportArgs, loaded: &LoadedScene) -> Result<Vec<Planned
         .collect())
 }
 
-/// Renders the frames and their normal maps into `scratch`, then trims,
-/// packs and writes the sheets and their description; the sheet's size.
-fn render_and_pack(
-    args: &ExportArgs,
-    loaded: LoadedScene,
-    sphere: BoundingSphere,
-    planned: &[PlannedFrame],
-    scratch: &Path,
-) -> Result<(u32, u32), CliError> {
-    create_folder(Some(scratch))?;
-    let loaded_parameters: Vec<String> = loaded
-        .def
-        .parameters
-        .iter()
-        .map(|p| p.name.clone())
-        .collect();
-    let count = planned.len();
+/// The passes every frame is rendered in: (file prefix, output).
+fn passes(args: &ExportArgs) -> Vec<(&'static str, ViewOutput)> {
     let mut passes = vec![
         ("colour", ViewOutput::Color),
         (
@@ -290,8 +274,47 @@ fn render_and_pack(
     if args.depth {
         passes.push(("depth", ViewOutput::Depth));
     }
+    passes
+}
+
+/// The scratch file of frame `k` of pass `kind`.
+fn scratch_file(scratch: &Path, kind: &str, k: usize) -> PathBuf {
+    scratch.join(format!("{kind}_{k:04}.png"))
+}
+
+/// Renders the frames and their normal maps into `scratch`, then trims,
+/// packs and writes the sheets and their description; the sheet's size.
+fn render_and_pack(
+    args: &ExportArgs,
+    prepared: PreparedScene,
+    planned: &[PlannedFrame],
+    scratch: &Path,
+) -> Result<(u32, u32), CliError> {
+    create_folder(Some(scratch))?;
+    let sphere = prepared.model.space.bounding_sphere();
+    let names: Vec<String> = prepared
+        .loaded
+        .def
+        .parameters
+        .iter()
+        .map(|p| p.name.clone())
+        .collect();
+    render_passes(args, prepared.loaded, planned, scratch)?;
+    let frames = read_frames(args, sphere, &names, planned, scratch)?;
+    write_sheet(args, &frames)
+}
+
+/// Renders every pass of the `planned` frames of `loaded` into `scratch`,
+/// with one progress bar over them all.
+fn render_passes(
+    args: &ExportArgs,
+    loaded: LoadedScene,
+    planned: &[PlannedFrame],
+    scratch: &Path,
+) -> CliResult {
+    let count = planned.len();
+    let passes = passes(args);
     let progress = Arc::new(Mutex::new(Progress::new(passes.len() * count)));
-    let file = |kind: &str, k: usize| scratch.join(format!("{kind}_{k:04}.png"));
     let specs = |kind: &str| -> Vec<FrameSpec> {
         planned
             .iter()
@@ -301,7 +324,7 @@ fn render_and_pack(
                 roll: f.roll.to_radians(),
                 time: f.time,
                 parameters: f.parameters.clone(),
-                path: file(kind, k),
+                path: scratch_file(scratch, kind, k),
             })
             .collect()
     };
@@ -344,17 +367,31 @@ fn render_and_pack(
             ));
         }
     }
+    Ok(())
+}
+
+/// Reads the rendered frames back from `scratch`, each with its pivot
+/// (the model origin's pixel in the frame) and its pose (`names`: the
+/// scene's parameters).
+fn read_frames(
+    args: &ExportArgs,
+    sphere: BoundingSphere,
+    names: &[String],
+    planned: &[PlannedFrame],
+    scratch: &Path,
+) -> Result<Vec<SheetFrame>, CliError> {
     let size = DVec2::new(f64::from(args.frame_size.x), f64::from(args.frame_size.y));
-    let mut frames = Vec::with_capacity(count);
+    let read = |kind: &str, k: usize| {
+        let path = scratch_file(scratch, kind, k);
+        image::open(&path).map(|i| i.to_rgba8()).map_err(|e| {
+            CliError::failed(
+                "export",
+                format!("{}: cannot read the frame back: {e}", path.display()),
+            )
+        })
+    };
+    let mut frames = Vec::with_capacity(planned.len());
     for (k, f) in planned.iter().enumerate() {
-        let read = |path: PathBuf| {
-            image::open(&path).map(|i| i.to_rgba8()).map_err(|e| {
-                CliError::failed(
-                    "export",
-                    format!("{}: cannot read the frame back: {e}", path.display()),
-                )
-            })
-        };
         let orientation = Orientation::from_degrees(f.pitch, f.yaw);
         let pivot = Framing::fit(sphere, orientation, size)
             .rolled(f.roll.to_radians())
@@ -362,10 +399,10 @@ fn render_and_pack(
             .to_pixel(DVec2::ZERO);
         frames.push(SheetFrame {
             name: format!("frame_{k:04}"),
-            colour: read(file("colour", k))?,
-            normals: read(file("normals", k))?,
+            colour: read("colour", k)?,
+            normals: read("normals", k)?,
             depth: if args.depth {
-                Some(read(file("depth", k))?)
+                Some(read("depth", k)?)
             } else {
                 None
             },
@@ -375,10 +412,16 @@ fn render_and_pack(
             roll: f.roll,
             time: f.time,
             timeline_frame: f.timeline_frame,
-            parameters: (!loaded_parameters.is_empty())
-                .then(|| super::params::parameters_json_named(&loaded_parameters, &f.parameters)),
+            parameters: (!names.is_empty())
+                .then(|| super::params::parameters_json_named(names, &f.parameters)),
         });
     }
+    Ok(frames)
+}
+
+/// Trims and packs `frames` and writes the sheets and their description
+/// into `--out`; the sheet's size.
+fn write_sheet(args: &ExportArgs, frames: &[SheetFrame]) -> Result<(u32, u32), CliError> {
     let scene = args
         .scene
         .file_name()
@@ -388,12 +431,9 @@ fn render_and_pack(
         normal_map: NORMAL_SHEET,
         depth_map: args.depth.then_some(DEPTH_SHEET),
         scene: &scene,
-        normal_y: match args.normal_y {
-            NormalY::Up => "up",
-            NormalY::Down => "down",
-        },
+        normal_y: args.normal_y.name(),
     };
-    let sheet = build_sheet(&frames, args.padding, !args.no_trim, &names);
+    let sheet = build_sheet(frames, args.padding, !args.no_trim, &names);
     write_png(&sheet.colour, &args.out.join(SHEET))?;
     write_png(&sheet.normals, &args.out.join(NORMAL_SHEET))?;
     if let Some(depth) = &sheet.depth {

@@ -19,16 +19,22 @@ mod check;
 mod edit;
 mod error;
 mod export;
+mod folders;
+mod frame_range;
+mod image_size;
 mod import_svg;
 mod lipsync;
+mod orientation_args;
 mod params;
 mod pose;
+mod pose_request;
 mod pose_settings;
 mod progress;
 mod render;
 mod scene_options;
 mod sprite_sheet;
 mod turn_parts;
+mod value_parsers;
 mod view;
 mod window;
 
@@ -105,29 +111,6 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Lipsync(args) => lipsync::run(&args),
         Command::Bench(args) => bench::run(&args),
     })
-}
-
-/// Bad input when `--pitch`/`--yaw`/`--roll` of `command` are not an orientation.
-fn check_orientation(command: &str, pitch: f64, yaw: f64, roll: f64) -> error::CliResult {
-    if !roll.is_finite() {
-        return Err(error::CliError::usage(
-            command,
-            format!("--roll {roll} is not a finite number"),
-        ));
-    }
-    if !pitch.is_finite() || !(-90.0..=90.0).contains(&pitch) {
-        return Err(error::CliError::usage(
-            command,
-            format!("--pitch {pitch} is outside [-90, 90]"),
-        ));
-    }
-    if !yaw.is_finite() {
-        return Err(error::CliError::usage(
-            command,
-            format!("--yaw {yaw} is not a finite number"),
-        ));
-    }
-    Ok(())
 }
 
 /// Gives every material of `loaded` the effect of preset `name`, if any.

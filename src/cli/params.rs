@@ -79,21 +79,23 @@ pub fn parameter_value(
     Ok(value)
 }
 
-/// Every parameter's value: its rest, or what `assignments`
-/// (`NAME=VALUE` each) set; one per parameter, in the scene's order.
-pub fn parameter_values(
+/// What `assignments` (`NAME=VALUE` each, as `--param` gives them) set:
+/// (the parameter's index in the scene's order, its value), in the order
+/// given, checked.
+pub fn parameter_assignments(
     command: &str,
     scene: &SceneDef,
     assignments: &[String],
-) -> Result<Vec<f64>, CliError> {
-    let mut values: Vec<f64> = scene.parameters.iter().map(|p| p.rest).collect();
-    for text in assignments {
-        let (name, value) = split_assignment(text)
-            .map_err(|m| CliError::usage(command, format!("--param: {m}")))?;
-        let (i, def) = find_parameter(command, "--param", scene, &name)?;
-        values[i] = parameter_value(command, "--param", def, &value)?;
-    }
-    Ok(values)
+) -> Result<Vec<(usize, f64)>, CliError> {
+    assignments
+        .iter()
+        .map(|text| {
+            let (name, value) = split_assignment(text)
+                .map_err(|m| CliError::usage(command, format!("--param: {m}")))?;
+            let (i, def) = find_parameter(command, "--param", scene, &name)?;
+            Ok((i, parameter_value(command, "--param", def, &value)?))
+        })
+        .collect()
 }
 
 /// `--params NAME=V1,V2,…` (repeatable): per parameter named, the values

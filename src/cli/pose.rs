@@ -2,12 +2,14 @@
 
 use super::beyond::{Beyond, apply_beyond};
 use super::error::{CliError, CliResult};
-use crate::math::orientation::Orientation;
+use super::orientation_args::OrientationArgs;
+use super::pose_request::PoseRequest;
+use crate::math::pose::ModelPose;
 use crate::model::Model;
 use crate::scene::file::write_atomically;
-use crate::scene::load_scene_file;
 use crate::scene::range::orientation_range;
 use crate::scene::svg_export::pose_to_svg;
+use crate::scene::{LoadedScene, load_scene_file};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -15,17 +17,8 @@ use std::path::PathBuf;
 pub struct PoseArgs {
     /// The scene file (*.scene.ron).
     scene: PathBuf,
-    /// Pitch in degrees, in [-90, 90]; positive looks from above.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    pitch: f64,
-    /// Yaw in degrees; 0 is the front, 90 looks from +x.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    yaw: f64,
-    /// Roll in degrees: the points are turned counter-clockwise by R about
-    /// the view axis through the model origin, as the camera's roll turns
-    /// the picture.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    roll: f64,
+    #[command(flatten)]
+    orientation: OrientationArgs,
     /// Print one JSON object instead of a table:
     /// {"pitch":P,"yaw":Y,"roll":R,"parameters":{name:value},"shapes":[{"name","groups","part","depth","center":[x,y],"points":[[x,y],…]}],"hidden":[names]}.
     #[arg(long)]
@@ -45,104 +38,153 @@ pub struct PoseArgs {
     pose: super::pose_settings::PoseSettings,
 }
 
+/// The model posed as asked, in the scene as changed, with the pitch and
+/// yaw the pose shows (the asked ones, or where they were clamped to).
+struct PosedModel {
+    loaded: LoadedScene,
+    model: Model,
+    request: PoseRequest,
+    pose: ModelPose,
+    pitch: f64,
+    yaw: f64,
+}
+
 pub fn run(args: &PoseArgs) -> CliResult {
-    super::check_orientation("pose", args.pitch, args.yaw, args.roll)?;
+    let posed = pose_model(args)?;
+    if let Some(path) = &args.svg {
+        let svg = pose_to_svg(&posed.loaded.def, &posed.pose, args.svg_width.max(1), None);
+        if let Err(e) = write_atomically(path, svg.as_bytes()) {
+            let message = format!("{}: cannot write the picture: {e}", path.display());
+            return Err(CliError::Failed(message));
+        }
+    }
+    if args.json {
+        say!("{}", pose_json(&posed));
+    } else {
+        say_table(&posed);
+    }
+    Ok(())
+}
+
+/// Loads the scene, reads the pose asked of it and poses its model (rolled
+/// about the view axis through the model origin).
+fn pose_model(args: &PoseArgs) -> Result<PosedModel, CliError> {
+    let angles = args.orientation.angles("pose")?;
     let mut loaded = load_scene_file(&args.scene)?;
-    let asked = Orientation::from_degrees(args.pitch, args.yaw);
+    let asked = angles.orientation();
     apply_beyond(args.beyond, &mut loaded, [asked]);
-    let values = args.pose.apply("pose", &mut loaded)?;
+    let request = args.pose.request("pose", angles, &mut loaded)?;
     let model = Model::build(&loaded)?;
     let posed = orientation_range(&loaded.def).clamp(asked);
     let (pitch, yaw) = if posed == asked.normalized() {
-        (args.pitch, args.yaw)
+        (angles.pitch, angles.yaw)
     } else {
         (posed.pitch.to_degrees(), posed.yaw.to_degrees())
     };
-    let mut pose = model.pose_with(posed, &values);
-    let turn = crate::math::DMat2::from_angle(args.roll.to_radians());
+    let mut pose = model.pose_with(posed, &request.parameters);
+    let turn = crate::math::DMat2::from_angle(request.roll());
     for shape in &mut pose.shapes {
         shape.center = turn * shape.center;
         for p in &mut shape.points {
             *p = turn * *p;
         }
     }
-    if let Some(path) = &args.svg {
-        let svg = pose_to_svg(&loaded.def, &pose, args.svg_width.max(1), None);
-        if let Err(e) = write_atomically(path, svg.as_bytes()) {
-            let message = format!("{}: cannot write the picture: {e}", path.display());
-            return Err(CliError::Failed(message));
-        }
-    }
-    let hidden: Vec<&str> = pose
+    Ok(PosedModel {
+        loaded,
+        model,
+        request,
+        pose,
+        pitch,
+        yaw,
+    })
+}
+
+/// The names of the shapes the pose hides.
+fn hidden_shapes(posed: &PosedModel) -> Vec<&str> {
+    posed
+        .pose
         .shapes
         .iter()
         .filter(|s| !s.visible())
-        .map(|s| model.names[s.shape].as_str())
-        .collect();
-    if args.json {
-        let shapes: Vec<serde_json::Value> = pose
-            .draw_order
-            .iter()
-            .map(|&s| {
-                let shape = &pose.shapes[s];
-                let def = &loaded.def.shapes[s];
-                let part = loaded.parsed.paint.shape_parts.get(s).copied().flatten();
-                serde_json::json!({
-                    "name": model.names[s],
-                    "groups": def.groups,
-                    "part": part.map(|p| loaded.def.parts[p].clone()),
-                    "depth": shape.depth,
-                    "center": [shape.center.x, shape.center.y],
-                    "points": shape.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
-                })
-            })
-            .collect();
-        let parameters = super::params::parameters_json(&loaded.def, &values);
-        let turns: Vec<serde_json::Value> = model
-            .turns
-            .iter()
-            .map(|t| {
-                serde_json::json!({
-                    "part": loaded.def.parts[t.part],
-                    "pitch": t.pitch.to_degrees(),
-                    "yaw": t.yaw.to_degrees(),
-                    "roll": t.roll.to_degrees(),
-                    "pivot": [t.pivot.x, t.pivot.y, t.pivot.z],
-                })
-            })
-            .collect();
-        let out = serde_json::json!({ "pitch": pitch, "yaw": yaw, "roll": args.roll, "parameters": parameters, "turns": turns, "shapes": shapes, "hidden": hidden });
-        say!("{out}");
-    } else {
-        say!(
-            "pitch {}°, yaw {}°: {} shapes drawn back to front{}",
-            pitch,
-            yaw,
-            pose.draw_order.len(),
-            if hidden.is_empty() {
-                String::new()
-            } else {
-                format!(" ({} hidden: {})", hidden.len(), hidden.join(", "))
-            }
-        );
-        let width = pose
-            .draw_order
-            .iter()
-            .map(|&s| model.names[s].len())
-            .max()
-            .unwrap_or(4);
-        for (rank, &s) in pose.draw_order.iter().enumerate() {
+        .map(|s| posed.model.names[s.shape].as_str())
+        .collect()
+}
+
+/// The pose as `--json` prints it.
+fn pose_json(posed: &PosedModel) -> serde_json::Value {
+    let PosedModel {
+        loaded,
+        model,
+        request,
+        pose,
+        ..
+    } = posed;
+    let shapes: Vec<serde_json::Value> = pose
+        .draw_order
+        .iter()
+        .map(|&s| {
             let shape = &pose.shapes[s];
-            say!(
-                "{:>3}. {:<width$}  depth {:>8.4}  center ({:>8.4}, {:>8.4})  {} points",
-                rank + 1,
-                model.names[s],
-                shape.depth,
-                shape.center.x,
-                shape.center.y,
-                shape.points.len(),
-            );
+            let def = &loaded.def.shapes[s];
+            let part = loaded.parsed.paint.shape_parts.get(s).copied().flatten();
+            serde_json::json!({
+                "name": model.names[s],
+                "groups": def.groups,
+                "part": part.map(|p| loaded.def.parts[p].clone()),
+                "depth": shape.depth,
+                "center": [shape.center.x, shape.center.y],
+                "points": shape.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    let parameters = super::params::parameters_json(&loaded.def, &request.parameters);
+    let turns: Vec<serde_json::Value> = model
+        .turns
+        .iter()
+        .map(|t| {
+            serde_json::json!({
+                "part": loaded.def.parts[t.part],
+                "pitch": t.pitch.to_degrees(),
+                "yaw": t.yaw.to_degrees(),
+                "roll": t.roll.to_degrees(),
+                "pivot": [t.pivot.x, t.pivot.y, t.pivot.z],
+            })
+        })
+        .collect();
+    let hidden = hidden_shapes(posed);
+    serde_json::json!({ "pitch": posed.pitch, "yaw": posed.yaw, "roll": request.angles.roll, "parameters": parameters, "turns": turns, "shapes": shapes, "hidden": hidden })
+}
+
+/// Prints the pose as a table, back to front.
+fn say_table(posed: &PosedModel) {
+    let PosedModel { model, pose, .. } = posed;
+    let hidden = hidden_shapes(posed);
+    say!(
+        "pitch {}°, yaw {}°: {} shapes drawn back to front{}",
+        posed.pitch,
+        posed.yaw,
+        pose.draw_order.len(),
+        if hidden.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} hidden: {})", hidden.len(), hidden.join(", "))
         }
+    );
+    let width = pose
+        .draw_order
+        .iter()
+        .map(|&s| model.names[s].len())
+        .max()
+        .unwrap_or(4);
+    for (rank, &s) in pose.draw_order.iter().enumerate() {
+        let shape = &pose.shapes[s];
+        say!(
+            "{:>3}. {:<width$}  depth {:>8.4}  center ({:>8.4}, {:>8.4})  {} points",
+            rank + 1,
+            model.names[s],
+            shape.depth,
+            shape.center.x,
+            shape.center.y,
+            shape.points.len(),
+        );
     }
-    Ok(())
 }

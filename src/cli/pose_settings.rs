@@ -1,10 +1,11 @@
 //! `--param` and `--turn-part`, shared by `render`, `export`, `pose` and
 //! `view`: the expression parameters and part turns the model is posed
-//! with.
+//! with, read into a [`PoseRequest`].
 
 use super::error::CliError;
+use super::orientation_args::Angles;
+use super::pose_request::PoseRequest;
 use crate::scene::LoadedScene;
-use crate::scene::format::SceneDef;
 use clap::Args;
 
 /// The parameters and part turns a command sets.
@@ -27,23 +28,48 @@ pub struct PoseSettings {
 }
 
 impl PoseSettings {
-    /// The parameters' values these settings give, one per parameter in
-    /// the scene's order (the others at rest), checked.
-    pub fn values(&self, command: &str, scene: &SceneDef) -> Result<Vec<f64>, CliError> {
-        super::params::parameter_values(command, scene, &self.params)
-    }
-
-    /// Checks the settings against `loaded`, drops the timeline keys of the
-    /// parameters set (which then hold their value) and turns the parts;
-    /// returns the parameters' values.
-    pub fn apply(&self, command: &str, loaded: &mut LoadedScene) -> Result<Vec<f64>, CliError> {
-        let values = self.values(command, &loaded.def)?;
-        for text in &self.params {
-            if let Ok((name, _)) = super::params::split_assignment(text) {
-                loaded.def.timeline.parameters.0.retain(|(n, _)| *n != name);
+    /// The pose these settings ask of `loaded` at `angles`: the parameters
+    /// checked and valued, their timeline keys dropped from `loaded` (the
+    /// values hold instead). The part turns are applied later, by
+    /// [`PoseRequest::turn_parts`].
+    pub fn read(
+        &self,
+        command: &str,
+        angles: Angles,
+        loaded: &mut LoadedScene,
+    ) -> Result<PoseRequest, CliError> {
+        let scene = &loaded.def;
+        let set = super::params::parameter_assignments(command, scene, &self.params)?;
+        let mut parameters: Vec<f64> = scene.parameters.iter().map(|p| p.rest).collect();
+        for &(i, value) in &set {
+            parameters[i] = value;
+        }
+        let mut held: Vec<(String, f64)> = Vec::new();
+        for &(i, _) in &set {
+            let name = &scene.parameters[i].name;
+            if !held.iter().any(|(n, _)| n == name) {
+                held.push((name.clone(), parameters[i]));
             }
         }
-        super::turn_parts::apply_turn_parts(command, loaded, &self.turn_parts)?;
-        Ok(values)
+        let timeline = &mut loaded.def.timeline.parameters.0;
+        timeline.retain(|(name, _)| !held.iter().any(|(n, _)| n == name));
+        Ok(PoseRequest {
+            angles,
+            parameters,
+            held,
+            turn_parts: self.turn_parts.clone(),
+        })
+    }
+
+    /// [`Self::read`], then the part turns applied to `loaded`.
+    pub fn request(
+        &self,
+        command: &str,
+        angles: Angles,
+        loaded: &mut LoadedScene,
+    ) -> Result<PoseRequest, CliError> {
+        let request = self.read(command, angles, loaded)?;
+        request.turn_parts(command, loaded)?;
+        Ok(request)
     }
 }

@@ -3,28 +3,27 @@
 
 use super::animation::{self, AnimatedFormat};
 use super::error::{CliError, CliResult};
+use super::folders::create_folder;
+use super::frame_range::{parse_frames, timeline_range};
+use super::image_size::SizeArgs;
+use super::orientation_args::{Angles, OrientationArgs};
+use super::pose_request::PoseRequest;
 use super::progress::Progress;
-pub(super) use super::scene_options::SceneOptions;
-use super::scene_options::numbers;
-use crate::headless::{FrameJob, FrameSpec, render_frames};
+use super::scene_options::{PreparedScene, SceneOptions, numbers};
+use super::value_parsers::{NormalY, parse_msaa, parse_normal_y, parse_zoom};
+use crate::headless::{FrameJob, FrameReport, FrameSpec, render_frames};
 use crate::math::DVec2;
 use crate::math::orientation::Orientation;
 use crate::math::timeline::frame_time;
-use crate::render::MSAA_SAMPLES;
 use crate::render::adapter::probe_adapter;
 use crate::scene::LoadedScene;
 use crate::scene::color::Color;
 use crate::scene::file::write_atomically;
 use crate::scene::format::TimelineDef;
 use crate::timeline::sample_timeline;
-use crate::timeline::timeline_frames;
 use crate::view::ViewOutput;
-use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
-
-/// Largest image side accepted, in pixels.
-const MAX_SIDE: u32 = 8192;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -36,19 +35,10 @@ pub struct RenderArgs {
     /// (through ffmpeg).
     #[arg(long, value_name = "FILE.png|DIR")]
     out: PathBuf,
-    /// Image size in pixels.
-    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = parse_size)]
-    size: UVec2,
-    /// Pitch in degrees, in [-90, 90]; positive looks from above.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    pitch: f64,
-    /// Yaw in degrees (with --orbit, the yaw of the first frame).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    yaw: f64,
-    /// Roll in degrees: the camera turns about its view axis and the picture
-    /// turns counter-clockwise by R (a head tilting to its right).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    roll: f64,
+    #[command(flatten)]
+    image: SizeArgs,
+    #[command(flatten)]
+    orientation: OrientationArgs,
     /// Also write the frame's normal map to this PNG: every visible shape's
     /// normal field in screen space, RGB = n·½+½, alpha = coverage, as drawn.
     #[arg(long, value_name = "FILE.png")]
@@ -96,43 +86,6 @@ pub struct RenderArgs {
     frames: Option<(u32, u32)>,
 }
 
-/// Which way a normal map's green channel grows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum NormalY {
-    /// Up the image (OpenGL style: Godot 4, Unity, Blender).
-    Up,
-    /// Down the image (DirectX style: Unreal).
-    Down,
-}
-
-pub(super) fn parse_normal_y(text: &str) -> Result<NormalY, String> {
-    match text {
-        "up" => Ok(NormalY::Up),
-        "down" => Ok(NormalY::Down),
-        _ => Err(format!("`{text}` is not up or down")),
-    }
-}
-
-/// `A..B` (both included) or `N`.
-pub(super) fn parse_frames(text: &str) -> Result<(u32, u32), String> {
-    let number = |s: &str| {
-        s.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{s}` in `{text}` is not a frame number (0, 1, 2, …)"))
-    };
-    let (a, b) = match text.split_once("..") {
-        Some((a, b)) => (number(a)?, number(b.trim_start_matches('='))?),
-        None => {
-            let n = number(text)?;
-            (n, n)
-        }
-    };
-    if a > b {
-        return Err(format!("`{text}`: the first frame comes after the last"));
-    }
-    Ok((a, b))
-}
-
 fn parse_pan(text: &str) -> Result<DVec2, String> {
     match numbers(text).as_deref() {
         Some(&[x, y]) if x.is_finite() && y.is_finite() => Ok(DVec2::new(x, y)),
@@ -140,50 +93,52 @@ fn parse_pan(text: &str) -> Result<DVec2, String> {
     }
 }
 
-pub(super) fn parse_zoom(text: &str) -> Result<f64, String> {
-    match text.parse::<f64>() {
-        Ok(z) if z.is_finite() && z > 0.0 => Ok(z),
-        _ => Err(format!("`{text}` is not a positive magnification (e.g. 2)")),
-    }
-}
-
-pub(super) fn parse_msaa(text: &str) -> Result<u32, String> {
-    match text.parse::<u32>() {
-        Ok(n) if MSAA_SAMPLES.contains(&n) => Ok(n),
-        _ => Err(format!(
-            "`{text}` is not a sample count Relief offers (1 or 4)"
-        )),
-    }
-}
-
-pub(super) fn parse_size(text: &str) -> Result<UVec2, String> {
-    let (w, h) = text
-        .split_once(['x', 'X', '×'])
-        .ok_or_else(|| format!("`{text}` is not WIDTHxHEIGHT (e.g. 800x600)"))?;
-    let side = |s: &str| -> Result<u32, String> {
-        match s.trim().parse::<u32>() {
-            Ok(v) if (1..=MAX_SIDE).contains(&v) => Ok(v),
-            _ => Err(format!(
-                "`{s}` in `{text}` is not a side of 1 to {MAX_SIDE} pixels"
-            )),
-        }
-    };
-    Ok(UVec2::new(side(w)?, side(h)?))
-}
-
 fn parse_color(text: &str) -> Result<Color, String> {
     text.parse()
 }
 
+/// A map `--normals` or `--depth` asks for: the file, the output, what it is called.
+struct MapOutput {
+    path: PathBuf,
+    output: ViewOutput,
+    what: &'static str,
+}
+
 pub fn run(args: &RenderArgs) -> CliResult {
-    super::check_orientation("render", args.pitch, args.yaw, args.roll)?;
-    let mut frames = planned_frames(args)?;
+    let angles = args.orientation.angles("render")?;
+    let frames = planned_frames(args, angles)?;
     if !args.time.is_finite() {
         return Err(CliError::usage(
             "render",
             format!("--time {} is not a finite number", args.time),
         ));
     }
+    check_maps(args)?;
+    let (prepared, frames) = load_and_plan(args, angles, frames)?;
+    let PreparedScene {
+        loaded, request, ..
+    } = prepared;
+    let maps = map_outputs(args);
+    let map_scene = (!maps.is_empty()).then(|| loaded.clone());
+    if animated(args) == Some(AnimatedFormat::Video) {
+        // Before any frame is rendered.
+        animation::require_ffmpeg(&args.out).map_err(|m| CliError::failed("render", m))?;
+    }
+    create_output_folder(args)?;
+    probe_adapter().map_err(|message| CliError::failed("render", message))?;
+    let count = frames.len();
+    let report = render_pictures(args, loaded, frames)?;
+    say_written(args, count, &report);
+    if let Some(loaded) = map_scene {
+        for map in maps {
+            write_map(args, &request, loaded.clone(), map)?;
+        }
+    }
+    Ok(())
+}
+
+/// Refuses `--normals` and `--depth` with many frames or a file that is not a PNG.
+fn check_maps(args: &RenderArgs) -> CliResult {
     for (option, map) in [("--normals", &args.normals), ("--depth", &args.depth)] {
         let Some(map) = map else {
             continue;
@@ -204,46 +159,41 @@ pub fn run(args: &RenderArgs) -> CliResult {
             ));
         }
     }
-    let loaded = load_with_overrides(args, &frames)?;
-    let maps: Vec<(PathBuf, ViewOutput, &str)> = [
-        args.normals.as_ref().map(|p| {
-            let y_down = args.normal_y == NormalY::Down;
-            (p.clone(), ViewOutput::Normals { y_down }, "normal map")
-        }),
-        args.depth
-            .as_ref()
-            .map(|p| (p.clone(), ViewOutput::Depth, "depth map")),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
-    let map_scene = (!maps.is_empty()).then(|| loaded.clone());
-    if args.timeline {
-        frames = timeline_frames_of(args, &loaded.def.timeline)?;
-    }
-    let values = args.scene_options.parameter_values("render", &loaded.def)?;
-    for frame in &mut frames {
-        frame.parameters.clone_from(&values);
-    }
-    if animated(args) == Some(AnimatedFormat::Video) {
-        // Before any frame is rendered.
-        animation::require_ffmpeg(&args.out).map_err(|m| CliError::failed("render", m))?;
-    }
-    create_output_folder(args)?;
-    probe_adapter().map_err(|message| CliError::failed("render", message))?;
+    Ok(())
+}
+
+/// The maps `--normals` and `--depth` ask for, in that order.
+fn map_outputs(args: &RenderArgs) -> Vec<MapOutput> {
+    let normals = args.normals.as_ref().map(|path| MapOutput {
+        path: path.clone(),
+        output: ViewOutput::Normals {
+            y_down: args.normal_y == NormalY::Down,
+        },
+        what: "normal map",
+    });
+    let depth = args.depth.as_ref().map(|path| MapOutput {
+        path: path.clone(),
+        output: ViewOutput::Depth,
+        what: "depth map",
+    });
+    normals.into_iter().chain(depth).collect()
+}
+
+/// Renders `frames` of `loaded` into their files and, when `--out` asks
+/// for one, the animated file; how it went, or why it failed.
+fn render_pictures(
+    args: &RenderArgs,
+    loaded: LoadedScene,
+    frames: Vec<FrameSpec>,
+) -> Result<FrameReport, CliError> {
     let count = frames.len();
     let fps = loaded.def.timeline.fps;
     let paths: Vec<PathBuf> = frames.iter().map(|f| f.path.clone()).collect();
-    let first = if args.timeline {
-        args.frames.map_or(0, |(a, _)| a)
-    } else {
-        0
-    };
     let mut progress = (count > 1).then(|| Progress::new(count));
     let report = render_frames(
         loaded,
         FrameJob {
-            size: args.size,
+            size: args.image.size,
             background: args.background,
             frames,
             msaa: args.msaa,
@@ -275,8 +225,18 @@ pub fn run(args: &RenderArgs) -> CliResult {
         ));
     }
     if let Some(format) = animated(args) {
+        let first = if args.timeline {
+            args.frames.map_or(0, |(a, _)| a)
+        } else {
+            0
+        };
         write_animation(args, format, &paths, first, fps)?;
     }
+    Ok(report)
+}
+
+/// Prints the line saying how many frames were written where, how fast.
+fn say_written(args: &RenderArgs, count: usize, report: &FrameReport) {
     let seconds = report.frames_time.as_secs_f64();
     let rate = if count > 1 && seconds > 0.0 {
         format!(", {:.1} frames/s", count as f64 / seconds)
@@ -287,34 +247,27 @@ pub fn run(args: &RenderArgs) -> CliResult {
         "{}: wrote {count} frame{} of {}x{} to {} in {seconds:.2} s{rate} (start-up {:.2} s)",
         args.scene.display(),
         if count == 1 { "" } else { "s" },
-        args.size.x,
-        args.size.y,
+        args.image.size.x,
+        args.image.size.y,
         args.out.display(),
         report.startup_time.as_secs_f64(),
     );
-    if let Some(loaded) = map_scene {
-        for (path, output, what) in maps {
-            write_map(args, loaded.clone(), path, output, what)?;
-        }
-    }
-    Ok(())
 }
 
-/// Renders the one frame's normal or depth map (`output`, called `what`)
-/// into `path` (another headless run, on a transparent background).
+/// Renders the one frame's normal or depth `map` at the `request`ed pose
+/// (another headless run, on a transparent background).
 fn write_map(
     args: &RenderArgs,
+    request: &PoseRequest,
     loaded: LoadedScene,
-    path: PathBuf,
-    output: ViewOutput,
-    what: &str,
+    map: MapOutput,
 ) -> CliResult {
+    let MapOutput { path, output, what } = map;
     create_folder(path.parent().filter(|p| !p.as_os_str().is_empty()))?;
-    let parameters = args.scene_options.parameter_values("render", &loaded.def)?;
     let report = render_frames(
         loaded,
         FrameJob {
-            size: args.size,
+            size: args.image.size,
             background: Color {
                 r: 0,
                 g: 0,
@@ -322,10 +275,10 @@ fn write_map(
                 a: 0,
             },
             frames: vec![FrameSpec {
-                orientation: Orientation::from_degrees(args.pitch, args.yaw),
-                roll: args.roll.to_radians(),
+                orientation: request.orientation(),
+                roll: request.roll(),
                 time: args.time,
-                parameters,
+                parameters: request.parameters.clone(),
                 path: path.clone(),
             }],
             msaa: args.msaa,
@@ -403,11 +356,11 @@ fn write_animation(
 
 /// The frames the options ask for: one picture, or an orbit of N frames
 /// turning the yaw through 360°; none yet for a timeline (its frames need
-/// the scene's fps and duration).
-fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
+/// the scene's fps and duration). Their parameters come with the scene.
+fn planned_frames(args: &RenderArgs, angles: Angles) -> Result<Vec<FrameSpec>, CliError> {
     let at = |orientation, path| FrameSpec {
         orientation,
-        roll: args.roll.to_radians(),
+        roll: angles.roll_radians(),
         time: args.time,
         parameters: Vec::new(),
         path,
@@ -416,11 +369,8 @@ fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
         Some(0) => Err(CliError::usage("render", "--orbit needs at least 1 frame")),
         Some(n) => Ok((0..n)
             .map(|k| {
-                let yaw = args.yaw + 360.0 * f64::from(k) / f64::from(n);
-                at(
-                    Orientation::from_degrees(args.pitch, yaw),
-                    frame_file(args, k),
-                )
+                let yaw = angles.yaw + 360.0 * f64::from(k) / f64::from(n);
+                at(angles.at_yaw(yaw), frame_file(args, k))
             })
             .collect()),
         None if args.timeline => Ok(Vec::new()),
@@ -438,59 +388,72 @@ fn planned_frames(args: &RenderArgs) -> Result<Vec<FrameSpec>, CliError> {
                     ),
                 ));
             }
-            let base = Orientation::from_degrees(args.pitch, args.yaw);
-            Ok(vec![at(base, args.out.clone())])
+            Ok(vec![at(angles.orientation(), args.out.clone())])
         }
     }
 }
 
-/// The scene with the options' normal field, light, effect and fur, checked
-/// to build.
-fn load_with_overrides(args: &RenderArgs, frames: &[FrameSpec]) -> Result<LoadedScene, CliError> {
-    let asked = |loaded: &LoadedScene| -> Vec<Orientation> {
-        if !args.timeline {
-            return frames.iter().map(|f| f.orientation).collect();
+/// The scene with the options' changes and the pose they ask for, checked
+/// to build, and the frames to render: `frames`, or the timeline's, each
+/// with the request's parameters.
+fn load_and_plan(
+    args: &RenderArgs,
+    angles: Angles,
+    frames: Vec<FrameSpec>,
+) -> Result<(PreparedScene, Vec<FrameSpec>), CliError> {
+    let plan = |loaded: &LoadedScene, request: &PoseRequest| {
+        let mut frames = if args.timeline {
+            timeline_frames_of(args, request, &loaded.def.timeline)?
+        } else {
+            frames
+        };
+        for frame in &mut frames {
+            frame.parameters.clone_from(&request.parameters);
         }
-        let timeline = &loaded.def.timeline;
-        timeline_frames_of(args, timeline)
-            .unwrap_or_default()
-            .iter()
-            .map(|f| {
-                let keyed = sample_timeline(timeline, f.time);
-                Orientation::from_degrees(
-                    keyed.pitch.unwrap_or(args.pitch),
-                    keyed.yaw.unwrap_or(args.yaw),
-                )
-            })
-            .collect()
+        Ok(frames)
     };
-    Ok(args.scene_options.load("render", &args.scene, asked)?.0)
+    let asked = |loaded: &LoadedScene, frames: &Vec<FrameSpec>| {
+        asked_orientations(args, angles, &loaded.def.timeline, frames)
+    };
+    args.scene_options
+        .load("render", &args.scene, angles, plan, asked)
+}
+
+/// The orientations `frames` show: with `--timeline`, each frame's keyed
+/// pitch and yaw (the unkeyed from `angles`).
+fn asked_orientations(
+    args: &RenderArgs,
+    angles: Angles,
+    timeline: &TimelineDef,
+    frames: &[FrameSpec],
+) -> Vec<Orientation> {
+    if !args.timeline {
+        return frames.iter().map(|f| f.orientation).collect();
+    }
+    frames
+        .iter()
+        .map(|f| {
+            let keyed = sample_timeline(timeline, f.time);
+            Orientation::from_degrees(
+                keyed.pitch.unwrap_or(angles.pitch),
+                keyed.yaw.unwrap_or(angles.yaw),
+            )
+        })
+        .collect()
 }
 
 /// The timeline's frames `--frames A..B` (all by default): frame n at time
-/// n / fps.
+/// n / fps, the request's orientation holding the unkeyed channels.
 fn timeline_frames_of(
     args: &RenderArgs,
+    request: &PoseRequest,
     timeline: &TimelineDef,
 ) -> Result<Vec<FrameSpec>, CliError> {
-    let count = timeline_frames(timeline);
-    let (first, last) = args.frames.unwrap_or((0, count - 1));
-    if last >= count {
-        return Err(CliError::usage(
-            "render",
-            format!(
-                "--frames {first}..{last}: the timeline has frames 0..{} ({} s at {} fps)",
-                count - 1,
-                timeline.duration,
-                timeline.fps
-            ),
-        ));
-    }
-    let orientation = Orientation::from_degrees(args.pitch, args.yaw);
+    let (first, last) = timeline_range("render", args.frames, timeline)?;
     Ok((first..=last)
         .map(|n| FrameSpec {
-            orientation,
-            roll: args.roll.to_radians(),
+            orientation: request.orientation(),
+            roll: request.roll(),
             time: frame_time(n, timeline.fps),
             parameters: Vec::new(),
             path: frame_file(args, n),
@@ -508,15 +471,4 @@ fn create_output_folder(args: &RenderArgs) -> CliResult {
         args.out.parent().filter(|p| !p.as_os_str().is_empty())
     };
     create_folder(folder)
-}
-
-/// Makes `folder` (and its parents) if given.
-pub(super) fn create_folder(folder: Option<&std::path::Path>) -> CliResult {
-    if let Some(folder) = folder
-        && let Err(e) = std::fs::create_dir_all(folder)
-    {
-        let message = format!("{}: cannot create the folder: {e}", folder.display());
-        return Err(CliError::Failed(message));
-    }
-    Ok(())
 }

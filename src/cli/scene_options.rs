@@ -1,13 +1,15 @@
 //! What the options of `render` and `export` change in the scene: the
 //! normal field, the light, an effect or fur preset, the range's edge and
-//! the expression parameters.
+//! the expression parameters and part turns (read into a [`PoseRequest`]).
 
 use super::beyond::{Beyond, apply_beyond};
 use super::error::CliError;
+use super::orientation_args::Angles;
+use super::pose_request::PoseRequest;
 use super::pose_settings::PoseSettings;
 use crate::math::orientation::Orientation;
 use crate::model::Model;
-use crate::scene::format::{NormalFieldMode, SceneDef};
+use crate::scene::format::NormalFieldMode;
 use crate::scene::{LoadedScene, load_scene_file};
 use clap::Args;
 
@@ -48,36 +50,66 @@ fn effect_help(long: bool) -> String {
     }
 }
 
+/// A scene with the options' changes, the pose asked of it, and its model
+/// (built to check it).
+pub struct PreparedScene {
+    /// The scene as changed.
+    pub loaded: LoadedScene,
+    /// Its model.
+    pub model: Model,
+    /// The pose the command's options ask for.
+    pub request: PoseRequest,
+}
+
 impl SceneOptions {
-    /// The scene at `path` with these changes, and its model (built to
-    /// check it); warns when some of `orientations` get clamped.
-    pub fn load(
+    /// The scene at `path` with these changes, the pose asked of it at
+    /// `angles`, and its model; with what `plan` makes of the scene and the
+    /// request (the frames to render), whose `orientations` are checked
+    /// against the scene's range (a warning when some get clamped). Errors
+    /// come in the options' order: the parameters' after the effect's and
+    /// the fur's, the plan's after the model's.
+    pub fn load<P>(
         &self,
         command: &str,
         path: &std::path::Path,
-        orientations: impl FnOnce(&LoadedScene) -> Vec<Orientation>,
-    ) -> Result<(LoadedScene, Model), CliError> {
+        angles: Angles,
+        plan: impl FnOnce(&LoadedScene, &PoseRequest) -> Result<P, CliError>,
+        orientations: impl FnOnce(&LoadedScene, &P) -> Vec<Orientation>,
+    ) -> Result<(PreparedScene, P), CliError> {
         let mut loaded = load_scene_file(path)?;
-        let asked = orientations(&loaded);
+        let read = self.pose.read(command, angles, &mut loaded).map(|request| {
+            let planned = plan(&loaded, &request);
+            (request, planned)
+        });
+        let asked = match &read {
+            Ok((_, Ok(planned))) => orientations(&loaded, planned),
+            _ => Vec::new(),
+        };
         apply_beyond(self.beyond, &mut loaded, asked);
+        self.change_shading(command, &mut loaded)?;
+        let (request, planned) = read?;
+        request.turn_parts(command, &mut loaded)?;
+        let model = Model::build(&loaded)?;
+        let prepared = PreparedScene {
+            loaded,
+            model,
+            request,
+        };
+        Ok((prepared, planned?))
+    }
+
+    /// Gives `loaded` the options' normal field, light, effect and fur.
+    fn change_shading(&self, command: &str, loaded: &mut LoadedScene) -> Result<(), CliError> {
         if let Some(mode) = self.normal_field {
             loaded.def.shading.normal_field = mode;
         }
         if let Some(direction) = self.light {
             loaded.def.light.direction = direction;
         }
-        super::apply_effect_preset(&mut loaded, self.effect.as_deref())
+        super::apply_effect_preset(loaded, self.effect.as_deref())
             .map_err(|message| CliError::usage(command, format!("--effect: {message}")))?;
-        super::apply_fur_preset(&mut loaded, self.fur.as_deref())
-            .map_err(|message| CliError::usage(command, format!("--fur: {message}")))?;
-        self.pose.apply(command, &mut loaded)?;
-        let model = Model::build(&loaded)?;
-        Ok((loaded, model))
-    }
-
-    /// The parameters' values these options set (the others at rest).
-    pub fn parameter_values(&self, command: &str, scene: &SceneDef) -> Result<Vec<f64>, CliError> {
-        self.pose.values(command, scene)
+        super::apply_fur_preset(loaded, self.fur.as_deref())
+            .map_err(|message| CliError::usage(command, format!("--fur: {message}")))
     }
 }
 

@@ -2,6 +2,8 @@
 //! plain `relief` on the bundled turtle).
 
 use super::error::{CliError, CliResult};
+use super::image_size::SizeArgs;
+use super::orientation_args::Angles;
 use super::window::display_problem;
 use crate::model::Model;
 use crate::render::adapter::probe_adapter;
@@ -16,14 +18,13 @@ use std::time::Duration;
 pub struct ViewArgs {
     /// The scene file (*.scene.ron).
     scene: PathBuf,
-    /// Window size in pixels.
-    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = super::render::parse_size)]
-    size: UVec2,
+    #[command(flatten)]
+    window: SizeArgs,
     /// Spin the model for SECONDS without vsync, print the frame rate, quit.
     #[arg(long, value_name = "SECONDS")]
     benchmark: Option<f64>,
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
-    #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
+    #[arg(long, default_value_t = 4, value_parser = super::value_parsers::parse_msaa)]
     msaa: u32,
     /// Give every closed shape the fur of this preset (assets/fur/NAME.fur.ron): soft, shaggy.
     #[arg(long, value_name = "NAME")]
@@ -48,16 +49,8 @@ pub fn run(args: &ViewArgs) -> CliResult {
     if let Some(mode) = args.normal_field {
         loaded.def.shading.normal_field = mode;
     }
-    // Each value held by a key of its own, which the timeline applies.
-    let values = args.pose.apply("view", &mut loaded)?;
-    for text in &args.pose.params {
-        if let Ok((name, _)) = super::params::split_assignment(text)
-            && let Some(i) = loaded.def.parameters.iter().position(|p| p.name == name)
-        {
-            let key = crate::math::timeline::Key::new(0.0, values[i], Default::default());
-            loaded.def.timeline.parameters.0.push((name, vec![key]));
-        }
-    }
+    // The viewer holds the parameters set; it has no options of orientation.
+    let request = args.pose.request("view", Angles::default(), &mut loaded)?;
     let benchmark = match args.benchmark {
         None => None,
         Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
@@ -68,10 +61,34 @@ pub fn run(args: &ViewArgs) -> CliResult {
             ));
         }
     };
-    open(loaded, args.size, benchmark, args.msaa)
+    open(
+        loaded,
+        ViewerSetup {
+            size: args.window.size,
+            benchmark,
+            msaa: args.msaa,
+            parameters: request.held,
+        },
+    )
 }
 
-fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32) -> CliResult {
+/// How the viewer is to run, but for its title (the scene's name).
+struct ViewerSetup {
+    size: UVec2,
+    benchmark: Option<Duration>,
+    msaa: u32,
+    parameters: Vec<(String, f64)>,
+}
+
+/// Checks that `loaded` builds and a window can open, then runs the viewer
+/// (printing the frame rate of a benchmark).
+fn open(loaded: LoadedScene, setup: ViewerSetup) -> CliResult {
+    let ViewerSetup {
+        size,
+        benchmark,
+        msaa,
+        parameters,
+    } = setup;
     Model::build(&loaded)?;
     if let Some(message) = display_problem("view") {
         return Err(CliError::Failed(message));
@@ -89,6 +106,7 @@ fn open(loaded: LoadedScene, size: UVec2, benchmark: Option<Duration>, msaa: u32
             size,
             benchmark,
             msaa,
+            parameters,
         },
     );
     if let Some(b) = result {

@@ -5,6 +5,7 @@
 //! views and 0 resets zoom and pan. The title shows the orientation.
 
 pub mod controls;
+pub mod held_parameters;
 
 use crate::ReliefPlugin;
 use crate::logging::log_plugin;
@@ -29,6 +30,9 @@ pub struct ViewerOptions {
     pub benchmark: Option<Duration>,
     /// MSAA samples per pixel (see [`crate::render::MSAA_SAMPLES`]).
     pub msaa: u32,
+    /// Expression parameters held at these values while viewing, by name,
+    /// over the timeline's keys (see [`held_parameters`]).
+    pub parameters: Vec<(String, f64)>,
 }
 
 /// Frames drawn and time taken by a benchmark run.
@@ -65,7 +69,9 @@ pub fn run_viewer(scene: LoadedScene, options: ViewerOptions) -> Option<ViewerBe
         ReliefPlugin,
         ShapeRenderPlugin,
         controls::ViewerControlsPlugin,
+        held_parameters::HeldParametersPlugin,
     ))
+    .insert_resource(held_parameters::HeldParameters(options.parameters.clone()))
     .insert_resource(controls::ViewerTitle(options.name.clone()))
     .insert_resource(PendingScene(Some((scene, options.msaa))));
     if let Some(duration) = options.benchmark {
