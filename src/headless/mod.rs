@@ -13,6 +13,7 @@
 //! PNGs and writes them atomically while the next frames render.
 
 pub mod benchmark;
+mod frame_writer;
 
 use crate::ReliefPlugin;
 use crate::logging::{first_logging_app, log_plugin};
@@ -24,7 +25,6 @@ use crate::render::capture::capture_image;
 use crate::render::model_image::new_target_image;
 use crate::render::{ShapePassProgress, ShapeRenderPlugin, antialiasing};
 use crate::scene::color::Color as SceneColor;
-use crate::scene::file::write_atomically;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::timeline::{Playback, TimelineSystems};
 use crate::view::{FrameTag, ModelCamera, ModelFraming, SceneTime, ViewOutput};
@@ -34,8 +34,9 @@ use bevy::core_pipeline::tonemapping::DebandDither;
 use bevy::prelude::*;
 use bevy::window::ExitCondition;
 use bevy::winit::WinitPlugin;
+use frame_writer::spawn_writer;
 use std::path::PathBuf;
-use std::sync::mpsc::{Sender, channel};
+use std::sync::mpsc::Sender;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -119,34 +120,34 @@ pub fn windowless_plugins() -> bevy::app::PluginGroupBuilder {
 pub fn render_frames(
     scene: LoadedScene,
     job: FrameJob,
-    mut progress: impl FnMut(usize, usize) + Send + 'static,
+    progress: impl FnMut(usize, usize) + Send + 'static,
 ) -> FrameReport {
     let report = Arc::new(Mutex::new(FrameReport::default()));
-    let (to_writer, from_driver) = channel::<(Image, PathBuf)>();
-    let writer_report = report.clone();
-    let total = job.frames.len();
     // A normal map keeps its alpha (coverage), as does a picture on a
     // transparent background; the others are written as RGB.
     let alpha = job.output != ViewOutput::Color || job.background.a < 255;
-    let writer = std::thread::spawn(move || {
-        for (image, path) in from_driver {
-            let result = write_png(&image, &path, alpha);
-            let Ok(mut r) = writer_report.lock() else {
-                return;
-            };
-            match result {
-                Ok(()) => {
-                    r.written += 1;
-                    let written = r.written;
-                    drop(r);
-                    progress(written, total);
-                }
-                Err(e) => {
-                    r.error.get_or_insert(e);
-                }
-            }
-        }
-    });
+    let (to_writer, writer) = spawn_writer(report.clone(), alpha, job.frames.len(), progress);
+    let mut app = frames_app(scene, job, report.clone(), to_writer);
+    app.run();
+    // The app (and with it the channel's sender) is gone: the writer ends
+    // once it has written what it was sent.
+    drop(app);
+    let _ = writer.join();
+    let mut report = report.lock().map(|r| r.clone()).unwrap_or_default();
+    if report.written == 0 && report.error.is_none() {
+        report.error = Some("the renderer stopped before the first frame".to_string());
+    }
+    report
+}
+
+/// The windowless app that renders `job` for `scene`, sending each capture
+/// to `writer` and reporting into `report`.
+fn frames_app(
+    scene: LoadedScene,
+    job: FrameJob,
+    report: Arc<Mutex<FrameReport>>,
+    writer: Sender<(Image, PathBuf)>,
+) -> App {
     let mut app = App::new();
     let plugins = if first_logging_app() {
         windowless_plugins().set(log_plugin())
@@ -171,12 +172,12 @@ pub fn render_frames(
             scene: Some(scene),
             state: State::Loading,
             in_flight: 0,
-            report: report.clone(),
+            report,
             started: Instant::now(),
             last_progress: Instant::now(),
             first_frame: None,
             captured: Arc::new(Mutex::new(Vec::new())),
-            writer: Some(to_writer),
+            writer: Some(writer),
             blank: Default::default(),
         })
         .add_systems(Startup, set_up_stage)
@@ -187,16 +188,7 @@ pub fn render_frames(
                 .before(TimelineSystems::Apply)
                 .before(ModelSystems::Pose),
         );
-    app.run();
-    // The app (and with it the channel's sender) is gone: the writer ends
-    // once it has written what it was sent.
-    drop(app);
-    let _ = writer.join();
-    let mut report = report.lock().map(|r| r.clone()).unwrap_or_default();
-    if report.written == 0 && report.error.is_none() {
-        report.error = Some("the renderer stopped before the first frame".to_string());
-    }
-    report
+    app
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -309,6 +301,28 @@ fn set_up_stage(
     commands.insert_resource(stage);
 }
 
+/// What the driver sets on the scene root to show a frame.
+struct ShownFrame<'a> {
+    orientation: Mut<'a, ModelOrientation>,
+    roll: Mut<'a, ModelRoll>,
+    parameters: Option<Mut<'a, ModelParameters>>,
+    time: &'a mut SceneTime,
+}
+
+impl ShownFrame<'_> {
+    /// Shows `spec`: its time and parameters, and its orientation and roll
+    /// unless `keyed` (the timeline sets those from the time; what the
+    /// first frame set holds the unkeyed channels).
+    fn show(&mut self, spec: &FrameSpec, keyed: bool) {
+        if !keyed {
+            self.orientation.0 = spec.orientation;
+            self.roll.0 = spec.roll;
+        }
+        set_parameters(self.parameters.as_mut(), &spec.parameters);
+        self.time.0 = spec.time;
+    }
+}
+
 /// Steps through the frames (see the module docs).
 fn drive(
     mut commands: Commands,
@@ -326,14 +340,63 @@ fn drive(
     mut exit: MessageWriter<AppExit>,
 ) {
     let driver = &mut *driver;
+    let Some(written) = written_while_healthy(driver) else {
+        exit.write(AppExit::error());
+        return;
+    };
+    let (Ok((orientation, roll, bounds, parameters)), Ok((mut tag, framing))) =
+        (roots.get_mut(stage.root), cameras.get_mut(stage.camera))
+    else {
+        return;
+    };
+    let mut shown = ShownFrame {
+        orientation,
+        roll,
+        parameters,
+        time: &mut time,
+    };
+    match driver.state {
+        State::Loading => {
+            if bounds.is_some() && framing.is_some() {
+                show_first_frame(driver, &mut shown, &mut tag, &mut exit);
+            }
+            return;
+        }
+        State::WarmingUp(t) => {
+            if !progress.is_complete(t) {
+                return;
+            }
+            start_streaming(driver);
+        }
+        State::Streaming | State::Finishing => {}
+    }
+    // Every frame from here on gets a tag of its own: a capture reads the
+    // frame it was asked in, so only that frame's drawing may vouch for it,
+    // not a later frame that kept the tag.
+    tag.0 += 1;
+    hand_over_captures(driver, &progress);
+    if let Some(frame) = driver.pending.front().copied()
+        && driver.in_flight < MAX_IN_FLIGHT
+    {
+        driver.pending.pop_front();
+        shown.show(&driver.job.frames[frame], driver.job.timeline);
+        request_capture(&mut commands, driver, &stage, frame, tag.0);
+    }
+    if driver.pending.is_empty() && driver.in_flight == 0 {
+        finish(driver, written, &mut exit);
+    }
+}
+
+/// The files written so far, or `None` when the writer reported an error
+/// or the renderer stalled (recorded in the report): time to exit.
+fn written_while_healthy(driver: &Driver) -> Option<usize> {
     let (written, error) = driver
         .report
         .lock()
         .map(|r| (r.written, r.error.clone()))
         .unwrap_or((0, Some("the frame report is poisoned".to_string())));
     if error.is_some() {
-        exit.write(AppExit::error());
-        return;
+        return None;
     }
     if driver.last_progress.elapsed() > STALL_TIMEOUT {
         let what = match driver.state {
@@ -347,53 +410,45 @@ fn drive(
                 STALL_TIMEOUT.as_secs()
             ));
         }
-        exit.write(AppExit::error());
-        return;
+        return None;
     }
-    let (Ok((mut orientation, mut roll, bounds, mut parameters)), Ok((mut tag, framing))) =
-        (roots.get_mut(stage.root), cameras.get_mut(stage.camera))
-    else {
+    Some(written)
+}
+
+/// Once the model is built and framed: shows the first frame under a new
+/// tag and waits for it to be drawn completely (or exits: no frames).
+fn show_first_frame(
+    driver: &mut Driver,
+    shown: &mut ShownFrame,
+    tag: &mut FrameTag,
+    exit: &mut MessageWriter<AppExit>,
+) {
+    let Some(&first) = driver.pending.front() else {
+        exit.write(AppExit::Success);
         return;
     };
-    match driver.state {
-        State::Loading => {
-            if bounds.is_none() || framing.is_none() {
-                return;
-            }
-            let Some(&first) = driver.pending.front() else {
-                exit.write(AppExit::Success);
-                return;
-            };
-            let spec = &driver.job.frames[first];
-            orientation.0 = spec.orientation;
-            roll.0 = spec.roll;
-            time.0 = spec.time;
-            set_parameters(parameters.as_mut(), &spec.parameters);
-            tag.0 += 1;
-            driver.state = State::WarmingUp(tag.0);
-            driver.last_progress = Instant::now();
-            return;
-        }
-        State::WarmingUp(t) => {
-            if !progress.is_complete(t) {
-                return;
-            }
-            driver.first_frame = Some(Instant::now());
-            if let Ok(mut r) = driver.report.lock() {
-                r.startup_time = driver.started.elapsed();
-            }
-            // Pipelines are compiled and the model is on the GPU. Capture
-            // from now on, each capture under a tag of its own: the frame
-            // that reached `t` is not the one a capture would read back.
-            driver.state = State::Streaming;
-        }
-        State::Streaming | State::Finishing => {}
-    }
-    // Every frame from here on gets a tag of its own: a capture reads the
-    // frame it was asked in, so only that frame's drawing may vouch for it,
-    // not a later frame that kept the tag.
+    shown.show(&driver.job.frames[first], false);
     tag.0 += 1;
-    // Hand complete captures to the writer; render incomplete ones again.
+    driver.state = State::WarmingUp(tag.0);
+    driver.last_progress = Instant::now();
+}
+
+/// The first frame was drawn completely: notes the start-up time and
+/// starts capturing.
+fn start_streaming(driver: &mut Driver) {
+    driver.first_frame = Some(Instant::now());
+    if let Ok(mut r) = driver.report.lock() {
+        r.startup_time = driver.started.elapsed();
+    }
+    // Pipelines are compiled and the model is on the GPU. Capture
+    // from now on, each capture under a tag of its own: the frame
+    // that reached `t` is not the one a capture would read back.
+    driver.state = State::Streaming;
+}
+
+/// Hands the captures that came back complete to the writer; queues the
+/// others (incomplete, or blank too often) to render again.
+fn hand_over_captures(driver: &mut Driver, progress: &ShapePassProgress) {
     let arrived: Vec<Capture> = driver
         .captured
         .lock()
@@ -424,29 +479,17 @@ fn drive(
             driver.pending.push_front(frame);
         }
     }
-    if let Some(frame) = driver.pending.front().copied()
-        && driver.in_flight < MAX_IN_FLIGHT
-    {
-        driver.pending.pop_front();
-        let spec = &driver.job.frames[frame];
-        // With a timeline the keyed channels come from the time; the
-        // orientation set for the first frame holds the unkeyed ones.
-        if !driver.job.timeline {
-            orientation.0 = spec.orientation;
-            roll.0 = spec.roll;
-        }
-        set_parameters(parameters.as_mut(), &spec.parameters);
-        time.0 = spec.time;
-        request_capture(&mut commands, driver, &stage, frame, tag.0);
+}
+
+/// Every capture is back: notes the frames' time and exits once the writer
+/// has written them all (`written` so far).
+fn finish(driver: &mut Driver, written: usize, exit: &mut MessageWriter<AppExit>) {
+    driver.state = State::Finishing;
+    if let Ok(mut r) = driver.report.lock() {
+        r.frames_time = driver.first_frame.map_or(Duration::ZERO, |t| t.elapsed());
     }
-    if driver.pending.is_empty() && driver.in_flight == 0 {
-        driver.state = State::Finishing;
-        if let Ok(mut r) = driver.report.lock() {
-            r.frames_time = driver.first_frame.map_or(Duration::ZERO, |t| t.elapsed());
-        }
-        if written == driver.job.frames.len() {
-            exit.write(AppExit::Success);
-        }
+    if written == driver.job.frames.len() {
+        exit.write(AppExit::Success);
     }
 }
 
@@ -488,26 +531,4 @@ fn request_capture(
     });
     driver.in_flight += 1;
     driver.last_progress = Instant::now();
-}
-
-/// Writes `image` as an 8-bit RGB PNG (RGBA with `alpha`), atomically.
-fn write_png(image: &Image, path: &std::path::Path, alpha: bool) -> Result<(), String> {
-    let dynamic = image
-        .clone()
-        .try_into_dynamic()
-        .map_err(|e| format!("{}: cannot convert the frame: {e}", path.display()))?;
-    let picture = if alpha {
-        image::DynamicImage::ImageRgba8(dynamic.to_rgba8())
-    } else {
-        image::DynamicImage::ImageRgb8(dynamic.to_rgb8())
-    };
-    let mut bytes = Vec::new();
-    picture
-        .write_to(
-            &mut std::io::Cursor::new(&mut bytes),
-            image::ImageFormat::Png,
-        )
-        .map_err(|e| format!("{}: cannot encode the PNG: {e}", path.display()))?;
-    write_atomically(path, &bytes)
-        .map_err(|e| format!("{}: cannot write the picture: {e}", path.display()))
 }
