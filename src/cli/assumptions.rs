@@ -3,6 +3,8 @@
 //! `relief check` and `relief import-svg`).
 
 use crate::scene::LoadedScene;
+use crate::scene::format::{RangeDef, SceneDef};
+use crate::scene::mirror_pairs::Pairing;
 use crate::scene::range::{describe_range, orientation_range};
 
 /// The summary lines, and the warnings (without their `warning:`).
@@ -11,105 +13,130 @@ pub fn assumptions(loaded: &LoadedScene) -> (Vec<String>, Vec<String>) {
     let mut lines = Vec::new();
     let mut warnings = Vec::new();
     if let Some(pairing) = &loaded.parsed.pairing {
-        let pairs = pairing.shape_pairs(def);
-        let alone = pairing.alone.len();
-        let unpaired = def.shapes.len() - 2 * pairs.len() - alone;
-        let by_geometry = if pairing.by_geometry.is_empty() {
-            String::new()
-        } else {
-            format!(" ({} by geometry)", pairing.by_geometry.len())
-        };
-        let alone_count = if alone == 0 {
-            String::new()
-        } else {
-            format!(", {alone} alone")
-        };
-        lines.push(format!(
-            "mirror: left/right symmetric, {} twin pairs{by_geometry}, {unpaired} shapes their own mirror{alone_count}",
-            pairs.len()
-        ));
-        if !pairing.group_pairs.is_empty() {
-            let groups: Vec<String> = pairing
-                .group_pairs
-                .iter()
-                .map(|(a, b)| format!("{a} ↔ {b}"))
-                .collect();
-            lines.push(format!("  groups: {}", groups.join(", ")));
-        }
-        let geometric = |a: &str, b: &str| {
-            pairing.by_geometry.iter().any(|&(x, y)| {
-                let (x, y) = (def.shapes[x].name.as_str(), def.shapes[y].name.as_str());
-                (x, y) == (a, b) || (y, x) == (a, b)
-            })
-        };
-        let named: Vec<String> = pairs
-            .iter()
-            .filter(|(a, b)| !geometric(a, b))
-            .map(|(a, b)| format!("{a} ↔ {b}"))
-            .collect();
-        if !named.is_empty() {
-            lines.push(format!("  shapes: {}", named.join(", ")));
-        }
-        let found: Vec<String> = pairing
-            .by_geometry
-            .iter()
-            .map(|&(a, b)| format!("{} ↔ {}", def.shapes[a].name, def.shapes[b].name))
-            .collect();
-        if !found.is_empty() {
-            lines.push(format!(
-                "  paired by geometry (their mirrored drawings match): {}",
-                found.join(", ")
-            ));
-        }
-        let lone: Vec<&str> = pairing
-            .alone
-            .iter()
-            .map(|&s| def.shapes[s].name.as_str())
-            .collect();
-        if !lone.is_empty() {
-            lines.push(format!(
-                "  alone (no mirror image; kept on their side, turned as their own drawings say): {}",
-                lone.join(", ")
-            ));
-        }
+        lines.extend(mirror_lines(def, pairing));
         warnings.extend(pairing.warnings.iter().cloned());
         warnings.extend(pairing.off_centre.iter().cloned());
     } else {
-        let sided: Vec<&str> = def
-            .shapes
-            .iter()
-            .map(|s| s.name.as_str())
-            .filter(|n| crate::scene::mirror_pairs::mirrored_name(n).is_some())
-            .collect();
-        if !sided.is_empty() {
-            lines.push(format!(
-                "mirror: off, though {} shapes are named as left or right (e.g. {:?}); `mirror: true` (import-svg --mirror) lets one drawn side serve both",
-                sided.len(),
-                sided[0]
-            ));
-        }
+        lines.extend(mirror_off_line(def));
     }
     lines.extend(parameter_lines(def));
+    lines.push(range_line(def));
+    (lines, warnings)
+}
+
+/// `mirror: left/right symmetric, N twin pairs …` and the twins: groups,
+/// shapes paired by name, by geometry, and those alone.
+fn mirror_lines(def: &SceneDef, pairing: &Pairing) -> Vec<String> {
+    let mut lines = Vec::new();
+    let pairs = pairing.shape_pairs(def);
+    let alone = pairing.alone.len();
+    let unpaired = def.shapes.len() - 2 * pairs.len() - alone;
+    let by_geometry = if pairing.by_geometry.is_empty() {
+        String::new()
+    } else {
+        format!(" ({} by geometry)", pairing.by_geometry.len())
+    };
+    let alone_count = if alone == 0 {
+        String::new()
+    } else {
+        format!(", {alone} alone")
+    };
     lines.push(format!(
+        "mirror: left/right symmetric, {} twin pairs{by_geometry}, {unpaired} shapes their own mirror{alone_count}",
+        pairs.len()
+    ));
+    if !pairing.group_pairs.is_empty() {
+        let groups: Vec<String> = pairing
+            .group_pairs
+            .iter()
+            .map(|(a, b)| format!("{a} ↔ {b}"))
+            .collect();
+        lines.push(format!("  groups: {}", groups.join(", ")));
+    }
+    let geometric = |a: &str, b: &str| {
+        pairing.by_geometry.iter().any(|&(x, y)| {
+            let (x, y) = (def.shapes[x].name.as_str(), def.shapes[y].name.as_str());
+            (x, y) == (a, b) || (y, x) == (a, b)
+        })
+    };
+    let named: Vec<String> = pairs
+        .iter()
+        .filter(|(a, b)| !geometric(a, b))
+        .map(|(a, b)| format!("{a} ↔ {b}"))
+        .collect();
+    if !named.is_empty() {
+        lines.push(format!("  shapes: {}", named.join(", ")));
+    }
+    lines.extend(geometry_and_alone_lines(def, pairing));
+    lines
+}
+
+/// The twins found by geometry and the shapes left alone, a line each when any.
+fn geometry_and_alone_lines(def: &SceneDef, pairing: &Pairing) -> Vec<String> {
+    let mut lines = Vec::new();
+    let found: Vec<String> = pairing
+        .by_geometry
+        .iter()
+        .map(|&(a, b)| format!("{} ↔ {}", def.shapes[a].name, def.shapes[b].name))
+        .collect();
+    if !found.is_empty() {
+        lines.push(format!(
+            "  paired by geometry (their mirrored drawings match): {}",
+            found.join(", ")
+        ));
+    }
+    let lone: Vec<&str> = pairing
+        .alone
+        .iter()
+        .map(|&s| def.shapes[s].name.as_str())
+        .collect();
+    if !lone.is_empty() {
+        lines.push(format!(
+            "  alone (no mirror image; kept on their side, turned as their own drawings say): {}",
+            lone.join(", ")
+        ));
+    }
+    lines
+}
+
+/// Without a mirror: a hint when some shapes are named as left or right.
+fn mirror_off_line(def: &SceneDef) -> Option<String> {
+    let sided: Vec<&str> = def
+        .shapes
+        .iter()
+        .map(|s| s.name.as_str())
+        .filter(|n| crate::scene::mirror_pairs::mirrored_name(n).is_some())
+        .collect();
+    (!sided.is_empty()).then(|| {
+        format!(
+            "mirror: off, though {} shapes are named as left or right (e.g. {:?}); `mirror: true` (import-svg --mirror) lets one drawn side serve both",
+            sided.len(),
+            sided[0]
+        )
+    })
+}
+
+/// `range: …`: where the scene can be turned, and what sets it.
+fn range_line(def: &SceneDef) -> String {
+    format!(
         "range: {} ({})",
         describe_range(&orientation_range(def)),
         match &def.range {
-            crate::scene::format::RangeDef::Drawn { margin } => {
+            RangeDef::Drawn { margin } => {
                 format!(
                     "the drawn views{} and {margin}°",
                     if def.mirror { ", their mirrors" } else { "" }
                 )
             }
-            crate::scene::format::RangeDef::Everywhere => "everywhere".to_string(),
-            crate::scene::format::RangeDef::Limits { .. } => "the scene's limits".to_string(),
+            RangeDef::Everywhere => "everywhere".to_string(),
+            RangeDef::Limits { .. } => "the scene's limits".to_string(),
         }
-    ));
-    (lines, warnings)
+    )
 }
 
 /// `parameters: mouth_open 0…1 (keys 1), mouth 0…6 (A=1, B=2, …)`, and
 /// where the variants are drawn and where they are carried.
-fn parameter_lines(def: &crate::scene::format::SceneDef) -> Vec<String> {
+fn parameter_lines(def: &SceneDef) -> Vec<String> {
     if def.parameters.is_empty() {
         return Vec::new();
     }

@@ -131,6 +131,9 @@ fn phong_on(def: &SceneDef, count: usize, phong: &Effect) -> SceneDef {
     d
 }
 
+/// A benchmark run to time: its label, the scene, what turns.
+type PlannedRun = (String, SceneDef, Spin);
+
 pub fn run(args: &BenchArgs) -> CliResult {
     if args.frames == 0 {
         return Err(CliError::usage("bench", "--frames must be at least 1"));
@@ -140,7 +143,6 @@ pub fn run(args: &BenchArgs) -> CliResult {
     // too: frames clamped to the range's edge would repeat one orientation.
     loaded.def.range = crate::scene::format::RangeDef::Everywhere;
     let adapter = probe_adapter().map_err(|e| CliError::failed("bench", e))?;
-    let file = loaded.file.clone();
     let job = BenchJob {
         size: args.image.size,
         frames: args.frames,
@@ -150,42 +152,8 @@ pub fn run(args: &BenchArgs) -> CliResult {
         gpu_timestamps: adapter.timestamp_queries,
         spin: Spin::Model,
     };
-    let mut plan = bench_plan(&loaded.def)?;
-    if !args.only.is_empty() {
-        let labels: Vec<String> = plan.iter().map(|(l, _, _)| l.clone()).collect();
-        plan.retain(|(label, _, _)| args.only.iter().any(|o| label.contains(o.as_str())));
-        if plan.is_empty() {
-            return Err(CliError::usage(
-                "bench",
-                format!(
-                    "no run's label contains {}; the runs are: {}",
-                    args.only.join(" or "),
-                    labels.join(", ")
-                ),
-            ));
-        }
-    }
-    let mut runs = Vec::new();
-    for (label, scene, spin) in plan {
-        let loaded = reparsed(&scene, &file)
-            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
-        if !args.json {
-            eprint!("{label} … ");
-        }
-        let times = time_frames(loaded, BenchJob { spin, ..job })
-            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
-        if times.wall_ms.is_empty() {
-            return Err(CliError::failed(
-                "bench",
-                format!("{label}: no frame timed"),
-            ));
-        }
-        let run = Run { label, times };
-        if !args.json {
-            eprintln!("{:.1} frames/s", run.fps());
-        }
-        runs.push(run);
-    }
+    let plan = chosen_runs(args, bench_plan(&loaded.def)?)?;
+    let runs = time_runs(args, &loaded.file, job, plan)?;
     let method = if adapter.timestamp_queries {
         "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
     } else {
@@ -218,11 +186,64 @@ pub fn run(args: &BenchArgs) -> CliResult {
     Ok(())
 }
 
+/// The runs of `plan` that `--only` picks (all without it), or a usage
+/// error listing the runs when it picks none.
+fn chosen_runs(args: &BenchArgs, mut plan: Vec<PlannedRun>) -> Result<Vec<PlannedRun>, CliError> {
+    if args.only.is_empty() {
+        return Ok(plan);
+    }
+    let labels: Vec<String> = plan.iter().map(|(l, _, _)| l.clone()).collect();
+    plan.retain(|(label, _, _)| args.only.iter().any(|o| label.contains(o.as_str())));
+    if plan.is_empty() {
+        return Err(CliError::usage(
+            "bench",
+            format!(
+                "no run's label contains {}; the runs are: {}",
+                args.only.join(" or "),
+                labels.join(", ")
+            ),
+        ));
+    }
+    Ok(plan)
+}
+
+/// Times every run of `plan` (each scene reparsed as if from `file`),
+/// saying each one's frame rate on stderr unless `--json`.
+fn time_runs(
+    args: &BenchArgs,
+    file: &str,
+    job: BenchJob,
+    plan: Vec<PlannedRun>,
+) -> Result<Vec<Run>, CliError> {
+    let mut runs = Vec::new();
+    for (label, scene, spin) in plan {
+        let loaded = reparsed(&scene, file)
+            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
+        if !args.json {
+            eprint!("{label} … ");
+        }
+        let times = time_frames(loaded, BenchJob { spin, ..job })
+            .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
+        if times.wall_ms.is_empty() {
+            return Err(CliError::failed(
+                "bench",
+                format!("{label}: no frame timed"),
+            ));
+        }
+        let run = Run { label, times };
+        if !args.json {
+            eprintln!("{:.1} frames/s", run.fps());
+        }
+        runs.push(run);
+    }
+    Ok(runs)
+}
+
 /// The runs of the benchmark, each a label, the scene to time and what
 /// turns: the paper's Table 1 (every effect, and fur over Phong), Table 2
 /// (Phong on some of the shapes), the normal field per pixel, and the
 /// light turning alone.
-fn bench_plan(def: &SceneDef) -> Result<Vec<(String, SceneDef, Spin)>, CliError> {
+fn bench_plan(def: &SceneDef) -> Result<Vec<PlannedRun>, CliError> {
     let preset = |name: &str| preset_effect(name).map_err(|e| CliError::failed("bench", e));
     let phong = preset("phong")?;
     let mut plan: Vec<(String, SceneDef, Spin)> = Vec::new();

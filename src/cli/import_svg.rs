@@ -2,7 +2,8 @@
 
 use super::error::{CliError, CliResult};
 use crate::model::Model;
-use crate::scene::format::DEFAULT_SAMPLES;
+use crate::scene::LoadedScene;
+use crate::scene::format::{DEFAULT_SAMPLES, SceneDef};
 use crate::scene::svg_import::{
     GroupMode, ImportOptions, Origin, Scale, SvgVariant, SvgView, import_svg_with_variants,
 };
@@ -66,102 +67,21 @@ enum OriginArg {
     Page,
 }
 
+/// A variant's drawings with the pitch and yaw its `--view` gives.
+type PlacedVariant = (SvgVariant, f64, f64);
+
 pub fn run(args: &ImportSvgArgs) -> CliResult {
-    let fail = |message: String| Err(CliError::Input(message));
-    let mut views = Vec::with_capacity(args.views.len());
-    let mut variants: Vec<(SvgVariant, f64, f64)> = Vec::new();
-    for spec in &args.views {
-        let (name, pitch, yaw, at, file) = match parse_view_spec(spec) {
-            Ok(parts) => parts,
-            Err(message) => return fail(format!("relief import-svg: {message}")),
-        };
-        let size = std::fs::metadata(&file).map(|m| m.len()).unwrap_or(0);
-        if let Some(message) = crate::scene::file::too_large(size) {
-            return fail(format!("{file}: {message}"));
-        }
-        let text = match std::fs::read(&file) {
-            Ok(bytes) => match String::from_utf8(bytes) {
-                Ok(text) => text,
-                Err(_) => return fail(format!("{file}: not an SVG file: it is not UTF-8 text")),
-            },
-            Err(e) => return fail(format!("{file}: cannot read the file: {e}")),
-        };
-        if at.is_empty() {
-            views.push(SvgView {
-                name,
-                pitch,
-                yaw,
-                file,
-                text,
-            });
-        } else {
-            let variant = SvgVariant {
-                view: name,
-                at,
-                file,
-                text,
-            };
-            variants.push((variant, pitch, yaw));
-        }
-    }
-    for (variant, pitch, yaw) in &variants {
-        let view = views.iter().find(|v| v.name == variant.view);
-        if let Some(view) = view.filter(|v| v.pitch != *pitch || v.yaw != *yaw) {
-            return fail(format!(
-                "relief import-svg: --view {}: view {:?} is at {},{} ({}), not {pitch},{yaw}",
-                variant.label(),
-                variant.view,
-                view.pitch,
-                view.yaw,
-                view.file
-            ));
-        }
-    }
+    let (views, variants) = read_views(args)?;
+    check_variants_match_views(&views, &variants)?;
     let variants: Vec<SvgVariant> = variants.into_iter().map(|(v, _, _)| v).collect();
-    if let Some(scale) = args.scale.filter(|s| !s.is_finite() || *s <= 0.0) {
-        return fail(format!(
-            "relief import-svg: --scale {scale} must be a positive number"
-        ));
-    }
-    let options = ImportOptions {
-        samples: args.samples,
-        origin: match args.origin {
-            OriginArg::Bbox => Origin::BoundingBox,
-            OriginArg::PageCenter => Origin::PageCenter,
-            OriginArg::Page => Origin::Page,
-        },
-        scale: args.scale.map_or(Scale::Unit, Scale::Factor),
-        groups: match args.groups {
-            GroupsArg::Parts => GroupMode::Parts,
-            GroupsArg::Folders => GroupMode::Folders,
-        },
-        mirror: args.mirror,
-    };
-    let imported = match import_svg_with_variants(&views, &variants, &options) {
-        Ok(imported) => imported,
-        Err(e) => return fail(e.to_string()),
-    };
+    let options = import_options(args)?;
+    let imported = import_svg_with_variants(&views, &variants, &options)
+        .map_err(|e| CliError::Input(e.to_string()))?;
     for warning in &imported.warnings {
         eprintln!("warning: {warning}");
     }
-    // The result must pass `relief check`: validate it as the loader would.
     let output = args.output.display().to_string();
-    let checked = scene_to_ron(&imported.scene)
-        .map_err(|e| e.to_string())
-        .and_then(|text| parse_scene(&text, &output).map_err(|e| e.to_string()))
-        .and_then(|loaded| {
-            Model::build(&loaded)
-                .map(|_| loaded)
-                .map_err(|e| e.to_string())
-        });
-    let loaded = match checked {
-        Ok(loaded) => loaded,
-        Err(e) => {
-            return fail(format!(
-                "relief import-svg: the imported scene is not valid:\n{e}"
-            ));
-        }
-    };
+    let loaded = checked_scene(&imported.scene, &output)?;
     let (assumed, assumption_warnings) = super::assumptions::assumptions(&loaded);
     for warning in &assumption_warnings {
         eprintln!("warning: {warning}");
@@ -183,6 +103,111 @@ pub fn run(args: &ImportSvgArgs) -> CliResult {
         say!("{line}");
     }
     Ok(())
+}
+
+/// Every `--view`'s file read: the plain views, and the variants with the
+/// pitch and yaw their spec gives.
+fn read_views(args: &ImportSvgArgs) -> Result<(Vec<SvgView>, Vec<PlacedVariant>), CliError> {
+    let mut views = Vec::with_capacity(args.views.len());
+    let mut variants: Vec<PlacedVariant> = Vec::new();
+    for spec in &args.views {
+        let (name, pitch, yaw, at, file) = parse_view_spec(spec)
+            .map_err(|message| CliError::Input(format!("relief import-svg: {message}")))?;
+        let text = read_svg(&file)?;
+        if at.is_empty() {
+            views.push(SvgView {
+                name,
+                pitch,
+                yaw,
+                file,
+                text,
+            });
+        } else {
+            let variant = SvgVariant {
+                view: name,
+                at,
+                file,
+                text,
+            };
+            variants.push((variant, pitch, yaw));
+        }
+    }
+    Ok((views, variants))
+}
+
+/// The text of the SVG file `file`, refused when too large or not UTF-8.
+fn read_svg(file: &str) -> Result<String, CliError> {
+    let fail = |message: String| Err(CliError::Input(message));
+    let size = std::fs::metadata(file).map(|m| m.len()).unwrap_or(0);
+    if let Some(message) = crate::scene::file::too_large(size) {
+        return fail(format!("{file}: {message}"));
+    }
+    match std::fs::read(file) {
+        Ok(bytes) => match String::from_utf8(bytes) {
+            Ok(text) => Ok(text),
+            Err(_) => fail(format!("{file}: not an SVG file: it is not UTF-8 text")),
+        },
+        Err(e) => fail(format!("{file}: cannot read the file: {e}")),
+    }
+}
+
+/// Refuses a variant whose pitch and yaw are not those of its plain view.
+fn check_variants_match_views(views: &[SvgView], variants: &[PlacedVariant]) -> CliResult {
+    for (variant, pitch, yaw) in variants {
+        let view = views.iter().find(|v| v.name == variant.view);
+        if let Some(view) = view.filter(|v| v.pitch != *pitch || v.yaw != *yaw) {
+            return Err(CliError::Input(format!(
+                "relief import-svg: --view {}: view {:?} is at {},{} ({}), not {pitch},{yaw}",
+                variant.label(),
+                variant.view,
+                view.pitch,
+                view.yaw,
+                view.file
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The importer's options from the command's (`--scale` checked).
+fn import_options(args: &ImportSvgArgs) -> Result<ImportOptions, CliError> {
+    if let Some(scale) = args.scale.filter(|s| !s.is_finite() || *s <= 0.0) {
+        return Err(CliError::Input(format!(
+            "relief import-svg: --scale {scale} must be a positive number"
+        )));
+    }
+    Ok(ImportOptions {
+        samples: args.samples,
+        origin: match args.origin {
+            OriginArg::Bbox => Origin::BoundingBox,
+            OriginArg::PageCenter => Origin::PageCenter,
+            OriginArg::Page => Origin::Page,
+        },
+        scale: args.scale.map_or(Scale::Unit, Scale::Factor),
+        groups: match args.groups {
+            GroupsArg::Parts => GroupMode::Parts,
+            GroupsArg::Folders => GroupMode::Folders,
+        },
+        mirror: args.mirror,
+    })
+}
+
+/// The imported `scene` loaded as the loader would load it from `output`
+/// and its model built: the result must pass `relief check`.
+fn checked_scene(scene: &SceneDef, output: &str) -> Result<LoadedScene, CliError> {
+    scene_to_ron(scene)
+        .map_err(|e| e.to_string())
+        .and_then(|text| parse_scene(&text, output).map_err(|e| e.to_string()))
+        .and_then(|loaded| {
+            Model::build(&loaded)
+                .map(|_| loaded)
+                .map_err(|e| e.to_string())
+        })
+        .map_err(|e| {
+            CliError::Input(format!(
+                "relief import-svg: the imported scene is not valid:\n{e}"
+            ))
+        })
 }
 
 /// A parsed `--view`: name, pitch, yaw, parameter values (none for a

@@ -106,22 +106,7 @@ pub struct Sheet {
 /// `padding` pixels between and around, and describes the result. A frame's `pivot` is its model origin as a share
 /// of the untrimmed frame (`sourceSize`), as TexturePacker gives pivots.
 pub fn build_sheet(frames: &[SheetFrame], padding: u32, trim: bool, names: &SheetNames) -> Sheet {
-    let whole = |f: &SheetFrame| Rect {
-        x: 0,
-        y: 0,
-        w: f.colour.width(),
-        h: f.colour.height(),
-    };
-    let trims: Vec<Rect> = frames
-        .iter()
-        .map(|f| {
-            if trim {
-                trimmed_rect(&[&f.colour, &f.normals])
-            } else {
-                whole(f)
-            }
-        })
-        .collect();
+    let trims = frame_rects(frames, trim);
     let sizes: Vec<(u32, u32)> = trims.iter().map(|t| (t.w, t.h)).collect();
     let packing = pack_in_rows(&sizes, padding);
     let (w, h) = packing.size;
@@ -138,53 +123,11 @@ pub fn build_sheet(frames: &[SheetFrame], padding: u32, trim: bool, names: &Shee
         if let (Some(sheet), Some(map)) = (depth.as_mut(), frame.depth.as_ref()) {
             copy_rect(map, *trim, sheet, x, y);
         }
-        let (sw, sh) = frame.colour.dimensions();
-        let mut relief = json!({
-            "pitch": frame.pitch,
-            "yaw": frame.yaw,
-            "roll": frame.roll,
-            "time": frame.time,
-            "pivot_px": {"x": frame.pivot.x, "y": frame.pivot.y},
-        });
-        if let Some(n) = frame.timeline_frame {
-            relief["timeline_frame"] = json!(n);
-        }
-        if let Some(parameters) = &frame.parameters {
-            relief["parameters"] = parameters.clone();
-        }
-        described.insert(
-            frame.name.clone(),
-            json!({
-                "frame": {"x": x, "y": y, "w": trim.w, "h": trim.h},
-                "rotated": false,
-                "trimmed": (trim.w, trim.h) != (sw, sh),
-                "spriteSourceSize": {"x": trim.x, "y": trim.y, "w": trim.w, "h": trim.h},
-                "sourceSize": {"w": sw, "h": sh},
-                "pivot": {
-                    "x": frame.pivot.x / f64::from(sw),
-                    "y": frame.pivot.y / f64::from(sh),
-                },
-                "relief": relief,
-            }),
-        );
+        described.insert(frame.name.clone(), frame_json(frame, *trim, (x, y)));
     }
     let json = json!({
         "frames": described,
-        "meta": {
-            "app": "Relief",
-            "version": env!("CARGO_PKG_VERSION"),
-            "image": names.image,
-            "format": "RGBA8888",
-            "size": {"w": w, "h": h},
-            "scale": "1",
-            "relief": {
-                "scene": names.scene,
-                "normal_map": names.normal_map,
-                "normal_y": names.normal_y,
-                "depth_map": names.depth_map,
-                "padding": padding,
-            },
-        },
+        "meta": meta_json(names, (w, h), padding),
     });
     Sheet {
         colour,
@@ -192,6 +135,79 @@ pub fn build_sheet(frames: &[SheetFrame], padding: u32, trim: bool, names: &Shee
         depth,
         json,
     }
+}
+
+/// The part of each frame that goes into the sheet: what it shows (with
+/// `trim`), else the whole frame.
+fn frame_rects(frames: &[SheetFrame], trim: bool) -> Vec<Rect> {
+    frames
+        .iter()
+        .map(|f| {
+            if trim {
+                trimmed_rect(&[&f.colour, &f.normals])
+            } else {
+                Rect {
+                    x: 0,
+                    y: 0,
+                    w: f.colour.width(),
+                    h: f.colour.height(),
+                }
+            }
+        })
+        .collect()
+}
+
+/// A frame's TexturePacker entry: its `trim` of the source placed at
+/// `at` in the sheet, its pivot, and Relief's pose of it.
+fn frame_json(frame: &SheetFrame, trim: Rect, at: (u32, u32)) -> Value {
+    let (x, y) = at;
+    let (sw, sh) = frame.colour.dimensions();
+    let mut relief = json!({
+        "pitch": frame.pitch,
+        "yaw": frame.yaw,
+        "roll": frame.roll,
+        "time": frame.time,
+        "pivot_px": {"x": frame.pivot.x, "y": frame.pivot.y},
+    });
+    if let Some(n) = frame.timeline_frame {
+        relief["timeline_frame"] = json!(n);
+    }
+    if let Some(parameters) = &frame.parameters {
+        relief["parameters"] = parameters.clone();
+    }
+    json!({
+        "frame": {"x": x, "y": y, "w": trim.w, "h": trim.h},
+        "rotated": false,
+        "trimmed": (trim.w, trim.h) != (sw, sh),
+        "spriteSourceSize": {"x": trim.x, "y": trim.y, "w": trim.w, "h": trim.h},
+        "sourceSize": {"w": sw, "h": sh},
+        "pivot": {
+            "x": frame.pivot.x / f64::from(sw),
+            "y": frame.pivot.y / f64::from(sh),
+        },
+        "relief": relief,
+    })
+}
+
+/// The sheet's `meta`: its image and `size`, and Relief's names of the
+/// scene and the maps.
+fn meta_json(names: &SheetNames, size: (u32, u32), padding: u32) -> Value {
+    let (w, h) = size;
+    json!({
+        "app": "Relief",
+        "version": env!("CARGO_PKG_VERSION"),
+        "image": names.image,
+        "format": "RGBA8888",
+        "size": {"w": w, "h": h},
+        "scale": "1",
+        "relief": {
+            "scene": names.scene,
+            "normal_map": names.normal_map,
+            "normal_y": names.normal_y,
+            "depth_map": names.depth_map,
+            "padding": padding,
+        },
+    })
 }
 
 /// Copies `rect` of `from` to (x, y) in `to`.
