@@ -8,7 +8,6 @@ use crate::render::adapter::probe_adapter;
 use crate::scene::format::{Effect, NormalFieldMode, SceneDef};
 use crate::scene::presets::{fur_preset, preset_effect};
 use crate::scene::{LoadedScene, load_scene_file, parse_scene, scene_to_ron};
-use bevy::math::UVec2;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -16,9 +15,8 @@ use std::path::PathBuf;
 pub struct BenchArgs {
     /// The scene file (*.scene.ron).
     scene: PathBuf,
-    /// Image size in pixels.
-    #[arg(long, default_value = "800x600", value_name = "WxH", value_parser = super::render::parse_size)]
-    size: UVec2,
+    #[command(flatten)]
+    image: super::image_size::SizeArgs,
     /// Frames timed per run.
     #[arg(long, default_value_t = 60)]
     frames: usize,
@@ -33,7 +31,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "TEXT")]
     only: Vec<String>,
     /// Antialiasing: MSAA samples per pixel, 4 or 1 (off).
-    #[arg(long, default_value_t = 4, value_parser = super::render::parse_msaa)]
+    #[arg(long, default_value_t = 4, value_parser = super::value_parsers::parse_msaa)]
     msaa: u32,
 }
 
@@ -133,6 +131,9 @@ fn phong_on(def: &SceneDef, count: usize, phong: &Effect) -> SceneDef {
     d
 }
 
+/// A benchmark run to time: its label, the scene, what turns.
+type PlannedRun = (String, SceneDef, Spin);
+
 pub fn run(args: &BenchArgs) -> CliResult {
     if args.frames == 0 {
         return Err(CliError::usage("bench", "--frames must be at least 1"));
@@ -142,9 +143,8 @@ pub fn run(args: &BenchArgs) -> CliResult {
     // too: frames clamped to the range's edge would repeat one orientation.
     loaded.def.range = crate::scene::format::RangeDef::Everywhere;
     let adapter = probe_adapter().map_err(|e| CliError::failed("bench", e))?;
-    let file = loaded.file.clone();
     let job = BenchJob {
-        size: args.size,
+        size: args.image.size,
         frames: args.frames,
         warmup: args.warmup,
         msaa: args.msaa,
@@ -152,24 +152,72 @@ pub fn run(args: &BenchArgs) -> CliResult {
         gpu_timestamps: adapter.timestamp_queries,
         spin: Spin::Model,
     };
-    let mut plan = bench_plan(&loaded.def)?;
-    if !args.only.is_empty() {
-        let labels: Vec<String> = plan.iter().map(|(l, _, _)| l.clone()).collect();
-        plan.retain(|(label, _, _)| args.only.iter().any(|o| label.contains(o.as_str())));
-        if plan.is_empty() {
-            return Err(CliError::usage(
-                "bench",
-                format!(
-                    "no run's label contains {}; the runs are: {}",
-                    args.only.join(" or "),
-                    labels.join(", ")
-                ),
-            ));
-        }
+    let plan = chosen_runs(args, bench_plan(&loaded.def)?)?;
+    let runs = time_runs(args, &loaded.file, job, plan)?;
+    let method = if adapter.timestamp_queries {
+        "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
+    } else {
+        "wall-clock between frames (this adapter has no timestamp queries, so no GPU time); the model turning 5° per frame"
+    };
+    if args.json {
+        let out = serde_json::json!({
+            "scene": args.scene.display().to_string(),
+            "adapter": adapter.name,
+            "size": [args.image.size.x, args.image.size.y],
+            "frames": args.frames,
+            "warmup": args.warmup,
+            "msaa": args.msaa,
+            "method": method,
+            "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
+        });
+        say!("{out}");
+    } else {
+        say!(
+            "{}: {}x{}, {} frames after {} warm-up, on {}; {method}",
+            args.scene.display(),
+            args.image.size.x,
+            args.image.size.y,
+            args.frames,
+            args.warmup,
+            adapter.name
+        );
+        print_table(&runs);
     }
+    Ok(())
+}
+
+/// The runs of `plan` that `--only` picks (all without it), or a usage
+/// error listing the runs when it picks none.
+fn chosen_runs(args: &BenchArgs, mut plan: Vec<PlannedRun>) -> Result<Vec<PlannedRun>, CliError> {
+    if args.only.is_empty() {
+        return Ok(plan);
+    }
+    let labels: Vec<String> = plan.iter().map(|(l, _, _)| l.clone()).collect();
+    plan.retain(|(label, _, _)| args.only.iter().any(|o| label.contains(o.as_str())));
+    if plan.is_empty() {
+        return Err(CliError::usage(
+            "bench",
+            format!(
+                "no run's label contains {}; the runs are: {}",
+                args.only.join(" or "),
+                labels.join(", ")
+            ),
+        ));
+    }
+    Ok(plan)
+}
+
+/// Times every run of `plan` (each scene reparsed as if from `file`),
+/// saying each one's frame rate on stderr unless `--json`.
+fn time_runs(
+    args: &BenchArgs,
+    file: &str,
+    job: BenchJob,
+    plan: Vec<PlannedRun>,
+) -> Result<Vec<Run>, CliError> {
     let mut runs = Vec::new();
     for (label, scene, spin) in plan {
-        let loaded = reparsed(&scene, &file)
+        let loaded = reparsed(&scene, file)
             .map_err(|e| CliError::failed("bench", format!("{label}: {e}")))?;
         if !args.json {
             eprint!("{label} … ");
@@ -188,43 +236,14 @@ pub fn run(args: &BenchArgs) -> CliResult {
         }
         runs.push(run);
     }
-    let method = if adapter.timestamp_queries {
-        "wall-clock between frames, and GPU time per frame from timestamp queries (all passes); the model turning 5° per frame"
-    } else {
-        "wall-clock between frames (this adapter has no timestamp queries, so no GPU time); the model turning 5° per frame"
-    };
-    if args.json {
-        let out = serde_json::json!({
-            "scene": args.scene.display().to_string(),
-            "adapter": adapter.name,
-            "size": [args.size.x, args.size.y],
-            "frames": args.frames,
-            "warmup": args.warmup,
-            "msaa": args.msaa,
-            "method": method,
-            "runs": runs.iter().map(Run::json).collect::<Vec<_>>(),
-        });
-        say!("{out}");
-    } else {
-        say!(
-            "{}: {}x{}, {} frames after {} warm-up, on {}; {method}",
-            args.scene.display(),
-            args.size.x,
-            args.size.y,
-            args.frames,
-            args.warmup,
-            adapter.name
-        );
-        print_table(&runs);
-    }
-    Ok(())
+    Ok(runs)
 }
 
 /// The runs of the benchmark, each a label, the scene to time and what
 /// turns: the paper's Table 1 (every effect, and fur over Phong), Table 2
 /// (Phong on some of the shapes), the normal field per pixel, and the
 /// light turning alone.
-fn bench_plan(def: &SceneDef) -> Result<Vec<(String, SceneDef, Spin)>, CliError> {
+fn bench_plan(def: &SceneDef) -> Result<Vec<PlannedRun>, CliError> {
     let preset = |name: &str| preset_effect(name).map_err(|e| CliError::failed("bench", e));
     let phong = preset("phong")?;
     let mut plan: Vec<(String, SceneDef, Spin)> = Vec::new();
