@@ -4,8 +4,8 @@
 //! turn of it.
 
 use super::error::CliError;
+use crate::math::part_turn::turn_keeping_pivot;
 use crate::scene::LoadedScene;
-use crate::scene::format::PartTurnDef;
 use crate::scene::part_turns::find_part;
 
 /// Applies every `--turn-part` to the scene, or a usage error naming the
@@ -38,16 +38,7 @@ pub fn apply_turn_parts(
         let part = part.trim();
         find_part(&loaded.def, part)
             .map_err(|m| CliError::usage(command, format!("--turn-part: {m}")))?;
-        let turns = &mut loaded.def.turns;
-        let pivot = turns.iter().find(|t| t.part == part).and_then(|t| t.pivot);
-        turns.retain(|t| t.part != part);
-        turns.push(PartTurnDef {
-            part: part.to_string(),
-            pitch,
-            yaw,
-            roll,
-            pivot,
-        });
+        turn_keeping_pivot(&mut loaded.def.turns, part, [pitch, yaw, roll]);
     }
     Ok(())
 }

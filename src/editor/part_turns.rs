@@ -19,11 +19,11 @@ use super::pivot_plane::PivotPlane;
 use super::state::EditorState;
 use crate::math::DVec3;
 use crate::math::orientation::Orientation;
+use crate::math::part_turn::SceneTurn;
 use crate::math::part_turn::{PartTurn, TurnFrame, bound_turns, part_frames};
 use crate::math::timeline::sample_track;
 use crate::model::{PartTurns, SceneTurns};
 use crate::scene::SceneDef;
-use crate::scene::part_turns::ResolvedTurn;
 use crate::view::SceneTime;
 use bevy::prelude::*;
 
@@ -289,7 +289,7 @@ impl EditorState {
 
 /// Puts `part`'s turn in `turns` at `a`, only when it moves.
 fn put_turn(turns: &mut Mut<PartTurns>, part: &str, a: TurnAngles) {
-    let Some(index) = turns.1.iter().position(|p| p == part) else {
+    let Some(index) = turns.parts.iter().position(|p| p == part) else {
         return;
     };
     let radians = (
@@ -298,7 +298,7 @@ fn put_turn(turns: &mut Mut<PartTurns>, part: &str, a: TurnAngles) {
         a.roll.to_radians(),
     );
     let same = turns
-        .0
+        .turns
         .iter()
         .find(|t| t.part == index)
         .is_some_and(|t| (t.pitch, t.yaw, t.roll) == radians);
@@ -309,9 +309,9 @@ fn put_turn(turns: &mut Mut<PartTurns>, part: &str, a: TurnAngles) {
 
 /// `part`'s turn in `turns`, degrees (zero when it has none).
 fn model_turn(turns: &PartTurns, part: &str) -> TurnAngles {
-    let index = turns.1.iter().position(|p| p == part);
+    let index = turns.parts.iter().position(|p| p == part);
     turns
-        .0
+        .turns
         .iter()
         .find(|t| Some(t.part) == index)
         .map_or_else(TurnAngles::default, |t| TurnAngles {
@@ -379,22 +379,22 @@ pub fn update_turns_in_place(
     };
     let mut next: Vec<_> = resolved
         .iter()
-        .map(|r| match turns.0.iter().find(|t| t.part == r.part) {
-            Some(now) if timed(r.part) => ResolvedTurn {
+        .map(|r| match turns.turns.iter().find(|t| t.part == r.part) {
+            Some(now) if timed(r.part) => SceneTurn {
                 pivot: r.pivot,
                 ..*now
             },
             _ => *r,
         })
         .collect();
-    let kept: Vec<ResolvedTurn> = turns
-        .0
+    let kept: Vec<SceneTurn> = turns
+        .turns
         .iter()
         .filter(|t| timed(t.part) && !next.iter().any(|n| n.part == t.part))
-        .map(|t| ResolvedTurn { pivot: None, ..*t })
+        .map(|t| SceneTurn { pivot: None, ..*t })
         .collect();
     next.extend(kept);
-    if turns.0 != next {
-        turns.0 = next;
+    if turns.turns != next {
+        turns.turns = next;
     }
 }

@@ -22,6 +22,7 @@ pub mod framing;
 pub mod index_map;
 pub mod mirror_match;
 pub mod mirror_twins;
+pub mod nearest_grid;
 pub mod normal_field;
 pub mod orientation;
 pub mod orientation_range;
@@ -41,5 +42,6 @@ pub mod timeline;
 pub mod triangulation;
 pub mod view_rules;
 pub mod view_style;
+pub mod winding_index;
 
 pub use bevy::math::{DMat2, DMat3, DVec2, DVec3};

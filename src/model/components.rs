@@ -212,7 +212,7 @@ pub struct ScenePaintOrder(pub crate::math::paint_order::PaintOrder);
 /// follow-through starts from where a part's keys leave a channel unkeyed
 /// ([`super::PartTurns`] holds the turns of the moment).
 #[derive(Component, Clone, Debug, Default, PartialEq)]
-pub struct SceneTurns(pub Vec<crate::scene::part_turns::ResolvedTurn>);
+pub struct SceneTurns(pub Vec<crate::math::part_turn::SceneTurn>);
 
 /// The model's overlap and visibility rules, by shape index (on the root).
 #[derive(Component, Clone, Debug, Default, PartialEq)]

@@ -117,8 +117,8 @@ pub fn follow_look_at(
             orientation.0 = body;
         }
         if let Some(mut turns) = turns {
-            let index = turns.1.iter().position(|p| *p == look.part);
-            let current = index.and_then(|i| turns.0.iter().find(|t| t.part == i));
+            let index = turns.parts.iter().position(|p| *p == look.part);
+            let current = index.and_then(|i| turns.turns.iter().find(|t| t.part == i));
             let moved = current.is_none_or(|t| {
                 (t.pitch - part_pitch.to_radians()).abs() > 1e-12
                     || (t.yaw - part_yaw.to_radians()).abs() > 1e-12

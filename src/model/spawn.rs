@@ -87,7 +87,10 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
             expressions: parsed.expressions.clone(),
         },
         super::SceneTurns(turns.clone()),
-        super::PartTurns(turns, def.parts.clone()),
+        super::PartTurns {
+            turns,
+            parts: def.parts.clone(),
+        },
         super::part_turns::TurnBindings(bindings),
     ));
     for (index, view) in def.views.iter().enumerate() {

@@ -353,7 +353,7 @@ pub fn pose_shapes(
         // The turns' pivots, found again when the space changes or a turn's
         // part or given pivot does (a pivot given or given back to the
         // default included); a change of angles only keeps them.
-        let resolved = turns.as_ref().map_or(&[][..], |t| t.0.as_slice());
+        let resolved = turns.as_ref().map_or(&[][..], |t| t.turns.as_slice());
         let same_parts = pivoted.get(&root).is_some_and(|kept| {
             kept.turns.len() == resolved.len()
                 && kept
@@ -369,7 +369,7 @@ pub fn pose_shapes(
             && let Some(kept) = pivoted.get_mut(&root)
         {
             for (k, r) in kept.turns.iter_mut().zip(resolved) {
-                (k.pitch, k.yaw, k.roll) = (r.pitch, r.yaw, r.roll);
+                *k = r.with_pivot(k.pivot);
             }
         } else if model.is_changed() || turns_changed || !pivoted.contains_key(&root) {
             let with = super::part_turns::with_pivots(

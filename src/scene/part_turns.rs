@@ -1,22 +1,50 @@
-//! The scene's part turns (`turns`) by part index, in radians, checked.
+//! The scene's part turns (`turns`) by part index, in radians, checked:
+//! the one place a [`PartTurnDef`] becomes a [`SceneTurn`].
 
-use super::format::SceneDef;
+use super::format::{PartTurnDef, SceneDef};
 use super::unknown_name::unknown_name;
 use crate::math::DVec3;
+use crate::math::part_turn::{SceneTurn, TurnBinding, TurnChannel, TurnEntry};
 
-/// One turn with its part resolved; angles in radians.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ResolvedTurn {
-    /// Index of the part in the scene's `parts`.
-    pub part: usize,
-    /// Pitch offset, radians.
-    pub pitch: f64,
-    /// Yaw offset, radians.
-    pub yaw: f64,
-    /// Roll, radians.
-    pub roll: f64,
-    /// The pivot given, if any.
-    pub pivot: Option<DVec3>,
+impl PartTurnDef {
+    /// The turn of part `part` (its index), radians, the pivot as given.
+    pub fn to_turn(&self, part: usize) -> SceneTurn {
+        let angles = [self.pitch, self.yaw, self.roll].map(f64::to_radians);
+        SceneTurn::new(
+            part,
+            angles,
+            self.pivot.map(|(x, y, z)| DVec3::new(x, y, z)),
+        )
+    }
+
+    /// Whether its angles and pivot are finite numbers.
+    pub fn is_finite(&self) -> bool {
+        [self.pitch, self.yaw, self.roll]
+            .iter()
+            .all(|v| v.is_finite())
+            && self
+                .pivot
+                .is_none_or(|(x, y, z)| DVec3::new(x, y, z).is_finite())
+    }
+}
+
+impl TurnEntry for PartTurnDef {
+    type Part = str;
+
+    fn part(&self) -> &str {
+        &self.part
+    }
+
+    fn unturned(part: &str) -> Self {
+        Self {
+            part: part.to_string(),
+            ..Self::default()
+        }
+    }
+
+    fn set_angles(&mut self, [pitch, yaw, roll]: [f64; 3]) {
+        (self.pitch, self.yaw, self.roll) = (pitch, yaw, roll);
+    }
 }
 
 /// The index of part `name` in `scene`, or a message naming it and the parts.
@@ -32,7 +60,7 @@ pub fn find_part(scene: &SceneDef, name: &str) -> Result<usize, String> {
 }
 
 /// Every turn of `scene` resolved, or (turn index, message) for each bad one.
-pub fn resolve_turns(scene: &SceneDef) -> Result<Vec<ResolvedTurn>, Vec<(usize, String)>> {
+pub fn resolve_turns(scene: &SceneDef) -> Result<Vec<SceneTurn>, Vec<(usize, String)>> {
     let mut turns = Vec::with_capacity(scene.turns.len());
     let mut problems = Vec::new();
     for (i, turn) in scene.turns.iter().enumerate() {
@@ -43,12 +71,7 @@ pub fn resolve_turns(scene: &SceneDef) -> Result<Vec<ResolvedTurn>, Vec<(usize, 
                 continue;
             }
         };
-        let pivot = turn.pivot.map(|(x, y, z)| DVec3::new(x, y, z));
-        let finite = [turn.pitch, turn.yaw, turn.roll]
-            .iter()
-            .all(|v| v.is_finite())
-            && pivot.is_none_or(|p| p.is_finite());
-        if !finite {
+        if !turn.is_finite() {
             problems.push((
                 i,
                 format!(
@@ -58,20 +81,14 @@ pub fn resolve_turns(scene: &SceneDef) -> Result<Vec<ResolvedTurn>, Vec<(usize, 
             ));
             continue;
         }
-        if turns.iter().any(|t: &ResolvedTurn| t.part == part) {
+        if turns.iter().any(|t: &SceneTurn| t.part == part) {
             problems.push((
                 i,
                 format!("turns[{i}]: part {:?} is turned twice", turn.part),
             ));
             continue;
         }
-        turns.push(ResolvedTurn {
-            part,
-            pitch: turn.pitch.to_radians(),
-            yaw: turn.yaw.to_radians(),
-            roll: turn.roll.to_radians(),
-            pivot,
-        });
+        turns.push(turn.to_turn(part));
     }
     if problems.is_empty() {
         Ok(turns)
@@ -81,10 +98,7 @@ pub fn resolve_turns(scene: &SceneDef) -> Result<Vec<ResolvedTurn>, Vec<(usize, 
 }
 
 /// The scene's `bindings` by index, or (binding index, message) for each bad one.
-pub fn resolve_bindings(
-    scene: &SceneDef,
-) -> Result<Vec<crate::math::part_turn::TurnBinding>, Vec<(usize, String)>> {
-    use crate::math::part_turn::{TurnBinding, TurnChannel};
+pub fn resolve_bindings(scene: &SceneDef) -> Result<Vec<TurnBinding>, Vec<(usize, String)>> {
     use crate::scene::format::TurnAngle;
     let mut bindings = Vec::with_capacity(scene.bindings.len());
     let mut problems = Vec::new();
@@ -136,19 +150,10 @@ pub fn resolve_bindings(
 
 /// `turns` with a zero turn for every bound part not turned yet (so that
 /// its pivot is found and a parameter can turn it).
-pub fn with_bound_parts(
-    mut turns: Vec<ResolvedTurn>,
-    bindings: &[crate::math::part_turn::TurnBinding],
-) -> Vec<ResolvedTurn> {
+pub fn with_bound_parts(mut turns: Vec<SceneTurn>, bindings: &[TurnBinding]) -> Vec<SceneTurn> {
     for binding in bindings {
         if !turns.iter().any(|t| t.part == binding.part) {
-            turns.push(ResolvedTurn {
-                part: binding.part,
-                pitch: 0.0,
-                yaw: 0.0,
-                roll: 0.0,
-                pivot: None,
-            });
+            turns.push(SceneTurn::unturned(binding.part));
         }
     }
     turns

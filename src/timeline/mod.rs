@@ -9,11 +9,11 @@
 //! the viewer, the editor and headless, so a frame depends on its time only.
 
 use crate::math::orientation::Orientation;
+use crate::math::part_turn::SceneTurn;
 use crate::math::timeline::{frame_count, frame_time, sample_direction, sample_track, sample_yaw};
 use crate::model::{ModelOrientation, ModelParameters, ModelRoll, ModelSystems, PartTurns};
 use crate::model::{SceneLight, ScenePaintOrder, SceneTimeline, SceneTurns};
 use crate::scene::format::TimelineDef;
-use crate::scene::part_turns::ResolvedTurn;
 use crate::view::SceneTime;
 use bevy::math::DVec3;
 use bevy::platform::collections::HashMap;
@@ -67,16 +67,10 @@ pub fn apply_turn_keys(timeline: &TimelineDef, t: f64, turns: &mut Mut<PartTurns
             sample_track(&keys.yaw, t),
             sample_track(&keys.roll, t),
         ];
-        let found = turns.0.iter().position(|r| r.part == index);
+        let found = turns.turns.iter().position(|r| r.part == index);
         let current = found
-            .map(|i| turns.0[i])
-            .unwrap_or(crate::scene::part_turns::ResolvedTurn {
-                part: index,
-                pitch: 0.0,
-                yaw: 0.0,
-                roll: 0.0,
-                pivot: None,
-            });
+            .map(|i| turns.turns[i])
+            .unwrap_or(SceneTurn::unturned(index));
         let mut next = current;
         if let Some(v) = channels[0] {
             next.pitch = v.to_radians();
@@ -88,8 +82,8 @@ pub fn apply_turn_keys(timeline: &TimelineDef, t: f64, turns: &mut Mut<PartTurns
             next.roll = v.to_radians();
         }
         match found {
-            Some(i) if next != current => turns.0[i] = next,
-            None => turns.0.push(next),
+            Some(i) if next != current => turns.turns[i] = next,
+            None => turns.turns.push(next),
             _ => {}
         }
     }
@@ -100,30 +94,22 @@ pub fn apply_turn_keys(timeline: &TimelineDef, t: f64, turns: &mut Mut<PartTurns
 fn apply_followed_turns(followed: &[(usize, [f64; 3])], turns: &mut Mut<PartTurns>) {
     for &(part, [pitch, yaw, roll]) in followed {
         let radians = [pitch, yaw, roll].map(f64::to_radians);
-        let at = turns.0.iter().position(|t| t.part == part);
+        let at = turns.turns.iter().position(|t| t.part == part);
         match at {
             Some(i) => {
-                let t = turns.0[i];
-                if [t.pitch, t.yaw, t.roll] != radians {
-                    let turn = &mut turns.0[i];
-                    [turn.pitch, turn.yaw, turn.roll] = radians;
+                if turns.turns[i].angles() != radians {
+                    turns.turns[i].set_angles(radians);
                 }
             }
-            None => turns.0.push(crate::scene::part_turns::ResolvedTurn {
-                part,
-                pitch: radians[0],
-                yaw: radians[1],
-                roll: radians[2],
-                pivot: None,
-            }),
+            None => turns.turns.push(SceneTurn::new(part, radians, None)),
         }
     }
 }
 
 /// The index of `part` among the scene's parts, as the turns hold them:
-/// carried by the root's `PartTurns::names`.
+/// carried by the root's `PartTurns::parts`.
 fn turns_part_index(turns: &PartTurns, part: &str) -> Option<usize> {
-    turns.1.iter().position(|p| p == part)
+    turns.parts.iter().position(|p| p == part)
 }
 
 /// Whether `timeline` keys anything.
@@ -269,7 +255,7 @@ pub fn apply_timeline(
         Option<&mut PartTurns>,
         (Option<&ScenePaintOrder>, Option<Ref<SceneTurns>>),
     )>,
-    mut applied: Local<HashMap<Entity, (TimelineDef, Vec<ResolvedTurn>)>>,
+    mut applied: Local<HashMap<Entity, (TimelineDef, Vec<SceneTurn>)>>,
 ) {
     if !playback.drives_model {
         return;
@@ -317,7 +303,7 @@ pub fn apply_timeline(
                 .unwrap_or_default();
             let current = orientation.0;
             let base = FollowBase {
-                parts: &turns.1,
+                parts: &turns.parts,
                 parents: paint.map_or(&[][..], |p| p.0.part_parents.as_slice()),
                 model: [
                     current.pitch.to_degrees(),

@@ -298,9 +298,9 @@ fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
         app.update();
         let yaw = app.world().get::<ModelOrientation>(root).unwrap().0.yaw;
         let turns = app.world().get::<PartTurns>(root).unwrap();
-        let head = turns.1.iter().position(|p| p == "Head").unwrap();
+        let head = turns.parts.iter().position(|p| p == "Head").unwrap();
         let turn = turns
-            .0
+            .turns
             .iter()
             .find(|t| t.part == head)
             .map_or(0.0, |t| t.yaw);
@@ -326,16 +326,16 @@ fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
     // The scene's own turn (what an editor's edit in place changes) is the
     // lagged head's goal where its keys say nothing: 20° more there trails
     // the body as before, 20 − 60·2/e one lag after its jump.
+    use relief::math::part_turn::SceneTurn;
     use relief::model::SceneTurns;
-    use relief::scene::part_turns::ResolvedTurn;
     let head = app
         .world()
         .get::<PartTurns>(root)
         .unwrap()
-        .1
+        .parts
         .iter()
         .position(|p| p == "Head");
-    let turned = vec![ResolvedTurn {
+    let turned = vec![SceneTurn {
         part: head.unwrap(),
         pitch: 0.0,
         yaw: 20f64.to_radians(),
@@ -346,7 +346,7 @@ fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
     app.update();
     app.world_mut().get_mut::<SceneTurns>(root).unwrap().0 = turned.clone();
     app.update();
-    let turn = app.world().get::<PartTurns>(root).unwrap().0.clone();
+    let turn = app.world().get::<PartTurns>(root).unwrap().turns.clone();
     let yaw = turn
         .iter()
         .find(|t| Some(t.part) == head)

@@ -54,8 +54,9 @@ pub struct VariantDef {
 }
 
 /// A part's turn: `(part: "Head", yaw: 30.0)`, degrees, relative to its
-/// parent (the model or the part around it).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// parent (the model or the part around it). Its runtime form is
+/// [`crate::math::part_turn::SceneTurn`] ([`PartTurnDef::to_turn`]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PartTurnDef {
     /// The part's group path (one of `parts`).
