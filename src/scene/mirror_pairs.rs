@@ -27,7 +27,7 @@ use super::format::SceneDef;
 use super::group_paths::group_paths;
 use super::source_map::PathKey::{Field, Index};
 use crate::math::mirror_twins::MirrorTwins;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// The twins of a symmetric scene and what matching them noticed.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -156,21 +156,80 @@ pub fn mirrored_name(name: &str) -> Option<String> {
 /// The twins of `scene`'s shapes and of its `parts` (resolved in this
 /// order), with a problem for each bad `pairs` entry.
 pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>) {
-    let mut problems = Vec::new();
-    let mut warnings = Vec::new();
-    let shape_index: HashMap<&str, usize> = scene
-        .shapes
-        .iter()
-        .enumerate()
-        .map(|(s, shape)| (shape.name.as_str(), s))
-        .collect();
-    let groups = group_paths(&scene.shapes);
-    let group_set: std::collections::HashSet<&str> = groups.iter().map(String::as_str).collect();
-    let mut shape_twin: Vec<Option<usize>> = vec![None; scene.shapes.len()];
-    let mut group_twin: HashMap<String, String> = HashMap::new();
-    let samples = |s: usize| scene.shapes[s].samples.unwrap_or(scene.samples);
-    let compatible = |a: usize, b: usize| -> Result<(), String> {
-        let (x, y) = (&scene.shapes[a], &scene.shapes[b]);
+    let mut finder = PairFinder::new(scene);
+    // 1. Explicit pairs.
+    for (i, (a, b)) in scene.pairs.iter().enumerate() {
+        finder.explicit_pair(i, a, b);
+    }
+    // 2. Groups, outer first.
+    finder.pair_groups_by_name();
+    finder.pair_child_groups();
+    // 3. Shapes: by mirrored name, then inside paired groups.
+    finder.pair_shapes_by_name();
+    let paired_groups = finder.paired_groups();
+    for (g, t) in &paired_groups {
+        finder.pair_members(g, t);
+    }
+    finder.warn_named_without_twin();
+    finder.finish(parts, paired_groups)
+}
+
+/// The twins found so far while matching a scene's shapes and groups.
+struct PairFinder<'a> {
+    /// The scene.
+    scene: &'a SceneDef,
+    /// Shape name → index.
+    shape_index: HashMap<&'a str, usize>,
+    /// The group paths, outer first.
+    groups: Vec<String>,
+    /// The same, to look up.
+    group_set: HashSet<String>,
+    /// Per shape, its twin once decided.
+    shape_twin: Vec<Option<usize>>,
+    /// Group path → its twin's, both ways.
+    group_twin: HashMap<String, String>,
+    /// Bad `pairs` entries.
+    problems: Vec<Diagnostic>,
+    /// What the artist may want to fix (see [`Pairing::warnings`]).
+    warnings: Vec<String>,
+}
+
+/// `g`'s parent path and its own name, `None` at the top.
+fn parent_of(g: &str) -> Option<(String, String)> {
+    g.rsplit_once('/')
+        .map(|(p, c)| (p.to_string(), c.to_string()))
+}
+
+impl<'a> PairFinder<'a> {
+    /// Nothing paired yet.
+    fn new(scene: &'a SceneDef) -> Self {
+        let groups = group_paths(&scene.shapes);
+        Self {
+            scene,
+            shape_index: scene
+                .shapes
+                .iter()
+                .enumerate()
+                .map(|(s, shape)| (shape.name.as_str(), s))
+                .collect(),
+            group_set: groups.iter().cloned().collect(),
+            groups,
+            shape_twin: vec![None; scene.shapes.len()],
+            group_twin: HashMap::new(),
+            problems: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// Shape `s`'s sample count.
+    fn samples(&self, s: usize) -> usize {
+        self.scene.shapes[s].samples.unwrap_or(self.scene.samples)
+    }
+
+    /// Whether shapes `a` and `b` can be twins (both closed or both open,
+    /// as many samples), else why not.
+    fn compatible(&self, a: usize, b: usize) -> Result<(), String> {
+        let (x, y) = (&self.scene.shapes[a], &self.scene.shapes[b]);
         if x.closed != y.closed {
             Err(format!(
                 "{:?} is {} and {:?} is {}",
@@ -179,236 +238,281 @@ pub fn find_pairs(scene: &SceneDef, parts: &[&str]) -> (Pairing, Vec<Diagnostic>
                 y.name,
                 if y.closed { "closed" } else { "open" }
             ))
-        } else if samples(a) != samples(b) {
+        } else if self.samples(a) != self.samples(b) {
             Err(format!(
                 "{:?} has {} samples and {:?} has {}",
                 x.name,
-                samples(a),
+                self.samples(a),
                 y.name,
-                samples(b)
+                self.samples(b)
             ))
         } else {
             Ok(())
         }
-    };
-    // 1. Explicit pairs.
-    for (i, (a, b)) in scene.pairs.iter().enumerate() {
+    }
+
+    /// Pairs `pairs[i]` = (a, b): two shapes or two groups.
+    fn explicit_pair(&mut self, i: usize, a: &String, b: &String) {
         let at = vec![Field("pairs"), Index(i)];
-        match (shape_index.get(a.as_str()), shape_index.get(b.as_str())) {
-            (Some(&x), Some(&y)) => {
-                if shape_twin[x].is_some() || shape_twin[y].is_some() {
-                    let twice = if shape_twin[x].is_some() { a } else { b };
-                    problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
-                } else if x == y {
-                    // Its own mirror, whatever its name says.
-                    shape_twin[x] = Some(x);
-                } else if let Err(why) = compatible(x, y) {
-                    problems.push(Diagnostic::new(
-                        at,
-                        format!("{a:?} and {b:?} cannot be mirror twins: {why}"),
-                    ));
+        match (self.shape_index.get(a.as_str()), self.shape_index.get(b.as_str())) {
+            (Some(&x), Some(&y)) => self.explicit_shape_pair(at, (a, x), (b, y)),
+            _ if self.group_set.contains(a.as_str()) && self.group_set.contains(b.as_str()) => {
+                if self.group_twin.contains_key(a) || self.group_twin.contains_key(b) {
+                    let twice = if self.group_twin.contains_key(a) { a } else { b };
+                    self.problems
+                        .push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
                 } else {
-                    shape_twin[x] = Some(y);
-                    shape_twin[y] = Some(x);
-                }
-            }
-            _ if group_set.contains(a.as_str()) && group_set.contains(b.as_str()) => {
-                if group_twin.contains_key(a) || group_twin.contains_key(b) {
-                    let twice = if group_twin.contains_key(a) { a } else { b };
-                    problems.push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
-                } else {
-                    group_twin.insert(a.clone(), b.clone());
-                    group_twin.insert(b.clone(), a.clone());
+                    self.group_twin.insert(a.clone(), b.clone());
+                    self.group_twin.insert(b.clone(), a.clone());
                 }
             }
             _ => {
                 let unknown = [a, b].into_iter().find(|n| {
-                    !shape_index.contains_key(n.as_str()) && !group_set.contains(n.as_str())
+                    !self.shape_index.contains_key(n.as_str())
+                        && !self.group_set.contains(n.as_str())
                 });
                 let message = match unknown {
                     Some(n) => format!("pairs: {n:?} is neither a shape nor a group"),
                     None => format!("pairs: {a:?} and {b:?} must be two shapes or two groups"),
                 };
-                problems.push(Diagnostic::new(at, message));
+                self.problems.push(Diagnostic::new(at, message));
             }
         }
     }
-    // 2. Groups, outer first.
-    let parent_of = |g: &str| {
-        g.rsplit_once('/')
-            .map(|(p, c)| (p.to_string(), c.to_string()))
-    };
-    for g in &groups {
-        if group_twin.contains_key(g) {
-            continue;
+
+    /// Pairs shapes `a` (index x) and `b` (index y) as `pairs` asks, at `at`.
+    fn explicit_shape_pair(
+        &mut self,
+        at: Vec<super::source_map::PathKey>,
+        (a, x): (&String, usize),
+        (b, y): (&String, usize),
+    ) {
+        if self.shape_twin[x].is_some() || self.shape_twin[y].is_some() {
+            let twice = if self.shape_twin[x].is_some() { a } else { b };
+            self.problems
+                .push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
+        } else if x == y {
+            // Its own mirror, whatever its name says.
+            self.shape_twin[x] = Some(x);
+        } else if let Err(why) = self.compatible(x, y) {
+            self.problems.push(Diagnostic::new(
+                at,
+                format!("{a:?} and {b:?} cannot be mirror twins: {why}"),
+            ));
+        } else {
+            self.shape_twin[x] = Some(y);
+            self.shape_twin[y] = Some(x);
         }
-        let candidate = match parent_of(g) {
-            None => mirrored_segment(g),
-            Some((parent, child)) => {
-                let twin_parent = group_twin.get(&parent).cloned().unwrap_or(parent.clone());
-                match mirrored_segment(&child) {
-                    Some(m) => Some(format!("{twin_parent}/{m}")),
-                    None if twin_parent != parent => Some(format!("{twin_parent}/{child}")),
-                    None => None,
+    }
+
+    /// Pairs each group not paired yet with the group of its mirrored
+    /// name under its parent's twin, outer first.
+    fn pair_groups_by_name(&mut self) {
+        for g in &self.groups {
+            if self.group_twin.contains_key(g) {
+                continue;
+            }
+            let candidate = match parent_of(g) {
+                None => mirrored_segment(g),
+                Some((parent, child)) => {
+                    let twin_parent = self
+                        .group_twin
+                        .get(&parent)
+                        .cloned()
+                        .unwrap_or(parent.clone());
+                    match mirrored_segment(&child) {
+                        Some(m) => Some(format!("{twin_parent}/{m}")),
+                        None if twin_parent != parent => Some(format!("{twin_parent}/{child}")),
+                        None => None,
+                    }
                 }
+            };
+            if let Some(c) = candidate
+                && self.group_set.contains(c.as_str())
+                && !self.group_twin.contains_key(&c)
+                && c != *g
+            {
+                self.group_twin.insert(g.clone(), c.clone());
+                self.group_twin.insert(c, g.clone());
             }
-        };
-        if let Some(c) = candidate
-            && group_set.contains(c.as_str())
-            && !group_twin.contains_key(&c)
-            && c != *g
-        {
-            group_twin.insert(g.clone(), c.clone());
-            group_twin.insert(c, g.clone());
         }
     }
-    // Child groups of paired groups, by order.
-    for g in &groups {
-        let Some(t) = group_twin.get(g).cloned() else {
-            continue;
-        };
-        if *g > t {
-            continue;
-        }
-        let children = |p: &str| -> Vec<String> {
-            groups
-                .iter()
-                .filter(|c| {
-                    parent_of(c).is_some_and(|(q, _)| q == p) && !group_twin.contains_key(*c)
-                })
-                .cloned()
-                .collect()
-        };
-        for (a, b) in children(g).into_iter().zip(children(&t)) {
-            group_twin.insert(a.clone(), b.clone());
-            group_twin.insert(b, a);
-        }
-    }
-    // 3. Shapes: by mirrored name, then inside paired groups.
-    let automatic =
-        |a: usize, b: usize, twins: &mut Vec<Option<usize>>, warnings: &mut Vec<String>| {
-            match compatible(a, b) {
-                Ok(()) => {
-                    twins[a] = Some(b);
-                    twins[b] = Some(a);
-                }
-                Err(why) => warnings.push(format!(
-                    "{:?} and {:?} are named as twins but are not paired: {why}",
-                    scene.shapes[a].name, scene.shapes[b].name
-                )),
+
+    /// Pairs the unpaired child groups of paired groups by their order.
+    fn pair_child_groups(&mut self) {
+        for g in &self.groups {
+            let Some(t) = self.group_twin.get(g).cloned() else {
+                continue;
+            };
+            if *g > t {
+                continue;
             }
-        };
-    for s in 0..scene.shapes.len() {
-        if shape_twin[s].is_some() {
-            continue;
-        }
-        if let Some(m) = mirrored_name(&scene.shapes[s].name)
-            && let Some(&t) = shape_index.get(m.as_str())
-            && t != s
-            && shape_twin[t].is_none()
-        {
-            automatic(s, t, &mut shape_twin, &mut warnings);
+            let children = |p: &str| -> Vec<String> {
+                self.groups
+                    .iter()
+                    .filter(|c| {
+                        parent_of(c).is_some_and(|(q, _)| q == p)
+                            && !self.group_twin.contains_key(*c)
+                    })
+                    .cloned()
+                    .collect()
+            };
+            for (a, b) in children(g).into_iter().zip(children(&t)) {
+                self.group_twin.insert(a.clone(), b.clone());
+                self.group_twin.insert(b, a);
+            }
         }
     }
-    let group_of = |s: usize| scene.shapes[s].groups.join("/");
-    let local = |s: usize| {
-        let (name, group) = (&scene.shapes[s].name, group_of(s));
+
+    /// Pairs shapes `a` and `b` found by name or order, or warns why not.
+    fn automatic(&mut self, a: usize, b: usize) {
+        match self.compatible(a, b) {
+            Ok(()) => {
+                self.shape_twin[a] = Some(b);
+                self.shape_twin[b] = Some(a);
+            }
+            Err(why) => self.warnings.push(format!(
+                "{:?} and {:?} are named as twins but are not paired: {why}",
+                self.scene.shapes[a].name, self.scene.shapes[b].name
+            )),
+        }
+    }
+
+    /// Pairs each unpaired shape with the shape of its mirrored name.
+    fn pair_shapes_by_name(&mut self) {
+        for s in 0..self.scene.shapes.len() {
+            if self.shape_twin[s].is_some() {
+                continue;
+            }
+            if let Some(m) = mirrored_name(&self.scene.shapes[s].name)
+                && let Some(&t) = self.shape_index.get(m.as_str())
+                && t != s
+                && self.shape_twin[t].is_none()
+            {
+                self.automatic(s, t);
+            }
+        }
+    }
+
+    /// Shape `s`'s group path.
+    fn group_of(&self, s: usize) -> String {
+        self.scene.shapes[s].groups.join("/")
+    }
+
+    /// Shape `s`'s name inside its group.
+    fn local(&self, s: usize) -> String {
+        let (name, group) = (&self.scene.shapes[s].name, self.group_of(s));
         name.strip_prefix(&format!("{group}/"))
             .unwrap_or(name)
             .to_string()
-    };
-    let mut paired_groups: Vec<(String, String)> = group_twin
-        .iter()
-        .filter(|(a, b)| a < b)
-        .map(|(a, b)| (a.clone(), b.clone()))
-        .collect();
-    paired_groups.sort_by_key(|(a, _)| groups.iter().position(|g| g == a));
-    for (g, t) in &paired_groups {
-        let members = |p: &str, twins: &[Option<usize>]| -> Vec<usize> {
-            (0..scene.shapes.len())
-                .filter(|&s| group_of(s) == p && twins[s].is_none())
-                .collect()
-        };
-        for a in members(g, &shape_twin) {
-            let name = local(a);
+    }
+
+    /// The paired groups, each pair once, in the order of the groups.
+    fn paired_groups(&self) -> Vec<(String, String)> {
+        let mut paired: Vec<(String, String)> = self
+            .group_twin
+            .iter()
+            .filter(|(a, b)| a < b)
+            .map(|(a, b)| (a.clone(), b.clone()))
+            .collect();
+        paired.sort_by_key(|(a, _)| self.groups.iter().position(|g| g == a));
+        paired
+    }
+
+    /// The unpaired shapes of group `p`.
+    fn members(&self, p: &str) -> Vec<usize> {
+        (0..self.scene.shapes.len())
+            .filter(|&s| self.group_of(s) == p && self.shape_twin[s].is_none())
+            .collect()
+    }
+
+    /// Pairs the members of paired groups `g` and `t`: by local name
+    /// (mirrored, or equal), then by order; warns of the rest.
+    fn pair_members(&mut self, g: &str, t: &str) {
+        for a in self.members(g) {
+            let name = self.local(a);
             let wanted = mirrored_segment(&name);
-            let b = members(t, &shape_twin)
+            let b = self
+                .members(t)
                 .into_iter()
-                .find(|&b| Some(local(b)) == wanted)
-                .or_else(|| {
-                    members(t, &shape_twin)
-                        .into_iter()
-                        .find(|&b| local(b) == name)
-                });
+                .find(|&b| Some(self.local(b)) == wanted)
+                .or_else(|| self.members(t).into_iter().find(|&b| self.local(b) == name));
             if let Some(b) = b {
-                automatic(a, b, &mut shape_twin, &mut warnings);
+                self.automatic(a, b);
             }
         }
-        for (a, b) in members(g, &shape_twin)
-            .into_iter()
-            .zip(members(t, &shape_twin))
-        {
-            automatic(a, b, &mut shape_twin, &mut warnings);
+        for (a, b) in self.members(g).into_iter().zip(self.members(t)) {
+            self.automatic(a, b);
         }
-        for s in members(g, &shape_twin)
-            .into_iter()
-            .chain(members(t, &shape_twin))
-        {
-            let other = if group_of(s) == *g { t } else { g };
-            warnings.push(format!(
+        for s in self.members(g).into_iter().chain(self.members(t)) {
+            let other = if self.group_of(s) == g { t } else { g };
+            self.warnings.push(format!(
                 "{:?} has no twin in the paired group {other:?}",
-                scene.shapes[s].name
+                self.scene.shapes[s].name
             ));
         }
     }
-    for (s, twin) in shape_twin.iter().enumerate() {
-        let name = &scene.shapes[s].name;
-        let paired_group = group_twin.contains_key(&group_of(s));
-        if twin.is_none()
-            && !paired_group
-            && let Some(m) = mirrored_name(name)
-        {
-            let why = if shape_index.contains_key(m.as_str()) {
-                format!("{m:?} is paired otherwise")
-            } else {
-                format!("no shape {m:?}")
-            };
-            warnings.push(format!(
-                "{name:?} is named as one side but has no twin ({why})"
-            ));
+
+    /// Warns of each shape named as one side left without a twin (outside
+    /// paired groups, which warned already).
+    fn warn_named_without_twin(&mut self) {
+        for (s, twin) in self.shape_twin.iter().enumerate() {
+            let name = &self.scene.shapes[s].name;
+            let paired_group = self.group_twin.contains_key(&self.group_of(s));
+            if twin.is_none()
+                && !paired_group
+                && let Some(m) = mirrored_name(name)
+            {
+                let why = if self.shape_index.contains_key(m.as_str()) {
+                    format!("{m:?} is paired otherwise")
+                } else {
+                    format!("no shape {m:?}")
+                };
+                self.warnings.push(format!(
+                    "{name:?} is named as one side but has no twin ({why})"
+                ));
+            }
         }
     }
-    let part_twins = parts
-        .iter()
-        .enumerate()
-        .map(|(p, path)| {
-            group_twin
-                .get(*path)
-                .and_then(|t| parts.iter().position(|q| q == t))
-                .unwrap_or(p)
-        })
-        .collect();
-    let twins = MirrorTwins {
-        shapes: shape_twin
+
+    /// The pairing found, the `parts`' twins by their group's, and the
+    /// problems.
+    fn finish(
+        self,
+        parts: &[&str],
+        paired_groups: Vec<(String, String)>,
+    ) -> (Pairing, Vec<Diagnostic>) {
+        let part_twins = parts
             .iter()
             .enumerate()
-            .map(|(s, t)| t.unwrap_or(s))
-            .collect(),
-        parts: part_twins,
-        lone: Vec::new(),
-    };
-    (
-        Pairing {
+            .map(|(p, path)| {
+                self.group_twin
+                    .get(*path)
+                    .and_then(|t| parts.iter().position(|q| q == t))
+                    .unwrap_or(p)
+            })
+            .collect();
+        let twins = MirrorTwins {
+            shapes: self
+                .shape_twin
+                .iter()
+                .enumerate()
+                .map(|(s, t)| t.unwrap_or(s))
+                .collect(),
+            parts: part_twins,
+            lone: Vec::new(),
+        };
+        let pairing = Pairing {
             twins,
             group_pairs: paired_groups,
-            warnings,
-            undecided: shape_twin.iter().map(Option::is_none).collect(),
+            warnings: self.warnings,
+            undecided: self.shape_twin.iter().map(Option::is_none).collect(),
             by_geometry: Vec::new(),
             alone: Vec::new(),
             off_centre: None,
-        },
-        problems,
-    )
+        };
+        (pairing, self.problems)
+    }
 }
 
 #[cfg(test)]
