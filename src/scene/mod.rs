@@ -14,6 +14,7 @@ pub mod group_paths;
 pub mod lip_sync;
 pub mod loader;
 pub mod mirror_geometry;
+pub mod mirror_names;
 pub mod mirror_pairs;
 pub mod ordered_map;
 pub mod part_turns;
