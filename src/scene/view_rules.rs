@@ -33,10 +33,30 @@ pub const MAX_RULES: usize = 4096;
 /// scene's resolved parts (where overlap rules act).
 pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, Vec<Diagnostic>) {
     let mut problems = Vec::new();
-    let mut report =
-        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
     let targets = Targets::new(scene);
     let mut rules = ViewRules::default();
+    resolve_overlaps(scene, &targets, &mut rules, &mut problems);
+    resolve_visibility(scene, &targets, &mut rules, &mut problems);
+    resolve_complementary(scene, &targets, &mut rules, &mut problems);
+    check_rule_counts(scene, &rules, &mut problems);
+    if !problems.is_empty() {
+        return (rules, problems);
+    }
+    problems.extend(overlap_conflict(scene, &rules, paint));
+    problems.extend(complement_failure(scene, &rules));
+    (rules, problems)
+}
+
+/// Resolves the scene's `overlaps` into `rules` (every pair of their
+/// shapes), a problem for each bad one.
+fn resolve_overlaps(
+    scene: &SceneDef,
+    targets: &Targets,
+    rules: &mut ViewRules,
+    problems: &mut Vec<Diagnostic>,
+) {
+    let mut report =
+        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
     for (i, overlap) in scene.overlaps.iter().enumerate() {
         let at = |field| vec![Field("overlaps"), Index(i), Field(field)];
         let above = targets.resolve(&overlap.above);
@@ -69,6 +89,18 @@ pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, V
             }
         }
     }
+}
+
+/// Resolves the scene's `visibility` rules into `rules`, a problem for
+/// each bad one.
+fn resolve_visibility(
+    scene: &SceneDef,
+    targets: &Targets,
+    rules: &mut ViewRules,
+    problems: &mut Vec<Diagnostic>,
+) {
+    let mut report =
+        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
     for (i, rule) in scene.visibility.iter().enumerate() {
         let (target, region_def, kind) = match rule {
             VisibilityDef::Shown { target, region } => (target, region, VisibilityKind::Shown),
@@ -85,6 +117,18 @@ pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, V
             }),
         }
     }
+}
+
+/// Resolves the scene's `complementary` sets into `rules`, a problem for
+/// each unknown member or set of fewer than two.
+fn resolve_complementary(
+    scene: &SceneDef,
+    targets: &Targets,
+    rules: &mut ViewRules,
+    problems: &mut Vec<Diagnostic>,
+) {
+    let mut report =
+        |path: Vec<PathKey>, message: String| problems.push(Diagnostic::new(path, message));
     for (i, set) in scene.complementary.iter().enumerate() {
         let mut members = Vec::new();
         if set.len() < 2 {
@@ -107,6 +151,10 @@ pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, V
         }
         rules.complementary.push(members);
     }
+}
+
+/// A problem for too many overlap pairs or visibility rules ([`MAX_RULES`]).
+fn check_rule_counts(scene: &SceneDef, rules: &ViewRules, problems: &mut Vec<Diagnostic>) {
     if rules.overlaps.len() > MAX_RULES {
         problems.push(Diagnostic::new(
             vec![Field("overlaps")],
@@ -125,61 +173,65 @@ pub fn resolve_view_rules(scene: &SceneDef, paint: &PaintOrder) -> (ViewRules, V
             ),
         ));
     }
-    if !problems.is_empty() {
-        return (rules, problems);
-    }
+}
+
+/// The problem of the first orientation where the overlap rules form a
+/// cycle, if any.
+fn overlap_conflict(scene: &SceneDef, rules: &ViewRules, paint: &PaintOrder) -> Option<Diagnostic> {
     let name = |s: usize| scene.shapes[s].name.as_str();
-    if let Some(conflict) = rules.first_conflict(paint, CHECK_STEP_DEGREES) {
-        let o = conflict.orientation;
-        let chain: Vec<String> = conflict
-            .rules
+    let conflict = rules.first_conflict(paint, CHECK_STEP_DEGREES)?;
+    let o = conflict.orientation;
+    let chain: Vec<String> = conflict
+        .rules
+        .iter()
+        .map(|&r| {
+            let rule = &rules.overlaps[r];
+            format!("{:?} above {:?}", name(rule.front), name(rule.behind))
+        })
+        .collect();
+    Some(Diagnostic::new(
+        vec![Field("overlaps")],
+        format!(
+            "overlap rules contradict each other at pitch {:.0}°, yaw {:.0}°: {}",
+            o.pitch.to_degrees(),
+            o.yaw.to_degrees(),
+            chain.join(", ")
+        ),
+    ))
+}
+
+/// The problem of the first orientation where a complementary set does
+/// not show exactly one member, if any.
+fn complement_failure(scene: &SceneDef, rules: &ViewRules) -> Option<Diagnostic> {
+    let failure = rules.first_complement_failure(scene.shapes.len(), CHECK_STEP_DEGREES)?;
+    let set = &scene.complementary[failure.set];
+    let o = failure.orientation;
+    let names = |members: &[usize]| {
+        members
             .iter()
-            .map(|&r| {
-                let rule = &rules.overlaps[r];
-                format!("{:?} above {:?}", name(rule.front), name(rule.behind))
-            })
-            .collect();
-        problems.push(Diagnostic::new(
-            vec![Field("overlaps")],
-            format!(
-                "overlap rules contradict each other at pitch {:.0}°, yaw {:.0}°: {}",
-                o.pitch.to_degrees(),
-                o.yaw.to_degrees(),
-                chain.join(", ")
-            ),
-        ));
-    }
-    if let Some(failure) = rules.first_complement_failure(scene.shapes.len(), CHECK_STEP_DEGREES) {
-        let set = &scene.complementary[failure.set];
-        let o = failure.orientation;
-        let names = |members: &[usize]| {
-            members
-                .iter()
-                .map(|&m| format!("{:?}", set[m]))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let what = if !failure.undecided.is_empty() {
-            format!(
-                "no visibility rule decides {} there (give each member a Shown region)",
-                names(&failure.undecided)
-            )
-        } else if failure.shown.is_empty() {
-            "no member is shown there".to_string()
-        } else {
-            format!("{} are all shown there", names(&failure.shown))
-        };
-        problems.push(Diagnostic::new(
-            vec![Field("complementary"), Index(failure.set)],
-            format!(
-                "complementary set {} must show exactly one member at every orientation; at pitch {:.0}°, yaw {:.0}° {what}",
-                failure.set,
-                o.pitch.to_degrees(),
-                o.yaw.to_degrees(),
-            ),
-        ));
-    }
-    (rules, problems)
+            .map(|&m| format!("{:?}", set[m]))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let what = if !failure.undecided.is_empty() {
+        format!(
+            "no visibility rule decides {} there (give each member a Shown region)",
+            names(&failure.undecided)
+        )
+    } else if failure.shown.is_empty() {
+        "no member is shown there".to_string()
+    } else {
+        format!("{} are all shown there", names(&failure.shown))
+    };
+    Some(Diagnostic::new(
+        vec![Field("complementary"), Index(failure.set)],
+        format!(
+            "complementary set {} must show exactly one member at every orientation; at pitch {:.0}°, yaw {:.0}° {what}",
+            failure.set,
+            o.pitch.to_degrees(),
+            o.yaw.to_degrees(),
+        ),
+    ))
 }
 
 /// A region from its file form: a polygon needs three finite vertices with
