@@ -101,4 +101,3 @@ pub fn mirrored_name(name: &str) -> Option<String> {
         .collect();
     any.then(|| segments.join("/"))
 }
-

@@ -157,11 +157,18 @@ impl<'a> PairFinder<'a> {
     /// Pairs `pairs[i]` = (a, b): two shapes or two groups.
     fn explicit_pair(&mut self, i: usize, a: &String, b: &String) {
         let at = vec![Field("pairs"), Index(i)];
-        match (self.shape_index.get(a.as_str()), self.shape_index.get(b.as_str())) {
+        match (
+            self.shape_index.get(a.as_str()),
+            self.shape_index.get(b.as_str()),
+        ) {
             (Some(&x), Some(&y)) => self.explicit_shape_pair(at, (a, x), (b, y)),
             _ if self.group_set.contains(a.as_str()) && self.group_set.contains(b.as_str()) => {
                 if self.group_twin.contains_key(a) || self.group_twin.contains_key(b) {
-                    let twice = if self.group_twin.contains_key(a) { a } else { b };
+                    let twice = if self.group_twin.contains_key(a) {
+                        a
+                    } else {
+                        b
+                    };
                     self.problems
                         .push(Diagnostic::new(at, format!("{twice:?} is paired twice")));
                 } else {
