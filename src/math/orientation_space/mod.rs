@@ -78,16 +78,17 @@ use super::polygon::bounding_box_center;
 use super::triangulation::{Blend, OrientationTriangulation};
 use super::{DMat2, DVec2, DVec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
-use std::fmt;
 
 mod depth_and_covers;
 mod held_order;
 mod lone_carry;
 mod node_layout;
+mod shape_blend;
 mod shape_build;
 mod shape_fill;
 mod shape_space;
 mod shape_views;
+mod space_error;
 mod variant_deltas;
 mod view_weights;
 
@@ -99,6 +100,7 @@ use node_layout::*;
 use shape_build::*;
 use shape_space::*;
 pub use shape_views::*;
+pub use space_error::SpaceError;
 use variant_deltas::*;
 
 /// Spacing of the rotated copies of a pole view, in degrees.
@@ -133,47 +135,6 @@ pub struct Node {
     /// True for the copies at yaw ± 360°.
     pub seam_copy: bool,
 }
-
-/// Why an orientation space cannot be built.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SpaceError {
-    /// No key view at all.
-    NoViews,
-    /// Two key views at the same orientation.
-    CoincidentViews(usize, usize),
-    /// A shape drawn in no view.
-    ShapeNotDrawn(usize),
-    /// A shape's drawings have different sample counts.
-    SampleCountMismatch(usize),
-    /// The drawing list of a shape does not have one entry per view.
-    WrongDrawingCount(usize),
-    /// A shape's mirror twin has another sample count.
-    TwinSampleCountMismatch(usize),
-}
-
-impl fmt::Display for SpaceError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NoViews => write!(f, "the model has no view"),
-            Self::CoincidentViews(a, b) => write!(f, "views {a} and {b} have the same orientation"),
-            Self::ShapeNotDrawn(s) => write!(f, "shape {s} is drawn in no view"),
-            Self::SampleCountMismatch(s) => {
-                write!(f, "shape {s} has contours with different sample counts")
-            }
-            Self::WrongDrawingCount(s) => {
-                write!(f, "shape {s} does not list one drawing slot per view")
-            }
-            Self::TwinSampleCountMismatch(s) => {
-                write!(
-                    f,
-                    "shape {s} and its mirror twin have different sample counts"
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for SpaceError {}
 
 /// A drawing of a shape, relative to its centre.
 #[derive(Clone, Debug, PartialEq)]
@@ -497,83 +458,6 @@ impl OrientationSpace {
             })
             .fold(0.0, f64::max);
         BoundingSphere { center, radius }
-    }
-
-    /// Node weights at an orientation (normalised first).
-    pub fn blend_at(&self, orientation: Orientation) -> Blend {
-        let o = orientation.normalized();
-        self.layout.triangulation.blend(DVec2::new(o.yaw, o.pitch))
-    }
-
-    /// Shape `shape` blended with `blend` and placed for `orientation`.
-    pub fn blend_shape(
-        &self,
-        shape: usize,
-        blend: &Blend,
-        orientation: Orientation,
-    ) -> BlendedShape {
-        let mut offsets = Vec::new();
-        let placed = self.blend_shape_into(shape, blend, orientation, &mut offsets);
-        BlendedShape { offsets, ..placed }
-    }
-
-    /// [`Self::blend_shape`] with the offsets written into `offsets`
-    /// (resized; no allocation once it is large enough); the returned
-    /// shape's own `offsets` are empty.
-    pub fn blend_shape_into(
-        &self,
-        shape: usize,
-        blend: &Blend,
-        orientation: Orientation,
-        offsets: &mut Vec<DVec2>,
-    ) -> BlendedShape {
-        self.blend_shape_expressed_into(shape, blend, orientation, &[], offsets)
-    }
-
-    /// [`Self::blend_shape_into`] with the expression: `weights` are the
-    /// channels' weights ([`Expressions::weights_into`]; empty: at rest),
-    /// each adding its difference, blended with the same node weights.
-    pub fn blend_shape_expressed_into(
-        &self,
-        shape: usize,
-        blend: &Blend,
-        orientation: Orientation,
-        weights: &[f64],
-        offsets: &mut Vec<DVec2>,
-    ) -> BlendedShape {
-        self.blend_shape_weighted_into(shape, blend.entries(), orientation, weights, offsets)
-    }
-
-    /// [`Self::blend_shape_expressed_into`] with any (node, weight) pairs
-    /// (some may be negative, as where drawings are extrapolated).
-    pub fn blend_shape_weighted_into(
-        &self,
-        shape: usize,
-        entries: impl Iterator<Item = (usize, f64)>,
-        orientation: Orientation,
-        weights: &[f64],
-        offsets: &mut Vec<DVec2>,
-    ) -> BlendedShape {
-        let space = &self.shapes[shape];
-        offsets.clear();
-        offsets.resize(space.samples, DVec2::ZERO);
-        let expression = ChannelWeights {
-            channels: &space.channels,
-            weights,
-        };
-        let (residual, mut visibility) =
-            accumulate(&space.drawings, &space.slots, entries, expression, offsets);
-        if !weights.is_empty() {
-            visibility = visibility.clamp(0.0, 1.0);
-        }
-        let basis = orientation.normalized().basis();
-        let anchor = space.anchor.position;
-        BlendedShape {
-            offsets: Vec::new(),
-            center: basis.project(anchor) + residual,
-            depth: basis.depth(anchor),
-            visibility,
-        }
     }
 }
 
