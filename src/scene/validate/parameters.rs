@@ -6,6 +6,7 @@
 
 use super::*;
 use crate::math::expression::{Expressions, Parameter, Term};
+use crate::scene::format::VariantDef;
 use crate::scene::mirror_pairs::mirrored_name;
 use crate::scene::unknown_name::unknown_name;
 
@@ -107,21 +108,8 @@ pub(super) fn parse_shape_variants(
     expressions: &mut Expressions,
     problems: &mut Problems,
 ) -> Vec<ParsedVariant> {
-    let ShapeCheck {
-        scene,
-        shape,
-        label,
-        ..
-    } = cx;
+    let ShapeCheck { shape, label, .. } = cx;
     let mut variants: Vec<ParsedVariant> = Vec::with_capacity(shape.variants.len());
-    let parameter_names = || {
-        let names: Vec<&str> = scene.parameters.iter().map(|p| p.name.as_str()).collect();
-        if names.is_empty() {
-            "the scene declares none".to_string()
-        } else {
-            format!("the scene's: {}", names.join(", "))
-        }
-    };
     for (i, variant) in shape.variants.iter().enumerate() {
         let at = |rest: &[PathKey]| {
             let mut path = vec![Field("variants"), Index(i)];
@@ -152,50 +140,7 @@ pub(super) fn parse_shape_variants(
             );
             continue;
         }
-        let mut terms: Vec<Term> = Vec::with_capacity(variant.at.len());
-        let mut bad = false;
-        for (name, &value) in variant.at.iter() {
-            let here = at(&[Field("at"), Key(name.into())]);
-            let Some(p) = scene.parameters.iter().position(|p| p.name == name) else {
-                problems.report(
-                    here,
-                    format!(
-                        "{label}, variant {i}: unknown parameter {name:?} ({})",
-                        parameter_names()
-                    ),
-                );
-                bad = true;
-                continue;
-            };
-            let parameter = &expressions.parameters[p];
-            match parameter.key_index(value) {
-                Some(j) if j != parameter.rest_index() => {
-                    if terms.iter().any(|&(q, _)| q == p) {
-                        bad = true;
-                    }
-                    terms.push((p, j));
-                }
-                Some(_) => {
-                    problems.report(
-                        here,
-                        format!(
-                            "{label}, variant {i}: {name} = {value} is the rest value, which the contour itself draws"
-                        ),
-                    );
-                    bad = true;
-                }
-                None => {
-                    problems.report(
-                        here,
-                        format!(
-                            "{label}, variant {i}: {name} = {value} is not one of its keys ({}); add it to the parameter's `keys`",
-                            list(&scene.parameters[p].keys)
-                        ),
-                    );
-                    bad = true;
-                }
-            }
-        }
+        let (terms, bad) = variant_terms(cx, (i, variant), &at, expressions, problems);
         let path = match ContourPath::parse_svg(&variant.contour, shape.closed) {
             Ok(path) => path,
             Err(e) => {
@@ -231,6 +176,73 @@ pub(super) fn parse_shape_variants(
         });
     }
     variants
+}
+
+/// The terms of variant i's `at` (parameter, key index), and whether one
+/// is bad (reported, with `at` giving a path under the variant).
+fn variant_terms(
+    cx: &ShapeCheck,
+    (i, variant): (usize, &VariantDef),
+    at: &dyn Fn(&[PathKey]) -> Vec<PathKey>,
+    expressions: &Expressions,
+    problems: &mut Problems,
+) -> (Vec<Term>, bool) {
+    let ShapeCheck { scene, label, .. } = cx;
+    let mut terms: Vec<Term> = Vec::with_capacity(variant.at.len());
+    let mut bad = false;
+    for (name, &value) in variant.at.iter() {
+        let here = at(&[Field("at"), Key(name.into())]);
+        let Some(p) = scene.parameters.iter().position(|p| p.name == name) else {
+            problems.report(
+                here,
+                format!(
+                    "{label}, variant {i}: unknown parameter {name:?} ({})",
+                    parameter_names(scene)
+                ),
+            );
+            bad = true;
+            continue;
+        };
+        let parameter = &expressions.parameters[p];
+        match parameter.key_index(value) {
+            Some(j) if j != parameter.rest_index() => {
+                if terms.iter().any(|&(q, _)| q == p) {
+                    bad = true;
+                }
+                terms.push((p, j));
+            }
+            Some(_) => {
+                problems.report(
+                    here,
+                    format!(
+                        "{label}, variant {i}: {name} = {value} is the rest value, which the contour itself draws"
+                    ),
+                );
+                bad = true;
+            }
+            None => {
+                problems.report(
+                    here,
+                    format!(
+                        "{label}, variant {i}: {name} = {value} is not one of its keys ({}); add it to the parameter's `keys`",
+                        list(&scene.parameters[p].keys)
+                    ),
+                );
+                bad = true;
+            }
+        }
+    }
+    (terms, bad)
+}
+
+/// The scene's parameters, named for a message.
+fn parameter_names(scene: &SceneDef) -> String {
+    let names: Vec<&str> = scene.parameters.iter().map(|p| p.name.as_str()).collect();
+    if names.is_empty() {
+        "the scene declares none".to_string()
+    } else {
+        format!("the scene's: {}", names.join(", "))
+    }
 }
 
 /// Each channel's mirror: the channel whose terms name the mirrored
