@@ -186,98 +186,25 @@ pub fn place_swaps(space: &OrientationSpace) -> Vec<DepthBump> {
         if bi == bj || !done.insert((bi.min(bj), bi.max(bj))) {
             continue;
         }
-        let swapping = |units: &[Unit], x: usize, y: usize| {
-            let di = order.node_depth(units[x], bi) - order.node_depth(units[y], bi);
-            let dj = order.node_depth(units[x], bj) - order.node_depth(units[y], bj);
-            di * dj < 0.0 && di.abs() > DEPTH_TIE_TOLERANCE && dj.abs() > DEPTH_TIE_TOLERANCE
-        };
         let any_swap = order.levels().iter().any(|units| {
             units.len() <= MAX_SWAP_UNITS
-                && (0..units.len()).any(|x| (x + 1..units.len()).any(|y| swapping(units, x, y)))
+                && (0..units.len())
+                    .any(|x| (x + 1..units.len()).any(|y| swapping(order, (bi, bj), units, x, y)))
         });
         if !any_swap {
             continue;
         }
-        let (from, to) = (nodes[i].orientation, nodes[j].orientation);
-        let at = |t: f64| Orientation {
-            pitch: from.pitch + t * (to.pitch - from.pitch),
-            yaw: from.yaw + t * (to.yaw - from.yaw),
-        };
-        let samples: Vec<(f64, ModelPose)> = (1..SWAP_SAMPLES)
-            .map(|k| {
-                let t = k as f64 / SWAP_SAMPLES as f64;
-                (t, pose_model(space, at(t)))
-            })
-            .collect();
+        let samples = edge_samples(space, nodes[i].orientation, nodes[j].orientation);
         for units in order.levels() {
             if units.len() > MAX_SWAP_UNITS {
                 continue;
             }
-            let members: Vec<Vec<usize>> =
-                units.iter().map(|&u| order.members(u).to_vec()).collect();
-            let n = units.len();
-            let mut touching = vec![vec![false; n]; n];
-            let mut pairs = Vec::new();
-            for x in 0..n {
-                for y in x + 1..n {
-                    let t = samples
-                        .iter()
-                        .any(|(_, p)| touch(p, &members[x], &members[y]));
-                    touching[x][y] = t;
-                    touching[y][x] = t;
-                    if t && swapping(units, x, y) {
-                        pairs.push((x, y));
-                    }
-                }
-            }
-            if pairs.is_empty() {
+            let Some((mut edge, pairs)) = EdgeLevel::touching(order, (bi, bj), units, &samples)
+            else {
                 continue;
-            }
-            let mut edge = EdgeLevel {
-                order,
-                nodes: (bi, bj),
-                units,
-                samples: &samples,
-                members,
-                touching,
-                bumps: vec![0.0; n],
-                areas: Default::default(),
             };
             for (x, y) in pairs {
-                let areas = edge.areas(x, y).to_vec();
-                let (di, dj) = (edge.delta(x, y, 0.0), edge.delta(x, y, 1.0));
-                let natural = di / (di - dj);
-                let Some(best) = (0..samples.len()).min_by(|&p, &q| {
-                    areas[p].total_cmp(&areas[q]).then(
-                        (samples[p].0 - natural)
-                            .abs()
-                            .total_cmp(&(samples[q].0 - natural).abs()),
-                    )
-                }) else {
-                    continue;
-                };
-                let t = samples[best].0;
-                let now = edge.delta(x, y, t);
-                // Already crossing within half a sample of the best place.
-                let crossing = (0..=SWAP_SAMPLES * 4)
-                    .map(|k| k as f64 / (SWAP_SAMPLES * 4) as f64)
-                    .find(|&s| edge.delta(x, y, s) * di <= 0.0)
-                    .unwrap_or(natural);
-                if (crossing - t).abs() < 0.5 / SWAP_SAMPLES as f64 {
-                    continue;
-                }
-                // Only a real gain: less overlap than where they cross now.
-                let crossing_sample = edge.crossing(x, y).unwrap_or(best);
-                if areas[best] >= areas[crossing_sample] {
-                    continue;
-                }
-                // Δ(t) + c·t(1 − t) = 0, put on x (+c) or on y (−c).
-                let c = -now / (t * (1.0 - t));
-                if !edge.worsens(x, c, y) {
-                    edge.bumps[x] += c;
-                } else if !edge.worsens(y, -c, x) {
-                    edge.bumps[y] -= c;
-                }
+                edge.place_swap(x, y);
             }
             for (u, &bump) in edge.bumps.iter().enumerate() {
                 if bump != 0.0 {
@@ -292,6 +219,120 @@ pub fn place_swaps(space: &OrientationSpace) -> Vec<DepthBump> {
         }
     }
     out
+}
+
+/// Whether units x and y of `units` swap depth along the edge between
+/// base nodes `(bi, bj)`, beyond ties.
+fn swapping(
+    order: &DepthOrder,
+    (bi, bj): (usize, usize),
+    units: &[Unit],
+    x: usize,
+    y: usize,
+) -> bool {
+    let di = order.node_depth(units[x], bi) - order.node_depth(units[y], bi);
+    let dj = order.node_depth(units[x], bj) - order.node_depth(units[y], bj);
+    di * dj < 0.0 && di.abs() > DEPTH_TIE_TOLERANCE && dj.abs() > DEPTH_TIE_TOLERANCE
+}
+
+/// The model's poses at t = 1/S … (S − 1)/S along the edge `from` → `to`.
+fn edge_samples(
+    space: &OrientationSpace,
+    from: Orientation,
+    to: Orientation,
+) -> Vec<(f64, ModelPose)> {
+    let at = |t: f64| Orientation {
+        pitch: from.pitch + t * (to.pitch - from.pitch),
+        yaw: from.yaw + t * (to.yaw - from.yaw),
+    };
+    (1..SWAP_SAMPLES)
+        .map(|k| {
+            let t = k as f64 / SWAP_SAMPLES as f64;
+            (t, pose_model(space, at(t)))
+        })
+        .collect()
+}
+
+impl<'a> EdgeLevel<'a> {
+    /// One level's `units` on the edge `nodes`, with the pairs that touch
+    /// somewhere along it and swap there; `None` without such a pair.
+    fn touching(
+        order: &'a DepthOrder,
+        nodes: (usize, usize),
+        units: &'a [Unit],
+        samples: &'a [(f64, ModelPose)],
+    ) -> Option<(Self, Vec<(usize, usize)>)> {
+        let members: Vec<Vec<usize>> = units.iter().map(|&u| order.members(u).to_vec()).collect();
+        let n = units.len();
+        let mut touching = vec![vec![false; n]; n];
+        let mut pairs = Vec::new();
+        for x in 0..n {
+            for y in x + 1..n {
+                let t = samples
+                    .iter()
+                    .any(|(_, p)| touch(p, &members[x], &members[y]));
+                touching[x][y] = t;
+                touching[y][x] = t;
+                if t && swapping(order, nodes, units, x, y) {
+                    pairs.push((x, y));
+                }
+            }
+        }
+        if pairs.is_empty() {
+            return None;
+        }
+        let edge = EdgeLevel {
+            order,
+            nodes,
+            units,
+            samples,
+            members,
+            touching,
+            bumps: vec![0.0; n],
+            areas: Default::default(),
+        };
+        Some((edge, pairs))
+    }
+
+    /// Bumps x or y so that their swap falls where they overlap least,
+    /// when that is a real gain and worsens no other pair.
+    fn place_swap(&mut self, x: usize, y: usize) {
+        let samples = self.samples;
+        let areas = self.areas(x, y).to_vec();
+        let (di, dj) = (self.delta(x, y, 0.0), self.delta(x, y, 1.0));
+        let natural = di / (di - dj);
+        let Some(best) = (0..samples.len()).min_by(|&p, &q| {
+            areas[p].total_cmp(&areas[q]).then(
+                (samples[p].0 - natural)
+                    .abs()
+                    .total_cmp(&(samples[q].0 - natural).abs()),
+            )
+        }) else {
+            return;
+        };
+        let t = samples[best].0;
+        let now = self.delta(x, y, t);
+        // Already crossing within half a sample of the best place.
+        let crossing = (0..=SWAP_SAMPLES * 4)
+            .map(|k| k as f64 / (SWAP_SAMPLES * 4) as f64)
+            .find(|&s| self.delta(x, y, s) * di <= 0.0)
+            .unwrap_or(natural);
+        if (crossing - t).abs() < 0.5 / SWAP_SAMPLES as f64 {
+            return;
+        }
+        // Only a real gain: less overlap than where they cross now.
+        let crossing_sample = self.crossing(x, y).unwrap_or(best);
+        if areas[best] >= areas[crossing_sample] {
+            return;
+        }
+        // Δ(t) + c·t(1 − t) = 0, put on x (+c) or on y (−c).
+        let c = -now / (t * (1.0 - t));
+        if !self.worsens(x, c, y) {
+            self.bumps[x] += c;
+        } else if !self.worsens(y, -c, x) {
+            self.bumps[y] -= c;
+        }
+    }
 }
 
 #[cfg(test)]
