@@ -20,12 +20,14 @@ use std::collections::HashMap;
 mod edit;
 mod parameters;
 mod shapes;
+mod timeline;
 
 pub use edit::revalidate;
 
 pub use parameters::ParsedVariant;
 use parameters::*;
 use shapes::*;
+use timeline::validate_timeline;
 
 /// Fewest and most samples per contour a scene may ask for.
 pub const SAMPLE_RANGE: std::ops::RangeInclusive<usize> = 3..=100_000;
@@ -371,97 +373,6 @@ fn validate_light(scene: &SceneDef, problems: &mut Problems) {
                 scene.light.intensity
             ),
         );
-    }
-}
-
-/// The timeline: fps and duration, keys in time order, finite values,
-/// pitch keys within ±90° and without a yaw path.
-fn validate_timeline(scene: &SceneDef, problems: &mut Problems) {
-    let mut report = |path: Vec<PathKey>, message: String| problems.report(path, message);
-    let timeline = &scene.timeline;
-    if not_finite(timeline.fps).is_some() || timeline.fps <= 0.0 {
-        report(
-            vec![Field("timeline"), Field("fps")],
-            format!(
-                "timeline fps must be a positive number, got {}",
-                timeline.fps
-            ),
-        );
-    }
-    if not_finite(timeline.duration).is_some() || timeline.duration < 0.0 {
-        report(
-            vec![Field("timeline"), Field("duration")],
-            format!(
-                "timeline duration must be a number ≥ 0, got {}",
-                timeline.duration
-            ),
-        );
-    }
-    let mut key_times = |track: &'static str, times: Vec<f64>| {
-        for (k, &time) in times.iter().enumerate() {
-            let here = vec![Field("timeline"), Field(track), Index(k), Field("time")];
-            if let Some(problem) = not_finite(time) {
-                report(here, format!("{track} key {k}: time is {problem}"));
-            } else if k > 0 && time <= times[k - 1] {
-                report(
-                    here,
-                    format!(
-                        "{track} key {k}: time {time} is not after the previous key's {}",
-                        times[k - 1]
-                    ),
-                );
-            }
-        }
-    };
-    key_times("pitch", timeline.pitch.iter().map(|k| k.time).collect());
-    key_times("yaw", timeline.yaw.iter().map(|k| k.time).collect());
-    key_times("roll", timeline.roll.iter().map(|k| k.time).collect());
-    key_times("light", timeline.light.iter().map(|k| k.time).collect());
-    for (k, key) in timeline.light.iter().enumerate() {
-        let (x, y, z) = key.direction;
-        let here = vec![
-            Field("timeline"),
-            Field("light"),
-            Index(k),
-            Field("direction"),
-        ];
-        if [x, y, z].iter().any(|v| !v.is_finite()) {
-            report(
-                here,
-                format!("light key {k}: direction ({x}, {y}, {z}) is not finite"),
-            );
-        } else if x == 0.0 && y == 0.0 && z == 0.0 {
-            report(
-                here,
-                format!("light key {k}: direction (0, 0, 0) has no length"),
-            );
-        }
-    }
-    for (track, keys) in [
-        ("pitch", &timeline.pitch),
-        ("yaw", &timeline.yaw),
-        ("roll", &timeline.roll),
-    ] {
-        for (k, key) in keys.iter().enumerate() {
-            let here = |field| vec![Field("timeline"), Field(track), Index(k), Field(field)];
-            if track != "yaw" && !key.path.is_shortest() {
-                report(
-                    here("path"),
-                    format!("{track} key {k}: `path` is for yaw keys only"),
-                );
-            }
-            if let Some(problem) = not_finite(key.value) {
-                report(
-                    here("value"),
-                    format!("{track} key {k}: value is {problem}"),
-                );
-            } else if track == "pitch" && !(-90.0..=90.0).contains(&key.value) {
-                report(
-                    here("value"),
-                    format!("pitch key {k}: pitch {} is outside [-90, 90]", key.value),
-                );
-            }
-        }
     }
 }
 
