@@ -36,7 +36,7 @@ fn character(turns: &[(&str, f64, f64)]) -> Model {
             pitch,
             yaw,
             roll: 5.0,
-            pivot: None,
+            ..Default::default()
         })
         .collect();
     let loaded = parse_scene(&scene_to_ron(&def).unwrap(), "character.scene.ron").unwrap();

@@ -15,6 +15,7 @@ use crate::math::swap_placement::place_swaps;
 use crate::math::view_rules::ViewRules;
 use crate::scene::diagnostic::{Diagnostic, SceneErrors};
 use crate::scene::file::LoadedScene;
+use crate::scene::format::ShapeDef;
 use crate::scene::source_map::PathKey::{Field, Index, Key};
 use crate::scene::validate::ParsedShape;
 use bevy::tasks::{ComputeTaskPool, TaskPool};
@@ -159,103 +160,11 @@ impl Model {
     /// degenerate to sample) come back located in the file.
     pub fn build(loaded: &LoadedScene) -> Result<Self, SceneErrors> {
         let def = &loaded.def;
-        let mut inputs = Vec::with_capacity(def.shapes.len());
-        let mut problems = Vec::new();
-        let mut size: f64 = 0.0;
-        // Shapes sample independently: across the compute task pool's threads.
-        let pool = ComputeTaskPool::get_or_init(TaskPool::default);
-        let sampled_shapes = pool.scope(|scope| {
-            for parsed in &loaded.parsed.shapes {
-                scope.spawn(async move { sample_shape(&paths_of(parsed), parsed.samples) });
-            }
-        });
-        for (s, ((shape, parsed), sampled)) in def
-            .shapes
-            .iter()
-            .zip(&loaded.parsed.shapes)
-            .zip(sampled_shapes)
-            .enumerate()
-        {
-            size = paths_of(parsed)
-                .iter()
-                .flatten()
-                .map(|p| p.extent())
-                .fold(size, f64::max);
-            match sampled {
-                Ok(sampled) => {
-                    let hidden: Vec<bool> = parsed
-                        .contours
-                        .iter()
-                        .map(|c| c.as_ref().is_some_and(|c| c.hidden))
-                        .collect();
-                    let mut views = shape_views(
-                        &sampled,
-                        &hidden,
-                        shape.symmetric,
-                        shape.closed,
-                        shape.anchored,
-                        shape.paints_fill(),
-                    );
-                    let sources: Vec<VariantSource> = parsed
-                        .variants
-                        .iter()
-                        .map(|v| (v.view, v.channel, &v.path, v.hidden))
-                        .collect();
-                    match sample_variants(&sampled, &sources, parsed.samples) {
-                        Ok(variants) => views.variants = variants,
-                        Err((i, e)) => problems.push(Diagnostic::new(
-                            vec![
-                                Field("shapes"),
-                                Index(s),
-                                Field("variants"),
-                                Index(i),
-                                Field("contour"),
-                            ],
-                            format!("shape {:?}, variant {i}: {e}", shape.name),
-                        )),
-                    }
-                    inputs.push(views);
-                }
-                Err((view, e)) => {
-                    let view_name = def.views[view].name.clone();
-                    problems.push(Diagnostic::new(
-                        vec![
-                            Field("shapes"),
-                            Index(s),
-                            Field("contours"),
-                            Key(view_name.clone()),
-                        ],
-                        format!("shape {:?}, view {view_name:?}: {e}", shape.name),
-                    ));
-                }
-            }
-        }
+        let (inputs, problems, size) = sample_scene(loaded);
         if !problems.is_empty() {
             return Err(SceneErrors::locate(&loaded.file, &loaded.source, problems));
         }
-        let views: Vec<Orientation> = def
-            .views
-            .iter()
-            .map(|v| Orientation::from_degrees(v.pitch, v.yaw))
-            .collect();
-        let mut space = OrientationSpace::build_expressed(
-            &views,
-            &inputs,
-            &loaded.parsed.paint,
-            loaded.parsed.expressions.clone(),
-        )
-        .map_err(|e| {
-            SceneErrors::single(
-                &loaded.file,
-                format!("cannot build the orientation space: {e}"),
-            )
-        })?;
-        // A model that reads well from everywhere holds nothing beyond its drawings.
-        space.set_holds_beyond_hull(def.range != crate::scene::format::RangeDef::Everywhere);
-        if loaded.parsed.paint.least_overlap_swaps {
-            let bumps = place_swaps(&space);
-            space.set_depth_bumps(bumps);
-        }
+        let space = scene_space(loaded, &inputs)?;
         let located = |field: &'static str, bad: Vec<(usize, String)>| {
             let problems = bad
                 .into_iter()
@@ -323,6 +232,129 @@ impl Model {
         }
         pose
     }
+}
+
+/// Every shape of the scene sampled (across the compute task pool's
+/// threads): the orientation-space inputs of the shapes that sampled, the
+/// problems (unlocated) of those that did not, and the largest contour
+/// extent.
+fn sample_scene(loaded: &LoadedScene) -> (Vec<ShapeViews>, Vec<Diagnostic>, f64) {
+    let def = &loaded.def;
+    let mut inputs = Vec::with_capacity(def.shapes.len());
+    let mut problems = Vec::new();
+    let mut size: f64 = 0.0;
+    // Shapes sample independently: across the compute task pool's threads.
+    let pool = ComputeTaskPool::get_or_init(TaskPool::default);
+    let sampled_shapes = pool.scope(|scope| {
+        for parsed in &loaded.parsed.shapes {
+            scope.spawn(async move { sample_shape(&paths_of(parsed), parsed.samples) });
+        }
+    });
+    for (s, ((shape, parsed), sampled)) in def
+        .shapes
+        .iter()
+        .zip(&loaded.parsed.shapes)
+        .zip(sampled_shapes)
+        .enumerate()
+    {
+        size = paths_of(parsed)
+            .iter()
+            .flatten()
+            .map(|p| p.extent())
+            .fold(size, f64::max);
+        match sampled {
+            Ok(sampled) => inputs.push(shape_input(s, shape, parsed, &sampled, &mut problems)),
+            Err((view, e)) => {
+                let view_name = def.views[view].name.clone();
+                problems.push(Diagnostic::new(
+                    vec![
+                        Field("shapes"),
+                        Index(s),
+                        Field("contours"),
+                        Key(view_name.clone()),
+                    ],
+                    format!("shape {:?}, view {view_name:?}: {e}", shape.name),
+                ));
+            }
+        }
+    }
+    (inputs, problems, size)
+}
+
+/// The orientation-space input of shape `s` from its sampled contours, with
+/// its variants sampled (a variant that fails adds to `problems`).
+fn shape_input(
+    s: usize,
+    shape: &ShapeDef,
+    parsed: &ParsedShape,
+    sampled: &[Option<SampledContour>],
+    problems: &mut Vec<Diagnostic>,
+) -> ShapeViews {
+    let hidden: Vec<bool> = parsed
+        .contours
+        .iter()
+        .map(|c| c.as_ref().is_some_and(|c| c.hidden))
+        .collect();
+    let mut views = shape_views(
+        sampled,
+        &hidden,
+        shape.symmetric,
+        shape.closed,
+        shape.anchored,
+        shape.paints_fill(),
+    );
+    let sources: Vec<VariantSource> = parsed
+        .variants
+        .iter()
+        .map(|v| (v.view, v.channel, &v.path, v.hidden))
+        .collect();
+    match sample_variants(sampled, &sources, parsed.samples) {
+        Ok(variants) => views.variants = variants,
+        Err((i, e)) => problems.push(Diagnostic::new(
+            vec![
+                Field("shapes"),
+                Index(s),
+                Field("variants"),
+                Index(i),
+                Field("contour"),
+            ],
+            format!("shape {:?}, variant {i}: {e}", shape.name),
+        )),
+    }
+    views
+}
+
+/// The scene's orientation space from the shapes' `inputs`, with its hull
+/// setting and (where the paint asks for them) its swap depth bumps.
+fn scene_space(
+    loaded: &LoadedScene,
+    inputs: &[ShapeViews],
+) -> Result<OrientationSpace, SceneErrors> {
+    let def = &loaded.def;
+    let views: Vec<Orientation> = def
+        .views
+        .iter()
+        .map(|v| Orientation::from_degrees(v.pitch, v.yaw))
+        .collect();
+    let mut space = OrientationSpace::build_expressed(
+        &views,
+        inputs,
+        &loaded.parsed.paint,
+        loaded.parsed.expressions.clone(),
+    )
+    .map_err(|e| {
+        SceneErrors::single(
+            &loaded.file,
+            format!("cannot build the orientation space: {e}"),
+        )
+    })?;
+    // A model that reads well from everywhere holds nothing beyond its drawings.
+    space.set_holds_beyond_hull(def.range != crate::scene::format::RangeDef::Everywhere);
+    if loaded.parsed.paint.least_overlap_swaps {
+        let bumps = place_swaps(&space);
+        space.set_depth_bumps(bumps);
+    }
+    Ok(space)
 }
 
 #[cfg(test)]

@@ -11,8 +11,9 @@ use super::{
     ShadingConstraint, ShadingMaterial, Shape, ShapeBoolean, ShapeContour, ShapeMaterial,
 };
 use crate::math::orientation::Orientation;
-use crate::scene::SceneAsset;
-use crate::scene::format::{LightDef, ShadingDef, TimelineDef};
+use crate::scene::format::{LightDef, ShadingDef, ShapeDef, TimelineDef};
+use crate::scene::validate::ParsedShape;
+use crate::scene::{SceneAsset, SceneDef};
 use bevy::prelude::*;
 
 /// The root of a model spawned from a scene asset.
@@ -64,6 +65,20 @@ pub fn spawn_loaded_scenes(
 pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &SceneAsset) {
     let def = &asset.scene.def;
     let parsed = &asset.scene.parsed;
+    insert_scene_root(commands, root, asset);
+    spawn_key_views(commands, root, def);
+    let materials = spawn_materials(commands, root, def);
+    for (index, (shape, parsed)) in def.shapes.iter().zip(&parsed.shapes).enumerate() {
+        let shape_entity = spawn_shape(commands, root, asset, index, (shape, parsed), &materials);
+        spawn_shape_drawings(commands, shape_entity, parsed);
+    }
+}
+
+/// Inserts the scene-wide components of `asset` (name, light, shading,
+/// timeline, paint order, rules, range, expressions, turns) on `root`.
+fn insert_scene_root(commands: &mut Commands, root: Entity, asset: &SceneAsset) {
+    let def = &asset.scene.def;
+    let parsed = &asset.scene.parsed;
     let name = if def.name.is_empty() {
         asset.scene.file.clone()
     } else {
@@ -93,6 +108,10 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
         },
         super::part_turns::TurnBindings(bindings),
     ));
+}
+
+/// Spawns one [`KeyView`] child of `root` per view of `def`, in order.
+fn spawn_key_views(commands: &mut Commands, root: Entity, def: &SceneDef) {
     for (index, view) in def.views.iter().enumerate() {
         commands.spawn((
             Name::new(view.name.clone()),
@@ -103,8 +122,12 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
             ChildOf(root),
         ));
     }
-    let materials: Vec<Entity> = def
-        .materials
+}
+
+/// Spawns one [`ShadingMaterial`] child of `root` per material of `def`;
+/// returns their entities, in order.
+fn spawn_materials(commands: &mut Commands, root: Entity, def: &SceneDef) -> Vec<Entity> {
+    def.materials
         .iter()
         .map(|m| {
             commands
@@ -118,75 +141,91 @@ pub fn spawn_scene_children(commands: &mut Commands, root: Entity, asset: &Scene
                 ))
                 .id()
         })
-        .collect();
-    for (index, (shape, parsed)) in def.shapes.iter().zip(&parsed.shapes).enumerate() {
-        let mut entity = commands.spawn((
-            Name::new(shape.name.clone()),
-            Shape {
-                index,
-                closed: shape.closed,
-                filled: shape.filled,
-                open_fill: shape.open_fill,
-                fill_rule: shape.fill_rule,
-                symmetric: shape.symmetric,
-                anchored: shape.anchored,
-                samples: parsed.samples,
+        .collect()
+}
+
+/// Spawns shape `index` (its definition and parsed form) as a child of
+/// `root`, with its material, fur, boolean, styles and outline; returns it.
+fn spawn_shape(
+    commands: &mut Commands,
+    root: Entity,
+    asset: &SceneAsset,
+    index: usize,
+    (shape, parsed): (&ShapeDef, &ParsedShape),
+    materials: &[Entity],
+) -> Entity {
+    let def = &asset.scene.def;
+    let mut entity = commands.spawn((
+        Name::new(shape.name.clone()),
+        Shape {
+            index,
+            closed: shape.closed,
+            filled: shape.filled,
+            open_fill: shape.open_fill,
+            fill_rule: shape.fill_rule,
+            symmetric: shape.symmetric,
+            anchored: shape.anchored,
+            samples: parsed.samples,
+        },
+        ChildOf(root),
+    ));
+    if let Some(&material) = materials.get(parsed.material) {
+        entity.insert(ShapeMaterial(material));
+    }
+    if let Some(fur) = &shape.fur {
+        entity.insert(Fur(fur.clone()));
+    }
+    if let Some(boolean) = &parsed.boolean {
+        entity.insert(ShapeBoolean(boolean.clone()));
+    }
+    if let Some(styles) = resolve_shape_styles(def, &asset.scene.parsed, index) {
+        entity.insert(styles);
+    }
+    if let Some(outline) = &shape.outline {
+        entity.insert(Outline {
+            width: outline.width as f32,
+            color: outline.color,
+            units: outline.units,
+        });
+    }
+    entity.id()
+}
+
+/// Spawns the contours, variants and shading constraints of `parsed` as
+/// children of `shape_entity`, in that order.
+fn spawn_shape_drawings(commands: &mut Commands, shape_entity: Entity, parsed: &ParsedShape) {
+    for (view, contour) in parsed.contours.iter().enumerate() {
+        if let Some(contour) = contour {
+            commands.spawn((
+                ShapeContour {
+                    view,
+                    path: contour.path.clone(),
+                    hidden: contour.hidden,
+                },
+                ChildOf(shape_entity),
+            ));
+        }
+    }
+    for variant in &parsed.variants {
+        commands.spawn((
+            super::ShapeVariant {
+                view: variant.view,
+                channel: variant.channel,
+                path: variant.path.clone(),
+                hidden: variant.hidden,
             },
-            ChildOf(root),
+            ChildOf(shape_entity),
         ));
-        if let Some(&material) = materials.get(parsed.material) {
-            entity.insert(ShapeMaterial(material));
-        }
-        if let Some(fur) = &shape.fur {
-            entity.insert(Fur(fur.clone()));
-        }
-        if let Some(boolean) = &parsed.boolean {
-            entity.insert(ShapeBoolean(boolean.clone()));
-        }
-        if let Some(styles) = resolve_shape_styles(def, &asset.scene.parsed, index) {
-            entity.insert(styles);
-        }
-        if let Some(outline) = &shape.outline {
-            entity.insert(Outline {
-                width: outline.width as f32,
-                color: outline.color,
-                units: outline.units,
-            });
-        }
-        let shape_entity = entity.id();
-        for (view, contour) in parsed.contours.iter().enumerate() {
-            if let Some(contour) = contour {
-                commands.spawn((
-                    ShapeContour {
-                        view,
-                        path: contour.path.clone(),
-                        hidden: contour.hidden,
-                    },
-                    ChildOf(shape_entity),
-                ));
-            }
-        }
-        for variant in &parsed.variants {
-            commands.spawn((
-                super::ShapeVariant {
-                    view: variant.view,
-                    channel: variant.channel,
-                    path: variant.path.clone(),
-                    hidden: variant.hidden,
-                },
-                ChildOf(shape_entity),
-            ));
-        }
-        for constraint in &parsed.constraints {
-            commands.spawn((
-                ShadingConstraint {
-                    view: constraint.view,
-                    kind: constraint.kind,
-                    path: constraint.path.clone(),
-                    strength: constraint.strength,
-                },
-                ChildOf(shape_entity),
-            ));
-        }
+    }
+    for constraint in &parsed.constraints {
+        commands.spawn((
+            ShadingConstraint {
+                view: constraint.view,
+                kind: constraint.kind,
+                path: constraint.path.clone(),
+                strength: constraint.strength,
+            },
+            ChildOf(shape_entity),
+        ));
     }
 }

@@ -3,18 +3,22 @@
 use super::build::{VariantSource, sample_shape, sample_variants, shape_views};
 use super::components::*;
 use super::parameters::{ModelParameters, SampledVariants, SceneExpressions, ShapeVariant};
+use super::part_turns::TurnBindings;
 use crate::math::contour_sampling::sample_contour;
 use crate::math::normal_field::{ConstraintEffect, FieldConstraint, place_constraint};
 use crate::math::orientation::Orientation;
-use crate::math::orientation_space::OrientationSpace;
+use crate::math::orientation_space::{OrientationSpace, ShapeViews, SpaceError};
 use crate::math::paint_order::PaintOrder;
+use crate::math::part_turn::{PartTurn, SceneTurn};
 use crate::math::polygon::bounding_box;
 use crate::math::pose::{
-    ModelPose, polyline_normals, polyline_normals_into, pose_model_turned_into,
+    ModelPose, PosedShape, polyline_normals, polyline_normals_into, pose_model_turned_into,
 };
 use crate::math::swap_placement::place_swaps;
 use crate::math::view_rules::ViewRules;
 use crate::scene::format::ConstraintKind;
+use bevy::ecs::query::ROQueryItem;
+use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
 use bevy::tasks::{ComputeTaskPool, TaskPool};
 
@@ -109,32 +113,156 @@ pub fn sample_changed_shapes(
     }
 }
 
+/// What [`rebuild_orientation_spaces`] reads of a root.
+type SpaceRoot = (
+    Entity,
+    &'static Children,
+    Option<&'static Name>,
+    Option<&'static mut ModelSpace>,
+    Option<Ref<'static, ScenePaintOrder>>,
+    Option<Ref<'static, SceneViewRules>>,
+    Option<Ref<'static, SceneExpressions>>,
+    Option<Ref<'static, SceneRange>>,
+);
+
+/// What a space is built from of a sampled shape.
+type SpaceShape = (
+    Entity,
+    Ref<'static, Shape>,
+    Ref<'static, SampledContours>,
+    &'static Children,
+    Option<&'static SampledVariants>,
+);
+
+/// One sampled shape of a root, as a [`SpaceShape`] query gives it.
+type SpaceMember<'a> = ROQueryItem<'a, 'static, SpaceShape>;
+
+/// What one root's space is built or updated from, this frame.
+struct SpaceBuild {
+    orientations: Vec<Orientation>,
+    paint: PaintOrder,
+    rules: ViewRules,
+    holds: bool,
+}
+
+/// A root's key views and sampled shapes, each in index order, and whether a child lost samples.
+fn root_members<'a>(
+    children: &Children,
+    views: &'a Query<Ref<KeyView>>,
+    shapes: &'a Query<SpaceShape>,
+    removed: &[Entity],
+) -> (Vec<Ref<'a, KeyView>>, Vec<SpaceMember<'a>>, bool) {
+    let mut key_views: Vec<Ref<KeyView>> = Vec::new();
+    let mut members = Vec::new();
+    let mut structure_changed = false;
+    for &child in children {
+        if let Ok(view) = views.get(child) {
+            key_views.push(view);
+        }
+        if let Ok(shape) = shapes.get(child) {
+            members.push(shape);
+        }
+        structure_changed |= removed.contains(&child);
+    }
+    key_views.sort_by_key(|v| v.index);
+    members.sort_by_key(|(_, shape, _, _, _)| shape.index);
+    (key_views, members, structure_changed)
+}
+
+/// One member's drawings as the space takes them, its hidden flags and variants included.
+fn member_views(
+    (_, shape, sampled, shape_children, variants): &SpaceMember,
+    view_count: usize,
+    contours: &Query<&ShapeContour>,
+) -> ShapeViews {
+    let mut hidden = vec![false; view_count];
+    for &c in *shape_children {
+        if let Ok(contour) = contours.get(c)
+            && let Some(h) = hidden.get_mut(contour.view)
+        {
+            *h = contour.hidden;
+        }
+    }
+    let mut views = shape_views(
+        &sampled.0,
+        &hidden,
+        shape.symmetric,
+        shape.closed,
+        shape.anchored,
+        shape.paints_fill(),
+    );
+    views.variants = variants.map(|v| v.0.clone()).unwrap_or_default();
+    views
+}
+
+/// Updates a kept space (over the same shapes) in place, with the `changed` shapes' new drawings.
+fn update_space(
+    model: &mut Mut<ModelSpace>,
+    build: SpaceBuild,
+    changed: &[usize],
+    views_changed: bool,
+    views_of: impl Fn(usize) -> ShapeViews,
+) -> Result<(), SpaceError> {
+    if model.rules != build.rules {
+        model.rules = build.rules;
+    }
+    // Only changed shapes' drawings are copied again (all when views changed: hidden flags may).
+    let model = &mut **model;
+    if views_changed {
+        model.inputs = (0..model.shapes.len()).map(views_of).collect();
+    } else {
+        for &i in changed {
+            model.inputs[i] = views_of(i);
+        }
+    }
+    let paint = &build.paint;
+    let space = &mut model.space;
+    let updated = space.update(&build.orientations, &model.inputs, paint, changed);
+    updated.map(|()| {
+        model.space.set_holds_beyond_hull(build.holds);
+        let bumps = if paint.least_overlap_swaps {
+            place_swaps(&model.space)
+        } else {
+            Vec::new()
+        };
+        model.space.set_depth_bumps(bumps);
+    })
+}
+
+/// A whole new space over `shapes`, built from every member's drawings.
+fn build_space(
+    build: SpaceBuild,
+    declared: Option<&Ref<SceneExpressions>>,
+    shapes: Vec<Entity>,
+    views_of: impl Fn(usize) -> ShapeViews,
+) -> Result<ModelSpace, SpaceError> {
+    let inputs: Vec<_> = (0..shapes.len()).map(views_of).collect();
+    let expressions = declared.map(|d| d.expressions.clone()).unwrap_or_default();
+    let paint = &build.paint;
+    let built = OrientationSpace::build_expressed(&build.orientations, &inputs, paint, expressions);
+    built.map(|mut space| {
+        space.set_holds_beyond_hull(build.holds);
+        if paint.least_overlap_swaps {
+            let bumps = place_swaps(&space);
+            space.set_depth_bumps(bumps);
+        }
+        ModelSpace {
+            space,
+            shapes,
+            rules: build.rules,
+            inputs,
+        }
+    })
+}
+
 /// Brings the [`ModelSpace`] of every root up to date: only the shapes whose
 /// samples or settings changed are rebuilt, unless the views or the set of
 /// shapes changed, which rebuilds the whole space.
 pub fn rebuild_orientation_spaces(
     mut commands: Commands,
-    mut roots: Query<
-        (
-            Entity,
-            &Children,
-            Option<&Name>,
-            Option<&mut ModelSpace>,
-            Option<Ref<ScenePaintOrder>>,
-            Option<Ref<SceneViewRules>>,
-            Option<Ref<SceneExpressions>>,
-            Option<Ref<SceneRange>>,
-        ),
-        With<ModelRoot>,
-    >,
+    mut roots: Query<SpaceRoot, With<ModelRoot>>,
     views: Query<Ref<KeyView>>,
-    shapes: Query<(
-        Entity,
-        Ref<Shape>,
-        Ref<SampledContours>,
-        &Children,
-        Option<&SampledVariants>,
-    )>,
+    shapes: Query<SpaceShape>,
     contours: Query<&ShapeContour>,
     mut removed_samples: RemovedComponents<SampledContours>,
 ) {
@@ -149,20 +277,8 @@ pub fn rebuild_orientation_spaces(
         {
             model.space.set_holds_beyond_hull(holds);
         }
-        let mut key_views: Vec<Ref<KeyView>> = Vec::new();
-        let mut members = Vec::new();
-        let mut structure_changed = false;
-        for &child in children {
-            if let Ok(view) = views.get(child) {
-                key_views.push(view);
-            }
-            if let Ok(shape) = shapes.get(child) {
-                members.push(shape);
-            }
-            structure_changed |= removed.contains(&child);
-        }
-        key_views.sort_by_key(|v| v.index);
-        members.sort_by_key(|(_, shape, _, _, _)| shape.index);
+        let (key_views, members, structure_changed) =
+            root_members(children, &views, &shapes, &removed);
         let changed: Vec<usize> = (0..members.len())
             .filter(|&i| members[i].1.is_changed() || members[i].2.is_changed())
             .collect();
@@ -170,107 +286,40 @@ pub fn rebuild_orientation_spaces(
         let order_changed = paint.as_ref().is_some_and(|p| p.is_changed());
         let rules_changed = rules.as_ref().is_some_and(|r| r.is_changed());
         let expressions_changed = declared.as_ref().is_some_and(|d| d.is_changed());
-        if changed.is_empty()
+        let only_rules = changed.is_empty()
             && !views_changed
             && !structure_changed
             && !order_changed
-            && !rules_changed
-            && !expressions_changed
-        {
+            && !expressions_changed;
+        if only_rules && !rules_changed {
             continue;
         }
         // The order by file index, for the shapes that made it into the model.
-        let kept: Vec<usize> = members
-            .iter()
-            .map(|(_, shape, _, _, _)| shape.index)
-            .collect();
+        let kept: Vec<usize> = members.iter().map(|(_, shape, ..)| shape.index).collect();
         let rules = rules.map_or_else(ViewRules::default, |r| r.0.restricted(&kept));
-        if changed.is_empty()
-            && !views_changed
-            && !structure_changed
-            && !order_changed
-            && !expressions_changed
-        {
+        if only_rules {
             // Only the rules changed: the space stands, the poses follow.
             if let Some(mut model) = existing {
                 model.rules = rules;
             }
             continue;
         }
-        let paint = paint.map_or_else(PaintOrder::default, |p| p.0.restricted(&kept));
-        let orientations: Vec<Orientation> = key_views.iter().map(|v| v.orientation).collect();
-        let views_of = |i: usize| {
-            let (_, shape, sampled, shape_children, variants) = &members[i];
-            let mut hidden = vec![false; orientations.len()];
-            for &c in *shape_children {
-                if let Ok(contour) = contours.get(c)
-                    && let Some(h) = hidden.get_mut(contour.view)
-                {
-                    *h = contour.hidden;
-                }
-            }
-            let mut views = shape_views(
-                &sampled.0,
-                &hidden,
-                shape.symmetric,
-                shape.closed,
-                shape.anchored,
-                shape.paints_fill(),
-            );
-            views.variants = variants.map(|v| v.0.clone()).unwrap_or_default();
-            views
+        let build = SpaceBuild {
+            paint: paint.map_or_else(PaintOrder::default, |p| p.0.restricted(&kept)),
+            orientations: key_views.iter().map(|v| v.orientation).collect(),
+            rules,
+            holds,
         };
+        let view_count = build.orientations.len();
+        let views_of = |i: usize| member_views(&members[i], view_count, &contours);
         let entities: Vec<Entity> = members.iter().map(|m| m.0).collect();
         let result = match existing {
             Some(mut model) if model.shapes == entities && !expressions_changed => {
-                if model.rules != rules {
-                    model.rules = rules;
-                }
-                // Only the changed shapes' drawings are copied again (all
-                // of them when the views changed: their hidden flags may).
-                let model = &mut *model;
-                if views_changed {
-                    model.inputs = (0..members.len()).map(views_of).collect();
-                } else {
-                    for &i in &changed {
-                        model.inputs[i] = views_of(i);
-                    }
-                }
-                model
-                    .space
-                    .update(&orientations, &model.inputs, &paint, &changed)
-                    .map(|()| {
-                        model.space.set_holds_beyond_hull(holds);
-                        let bumps = if paint.least_overlap_swaps {
-                            place_swaps(&model.space)
-                        } else {
-                            Vec::new()
-                        };
-                        model.space.set_depth_bumps(bumps);
-                    })
+                update_space(&mut model, build, &changed, views_changed, views_of)
             }
-            _ => {
-                let inputs: Vec<_> = (0..members.len()).map(views_of).collect();
-                let expressions = declared
-                    .as_ref()
-                    .map(|d| d.expressions.clone())
-                    .unwrap_or_default();
-                OrientationSpace::build_expressed(&orientations, &inputs, &paint, expressions).map(
-                    |mut space| {
-                        space.set_holds_beyond_hull(holds);
-                        if paint.least_overlap_swaps {
-                            let bumps = place_swaps(&space);
-                            space.set_depth_bumps(bumps);
-                        }
-                        commands.entity(root).insert(ModelSpace {
-                            space,
-                            shapes: entities,
-                            rules,
-                            inputs,
-                        });
-                    },
-                )
-            }
+            _ => build_space(build, declared.as_ref(), entities, views_of).map(|model| {
+                commands.entity(root).insert(model);
+            }),
         };
         if let Err(e) = result {
             let name = name.map_or("model", |n| n.as_str());
@@ -304,36 +353,126 @@ pub struct PivotedTurns {
     given: Vec<Option<bevy::math::DVec3>>,
 }
 
+/// What [`pose_shapes`] reads of a root: its pose's inputs, and its draw order to write.
+type PoseRoot = (
+    Entity,
+    Ref<'static, ModelOrientation>,
+    Ref<'static, ModelSpace>,
+    &'static mut DrawOrder,
+    Option<Ref<'static, ModelParameters>>,
+    (
+        Option<Ref<'static, super::PartTurns>>,
+        Option<&'static SceneRange>,
+        Option<&'static BeyondRange>,
+        Option<&'static TurnBindings>,
+    ),
+);
+
+/// The shapes [`pose_shapes`] writes the poses of.
+type Posable<'w, 's> = Query<'w, 's, (&'static Shape, Option<&'static mut ShapePose>)>;
+
+/// Re-finds a root's pivots on a new space, part or given pivot (the default too); angles keep.
+fn refresh_pivots(
+    pivoted: &mut HashMap<Entity, PivotedTurns>,
+    root: Entity,
+    resolved: &[SceneTurn],
+    model: &Ref<ModelSpace>,
+    turns_changed: bool,
+) {
+    let same_parts = pivoted.get(&root).is_some_and(|kept| {
+        let mut pairs = kept.turns.iter().zip(&kept.given).zip(resolved);
+        kept.turns.len() == resolved.len()
+            && pairs.all(|((k, given), r)| k.part == r.part && *given == r.pivot)
+    });
+    if turns_changed
+        && same_parts
+        && !model.is_changed()
+        && let Some(kept) = pivoted.get_mut(&root)
+    {
+        for (k, r) in kept.turns.iter_mut().zip(resolved) {
+            *k = r.with_pivot(k.pivot);
+        }
+    } else if model.is_changed() || turns_changed || !pivoted.contains_key(&root) {
+        let parts = model.space.depth_order().parts();
+        let with = super::part_turns::with_pivots(&model.space, &model.inputs, parts, resolved);
+        let given = resolved.iter().map(|r| r.pivot).collect();
+        pivoted.insert(root, PivotedTurns { turns: with, given });
+    }
+}
+
+/// Poses a root's space into `pose`, with its parameter values, turns and range.
+fn pose_root(
+    model: &ModelSpace,
+    orientation: Orientation,
+    values: &[f64],
+    pivots: &[PartTurn],
+    (range, beyond, bindings): (
+        Option<&SceneRange>,
+        Option<&BeyondRange>,
+        Option<&TurnBindings>,
+    ),
+    weights: &mut Vec<f64>,
+    pose: &mut ModelPose,
+) {
+    let space = &model.space;
+    space.expressions().weights_into(values, weights);
+    let derive = beyond.copied().unwrap_or_default() == BeyondRange::Derive;
+    let clamp = |o: Orientation| match range {
+        Some(range) if !derive => range.0.clamp(o),
+        _ => o,
+    };
+    let mut bound = Vec::new();
+    let part_turns = match bindings.filter(|b| !b.0.is_empty()) {
+        Some(b) => {
+            crate::math::part_turn::bound_turns(pivots, &b.0, values, &mut bound);
+            &bound[..]
+        }
+        None => pivots,
+    };
+    let rules = &model.rules;
+    pose_model_turned_into(space, rules, orientation, weights, part_turns, &clamp, pose);
+}
+
+/// Writes one posed shape into its entity's [`ShapePose`], or gives it one.
+fn write_pose(commands: &mut Commands, shapes: &mut Posable, entity: Entity, posed: &PosedShape) {
+    let Ok((shape, current)) = shapes.get_mut(entity) else {
+        return;
+    };
+    match current {
+        Some(mut current) => {
+            let current = &mut *current;
+            current.points.clone_from(&posed.points);
+            polyline_normals_into(&posed.points, shape.closed, &mut current.normals);
+            current.center = posed.center;
+            current.depth = posed.depth;
+            current.visible = posed.visible();
+        }
+        None => {
+            commands.entity(entity).insert(ShapePose {
+                normals: polyline_normals(&posed.points, shape.closed),
+                points: posed.points.clone(),
+                center: posed.center,
+                depth: posed.depth,
+                visible: posed.visible(),
+            });
+        }
+    }
+}
+
 /// Poses the shapes of every root whose orientation, space or
 /// [`ModelParameters`] changed. The poses are written into the shapes'
 /// existing [`ShapePose`]s and a kept [`ModelPose`], so a steady-state
 /// frame allocates nothing; when only parameters changed, only the shapes
 /// they move are written (the others' poses, and what follows from them,
 /// stay untouched).
-#[allow(clippy::type_complexity)]
 pub fn pose_shapes(
     mut commands: Commands,
-    mut roots: Query<
-        (
-            Entity,
-            Ref<ModelOrientation>,
-            Ref<ModelSpace>,
-            &mut DrawOrder,
-            Option<Ref<ModelParameters>>,
-            (
-                Option<Ref<super::PartTurns>>,
-                Option<&SceneRange>,
-                Option<&BeyondRange>,
-                Option<&super::part_turns::TurnBindings>,
-            ),
-        ),
-        With<ModelRoot>,
-    >,
-    mut shapes: Query<(&Shape, Option<&mut ShapePose>)>,
+    mut roots: Query<PoseRoot, With<ModelRoot>>,
+    mut shapes: Posable,
     mut pose: Local<ModelPose>,
-    mut pivoted: Local<bevy::platform::collections::HashMap<Entity, PivotedTurns>>,
+    mut pivoted: Local<HashMap<Entity, PivotedTurns>>,
     mut weights: Local<Vec<f64>>,
-    mut posed_at: Local<bevy::platform::collections::HashMap<Entity, Vec<f64>>>,
+    mut posed_at: Local<HashMap<Entity, Vec<f64>>>,
 ) {
     for (root, orientation, model, mut draw_order, parameters, (turns, range, beyond, bindings)) in
         &mut roots
@@ -350,37 +489,8 @@ pub fn pose_shapes(
         {
             continue;
         }
-        // The turns' pivots, found again when the space changes or a turn's
-        // part or given pivot does (a pivot given or given back to the
-        // default included); a change of angles only keeps them.
         let resolved = turns.as_ref().map_or(&[][..], |t| t.turns.as_slice());
-        let same_parts = pivoted.get(&root).is_some_and(|kept| {
-            kept.turns.len() == resolved.len()
-                && kept
-                    .turns
-                    .iter()
-                    .zip(&kept.given)
-                    .zip(resolved)
-                    .all(|((k, given), r)| k.part == r.part && *given == r.pivot)
-        });
-        if turns_changed
-            && same_parts
-            && !model.is_changed()
-            && let Some(kept) = pivoted.get_mut(&root)
-        {
-            for (k, r) in kept.turns.iter_mut().zip(resolved) {
-                *k = r.with_pivot(k.pivot);
-            }
-        } else if model.is_changed() || turns_changed || !pivoted.contains_key(&root) {
-            let with = super::part_turns::with_pivots(
-                &model.space,
-                &model.inputs,
-                model.space.depth_order().parts(),
-                resolved,
-            );
-            let given = resolved.iter().map(|r| r.pivot).collect();
-            pivoted.insert(root, PivotedTurns { turns: with, given });
-        }
+        refresh_pivots(&mut pivoted, root, resolved, &model, turns_changed);
         let only_parameters = !orientation.is_changed() && !model.is_changed() && !turns_changed;
         let before = posed_at.get(&root);
         let moved: Vec<usize> = (0..values.len())
@@ -389,29 +499,15 @@ pub fn pose_shapes(
         if only_parameters && moved.is_empty() {
             continue;
         }
-        let space = &model.space;
-        space.expressions().weights_into(values, &mut weights);
-        let derive = beyond.copied().unwrap_or_default() == BeyondRange::Derive;
-        let clamp = |o: Orientation| match range {
-            Some(range) if !derive => range.0.clamp(o),
-            _ => o,
-        };
         let pivots = pivoted.get(&root).map_or(&[][..], |t| t.turns.as_slice());
-        let mut bound = Vec::new();
-        let part_turns = match bindings.filter(|b| !b.0.is_empty()) {
-            Some(b) => {
-                crate::math::part_turn::bound_turns(pivots, &b.0, values, &mut bound);
-                &bound[..]
-            }
-            None => pivots,
-        };
-        pose_model_turned_into(
-            space,
-            &model.rules,
+        let limits = (range, beyond, bindings);
+        pose_root(
+            &model,
             orientation.0,
-            &weights,
-            part_turns,
-            &clamp,
+            values,
+            pivots,
+            limits,
+            &mut weights,
             &mut pose,
         );
         let remembered = posed_at.entry(root).or_default();
@@ -424,33 +520,11 @@ pub fn pose_shapes(
         for posed in &pose.shapes {
             if only_parameters
                 && !turns_a_part
-                && !moved.iter().any(|&p| space.moved_by(posed.shape, p))
+                && !moved.iter().any(|&p| model.space.moved_by(posed.shape, p))
             {
                 continue;
             }
-            let entity = model.shapes[posed.shape];
-            let Ok((shape, current)) = shapes.get_mut(entity) else {
-                continue;
-            };
-            match current {
-                Some(mut current) => {
-                    let current = &mut *current;
-                    current.points.clone_from(&posed.points);
-                    polyline_normals_into(&posed.points, shape.closed, &mut current.normals);
-                    current.center = posed.center;
-                    current.depth = posed.depth;
-                    current.visible = posed.visible();
-                }
-                None => {
-                    commands.entity(entity).insert(ShapePose {
-                        normals: polyline_normals(&posed.points, shape.closed),
-                        points: posed.points.clone(),
-                        center: posed.center,
-                        depth: posed.depth,
-                        visible: posed.visible(),
-                    });
-                }
-            }
+            write_pose(&mut commands, &mut shapes, model.shapes[posed.shape], posed);
         }
         let order = pose.draw_order.iter().map(|&s| model.shapes[s]);
         draw_order.0.clear();

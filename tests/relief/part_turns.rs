@@ -34,7 +34,7 @@ fn model_with(scene: &std::path::Path, turns: &[(&str, f64, f64, f64)]) -> Model
             pitch,
             yaw,
             roll,
-            pivot: None,
+            ..Default::default()
         })
         .collect();
     Model::build(&loaded).unwrap()

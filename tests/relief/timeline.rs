@@ -363,13 +363,11 @@ fn a_lagging_head_trails_the_bodys_turn_and_catches_up() {
         .parts
         .iter()
         .position(|p| p == "Head");
-    let turned = vec![SceneTurn {
-        part: head.unwrap(),
-        pitch: 0.0,
-        yaw: 20f64.to_radians(),
-        roll: 0.0,
-        pivot: None,
-    }];
+    let turned = vec![SceneTurn::new(
+        head.unwrap(),
+        [0.0, 20f64.to_radians(), 0.0],
+        None,
+    )];
     app.world_mut().resource_mut::<SceneTime>().0 = 0.7;
     app.update();
     app.world_mut().get_mut::<SceneTurns>(root).unwrap().0 = turned.clone();

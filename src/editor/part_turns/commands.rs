@@ -113,10 +113,7 @@ fn change_turn(
         None => {
             scene.turns.push(PartTurnDef {
                 part: part.to_string(),
-                pitch: 0.0,
-                yaw: 0.0,
-                roll: 0.0,
-                pivot: None,
+                ..Default::default()
             });
             scene.turns.len() - 1
         }

@@ -243,13 +243,11 @@ impl EditorState {
         for (i, part) in parts.iter().enumerate() {
             let a = self.shown_turn(part, time);
             let (pivot, _) = self.part_pivot(part)?;
-            turns.push(PartTurn {
-                part: i,
-                pitch: a.pitch.to_radians(),
-                yaw: a.yaw.to_radians(),
-                roll: a.roll.to_radians(),
+            turns.push(PartTurn::new(
+                i,
+                [a.pitch, a.yaw, a.roll].map(f64::to_radians),
                 pivot,
-            });
+            ));
         }
         let values: Vec<f64> = self
             .document

@@ -62,10 +62,7 @@ impl DefaultPivots {
             .iter()
             .map(|part| PartTurnDef {
                 part: part.clone(),
-                pitch: 0.0,
-                yaw: 0.0,
-                roll: 0.0,
-                pivot: None,
+                ..Default::default()
             })
             .collect();
         let loaded =

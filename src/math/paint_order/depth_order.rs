@@ -3,6 +3,7 @@
 
 use super::overlap_memo::{LevelInputs, ViewConstraints, ViewMemo};
 use super::*;
+use crate::math::orientation::ViewBasis;
 use crate::math::parallel::parallel_map;
 use crate::math::view_rules::LevelConstraint;
 
@@ -47,51 +48,17 @@ impl DepthOrder {
         }
         let part_count = order.part_parents.len();
         let units = shape_count + part_count;
-        let unit_index = |u: Unit| match u {
-            Unit::Shape(s) => s,
-            Unit::Part(p) => shape_count + p,
-        };
-        let mut levels: Vec<Vec<Unit>> = vec![Vec::new(); 1 + part_count];
-        for s in 0..shape_count {
-            levels[order.part_of(s).map_or(0, |p| p + 1)].push(Unit::Shape(s));
-        }
-        for (p, parent) in order.part_parents.iter().enumerate() {
-            levels[parent.map_or(0, |q| q + 1)].push(Unit::Part(p));
-        }
+        let levels = unit_levels(order, shape_count);
         // Members (shapes) of every unit, and the tie-break.
-        let mut members: Vec<Vec<usize>> = (0..units)
-            .map(|u| if u < shape_count { vec![u] } else { Vec::new() })
-            .collect();
-        for s in 0..shape_count {
-            let mut part = order.part_of(s);
-            for _ in 0..=part_count {
-                let Some(p) = part else { break };
-                members[shape_count + p].push(s);
-                part = order.part_parents[p];
-            }
-        }
-        let first_shape: Vec<usize> = members
-            .iter()
-            .map(|m| m.iter().copied().min().unwrap_or(usize::MAX))
-            .collect();
+        let members = unit_members(order, shape_count);
+        let first_shape = first_shapes(&members);
         let base_nodes = nodes.len();
         // The key views' corrections, each view on its own and the views
         // across the cores: its drawn order's pairs tested (or remembered)
         // and chained level by level.
-        let level_units: Vec<Vec<usize>> = levels
-            .iter()
-            .map(|level| level.iter().map(|&u| unit_index(u)).collect())
-            .collect();
+        let level_units = level_unit_indices(&levels, shape_count);
         let (view_memos, forgotten, same_structure) = memo.start_build(&levels, &members);
-        let mut view_memos: Vec<Option<ViewMemo>> = view_memos.into_iter().map(Some).collect();
-        let jobs: Vec<(usize, usize, Option<ViewMemo>)> = nodes
-            .iter()
-            .enumerate()
-            .filter_map(|(n, (_, how))| match *how {
-                NodeDepths::Key(k) => Some((n, k, view_memos.get_mut(k).and_then(Option::take))),
-                _ => None,
-            })
-            .collect();
+        let jobs = key_view_jobs(nodes, view_memos);
         let key_corrections: Vec<(usize, Vec<f64>)> = parallel_map(jobs, |(n, k, view)| {
             let (mut fresh_known, mut fresh_constraints) = (Vec::new(), ViewConstraints::default());
             let view = view.unwrap_or_else(|| {
@@ -121,38 +88,11 @@ impl DepthOrder {
                 })
             });
             let key_basis = keys[k].normalized().basis();
-            let mut corrections = vec![0.0; units];
-            for (units_here, constraints) in level_units.iter().zip(&by_level) {
-                let anchor_depths: Vec<f64> = units_here
-                    .iter()
-                    .map(|&u| key_basis.depth(anchors[u]))
-                    .collect();
-                for (component, before) in components(units_here.len(), constraints) {
-                    let keys: Vec<f64> = component.iter().map(|&i| anchor_depths[i]).collect();
-                    let chain = linear_extension(&keys, &before);
-                    let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
-                    for (&i, delta) in chain.iter().zip(order_corrections(&chained, ORDER_MARGIN)) {
-                        corrections[units_here[component[i]]] = delta;
-                    }
-                }
-            }
+            let corrections =
+                chained_corrections(&level_units, &by_level, &key_basis, anchors, units);
             (n, corrections)
         });
-        let mut key_corrections = key_corrections.into_iter().peekable();
-        let mut corrections = vec![0.0; units * base_nodes];
-        let mut depths = vec![0.0; units * base_nodes];
-        for (n, &(orientation, how)) in nodes.iter().enumerate() {
-            if let NodeDepths::Key(_) = how {
-                let basis = orientation.normalized().basis();
-                let at_key = key_corrections
-                    .next_if(|(m, _)| *m == n)
-                    .map_or_else(|| vec![0.0; units], |(_, c)| c);
-                for (u, delta) in at_key.into_iter().enumerate() {
-                    corrections[u * base_nodes + n] = delta;
-                    depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
-                }
-            }
-        }
+        let (corrections, depths) = key_node_depths(nodes, anchors, key_corrections, units);
         let mut built = Self {
             shape_count,
             base_nodes,
@@ -451,6 +391,130 @@ pub(super) fn view_ranks(
         }
     }
     ranks
+}
+
+/// The units sorted against each other at each level: level 0 the top,
+/// level p + 1 the children of part p (shapes first, then parts).
+fn unit_levels(order: &PaintOrder, shape_count: usize) -> Vec<Vec<Unit>> {
+    let part_count = order.part_parents.len();
+    let mut levels: Vec<Vec<Unit>> = vec![Vec::new(); 1 + part_count];
+    for s in 0..shape_count {
+        levels[order.part_of(s).map_or(0, |p| p + 1)].push(Unit::Shape(s));
+    }
+    for (p, parent) in order.part_parents.iter().enumerate() {
+        levels[parent.map_or(0, |q| q + 1)].push(Unit::Part(p));
+    }
+    levels
+}
+
+/// The shapes of every unit (shapes, then parts): a shape itself, a part
+/// every shape inside it at any depth.
+fn unit_members(order: &PaintOrder, shape_count: usize) -> Vec<Vec<usize>> {
+    let part_count = order.part_parents.len();
+    let units = shape_count + part_count;
+    let mut members: Vec<Vec<usize>> = (0..units)
+        .map(|u| if u < shape_count { vec![u] } else { Vec::new() })
+        .collect();
+    for s in 0..shape_count {
+        let mut part = order.part_of(s);
+        for _ in 0..=part_count {
+            let Some(p) = part else { break };
+            members[shape_count + p].push(s);
+            part = order.part_parents[p];
+        }
+    }
+    members
+}
+
+/// Each level's units as their indices in the depth rows (shapes, then parts).
+fn level_unit_indices(levels: &[Vec<Unit>], shape_count: usize) -> Vec<Vec<usize>> {
+    let unit_index = |u: Unit| match u {
+        Unit::Shape(s) => s,
+        Unit::Part(p) => shape_count + p,
+    };
+    levels
+        .iter()
+        .map(|level| level.iter().map(|&u| unit_index(u)).collect())
+        .collect()
+}
+
+/// Each unit's first member shape (the tie-break; `usize::MAX` when empty).
+fn first_shapes(members: &[Vec<usize>]) -> Vec<usize> {
+    members
+        .iter()
+        .map(|m| m.iter().copied().min().unwrap_or(usize::MAX))
+        .collect()
+}
+
+/// The key nodes in node order, each with its key view and that view's memo
+/// (taken out of `view_memos`, so each view's memo goes to one job).
+fn key_view_jobs<'a>(
+    nodes: &[(Orientation, NodeDepths)],
+    view_memos: Vec<ViewMemo<'a>>,
+) -> Vec<(usize, usize, Option<ViewMemo<'a>>)> {
+    let mut view_memos: Vec<Option<ViewMemo>> = view_memos.into_iter().map(Some).collect();
+    nodes
+        .iter()
+        .enumerate()
+        .filter_map(|(n, (_, how))| match *how {
+            NodeDepths::Key(k) => Some((n, k, view_memos.get_mut(k).and_then(Option::take))),
+            _ => None,
+        })
+        .collect()
+}
+
+/// A key view's correction of each of the `units` units: each level's constrained sets
+/// chained by their anchors' depths in `key_basis`, corrected apart.
+fn chained_corrections(
+    level_units: &[Vec<usize>],
+    by_level: &[Vec<(usize, usize)>],
+    key_basis: &ViewBasis,
+    anchors: &[DVec3],
+    units: usize,
+) -> Vec<f64> {
+    let mut corrections = vec![0.0; units];
+    for (units_here, constraints) in level_units.iter().zip(by_level) {
+        let anchor_depths: Vec<f64> = units_here
+            .iter()
+            .map(|&u| key_basis.depth(anchors[u]))
+            .collect();
+        for (component, before) in components(units_here.len(), constraints) {
+            let keys: Vec<f64> = component.iter().map(|&i| anchor_depths[i]).collect();
+            let chain = linear_extension(&keys, &before);
+            let chained: Vec<f64> = chain.iter().map(|&i| keys[i]).collect();
+            for (&i, delta) in chain.iter().zip(order_corrections(&chained, ORDER_MARGIN)) {
+                corrections[units_here[component[i]]] = delta;
+            }
+        }
+    }
+    corrections
+}
+
+/// The corrections and depths (unit-major, `units` × nodes) with the key
+/// nodes' filled from `key_corrections` (in node order) and the rest zero.
+fn key_node_depths(
+    nodes: &[(Orientation, NodeDepths)],
+    anchors: &[DVec3],
+    key_corrections: Vec<(usize, Vec<f64>)>,
+    units: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let base_nodes = nodes.len();
+    let mut key_corrections = key_corrections.into_iter().peekable();
+    let mut corrections = vec![0.0; units * base_nodes];
+    let mut depths = vec![0.0; units * base_nodes];
+    for (n, &(orientation, how)) in nodes.iter().enumerate() {
+        if let NodeDepths::Key(_) = how {
+            let basis = orientation.normalized().basis();
+            let at_key = key_corrections
+                .next_if(|(m, _)| *m == n)
+                .map_or_else(|| vec![0.0; units], |(_, c)| c);
+            for (u, delta) in at_key.into_iter().enumerate() {
+                corrections[u * base_nodes + n] = delta;
+                depths[u * base_nodes + n] = basis.depth(anchors[u]) + delta;
+            }
+        }
+    }
+    (corrections, depths)
 }
 
 /// The connected sets of units with at least one constraint, each with its

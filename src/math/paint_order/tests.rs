@@ -356,23 +356,31 @@ fn the_overlap_memo_computes_each_pair_once_and_forgets_only_an_edited_shapes() 
     assert!(memo.fits(4, 2) && !memo.fits(5, 2) && !memo.fits(4, 3));
 }
 
-#[test]
-fn a_depth_order_remembered_across_edits_equals_one_built_afresh() {
-    // 14 squares in 3 views, in two nested parts, edited one at a time:
-    // moved (its pairs forgotten), hidden in a view, the views' drawn
-    // orders and the parts changed. The remembered build must equal a
-    // fresh one every time.
-    use crate::math::rng::Rng;
+/// The scene the remembered-build test edits: `count` squares drawn in
+/// `views` key views, two nested parts, random anchors.
+struct EditedScene {
+    count: usize,
+    views: usize,
+    drawings: Vec<Vec<Vec<DVec2>>>,
+    hidden: Vec<Vec<bool>>,
+    keys: [Orientation; 3],
+    nodes: Vec<(Orientation, NodeDepths)>,
+    anchors: Vec<DVec3>,
+    order: PaintOrder,
+}
+
+/// The remembered-build test's scene before any edit: 14 squares in 3
+/// views, drawings then anchors drawn from `rng`.
+fn edited_scene(rng: &mut crate::math::rng::Rng) -> EditedScene {
     let (count, views) = (14, 3);
-    let mut rng = Rng::new(7);
-    let mut drawings: Vec<Vec<Vec<DVec2>>> = (0..count)
+    let drawings: Vec<Vec<Vec<DVec2>>> = (0..count)
         .map(|_| {
             (0..views)
                 .map(|_| square(rng.unit() * 3.0, rng.unit() * 3.0, 0.5 + rng.unit()))
                 .collect()
         })
         .collect();
-    let mut hidden = vec![vec![false; views]; count];
+    let hidden = vec![vec![false; views]; count];
     let keys = [
         Orientation::FRONT,
         Orientation::from_degrees(0.0, 90.0),
@@ -383,7 +391,7 @@ fn a_depth_order_remembered_across_edits_equals_one_built_afresh() {
     let anchors: Vec<DVec3> = (0..count + 2)
         .map(|_| DVec3::new(rng.unit(), rng.unit(), rng.unit()))
         .collect();
-    let mut order = PaintOrder {
+    let order = PaintOrder {
         least_overlap_swaps: false,
         mirror: None,
         part_parents: vec![None, Some(0)],
@@ -394,56 +402,93 @@ fn a_depth_order_remembered_across_edits_equals_one_built_afresh() {
             .map(|k| (0..count).map(|s| (s * (k + 3)) % count).collect())
             .collect(),
     };
+    EditedScene {
+        count,
+        views,
+        drawings,
+        hidden,
+        keys,
+        nodes,
+        anchors,
+        order,
+    }
+}
+
+/// Edits `scene` for `round` (by `round % 4`: moves a drawing, toggles a
+/// drawing hidden, swaps two shapes in a drawn order, or moves a shape to
+/// another part); returns the moved shape, whose pairs are to be forgotten.
+fn edit_scene(
+    scene: &mut EditedScene,
+    rng: &mut crate::math::rng::Rng,
+    round: usize,
+) -> Option<usize> {
+    let (count, views) = (scene.count, scene.views);
+    match round % 4 {
+        0 => {
+            let s = rng.below(count);
+            let k = rng.below(views);
+            scene.drawings[s][k] = square(rng.unit() * 3.0, rng.unit() * 3.0, 1.0);
+            Some(s)
+        }
+        1 => {
+            let (s, k) = (rng.below(count), rng.below(views));
+            scene.hidden[s][k] = !scene.hidden[s][k];
+            None
+        }
+        2 => {
+            let k = rng.below(views);
+            scene.order.views[k].swap(rng.below(count), rng.below(count));
+            None
+        }
+        _ => {
+            let s = rng.below(count);
+            scene.order.shape_parts[s] = [None, Some(0), Some(1)][rng.below(3)];
+            None
+        }
+    }
+}
+
+/// Every drawing of `scene` as shown (`None` where hidden or degenerate).
+fn shown_scene(scene: &EditedScene) -> Vec<Vec<Option<ShownDrawing<'_>>>> {
+    (0..scene.count)
+        .map(|s| {
+            (0..scene.views)
+                .map(|k| {
+                    (!scene.hidden[s][k])
+                        .then(|| ShownDrawing::new(&scene.drawings[s][k], true))
+                        .flatten()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn a_depth_order_remembered_across_edits_equals_one_built_afresh() {
+    // 14 squares in 3 views, in two nested parts, edited one at a time:
+    // moved (its pairs forgotten), hidden in a view, the views' drawn
+    // orders and the parts changed. The remembered build must equal a
+    // fresh one every time.
+    use crate::math::rng::Rng;
+    let mut rng = Rng::new(7);
+    let mut scene = edited_scene(&mut rng);
     let mut memo = OverlapMemo::default();
     for round in 0..12 {
-        let forgotten = match round % 4 {
-            0 => {
-                let s = rng.below(count);
-                let k = rng.below(views);
-                drawings[s][k] = square(rng.unit() * 3.0, rng.unit() * 3.0, 1.0);
-                Some(s)
-            }
-            1 => {
-                let (s, k) = (rng.below(count), rng.below(views));
-                hidden[s][k] = !hidden[s][k];
-                None
-            }
-            2 => {
-                let k = rng.below(views);
-                order.views[k].swap(rng.below(count), rng.below(count));
-                None
-            }
-            _ => {
-                let s = rng.below(count);
-                order.shape_parts[s] = [None, Some(0), Some(1)][rng.below(3)];
-                None
-            }
-        };
+        let forgotten = edit_scene(&mut scene, &mut rng, round);
         if let Some(s) = forgotten {
             memo.forget(s);
         }
-        let shown: Vec<Vec<Option<ShownDrawing>>> = (0..count)
-            .map(|s| {
-                (0..views)
-                    .map(|k| {
-                        (!hidden[s][k])
-                            .then(|| ShownDrawing::new(&drawings[s][k], true))
-                            .flatten()
-                    })
-                    .collect()
-            })
-            .collect();
-        let remembered = DepthOrder::build_remembering(
-            &order,
-            &keys,
-            &shown,
-            &anchors,
-            &nodes,
-            &[],
-            &[],
-            &mut memo,
-        );
-        let fresh = DepthOrder::build(&order, &keys, &shown, &anchors, &nodes);
+        let shown = shown_scene(&scene);
+        let EditedScene {
+            keys,
+            nodes,
+            anchors,
+            order,
+            ..
+        } = &scene;
+        let remembered =
+            DepthOrder::build_remembering(order, keys, &shown, anchors, nodes, &[], &[], &mut memo);
+        let fresh = DepthOrder::build(order, keys, &shown, anchors, nodes);
         assert_eq!(remembered, fresh, "round {round}");
     }
 }

@@ -63,13 +63,7 @@ mod tests {
 
     #[test]
     fn a_bound_parameter_adds_its_scaled_value_to_the_parts_angle() {
-        let turn = PartTurn {
-            part: 3,
-            pitch: 0.1,
-            yaw: 0.2,
-            roll: 0.0,
-            pivot: DVec3::ZERO,
-        };
+        let turn = PartTurn::new(3, [0.1, 0.2, 0.0], DVec3::ZERO);
         let bindings = [
             TurnBinding {
                 parameter: 1,

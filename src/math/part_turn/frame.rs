@@ -135,13 +135,7 @@ mod tests {
     #[test]
     fn a_head_turned_30_degrees_at_the_front_is_posed_at_yaw_30_with_its_pivot_in_place() {
         let q = DVec3::new(0.1, -0.5, 0.2);
-        let turn = PartTurn {
-            part: 0,
-            pitch: 0.0,
-            yaw: 30f64.to_radians(),
-            roll: 0.0,
-            pivot: q,
-        };
+        let turn = PartTurn::new(0, [0.0, 30f64.to_radians(), 0.0], q);
         let frames = part_frames(&parts(&[None, None]), Orientation::FRONT, &[turn], &same);
         let head = frames[0].unwrap();
         assert!((head.orientation.yaw - 30f64.to_radians()).abs() < 1e-12);
@@ -168,12 +162,9 @@ mod tests {
                 yaw: r(3.1),
             };
             let turns: Vec<PartTurn> = (0..3)
-                .map(|part| PartTurn {
-                    part,
-                    pitch: r(0.5),
-                    yaw: r(1.0),
-                    roll: r(0.6),
-                    pivot: DVec3::new(r(1.0), r(1.0), r(1.0)),
+                .map(|part| {
+                    let angles = [r(0.5), r(1.0), r(0.6)];
+                    PartTurn::new(part, angles, DVec3::new(r(1.0), r(1.0), r(1.0)))
                 })
                 .collect();
             // The model's range keeps pitch within ±60°.

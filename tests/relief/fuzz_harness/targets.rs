@@ -104,7 +104,7 @@ fn scene(text: &str, rng: &mut Rng) {
             pitch,
             yaw,
             roll,
-            pivot: None,
+            ..Default::default()
         });
     }
     // Half the time the scene is left/right symmetric, so that its
