@@ -4,7 +4,8 @@
 //! reverse view).
 
 use super::*;
-use crate::math::paint_order::DrawingBoxes;
+use crate::math::paint_order::{DrawingBoxes, covered_in_view_bounded};
+use crate::math::polygon::bounding_box;
 
 /// The depth order and which drawings the key views cover: first the order
 /// as the drawings give it, then — when a reversed key view covers some
@@ -189,7 +190,23 @@ pub(super) fn covered_at_keys(
                 _ => None,
             })
             .collect();
+        // The boxes of the shown drawings are known; a hidden one's is found.
+        let bounds: Vec<Option<(DVec2, DVec2)>> = drawn
+            .iter()
+            .zip(shown)
+            .map(|(d, shown)| match &shown[k] {
+                Some(s) => Some(s.bounds),
+                None => d.and_then(bounding_box),
+            })
+            .collect();
         // Key view k is base node k.
-        covered_in_view(order, k, &drawn, &covers, previous.get(k), changed)
+        covered_in_view_bounded(
+            order,
+            k,
+            (&drawn, &bounds),
+            &covers,
+            previous.get(k),
+            changed,
+        )
     })
 }

@@ -71,7 +71,7 @@ use super::correspondence::{best_index_map, remap};
 use super::index_map::IndexMap;
 use super::orientation::{MIRROR_X, Orientation, pole_image_rotation, rotation_matrix, wrap_angle};
 use super::paint_order::{
-    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover, covered_in_view,
+    DepthOrder, NodeDepths, OverlapMemo, PaintOrder, ShownDrawing, ViewCover,
 };
 use super::parallel::parallel_map;
 use super::polygon::bounding_box_center;
@@ -215,6 +215,8 @@ pub struct OrientationSpace {
     /// Each shape's reach about its anchor (see [`shape_reach`]), kept
     /// with the shape for [`Self::bounding_sphere`].
     reaches: Vec<f64>,
+    /// Each shape's own anchor, kept for [`Self::update`].
+    own_anchors: Vec<OwnAnchor>,
 }
 
 impl OrientationSpace {
@@ -246,7 +248,7 @@ impl OrientationSpace {
         expressions: Expressions,
     ) -> Result<Self, SpaceError> {
         let layout = NodeLayout::build(views, Mirrors::of(shapes, paint))?;
-        let anchors = placement_anchors(&layout, shapes, paint)?;
+        let (anchors, own_anchors) = placement_anchors(&layout, shapes, paint, &[], &[])?;
         let carried = carry_lone_shapes(&layout, shapes, paint);
         let mut overlaps = OverlapMemo::default();
         let (order, covered, covers) = ordered_and_covered(
@@ -277,6 +279,7 @@ impl OrientationSpace {
         Ok(Self {
             layout,
             reaches: built.iter().map(shape_reach).collect(),
+            own_anchors,
             shapes: built,
             order,
             overlaps,
@@ -314,7 +317,9 @@ impl OrientationSpace {
             self.holds = holds;
             return Ok(());
         }
-        let anchors = placement_anchors(&self.layout, shapes, paint)?;
+        let (anchors, own_anchors) =
+            placement_anchors(&self.layout, shapes, paint, &self.own_anchors, changed)?;
+        self.own_anchors = own_anchors;
         for &s in changed {
             self.overlaps.forget(s);
         }

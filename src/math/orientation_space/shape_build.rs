@@ -65,14 +65,29 @@ pub(super) fn own_anchor(
     Ok(solve_anchor(&observations))
 }
 
+/// A shape's own anchor, with what it was solved from beyond the shape's
+/// drawings: its twin (whose mirrored centres it reads) and whether it is
+/// alone (then it reads none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct OwnAnchor {
+    anchor: Anchor,
+    twin: usize,
+    lone: bool,
+}
+
 /// The anchor every shape moves on: its own, or, in a part, the mean of the
 /// own anchors of the anchored shapes of its outermost part (Rivers et al.
 /// §5.2); a part without an anchored shape is anchorless (the origin).
+/// With every shape's own anchor: those in `kept` are taken again for the
+/// shapes not in `changed` whose twin is not either and whose twin and
+/// loneliness are as they were; the others are solved.
 pub(super) fn placement_anchors(
     layout: &NodeLayout,
     shapes: &[ShapeViews],
     paint: &PaintOrder,
-) -> Result<Vec<Anchor>, SpaceError> {
+    kept: &[OwnAnchor],
+    changed: &[usize],
+) -> Result<(Vec<Anchor>, Vec<OwnAnchor>), SpaceError> {
     let keys = &layout.keys;
     let mirror_keys: Vec<usize> = if layout.mirrors == Mirrors::Model {
         layout
@@ -89,34 +104,48 @@ pub(super) fn placement_anchors(
     let twin = |s: usize| paint.mirror.as_ref().map_or(s, |m| m.shape(s));
     // A lone shape is not mirrored: its anchor is its drawings' alone.
     let lone = |s: usize| paint.mirror.as_ref().is_some_and(|m| m.is_lone(s));
-    let own: Vec<Anchor> = (0..shapes.len())
+    let mut edited = vec![false; shapes.len()];
+    for &s in changed.iter().filter(|&&s| s < shapes.len()) {
+        edited[s] = true;
+    }
+    let own: Vec<OwnAnchor> = (0..shapes.len())
         .map(|s| {
-            let mirrored: &[usize] = if lone(s) { &[] } else { &mirror_keys };
-            own_anchor(s, shapes, keys, twin(s), mirrored)
+            let (twin, lone) = (twin(s), lone(s));
+            if let Some(k) = kept.get(s)
+                && (k.twin, k.lone) == (twin, lone)
+                && !edited[s]
+                && !edited.get(twin).copied().unwrap_or(true)
+            {
+                return Ok(*k);
+            }
+            let mirrored: &[usize] = if lone { &[] } else { &mirror_keys };
+            let anchor = own_anchor(s, shapes, keys, twin, mirrored)?;
+            Ok(OwnAnchor { anchor, twin, lone })
         })
         .collect::<Result<_, _>>()?;
     let mut sums = vec![(DVec3::ZERO, 0usize); paint.part_parents.len()];
-    for (s, anchor) in own.iter().enumerate() {
+    for (s, own) in own.iter().enumerate() {
         if let Some(p) = paint.outermost_part(s)
             && shapes[s].anchored
         {
-            sums[p].0 += anchor.position;
+            sums[p].0 += own.anchor.position;
             sums[p].1 += 1;
         }
     }
-    Ok((0..shapes.len())
+    let placed = (0..shapes.len())
         .map(|s| match paint.outermost_part(s) {
             Some(p) if sums[p].1 > 0 => Anchor {
                 position: sums[p].0 / sums[p].1 as f64,
-                ..own[s]
+                ..own[s].anchor
             },
             Some(_) => Anchor {
                 position: DVec3::ZERO,
                 depth_seen: false,
             },
-            None => own[s],
+            None => own[s].anchor,
         })
-        .collect())
+        .collect();
+    Ok((placed, own))
 }
 
 impl ShapeBuild {

@@ -50,6 +50,21 @@ pub fn covered_in_view(
     previous: Option<&ViewCover>,
     changed: &[usize],
 ) -> ViewCover {
+    let bounds: Vec<Option<(DVec2, DVec2)>> =
+        drawn.iter().map(|d| d.and_then(bounding_box)).collect();
+    covered_in_view_bounded(order, node, (drawn, &bounds), covers, previous, changed)
+}
+
+/// [`covered_in_view`] with each drawing's bounding box known: `drawn`
+/// holds the drawings and their boxes (`bounding_box` of each).
+pub fn covered_in_view_bounded(
+    order: &DepthOrder,
+    node: usize,
+    (drawn, bounds): (&[Option<&[DVec2]>], &[Option<(DVec2, DVec2)>]),
+    covers: &[Option<ShownDrawing>],
+    previous: Option<&ViewCover>,
+    changed: &[usize],
+) -> ViewCover {
     let mut depths = Vec::new();
     order.blended_depths_into(&[(node, 1.0)], &mut depths);
     let mut painted = Vec::new();
@@ -60,13 +75,10 @@ pub fn covered_in_view(
         &mut SortScratch::default(),
         &mut painted,
     );
-    let boxes: Vec<Option<(DVec2, DVec2, bool)>> = drawn
+    let boxes: Vec<Option<(DVec2, DVec2, bool)>> = bounds
         .iter()
         .zip(covers)
-        .map(|(d, c)| {
-            d.and_then(bounding_box)
-                .map(|(lo, hi)| (lo, hi, c.is_some()))
-        })
+        .map(|(b, c)| b.map(|(lo, hi)| (lo, hi, c.is_some())))
         .collect();
     let reuse = previous.filter(|p| p.painted == painted && p.boxes.len() == boxes.len());
     let mut stale = vec![reuse.is_none(); drawn.len()];
