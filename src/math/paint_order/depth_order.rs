@@ -474,6 +474,10 @@ fn chained_corrections(
 ) -> Vec<f64> {
     let mut corrections = vec![0.0; units];
     for (units_here, constraints) in level_units.iter().zip(by_level) {
+        // A level without constraints is corrected nowhere.
+        if constraints.is_empty() {
+            continue;
+        }
         let anchor_depths: Vec<f64> = units_here
             .iter()
             .map(|&u| key_basis.depth(anchors[u]))

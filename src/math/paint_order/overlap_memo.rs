@@ -231,6 +231,10 @@ impl ViewConstraints {
             let stale: Vec<usize> = (0..level.len())
                 .filter(|&i| !reusable || inputs.members[level[i]].iter().any(|&s| stale_shape[s]))
                 .collect();
+            if stale.is_empty() {
+                out.push(constraints_of(pairs));
+                continue;
+            }
             let mut is_stale = vec![false; level.len()];
             for &i in &stale {
                 is_stale[i] = true;
@@ -254,20 +258,26 @@ impl ViewConstraints {
                     }
                 }
             }
-            let mut constraints = Vec::new();
-            for (&(i, j), &(i_first, j_first)) in pairs.iter() {
-                if i_first {
-                    constraints.push((i, j));
-                }
-                if j_first {
-                    constraints.push((j, i));
-                }
-            }
-            out.push(constraints);
+            out.push(constraints_of(pairs));
         }
         self.built_for = Some((inputs.drawn.cloned(), shown));
         out
     }
+}
+
+/// A level's constraints from its pairs, in the pairs' order: (i, j) where
+/// i is behind j, then (j, i) where j is behind i.
+fn constraints_of(pairs: &BTreeMap<(usize, usize), (bool, bool)>) -> Vec<(usize, usize)> {
+    let mut constraints = Vec::new();
+    for (&(i, j), &(i_first, j_first)) in pairs {
+        if i_first {
+            constraints.push((i, j));
+        }
+        if j_first {
+            constraints.push((j, i));
+        }
+    }
+    constraints
 }
 
 /// Whether unit i must be behind unit j, and j behind i, for two units of
