@@ -3,7 +3,7 @@
 
 use super::error::{CliError, CliResult};
 use super::folders::create_folder;
-use super::frame_range::{parse_frames, timeline_range};
+use super::frame_range::{FrameSet, parse_frames, timeline_frame_set};
 use super::image_size::parse_size;
 use super::orientation_args::{Angles, YawRollArgs};
 use super::pose_request::PoseRequest;
@@ -58,9 +58,10 @@ pub struct ExportArgs {
     /// posed by its keys (unkeyed channels from --pitches' first, --yaw, --roll).
     #[arg(long, conflicts_with = "yaws")]
     timeline: bool,
-    /// With --timeline, only frames A to B (both included), or one frame N.
+    /// With --timeline, only these frames: N, A..B or A-B (both ends
+    /// included), or a comma list of them (1,5,10-12).
     #[arg(long, value_name = "A..B", value_parser = parse_frames, requires = "timeline")]
-    frames: Option<(u32, u32)>,
+    frames: Option<FrameSet>,
     /// Size of each frame before trimming; the model fits it at every orientation.
     #[arg(long, default_value = "256x256", value_name = "WxH", value_parser = parse_size)]
     frame_size: UVec2,
@@ -236,9 +237,10 @@ fn timeline_frames(
     request: &PoseRequest,
 ) -> Result<Vec<PlannedFrame>, CliError> {
     let timeline = &loaded.def.timeline;
-    let (first, last) = timeline_range("export", args.frames, timeline)?;
+    let frames = timeline_frame_set("export", args.frames.as_ref(), timeline)?;
     let angles = request.angles;
-    Ok((first..=last)
+    Ok(frames
+        .frames()
         .map(|n| {
             let time = frame_time(n, timeline.fps);
             let keyed = sample_timeline(timeline, time);

@@ -12,6 +12,7 @@ macro_rules! say {
 }
 
 mod animation;
+mod assemble;
 mod assumptions;
 mod bench;
 mod beyond;
@@ -19,10 +20,12 @@ mod check;
 mod edit;
 mod error;
 mod export;
+mod farm;
 mod folders;
 mod frame_range;
 mod image_size;
 mod import_svg;
+mod job_template;
 mod lipsync;
 mod orientation_args;
 mod params;
@@ -72,6 +75,10 @@ enum Command {
     Lipsync(lipsync::LipsyncArgs),
     /// Time frames of the scene in every effect, with Phong on some shapes, grid vs per-pixel.
     Bench(bench::BenchArgs),
+    /// Make one animated file (GIF, APNG, MP4, WebM) of a folder of rendered frames.
+    Assemble(assemble::AssembleArgs),
+    /// Write an Open Job Description template rendering the timeline on a farm, in chunks.
+    Farm(farm::FarmArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
@@ -110,6 +117,8 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Edit(args) => edit::run(&args),
         Command::Lipsync(args) => lipsync::run(&args),
         Command::Bench(args) => bench::run(&args),
+        Command::Assemble(args) => assemble::run(&args),
+        Command::Farm(args) => farm::run(&args),
     })
 }
 

@@ -4,7 +4,7 @@
 use super::animation::{self, AnimatedFormat};
 use super::error::{CliError, CliResult};
 use super::folders::create_folder;
-use super::frame_range::{parse_frames, timeline_range};
+use super::frame_range::{FrameSet, parse_frames, timeline_frame_set};
 use super::image_size::SizeArgs;
 use super::orientation_args::{Angles, OrientationArgs};
 use super::pose_request::PoseRequest;
@@ -81,9 +81,14 @@ pub struct RenderArgs {
     /// to DIR/frame_NNNN.png; keyed pitch, yaw, roll and light override the options.
     #[arg(long, conflicts_with_all = ["orbit", "time"])]
     timeline: bool,
-    /// With --timeline, only frames A to B (both included), or one frame N.
+    /// With --timeline, only these frames: N, A..B or A-B (both ends
+    /// included), or a comma list of them (1,5,10-12).
     #[arg(long, value_name = "A..B", value_parser = parse_frames, requires = "timeline")]
-    frames: Option<(u32, u32)>,
+    frames: Option<FrameSet>,
+    /// With --timeline or --orbit into a folder, leave the frames already
+    /// written there (a farm's re-queued task resumes where it stopped).
+    #[arg(long)]
+    skip_existing: bool,
 }
 
 fn parse_pan(text: &str) -> Result<DVec2, String> {
@@ -114,7 +119,19 @@ pub fn run(args: &RenderArgs) -> CliResult {
         ));
     }
     check_maps(args)?;
-    let (prepared, frames) = load_and_plan(args, angles, frames)?;
+    check_skip_existing(args)?;
+    let (prepared, mut frames) = load_and_plan(args, angles, frames)?;
+    if args.skip_existing {
+        let asked = frames.len();
+        frames.retain(|f| !f.path.exists());
+        if frames.is_empty() {
+            println!(
+                "{}: all {asked} frames were already written",
+                frames_folder(args).display()
+            );
+            return Ok(());
+        }
+    }
     let PreparedScene {
         loaded, request, ..
     } = prepared;
@@ -133,6 +150,18 @@ pub fn run(args: &RenderArgs) -> CliResult {
         for map in maps {
             write_map(args, &request, loaded.clone(), map)?;
         }
+    }
+    Ok(())
+}
+
+/// Refuses `--skip-existing` where no folder of frames is written.
+fn check_skip_existing(args: &RenderArgs) -> CliResult {
+    let folder = (args.timeline || args.orbit.is_some()) && animated(args).is_none();
+    if args.skip_existing && !folder {
+        return Err(CliError::usage(
+            "render",
+            "--skip-existing keeps the frames of a folder: use it with --timeline or --orbit and an --out folder",
+        ));
     }
     Ok(())
 }
@@ -226,7 +255,7 @@ fn render_pictures(
     }
     if let Some(format) = animated(args) {
         let first = if args.timeline {
-            args.frames.map_or(0, |(a, _)| a)
+            args.frames.as_ref().map_or(0, FrameSet::first)
         } else {
             0
         };
@@ -449,8 +478,15 @@ fn timeline_frames_of(
     request: &PoseRequest,
     timeline: &TimelineDef,
 ) -> Result<Vec<FrameSpec>, CliError> {
-    let (first, last) = timeline_range("render", args.frames, timeline)?;
-    Ok((first..=last)
+    let frames = timeline_frame_set("render", args.frames.as_ref(), timeline)?;
+    if animated(args) == Some(AnimatedFormat::Video) && !frames.is_contiguous() {
+        return Err(CliError::usage(
+            "render",
+            format!("--frames {frames}: a video's frames are one range (A..B)"),
+        ));
+    }
+    Ok(frames
+        .frames()
         .map(|n| FrameSpec {
             orientation: request.orientation(),
             roll: request.roll(),

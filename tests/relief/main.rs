@@ -30,6 +30,7 @@ mod editor_app;
 mod editor_turns;
 mod export;
 mod expressions;
+mod farm;
 mod fidelity;
 mod fuzz;
 // The fuzzing harness, shared with `examples/fuzz.rs` (not part of the library).

@@ -298,7 +298,7 @@ fn an_animated_gif_and_apng_hold_the_timelines_frames_and_delays() {
 
 /// The character whose body steps from yaw 0 to 60 at 0.5 s and whose head
 /// trails it by a lag of 0.2 s (its own keys gone).
-fn character_with_a_lagging_head() -> LoadedScene {
+pub(super) fn character_with_a_lagging_head() -> LoadedScene {
     use relief::math::timeline::Key;
     use relief::scene::format::TurnKeysDef;
     let mut scene = load_scene_file(&bundled_scene("character")).unwrap();
