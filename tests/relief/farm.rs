@@ -55,6 +55,21 @@ fn run_job(openjd: &Path, dir: &Path, step: &str) {
     );
 }
 
+/// `openjd check TEMPLATE`, which must pass.
+fn check_template(openjd: &Path, template: &Path) {
+    let check = Command::new(openjd)
+        .arg("check")
+        .arg(template)
+        .output()
+        .unwrap();
+    assert!(
+        check.status.success(),
+        "{}: {}",
+        template.display(),
+        String::from_utf8_lossy(&check.stderr)
+    );
+}
+
 fn frame(dir: &Path, n: u32) -> PathBuf {
     dir.join(format!("frame_{n:04}.png"))
 }
@@ -95,16 +110,7 @@ fn a_farms_chunks_equal_one_machines_frames_and_a_killed_task_resumes() {
         "-o",
         job.to_str().unwrap(),
     ]);
-    let check = Command::new(&openjd)
-        .arg("check")
-        .arg(&job)
-        .output()
-        .unwrap();
-    assert!(
-        check.status.success(),
-        "{}",
-        String::from_utf8_lossy(&check.stderr)
-    );
+    check_template(&openjd, &job);
     run_job(&openjd, &dir, "Assemble");
     relief_ok(&[
         "render",
@@ -219,16 +225,7 @@ fn a_farms_chunks_equal_one_machines_frames_and_a_killed_task_resumes() {
             "-o",
             template.to_str().unwrap(),
         ]);
-        let check = Command::new(&openjd)
-            .arg("check")
-            .arg(&template)
-            .output()
-            .unwrap();
-        assert!(
-            check.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&check.stderr)
-        );
+        check_template(&openjd, &template);
     }
     eprintln!("openjd check passed the templates of the {checked} bundled scenes with a timeline");
     assert!(
