@@ -14,7 +14,7 @@ use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
 use relief::headless::windowless_plugins;
 use relief::math::orientation::Orientation;
-use relief::model::ModelOrientation;
+use relief::model::{DrawOrder, ModelOrientation, ModelRoot};
 use relief::render::ShapePassProgress;
 use relief::render::model_image::spawn_model_image;
 use relief::view::FrameTag;
@@ -61,10 +61,32 @@ pub(super) fn windowless_app() -> App {
 
 /// Updates `app` until the cameras tagged `tags` have drawn their models
 /// completely (scene loaded, pipelines ready); returns the updates it took.
+/// A camera may report its tag drawn before its scene has loaded (nothing
+/// to draw yet), so the models are first waited for, posed, and the
+/// cameras tagged anew: the frame waited for shows them.
 pub(super) fn update_until_drawn(app: &mut App, tags: &[u64]) -> u32 {
-    let progress = app.world().resource::<ShapePassProgress>().clone();
     let mut updates = 0;
-    while !tags.iter().all(|&tag| progress.is_complete(tag)) {
+    let mut posed = |app: &mut App| {
+        let world = app.world_mut();
+        let mut roots = world.query_filtered::<&DrawOrder, With<ModelRoot>>();
+        let orders: Vec<usize> = roots.iter(world).map(|d| d.0.len()).collect();
+        !orders.is_empty() && orders.iter().all(|&n| n > 0)
+    };
+    while !posed(app) {
+        app.update();
+        updates += 1;
+        assert!(updates < 2000, "the instances' scenes were never posed");
+    }
+    const AGAIN: u64 = 1000;
+    let world = app.world_mut();
+    let mut cameras = world.query::<&mut FrameTag>();
+    for mut tag in cameras.iter_mut(world) {
+        if tags.contains(&tag.0) {
+            tag.0 += AGAIN;
+        }
+    }
+    let progress = app.world().resource::<ShapePassProgress>().clone();
+    while !tags.iter().all(|&tag| progress.is_complete(tag + AGAIN)) {
         app.update();
         updates += 1;
         assert!(updates < 2000, "the instances were never drawn completely");
