@@ -66,7 +66,7 @@ pub(super) fn windowless_app() -> App {
 /// cameras tagged anew: the frame waited for shows them.
 pub(super) fn update_until_drawn(app: &mut App, tags: &[u64]) -> u32 {
     let mut updates = 0;
-    let mut posed = |app: &mut App| {
+    let posed = |app: &mut App| {
         let world = app.world_mut();
         let mut roots = world.query_filtered::<&DrawOrder, With<ModelRoot>>();
         let orders: Vec<usize> = roots.iter(world).map(|d| d.0.len()).collect();
