@@ -112,28 +112,12 @@ fn a_farms_chunks_equal_one_machines_frames_and_a_killed_task_resumes() {
     ]);
     check_template(&openjd, &job);
     run_job(&openjd, &dir, "Assemble");
-    relief_ok(&[
-        "render",
-        scene,
-        "--timeline",
-        "--frames",
-        "0..47",
-        "--size",
-        "64x64",
-        "--out",
-        single.to_str().unwrap(),
-    ]);
-    relief_ok(&[
-        "render",
-        scene,
-        "--timeline",
-        "--frames",
-        "0..47",
-        "--size",
-        "64x64",
-        "--out",
-        dir.join("single.gif").to_str().unwrap(),
-    ]);
+    // One machine's render of the same frames, as a folder and as a GIF.
+    for out in [single.clone(), dir.join("single.gif")] {
+        let out = out.to_str().unwrap();
+        let args = ["--timeline", "--frames", "0..47", "--size", "64x64"];
+        relief_ok(&[&["render", scene][..], &args, &["--out", out]].concat());
+    }
     for n in 0..48 {
         let (a, b) = (
             std::fs::read(frame(&farm, n)).unwrap(),
