@@ -48,8 +48,12 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
                 pitch,
                 yaw,
                 order: _,
+                variant_orders,
             } = view;
-            *name == was.name && *pitch == was.pitch && *yaw == was.yaw
+            *name == was.name
+                && *pitch == was.pitch
+                && *yaw == was.yaw
+                && *variant_orders == was.variant_orders
         });
     let same_materials = materials.len() == old.materials.len()
         && materials.iter().zip(&old.materials).all(|(material, was)| {

@@ -40,6 +40,7 @@ pub mod stroke;
 pub mod swap_placement;
 pub mod timeline;
 pub mod triangulation;
+pub mod variant_order;
 pub mod view_rules;
 pub mod view_style;
 pub mod winding_index;

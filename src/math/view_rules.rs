@@ -22,6 +22,7 @@
 use super::orientation::Orientation;
 use super::orientation_region::OrientationRegion;
 use super::paint_order::{PaintOrder, Unit};
+use super::variant_order::VariantOrderRule;
 use std::collections::HashSet;
 
 /// "`front` above `behind`" wherever `region` holds.
@@ -76,6 +77,8 @@ pub struct ViewRules {
     /// Complementary sets: each member a set of shapes (a shape or a group);
     /// exactly one member shows at every orientation.
     pub complementary: Vec<Vec<Vec<usize>>>,
+    /// Paint orders that change with an expression ([`super::variant_order`]).
+    pub variant_orders: Vec<VariantOrderRule>,
 }
 
 /// A sorted level's constraint: unit `behind` before unit `front` at `level`
@@ -135,7 +138,10 @@ pub const CHECK_STEP_DEGREES: f64 = 1.0;
 impl ViewRules {
     /// No rule at all.
     pub fn is_empty(&self) -> bool {
-        self.overlaps.is_empty() && self.visibility.is_empty() && self.complementary.is_empty()
+        self.overlaps.is_empty()
+            && self.visibility.is_empty()
+            && self.complementary.is_empty()
+            && self.variant_orders.is_empty()
     }
 
     /// The rules of a model made of the shapes `kept` only (increasing
@@ -168,6 +174,7 @@ impl ViewRules {
                 .iter()
                 .map(|set| set.iter().map(|m| shapes(m)).collect())
                 .collect(),
+            variant_orders: super::variant_order::restricted(&self.variant_orders, kept),
         }
     }
 

@@ -178,6 +178,9 @@ pub struct ShapePose {
     pub depth: f64,
     /// Shown at this orientation.
     pub visible: bool,
+    /// How much of it is painted, in [0, 1] (a shape an expression reveals
+    /// fades in; see [`crate::math::pose::PosedShape::opacity`]).
+    pub opacity: f64,
 }
 
 /// A boolean shape's region at the current orientation (computed).

@@ -11,6 +11,7 @@ pub mod part_turns;
 pub mod spawn;
 pub mod systems;
 pub mod view_styles;
+mod write_pose;
 
 pub use build::Model;
 pub use components::*;

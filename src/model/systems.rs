@@ -4,6 +4,7 @@ use super::build::{VariantSource, sample_shape, sample_variants, shape_views};
 use super::components::*;
 use super::parameters::{ModelParameters, SampledVariants, SceneExpressions, ShapeVariant};
 use super::part_turns::TurnBindings;
+use super::write_pose::{Posable, write_pose};
 use crate::math::contour_sampling::sample_contour;
 use crate::math::normal_field::{ConstraintEffect, FieldConstraint, place_constraint};
 use crate::math::orientation::Orientation;
@@ -11,9 +12,7 @@ use crate::math::orientation_space::{OrientationSpace, ShapeViews, SpaceError};
 use crate::math::paint_order::PaintOrder;
 use crate::math::part_turn::{PartTurn, SceneTurn};
 use crate::math::polygon::bounding_box;
-use crate::math::pose::{
-    ModelPose, PosedShape, polyline_normals, polyline_normals_into, pose_model_turned_into,
-};
+use crate::math::pose::{ModelPose, pose_model_turned_into};
 use crate::math::swap_placement::place_swaps;
 use crate::math::view_rules::ViewRules;
 use crate::scene::format::ConstraintKind;
@@ -369,8 +368,6 @@ type PoseRoot = (
 );
 
 /// The shapes [`pose_shapes`] writes the poses of.
-type Posable<'w, 's> = Query<'w, 's, (&'static Shape, Option<&'static mut ShapePose>)>;
-
 /// Re-finds a root's pivots on a new space, part or given pivot (the default too); angles keep.
 fn refresh_pivots(
     pivoted: &mut HashMap<Entity, PivotedTurns>,
@@ -431,32 +428,6 @@ fn pose_root(
     };
     let rules = &model.rules;
     pose_model_turned_into(space, rules, orientation, weights, part_turns, &clamp, pose);
-}
-
-/// Writes one posed shape into its entity's [`ShapePose`], or gives it one.
-fn write_pose(commands: &mut Commands, shapes: &mut Posable, entity: Entity, posed: &PosedShape) {
-    let Ok((shape, current)) = shapes.get_mut(entity) else {
-        return;
-    };
-    match current {
-        Some(mut current) => {
-            let current = &mut *current;
-            current.points.clone_from(&posed.points);
-            polyline_normals_into(&posed.points, shape.closed, &mut current.normals);
-            current.center = posed.center;
-            current.depth = posed.depth;
-            current.visible = posed.visible();
-        }
-        None => {
-            commands.entity(entity).insert(ShapePose {
-                normals: polyline_normals(&posed.points, shape.closed),
-                points: posed.points.clone(),
-                center: posed.center,
-                depth: posed.depth,
-                visible: posed.visible(),
-            });
-        }
-    }
 }
 
 /// Poses the shapes of every root whose orientation, space or

@@ -449,6 +449,7 @@ mod tests {
             pitch: 0.0,
             yaw: 0.0,
             order: Vec::new(),
+            variant_orders: Vec::new(),
         }];
         def.shapes = shapes;
         def.mirror = true;

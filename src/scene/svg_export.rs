@@ -103,6 +103,11 @@ pub fn pose_to_svg(
         if shape.fill_rule == FillRule::EvenOdd && region.is_none() {
             stroke.push_str(r#" fill-rule="evenodd""#);
         }
+        // A shape an expression reveals fades in.
+        let opacity = pose.shapes[s].opacity;
+        if opacity < 1.0 {
+            let _ = write!(stroke, r#" opacity="{}""#, fmt(opacity));
+        }
         let _ = writeln!(
             svg,
             r#"<path id="{}" d="{}" fill="{fill}"{stroke} stroke-linejoin="round"/>"#,

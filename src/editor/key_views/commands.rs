@@ -35,6 +35,7 @@ pub fn add_key_view(scene: &mut SceneDef, orientation: Orientation) -> Result<St
         pitch,
         yaw,
         order,
+        variant_orders: Vec::new(),
     });
     for posed in &pose.shapes {
         let shape = &mut scene.shapes[posed.shape];

@@ -107,6 +107,7 @@ mod tests {
             pitch: 0.0,
             yaw,
             order: Vec::new(),
+            variant_orders: Vec::new(),
         };
         let mut nose = ShapeDef::new("nose", "brown");
         nose.filled = false;

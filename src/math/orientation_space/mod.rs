@@ -85,6 +85,7 @@ mod lone_carry;
 mod node_layout;
 mod shape_blend;
 mod shape_build;
+mod shape_fade;
 mod shape_fill;
 mod shape_space;
 mod shape_views;
@@ -98,6 +99,7 @@ pub use held_order::*;
 use lone_carry::*;
 use node_layout::*;
 use shape_build::*;
+pub use shape_fade::LEAST_OPACITY;
 use shape_space::*;
 pub use shape_views::*;
 pub use space_error::SpaceError;
@@ -217,6 +219,8 @@ pub struct OrientationSpace {
     reaches: Vec<f64>,
     /// Each shape's own anchor, kept for [`Self::update`].
     own_anchors: Vec<OwnAnchor>,
+    /// Per shape, whether it fades with the expression ([`shape_fade`]).
+    fading: Vec<bool>,
 }
 
 impl OrientationSpace {
@@ -288,6 +292,7 @@ impl OrientationSpace {
             expressions,
             carried,
             holds: true,
+            fading: shape_fade::fading(shapes),
         })
     }
 
@@ -365,6 +370,7 @@ impl OrientationSpace {
         }
         self.carried = carried;
         self.covered = covered;
+        self.fading = shape_fade::fading(shapes);
         Ok(())
     }
 

@@ -2,9 +2,10 @@
 
 use super::DVec2;
 use super::orientation::Orientation;
-use super::orientation_space::{OrientationSpace, VISIBILITY_THRESHOLD};
+use super::orientation_space::OrientationSpace;
 pub use super::paint_order::DEPTH_TIE_TOLERANCE;
 use super::paint_order::SortScratch;
+use super::variant_order::variant_constraints_into;
 use super::view_rules::{LevelConstraint, RuleVisibility, ViewRules};
 
 mod turned;
@@ -30,14 +31,19 @@ pub struct PosedShape {
     /// model's top level): its anchor's depth with the drawn order's
     /// correction, blended over the nodes; larger is nearer the viewer.
     pub depth: f64,
-    /// Blended visibility in [0, 1]; shown when ≥ the threshold.
+    /// Blended visibility in [0, 1].
     pub visibility: f64,
+    /// How much of it is painted, in [0, 1]: 1 where the visibility reaches
+    /// the threshold, else 0 — but a shape that only an expression shows or
+    /// hides (see [`OrientationSpace::fades`]) is painted with its
+    /// visibility as its opacity, so it fades in and out.
+    pub opacity: f64,
 }
 
 impl PosedShape {
     /// Whether the shape is drawn at this orientation.
     pub fn visible(&self) -> bool {
-        self.visibility >= VISIBILITY_THRESHOLD
+        self.opacity > 0.0
     }
 }
 
@@ -104,7 +110,7 @@ pub fn pose_model_expressed_into(
     pose: &mut ModelPose,
 ) {
     pose_unsorted_into(space, rules, orientation, weights, &|_| false, pose);
-    sort_pose(space, pose);
+    sort_pose(space, rules, weights, pose);
 }
 
 /// Everything of [`pose_model_expressed_into`] but the sort; the shapes
@@ -133,6 +139,7 @@ fn pose_unsorted_into(
                 center: DVec2::ZERO,
                 depth: 0.0,
                 visibility: 0.0,
+                opacity: 0.0,
             });
         }
         let posed = &mut pose.shapes[s];
@@ -164,9 +171,24 @@ fn pose_unsorted_into(
     rules.active_constraints_into(order.parts(), orientation, &mut pose.active_overlaps);
 }
 
-/// Sorts the posed shapes back to front by their units' depths, the
-/// visible ones only, under the active overlap rules.
-fn sort_pose(space: &OrientationSpace, pose: &mut ModelPose) {
+/// Gives every posed shape its opacity, then sorts the visible ones back
+/// to front by their units' depths, under the active overlap rules and
+/// the variant orders that hold at `weights`.
+fn sort_pose(space: &OrientationSpace, rules: &ViewRules, weights: &[f64], pose: &mut ModelPose) {
+    for posed in &mut pose.shapes {
+        posed.opacity = space.opacity(posed.shape, posed.visibility);
+    }
+    let order = space.depth_order();
+    let tag = rules.overlaps.len();
+    let (parts, o) = (order.parts(), pose.orientation);
+    variant_constraints_into(
+        &rules.variant_orders,
+        parts,
+        o,
+        weights,
+        tag,
+        &mut pose.active_overlaps,
+    );
     let shapes = &pose.shapes;
     space.depth_order().draw_order_into(
         &pose.unit_depths,

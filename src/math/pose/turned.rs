@@ -110,7 +110,7 @@ pub fn pose_model_turned_into(
             *slot = d;
         }
     }
-    sort_pose(space, pose);
+    sort_pose(space, rules, weights, pose);
 }
 
 /// One turned frame and what the pose reads at its orientation.

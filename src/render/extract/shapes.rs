@@ -103,7 +103,8 @@ fn paint(item: &ShapeComponentsItem, base: SceneColor) -> (ShapeStyle, Option<Ve
     let style = match item.posed_style {
         Some(posed) => ShapeStyle::posed(&item.shape, posed, item.outline),
         None => ShapeStyle::of(&item.shape, base, item.outline),
-    };
+    }
+    .at_opacity(item.pose.opacity);
     let tint = item
         .posed_style
         .zip(item.view_styles)

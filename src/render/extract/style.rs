@@ -59,6 +59,23 @@ impl ShapeStyle {
     }
 }
 
+impl ShapeStyle {
+    /// The style painted at `opacity` (in [0, 1]): its fill's and stroke's
+    /// alphas times it.
+    pub fn at_opacity(mut self, opacity: f64) -> Self {
+        let a = opacity.clamp(0.0, 1.0) as f32;
+        if a < 1.0 {
+            if let Some((colour, _)) = &mut self.fill {
+                colour.w *= a;
+            }
+            if let Some((_, _, colour)) = &mut self.stroke {
+                colour.w *= a;
+            }
+        }
+        self
+    }
+}
+
 /// Linear RGBA of a scene colour (sRGB bytes).
 pub fn linear(c: SceneColor) -> Vec4 {
     let l = Color::srgba_u8(c.r, c.g, c.b, c.a).to_linear();

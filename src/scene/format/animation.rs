@@ -53,6 +53,19 @@ pub struct VariantDef {
     pub hidden: Option<bool>,
 }
 
+/// A key view's paint order at parameters' key values:
+/// `(at: {"tongue_out": 1.0}, order: ["teeth_lower", "lip_lower", "tongue"])`,
+/// shape names back to front (those the variant's drawing shows; others
+/// keep the view's `order`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariantOrderDef {
+    /// Parameter name → key value; several: a combination's order.
+    pub at: OrderedMap<f64>,
+    /// Shape names, back to front.
+    pub order: Vec<String>,
+}
+
 /// A part's turn: `(part: "Head", yaw: 30.0)`, degrees, relative to its
 /// parent (the model or the part around it). Its runtime form is
 /// [`crate::math::part_turn::SceneTurn`] ([`PartTurnDef::to_turn`]).

@@ -125,6 +125,13 @@ pub struct ViewDef {
     /// Default: none (every shape by its anchor, as before).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub order: Vec<String>,
+    /// The drawing's paint order at parameters' key values, where it
+    /// differs from `order` (the tongue over the lower teeth when it sticks
+    /// out): each pair of shapes listed there in the other order than in
+    /// `order` swaps once its channel's weight reaches ½ (see
+    /// [`VariantOrderDef`]). Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub variant_orders: Vec<VariantOrderDef>,
 }
 
 /// A material: how the inside of a shape is shaded.

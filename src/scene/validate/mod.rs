@@ -21,6 +21,7 @@ mod edit;
 mod parameters;
 mod shapes;
 mod timeline;
+mod variant_orders;
 
 pub use edit::revalidate;
 
@@ -128,6 +129,8 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     validate_contour_keys(scene, &mut problems);
     let mut expressions = validate_parameters(scene, &mut problems);
     let mut shapes = validate_shapes(scene, &mut expressions, &mut problems);
+    let variant_orders =
+        variant_orders::resolve_variant_orders(scene, &mut expressions, &mut problems);
     mirror_channels(scene, &mut expressions);
     validate_parameter_keys(scene, &mut problems);
     if let Err(bad) = crate::scene::part_turns::resolve_turns(scene) {
@@ -190,8 +193,9 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
         crate::scene::mirror_geometry::pair_by_geometry(scene, shapes.as_slice(), &paint, pairing);
         paint.mirror = Some(pairing.twins.clone());
     }
-    let (rules, rule_problems) = resolve_view_rules(scene, &paint);
+    let (mut rules, rule_problems) = resolve_view_rules(scene, &paint);
     problems.0.extend(rule_problems);
+    rules.variant_orders = variant_orders;
     if problems.0.is_empty() {
         Ok(ParsedScene {
             shapes,

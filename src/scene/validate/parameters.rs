@@ -8,6 +8,7 @@ use super::*;
 use crate::math::expression::{Expressions, Parameter, Term};
 use crate::scene::format::VariantDef;
 use crate::scene::mirror_pairs::mirrored_name;
+use crate::scene::ordered_map::OrderedMap;
 use crate::scene::unknown_name::unknown_name;
 
 /// One variant drawing, its names resolved.
@@ -187,16 +188,30 @@ fn variant_terms(
     expressions: &Expressions,
     problems: &mut Problems,
 ) -> (Vec<Term>, bool) {
-    let ShapeCheck { scene, label, .. } = cx;
-    let mut terms: Vec<Term> = Vec::with_capacity(variant.at.len());
+    let label = format!("{}, variant {i}", cx.label);
+    let here = |name: &str| at(&[Field("at"), Key(name.into())]);
+    terms_at(cx.scene, &label, &variant.at, &here, expressions, problems)
+}
+
+/// The terms of `values` (parameter name → key value) as (parameter, key
+/// index), and whether one is bad (reported as `label`'s, at `here(name)`).
+pub(super) fn terms_at(
+    scene: &SceneDef,
+    label: &str,
+    values: &OrderedMap<f64>,
+    here: &dyn Fn(&str) -> Vec<PathKey>,
+    expressions: &Expressions,
+    problems: &mut Problems,
+) -> (Vec<Term>, bool) {
+    let mut terms: Vec<Term> = Vec::with_capacity(values.len());
     let mut bad = false;
-    for (name, &value) in variant.at.iter() {
-        let here = at(&[Field("at"), Key(name.into())]);
+    for (name, &value) in values.iter() {
+        let here = here(name);
         let Some(p) = scene.parameters.iter().position(|p| p.name == name) else {
             problems.report(
                 here,
                 format!(
-                    "{label}, variant {i}: unknown parameter {name:?} ({})",
+                    "{label}: unknown parameter {name:?} ({})",
                     parameter_names(scene)
                 ),
             );
@@ -215,7 +230,7 @@ fn variant_terms(
                 problems.report(
                     here,
                     format!(
-                        "{label}, variant {i}: {name} = {value} is the rest value, which the contour itself draws"
+                        "{label}: {name} = {value} is the rest value, which the contour itself draws"
                     ),
                 );
                 bad = true;
@@ -224,7 +239,7 @@ fn variant_terms(
                 problems.report(
                     here,
                     format!(
-                        "{label}, variant {i}: {name} = {value} is not one of its keys ({}); add it to the parameter's `keys`",
+                        "{label}: {name} = {value} is not one of its keys ({}); add it to the parameter's `keys`",
                         list(&scene.parameters[p].keys)
                     ),
                 );
