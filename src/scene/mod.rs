@@ -21,6 +21,7 @@ pub mod part_turns;
 pub mod parts;
 pub mod presets;
 pub mod range;
+pub mod reveal;
 pub mod source_map;
 pub mod svg_export;
 pub mod svg_import;

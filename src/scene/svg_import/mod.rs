@@ -51,6 +51,7 @@ use std::fmt::Write;
 mod elements;
 mod matching;
 mod read;
+mod reveal;
 mod shapes;
 mod styles;
 #[cfg(test)]
@@ -207,8 +208,14 @@ pub fn import_svg_with_variants(
         });
     }
     let mut parsed: Vec<(Vec<Element>, DVec2)> = Vec::with_capacity(all.len());
-    for view in &all {
-        parsed.push(read_view(view, &mut warnings)?);
+    let mut wrappers: Vec<Vec<String>> = Vec::with_capacity(rest);
+    for (v, view) in all.iter().enumerate() {
+        let wrapper = v.checked_sub(rest).map(|i| wrappers[sources[i]].as_slice());
+        let (elements, page, wrapping) = read_view(view, wrapper, &mut warnings)?;
+        if v < rest {
+            wrappers.push(wrapping);
+        }
+        parsed.push((elements, page));
     }
     let elements: Vec<&[Element]> = parsed.iter().map(|(els, _)| els.as_slice()).collect();
     let keys = match_elements(&elements);
@@ -217,17 +224,25 @@ pub fn import_svg_with_variants(
     for &source in &sources {
         placement.origins.push(placement.origins[source]);
     }
-    let (mut shapes, materials, orders) =
+    let (mut shapes, materials, mut orders) =
         build_shapes(&all, rest, &elements, &keys, &placement, &mut warnings);
-    let parameters = variants::move_variants(&mut shapes, views, variant_files, &all[rest..])?;
+    let (parameters, values) =
+        variants::move_variants(&mut shapes, views, variant_files, &all[rest..])?;
+    let swapped = reveal::swapped_orders(&mut orders, &sources);
     let view_defs = views
         .iter()
         .zip(&orders)
-        .map(|(v, order)| ViewDef {
+        .enumerate()
+        .map(|(k, (v, order))| ViewDef {
             name: v.name.clone(),
             pitch: v.pitch,
             yaw: v.yaw,
             order: order.iter().map(|&s| shapes[s].name.clone()).collect(),
+            variant_orders: swapped
+                .iter()
+                .filter(|(page, _)| sources[*page] == k)
+                .map(|(page, order)| reveal::variant_order(&shapes, order, &values[*page]))
+                .collect(),
         })
         .collect();
     shapes.retain(|s| !s.contours.is_empty());

@@ -9,8 +9,9 @@ pub(super) const INKSCAPE: &str = "http://www.inkscape.org/namespaces/inkscape";
 /// Parses one view into its drawable elements and its page size.
 pub(super) fn read_view(
     view: &SvgView,
+    wrapper: Option<&[String]>,
     warnings: &mut Vec<String>,
-) -> Result<(Vec<Element>, DVec2), ImportError> {
+) -> Result<(Vec<Element>, DVec2, Vec<String>), ImportError> {
     let error = |message: String| ImportError {
         file: Some(view.file.clone()),
         message,
@@ -48,7 +49,9 @@ pub(super) fn read_view(
         ));
     }
     // A group around every element is the drawing itself (Illustrator's
-    // `Layer_1`, Inkscape's "Layer 1"), not a part of it.
+    // `Layer_1`, Inkscape's "Layer 1"), not a part of it. On a variant page
+    // (`wrapper` given) those of its view's file are: a page holding only
+    // the Mouth layer is not a drawing wrapped in "Mouth".
     // Clip regions have no groups of their own and do not count.
     let drawn: Vec<&Element> = elements.iter().filter(|e| !e.is_clip).collect();
     let whole: Vec<roxmltree::NodeId> = drawn
@@ -66,15 +69,23 @@ pub(super) fn read_view(
                 .collect()
         })
         .unwrap_or_default();
+    let mut wrapping = Vec::new();
     for element in &mut elements {
-        element.groups = element
-            .group_nodes
-            .iter()
-            .filter(|(node, _)| !whole.contains(node))
-            .filter_map(|(_, name)| name.clone())
-            .collect();
+        let mut groups = Vec::with_capacity(element.group_nodes.len());
+        for (node, name) in &element.group_nodes {
+            let wraps = match wrapper {
+                Some(names) => name.as_ref().is_some_and(|n| names.contains(n)),
+                None => whole.contains(node),
+            };
+            match name {
+                Some(name) if wraps && !wrapping.contains(name) => wrapping.push(name.clone()),
+                Some(name) if !wraps => groups.push(name.clone()),
+                _ => {}
+            }
+        }
+        element.groups = groups;
     }
-    Ok((elements, page))
+    Ok((elements, page, wrapping))
 }
 
 /// Whether an id looks made up by an editor (`g123`, `layer1`, `path42`)

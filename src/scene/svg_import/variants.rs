@@ -4,11 +4,11 @@
 //! (same ids or labels as that view's drawing; placed on the page as that
 //! view is, so a shape drawn at the same place is unchanged). Its shapes
 //! become `variants` of the view's shapes at those values; a shape the
-//! file leaves out keeps its rest drawing; a shape the view lacks is an
-//! error naming it. Every parameter met is declared with rest 0 and the
-//! range spanned by 0 and its values; a value that is not a number is a
-//! key *name* (Rhubarb's mouth shapes `A`…`H`), numbered 1, 2, … in
-//! alphabetical order.
+//! file leaves out keeps its rest drawing; a shape the view lacks is
+//! revealed by the variant ([`super::reveal`]). Every parameter met is
+//! declared with rest 0 and the range spanned by 0 and its values; a value
+//! that is not a number is a key *name* (Rhubarb's mouth shapes `A`…`H`),
+//! numbered 1, 2, … in alphabetical order.
 
 use super::*;
 use crate::scene::format::{ParameterDef, VariantDef};
@@ -54,19 +54,33 @@ pub(super) fn source_view(views: &[SvgView], variant: &SvgVariant) -> Result<usi
 }
 
 /// Moves every shape's drawings on the variant pages (`pages`, one per
-/// file of `variants`) into its `variants`, and returns the parameters met.
+/// file of `variants`) into its `variants` (a shape the view lacks first
+/// revealed, see [`super::reveal`]), and returns the parameters met and
+/// each page's values.
 pub(super) fn move_variants(
     shapes: &mut [ShapeDef],
     views: &[SvgView],
     variants: &[SvgVariant],
     pages: &[SvgView],
-) -> Result<Vec<ParameterDef>, ImportError> {
+) -> Result<(Vec<ParameterDef>, Vec<OrderedMap<f64>>), ImportError> {
     let parameters = declare_parameters(variants)?;
     let value = |p: &str, text: &str| {
         let def = parameters.iter().find(|d| d.name == p)?;
         def.value_of(text)
     };
+    let values: Vec<OrderedMap<f64>> = variants
+        .iter()
+        .map(|variant| {
+            let at = variant.at.iter();
+            OrderedMap(
+                at.filter_map(|(p, v)| value(p, v).map(|x| (p.clone(), x)))
+                    .collect(),
+            )
+        })
+        .collect();
+    super::reveal::reveal_new_shapes(shapes, variants, pages);
     for shape in shapes.iter_mut() {
+        let drawn_in: Vec<String> = shape.contours.0.iter().map(|(v, _)| v.clone()).collect();
         let mut kept = Vec::with_capacity(shape.contours.len());
         for (view, data) in std::mem::take(&mut shape.contours.0) {
             let Some(i) = pages.iter().position(|p| p.name == view) else {
@@ -74,29 +88,28 @@ pub(super) fn move_variants(
                 continue;
             };
             let variant = &variants[i];
-            let drawn = kept.iter().any(|(v, _)| *v == variant.view);
+            let drawn = drawn_in.contains(&variant.view);
             if !drawn {
                 let rest = views.iter().find(|v| v.name == variant.view);
                 return Err(ImportError {
                     file: Some(variant.file.clone()),
                     message: format!(
-                        "shape {:?} is not drawn in view {:?}{}: a variant may only redraw that view's shapes",
+                        "shape {:?} is not drawn in view {:?}{} and its drawing here could not be read to reveal it",
                         shape.name,
                         variant.view,
                         rest.map_or(String::new(), |r| format!(" ({})", r.file))
                     ),
                 });
             }
-            let at = variant
-                .at
-                .iter()
-                .filter_map(|(p, v)| value(p, v).map(|x| (p.clone(), x)))
-                .collect();
+            // Shown or hidden as at rest unless the page says otherwise (a
+            // clip path is hidden; a revealed shape shows).
+            let hidden_here = shape.hidden.contains(&view);
+            let hidden_at_rest = shape.hidden.contains(&variant.view);
             shape.variants.push(VariantDef {
                 view: variant.view.clone(),
-                at: OrderedMap(at),
+                at: values[i].clone(),
                 contour: data,
-                hidden: None,
+                hidden: (hidden_here != hidden_at_rest).then_some(hidden_here),
             });
         }
         shape.contours.0 = kept;
@@ -106,7 +119,7 @@ pub(super) fn move_variants(
             .0
             .retain(|(v, _)| !pages.iter().any(|p| p.name == *v));
     }
-    Ok(parameters)
+    Ok((parameters, values))
 }
 
 /// The parameters the variants name: rest 0, keys their values, the range
