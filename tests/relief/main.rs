@@ -49,6 +49,7 @@ mod scene_files;
 mod shaders;
 mod support;
 mod svg_import;
+mod talker;
 mod timeline;
 mod turn_round;
 

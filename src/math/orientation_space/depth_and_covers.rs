@@ -27,13 +27,10 @@ pub(super) fn ordered_and_covered(
     // edit changed, for the order and the covers.
     let boxes = overlaps.take_boxes(shapes.len(), |s| {
         let shape = &shapes[s];
-        shape
-            .drawings
-            .iter()
-            .map(|d| {
-                d.as_ref()
-                    .filter(|d| !d.hidden)
-                    .and_then(|d| DrawingBoxes::of(&d.points, shape.closed))
+        (0..shape.drawings.len())
+            .map(|k| {
+                let points = shape.ordering_drawing(k)?;
+                DrawingBoxes::of(points, shape.closed)
             })
             .collect()
     });
@@ -41,15 +38,11 @@ pub(super) fn ordered_and_covered(
         .iter()
         .zip(&boxes)
         .map(|(shape, boxes)| {
-            shape
-                .drawings
-                .iter()
+            (0..shape.drawings.len())
                 .zip(boxes.iter().chain(std::iter::repeat(&None)))
-                .map(|(d, b)| match (d, b) {
-                    (Some(d), Some(b)) if !d.hidden => {
-                        Some(ShownDrawing::with_boxes(&d.points, shape.closed, b))
-                    }
-                    _ => None,
+                .map(|(k, b)| {
+                    let points = shape.ordering_drawing(k)?;
+                    Some(ShownDrawing::with_boxes(points, shape.closed, b.as_ref()?))
                 })
                 .collect()
         })

@@ -45,3 +45,22 @@ pub struct ShapeViews {
     /// (false; Rivers et al. §5.2's anchorless strokes).
     pub anchored: bool,
 }
+
+impl ShapeViews {
+    /// The drawing key view `k` orders and covers with: the shape's own
+    /// where it shows there; where it is hidden at rest, that of the first
+    /// variant there that shows it (teeth the open mouth reveals are drawn
+    /// between its lips, whatever their squeezed rest drawing overlaps);
+    /// `None` where nothing shows it.
+    pub fn ordering_drawing(&self, k: usize) -> Option<&[DVec2]> {
+        let rest = self.drawings.get(k)?.as_ref()?;
+        if !rest.hidden {
+            return Some(&rest.points);
+        }
+        self.variants
+            .iter()
+            .filter(|v| v.view == k && !v.hidden && v.points.len() == rest.points.len())
+            .min_by_key(|v| v.channel)
+            .map(|v| v.points.as_slice())
+    }
+}
