@@ -160,6 +160,7 @@ pub fn seed_corpus(root: &std::path::Path) -> Vec<Seed> {
     add_folder("tests/svg", ".svg", Target::Svg, &mut seeds);
     add_folder("tests/svg/head", ".svg", Target::Svg, &mut seeds);
     add_folder("tests/svg/portrait", ".svg", Target::Svg, &mut seeds);
+    add_folder("tests/svg/talker", ".svg", Target::Svg, &mut seeds);
     add_folder("tests/svg/bad", ".svg", Target::Svg, &mut seeds);
     add_folder(
         "assets/materials",

@@ -107,6 +107,15 @@ fn scene(text: &str, rng: &mut Rng) {
             ..Default::default()
         });
     }
+    // Half the time a shape is revealed at a key value, as the editor's
+    // pen drawing into a variant does, with its own drawing or another's.
+    if !loaded.def.parameters.is_empty() && !loaded.def.shapes.is_empty() && rng.below(2) == 0 {
+        reveal_one(&mut loaded.def, rng);
+        match relief::scene::validate::validate(&loaded.def) {
+            Ok(parsed) => loaded.parsed = parsed,
+            Err(_) => return,
+        }
+    }
     // Half the time the scene is left/right symmetric, so that its
     // unnamed shapes are paired by geometry, or left alone and carried to
     // the mirrored views.
@@ -167,17 +176,59 @@ fn scene(text: &str, rng: &mut Rng) {
     }
 }
 
+/// Reveals a random shape of `scene` in a random view at a random key
+/// value of a random parameter (`scene` has both), drawn as a random
+/// shape's contour there.
+fn reveal_one(scene: &mut relief::scene::format::SceneDef, rng: &mut Rng) {
+    let shape = rng.below(scene.shapes.len());
+    let drawn = rng
+        .pick(&scene.shapes)
+        .contours
+        .0
+        .first()
+        .map(|(_, d)| d.clone());
+    let (Some(view), Some(drawn)) = (scene.views.first().map(|v| v.name.clone()), drawn) else {
+        return;
+    };
+    let parameter = rng.pick(&scene.parameters).clone();
+    let value = match parameter.keys.as_slice() {
+        [] => parameter.max,
+        keys => *rng.pick(keys),
+    };
+    let at = relief::scene::ordered_map::OrderedMap(vec![(parameter.name, value)]);
+    let _ = relief::scene::reveal::reveal_in_variant(scene, shape, &view, &at, drawn);
+}
+
+/// `text` without its last `<path …/>` element (an SVG without one: as it is).
+fn without_last_path(text: &str) -> String {
+    let Some(start) = text.rfind("<path") else {
+        return text.to_string();
+    };
+    match text[start..].find("/>") {
+        Some(end) => format!("{}{}", &text[..start], &text[start + end + 2..]),
+        None => text.to_string(),
+    }
+}
+
 /// An SVG key view imported alone, then built as `relief import-svg` checks it.
 fn svg(text: &str, rng: &mut Rng) {
+    // Half the time the file is also a variant of itself at a parameter:
+    // of the whole file, or of the file less its last path, which the
+    // variant then reveals.
+    let with_variant = rng.below(2) == 0;
+    let rest = if with_variant && rng.below(2) == 0 {
+        without_last_path(text)
+    } else {
+        text.to_string()
+    };
     let view = SvgView {
         name: "front".into(),
         pitch: 0.0,
         yaw: 0.0,
         file: "fuzz.svg".into(),
-        text: text.to_string(),
+        text: rest,
     };
-    // Half the time the file is also a variant of itself, at a parameter.
-    let variants = if rng.below(2) == 0 {
+    let variants = if with_variant {
         vec![SvgVariant {
             view: "front".into(),
             at: vec![("open".into(), "1".into())],
