@@ -31,6 +31,7 @@ pub mod orientation_space;
 pub mod paint_order;
 pub mod parallel;
 pub mod part_turn;
+pub mod physics;
 pub mod polygon;
 pub mod pose;
 pub mod rng;

@@ -19,6 +19,7 @@ pub mod mirror_pairs;
 pub mod ordered_map;
 pub mod part_turns;
 pub mod parts;
+pub mod physics;
 pub mod presets;
 pub mod range;
 pub mod source_map;

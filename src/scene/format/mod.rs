@@ -13,10 +13,12 @@ use serde::{Deserialize, Serialize};
 
 mod animation;
 mod orientation_rules;
+mod physics;
 mod shape;
 mod timeline;
 pub use animation::*;
 pub use orientation_rules::*;
+pub use physics::*;
 pub use shape::*;
 pub use timeline::*;
 
@@ -80,6 +82,10 @@ pub struct SceneDef {
     /// Parameters that drive a part's turn (`head_yaw` → Head's yaw). Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub bindings: Vec<BindingDef>,
+    /// Secondary motion: pendulums hung from points of the model, writing
+    /// parameters or part turns. Default: none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub physics: Vec<PhysicsDef>,
     /// "A above B" over a region of orientations, honoured over the anchors
     /// and the drawn orders. Default: none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

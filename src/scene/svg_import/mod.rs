@@ -254,6 +254,7 @@ pub fn import_svg_with_variants(
         parameters,
         turns: Vec::new(),
         bindings: Vec::new(),
+        physics: Vec::new(),
         overlaps: Vec::new(),
         visibility: Vec::new(),
         complementary: Vec::new(),

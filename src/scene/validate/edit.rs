@@ -80,6 +80,7 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         parameters,
         turns,
         bindings,
+        physics,
         overlaps,
         visibility,
         complementary,
@@ -101,6 +102,7 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         && *parameters == before.parameters
         && *turns == before.turns
         && *bindings == before.bindings
+        && *physics == before.physics
         && *overlaps == before.overlaps
         && *visibility == before.visibility
         && *complementary == before.complementary

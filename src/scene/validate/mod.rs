@@ -19,6 +19,7 @@ use std::collections::HashMap;
 
 mod edit;
 mod parameters;
+mod physics;
 mod shapes;
 mod timeline;
 
@@ -184,6 +185,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     validate_timeline(scene, &mut problems);
     let (mut paint, mut pairing, order_problems) = resolve_paint_order(scene);
     problems.0.extend(order_problems);
+    physics::validate_physics(scene, &paint, &mut problems);
     if let Some(pairing) = pairing.as_mut()
         && problems.0.is_empty()
     {
