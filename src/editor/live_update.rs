@@ -33,6 +33,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         parameters,
         turns: _,
         bindings,
+        physics,
         overlaps: _,
         visibility: _,
         complementary: _,
@@ -72,6 +73,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         && *range == old.range
         && *parameters == old.parameters
         && *bindings == old.bindings
+        && *physics == old.physics
         && *mirror == old.mirror
         && same_views
         && same_materials

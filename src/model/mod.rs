@@ -8,6 +8,7 @@ pub mod instance_overrides;
 pub mod look_at;
 pub mod parameters;
 pub mod part_turns;
+pub mod physics;
 pub mod spawn;
 pub mod systems;
 pub mod view_styles;
@@ -18,6 +19,7 @@ pub use instance_overrides::{EffectOverride, LightOverride};
 pub use look_at::LookAt;
 pub use parameters::{ModelParameters, ParameterError, SceneExpressions, ShapeVariant};
 pub use part_turns::PartTurns;
+pub use physics::{InstanceTranslation, LivePhysics, PhysicsDrivers, PhysicsRig};
 pub use spawn::{ReliefScene, SceneLight, SceneShading, SceneTimeline};
 pub use systems::{ModelRoot, ModelSystems};
 pub use view_styles::{OPEN_CURVE_WIDTH, PosedStyle, ViewStyles};
@@ -57,9 +59,15 @@ impl Plugin for ModelPlugin {
             (
                 // The chain's sync points apply each stage's commands before the next reads them.
                 systems::sample_changed_shapes.in_set(ModelSystems::Sample),
-                systems::rebuild_orientation_spaces.in_set(ModelSystems::BuildSpace),
+                (
+                    systems::rebuild_orientation_spaces,
+                    physics::build_physics_rigs,
+                )
+                    .chain()
+                    .in_set(ModelSystems::BuildSpace),
                 (
                     look_at::follow_look_at,
+                    physics::step_live_physics,
                     systems::clamp_to_range,
                     (systems::pose_shapes, view_styles::pose_view_styles),
                 )

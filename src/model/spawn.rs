@@ -108,6 +108,10 @@ fn insert_scene_root(commands: &mut Commands, root: Entity, asset: &SceneAsset) 
         },
         super::part_turns::TurnBindings(bindings),
     ));
+    let drivers = crate::scene::physics::resolve_physics(def, &parsed.paint).unwrap_or_default();
+    commands
+        .entity(root)
+        .insert(super::physics::PhysicsDrivers(drivers));
 }
 
 /// Spawns one [`KeyView`] child of `root` per view of `def`, in order.

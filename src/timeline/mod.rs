@@ -21,6 +21,8 @@ use bevy::prelude::*;
 use follow_through::{FollowBase, followed_turns};
 
 pub mod follow_through;
+pub mod physics;
+pub mod physics_apply;
 
 /// The keyed channels of a timeline at one time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -196,6 +198,11 @@ impl Plugin for TimelinePlugin {
                 (
                     advance_playback.in_set(TimelineSystems::Advance),
                     apply_timeline.in_set(TimelineSystems::Apply),
+                    // Over the keyed turns and parameters, once the space is built.
+                    physics_apply::apply_timeline_physics
+                        .in_set(TimelineSystems::Apply)
+                        .after(apply_timeline)
+                        .after(ModelSystems::BuildSpace),
                 ),
             );
     }

@@ -39,6 +39,7 @@ mod game;
 mod model_stages;
 mod part_turns;
 mod per_view_style;
+mod physics;
 mod portrait;
 mod render;
 mod render_app;
