@@ -6,8 +6,12 @@
 //! shaded two ways (an [`EffectOverride`] on one of them). A talking face
 //! (the expressions scene) blinks at random intervals and moves its mouth
 //! while its caption speaks, by setting its [`ModelParameters`]; a
-//! character with a body and a head (the character scene) looks at the
-//! pointer head first, its body catching up ([`LookAt`]).
+//! character with a body and a head (the ponytail scene) looks at the
+//! pointer head first, its body catching up ([`LookAt`]), and its
+//! ponytail, a part of its own hung on a pendulum (the scene's `physics`),
+//! swings as it turns and settles when it stops: the timeline plays none
+//! of an instance's channels, so its drivers are stepped live from the
+//! frame times.
 //!
 //! The captions are drawn with egui, whose fonts Relief already builds for
 //! its editor, rather than with Bevy's text stack (`bevy_text`: parley,
@@ -187,11 +191,11 @@ fn setup(mut commands: Commands, assets: Res<AssetServer>, mut images: ResMut<As
             Transform::from_xyz(x, 130.0, 3.0),
         ));
     }
-    // The character whose head leads: top left.
+    // The character whose head leads, its ponytail swinging: top left.
     let looker = spawn_model_image(
         &mut commands,
         &mut images,
-        assets.load("scenes/character.scene.ron"),
+        assets.load("scenes/ponytail.scene.ron"),
         UVec2::splat(170),
     );
     commands.entity(looker.root).insert(LookAt::new("Head"));

@@ -112,7 +112,11 @@ fn the_ponytail_swings_on_after_the_head_stops_and_decays_the_same_at_24_30_and_
     let omega = (9.81f64 / 0.45).sqrt();
     let share = (-2.0 * 0.12 * omega).exp();
     eprintln!("decay over 2 s: {:.3}, e^(−2ζω) = {share:.3}", late / early);
-    assert!((late / early - share).abs() < 0.1 * share, "{} vs {share}", late / early);
+    assert!(
+        (late / early - share).abs() < 0.1 * share,
+        "{} vs {share}",
+        late / early
+    );
     // Every sixth of a second is a frame of all three rates.
     let mut worst: f64 = 0.0;
     for k in 0..24 {
@@ -236,4 +240,101 @@ fn the_ponytail_scene_round_trips_through_its_file_form() {
     let again = parse_scene(&text, "ponytail").unwrap();
     assert_eq!(again.def.physics, loaded.def.physics);
     assert_eq!(loaded.def.physics.len(), 1);
+}
+
+/// An app whose clock moves 1/`fps` s per update, with the ponytail
+/// character spawned as a game's instance: the timeline plays none of its
+/// channels, a [`LookAt`] turns it.
+fn game_instance(fps: f64) -> (App, Entity) {
+    use bevy::time::{TimePlugin, TimeUpdateStrategy};
+    use relief::model::LookAt;
+    use relief::timeline::TimelineChannels;
+    let mut app = App::new();
+    app.add_plugins((
+        TaskPoolPlugin::default(),
+        TimePlugin,
+        AssetPlugin {
+            file_path: crate_root().join("assets").to_string_lossy().into_owned(),
+            watch_for_changes_override: Some(false),
+            ..Default::default()
+        },
+        ReliefPlugin,
+    ))
+    .insert_resource(TimeUpdateStrategy::ManualDuration(
+        std::time::Duration::from_secs_f64(1.0 / fps),
+    ));
+    let handle = app
+        .world_mut()
+        .resource_mut::<Assets<SceneAsset>>()
+        .add(SceneAsset { scene: ponytail() });
+    let root = app
+        .world_mut()
+        .spawn((
+            ReliefScene(handle),
+            TimelineChannels::NONE,
+            LookAt::new("Head"),
+        ))
+        .id();
+    for _ in 0..200 {
+        app.update();
+        if app
+            .world()
+            .get::<relief::model::LivePhysics>(root)
+            .is_some()
+            && app.world().get::<PhysicsRig>(root).is_some()
+        {
+            return (app, root);
+        }
+    }
+    panic!("the instance never got its live physics");
+}
+
+/// The ponytail's roll after one more update.
+fn live_roll(app: &mut App, root: Entity) -> f64 {
+    app.update();
+    let turns = app.world().get::<PartTurns>(root).unwrap();
+    let part = turns
+        .parts
+        .iter()
+        .position(|p| p == "Head/Ponytail")
+        .unwrap();
+    turns
+        .turns
+        .iter()
+        .rev()
+        .find(|t| t.part == part)
+        .map_or(0.0, |t| t.roll.to_degrees())
+}
+
+#[test]
+fn a_game_instances_ponytail_swings_live_as_it_turns_to_look_and_as_it_moves() {
+    use relief::math::DVec2;
+    use relief::model::{InstanceTranslation, LookAt};
+    let (mut app, root) = game_instance(60.0);
+    let still: Vec<f64> = (0..60).map(|_| live_roll(&mut app, root)).collect();
+    assert!(
+        still.iter().all(|r| r.abs() < 1e-6),
+        "at rest while nothing moves"
+    );
+    // It turns to look at something on its right: the ponytail swings.
+    app.world_mut().get_mut::<LookAt>(root).unwrap().goal = (0.0, -60.0);
+    let turning: Vec<f64> = (0..120).map(|_| live_roll(&mut app, root)).collect();
+    let swing = turning.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    eprintln!("live: the ponytail swings {swing:.2}° as the character turns");
+    assert!(swing > 2.0, "{swing}");
+    // Held there, it settles (ζ = 0.12: e^(−ζω·10 s) ≈ 4·10⁻³ of the swing).
+    let settled = (0..600).map(|_| live_roll(&mut app, root)).last().unwrap();
+    assert!(settled.abs() < 0.05 * swing, "{settled}° after {swing}°");
+    // Walking: the instance slides right 0.5 units in a quarter second and stops.
+    let mut moved = Vec::new();
+    for n in 1..=120 {
+        let x = 0.5 * (f64::from(n) / 15.0).min(1.0);
+        app.world_mut()
+            .entity_mut(root)
+            .insert(InstanceTranslation(DVec2::new(x, 0.0)));
+        moved.push(live_roll(&mut app, root));
+    }
+    let walk = moved.iter().fold(0.0f64, |m, r| m.max((r - settled).abs()));
+    eprintln!("live: the ponytail swings {walk:.2}° as the instance walks and stops");
+    assert!(walk > 2.0, "{walk}");
 }
