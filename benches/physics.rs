@@ -21,7 +21,7 @@ const DRIVERS: usize = 50;
 
 fn params(i: usize) -> DriverParams {
     DriverParams {
-        kind: if i % 2 == 0 {
+        kind: if i.is_multiple_of(2) {
             DriverKind::Pendulum
         } else {
             DriverKind::SpringPendulum
@@ -32,7 +32,7 @@ fn params(i: usize) -> DriverParams {
         angle_damping: 0.2,
         length_damping: 0.5,
         rest_angle: 0.0,
-        limits: (i % 3 == 0).then_some((-1.0, 1.0)),
+        limits: i.is_multiple_of(3).then_some((-1.0, 1.0)),
     }
 }
 

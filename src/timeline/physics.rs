@@ -175,7 +175,7 @@ impl PhysicsRun {
         let outputs = self.outputs_at_points();
         self.before = Some(std::mem::replace(&mut self.now.outputs, outputs));
         self.now.substep += 1;
-        if self.now.substep % CHECKPOINT_SUBSTEPS == 0
+        if self.now.substep.is_multiple_of(CHECKPOINT_SUBSTEPS)
             && self
                 .checkpoints
                 .last()

@@ -215,7 +215,7 @@ fn random_drivers_and_inputs_never_give_a_non_finite_turn() {
         driver.params.gravity = r(100.0).abs();
         driver.params.angle_damping = r(2.0).abs();
         driver.params.frequency = 0.1 + r(10.0).abs();
-        driver.params.kind = if case % 2 == 0 {
+        driver.params.kind = if case.is_multiple_of(2) {
             relief::math::physics::DriverKind::Pendulum
         } else {
             relief::math::physics::DriverKind::SpringPendulum

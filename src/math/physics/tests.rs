@@ -230,10 +230,10 @@ fn bad_forces_reset_to_rest_and_are_reported_once() {
 fn random_drivers_under_random_and_huge_forces_never_give_a_non_finite_output() {
     let mut rng = Rng::new(40);
     let mut refused = 0;
-    for case in 0..400 {
+    for case in 0..400u32 {
         let mut r = |scale: f64| scale * (2.0 * rng.unit() - 1.0);
         let params = DriverParams {
-            kind: if case % 2 == 0 {
+            kind: if case.is_multiple_of(2) {
                 DriverKind::Pendulum
             } else {
                 DriverKind::SpringPendulum
@@ -244,7 +244,9 @@ fn random_drivers_under_random_and_huge_forces_never_give_a_non_finite_output() 
             angle_damping: r(3.0).abs(),
             length_damping: r(3.0).abs(),
             rest_angle: r(4.0),
-            limits: (case % 3 == 0).then(|| (-r(2.0).abs(), r(2.0).abs())),
+            limits: case
+                .is_multiple_of(3)
+                .then(|| (-r(2.0).abs(), r(2.0).abs())),
         };
         let mut driver = Driver::new(params);
         for _ in 0..200 {
@@ -293,7 +295,7 @@ fn live_run(fps: f64) -> Vec<f64> {
     for n in 1..=frames {
         let t = f64::from(n) / fps;
         assert!(live.advance(pivot(t), DVec2::ZERO, 1.0 / fps).is_none());
-        if n % per_sixth == 0 {
+        if n.is_multiple_of(per_sixth) {
             out.push(live.output(OutputMap::Angle, 0.0));
         }
     }
