@@ -149,6 +149,7 @@ fn scene(text: &str, rng: &mut Rng) {
         };
         let _ = relief::timeline::follow_through::followed_turns(&timeline, &base, t);
     }
+    physics(&loaded, &model, rng);
     for _ in 0..3 {
         let o = Orientation::from_degrees(180.0 * rng.unit() - 90.0, 720.0 * rng.unit() - 360.0);
         // Parameters anywhere, out of their range and NaN included.
@@ -198,4 +199,78 @@ fn svg(text: &str, rng: &mut Rng) {
         return;
     };
     scene(&ron, rng);
+}
+
+/// The scene's physics drivers run on its timeline to a few times (NaN,
+/// negative and out of order included): every output finite. The points
+/// hang from the turned parts' pivots and the shapes' anchors (a part not
+/// turned: the origin), as the app's rig would place them.
+fn physics(loaded: &relief::scene::LoadedScene, model: &Model, rng: &mut Rng) {
+    use relief::math::DVec3;
+    use relief::model::physics::{PhysicsRig, RigPoint};
+    use relief::scene::physics::{DriverInput, resolve_physics};
+    use relief::timeline::physics::{PhysicsRun, RunInputs};
+    let Ok(drivers) = resolve_physics(&loaded.def, &loaded.parsed.paint) else {
+        return;
+    };
+    if drivers.is_empty() {
+        return;
+    }
+    let paint = model.space.depth_order().parts().clone();
+    let pivots: Vec<DVec3> = (0..paint.part_parents.len())
+        .map(|p| {
+            model
+                .turns
+                .iter()
+                .find(|t| t.part == p)
+                .map_or(DVec3::ZERO, |t| t.pivot)
+        })
+        .collect();
+    let points = drivers
+        .iter()
+        .map(|d| match d.input {
+            DriverInput::Pivot(p) => RigPoint {
+                position: pivots.get(p).copied().unwrap_or(DVec3::ZERO),
+                frame_part: paint.part_parents.get(p).copied().flatten(),
+            },
+            DriverInput::Anchor(s) => RigPoint {
+                position: if s < model.space.shape_count() {
+                    model.space.anchor(s).position
+                } else {
+                    DVec3::ZERO
+                },
+                frame_part: paint.shape_parts.get(s).copied().flatten(),
+            },
+        })
+        .collect();
+    let inputs = RunInputs {
+        timeline: loaded.def.timeline.clone(),
+        drivers,
+        rig: PhysicsRig {
+            pivots,
+            points,
+            parts: paint.clone(),
+        },
+        model: [0.0; 3],
+        declared: Vec::new(),
+        parents: paint.part_parents.clone(),
+        parts: loaded.def.parts.clone(),
+        parameters: Vec::new(),
+        bindings: model.bindings.clone(),
+        range: Some(model.range),
+    };
+    let mut run = PhysicsRun::new(inputs);
+    for _ in 0..3 {
+        let t = match rng.below(4) {
+            0 => f64::NAN,
+            1 => -rng.unit(),
+            2 => 20.0 * rng.unit(),
+            _ => loaded.def.timeline.duration.min(20.0) * rng.unit(),
+        };
+        let (outputs, _) = run.outputs_at(t);
+        assert!(
+            outputs.iter().all(|o| o.is_finite()),
+            "a driver's output at {t} is not finite: {outputs:?}"
+        );
+    }
 }
