@@ -27,6 +27,7 @@ pub mod key_views;
 pub mod live_update;
 pub mod parameters;
 pub mod part_turns;
+pub mod physics;
 pub mod rules;
 pub mod scene_lookup;
 pub mod shapes;

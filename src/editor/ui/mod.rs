@@ -215,6 +215,7 @@ fn side_panel(ui: &mut egui::Ui, frame: &mut Frame, shown: &mut ShownComponents)
     shapes_panel::shapes_section(ui, state);
     parts_panel::parts_section(ui, state, time);
     parameters_panel::parameters_section(ui, state, time);
+    crate::editor::physics::panel::physics_section(ui, state);
     rules_panel::rules_section(ui, state, frame.current);
     material_panel::material_section(ui, state);
     style_panel::style_section(ui, state);
