@@ -13,6 +13,7 @@ use bevy::prelude::*;
 use relief::ReliefPlugin;
 use relief::math::rng::Rng;
 use relief::model::{DrawOrder, ModelSpace, PartTurns, PhysicsRig, ReliefScene};
+use relief::scene::format::{PhysicsKind, PhysicsMap};
 use relief::scene::{LoadedScene, SceneAsset, load_scene_file, parse_scene, scene_to_ron};
 use relief::timeline::physics::{PhysicsRun, RunInputs};
 use relief::view::SceneTime;
@@ -337,4 +338,71 @@ fn a_game_instances_ponytail_swings_live_as_it_turns_to_look_and_as_it_moves() {
     let walk = moved.iter().fold(0.0f64, |m, r| m.max((r - settled).abs()));
     eprintln!("live: the ponytail swings {walk:.2}° as the instance walks and stops");
     assert!(walk > 2.0, "{walk}");
+}
+
+/// The ponytail scene with a second driver: a spring pendulum hung from
+/// the hair's anchor, pushed by a gust keyed at 2–3 s, writing the
+/// parameter `hair_sway` (−1 to 1) by the bob's x, 4 per model unit.
+fn with_swaying_hair() -> LoadedScene {
+    use relief::math::timeline::{Interpolation, Key};
+    use relief::scene::format::{ParameterDef, PhysicsDef, PhysicsInputDef, PhysicsOutputDef};
+    use relief::scene::ordered_map::OrderedMap;
+    let mut loaded = ponytail();
+    loaded.def.parameters.push(ParameterDef {
+        name: "hair_sway".into(),
+        min: -1.0,
+        max: 1.0,
+        rest: 0.0,
+        keys: Vec::new(),
+        names: OrderedMap::default(),
+    });
+    let mut hair = PhysicsDef::new(
+        "hair",
+        PhysicsInputDef::Anchor("Head/hair".into()),
+        PhysicsOutputDef::Parameter("hair_sway".into()),
+        0.3,
+    );
+    hair.kind = PhysicsKind::SpringPendulum;
+    hair.map = PhysicsMap::X;
+    hair.scale = 4.0;
+    let key = |time, value| Key::new(time, value, Interpolation::Smooth);
+    hair.wind_x = vec![key(2.0, 0.0), key(2.5, 30.0), key(3.0, 0.0)];
+    loaded.def.physics.push(hair);
+    parse_scene(&scene_to_ron(&loaded.def).unwrap(), "ponytail").unwrap()
+}
+
+#[test]
+fn a_driver_writes_its_parameter_within_its_range_and_a_keyed_gust_pushes_it() {
+    let sway = |fps: u32| -> Vec<f64> {
+        let (mut app, root) = app_with(with_swaying_hair());
+        (0..4 * fps)
+            .map(|n| {
+                app.world_mut().resource_mut::<SceneTime>().0 = f64::from(n) / f64::from(fps);
+                app.update();
+                let parameters = app
+                    .world()
+                    .get::<relief::model::ModelParameters>(root)
+                    .unwrap();
+                parameters.get("hair_sway").unwrap()
+            })
+            .collect()
+    };
+    let (slow, fast) = (sway(24), sway(60));
+    assert!(
+        fast.iter().all(|v| (-1.0..=1.0).contains(v)),
+        "clamped to its range"
+    );
+    // Still before the head moves, swaying with the head's roll, settling
+    // by 2 s, pushed right by the gust.
+    assert_eq!(fast[0], 0.0);
+    let before_gust = fast[100..120].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let in_gust = fast[140..180].iter().fold(f64::MIN, |m, v| m.max(*v));
+    eprintln!("hair_sway: largest 1.67–2 s {before_gust:.3}, in the gust {in_gust:.3}");
+    assert!(in_gust > before_gust + 0.1, "{in_gust} after {before_gust}");
+    for k in 0..24usize {
+        assert!(
+            (slow[k * 4] - fast[k * 10]).abs() <= FPS_TOLERANCE,
+            "at {k}/6 s"
+        );
+    }
 }
