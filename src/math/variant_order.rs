@@ -22,8 +22,7 @@
 //! cycle among active rules is broken at the smallest depth.
 
 use super::orientation::Orientation;
-use super::paint_order::PaintOrder;
-use super::view_rules::LevelConstraint;
+use super::paint_order::{LevelConstraint, PaintOrder};
 
 /// The weight from which a channel's orders hold.
 pub const ORDER_SWITCH_WEIGHT: f64 = 0.5;
@@ -42,28 +41,21 @@ pub struct VariantOrderRule {
     pub behind: usize,
 }
 
-/// Appends to `out` the level constraints of the `rules` that hold at
-/// `orientation` with channel `weights` (empty: at rest, none), each with
-/// `tag` as its rule index.
-pub fn variant_constraints_into(
-    rules: &[VariantOrderRule],
-    paint: &PaintOrder,
+/// The `rules` that hold at `orientation` with channel `weights` (empty:
+/// at rest, none).
+pub fn holding<'a>(
+    rules: &'a [VariantOrderRule],
     orientation: Orientation,
-    weights: &[f64],
-    tag: usize,
-    out: &mut Vec<(LevelConstraint, usize)>,
-) {
-    if weights.is_empty() || rules.is_empty() {
-        return;
-    }
+    weights: &'a [f64],
+) -> impl Iterator<Item = &'a VariantOrderRule> + 'a {
     let toward = orientation.basis().back;
-    let closeness = |r: &VariantOrderRule| r.view.basis().back.dot(toward);
-    for (i, rule) in rules.iter().enumerate() {
+    let closeness = move |r: &VariantOrderRule| r.view.basis().back.dot(toward);
+    rules.iter().enumerate().filter_map(move |(i, rule)| {
         if weights
             .get(rule.channel)
             .is_none_or(|&w| w < ORDER_SWITCH_WEIGHT)
         {
-            continue;
+            return None;
         }
         let here = closeness(rule);
         // Another view of the same channel nearer (or as near and first).
@@ -73,7 +65,23 @@ pub fn variant_constraints_into(
                 there > here || (there == here && j < i)
             }
         });
-        if !nearer && let Some(c) = paint.level_constraint(rule.behind, rule.front) {
+        (!nearer).then_some(rule)
+    })
+}
+
+/// Appends to `out` the level constraints of the `rules` that hold at
+/// `orientation` with channel `weights` ([`holding`]), each with `tag` as
+/// its rule index.
+pub fn variant_constraints_into(
+    rules: &[VariantOrderRule],
+    paint: &PaintOrder,
+    orientation: Orientation,
+    weights: &[f64],
+    tag: usize,
+    out: &mut Vec<(LevelConstraint, usize)>,
+) {
+    for rule in holding(rules, orientation, weights) {
+        if let Some(c) = paint.level_constraint(rule.behind, rule.front) {
             out.push((c, tag));
         }
     }
@@ -98,7 +106,6 @@ pub fn restricted(rules: &[VariantOrderRule], kept: &[usize]) -> Vec<VariantOrde
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::paint_order::Unit;
 
     fn rule(channel: usize, yaw: f64, front: usize, behind: usize) -> VariantOrderRule {
         VariantOrderRule {
@@ -110,18 +117,9 @@ mod tests {
     }
 
     fn active(rules: &[VariantOrderRule], yaw: f64, weights: &[f64]) -> Vec<(usize, usize)> {
-        let mut out = Vec::new();
-        let paint = PaintOrder::default();
         let o = Orientation::from_degrees(0.0, yaw);
-        variant_constraints_into(rules, &paint, o, weights, 7, &mut out);
-        out.iter()
-            .map(|(c, tag)| {
-                assert_eq!(*tag, 7);
-                match (c.behind, c.front) {
-                    (Unit::Shape(b), Unit::Shape(f)) => (b, f),
-                    other => panic!("{other:?}"),
-                }
-            })
+        holding(rules, o, weights)
+            .map(|r| (r.behind, r.front))
             .collect()
     }
 

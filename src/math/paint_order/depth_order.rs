@@ -1,11 +1,11 @@
 //! Building the node depths of every unit (the corrections at key views,
 //! derived views' depths) and sorting a pose back to front, level by level.
 
+use super::LevelConstraint;
 use super::overlap_memo::{LevelInputs, ViewConstraints, ViewMemo};
 use super::*;
 use crate::math::orientation::ViewBasis;
 use crate::math::parallel::parallel_map;
-use crate::math::view_rules::LevelConstraint;
 
 impl DepthOrder {
     /// Node depths for every unit. `anchors` holds each unit's anchor,

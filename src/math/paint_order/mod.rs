@@ -47,9 +47,11 @@ use super::orientation::Orientation;
 mod depth_order;
 mod drawing_cover;
 mod drawing_overlap;
+mod level_constraint;
 mod overlap_memo;
 pub use drawing_cover::{COVER_PROBES, ViewCover, covered_in_view, covered_in_view_bounded};
 pub use drawing_overlap::{DrawingBoxes, ShownDrawing, drawings_overlap, shown_drawings_overlap};
+pub use level_constraint::LevelConstraint;
 pub use overlap_memo::OverlapMemo;
 #[cfg(test)]
 mod tests;
