@@ -277,11 +277,21 @@ impl EditorState {
         }
     }
 
-    /// Applies an edit, reporting a refusal in the status bar.
-    pub fn edit(&mut self, what: &str, edit: impl FnOnce(&mut SceneDef) -> Result<(), EditError>) {
+    /// Applies an edit, reporting a refusal in the status bar; whether it was done.
+    pub fn edit(
+        &mut self,
+        what: &str,
+        edit: impl FnOnce(&mut SceneDef) -> Result<(), EditError>,
+    ) -> bool {
         match self.document.apply(edit) {
-            Ok(()) => self.message = what.to_string(),
-            Err(e) => self.message = format!("{what}: {e}"),
+            Ok(()) => {
+                self.message = what.to_string();
+                true
+            }
+            Err(e) => {
+                self.message = format!("{what}: {e}");
+                false
+            }
         }
     }
 

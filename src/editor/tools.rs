@@ -1,13 +1,16 @@
 //! The tool in use, fed through the editor's state: the input goes to the tool
 //! chosen by [`Tool`] with one [`ToolContext`] (the edited view, the selection,
 //! the document); a finished pen drawing becomes a shape, or a shading
-//! constraint inside the selected shape. With an expression parameter off rest
-//! the move tool edits the variant drawings there (see
-//! [`crate::editor::parameters::editing`]). The turn tool takes its pointer
+//! constraint inside the selected shape. With the parameters at a variant
+//! target (a key value, or a combination of key values: see
+//! [`crate::editor::parameters::target`]) the move tool edits the variant
+//! drawings there and the pen draws a shape revealed there (hidden at
+//! rest, see [`crate::scene::reveal`]); between keys both refuse. The turn tool takes its pointer
 //! events through [`EditorState::feed_turn`] instead (in any view); a shape
 //! selected here selects its part too ([`EditorState::follow_selection`]).
 
-use crate::editor::parameters::commands::EditTarget;
+use crate::editor::parameters::target::{EditTarget, at_text};
+use crate::editor::parameters::variants::add_revealed_shape;
 use crate::editor::shapes::commands::{add_constraint, add_shape};
 use crate::editor::shapes::select::PickShape;
 use crate::editor::state::{EditorState, Tool};
@@ -38,12 +41,18 @@ impl EditorState {
         let Some(view) = self.editing_view.clone() else {
             return;
         };
-        // The move tool edits the drawings at the parameters' values: the
-        // rest ones, or one parameter's variants on a key value.
+        // The move tool and the pen edit the drawings at the parameters'
+        // values: the rest ones, or the variants at a key value or a
+        // combination of key values.
         let target = self.edit_target();
-        if let (Tool::Move, EditTarget::Refused(why), ToolInput::Pointer(PointerEvent::Down { .. })) =
-            (self.tool, &target, input)
-            && !self.mover.busy()
+        let starting = match self.tool {
+            Tool::Move => !self.mover.busy(),
+            Tool::Pen => !self.pen.busy(),
+            _ => false,
+        };
+        if let (EditTarget::Refused(why), ToolInput::Pointer(PointerEvent::Down { .. })) =
+            (&target, input)
+            && starting
         {
             self.message = why.clone();
             return;
@@ -76,7 +85,7 @@ impl EditorState {
             ToolInput::Key(key) => active.key(key, &mut cx),
         };
         match outcome {
-            ToolOutcome::Finished(path) => self.place_drawing(&view, &path),
+            ToolOutcome::Finished(path) => self.place_drawing(&view, &path, &target),
             ToolOutcome::Cancelled if input == ToolInput::Key(ToolKey::Cancel) => {
                 self.message = "cancelled".into();
             }
@@ -85,9 +94,15 @@ impl EditorState {
         self.follow_selection();
     }
 
-    /// Turns a finished pen drawing in `view` into a shape (selected), or,
+    /// Turns a finished pen drawing in `view` into a shape (selected) —
+    /// at a variant target one revealed there, none between keys — or,
     /// with the constraint tool, into a constraint of the selected shape.
-    fn place_drawing(&mut self, view: &str, path: &crate::math::contour_path::ContourPath) {
+    fn place_drawing(
+        &mut self,
+        view: &str,
+        path: &crate::math::contour_path::ContourPath,
+        target: &EditTarget,
+    ) {
         match self.tool {
             Tool::Constraint(kind) => {
                 let Some(shape) = self.selection.iter().next().cloned() else {
@@ -105,10 +120,22 @@ impl EditorState {
                 });
             }
             _ => {
+                if let EditTarget::Refused(why) = target {
+                    self.message = why.clone();
+                    return;
+                }
+                let at = target.at();
                 let material = self.material.clone();
                 let mut name = String::new();
-                self.edit("shape drawn", |scene| {
-                    name = add_shape(scene, view, path, material.as_deref())?;
+                let what = match at {
+                    Some(at) => format!("shape drawn, revealed at {}", at_text(at)),
+                    None => "shape drawn".into(),
+                };
+                self.edit(&what, |scene| {
+                    name = match at {
+                        Some(at) => add_revealed_shape(scene, view, at, path, material.as_deref())?,
+                        None => add_shape(scene, view, path, material.as_deref())?,
+                    };
                     Ok(())
                 });
                 if !name.is_empty() {

@@ -597,17 +597,14 @@ fn a_move_at_mouth_open_1_makes_a_variant_and_leaves_the_rest_drawing() {
         "undo takes the variant away"
     );
 
-    // Between keys, or two parameters off rest: refused, nothing changes.
+    // Between keys: refused, nothing changes (two on keys are a
+    // combination: tests/relief/editor_variants.rs).
     state.set_parameter_value("mouth_open", 0.5);
     drag(&mut state, &[(1.0, -1.0), (2.0, -1.5)]);
     assert_eq!(
         state.message,
         "put mouth_open on a key value to edit its variant"
     );
-    state.set_parameter_value("mouth_open", 1.0);
-    state.set_parameter_value("blink", 1.0);
-    drag(&mut state, &[(1.0, -1.0), (2.0, -1.5)]);
-    assert!(state.message.contains("not supported"), "{}", state.message);
     assert_eq!(*state.document.scene(), original);
     // At rest the rest drawing is edited, as ever.
     state.set_parameter_value("mouth_open", 0.0);

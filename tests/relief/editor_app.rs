@@ -305,3 +305,91 @@ fn a_turned_head_moves_its_shapes_and_leaves_the_bodys_keyed_or_not() {
         );
     }
 }
+
+#[test]
+fn a_shape_the_pen_draws_at_a_variant_shows_in_the_model_there_only() {
+    require_gpu!();
+    use relief::editor::state::Tool;
+    use relief::editor::tool_input::PointerEvent;
+    use relief::editor::tools::ToolInput;
+    let scene = relief::scene::parse_scene(
+        r##"(
+    version: 1,
+    views: [(name: "front", pitch: 0.0, yaw: 0.0)],
+    materials: [(name: "clay", base_color: "#cc8855")],
+    shapes: [(
+        name: "mouth",
+        material: "clay",
+        contours: {"front": "M -0.4 -0.05 L 0.4 -0.05 L 0.4 0.05 L -0.4 0.05 Z"},
+        variants: [(view: "front", at: {"mouth_open": 1.0},
+            contour: "M -0.4 -0.4 L 0.4 -0.4 L 0.4 0.05 L -0.4 0.05 Z")],
+    )],
+    parameters: [(name: "mouth_open", min: 0.0, max: 1.0, keys: [1.0])],
+)"##,
+        "face",
+    )
+    .unwrap()
+    .def;
+    let mut state = EditorState::new(Document::new(scene, None));
+    state.editing_view = Some("front".into());
+    let mut app = editor_app(state);
+    let teeth = |app: &mut App| {
+        let mut q = app.world_mut().query::<(&Name, &ShapePose)>();
+        q.iter(app.world())
+            .find(|(n, _)| n.as_str() == "shape")
+            .map(|(_, p)| p.opacity)
+    };
+    let mouth_posed = |app: &mut App| {
+        let mut q = app.world_mut().query::<(&Name, &ShapePose)>();
+        q.iter(app.world()).any(|(n, _)| n.as_str() == "mouth")
+    };
+    for _ in 0..200 {
+        app.update();
+        if mouth_posed(&mut app) {
+            break;
+        }
+    }
+    let mut state = app.world_mut().resource_mut::<EditorState>();
+    let open = relief::scene::ordered_map::OrderedMap(vec![("mouth_open".to_string(), 1.0)]);
+    state.set_edit_target(Some(&open));
+    state.tool = Tool::Pen;
+    for (x, y) in [(-0.3, -0.3), (0.3, -0.3), (0.3, -0.2), (-0.3, -0.3)] {
+        let at = relief::math::DVec2::new(x, y);
+        state.feed(
+            ToolInput::Pointer(PointerEvent::Down { at, shift: false }),
+            &[],
+            0.02,
+        );
+        state.feed(ToolInput::Pointer(PointerEvent::Up { at }), &[], 0.02);
+    }
+    assert_eq!(state.document.scene().shapes.len(), 2, "{}", state.message);
+    for _ in 0..20 {
+        app.update();
+        if teeth(&mut app).is_some_and(|o| o > 0.99) {
+            break;
+        }
+    }
+    assert!(
+        teeth(&mut app).is_some_and(|o| o > 0.99),
+        "{:?}",
+        teeth(&mut app)
+    );
+    // At rest the model hides it; undo takes it away.
+    app.world_mut()
+        .resource_mut::<EditorState>()
+        .set_edit_target(None);
+    for _ in 0..5 {
+        app.update();
+    }
+    assert_eq!(teeth(&mut app), Some(0.0));
+    assert!(
+        app.world_mut()
+            .resource_mut::<EditorState>()
+            .document
+            .undo()
+    );
+    for _ in 0..10 {
+        app.update();
+    }
+    assert_eq!(teeth(&mut app), None, "undone");
+}

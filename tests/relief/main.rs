@@ -28,6 +28,7 @@ mod crash_safety;
 mod editor;
 mod editor_app;
 mod editor_turns;
+mod editor_variants;
 mod export;
 mod expressions;
 mod farm;

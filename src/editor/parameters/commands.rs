@@ -1,22 +1,45 @@
 //! Edits of the expression parameters: add, rename, range and rest, key
-//! values, delete; a shape's drawing at one parameter's key value in a key
-//! view (its variant there, made from the rest drawing when it has none);
-//! timeline keys of a parameter.
+//! values, delete; timeline keys of a parameter. (The variants drawn at
+//! their key values are edited in [`crate::editor::parameters::variants`].)
 //!
-//! A parameter's name is also written in every variant's `at` and as the
-//! name of its timeline track: a rename carries them along, a delete takes
-//! them away.
+//! A parameter's name is also written in every variant's and variant
+//! order's `at` and as the name of its timeline track: a rename carries
+//! them along, a delete takes them away, a key dropped takes those at it.
 
 use crate::editor::edit_error::EditError;
-use crate::editor::scene_lookup::{require_view, shape_mut, unique_name};
-use crate::math::contour_path::ContourPath;
+use crate::editor::scene_lookup::unique_name;
 use crate::math::expression::KEY_TOLERANCE;
 use crate::scene::SceneDef;
-use crate::scene::format::{ParameterDef, VariantDef};
+use crate::scene::format::ParameterDef;
 use crate::scene::ordered_map::OrderedMap;
 
-/// A value closer than this to a key value stands at that key (a slider's value).
-pub const ON_KEY: f64 = 1e-6;
+/// Every `at` of the scene: its variants' and its views' variant orders'.
+fn ats_mut(scene: &mut SceneDef) -> impl Iterator<Item = &mut OrderedMap<f64>> {
+    let variants = scene
+        .shapes
+        .iter_mut()
+        .flat_map(|s| s.variants.iter_mut().map(|v| &mut v.at));
+    let orders = scene
+        .views
+        .iter_mut()
+        .flat_map(|v| v.variant_orders.iter_mut().map(|o| &mut o.at));
+    variants.chain(orders)
+}
+
+/// Drops the variants and variant orders whose `at` fails `keep`; how many
+/// variants went.
+fn retain_ats(scene: &mut SceneDef, keep: impl Fn(&OrderedMap<f64>) -> bool) -> usize {
+    let mut dropped = 0;
+    for shape in &mut scene.shapes {
+        let before = shape.variants.len();
+        shape.variants.retain(|v| keep(&v.at));
+        dropped += before - shape.variants.len();
+    }
+    for view in &mut scene.views {
+        view.variant_orders.retain(|o| keep(&o.at));
+    }
+    dropped
+}
 
 fn parameter_mut<'a>(
     scene: &'a mut SceneDef,
@@ -69,7 +92,8 @@ pub fn add_parameter(scene: &mut SceneDef, name: &str) -> Result<String, EditErr
     Ok(name)
 }
 
-/// Renames a parameter, in every variant's `at` and its timeline track too.
+/// Renames a parameter, in every variant's and variant order's `at` and
+/// its timeline track too.
 pub fn rename_parameter(scene: &mut SceneDef, old: &str, new: &str) -> Result<(), EditError> {
     let new = new.trim();
     parameter_mut(scene, old)?;
@@ -78,12 +102,10 @@ pub fn rename_parameter(scene: &mut SceneDef, old: &str, new: &str) -> Result<()
         return Ok(());
     }
     parameter_mut(scene, old)?.name = new.to_string();
-    for shape in &mut scene.shapes {
-        for variant in &mut shape.variants {
-            for (name, _) in &mut variant.at.0 {
-                if name == old {
-                    *name = new.to_string();
-                }
+    for at in ats_mut(scene) {
+        for (name, _) in &mut at.0 {
+            if name == old {
+                *name = new.to_string();
             }
         }
     }
@@ -188,8 +210,8 @@ pub fn parse_keys(text: &str) -> Result<Vec<f64>, EditError> {
 
 /// Sets a parameter's key values (besides the rest): each finite, within
 /// [min, max], not the rest, none twice; kept in increasing order. The
-/// variant drawings at a key dropped go with it (and a key name standing
-/// for it); returns how many variants went.
+/// variant drawings and orders at a key dropped go with it (and a key name
+/// standing for it); returns how many variant drawings went.
 pub fn set_parameter_keys(
     scene: &mut SceneDef,
     name: &str,
@@ -221,25 +243,17 @@ pub fn set_parameter_keys(
         (v - rest).abs() <= KEY_TOLERANCE || sorted.iter().any(|k| (k - v).abs() <= KEY_TOLERANCE)
     };
     p.names.0.retain(|(_, v)| kept(*v));
-    let mut dropped = 0;
-    for shape in &mut scene.shapes {
-        let before = shape.variants.len();
-        shape
-            .variants
-            .retain(|variant| variant.at.get(name).is_none_or(|&v| kept(v)));
-        dropped += before - shape.variants.len();
-    }
-    Ok(dropped)
+    Ok(retain_ats(scene, |at| {
+        at.get(name).is_none_or(|&v| kept(v))
+    }))
 }
 
-/// Deletes a parameter, its variant drawings (combinations with it too)
-/// and its timeline track.
+/// Deletes a parameter, its variant drawings and orders (combinations with
+/// it too) and its timeline track.
 pub fn delete_parameter(scene: &mut SceneDef, name: &str) -> Result<(), EditError> {
     parameter_mut(scene, name)?;
     scene.parameters.retain(|p| p.name != name);
-    for shape in &mut scene.shapes {
-        shape.variants.retain(|v| v.at.get(name).is_none());
-    }
+    retain_ats(scene, |at| at.get(name).is_none());
     scene.timeline.parameters.0.retain(|(n, _)| n != name);
     Ok(())
 }
@@ -277,189 +291,12 @@ pub fn key_parameter(
     Ok(())
 }
 
-/// Whether two `at`s name the same parameters at the same values.
-pub fn same_at(a: &OrderedMap<f64>, b: &OrderedMap<f64>) -> bool {
-    a.len() == b.len()
-        && a.iter()
-            .all(|(name, &v)| b.get(name).is_some_and(|&w| (v - w).abs() <= KEY_TOLERANCE))
-}
-
-/// `shape`'s variant in `view` at `at`, if it has one.
-pub fn variant<'a>(
-    scene: &'a SceneDef,
-    shape: &str,
-    view: &str,
-    at: &OrderedMap<f64>,
-) -> Option<&'a VariantDef> {
-    let s = scene.shapes.iter().find(|s| s.name == shape)?;
-    s.variants
-        .iter()
-        .find(|v| v.view == view && same_at(&v.at, at))
-}
-
-/// The drawing the tools edit of `shape` in `view`: at `at` its variant
-/// there (its rest drawing while it has none), else the rest drawing.
-pub fn target_contour(
-    scene: &SceneDef,
-    shape: &str,
-    view: &str,
-    at: Option<&OrderedMap<f64>>,
-) -> Option<ContourPath> {
-    let s = scene.shapes.iter().find(|s| s.name == shape)?;
-    let rest = s.contours.get(view)?;
-    let data = at
-        .and_then(|at| variant(scene, shape, view, at))
-        .map_or(rest, |v| &v.contour);
-    ContourPath::parse_svg(data, s.closed).ok()
-}
-
-/// Sets `shape`'s variant drawing in `view` at `at` (made when it has
-/// none: a drawing still the same as the rest one makes none).
-pub fn set_variant_contour(
-    scene: &mut SceneDef,
-    shape: &str,
-    view: &str,
-    at: &OrderedMap<f64>,
-    path: &ContourPath,
-) -> Result<(), EditError> {
-    require_view(scene, view)?;
-    if at.is_empty() {
-        return Err(EditError::Refused(
-            "a variant is drawn at some parameter's key".into(),
-        ));
-    }
-    let s = shape_mut(scene, shape)?;
-    if s.closed != path.closed {
-        return Err(EditError::Refused(format!(
-            "shape `{shape}` is {}: its variant must be too",
-            if s.closed { "closed" } else { "open" }
-        )));
-    }
-    let Some(rest) = s.contours.get(view) else {
-        return Err(EditError::Refused(format!(
-            "shape `{shape}` is not drawn in `{view}`: draw it at rest first"
-        )));
-    };
-    let data = path.to_svg();
-    match s
-        .variants
-        .iter_mut()
-        .find(|v| v.view == view && same_at(&v.at, at))
-    {
-        Some(v) => {
-            // A drawing unchanged keeps its text (a click moves nothing).
-            if ContourPath::parse_svg(&v.contour, path.closed)
-                .ok()
-                .as_ref()
-                != Some(path)
-            {
-                v.contour = data;
-            }
-        }
-        None => {
-            if ContourPath::parse_svg(rest, s.closed).ok().as_ref() == Some(path) {
-                return Ok(());
-            }
-            s.variants.push(VariantDef {
-                view: view.to_string(),
-                at: at.clone(),
-                contour: data,
-                hidden: None,
-            });
-        }
-    }
-    Ok(())
-}
-
-/// Sets `shape`'s drawing in `view`: its variant at `at`, or its rest
-/// drawing when `at` is `None`.
-pub fn set_target_contour(
-    scene: &mut SceneDef,
-    shape: &str,
-    view: &str,
-    at: Option<&OrderedMap<f64>>,
-    path: &ContourPath,
-) -> Result<(), EditError> {
-    match at {
-        Some(at) => set_variant_contour(scene, shape, view, at, path),
-        None => crate::editor::shapes::commands::set_contour(scene, shape, view, path),
-    }
-}
-
-/// What the tools edit at the parameters' current values.
-#[derive(Clone, Debug, PartialEq)]
-pub enum EditTarget {
-    /// Every parameter at rest: the rest drawings.
-    Rest,
-    /// One parameter off rest, on a key value: the variants there.
-    Variant(OrderedMap<f64>),
-    /// Not editable as the parameters stand: why.
-    Refused(String),
-}
-
-impl EditTarget {
-    /// The variant edited, if any.
-    pub fn at(&self) -> Option<&OrderedMap<f64>> {
-        match self {
-            Self::Variant(at) => Some(at),
-            _ => None,
-        }
-    }
-
-    /// What the status bar says about it while `view` is edited (nothing at rest).
-    pub fn describe(&self, view: &str) -> Option<String> {
-        match self {
-            Self::Rest => None,
-            Self::Variant(at) => Some(format!("editing variant {view} @ {}", at_text(at))),
-            Self::Refused(why) => Some(why.clone()),
-        }
-    }
-}
-
-/// `mouth_open=1, blink=0.5`.
-pub fn at_text(at: &OrderedMap<f64>) -> String {
-    at.iter()
-        .map(|(n, v)| format!("{n}={v}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// What the tools edit when the parameters stand at `value_of` (a
-/// parameter not given stands at rest): the rest drawings when all rest;
-/// one parameter's variants when it alone is off rest, on one of its key
-/// values; else a refusal saying what to do.
-pub fn edit_target(scene: &SceneDef, value_of: impl Fn(&str) -> Option<f64>) -> EditTarget {
-    let off: Vec<(&ParameterDef, f64)> = scene
-        .parameters
-        .iter()
-        .filter_map(|p| {
-            let v = value_of(&p.name).unwrap_or(p.rest);
-            ((v - p.rest).abs() > ON_KEY).then_some((p, v))
-        })
-        .collect();
-    match off.as_slice() {
-        [] => EditTarget::Rest,
-        [(p, v)] => match p.keys.iter().find(|k| (*k - v).abs() <= ON_KEY) {
-            Some(&k) => EditTarget::Variant(OrderedMap(vec![(p.name.clone(), k)])),
-            None => {
-                EditTarget::Refused(format!("put {} on a key value to edit its variant", p.name))
-            }
-        },
-        several => EditTarget::Refused(format!(
-            "editing with several parameters off rest ({}) is not supported: put all but one at rest",
-            several
-                .iter()
-                .map(|(p, _)| p.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::format::ShapeDef;
+    use crate::editor::parameters::variants::{set_variant_contour, target_contour};
+    use crate::math::contour_path::ContourPath;
+    use crate::scene::format::{ShapeDef, VariantOrderDef};
 
     fn scene() -> SceneDef {
         let mut def = crate::editor::document::empty_scene();
@@ -564,30 +401,30 @@ mod tests {
     }
 
     #[test]
-    fn the_target_is_one_parameter_on_a_key_or_a_refusal() {
+    fn variant_orders_follow_a_rename_and_go_with_their_key_or_parameter() {
         let mut def = scene();
-        add_parameter(&mut def, "mouth_open").unwrap();
-        add_parameter(&mut def, "blink").unwrap();
-        let values = |pairs: &'static [(&'static str, f64)]| {
-            move |name: &str| pairs.iter().find(|(n, _)| *n == name).map(|(_, v)| *v)
+        def.shapes.push(ShapeDef {
+            contours: OrderedMap(vec![("front".into(), "M 0 0 L 2 0 L 0 2 Z".into())]),
+            ..ShapeDef::new("tongue", def.materials[0].name.clone())
+        });
+        def.views[0].order = vec!["tongue".into(), "mouth".into()];
+        add_parameter(&mut def, "smile").unwrap();
+        set_parameter_range(&mut def, "smile", -1.0, 1.0, 0.0).unwrap();
+        set_parameter_keys(&mut def, "smile", &[-1.0, 1.0]).unwrap();
+        let order = |at: &[(&str, f64)]| VariantOrderDef {
+            at: OrderedMap(at.iter().map(|&(n, v)| (n.to_string(), v)).collect()),
+            order: vec!["mouth".into(), "tongue".into()],
         };
-        assert_eq!(edit_target(&def, values(&[])), EditTarget::Rest);
-        let target = edit_target(&def, values(&[("mouth_open", 1.0)]));
-        assert_eq!(
-            target.describe("front").unwrap(),
-            "editing variant front @ mouth_open=1"
-        );
-        let target = edit_target(&def, values(&[("mouth_open", 0.5)]));
-        assert_eq!(
-            target.describe("front").unwrap(),
-            "put mouth_open on a key value to edit its variant"
-        );
-        let target = edit_target(&def, values(&[("mouth_open", 1.0), ("blink", 1.0)]));
-        assert!(matches!(target, EditTarget::Refused(m) if m.contains("not supported")));
-        // A drawing left as the rest one makes no variant.
-        let rest = target_contour(&def, "mouth", "front", None).unwrap();
-        let at = OrderedMap(vec![("blink".to_string(), 1.0)]);
-        set_variant_contour(&mut def, "mouth", "front", &at, &rest).unwrap();
-        assert!(def.shapes[0].variants.is_empty());
+        def.views[0].variant_orders = vec![order(&[("smile", 1.0)]), order(&[("smile", -1.0)])];
+        valid(&def);
+        rename_parameter(&mut def, "smile", "grin").unwrap();
+        assert_eq!(def.views[0].variant_orders[1].at.get("grin"), Some(&-1.0));
+        valid(&def);
+        set_parameter_keys(&mut def, "grin", &[1.0]).unwrap();
+        assert_eq!(def.views[0].variant_orders, vec![order(&[("grin", 1.0)])]);
+        valid(&def);
+        delete_parameter(&mut def, "grin").unwrap();
+        assert!(def.views[0].variant_orders.is_empty());
+        valid(&def);
     }
 }

@@ -7,12 +7,14 @@
 
 use crate::editor::edit_error::EditError;
 use crate::editor::parameters::commands::{
-    EditTarget, add_parameter, delete_parameter, edit_target, key_parameter, parameter, parse_keys,
-    rename_parameter, set_parameter_keys, set_parameter_range,
+    add_parameter, delete_parameter, key_parameter, parameter, parse_keys, rename_parameter,
+    set_parameter_keys, set_parameter_range,
 };
+use crate::editor::parameters::target::{EditTarget, at_text, edit_target};
 use crate::editor::state::EditorState;
 use crate::model::ModelParameters;
 use crate::scene::SceneDef;
+use crate::scene::ordered_map::OrderedMap;
 use crate::timeline::sample_parameters;
 use crate::view::SceneTime;
 use bevy::prelude::*;
@@ -43,6 +45,29 @@ impl EditorState {
         edit_target(self.document.scene(), |name| {
             self.parameter_values.get(name).copied()
         })
+    }
+
+    /// Puts the parameters at variant target `at` (those it names on their
+    /// key values, the others at rest), or all at rest (`None`): the tools
+    /// then edit there (no undo: a view state).
+    pub fn set_edit_target(&mut self, at: Option<&OrderedMap<f64>>) {
+        let values: Vec<(String, f64)> = self
+            .document
+            .scene()
+            .parameters
+            .iter()
+            .map(|p| {
+                let v = at.and_then(|at| at.get(&p.name)).copied();
+                (p.name.clone(), v.unwrap_or(p.rest))
+            })
+            .collect();
+        for (name, value) in values {
+            self.set_parameter_value(&name, value);
+        }
+        self.message = match at {
+            Some(at) => format!("editing the variants at {}", at_text(at)),
+            None => "editing the rest drawings".into(),
+        };
     }
 
     /// Applies a Parameters panel edit as one undo step: the status bar

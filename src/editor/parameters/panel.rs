@@ -3,8 +3,9 @@
 //! buttons putting it on its rest or key values, and Key (a timeline key
 //! at the playhead); under each, its name, range, rest and key values and
 //! Delete; Add. Each edit of the scene is one undo step; a refusal is
-//! shown in the section. With one parameter on a key value the move tool
-//! edits the variant drawings there (see [`crate::editor::parameters::editing`]).
+//! shown in the section. At its top the variant target: what the tools
+//! edit, chosen there or by putting parameters on key values (see
+//! [`crate::editor::parameters::target_panel`]).
 
 use crate::editor::parameters::commands::keys_text;
 use crate::editor::state::EditorState;
@@ -66,11 +67,12 @@ fn key_buttons(ui: &mut egui::Ui, state: &mut EditorState, p: &ParameterDef, val
             if k == p.rest {
                 label = format!("rest {label}");
             }
-            let on = (value - k).abs() < crate::editor::parameters::commands::ON_KEY;
+            let on = (value - k).abs() < crate::editor::parameters::target::ON_KEY;
             let hint = if k == p.rest {
                 "The rest value: every shape is its rest drawing"
             } else {
-                "A key value: the move tool edits the variants drawn here"
+                "A key value: the tools edit the variants drawn here (with other \
+                 parameters on keys too, their combination's)"
             };
             if ui.selectable_label(on, label).on_hover_text(hint).clicked() {
                 state.set_parameter_value(&p.name, k);
@@ -132,6 +134,8 @@ pub fn parameters_section(ui: &mut egui::Ui, state: &mut EditorState, time: f64)
         let parameters = state.document.scene().parameters.clone();
         if parameters.is_empty() {
             ui.label("No expression parameters yet.");
+        } else {
+            crate::editor::parameters::target_panel::target_section(ui, state);
         }
         for (i, p) in parameters.iter().enumerate() {
             ui.separator();

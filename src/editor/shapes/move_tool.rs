@@ -2,9 +2,10 @@
 //! in the edited view, or whole shapes (the selection, or the shape under
 //! the pointer). One drag is one undo step. It edits the rest drawings,
 //! or, when [`MoveTool::variant`] is set, the shapes' variants there (a
-//! shape's variant made from its rest drawing when it has none).
+//! key value or a combination; a shape's variant made from what it shows
+//! there when it has none, see [`crate::editor::parameters::variants`]).
 
-use crate::editor::parameters::commands::{set_target_contour, target_contour};
+use crate::editor::parameters::variants::{set_target_contour, target_contour};
 use crate::editor::shapes::path_edit::{Grip, move_handle, pick_grip, translate};
 use crate::editor::shapes::select::shape_at;
 use crate::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};

@@ -12,7 +12,8 @@ use crate::model::Model;
 use crate::scene::SceneDef;
 use crate::scene::parts::{group_path, group_paths};
 
-/// Drops from the views' orders the shapes that no longer exist, from
+/// Drops from the views' orders (their variant orders too; one left empty
+/// goes) the shapes that no longer exist, from
 /// the parts the groups no shape is in any more, and the rules and
 /// expressions that name either
 /// ([`crate::editor::rules::commands::prune_rules`]).
@@ -20,15 +21,22 @@ pub fn prune_order(scene: &mut SceneDef) {
     let shapes: Vec<String> = scene.shapes.iter().map(|s| s.name.clone()).collect();
     for view in &mut scene.views {
         view.order.retain(|n| shapes.contains(n));
+        for entry in &mut view.variant_orders {
+            entry.order.retain(|n| shapes.contains(n));
+        }
+        view.variant_orders.retain(|e| !e.order.is_empty());
     }
     let groups = group_paths(&scene.shapes);
     scene.parts.retain(|p| groups.contains(p));
     crate::editor::rules::commands::prune_rules(scene);
 }
 
-/// Renames shape `old` to `new` in every view's order.
+/// Renames shape `old` to `new` in every view's order and variant orders.
 pub fn rename_in_orders(scene: &mut SceneDef, old: &str, new: &str) {
-    for name in scene.views.iter_mut().flat_map(|v| v.order.iter_mut()) {
+    let orders = scene.views.iter_mut().flat_map(|v| {
+        std::iter::once(&mut v.order).chain(v.variant_orders.iter_mut().map(|e| &mut e.order))
+    });
+    for name in orders.flatten() {
         if name == old {
             *name = new.to_string();
         }
@@ -51,7 +59,8 @@ pub fn put_on_top(scene: &mut SceneDef, view: &str, shape: &str) {
 /// top level) that it overlaps in that view's drawing — as Inkscape's Raise
 /// and Lower step over the next overlapping object, a whole group at once —
 /// or to the top or bottom of its level when none does. A view without an
-/// order gets the one the model paints there now.
+/// order gets the one the model paints there now. (At a variant target,
+/// [`crate::editor::shapes::variant_order`] edits the view's order there.)
 pub fn restack_in_view(
     scene: &mut SceneDef,
     view: &str,
@@ -67,7 +76,24 @@ pub fn restack_in_view(
     let model = Model::build(&loaded).map_err(|e| EditError::Invalid(e.to_string()))?;
     let def = &scene.views[v];
     let pose = model.pose(Orientation::from_degrees(def.pitch, def.yaw));
-    let mut order = order_in_view(scene, &def.order, &pose);
+    let order = order_in_view(scene, &def.order, &pose);
+    let paint = &loaded.parsed.paint;
+    scene.views[v].order = restacked(scene, paint, &pose, order, view, shape, step)?;
+    Ok(())
+}
+
+/// `order` (shape names, back to front) with `shape` (added on top when
+/// not in it) raised or lowered as [`restack_in_view`] says, the overlaps
+/// taken from `pose` (the view's drawing), the levels from `paint`.
+pub fn restacked(
+    scene: &SceneDef,
+    paint: &PaintOrder,
+    pose: &ModelPose,
+    mut order: Vec<String>,
+    view: &str,
+    shape: &str,
+    step: i32,
+) -> Result<Vec<String>, EditError> {
     let s = shape_drawn_in(scene, shape, view)?;
     let i = match order.iter().position(|n| n == shape) {
         Some(i) => i,
@@ -79,22 +105,20 @@ pub fn restack_in_view(
     let moved = order.remove(i);
     // The shape moves among the units of its level (its part's shapes and
     // parts), stepping over a whole part at once: a part holds together.
-    let paint = &loaded.parsed.paint;
     let units: Vec<Option<Unit>> = order
         .iter()
         .map(|n| unit_at_level(scene, paint, s, n))
         .collect();
     // The unit of order[j] when it is of this level and overlaps the shape.
-    let overlapping = |j: usize| units[j].filter(|_| overlap_in_pose(scene, &pose, s, &order[j]));
+    let overlapping = |j: usize| units[j].filter(|_| overlap_in_pose(scene, pose, s, &order[j]));
     let target = restack_target(&units, i, step, overlapping);
     order.insert(target, moved);
-    scene.views[v].order = order;
-    Ok(())
+    Ok(order)
 }
 
 /// A view's paint order: its own, or when it has none the order the
 /// model paints there now (`pose`).
-fn order_in_view(scene: &SceneDef, own: &[String], pose: &ModelPose) -> Vec<String> {
+pub fn order_in_view(scene: &SceneDef, own: &[String], pose: &ModelPose) -> Vec<String> {
     if own.is_empty() {
         pose.draw_order
             .iter()

@@ -1,16 +1,18 @@
 //! The Shapes section, as Inkscape's Layers and Objects panel: the shapes
 //! as a tree of their groups (a part marked), each row selecting (Shift
 //! adds), showing or hiding in the edited view, raising and lowering in its
-//! paint order (or, with no view edited, in file order); Group, Ungroup,
-//! rename, the boolean expression, the 3D anchor on or off, delete.
+//! paint order (or, with no view edited, in file order) — at a variant
+//! target in the variant and the view's order there
+//! ([`crate::editor::shapes::at_target`]); Hide and Show for the
+//! selection; Group, Ungroup, rename, the boolean expression, the 3D anchor
+//! on or off, delete.
 
 use crate::editor::actions::{Action, perform};
+use crate::editor::parameters::target::{EditTarget, at_text};
 use crate::editor::rules::commands::{boolean_text, set_anchored, set_boolean};
-use crate::editor::shapes::commands::{rename_shape, reorder_shape, set_hidden};
+use crate::editor::shapes::commands::{rename_shape, reorder_shape};
 use crate::editor::shapes::mirror_panel::mirror_rows;
-use crate::editor::shapes::order::{
-    free_group_name, group_shapes, restack_in_view, shared_group, ungroup,
-};
+use crate::editor::shapes::order::{free_group_name, group_shapes, shared_group, ungroup};
 use crate::editor::shapes::select::click_select;
 use crate::editor::state::EditorState;
 use crate::editor::ui::shortcuts::shortcut;
@@ -90,33 +92,24 @@ fn shape_row(ui: &mut egui::Ui, state: &mut EditorState, row: &ShapeRow, view: &
             return;
         };
         let mut shown = !row.hidden;
+        let here = match state.edit_target() {
+            EditTarget::Variant(at) => format!("this view at {}", at_text(&at)),
+            _ => "this view".into(),
+        };
         if ui
             .checkbox(&mut shown, "")
-            .on_hover_text("Shown in this view")
+            .on_hover_text(format!("Shown in {here}"))
             .changed()
         {
-            let (name, view) = (name.clone(), view.clone());
-            state.edit("visibility", |scene| {
-                set_hidden(scene, &name, &view, !shown)
-            });
+            state.hide_at_target(view, std::slice::from_ref(name), !shown);
         }
         for (label, step, hint) in [
-            (
-                "raise",
-                1,
-                "Raise in this view's paint order, past the next shape it overlaps",
-            ),
-            (
-                "lower",
-                -1,
-                "Lower in this view's paint order, past the next shape it overlaps",
-            ),
+            ("raise", 1, "Raise in the paint order of"),
+            ("lower", -1, "Lower in the paint order of"),
         ] {
+            let hint = format!("{hint} {here}, past the next shape it overlaps");
             if ui.small_button(label).on_hover_text(hint).clicked() {
-                let (name, view) = (name.clone(), view.clone());
-                state.edit(&format!("{label}d {name} in {view}"), |scene| {
-                    restack_in_view(scene, &view, &name, step)
-                });
+                state.restack_at_target(view, name, step);
             }
         }
     });
@@ -167,7 +160,7 @@ struct ShapeRow {
 }
 
 /// The shapes as the panel lists them: names, groups and whether each is
-/// hidden in `view` (the drawings stay where they are).
+/// hidden in `view` at the edit target (the drawings stay where they are).
 fn shape_rows(state: &EditorState, view: &Option<String>) -> Vec<ShapeRow> {
     state
         .document
@@ -176,10 +169,32 @@ fn shape_rows(state: &EditorState, view: &Option<String>) -> Vec<ShapeRow> {
         .iter()
         .map(|s| ShapeRow {
             name: s.name.clone(),
-            hidden: view.as_ref().is_some_and(|v| s.hidden.contains(v)),
+            hidden: view
+                .as_ref()
+                .is_some_and(|v| !state.shown_at_target(v, &s.name)),
             groups: s.groups.clone(),
         })
         .collect()
+}
+
+/// Hide and Show: the selected shapes in the edited view, at the edit target.
+fn visibility_buttons(ui: &mut egui::Ui, state: &mut EditorState, view: &str) {
+    let here = match state.edit_target() {
+        EditTarget::Variant(at) => format!("in {view} at {}", at_text(&at)),
+        _ => format!("in {view}"),
+    };
+    ui.horizontal(|ui| {
+        for (label, hidden) in [("Hide", true), ("Show", false)] {
+            if ui
+                .button(label)
+                .on_hover_text(format!("{label} the selected shapes {here}"))
+                .clicked()
+            {
+                let names: Vec<String> = state.selection.iter().cloned().collect();
+                state.hide_at_target(view, &names, hidden);
+            }
+        }
+    });
 }
 
 /// Group (the selection into a new part) and Ungroup (its innermost group).
@@ -205,7 +220,9 @@ fn group_buttons(ui: &mut egui::Ui, state: &mut EditorState) {
         {
             let names: Vec<String> = state.selection.iter().cloned().collect();
             match shared_group(state.document.scene(), &names) {
-                Some(path) => state.edit("ungrouped", |scene| ungroup(scene, &path)),
+                Some(path) => {
+                    state.edit("ungrouped", |scene| ungroup(scene, &path));
+                }
                 None => state.message = "ungroup: the selection is in no group".into(),
             }
         }
@@ -271,6 +288,11 @@ pub fn shapes_section(ui: &mut egui::Ui, state: &mut EditorState) {
         let view = state.editing_view.clone();
         let rows = shape_rows(state, &view);
         shape_tree(ui, state, &rows, &view, 0);
+        if let Some(view) = &view
+            && !state.selection.is_empty()
+        {
+            visibility_buttons(ui, state, view);
+        }
         group_buttons(ui, state);
         if state.selection.len() == 1 {
             let old = state.selection.iter().next().cloned().unwrap_or_default();

@@ -3,7 +3,7 @@
 //! outline), Shift-click adds or removes it, a drag from empty space draws
 //! a box selecting every shape drawn entirely inside it (Shift adds them).
 
-use crate::editor::parameters::commands::target_contour;
+use crate::editor::parameters::variants::target_contour;
 pub use crate::editor::tool_input::PickShape;
 use crate::editor::tool_input::{EditingTool, PointerEvent, ToolContext, ToolOutcome};
 use crate::math::DVec2;

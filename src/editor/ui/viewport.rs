@@ -4,7 +4,8 @@
 //! [`crate::editor::part_turns::turn_handle`]'s) — and the overlays drawn on it
 //! (selection, grips, the pen's curve, the box).
 
-use crate::editor::parameters::commands::{EditTarget, target_contour};
+use crate::editor::parameters::target::EditTarget;
+use crate::editor::parameters::variants::target_contour;
 use crate::editor::shapes::path_edit::{self, grips};
 use crate::editor::shapes::select::pick_target_shapes;
 use crate::editor::state::{EditorState, Tool};
