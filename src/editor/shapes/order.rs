@@ -434,4 +434,33 @@ mod tests {
         assert!(!s.parts.contains(&"G/H".to_string()));
         assert!(crate::editor::document::checked(&s, "t").is_ok());
     }
+
+    #[test]
+    fn renaming_and_deleting_shapes_carry_the_variant_orders_along() {
+        let mut s = scene();
+        s.parameters = vec![crate::scene::format::ParameterDef {
+            name: "p".into(),
+            min: 0.0,
+            max: 1.0,
+            rest: 0.0,
+            keys: vec![1.0],
+            names: Default::default(),
+        }];
+        s.views[0].variant_orders = vec![crate::scene::format::VariantOrderDef {
+            at: crate::scene::ordered_map::OrderedMap(vec![("p".into(), 1.0)]),
+            order: vec!["d".into(), "a".into()],
+        }];
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
+        rename_in_orders(&mut s, "d", "far");
+        s.shapes[3].name = "far".into();
+        assert_eq!(s.views[0].variant_orders[0].order, ["far", "a"]);
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
+        s.shapes.retain(|shape| shape.name != "a");
+        prune_order(&mut s);
+        assert_eq!(s.views[0].variant_orders[0].order, ["far"]);
+        s.shapes.retain(|shape| shape.name != "far");
+        prune_order(&mut s);
+        assert!(s.views[0].variant_orders.is_empty(), "an empty one goes");
+        assert!(crate::editor::document::checked(&s, "t").is_ok());
+    }
 }
