@@ -8,6 +8,7 @@
 pub mod cli;
 pub mod editor;
 pub mod headless;
+pub mod live;
 pub mod logging;
 pub mod math;
 pub mod model;

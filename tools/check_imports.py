@@ -29,6 +29,7 @@ LAYERS = {
     "model": 2,
     "view": 3,
     "timeline": 3,
+    "live": 3,
     "render": 4,
     "<root>": 5,
     "headless": 6,

@@ -40,6 +40,7 @@ pub fn updatable_in_place(old: &SceneDef, new: &SceneDef) -> bool {
         light: _,
         timeline: _,
         shading: _,
+        tracking: _,
     } = new;
     let same_views = views.len() == old.views.len()
         && views.iter().zip(&old.views).all(|(view, was)| {

@@ -15,10 +15,12 @@ mod animation;
 mod orientation_rules;
 mod shape;
 mod timeline;
+mod tracking;
 pub use animation::*;
 pub use orientation_rules::*;
 pub use shape::*;
 pub use timeline::*;
+pub use tracking::*;
 
 /// The format version this build reads and writes.
 pub const SCENE_FORMAT_VERSION: u32 = 1;
@@ -107,6 +109,10 @@ pub struct SceneDef {
     /// Default: a grid of 8 px cells, spheres of 256².
     #[serde(default, skip_serializing_if = "ShadingDef::is_default")]
     pub shading: ShadingDef,
+    /// How face tracking drives the model (`relief live`). Default: the
+    /// head turns the model, parameters found by name (docs/live.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking: Option<TrackingDef>,
 }
 
 /// A key view: a drawing of the model seen from one orientation.

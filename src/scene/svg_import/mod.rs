@@ -276,6 +276,7 @@ pub fn import_svg_with_variants(
         light: LightDef::default(),
         timeline: TimelineDef::default(),
         shading: Default::default(),
+        tracking: None,
     };
     Ok(Imported { scene, warnings })
 }

@@ -87,6 +87,7 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         light,
         timeline,
         shading,
+        tracking,
     } = after;
     let same = *version == before.version
         && *name == before.name
@@ -107,7 +108,8 @@ fn changed_drawings(before: &SceneDef, after: &SceneDef) -> Option<Vec<(usize, u
         && *swap_placement == before.swap_placement
         && *light == before.light
         && *timeline == before.timeline
-        && *shading == before.shading;
+        && *shading == before.shading
+        && *tracking == before.tracking;
     if !same {
         return None;
     }

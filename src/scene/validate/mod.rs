@@ -21,6 +21,7 @@ mod edit;
 mod parameters;
 mod shapes;
 mod timeline;
+mod tracking;
 mod variant_orders;
 
 pub use edit::revalidate;
@@ -29,6 +30,7 @@ pub use parameters::ParsedVariant;
 use parameters::*;
 use shapes::*;
 use timeline::validate_timeline;
+use tracking::validate_tracking;
 
 /// Fewest and most samples per contour a scene may ask for.
 pub const SAMPLE_RANGE: std::ops::RangeInclusive<usize> = 3..=100_000;
@@ -185,6 +187,7 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     }
     validate_light(scene, &mut problems);
     validate_timeline(scene, &mut problems);
+    validate_tracking(scene, &mut problems);
     let (mut paint, mut pairing, order_problems) = resolve_paint_order(scene);
     problems.0.extend(order_problems);
     if let Some(pairing) = pairing.as_mut()
