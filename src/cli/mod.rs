@@ -27,6 +27,9 @@ mod image_size;
 mod import_svg;
 mod job_template;
 mod lipsync;
+mod live;
+mod live_take;
+mod live_window;
 mod orientation_args;
 mod params;
 mod pose;
@@ -79,6 +82,8 @@ enum Command {
     Assemble(assemble::AssembleArgs),
     /// Write an Open Job Description template rendering the timeline on a farm, in chunks.
     Farm(farm::FarmArgs),
+    /// Drive the scene by face tracking (VMC, OpenSeeFace); record the take as an animation.
+    Live(live::LiveArgs),
 }
 
 /// Runs the command line with `args` (the first is the program name).
@@ -119,6 +124,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Bench(args) => bench::run(&args),
         Command::Assemble(args) => assemble::run(&args),
         Command::Farm(args) => farm::run(&args),
+        Command::Live(args) => live::run(&args),
     })
 }
 

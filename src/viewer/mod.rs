@@ -6,6 +6,7 @@
 
 pub mod controls;
 pub mod held_parameters;
+pub mod live;
 
 use crate::ReliefPlugin;
 use crate::logging::log_plugin;

@@ -36,6 +36,7 @@ mod fuzz;
 // The fuzzing harness, shared with `examples/fuzz.rs` (not part of the library).
 mod fuzz_harness;
 mod game;
+mod live;
 mod model_stages;
 mod part_turns;
 mod per_view_style;
