@@ -8,7 +8,7 @@ use super::live_take::{Take, latency_summary, run_take, take_csv, take_scene};
 use crate::headless::{FrameJob, FrameSpec, render_frames};
 use crate::live::openseeface::OPENSEEFACE_PORT;
 use crate::live::vmc::VMC_PORT;
-use crate::live::{Protocol, TrackingReceiver, TrackingRig, TrackingSource};
+use crate::live::{Protocol, TrackingReceiver, TrackingRig};
 use crate::math::orientation::Orientation;
 use crate::model::Model;
 use crate::scene::color::Color;
@@ -253,11 +253,4 @@ fn render_take(
     }
     say!("live: wrote {} frames in {}", report.written, dir.display());
     Ok(())
-}
-
-/// A source bound for the window (the component and its channels).
-pub(super) fn bind_source(sources: &[(SocketAddr, Protocol)]) -> Result<TrackingSource, CliError> {
-    let (source, _) = TrackingSource::listen(sources)
-        .map_err(|e| CliError::failed("live", format!("cannot listen: {e}")))?;
-    Ok(source)
 }

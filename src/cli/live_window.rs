@@ -21,7 +21,8 @@ pub(super) fn open(
         return Err(CliError::Failed(message));
     }
     probe_adapter().map_err(|message| CliError::failed("live", message))?;
-    let source = super::live::bind_source(sources)?;
+    let (source, _) = crate::live::TrackingSource::listen(sources)
+        .map_err(|e| CliError::failed("live", format!("cannot listen: {e}")))?;
     for (address, protocol) in source.addresses().iter().zip(sources) {
         say!("live: listening for {} on {address}", protocol.1.name());
     }

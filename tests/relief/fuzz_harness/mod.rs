@@ -182,6 +182,31 @@ pub fn seed_corpus(root: &std::path::Path) -> Vec<Seed> {
         name: name.into(),
         bytes: text.as_bytes().to_vec(),
     };
+    let packet = |target, name: &str, bytes: Vec<u8>| Seed {
+        target,
+        name: name.into(),
+        bytes,
+    };
+    seeds.push(packet(
+        Target::Vmc,
+        "vmc head",
+        relief::live::vmc::encode_head([0.0, 0.38, 0.0, 0.92]),
+    ));
+    seeds.push(packet(
+        Target::Vmc,
+        "vmc blends",
+        relief::live::vmc::encode_blends(&[("Blink", 1.0), ("A", 0.4)]),
+    ));
+    seeds.push(packet(
+        Target::OpenSeeFace,
+        "openseeface face",
+        relief::live::openseeface::FaceRecord {
+            eyes: [1.0, 0.8],
+            euler: relief::live::openseeface::FaceRecord::euler_for(30.0, 5.0, 0.0),
+            ..Default::default()
+        }
+        .encode(),
+    ));
     seeds.push(text(
         Target::Recent,
         "recent.ron",

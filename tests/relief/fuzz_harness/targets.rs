@@ -30,17 +30,23 @@ pub enum Target {
     /// The command line, one argument per line: parsed (with every value
     /// parser), not run.
     Arguments,
+    /// A VMC datagram (OSC), read as `relief live` reads it, merged into a face.
+    Vmc,
+    /// An OpenSeeFace datagram, read as `relief live` reads it.
+    OpenSeeFace,
 }
 
 impl Target {
     /// Every target.
-    pub const ALL: [Target; 6] = [
+    pub const ALL: [Target; 8] = [
         Target::Scene,
         Target::Svg,
         Target::Material,
         Target::Fur,
         Target::Recent,
         Target::Arguments,
+        Target::Vmc,
+        Target::OpenSeeFace,
     ];
 
     /// Its name on the command line and in crash files.
@@ -52,11 +58,26 @@ impl Target {
             Target::Fur => "fur",
             Target::Recent => "recent",
             Target::Arguments => "args",
+            Target::Vmc => "vmc",
+            Target::OpenSeeFace => "openseeface",
         }
     }
 
     /// Runs `input`; `rng` picks the orientations posed.
     pub fn run(self, input: &[u8], rng: &mut Rng) {
+        // Packets are bytes, not text.
+        let protocol = match self {
+            Target::Vmc => Some(relief::live::Protocol::Vmc),
+            Target::OpenSeeFace => Some(relief::live::Protocol::OpenSeeFace),
+            _ => None,
+        };
+        if let Some(protocol) = protocol {
+            let (mut events, mut counts) = (Vec::new(), relief::live::PacketCounts::default());
+            protocol.read(input, &mut events, &mut counts);
+            let mut face = relief::live::face::TrackedFace::default();
+            face.apply(&events);
+            return;
+        }
         let Ok(text) = std::str::from_utf8(input) else {
             // Every reader refuses non-UTF-8 before parsing.
             return;
@@ -77,6 +98,7 @@ impl Target {
             Target::Recent => {
                 let _ = relief::editor::files::parse_recent(text);
             }
+            Target::Vmc | Target::OpenSeeFace => {}
             Target::Arguments => {
                 let args = std::iter::once("relief").chain(text.lines());
                 let _ = relief::cli::Cli::try_parse_from(args);
