@@ -234,7 +234,7 @@ fn render_take(
             roll: 0.0,
             time: n as f64 / args.fps,
             parameters: Vec::new(),
-            path: dir.join(format!("frame_{n:05}.png")),
+            path: dir.join(format!("frame_{n:04}.png")),
         })
         .collect();
     let job = FrameJob {

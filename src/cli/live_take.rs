@@ -78,7 +78,9 @@ pub(super) fn run_take(
 
 /// The CSV of a take: one line a frame.
 pub(super) fn take_csv(take: &Take, fps: f64) -> String {
-    let mut out = String::from("frame,time,status,news,raw_yaw,raw_pitch,raw_roll,yaw,pitch,roll");
+    let mut out = String::from(
+        "frame,time,status,news,raw_yaw,raw_pitch,raw_roll,yaw,pitch,roll,body_yaw,body_pitch",
+    );
     if let Some(first) = take.frames.first() {
         for (name, _) in &first.pose.parameters {
             out.push(',');
@@ -91,9 +93,13 @@ pub(super) fn take_csv(take: &Take, fps: f64) -> String {
             format!("{:.4},{:.4},{:.4}", r[0], r[1], r[2])
         });
         let [yaw, pitch, roll] = f.pose.head;
+        let body = f
+            .pose
+            .body
+            .map_or(",".to_string(), |b| format!("{:.4},{:.4}", b[0], b[1]));
         let _ = write!(
             out,
-            "{n},{:.5},{},{},{raw},{yaw:.4},{pitch:.4},{roll:.4}",
+            "{n},{:.5},{},{},{raw},{yaw:.4},{pitch:.4},{roll:.4},{body}",
             n as f64 / fps,
             f.pose.status.name(),
             u8::from(f.news)
@@ -133,7 +139,9 @@ pub(super) fn take_scene(
     let n = take.frames.len();
     let mut timeline = TimelineDef {
         fps,
-        duration: n.saturating_sub(1) as f64 / fps,
+        // `render --timeline` renders duration × fps frames (0 to the
+        // one before `duration`): all n of the take.
+        duration: n.max(1) as f64 / fps,
         ..Default::default()
     };
     let track = |k: usize| -> Vec<f64> { take.frames.iter().map(|f| f.pose.head[k]).collect() };
@@ -147,6 +155,15 @@ pub(super) fn take_scene(
                 lag: 0.0,
             };
             timeline.turns.0.push((part, keys));
+            // The body following the head (the look-at spring).
+            let body = |k: usize| -> Vec<f64> {
+                take.frames
+                    .iter()
+                    .map(|f| f.pose.body.map_or(0.0, |b| b[k]))
+                    .collect()
+            };
+            timeline.yaw = reduced(&body(0), fps, angle_tolerance);
+            timeline.pitch = reduced(&body(1), fps, angle_tolerance);
         }
         None => {
             timeline.yaw = yaw;

@@ -153,6 +153,10 @@ fn write_pose(
     match (&pose.part, turns) {
         (Some(part), Some(mut turns)) => {
             let _ = turns.set(part, pitch, yaw, r);
+            if let Some([body_yaw, body_pitch]) = pose.body {
+                let body = Orientation::from_degrees(body_pitch.clamp(-90.0, 90.0), body_yaw);
+                orientation.set_if_neq(ModelOrientation(body));
+            }
         }
         _ => {
             orientation.set_if_neq(ModelOrientation(Orientation::from_degrees(pitch, yaw)));

@@ -5,7 +5,9 @@
 
 use super::face::TrackedFace;
 use crate::math::one_euro::OneEuro;
+use crate::math::orientation::Orientation;
 use crate::math::tracking_map::RangeMap;
+use crate::model::look_at::{LookAt, LookAtState};
 use crate::scene::format::{AxisBindingDef, SceneDef, SmoothingDef, TrackingDef};
 
 /// Seconds without a packet still reported as tracking (packets come at
@@ -43,10 +45,14 @@ impl TrackingStatus {
 /// The pose the rig gives for one frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LivePose {
-    /// Yaw, pitch and roll, degrees: of the model, or of `part`'s turn.
+    /// Yaw, pitch and roll, degrees: of the model, or of `part`'s turn
+    /// on the body.
     pub head: [f64; 3],
     /// The part the head turns, if not the model.
     pub part: Option<String>,
+    /// With a `part`: the body's (the model's) yaw and pitch, degrees,
+    /// following the head with the look-at spring ([`LookAt`]).
+    pub body: Option<[f64; 2]>,
     /// Each bound parameter's value, by name.
     pub parameters: Vec<(String, f64)>,
     /// Where the tracking stands.
@@ -131,6 +137,8 @@ const DEFAULT_SOURCES: &[(&[&str], &[&str])] = &[
 #[derive(Clone, Debug)]
 pub struct TrackingRig {
     part: Option<String>,
+    /// With a part: the look-at springs (head leading, body following).
+    look: Option<(LookAt, LookAtState)>,
     axes: [Option<Channel>; 3],
     parameters: Vec<ParameterChannel>,
     hold: f64,
@@ -196,6 +204,10 @@ impl TrackingRig {
         }
         Self {
             part: head.part.clone(),
+            look: head
+                .part
+                .as_ref()
+                .map(|p| (LookAt::new(p.clone()), LookAtState::default())),
             axes,
             parameters,
             hold: def.loss.hold,
@@ -260,10 +272,20 @@ impl TrackingRig {
             _ => 0.0,
         };
         self.shown_ease = e;
-        let head = [0, 1, 2].map(|k| self.axes[k].as_ref().map_or(0.0, |a| a.eased(e)));
+        let mut head = [0, 1, 2].map(|k| self.axes[k].as_ref().map_or(0.0, |a| a.eased(e)));
+        // A part: the tracked angles are the look's goal; the head (the
+        // part) leads, the body follows, the part's turn is the difference.
+        let body = self.look.as_mut().map(|(look, state)| {
+            look.goal = (head[1], head[0]);
+            let ((body_pitch, body_yaw), (pitch, yaw)) =
+                state.advance(look, Orientation::FRONT, dt);
+            (head[0], head[1]) = (yaw, pitch);
+            [body_yaw, body_pitch]
+        });
         LivePose {
             head,
             part: self.part.clone(),
+            body,
             parameters: self
                 .parameters
                 .iter()

@@ -1,7 +1,8 @@
 //! `relief live SCENE`'s window: the model posed by a [`TrackingSource`]
 //! ([`LivePlugin`]), on a background of any colour or transparent (for
 //! OBS and the like to capture), the tracking's state and the packet
-//! counters in the title, refreshed four times a second.
+//! counters in a status line at the bottom of the window (egui; `H` hides
+//! it for a clean capture) and in the title, refreshed four times a second.
 
 use crate::ReliefPlugin;
 use crate::live::{LivePlugin, TrackingSource};
@@ -12,16 +13,43 @@ use crate::scene::color::Color as SceneColor;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::timeline::TimelineChannels;
 use crate::view::ModelCamera;
+use bevy::camera::CameraOutputMode;
+use bevy::camera::visibility::RenderLayers;
 use bevy::prelude::*;
 use bevy::window::{CompositeAlphaMode, PrimaryWindow, WindowResolution};
+use bevy_egui::{
+    EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
+};
+
+/// The window's alpha mode on a transparent background. Blending onto a
+/// target cleared to transparent black leaves premultiplied colours, and
+/// X11/Wayland surfaces (lavapipe's, Mesa's) offer `PreMultiplied` and
+/// `Inherit` but not `PostMultiplied` (which wgpu refused: the window
+/// never drew); macOS's offer `PostMultiplied`, as Bevy's
+/// `transparent_window` example picks (and elsewhere, as it does, `Auto`).
+#[cfg(target_os = "macos")]
+const TRANSPARENT_ALPHA_MODE: CompositeAlphaMode = CompositeAlphaMode::PostMultiplied;
+#[cfg(target_os = "linux")]
+const TRANSPARENT_ALPHA_MODE: CompositeAlphaMode = CompositeAlphaMode::PreMultiplied;
+#[cfg(not(any(target_os = "macos", target_os = "linux")))]
+const TRANSPARENT_ALPHA_MODE: CompositeAlphaMode = CompositeAlphaMode::Auto;
 
 /// The scene, its source and the background, until start-up spawns them.
 #[derive(Resource)]
 struct PendingLive(Option<(LoadedScene, TrackingSource)>, SceneColor);
 
-/// The model's name, for the title.
+/// The model's name, for the title, and its refresh timer.
 #[derive(Resource)]
 struct LiveTitle(String, Timer);
+
+/// The status line: its text, whether tracking is lost (drawn in amber),
+/// whether it is shown (`H` toggles).
+#[derive(Resource)]
+struct StatusLine {
+    text: String,
+    lost: bool,
+    shown: bool,
+}
 
 /// Opens the window; returns when it is closed.
 pub fn run_live_viewer(
@@ -41,7 +69,7 @@ pub fn run_live_viewer(
                     resolution: WindowResolution::new(size.x, size.y),
                     transparent,
                     composite_alpha_mode: if transparent {
-                        CompositeAlphaMode::PostMultiplied
+                        TRANSPARENT_ALPHA_MODE
                     } else {
                         CompositeAlphaMode::Auto
                     },
@@ -51,14 +79,29 @@ pub fn run_live_viewer(
             })
             .set(log_plugin()),
     )
-    .add_plugins((ReliefPlugin, ShapeRenderPlugin, LivePlugin))
+    .add_plugins((
+        ReliefPlugin,
+        ShapeRenderPlugin,
+        LivePlugin,
+        EguiPlugin::default(),
+    ))
+    .insert_resource(EguiGlobalSettings {
+        auto_create_primary_context: false,
+        ..default()
+    })
+    .insert_resource(StatusLine {
+        text: "waiting — no packet yet".into(),
+        lost: false,
+        shown: true,
+    })
     .insert_resource(PendingLive(Some((scene, source)), background))
     .insert_resource(LiveTitle(
         name,
         Timer::from_seconds(0.25, TimerMode::Repeating),
     ))
     .add_systems(Startup, spawn_live)
-    .add_systems(Update, show_status);
+    .add_systems(Update, (show_status, toggle_status))
+    .add_systems(EguiPrimaryContextPass, draw_status);
     app.run();
 }
 
@@ -88,12 +131,64 @@ fn spawn_live(
         },
         antialiasing(4),
     ));
+    // egui's own camera, drawn over the model's without clearing it (so a
+    // transparent background stays transparent around the status line).
+    commands.spawn((
+        PrimaryEguiContext,
+        Camera2d,
+        RenderLayers::none(),
+        Camera {
+            order: 1,
+            output_mode: CameraOutputMode::Write {
+                blend_state: Some(wgpu::BlendState::ALPHA_BLENDING),
+                clear_color: ClearColorConfig::None,
+            },
+            clear_color: ClearColorConfig::Custom(Color::NONE),
+            ..default()
+        },
+    ));
 }
 
-/// The title: `Relief live — NAME — tracking — packets 1200 (used 1198), …`.
+/// `H` shows or hides the status line.
+fn toggle_status(keys: Res<ButtonInput<KeyCode>>, mut line: ResMut<StatusLine>) {
+    if keys.just_pressed(KeyCode::KeyH) {
+        line.shown = !line.shown;
+    }
+}
+
+/// The status line, bottom left: the tracking's state and the counters.
+fn draw_status(mut contexts: EguiContexts, line: Res<StatusLine>) -> Result {
+    if !line.shown {
+        return Ok(());
+    }
+    let ctx = contexts.ctx_mut()?;
+    let colour = if line.lost {
+        egui::Color32::from_rgb(255, 190, 60)
+    } else {
+        egui::Color32::WHITE
+    };
+    egui::Area::new(egui::Id::new("relief live status"))
+        .anchor(egui::Align2::LEFT_BOTTOM, [6.0, -6.0])
+        .interactable(false)
+        .show(ctx, |ui| {
+            egui::Frame::new()
+                .fill(egui::Color32::from_black_alpha(170))
+                .inner_margin(egui::Margin::symmetric(6, 3))
+                .corner_radius(3.0)
+                .show(ui, |ui| {
+                    let text = egui::RichText::new(&line.text).color(colour).monospace();
+                    ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
+                });
+        });
+    Ok(())
+}
+
+/// The title, `Relief live — NAME — tracking — packets 1200 (used 1198), …`,
+/// and the status line (the same without the name, `H` to hide).
 fn show_status(
     time: Res<Time>,
     mut title: ResMut<LiveTitle>,
+    mut line: ResMut<StatusLine>,
     sources: Query<&TrackingSource>,
     mut windows: Query<&mut Window, With<PrimaryWindow>>,
 ) {
@@ -107,9 +202,8 @@ fn show_status(
     let latency = source.latency.map_or(String::new(), |d| {
         format!(" — latency {:.1} ms", d.as_secs_f64() * 1000.0)
     });
-    window.title = format!(
-        "Relief live — {} — {status} — {}{latency}",
-        title.0,
-        source.counts().summary()
-    );
+    let counts = source.counts().summary();
+    window.title = format!("Relief live — {} — {status} — {counts}{latency}", title.0);
+    line.text = format!("{status} — {counts}{latency}   (H hides this line)");
+    line.lost = status.starts_with("lost");
 }

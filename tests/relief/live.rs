@@ -23,7 +23,7 @@ const SETTLED_DEGREES: f64 = 0.5;
 const RAMP_DEGREES: f64 = 5.0;
 
 /// Starts `relief live` on `args`; returns it and the address it listens on.
-fn start(args: &[&str]) -> (Child, std::net::SocketAddr) {
+pub(crate) fn start(args: &[&str]) -> (Child, std::net::SocketAddr) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_relief"))
         .arg("live")
         .args(args)
@@ -45,7 +45,7 @@ fn start(args: &[&str]) -> (Child, std::net::SocketAddr) {
     (child, address)
 }
 
-fn wait(child: Child) {
+pub(crate) fn wait(child: Child) {
     let out = child.wait_with_output().unwrap();
     assert!(
         out.status.success(),
@@ -55,13 +55,13 @@ fn wait(child: Child) {
 }
 
 /// The log's rows as (column name → value) lookups.
-struct Log {
+pub(crate) struct Log {
     header: Vec<String>,
     rows: Vec<Vec<String>>,
 }
 
 impl Log {
-    fn read(path: &Path) -> Self {
+    pub(crate) fn read(path: &Path) -> Self {
         let text = std::fs::read_to_string(path).unwrap();
         let mut lines = text.lines();
         let header = lines.next().unwrap().split(',').map(String::from).collect();
@@ -76,15 +76,15 @@ impl Log {
             .position(|h| h == name)
             .unwrap_or_else(|| panic!("{name}"))
     }
-    fn num(&self, row: usize, name: &str) -> f64 {
+    pub(crate) fn num(&self, row: usize, name: &str) -> f64 {
         self.rows[row][self.col(name)].parse().unwrap_or(f64::NAN)
     }
-    fn text(&self, row: usize, name: &str) -> &str {
+    pub(crate) fn text(&self, row: usize, name: &str) -> &str {
         &self.rows[row][self.col(name)]
     }
 }
 
-fn head(yaw: f32, pitch: f32) -> Vec<u8> {
+pub(crate) fn head(yaw: f32, pitch: f32) -> Vec<u8> {
     let q = Quat::from_euler(EulerRot::YXZ, yaw.to_radians(), pitch.to_radians(), 0.0);
     encode_head([q.x, q.y, q.z, q.w])
 }
@@ -258,44 +258,153 @@ fn live_openseeface_nod_and_blink_follow() {
     assert!(max("blink") > 0.8);
 }
 
+/// Packets a second the flood aims at, and its seconds.
+const FLOOD_RATE: u64 = 100_000;
+const FLOOD_SECONDS: u64 = 5;
+
+/// Sends `packets` round-robin to `to` from two threads, each paced to
+/// half of [`FLOOD_RATE`] for [`FLOOD_SECONDS`]; the packets sent.
+fn flood(to: std::net::SocketAddr, packets: Vec<Vec<u8>>) -> u64 {
+    let packets = std::sync::Arc::new(packets);
+    let threads: Vec<_> = (0..2)
+        .map(|_| {
+            let packets = packets.clone();
+            std::thread::spawn(move || {
+                let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+                let start = std::time::Instant::now();
+                let per_thread = FLOOD_RATE / 2;
+                let mut sent = 0u64;
+                while sent < per_thread * FLOOD_SECONDS {
+                    // Batches of 500, then wait for the schedule if ahead.
+                    for _ in 0..500 {
+                        let p = &packets[(sent % packets.len() as u64) as usize];
+                        if socket.send_to(p, to).is_ok() {
+                            sent += 1;
+                        }
+                    }
+                    let due = Duration::from_secs_f64(sent as f64 / per_thread as f64);
+                    if let Some(wait) = due.checked_sub(start.elapsed()) {
+                        std::thread::sleep(wait);
+                    }
+                    if start.elapsed() > Duration::from_secs(FLOOD_SECONDS * 3) {
+                        break;
+                    }
+                }
+                (sent, start.elapsed())
+            })
+        })
+        .collect();
+    let mut total = 0;
+    for t in threads {
+        let (sent, took) = t.join().unwrap();
+        println!(
+            "flood: a thread sent {sent} packets in {:.2} s",
+            took.as_secs_f64()
+        );
+        total += sent;
+    }
+    total
+}
+
 #[test]
 fn live_a_flood_of_good_and_hostile_packets_is_counted_and_the_frames_keep_coming() {
     let dir = scratch("live_flood");
     let log = dir.join("take.csv");
     let scene = bundled_scene("expressions");
+    // 5.5 s of frames: the flood, and half a second after it.
     let args = [
         scene.to_str().unwrap(),
         "--headless",
         "--vmc",
         "127.0.0.1:0",
         "--frames",
-        "180",
+        "330",
         "--log",
         log.to_str().unwrap(),
     ];
     let (child, address) = start(&args);
-    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
     let good = head(40.0, 0.0);
-    let bad: Vec<Vec<u8>> = vec![
-        b"garbage".to_vec(),
-        good[..good.len() - 3].to_vec(),
-        encode_blends(&[("A", f32::NAN)]),
-        vec![0u8; 60_000],
-    ];
-    let start = std::time::Instant::now();
-    let mut sent = 0u64;
-    // As fast as the socket takes them for two seconds.
-    while start.elapsed() < Duration::from_secs(2) {
-        let _ = socket.send_to(&good, address);
-        let _ = socket.send_to(&bad[(sent % 4) as usize], address);
-        sent += 2;
+    // Half good, half hostile: garbage, truncated, NaN, and (1 in 1000)
+    // a 60 KB datagram.
+    let mut packets = Vec::new();
+    for n in 0..1000 {
+        packets.push(good.clone());
+        packets.push(match n % 3 {
+            _ if n == 999 => vec![0u8; 60_000],
+            0 => b"garbage".to_vec(),
+            1 => good[..good.len() - 3].to_vec(),
+            _ => encode_blends(&[("A", f32::NAN)]),
+        });
     }
+    let sent = flood(address, packets);
     wait(child);
-    println!("flood: sent {sent} packets in 2 s");
+    println!("flood: sent {sent} packets (aimed at {FLOOD_RATE}/s for {FLOOD_SECONDS} s)");
     let log = Log::read(&log);
-    assert_eq!(log.rows.len(), 180);
-    let tracked = (0..180)
+    assert_eq!(log.rows.len(), 330);
+    // The frame loop kept posing: the newest head (40°) reached during the flood.
+    let tracked = (0..300)
         .filter(|&r| (log.num(r, "yaw") - 40.0).abs() < 1.0)
         .count();
-    assert!(tracked > 30, "{tracked} frames at 40°");
+    assert!(tracked > 200, "{tracked} frames at 40°");
+}
+
+#[test]
+fn live_out_frames_equal_the_recorded_take_rendered_by_relief_render() {
+    require_gpu!();
+    let dir = scratch("live_out");
+    let scene = bundled_scene("expressions");
+    let (take, live_frames, render_frames) = (
+        dir.join("take.scene.ron"),
+        dir.join("live"),
+        dir.join("render"),
+    );
+    let args = [
+        scene.to_str().unwrap(),
+        "--headless",
+        "--vmc",
+        "127.0.0.1:0",
+        "--frames",
+        "40",
+        "--size",
+        "96x96",
+        "--record",
+        take.to_str().unwrap(),
+        "--out",
+        live_frames.to_str().unwrap(),
+    ];
+    let (child, address) = start(&args);
+    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+    for n in 0..40 {
+        let yaw = n as f32 * 2.0;
+        let _ = socket.send_to(&head(yaw, 0.0), address);
+        let _ = socket.send_to(&encode_blends(&[("A", n as f32 / 40.0)]), address);
+        std::thread::sleep(Duration::from_secs_f64(1.0 / 60.0));
+    }
+    wait(child);
+    let out = Command::new(env!("CARGO_BIN_EXE_relief"))
+        .args([
+            "render",
+            take.to_str().unwrap(),
+            "--timeline",
+            "--size",
+            "96x96",
+            "--out",
+        ])
+        .arg(&render_frames)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for n in 0..40 {
+        let name = format!("frame_{n:04}.png");
+        let a = image::open(live_frames.join(&name)).unwrap().to_rgba8();
+        let b = image::open(render_frames.join(&name))
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+            .to_rgba8();
+        assert_eq!(a.dimensions(), b.dimensions());
+        assert!(a == b, "{name} differs");
+    }
 }

@@ -38,6 +38,7 @@ mod fuzz;
 mod fuzz_harness;
 mod game;
 mod live;
+mod live_app;
 mod model_stages;
 mod part_turns;
 mod per_view_style;
