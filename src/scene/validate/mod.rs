@@ -200,7 +200,8 @@ pub fn validate(scene: &SceneDef) -> Result<ParsedScene, Vec<Diagnostic>> {
     }
     let (mut rules, rule_problems) = resolve_view_rules(scene, &paint);
     problems.0.extend(rule_problems);
-    rules.variant_orders = variant_orders;
+    rules.variant_orders =
+        variant_orders::with_mirrors(variant_orders, scene, paint.mirror.as_ref(), &expressions);
     if problems.0.is_empty() {
         Ok(ParsedScene {
             shapes,
