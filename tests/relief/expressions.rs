@@ -2,7 +2,7 @@
 //! parameter values, imported with `--view NAME=P,Y@PARAM=V:FILE`.
 
 use super::cli::{relief, relief_ok};
-use super::fidelity::{CheckAt, check_views_at};
+use super::fidelity::{CheckAt, check_views_at, merged};
 use super::support::{bundled_scene, crate_root, scratch};
 use relief::math::DVec2;
 use relief::math::orientation::Orientation;
@@ -82,28 +82,6 @@ fn largest_gap(a: &ModelPose, b: &ModelPose) -> f64 {
         .zip(&b.shapes)
         .flat_map(|(p, q)| p.points.iter().zip(&q.points).map(|(x, y)| x.distance(*y)))
         .fold(0.0, f64::max)
-}
-
-/// `rest` with the `d` of every element of `variant` that has an id put on
-/// the element of the same id: the rest drawing as the variant redraws it.
-fn merged(rest: &str, variant: &str) -> String {
-    let doc = roxmltree::Document::parse(variant).unwrap();
-    let mut out = rest.to_string();
-    for node in doc.descendants().filter(|n| n.has_tag_name("path")) {
-        let (Some(id), Some(d)) = (node.attribute("id"), node.attribute("d")) else {
-            continue;
-        };
-        let at = out
-            .find(&format!("id=\"{id}\""))
-            .unwrap_or_else(|| panic!("{id}"));
-        let start = out[..at].rfind('<').unwrap();
-        let end = at + out[at..].find('>').unwrap();
-        let tag = &out[start..end];
-        let d_at = tag.find(" d=\"").unwrap() + 4;
-        let d_end = d_at + tag[d_at..].find('"').unwrap();
-        out.replace_range(start + d_at..start + d_end, d);
-    }
-    out
 }
 
 #[test]

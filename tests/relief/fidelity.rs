@@ -344,6 +344,55 @@ pub(super) fn check_views_placed(
     }
 }
 
+/// `rest` as `variant` redraws it: a top-level layer of `variant` holding
+/// an element the rest lacks (a revealed shape) replaces the rest's layer
+/// of the same id whole, in the variant's order; every other element of
+/// `variant` with an id gives its `d` to the rest's element of that id.
+pub(super) fn merged(rest: &str, variant: &str) -> String {
+    let doc = roxmltree::Document::parse(variant).unwrap();
+    let mut out = rest.to_string();
+    let has_id = |out: &str, id: &str| out.contains(&format!("id=\"{id}\""));
+    let mut replaced = Vec::new();
+    let layers = doc
+        .root_element()
+        .children()
+        .filter(|n| n.has_tag_name("g"));
+    for layer in layers.filter(|n| n.attribute("id").is_some()) {
+        let paths = layer.descendants().filter(|n| n.has_tag_name("path"));
+        if !paths
+            .filter_map(|p| p.attribute("id"))
+            .any(|id| !has_id(rest, id))
+        {
+            continue;
+        }
+        let id = layer.attribute("id").unwrap();
+        let at = out.find(&format!("id=\"{id}\"")).unwrap();
+        let start = out[..at].rfind("<g").unwrap();
+        let end = start + out[start..].find("</g>").unwrap() + "</g>".len();
+        out.replace_range(start..end, &variant[layer.range()]);
+        replaced.push(layer.id());
+    }
+    let kept = |n: &roxmltree::Node| !n.ancestors().any(|a| replaced.contains(&a.id()));
+    for path in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("path") && kept(n))
+    {
+        let (Some(id), Some(d)) = (path.attribute("id"), path.attribute("d")) else {
+            continue;
+        };
+        let at = out
+            .find(&format!("id=\"{id}\""))
+            .unwrap_or_else(|| panic!("{id}"));
+        let start = out[..at].rfind('<').unwrap();
+        let end = at + out[at..].find('>').unwrap();
+        let tag = &out[start..end];
+        let d_at = tag.find(" d=\"").unwrap() + 4;
+        let d_end = d_at + tag[d_at..].find('"').unwrap();
+        out.replace_range(start + d_at..start + d_end, d);
+    }
+    out
+}
+
 /// The values `--param NAME=VALUE`s give, the others at rest (numbers only).
 fn parameter_values(def: &relief::scene::format::SceneDef, params: &[String]) -> Vec<f64> {
     let mut values: Vec<f64> = def.parameters.iter().map(|p| p.rest).collect();

@@ -4,7 +4,7 @@
 //! over the lower lip once it sticks out.
 
 use super::cli::relief_ok;
-use super::fidelity::{CheckAt, check_views_at};
+use super::fidelity::{CheckAt, check_views_at, merged};
 use super::support::{crate_root, scratch};
 use relief::math::orientation::Orientation;
 use relief::math::polygon::{distance_to_polyline, winding_number};
@@ -205,47 +205,6 @@ fn the_tongue_out_order_holds_past_half_its_weight_at_both_views_and_between() {
         );
         assert!(tongue > lip, "tongue_out 0.6, yaw {yaw}");
     }
-}
-
-/// `rest` with each layer of `variant` put in: a layer with an element the
-/// rest lacks (a revealed shape) replaces the rest's layer of the same id
-/// whole, in the variant's order; otherwise each element's `d` replaces
-/// the rest element's of the same id.
-fn merged(rest: &str, variant: &str) -> String {
-    let doc = roxmltree::Document::parse(variant).unwrap();
-    let mut out = rest.to_string();
-    let layers = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("g") && n.attribute("id").is_some());
-    for layer in layers.filter(|n| n.parent().is_some_and(|p| p.has_tag_name("svg"))) {
-        let paths: Vec<_> = layer
-            .descendants()
-            .filter(|n| n.has_tag_name("path"))
-            .collect();
-        let new = paths.iter().any(|p| {
-            let id = p.attribute("id").unwrap();
-            !out.contains(&format!("id=\"{id}\""))
-        });
-        if new {
-            let id = layer.attribute("id").unwrap();
-            let start = out.find(&format!("id=\"{id}\"")).unwrap();
-            let start = out[..start].rfind("<g").unwrap();
-            let end = start + out[start..].find("</g>").unwrap() + "</g>".len();
-            out.replace_range(start..end, &variant[layer.range()]);
-            continue;
-        }
-        for path in paths {
-            let (id, d) = (path.attribute("id").unwrap(), path.attribute("d").unwrap());
-            let at = out.find(&format!("id=\"{id}\"")).unwrap();
-            let start = out[..at].rfind('<').unwrap();
-            let end = at + out[at..].find('>').unwrap();
-            let tag = &out[start..end];
-            let d_at = tag.find(" d=\"").unwrap() + 4;
-            let d_end = d_at + tag[d_at..].find('"').unwrap();
-            out.replace_range(start + d_at..start + d_end, d);
-        }
-    }
-    out
 }
 
 #[test]
