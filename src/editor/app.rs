@@ -18,11 +18,11 @@ pub use crate::editor::state::{
 use crate::logging::log_plugin;
 use crate::model::ReliefScene;
 use crate::model::{ShadingMaterial, Shape, ShapeContour};
-use crate::render::{ShapeRenderPlugin, antialiasing};
+use crate::render::{ShapeRenderPlugin, antialiasing, overlay_camera};
 use crate::scene::SceneAsset;
 use crate::view::ModelCamera;
+use bevy::camera::Viewport;
 use bevy::camera::visibility::RenderLayers;
-use bevy::camera::{CameraOutputMode, Viewport};
 use bevy::prelude::*;
 use bevy::window::{PrimaryWindow, WindowCloseRequested, WindowResolution};
 use bevy_egui::input::egui_wants_any_keyboard_input;
@@ -158,15 +158,7 @@ fn spawn_editor_scene(
             PrimaryEguiContext,
             Camera2d,
             RenderLayers::none(),
-            Camera {
-                order: 1,
-                output_mode: CameraOutputMode::Write {
-                    blend_state: Some(wgpu::BlendState::ALPHA_BLENDING),
-                    clear_color: ClearColorConfig::None,
-                },
-                clear_color: ClearColorConfig::Custom(Color::NONE),
-                ..default()
-            },
+            overlay_camera(1),
         ))
         .id();
     if let Some(target) = state.shown.target.clone() {

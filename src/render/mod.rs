@@ -41,6 +41,7 @@ pub mod model_image;
 pub mod model_view_graph;
 pub mod msaa;
 pub mod normal_field;
+pub mod overlay_camera;
 pub mod prepare;
 pub mod reference_sphere;
 pub mod shader_sources;
@@ -50,6 +51,7 @@ pub mod straight_alpha;
 
 pub use model_view_graph::ModelViewGraph;
 pub use msaa::{MSAA_SAMPLES, antialiasing};
+pub use overlay_camera::overlay_camera;
 pub use shape_pass::ShapePassProgress;
 
 use bevy::prelude::*;

@@ -8,12 +8,11 @@ use crate::ReliefPlugin;
 use crate::live::{LivePlugin, TrackingSource};
 use crate::logging::log_plugin;
 use crate::model::ReliefScene;
-use crate::render::{ShapeRenderPlugin, antialiasing};
+use crate::render::{ShapeRenderPlugin, antialiasing, overlay_camera};
 use crate::scene::color::Color as SceneColor;
 use crate::scene::{LoadedScene, SceneAsset};
 use crate::timeline::TimelineChannels;
 use crate::view::ModelCamera;
-use bevy::camera::CameraOutputMode;
 use bevy::camera::visibility::RenderLayers;
 use bevy::prelude::*;
 use bevy::window::{CompositeAlphaMode, PrimaryWindow, WindowResolution};
@@ -137,15 +136,7 @@ fn spawn_live(
         PrimaryEguiContext,
         Camera2d,
         RenderLayers::none(),
-        Camera {
-            order: 1,
-            output_mode: CameraOutputMode::Write {
-                blend_state: Some(wgpu::BlendState::ALPHA_BLENDING),
-                clear_color: ClearColorConfig::None,
-            },
-            clear_color: ClearColorConfig::Custom(Color::NONE),
-            ..default()
-        },
+        overlay_camera(1),
     ));
 }
 
